@@ -1,0 +1,260 @@
+#include "fsq/kernel.hpp"
+
+#include <boost/math/quadrature/gauss.hpp>
+#include <boost/math/special_functions/gamma.hpp>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace fsq {
+namespace {
+
+using std::numbers::pi;
+using Gauss20 = boost::math::quadrature::gauss<double, 20>;
+
+/// Calls f(r, w) for the 20 Gauss-Legendre nodes r on [a, b] with weights w (exact for degree 39).
+template <class F>
+void for_each_gauss20_node(double a, double b, F&& f) {
+  const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+  const auto& x = Gauss20::abscissa();
+  const auto& w = Gauss20::weights();
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    f(mid - half * x[i], half * w[i]);
+    f(mid + half * x[i], half * w[i]);
+  }
+}
+
+/// Coefficients of p(q) = sum c_m q^m re-expanded in powers of (q - q0) (exact binomial sums;
+/// the kernels' coefficients are small dyadic rationals, so this is exact in double).
+PiecewisePolynomialKernel::Coefficients taylor_shift(PiecewisePolynomialKernel::Coefficients c,
+                                                     double q0) {
+  const int n = PiecewisePolynomialKernel::kMaxDegree;
+  for (int i = 0; i < n; ++i)  // repeated synthetic division (Horner's shift)
+    for (int m = n - 1; m >= i; --m) c[m] += q0 * c[m + 1];
+  return c;
+}
+
+void check_positive_finite(double v, const char* what) {
+  if (!(std::isfinite(v) && v > 0)) {
+    throw std::invalid_argument(std::string(what) + " must be positive and finite, got " +
+                                std::to_string(v));
+  }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Gaussian, eq. (B1)
+
+GaussianKernel::GaussianKernel(double h, double b) : h_(h), b_(b) {
+  check_positive_finite(h, "kernel h");
+  check_positive_finite(b, "kernel b");
+  if (b > 26.0) {
+    throw std::invalid_argument("kernel b = " + std::to_string(b) +
+                                " is too large: exp(-b^2) underflows double precision (b <= 26)");
+  }
+  delta_ = b * h;
+  tail_ = std::exp(-b * b);
+  // Zeroth moment: 2 pi h^2 int_0^b q (e^{-q^2} - e^{-b^2}) dq = pi h^2 P(2, b^2); P is the
+  // regularised lower incomplete gamma, which avoids the cancellation in 1 - (1 + b^2) e^{-b^2}.
+  c_ = 1.0 / (pi * h * h * boost::math::gamma_p(2.0, b * b));
+}
+
+double GaussianKernel::W(double r) const {
+  if (!(r < delta_)) return 0.0;
+  // e^{-r^2/h^2} - e^{-b^2} = e^{-b^2} expm1((delta^2 - r^2)/h^2): no cancellation near r = delta.
+  return c_ * tail_ * std::expm1((delta_ - r) * (delta_ + r) / (h_ * h_));
+}
+
+double GaussianKernel::dW(double r) const { return r * dW_over_r(r); }
+
+double GaussianKernel::dW_over_r(double r) const {
+  if (!(r < delta_)) return 0.0;
+  return -2.0 * c_ / (h_ * h_) * std::exp(-r * r / (h_ * h_));
+}
+
+void GaussianKernel::radial_moments(RadialWeight weight, double rho1, double rho2, int n_max,
+                                    double* out) const {
+  rho2 = std::min(rho2, delta_);
+  rho1 = std::max(rho1, 0.0);
+  for (int n = 0; n <= n_max; ++n) out[n] = 0.0;
+  if (!(rho1 < rho2)) return;
+  if (rho1 > 0.5 * rho2) {
+    // rho1 close to rho2: Gauss rules on panels of length <= h applied to the integrand itself
+    // keep the relative accuracy that differencing two incomplete gamma values would lose.
+    const int panels = std::max(1, int(std::ceil((rho2 - rho1) / h_)));
+    for (int p = 0; p < panels; ++p) {
+      const double a = rho1 + (rho2 - rho1) * p / panels;
+      const double b = p + 1 == panels ? rho2 : rho1 + (rho2 - rho1) * (p + 1) / panels;
+      for_each_gauss20_node(a, b, [&](double r, double w) {
+        double term = w * r * (weight == RadialWeight::value ? W(r) : dW_over_r(r));
+        for (int n = 0; n <= n_max; ++n, term *= r) out[n] += term;
+      });
+    }
+    return;
+  }
+  // rho1 <= rho2 / 2: the closed form, int_0^rho r^{n+1} e^{-r^2/h^2} dr = h^{n+2}/2
+  // gamma((n+2)/2, rho^2/h^2), differenced with a loss of at most a factor ~2.
+  double g1[kMaxRadialOrder + 1], g2[kMaxRadialOrder + 1];
+  gaussian_radial_moments(rho1, n_max, g1);
+  gaussian_radial_moments(rho2, n_max, g2);
+  double p1 = rho1 * rho1, p2 = rho2 * rho2;  // rho^{n+2}
+  for (int n = 0; n <= n_max; ++n, p1 *= rho1, p2 *= rho2) {
+    const double gauss_part = g2[n] - g1[n];
+    out[n] = weight == RadialWeight::value ? c_ * (gauss_part - tail_ * (p2 - p1) / (n + 2))
+                                           : -2.0 * c_ / (h_ * h_) * gauss_part;
+  }
+}
+
+void GaussianKernel::gaussian_radial_moments(double rho, int n_max, double* g) const {
+  // g[n] = h^{n+2}/2 gamma(a_n, z), a_n = (n+2)/2, z = rho^2/h^2. The highest order of each
+  // chain (integer and half-integer a) comes from the series
+  //   gamma(a, z) = z^a e^{-z} sum_k z^k / (a (a+1) ... (a+k))      (DLMF 8.7.1),
+  // the lower ones from the downward recurrence gamma(a-1, z) = (gamma(a, z) + z^{a-1} e^{-z})/(a-1)
+  // (DLMF 8.8.1), which adds positive terms and so keeps full relative accuracy.
+  const double z = rho * rho / (h_ * h_);
+  if (z == 0.0) {
+    for (int n = 0; n <= n_max; ++n) g[n] = 0.0;
+    return;
+  }
+  const double ez = std::exp(-z);
+  auto series = [&](double a) {
+    double term = 1.0 / a, sum = term;
+    for (int k = 1; k < 100000 && term > 1e-17 * sum; ++k) {
+      term *= z / (a + k);
+      sum += term;
+    }
+    return std::pow(z, a) * ez * sum;
+  };
+  for (int parity = 0; parity < 2 && parity <= n_max; ++parity) {
+    const int n_top = n_max - ((n_max - parity) % 2);  // highest n of this parity
+    double a = n_top / 2.0 + 1.0;
+    double gam = series(a);
+    for (int n = n_top; n >= parity; n -= 2) {
+      g[n] = 0.5 * std::pow(h_, n + 2) * gam;
+      if (n - 2 < parity) break;
+      gam = (gam + std::pow(z, a - 1.0) * ez) / (a - 1.0);
+      a -= 1.0;
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Piecewise polynomial kernels
+
+PiecewisePolynomialKernel::PiecewisePolynomialKernel(double h, int pieces,
+                                                     std::array<double, kMaxPieces + 1> q_breaks,
+                                                     std::array<Coefficients, kMaxPieces> w)
+    : h_(h), pieces_(pieces), q_breaks_(q_breaks) {
+  check_positive_finite(h, "kernel h");
+  for (int k = 0; k < pieces_; ++k) {
+    left_[k] = taylor_shift(w[k], q_breaks_[k]);
+    right_[k] = taylor_shift(w[k], q_breaks_[k + 1]);
+  }
+  for (int k = 0; k <= pieces_; ++k) breaks_[k] = q_breaks_[k] * h_;
+  delta_ = breaks_[pieces_];
+  // Normalisation from the zeroth moment, 2 pi int q w(q) dq, by a rule exact for the pieces.
+  double m0 = 0.0;
+  for (int k = 0; k < pieces_; ++k) {
+    for_each_gauss20_node(q_breaks_[k], q_breaks_[k + 1],
+                          [&](double q, double wt) { m0 += wt * q * this->w(k, q); });
+  }
+  c_ = 1.0 / (2.0 * pi * h_ * h_ * m0);
+}
+
+int PiecewisePolynomialKernel::piece(double q) const {
+  int k = 0;
+  while (k + 1 < pieces_ && q >= q_breaks_[k + 1]) ++k;
+  return k;
+}
+
+double PiecewisePolynomialKernel::w(int k, double q) const {
+  const bool left = q - q_breaks_[k] <= q_breaks_[k + 1] - q;
+  const auto& c = left ? left_[k] : right_[k];
+  const double t = q - (left ? q_breaks_[k] : q_breaks_[k + 1]);
+  double s = 0.0;
+  for (int m = kMaxDegree; m >= 0; --m) s = s * t + c[m];
+  return s;
+}
+
+double PiecewisePolynomialKernel::w_prime(int k, double q) const {
+  const bool left = q - q_breaks_[k] <= q_breaks_[k + 1] - q;
+  const auto& c = left ? left_[k] : right_[k];
+  const double t = q - (left ? q_breaks_[k] : q_breaks_[k + 1]);
+  double s = 0.0;
+  for (int m = kMaxDegree; m >= 1; --m) s = s * t + m * c[m];
+  return s;
+}
+
+double PiecewisePolynomialKernel::w_prime_over_q(int k, double q) const {
+  if (k == 0 && q <= 0.5 * q_breaks_[1]) {
+    // w'(0) = 0 for a kernel smooth at the origin: divide the expansion about 0 exactly.
+    double s = 0.0;
+    for (int m = kMaxDegree; m >= 2; --m) s = s * q + m * left_[k][m];
+    return s;
+  }
+  return w_prime(k, q) / q;
+}
+
+double PiecewisePolynomialKernel::W(double r) const {
+  if (!(r < delta_)) return 0.0;
+  const double q = r / h_;
+  return c_ * w(piece(q), q);
+}
+
+double PiecewisePolynomialKernel::dW(double r) const {
+  if (!(r < delta_)) return 0.0;
+  const double q = r / h_;
+  return c_ * w_prime(piece(q), q) / h_;
+}
+
+double PiecewisePolynomialKernel::dW_over_r(double r) const {
+  if (!(r < delta_)) return 0.0;
+  const double q = r / h_;
+  return c_ * w_prime_over_q(piece(q), q) / (h_ * h_);
+}
+
+void PiecewisePolynomialKernel::radial_moments(RadialWeight weight, double rho1, double rho2,
+                                               int n_max, double* out) const {
+  rho2 = std::min(rho2, delta_);
+  rho1 = std::max(rho1, 0.0);
+  for (int n = 0; n <= n_max; ++n) out[n] = 0.0;
+  for (int k = 0; k < pieces_; ++k) {
+    const double a = std::max(rho1, breaks_[k]), b = std::min(rho2, breaks_[k + 1]);
+    if (!(a < b)) continue;
+    // r^{n+1} K(r) is a polynomial of degree <= n + 1 + kMaxDegree <= 39 on the piece (for the
+    // gradient weight r^{n+1} w'(q)/q = r^n w'(q) h): the 20-point rule is exact.
+    for_each_gauss20_node(a, b, [&](double r, double wt) {
+      const double q = r / h_;
+      const double kr = weight == RadialWeight::value ? c_ * w(k, q)
+                                                      : c_ * w_prime_over_q(k, q) / (h_ * h_);
+      double term = wt * r * kr;
+      for (int n = 0; n <= n_max; ++n, term *= r) out[n] += term;
+    });
+  }
+}
+
+static_assert(kMaxRadialOrder + 1 + PiecewisePolynomialKernel::kMaxDegree <= 39,
+              "the 20-point rule must stay exact for every radial moment");
+
+WendlandC2Kernel::WendlandC2Kernel(double h)
+    // (1 - q/2)^4 (2q + 1) = 1 - 5/2 q^2 + 5/2 q^3 - 15/16 q^4 + 1/8 q^5
+    : PiecewisePolynomialKernel(h, 1, {0.0, 2.0, 2.0},
+                                {{{1.0, 0.0, -2.5, 2.5, -15.0 / 16.0, 0.125, 0.0}, {}}}) {}
+
+CubicSplineKernel::CubicSplineKernel(double h)
+    // (2 - q)^3 / 4 = 2 - 3 q + 3/2 q^2 - 1/4 q^3
+    : PiecewisePolynomialKernel(h, 2, {0.0, 1.0, 2.0},
+                                {{{1.0, 0.0, -1.5, 0.75, 0.0, 0.0, 0.0},
+                                  {2.0, -3.0, 1.5, -0.25, 0.0, 0.0, 0.0}}}) {}
+
+AnyKernel make_kernel(const std::string& type, double h, double b) {
+  if (type == "gaussian") return GaussianKernel(h, b);
+  if (type == "wendland_c2") return WendlandC2Kernel(h);
+  if (type == "cubic_spline") return CubicSplineKernel(h);
+  throw std::invalid_argument("unknown kernel type '" + type +
+                              "' (expected gaussian, wendland_c2 or cubic_spline)");
+}
+
+}  // namespace fsq

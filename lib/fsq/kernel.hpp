@@ -1,0 +1,130 @@
+// Radial SPH kernels in two dimensions, with closed-form radial moments.
+//
+// Every kernel is W(r) = C w(r/h) on r < support(), zero beyond, where the normalisation C is
+// derived from the zeroth moment (2 pi int_0^delta r w(r/h) dr = 1/C), never typed in.
+//
+//   GaussianKernel     the truncated renormalised Gaussian of Colagrossi et al. (2009), eq. (B1),
+//                      support delta = b h (fsq default b = 3);
+//   WendlandC2Kernel   Wendland's C2 function, support 2h;
+//   CubicSplineKernel  the cubic B-spline (Monaghan & Lattanzio 1985), support 2h.
+//
+// Radial moments (the only place a kernel enters a polynomial-field integral):
+//   radial_moments(weight, rho1, rho2, n_max, out)   out[n] = int_{rho1}^{rho2} r^{n+1} K(r) dr,
+// with K = W (RadialWeight::value) or K = W'(r)/r (RadialWeight::gradient), n = 0..n_max.
+// Gaussian: lower incomplete gamma functions; polynomial kernels: Gauss-Legendre of degree
+// 2*20-1, exact for their polynomial pieces (it evaluates the closed form without the
+// cancellation of differencing antiderivatives).
+#pragma once
+
+#include <array>
+#include <span>
+#include <string>
+#include <variant>
+
+namespace fsq {
+
+/// Which radial function a moment integrates: W itself, or W'(r)/r (gradient kernels).
+enum class RadialWeight { value, gradient };
+
+/// Highest radial moment order n that radial_moments() supports.
+inline constexpr int kMaxRadialOrder = 24;
+
+/// The truncated renormalised Gaussian, eq. (B1):
+///   W = [exp(-r^2/h^2) - exp(-b^2)] / (pi h^2 [1 - (1 + b^2) exp(-b^2)]),  r < delta = b h.
+class GaussianKernel {
+ public:
+  /// Throws std::invalid_argument for h or b not positive and finite, or b so large that
+  /// exp(-b^2) underflows (b > 26).
+  explicit GaussianKernel(double h, double b = 3.0);
+
+  double h() const { return h_; }
+  double b() const { return b_; }
+  double support() const { return delta_; }
+  double normalisation() const { return c_; }
+
+  double W(double r) const;
+  double dW(double r) const;          ///< dW/dr
+  double dW_over_r(double r) const;   ///< (dW/dr)/r, finite at r = 0
+  /// Interior radii where the kernel is not analytic: none for the Gaussian.
+  std::span<const double> breakpoints() const { return {}; }
+  void radial_moments(RadialWeight weight, double rho1, double rho2, int n_max, double* out) const;
+  std::string name() const { return "gaussian"; }
+
+ private:
+  void gaussian_radial_moments(double rho, int n_max, double* g) const;
+  double h_, b_, delta_, c_, tail_;  // tail_ = exp(-b^2)
+};
+
+/// A kernel made of polynomial pieces in q = r/h: W = C w_k(q) for q in [q_k, q_{k+1}).
+class PiecewisePolynomialKernel {
+ public:
+  static constexpr int kMaxPieces = 2;
+  static constexpr int kMaxDegree = 6;
+  using Coefficients = std::array<double, kMaxDegree + 1>;  ///< ascending powers
+
+  double h() const { return h_; }
+  double support() const { return delta_; }
+  double normalisation() const { return c_; }
+  double W(double r) const;
+  double dW(double r) const;
+  double dW_over_r(double r) const;
+  std::span<const double> breakpoints() const { return {breaks_.data() + 1, size_t(pieces_ - 1)}; }
+  void radial_moments(RadialWeight weight, double rho1, double rho2, int n_max, double* out) const;
+
+ protected:
+  /// breaks in q: q_0 = 0 < q_1 < ... < q_pieces = support/h; w[k] in ascending powers of q.
+  PiecewisePolynomialKernel(double h, int pieces, std::array<double, kMaxPieces + 1> q_breaks,
+                            std::array<Coefficients, kMaxPieces> w);
+
+ private:
+  int piece(double q) const;
+  double w(int k, double q) const;
+  double w_prime(int k, double q) const;
+  /// w'(q)/q on piece k; exact division of the polynomial when w'(0) = 0 on the first piece.
+  double w_prime_over_q(int k, double q) const;
+
+  double h_, delta_, c_;
+  int pieces_;
+  std::array<double, kMaxPieces + 1> q_breaks_;
+  std::array<double, kMaxPieces + 1> breaks_;  ///< the same in r
+  /// Each piece twice: in powers of (q - q_k) and of (q - q_{k+1}); a value is evaluated in the
+  /// expansion about the nearer end, so that w stays accurate where it vanishes at the support
+  /// edge ((2 - q)^3 / 4 near q = 2 would otherwise be a difference of O(1) terms).
+  std::array<Coefficients, kMaxPieces> left_, right_;
+};
+
+/// Wendland C2 in 2-D, support 2h: w(q) = (1 - q/2)^4 (2q + 1); C = 7/(4 pi h^2) (derived).
+class WendlandC2Kernel : public PiecewisePolynomialKernel {
+ public:
+  explicit WendlandC2Kernel(double h);
+  std::string name() const { return "wendland_c2"; }
+};
+
+/// Cubic B-spline in 2-D, support 2h: w = 1 - 3/2 q^2 + 3/4 q^3 (q < 1), (2 - q)^3 / 4 (q < 2);
+/// C = 10/(7 pi h^2) (derived).
+class CubicSplineKernel : public PiecewisePolynomialKernel {
+ public:
+  explicit CubicSplineKernel(double h);
+  std::string name() const { return "cubic_spline"; }
+};
+
+/// A kernel chosen at run time (from a scene); numerics are templated on the concrete type.
+using AnyKernel = std::variant<GaussianKernel, WendlandC2Kernel, CubicSplineKernel>;
+
+/// Builds a kernel from its scene name: "gaussian" (uses b), "wendland_c2", "cubic_spline".
+/// Throws std::invalid_argument naming the problem.
+AnyKernel make_kernel(const std::string& type, double h, double b = 3.0);
+
+/// What every kernel offers; the quadrature code is written against this.
+template <class K>
+concept RadialKernel = requires(const K& k, double r, double* out) {
+  { k.h() } -> std::convertible_to<double>;
+  { k.support() } -> std::convertible_to<double>;
+  { k.W(r) } -> std::convertible_to<double>;
+  { k.dW(r) } -> std::convertible_to<double>;
+  { k.dW_over_r(r) } -> std::convertible_to<double>;
+  { k.breakpoints() } -> std::convertible_to<std::span<const double>>;
+  k.radial_moments(RadialWeight::value, r, r, 0, out);
+};
+
+}  // namespace fsq
