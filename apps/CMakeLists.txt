@@ -1,1 +1,4 @@
 # command-line front ends
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sph/CMakeLists.txt)
+  add_subdirectory(sph)
+endif()

@@ -6,3 +6,8 @@ target_include_directories(fsq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fsq PUBLIC Boost::boost GSL::gsl Eigen3::Eigen nlohmann_json::nlohmann_json
                       PRIVATE fsq_warnings)
 target_compile_features(fsq PUBLIC cxx_std_20)
+
+# The particle solver (issue 7) lives in lib/sph/ with its own target fsq_sph.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sph/CMakeLists.txt)
+  add_subdirectory(sph)
+endif()
