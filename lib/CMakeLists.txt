@@ -1,6 +1,10 @@
 # The fsq library: one concept per header in lib/fsq/.
 add_library(fsq
   fsq/kernel.cpp
+  fsq/flat_moments.cpp
+  fsq/chord_moments.cpp
+  fsq/polynomial.cpp
+  fsq/expression.cpp
 )
 target_include_directories(fsq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fsq PUBLIC Boost::boost GSL::gsl Eigen3::Eigen nlohmann_json::nlohmann_json

@@ -1,6 +1,8 @@
 # GoogleTest suite, mirroring lib/fsq/. Each test names its reference and its tolerance.
 add_executable(fsq_tests
   kernel.test.cpp
+  polynomial.test.cpp
+  expression.test.cpp
 )
 target_link_libraries(fsq_tests PRIVATE fsq fsq_warnings GTest::gtest_main)
 target_compile_definitions(fsq_tests PRIVATE FSQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,5 +1,7 @@
 #include "fsq/kernel.hpp"
 
+#include "fsq/incomplete_gamma.hpp"
+
 #include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/special_functions/gamma.hpp>
 #include <algorithm>
@@ -69,6 +71,25 @@ double GaussianKernel::W(double r) const {
 
 double GaussianKernel::dW(double r) const { return r * dW_over_r(r); }
 
+double GaussianKernel::W_gap(double r, double gap) const {
+  if (!(gap > 0)) return 0.0;
+  return c_ * tail_ * std::expm1(gap * (delta_ + r) / (h_ * h_));
+}
+
+void GaussianKernel::radial_moments_to_edge(RadialWeight weight, double gap, int n_max,
+                                            double* out) const {
+  gap = std::min(gap, delta_);
+  if (gap > 0.5 * delta_ || gap > h_) return radial_moments(weight, delta_ - gap, delta_, n_max, out);
+  for (int n = 0; n <= n_max; ++n) out[n] = 0.0;
+  if (!(gap > 0)) return;
+  // Nodes placed by their distance g to the edge, so that W(r) ~ g keeps its relative accuracy.
+  for_each_gauss20_node(0.0, gap, [&](double g, double w) {
+    const double r = delta_ - g;
+    double term = w * r * (weight == RadialWeight::value ? W_gap(r, g) : dW_over_r(r));
+    for (int n = 0; n <= n_max; ++n, term *= r) out[n] += term;
+  });
+}
+
 double GaussianKernel::dW_over_r(double r) const {
   if (!(r < delta_)) return 0.0;
   return -2.0 * c_ / (h_ * h_) * std::exp(-r * r / (h_ * h_));
@@ -108,36 +129,14 @@ void GaussianKernel::radial_moments(RadialWeight weight, double rho1, double rho
 }
 
 void GaussianKernel::gaussian_radial_moments(double rho, int n_max, double* g) const {
-  // g[n] = h^{n+2}/2 gamma(a_n, z), a_n = (n+2)/2, z = rho^2/h^2. The highest order of each
-  // chain (integer and half-integer a) comes from the series
-  //   gamma(a, z) = z^a e^{-z} sum_k z^k / (a (a+1) ... (a+k))      (DLMF 8.7.1),
-  // the lower ones from the downward recurrence gamma(a-1, z) = (gamma(a, z) + z^{a-1} e^{-z})/(a-1)
-  // (DLMF 8.8.1), which adds positive terms and so keeps full relative accuracy.
+  // g[n] = h^{n+2}/2 gamma(a_n, z), a_n = (n+2)/2, z = rho^2/h^2: two ladders, a = 1, 2, ...
+  // for even n and a = 3/2, 5/2, ... for odd n.
   const double z = rho * rho / (h_ * h_);
-  if (z == 0.0) {
-    for (int n = 0; n <= n_max; ++n) g[n] = 0.0;
-    return;
-  }
-  const double ez = std::exp(-z);
-  auto series = [&](double a) {
-    double term = 1.0 / a, sum = term;
-    for (int k = 1; k < 100000 && term > 1e-17 * sum; ++k) {
-      term *= z / (a + k);
-      sum += term;
-    }
-    return std::pow(z, a) * ez * sum;
-  };
-  for (int parity = 0; parity < 2 && parity <= n_max; ++parity) {
-    const int n_top = n_max - ((n_max - parity) % 2);  // highest n of this parity
-    double a = n_top / 2.0 + 1.0;
-    double gam = series(a);
-    for (int n = n_top; n >= parity; n -= 2) {
-      g[n] = 0.5 * std::pow(h_, n + 2) * gam;
-      if (n - 2 < parity) break;
-      gam = (gam + std::pow(z, a - 1.0) * ez) / (a - 1.0);
-      a -= 1.0;
-    }
-  }
+  double even[kMaxRadialOrder / 2 + 2], odd[kMaxRadialOrder / 2 + 2];
+  lower_gamma_ladder(z, 1.0, n_max / 2 + 1, even);
+  lower_gamma_ladder(z, 1.5, (n_max + 1) / 2, odd);
+  double hp = 0.5 * h_ * h_;
+  for (int n = 0; n <= n_max; ++n, hp *= h_) g[n] = hp * (n % 2 == 0 ? even[n / 2] : odd[n / 2]);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -195,6 +194,53 @@ double PiecewisePolynomialKernel::w_prime_over_q(int k, double q) const {
     return s;
   }
   return w_prime(k, q) / q;
+}
+
+double PiecewisePolynomialKernel::w_last(double t) const {
+  const auto& c = right_[pieces_ - 1];
+  double s = 0.0;
+  for (int m = kMaxDegree; m >= 0; --m) s = s * t + c[m];
+  return s;
+}
+
+double PiecewisePolynomialKernel::w_prime_last(double t) const {
+  const auto& c = right_[pieces_ - 1];
+  double s = 0.0;
+  for (int m = kMaxDegree; m >= 1; --m) s = s * t + m * c[m];
+  return s;
+}
+
+double PiecewisePolynomialKernel::W_gap(double r, double gap) const {
+  if (!(gap > 0)) return 0.0;
+  if (r < breaks_[pieces_ - 1] || r <= 0.5 * delta_) return W(r);
+  return c_ * w_last(-gap / h_);
+}
+
+double PiecewisePolynomialKernel::dW_over_r_gap(double r, double gap) const {
+  if (!(gap > 0)) return 0.0;
+  if (r < breaks_[pieces_ - 1] || r <= 0.5 * delta_) return dW_over_r(r);
+  return c_ * w_prime_last(-gap / h_) / (h_ * r);
+}
+
+void PiecewisePolynomialKernel::radial_moments_to_edge(RadialWeight weight, double gap, int n_max,
+                                                       double* out) const {
+  gap = std::min(gap, delta_);
+  const double last = delta_ - std::max(breaks_[pieces_ - 1], 0.5 * delta_);  // gap-coordinate span
+  for (int n = 0; n <= n_max; ++n) out[n] = 0.0;
+  if (!(gap > 0)) return;
+  // Part in the last piece near the edge, with nodes placed by their distance g to the edge.
+  const double g_end = std::min(gap, last);
+  for_each_gauss20_node(0.0, g_end, [&](double g, double wt) {
+    const double r = delta_ - g;
+    const double kr = weight == RadialWeight::value ? W_gap(r, g) : dW_over_r_gap(r, g);
+    double term = wt * r * kr;
+    for (int n = 0; n <= n_max; ++n, term *= r) out[n] += term;
+  });
+  if (gap > last) {
+    double rest[kMaxRadialOrder + 1];
+    radial_moments(weight, delta_ - gap, delta_ - last, n_max, rest);
+    for (int n = 0; n <= n_max; ++n) out[n] += rest[n];
+  }
 }
 
 double PiecewisePolynomialKernel::W(double r) const {

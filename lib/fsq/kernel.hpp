@@ -45,9 +45,14 @@ class GaussianKernel {
   double W(double r) const;
   double dW(double r) const;          ///< dW/dr
   double dW_over_r(double r) const;   ///< (dW/dr)/r, finite at r = 0
+  /// W(r) given also gap = delta - r to full relative accuracy (r itself may be rounded): near
+  /// the support edge W ~ gap, and r alone would leave it with a relative error eps r / gap.
+  double W_gap(double r, double gap) const;
   /// Interior radii where the kernel is not analytic: none for the Gaussian.
   std::span<const double> breakpoints() const { return {}; }
   void radial_moments(RadialWeight weight, double rho1, double rho2, int n_max, double* out) const;
+  /// out[n] = int_{delta - gap}^{delta} r^{n+1} K(r) dr, accurate relative to its size for small gap.
+  void radial_moments_to_edge(RadialWeight weight, double gap, int n_max, double* out) const;
   std::string name() const { return "gaussian"; }
 
  private:
@@ -68,8 +73,11 @@ class PiecewisePolynomialKernel {
   double W(double r) const;
   double dW(double r) const;
   double dW_over_r(double r) const;
+  double W_gap(double r, double gap) const;  ///< as GaussianKernel::W_gap
+  double dW_over_r_gap(double r, double gap) const;
   std::span<const double> breakpoints() const { return {breaks_.data() + 1, size_t(pieces_ - 1)}; }
   void radial_moments(RadialWeight weight, double rho1, double rho2, int n_max, double* out) const;
+  void radial_moments_to_edge(RadialWeight weight, double gap, int n_max, double* out) const;
 
  protected:
   /// breaks in q: q_0 = 0 < q_1 < ... < q_pieces = support/h; w[k] in ascending powers of q.
@@ -80,6 +88,9 @@ class PiecewisePolynomialKernel {
   int piece(double q) const;
   double w(int k, double q) const;
   double w_prime(int k, double q) const;
+  /// w and w' on the last piece from t = q - q_max given accurately (t <= 0).
+  double w_last(double t) const;
+  double w_prime_last(double t) const;
   /// w'(q)/q on piece k; exact division of the polynomial when w'(0) = 0 on the first piece.
   double w_prime_over_q(int k, double q) const;
 
@@ -125,6 +136,8 @@ concept RadialKernel = requires(const K& k, double r, double* out) {
   { k.dW_over_r(r) } -> std::convertible_to<double>;
   { k.breakpoints() } -> std::convertible_to<std::span<const double>>;
   k.radial_moments(RadialWeight::value, r, r, 0, out);
+  k.radial_moments_to_edge(RadialWeight::value, r, 0, out);
+  { k.W_gap(r, r) } -> std::convertible_to<double>;
 };
 
 }  // namespace fsq

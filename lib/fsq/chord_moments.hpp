@@ -1,0 +1,32 @@
+// Moments of a radial kernel along a horizontal chord of its support disc (local coordinates):
+//
+//   I_i(eta) = int_{-c}^{c} xi^i K(sqrt(xi^2 + eta^2)) d(xi),   c = sqrt(delta^2 - eta^2),
+//
+// for K = W or W'/r and even i (odd i vanish by symmetry and are returned as 0). They are the
+// inner integrals of Cartesian strips: the free-surface piece of d Omega* is the chord at
+// eta = d, and every integral whose weight depends on eta only (the cap of Omega*, and the
+// 1/Gamma(x*) factor of the C and D forms) is an outer 1-D integral of them.
+//
+// Gaussian: closed form, e^{-eta^2/h^2} h^{i+1} gamma((i+1)/2, c^2/h^2) (the kernel is separable
+// in xi and eta), with the W - e^{-b^2} part done by a 20-point Gauss rule on short chords where
+// the closed form would cancel. Polynomial kernels: adaptive Gauss-Kronrod in xi, split at the
+// kernel's breakpoints.
+#pragma once
+
+#include "fsq/kernel.hpp"
+
+namespace fsq {
+
+/// Highest chord-moment index supported.
+inline constexpr int kMaxChordOrder = 24;
+
+/// value[i], error[i] for i = 0..i_max; c must be sqrt(delta^2 - eta^2) computed accurately by
+/// the caller (e.g. as sqrt((delta - eta)(delta + eta))). Returns the integrand evaluations used.
+int chord_moments(const AnyKernel& kernel, RadialWeight weight, double eta, double c, int i_max,
+                  double* value, double* error);
+
+template <RadialKernel K>
+int chord_moments(const K& kernel, RadialWeight weight, double eta, double c, int i_max,
+                  double* value, double* error);
+
+}  // namespace fsq

@@ -1,0 +1,158 @@
+#include "fsq/flat_moments.hpp"
+
+#include <boost/math/special_functions/beta.hpp>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include "fsq/chord_moments.hpp"
+#include "fsq/gauss_kronrod.hpp"
+
+namespace fsq {
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+constexpr double kHalfPi = std::numbers::pi / 2;
+
+struct Component {
+  bool gradient;  // W'/r table rather than W
+  int i, j;
+};
+
+/// The list of (table, i, j) with even i, for the cap integrands.
+std::vector<Component> components(FlatMomentOrders orders) {
+  std::vector<Component> comps;
+  for (int g = 0; g < 2; ++g) {
+    const int order = g == 0 ? orders.W : orders.dW;
+    for (int i = 0; i <= order; i += 2)
+      for (int j = 0; i + j <= order; ++j) comps.push_back({g == 1, i, j});
+  }
+  return comps;
+}
+
+/// Cap {eta > d} of the disc for the Gaussian, by Cartesian strips: cap_ij = int_d^delta eta^j
+/// I_i(eta) d(eta) with the closed-form chord moments I_i; eta = delta - (delta - d) u^2 removes
+/// the square-root end of c(eta) = sqrt(delta^2 - eta^2) (c = u sqrt((delta - d)(delta + eta))).
+VectorIntegral gaussian_cap(const GaussianKernel& k, double d, FlatMomentOrders orders,
+                            const std::vector<Component>& comps, double rel_tol) {
+  const double delta = k.support(), span = delta - d;
+  const double cuts[] = {0.0, 1.0};
+  auto integrand = [&](double u, double* f) {
+    const double eta = delta - span * u * u, c = u * std::sqrt(span * (delta + eta));
+    double iw[kMaxChordOrder + 1], id[kMaxChordOrder + 1], e[kMaxChordOrder + 1];
+    if (orders.W >= 0) chord_moments(k, RadialWeight::value, eta, c, orders.W, iw, e);
+    if (orders.dW >= 0) chord_moments(k, RadialWeight::gradient, eta, c, orders.dW, id, e);
+    const double jac = 2 * span * u;
+    for (std::size_t q = 0; q < comps.size(); ++q) {
+      const auto& cp = comps[q];
+      f[q] = jac * std::pow(eta, cp.j) * (cp.gradient ? id : iw)[cp.i];
+    }
+  };
+  return integrate_gauss_kronrod(integrand, cuts, comps.size(), rel_tol);
+}
+
+/// Cap for a polynomial kernel, in polar coordinates about the kernel centre (its radial moments
+/// are exact): theta = theta0 + tau, r from d/sin(theta) to delta; the gap delta - d/sin(theta) =
+/// 2 delta cos(theta0 + tau/2) sin(tau/2) / sin(theta) is formed without cancellation.
+VectorIntegral polar_cap(const PiecewisePolynomialKernel& k, double d, FlatMomentOrders orders,
+                         const std::vector<Component>& comps, double rel_tol) {
+  const double delta = k.support(), a = std::sqrt((delta - d) * (delta + d));
+  // theta0 and pi/2 - theta0 from atan2 of the accurate half-chord a: asin(d/delta) and
+  // pi/2 - theta0 would both lose digits when the support barely touches the surface.
+  const double theta0 = std::atan2(d, a), tau_max = std::atan2(a, d);
+  const double sin0 = d / delta, cos0 = a / delta;
+  std::vector<double> cuts{0.0};
+  // The integrand is singular at theta = 0, a distance theta0 below tau = 0: grade towards it.
+  if (theta0 > 0 && theta0 < kHalfPi / 8)
+    for (double t = 4 * theta0; t < kHalfPi / 4; t *= 4) cuts.push_back(t - theta0);
+  for (double r : k.breakpoints())
+    if (r > d) cuts.push_back(std::asin(d / r) - theta0);
+  cuts.push_back(tau_max);
+  std::sort(cuts.begin(), cuts.end());
+  auto integrand = [&](double tau, double* f) {
+    // sin, cos of theta0 + tau by the addition theorem: accurate when theta is near pi/2
+    const double st = std::sin(tau), ct = std::cos(tau), sh = std::sin(tau / 2), ch = std::cos(tau / 2);
+    const double s = sin0 * ct + cos0 * st, c = cos0 * ct - sin0 * st;
+    const double gap = 2 * delta * (cos0 * ch - sin0 * sh) * sh / s;
+    double rw[kMaxRadialOrder + 1], rd[kMaxRadialOrder + 1];
+    if (orders.W >= 0) k.radial_moments_to_edge(RadialWeight::value, gap, orders.W, rw);
+    if (orders.dW >= 0) k.radial_moments_to_edge(RadialWeight::gradient, gap, orders.dW, rd);
+    for (std::size_t q = 0; q < comps.size(); ++q) {
+      const auto& cp = comps[q];
+      // factor 2: theta and pi - theta give the same contribution for even i
+      f[q] = 2.0 * std::pow(c, cp.i) * std::pow(s, cp.j) * (cp.gradient ? rd : rw)[cp.i + cp.j];
+    }
+  };
+  return integrate_gauss_kronrod(integrand, cuts, comps.size(), rel_tol);
+}
+
+template <RadialKernel K>
+FlatMoments flat_moments_for(const K& k, double d, FlatMomentOrders orders, double rel_tol) {
+  if (!(d >= 0.0) || !std::isfinite(d)) throw std::invalid_argument("depth must be >= 0 and finite");
+  const double delta = k.support();
+  FlatMoments out;
+  out.depth = d;
+  out.W = MomentTable(orders.W);
+  out.dW = MomentTable(orders.dW);
+  if (std::max(orders.W, orders.dW) > std::min(kMaxRadialOrder, kMaxChordOrder))
+    throw std::invalid_argument("moment order too high");
+
+  // Full-disc moments: angular beta integral times the radial moment over (0, delta).
+  double full_W[kMaxRadialOrder + 1] = {}, full_dW[kMaxRadialOrder + 1] = {};
+  if (orders.W >= 0) k.radial_moments(RadialWeight::value, 0.0, delta, orders.W, full_W);
+  if (orders.dW >= 0) k.radial_moments(RadialWeight::gradient, 0.0, delta, orders.dW, full_dW);
+
+  const auto comps = components(orders);
+  std::vector<double> cap(comps.size(), 0.0), cap_err(comps.size(), 0.0);
+  if (d < delta && !comps.empty()) {
+    VectorIntegral r;
+    if constexpr (std::is_same_v<K, GaussianKernel>)
+      r = gaussian_cap(k, d, orders, comps, rel_tol);
+    else
+      r = polar_cap(k, d, orders, comps, rel_tol);
+    cap = r.value;
+    cap_err = r.error;
+    out.evaluations += r.evaluations;
+    out.converged = out.converged && r.converged;
+  }
+  for (std::size_t q = 0; q < comps.size(); ++q) {
+    const auto& cp = comps[q];
+    const double full =
+        full_circle_trig_moment(cp.i, cp.j) * (cp.gradient ? full_dW : full_W)[cp.i + cp.j];
+    const double v = full - cap[q];
+    const double e = cap_err[q] + 4 * kEps * (std::abs(full) + std::abs(cap[q]));
+    (cp.gradient ? out.dW : out.W).set(cp.i, cp.j, v, e);
+  }
+
+  // The free-surface piece: the chord at eta = d.
+  out.chord.assign(std::max(orders.chord + 1, 0), 0.0);
+  out.chord_error.assign(out.chord.size(), 0.0);
+  if (d < delta && orders.chord >= 0) {
+    const double a = std::sqrt((delta - d) * (delta + d));
+    out.evaluations += chord_moments(k, RadialWeight::value, d, a, orders.chord, out.chord.data(),
+                                     out.chord_error.data());
+  }
+  return out;
+}
+
+}  // namespace
+
+MomentTable::MomentTable(int order)
+    : order_(order),
+      value_(std::size_t((order + 1) * (order + 1)), 0.0),
+      error_(std::size_t((order + 1) * (order + 1)), 0.0) {}
+
+double full_circle_trig_moment(int i, int j) {
+  if (i % 2 != 0 || j % 2 != 0) return 0.0;
+  // int_0^{2pi} cos^i sin^j = 2 B((i+1)/2, (j+1)/2)
+  return 2.0 * boost::math::beta((i + 1) / 2.0, (j + 1) / 2.0);
+}
+
+FlatMoments flat_moments(const AnyKernel& kernel, double depth, FlatMomentOrders orders,
+                         double rel_tol) {
+  return std::visit([&](const auto& k) { return flat_moments_for(k, depth, orders, rel_tol); },
+                    kernel);
+}
+
+}  // namespace fsq

@@ -1,0 +1,157 @@
+// Globally adaptive Gauss-Kronrod (G10-K21) quadrature of a vector-valued integrand on [a, b],
+// starting from given breakpoints (where the caller knows the integrand is not smooth).
+//
+// Why not Boost's or GSL's driver: both integrate one scalar at a time, and fsq's integrands
+// are 10-60 moments sharing one (expensive) geometry per node. Boost supplies the nodes and
+// weights; this file only adds the vector bookkeeping.
+//
+// Estimate: per panel and component, |K21 - G10| (the error of the Gauss rule, so a bound that
+// is pessimistic for the Kronrod value returned) plus a round-off floor 4 eps int |f| over the
+// panel. The panel whose worst component is largest relative to its tolerance is bisected
+// until every component's summed |K21 - G10| is at most rel_tol times its L1 norm int |f|
+// (the tolerance of Boost's integrators: relative to the L1 norm, so a component that cancels
+// to ~0 is not chased below round-off), or max_panels is reached (then converged = false).
+// The round-off floor is reported in the error but not chased: bisection cannot lower it.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <boost/math/quadrature/gauss.hpp>
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <span>
+#include <vector>
+
+namespace fsq {
+
+/// The result of a vector integral: value, error estimate and L1 norm per component.
+struct VectorIntegral {
+  std::vector<double> value, error, l1;
+  int evaluations = 0;
+  int panels = 0;
+  bool converged = true;
+};
+
+namespace detail {
+
+struct GK21 {
+  std::array<double, 11> x, wk, wg;  // x[0] = 0; Gauss-10 nodes are x[1], x[3], ..., x[9]
+  GK21() {
+    using K = boost::math::quadrature::gauss_kronrod<double, 21>;
+    using G = boost::math::quadrature::gauss<double, 10>;
+    for (int i = 0; i < 11; ++i) {
+      x[i] = K::abscissa()[i];
+      wk[i] = K::weights()[i];
+      wg[i] = 0.0;
+    }
+    for (int i = 0; i < 5; ++i) wg[2 * i + 1] = G::weights()[i];
+  }
+  static const GK21& get() {
+    static const GK21 rule;
+    return rule;
+  }
+};
+
+struct Panel {
+  double a, b;
+  std::vector<double> value, error, l1;
+  double badness;  // max over components of error / (rel_tol l1)
+};
+
+}  // namespace detail
+
+/// Integrates f over [breaks.front(), breaks.back()], f(t, out) writing m components to out.
+template <class F>
+VectorIntegral integrate_gauss_kronrod(F&& f, std::span<const double> breaks, std::size_t m,
+                                       double rel_tol = 1e-14, int max_panels = 400) {
+  const auto& rule = detail::GK21::get();
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  std::vector<double> fx(m), fp(m), fm(m);
+  VectorIntegral total;
+
+  auto evaluate = [&](double a, double b) {
+    detail::Panel p{a, b, std::vector<double>(m, 0.0), std::vector<double>(m, 0.0),
+                    std::vector<double>(m, 0.0), 0.0};
+    std::vector<double> gauss(m, 0.0);
+    const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+    f(mid, fx.data());
+    for (std::size_t c = 0; c < m; ++c) {
+      p.value[c] = rule.wk[0] * fx[c];
+      p.l1[c] = rule.wk[0] * std::abs(fx[c]);
+    }
+    for (int i = 1; i < 11; ++i) {
+      f(mid - half * rule.x[i], fm.data());
+      f(mid + half * rule.x[i], fp.data());
+      for (std::size_t c = 0; c < m; ++c) {
+        const double s = fm[c] + fp[c];
+        p.value[c] += rule.wk[i] * s;
+        gauss[c] += rule.wg[i] * s;
+        p.l1[c] += rule.wk[i] * (std::abs(fm[c]) + std::abs(fp[c]));
+      }
+    }
+    total.evaluations += 21;
+    const double scale = std::abs(half);
+    for (std::size_t c = 0; c < m; ++c) {
+      p.value[c] *= half;
+      gauss[c] *= half;
+      p.l1[c] *= scale;
+      p.error[c] = std::abs(p.value[c] - gauss[c]);
+    }
+    return p;
+  };
+
+  std::vector<detail::Panel> panels;
+  for (std::size_t k = 0; k + 1 < breaks.size(); ++k) {
+    if (breaks[k + 1] > breaks[k]) panels.push_back(evaluate(breaks[k], breaks[k + 1]));
+  }
+  std::vector<double> err(m), l1(m);
+  while (true) {
+    std::fill(err.begin(), err.end(), 0.0);
+    std::fill(l1.begin(), l1.end(), 0.0);
+    for (const auto& p : panels) {
+      for (std::size_t c = 0; c < m; ++c) {
+        err[c] += p.error[c];
+        l1[c] += p.l1[c];
+      }
+    }
+    bool done = true;
+    for (std::size_t c = 0; c < m; ++c) done = done && err[c] <= rel_tol * l1[c];
+    for (std::size_t c = 0; c < m; ++c) err[c] += 4 * eps * l1[c];  // round-off floor
+    if (done || int(panels.size()) >= max_panels) {
+      total.converged = done;
+      break;
+    }
+    // Bisect the panel that contributes most to the worst components.
+    std::size_t worst = 0;
+    double worst_badness = -1.0;
+    for (std::size_t k = 0; k < panels.size(); ++k) {
+      double badness = 0.0;
+      for (std::size_t c = 0; c < m; ++c) {
+        const double allowed = rel_tol * l1[c];
+        if (err[c] - 4 * eps * l1[c] > allowed) badness = std::max(badness, panels[k].error[c] / (allowed + 1e-300));
+      }
+      if (badness > worst_badness) {
+        worst_badness = badness;
+        worst = k;
+      }
+    }
+    const double a = panels[worst].a, b = panels[worst].b, mid = 0.5 * (a + b);
+    if (!(mid > a && mid < b)) {  // panel at the resolution of double: cannot do better
+      total.converged = false;
+      break;
+    }
+    panels[worst] = evaluate(a, mid);
+    panels.push_back(evaluate(mid, b));
+  }
+  total.value.assign(m, 0.0);
+  for (const auto& p : panels)
+    for (std::size_t c = 0; c < m; ++c) total.value[c] += p.value[c];
+  total.error = err;
+  total.l1 = l1;
+  total.panels = int(panels.size());
+  return total;
+}
+
+}  // namespace fsq
