@@ -1,4 +1,8 @@
-# command-line front ends
+# Command-line front ends: thin over lib/.
+add_executable(fsq-cli fsq.cpp)
+set_target_properties(fsq-cli PROPERTIES OUTPUT_NAME fsq)
+target_link_libraries(fsq-cli PRIVATE fsq fsq_warnings CLI11::CLI11)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sph/CMakeLists.txt)
   add_subdirectory(sph)
 endif()

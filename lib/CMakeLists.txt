@@ -5,6 +5,11 @@ add_library(fsq
   fsq/chord_moments.cpp
   fsq/polynomial.cpp
   fsq/expression.cpp
+  fsq/gamma_table.cpp
+  fsq/inverse_gamma_moments.cpp
+  fsq/operators.cpp
+  fsq/scene.cpp
+  fsq/flat_oracle.cpp
 )
 target_include_directories(fsq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fsq PUBLIC Boost::boost GSL::gsl Eigen3::Eigen nlohmann_json::nlohmann_json

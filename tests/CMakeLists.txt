@@ -3,6 +3,8 @@ add_executable(fsq_tests
   kernel.test.cpp
   polynomial.test.cpp
   expression.test.cpp
+  flat_oracle.test.cpp
+  flat_reference.test.cpp
 )
 target_link_libraries(fsq_tests PRIVATE fsq fsq_warnings GTest::gtest_main)
 target_compile_definitions(fsq_tests PRIVATE FSQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

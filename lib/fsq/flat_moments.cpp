@@ -149,6 +149,15 @@ double full_circle_trig_moment(int i, int j) {
   return 2.0 * boost::math::beta((i + 1) / 2.0, (j + 1) / 2.0);
 }
 
+double gaussian_gamma_cap_integrand(const GaussianKernel& k, double depth, double u) {
+  const std::vector<Component> comps{{false, 0, 0}};
+  const double delta = k.support(), span = delta - depth;
+  const double eta = delta - span * u * u, c = u * std::sqrt(span * (delta + eta));
+  double iw[1], e[1];
+  chord_moments(k, RadialWeight::value, eta, c, 0, iw, e);
+  return 2 * span * u * iw[0];
+}
+
 FlatMoments flat_moments(const AnyKernel& kernel, double depth, FlatMomentOrders orders,
                          double rel_tol) {
   return std::visit([&](const auto& k) { return flat_moments_for(k, depth, orders, rel_tol); },

@@ -68,6 +68,10 @@ struct FlatMoments {
 FlatMoments flat_moments(const AnyKernel& kernel, double depth, FlatMomentOrders orders,
                          double rel_tol = 1e-14);
 
+/// The Gaussian cap integrand of mu^W_00 in its quadrature variable u in [0, 1] (so that
+/// Gamma = 1 - int_0^1 of it): exposed for the convergence study of the rule.
+double gaussian_gamma_cap_integrand(const GaussianKernel& k, double depth, double u);
+
 /// int_0^{2 pi} cos^i(t) sin^j(t) dt (0 unless i and j are both even).
 double full_circle_trig_moment(int i, int j);
 

@@ -1,0 +1,100 @@
+// fsq: exact quadrature of the continuous SPH integrals near a free surface.
+// A thin front end over lib/fsq: parse, evaluate, print. Exit codes: 0 ok, 1 bad input,
+// 2 requested accuracy not reached.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "fsq/flat_oracle.hpp"
+#include "fsq/scene.hpp"
+
+namespace {
+
+constexpr int kBadInput = 1;
+constexpr int kNotReached = 2;
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw fsq::SceneError("cannot read scene file '" + path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int run_eval(const std::string& path) {
+  const fsq::Scene scene = fsq::parse_scene_text(path == "-" ? std::string(std::istreambuf_iterator<char>(std::cin), {}) : read_file(path));
+  const auto t0 = std::chrono::steady_clock::now();
+  const fsq::FlatOracle oracle(scene);
+  const auto t1 = std::chrono::steady_clock::now();
+  const std::size_t n = scene.points.size();
+  std::vector<fsq::PointResult> results(n);
+  auto last_report = t1;
+  bool reported = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    results[i] = oracle.evaluate(scene.points[i]);
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_report > std::chrono::seconds(1)) {
+      std::fprintf(stderr, "\rfsq eval: %zu / %zu points", i + 1, n);
+      last_report = now;
+      reported = true;
+    }
+  }
+  if (reported) std::fprintf(stderr, "\rfsq eval: %zu / %zu points\n", n, n);
+  const auto t2 = std::chrono::steady_clock::now();
+  nlohmann::json out;
+  out["points"] = nlohmann::json::array();
+  double worst = 0.0;
+  bool converged = true;
+  for (const auto& r : results) {
+    out["points"].push_back(fsq::to_json(r));
+    worst = std::max(worst, r.worst_relative);
+    converged = converged && r.converged;
+  }
+  out["summary"] = {{"points", n},
+                    {"tolerance", scene.tolerance},
+                    {"worst_relative_error_estimate", worst},
+                    {"setup_seconds", std::chrono::duration<double>(t1 - t0).count()},
+                    {"seconds", std::chrono::duration<double>(t2 - t1).count()}};
+  if (const auto* table = oracle.gamma_table())
+    out["summary"]["gamma_table"] = {{"samples", table->samples()}, {"error", table->error()}};
+  std::cout << out.dump(1) << '\n';
+  if (worst > scene.tolerance || !converged) {
+    std::fprintf(stderr,
+                 "fsq eval: requested tolerance %.3g not reached: worst relative error estimate "
+                 "%.3g%s\n",
+                 scene.tolerance, worst, converged ? "" : " (an adaptive rule hit its panel limit)");
+    return kNotReached;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "fsq: continuous SPH integrals near a free surface, by exact quadrature.\n"
+      "Colagrossi, Antuono & Le Touze, Phys. Rev. E 79, 056701 (2009)."};
+  app.require_subcommand(1);
+  std::string scene_path;
+  auto* eval = app.add_subcommand("eval", "Evaluate a scene (JSON) and print the results as JSON");
+  eval->add_option("scene", scene_path, "Scene file (JSON), or - for standard input")->required();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : kBadInput;
+  }
+  try {
+    if (*eval) return run_eval(scene_path);
+  } catch (const fsq::SceneError& e) {
+    std::fprintf(stderr, "fsq: %s\n", e.what());
+    return kBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "fsq: %s\n", e.what());
+    return kBadInput;
+  }
+  return 0;
+}

@@ -1,0 +1,110 @@
+#include "fsq/gamma_table.hpp"
+
+#include <gsl/gsl_chebyshev.h>
+#include <gsl/gsl_math.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "fsq/flat_moments.hpp"
+
+namespace fsq {
+
+struct FlatGammaTable::Panel {
+  double d_right, t_max;  // D = d_right - t^2, t in [0, t_max]
+  gsl_cheb_series* series;
+};
+
+namespace {
+
+struct Sampler {
+  const AnyKernel* kernel;
+  double d_right;
+  double max_error = 0.0;
+  int evaluations = 0;
+};
+
+double sample_complement(double t, void* params) {
+  auto* s = static_cast<Sampler*>(params);
+  const double depth = std::max(s->d_right - t * t, 0.0);
+  const auto m = flat_moments(*s->kernel, depth, {0, -1, -1});
+  s->max_error = std::max(s->max_error, m.W.error(0, 0));
+  ++s->evaluations;
+  return 1.0 - m.W.value(0, 0);
+}
+
+}  // namespace
+
+FlatGammaTable::FlatGammaTable(const AnyKernel& kernel, int order) {
+  std::vector<double> ends{0.0};
+  std::visit(
+      [&](const auto& k) {
+        delta_ = k.support();
+        for (double r : k.breakpoints()) {
+          ends.push_back(r);
+          inner_breaks_.push_back(r);
+        }
+      },
+      kernel);
+  // Polynomial kernels: Gamma has a D^5 log D term at D = 0 (odd powers of r in W), which a
+  // Chebyshev series resolves only algebraically; panels graded towards D = 0 shrink it.
+  if (!std::holds_alternative<GaussianKernel>(kernel)) {
+    const double first_right = inner_breaks_.empty() ? delta_ : inner_breaks_.front();
+    for (double f : {1.0 / 64, 1.0 / 16, 1.0 / 4}) ends.push_back(f * first_right);
+  }
+  ends.push_back(delta_);
+  std::sort(ends.begin(), ends.end());
+  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+  for (std::size_t p = 0; p + 1 < ends.size(); ++p) {
+    Panel panel{ends[p + 1], std::sqrt(ends[p + 1] - ends[p]), gsl_cheb_alloc(std::size_t(order))};
+    if (panel.series == nullptr) throw std::bad_alloc();
+    Sampler sampler{&kernel, panel.d_right};
+    gsl_function f{&sample_complement, &sampler};
+    gsl_cheb_init(panel.series, &f, 0.0, panel.t_max);
+    // A posteriori check at the midpoints between Chebyshev nodes' images (2 order points).
+    double max_diff = 0.0;
+    const int checks = 2 * order;
+    for (int q = 0; q < checks; ++q) {
+      const double t = panel.t_max * (q + 0.5) / checks;
+      max_diff = std::max(max_diff, std::abs(gsl_cheb_eval(panel.series, t) - sample_complement(t, &sampler)));
+    }
+    samples_ += sampler.evaluations;
+    error_ = std::max(error_, 2 * max_diff + 4 * GSL_DBL_EPSILON);
+    panels_.push_back(panel);
+  }
+}
+
+FlatGammaTable::~FlatGammaTable() {
+  for (auto& p : panels_) gsl_cheb_free(p.series);
+}
+FlatGammaTable::FlatGammaTable(FlatGammaTable&& o) noexcept
+    : panels_(std::move(o.panels_)),
+      inner_breaks_(std::move(o.inner_breaks_)),
+      delta_(o.delta_),
+      error_(o.error_),
+      samples_(o.samples_) {
+  o.panels_.clear();
+}
+FlatGammaTable& FlatGammaTable::operator=(FlatGammaTable&& o) noexcept {
+  std::swap(panels_, o.panels_);
+  std::swap(inner_breaks_, o.inner_breaks_);
+  std::swap(delta_, o.delta_);
+  std::swap(error_, o.error_);
+  std::swap(samples_, o.samples_);
+  return *this;
+}
+
+double FlatGammaTable::complement(double depth) const {
+  if (depth >= delta_) return 0.0;
+  depth = std::max(depth, 0.0);
+  for (const auto& p : panels_) {
+    if (depth <= p.d_right) {
+      const double t = std::sqrt(std::max(p.d_right - depth, 0.0));
+      return gsl_cheb_eval(p.series, std::min(t, p.t_max));
+    }
+  }
+  return 0.0;
+}
+
+}  // namespace fsq

@@ -1,0 +1,34 @@
+// Moments weighted by 1/Gamma(x*), for the symmetrised-Shepard forms C and D (eqs. 39-44):
+//
+//   nu_ij = int_{Omega*} xi^i eta^j W'(r)/r / Gamma(x*) dA = mu^dW_ij + J_ij,
+//   J_ij  = int xi^i eta^j W'(r)/r phi(x*) dA,  phi = 1/Gamma(x*) - 1 = (1 - Gamma)/Gamma,
+//
+// phi is zero where x* is deeper than delta, so J lives on the band d - delta < eta <= d. Since
+// phi depends on eta only, J_ij = int eta^j phi(d - eta) I_i(eta) d(eta) with the chord moments
+// I_i of W'/r (chord_moments.hpp): a 1-D adaptive Gauss-Kronrod integral, split where phi or I_i
+// is not smooth (eta = d - delta, the table's breakpoints, eta = +-r_k for kernel breakpoints r_k,
+// and eta = 0 for the polynomial kernels, whose chord moments have a log term there), with
+// eta = alpha + (beta - alpha)(1 - cos s)/2 on each piece, which makes the (.)^{k+3/2} behaviour
+// of phi at eta = d - delta and the square root of c(eta) at eta = -delta analytic.
+//
+// The error estimate adds to the quadrature estimate the table's error bound e propagated as a
+// bound: |d phi| <= 4e (Gamma >= 1/2), and int |xi^i eta^j W'/r| <= delta^{i+j} |mu^dW_00|.
+#pragma once
+
+#include "fsq/flat_moments.hpp"
+#include "fsq/gamma_table.hpp"
+
+namespace fsq {
+
+struct InverseGammaMoments {
+  MomentTable nu;  ///< nu_ij for i + j <= order
+  int evaluations = 0;
+  bool converged = true;
+};
+
+/// nu_ij given mu^dW (from flat_moments, at least to the same order) for a point at depth d.
+InverseGammaMoments inverse_gamma_moments(const AnyKernel& kernel, const FlatGammaTable& table,
+                                          double depth, const MomentTable& mu_dW, int order,
+                                          double rel_tol = 1e-14);
+
+}  // namespace fsq

@@ -1,0 +1,168 @@
+#include "fsq/operators.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace fsq {
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+/// sum c_k m_k with its propagated error.
+struct Accumulator {
+  double value = 0.0, error = 0.0, magnitude = 0.0;
+  void add(double c, double m, double e) {
+    value += c * m;
+    error += std::abs(c) * e;
+    magnitude += std::abs(c * m);
+  }
+  double total_error() const { return error + 4 * kEps * magnitude; }
+};
+
+const MomentTable& gradient_table(const PointMoments& m, bool inverse_gamma) {
+  if (!inverse_gamma) return m.flat->dW;
+  if (m.inverse_gamma == nullptr) throw std::logic_error("1/Gamma(x*) moments were not computed");
+  return *m.inverse_gamma;
+}
+
+void require_order(const MomentTable& t, int order, const char* what) {
+  if (t.order() < order) throw std::logic_error(std::string(what) + " moments of too low an order");
+}
+
+ScalarEstimate quotient(const ScalarEstimate& a, const ScalarEstimate& g) {
+  const double v = a.value / g.value;
+  return {v, a.error / g.value + std::abs(v) * g.error / g.value + 2 * kEps * std::abs(v)};
+}
+VectorEstimate quotient(const VectorEstimate& a, const ScalarEstimate& g) {
+  VectorEstimate r;
+  r.value = {a.value[0] / g.value, a.value[1] / g.value};
+  const double vmax = std::max(std::abs(r.value[0]), std::abs(r.value[1]));
+  r.error = a.error / g.value + vmax * g.error / g.value + 2 * kEps * vmax;
+  return r;
+}
+VectorEstimate sum(const VectorEstimate& a, const VectorEstimate& b, double scale_b = 1.0,
+                   double scale_b_error = -1.0) {
+  VectorEstimate r;
+  r.value = {a.value[0] + scale_b * b.value[0], a.value[1] + scale_b * b.value[1]};
+  const double se = scale_b_error < 0 ? std::abs(scale_b) : scale_b_error;
+  const double vmax = std::max(std::abs(r.value[0]), std::abs(r.value[1]));
+  r.error = a.error + se * b.error + 2 * kEps * vmax;
+  return r;
+}
+ScalarEstimate sum(const ScalarEstimate& a, const ScalarEstimate& b) {
+  return {a.value + b.value, a.error + b.error + 2 * kEps * std::abs(a.value + b.value)};
+}
+
+Polynomial2 without_constant(Polynomial2 f) {
+  f.set_coeff(0, 0, 0.0);
+  return f;
+}
+
+}  // namespace
+
+ScalarEstimate gamma_value(const PointMoments& m) {
+  return {m.flat->W.value(0, 0), m.flat->W.error(0, 0)};
+}
+
+VectorEstimate grad_gamma_volume(const PointMoments& m) {
+  return gradient_volume(m, Polynomial2::constant(1.0));
+}
+
+VectorEstimate grad_gamma_surface(const PointMoments& m) {
+  // eq. (16): gradGamma = -int_{dOmega*} W n* dS*
+  VectorEstimate s = gradient_surface(m, Polynomial2::constant(1.0));
+  s.value = {-s.value[0], -s.value[1]};
+  return s;
+}
+
+ScalarEstimate smoothed_value(const PointMoments& m, const Polynomial2& f) {
+  require_order(m.flat->W, f.degree(), "W");
+  Accumulator acc;
+  for (int i = 0; i <= f.degree(); ++i)
+    for (int j = 0; i + j <= f.degree(); ++j)
+      if (f.coeff(i, j) != 0.0) acc.add(f.coeff(i, j), m.flat->W.value(i, j), m.flat->W.error(i, j));
+  return {acc.value, acc.total_error()};
+}
+
+VectorEstimate gradient_volume(const PointMoments& m, const Polynomial2& f, bool inverse_gamma) {
+  const MomentTable& t = gradient_table(m, inverse_gamma);
+  require_order(t, f.degree() + 1, "W'/r");
+  Accumulator gx, gy;
+  for (int i = 0; i <= f.degree(); ++i) {
+    for (int j = 0; i + j <= f.degree(); ++j) {
+      const double c = f.coeff(i, j);
+      if (c == 0.0) continue;
+      gx.add(-c, t.value(i + 1, j), t.error(i + 1, j));
+      gy.add(-c, t.value(i, j + 1), t.error(i, j + 1));
+    }
+  }
+  return {{gx.value, gy.value}, std::max(gx.total_error(), gy.total_error())};
+}
+
+VectorEstimate gradient_surface(const PointMoments& m, const Polynomial2& f) {
+  const auto& sigma = m.flat->chord;
+  const auto& sigma_err = m.flat->chord_error;
+  if (f.degree() >= 0 && int(sigma.size()) <= f.degree())
+    throw std::logic_error("chord moments of too low an order");
+  const double d = m.flat->depth;
+  Accumulator gy;
+  if (!sigma.empty()) {
+    for (int i = 0; i <= f.degree(); ++i) {
+      double dj = 1.0;
+      for (int j = 0; i + j <= f.degree(); ++j, dj *= d) {
+        const double c = f.coeff(i, j) * dj;
+        if (c != 0.0) gy.add(c, sigma[i], sigma_err[i]);
+      }
+    }
+  }
+  return {{0.0, gy.value}, gy.total_error()};
+}
+
+VectorEstimate pressure_gradient(GradientForm form, const PointMoments& m, const Polynomial2& p) {
+  const double p0 = p.coeff(0, 0);  // p(x)
+  switch (form) {
+    case GradientForm::std: return gradient_volume(m, p);
+    case GradientForm::surface: return gradient_surface(m, p);
+    case GradientForm::full: return sum(gradient_volume(m, p), gradient_surface(m, p));
+    case GradientForm::B: return sum(gradient_volume(m, p), grad_gamma_volume(m), p0);
+    case GradientForm::S: return quotient(gradient_volume(m, p), gamma_value(m));
+    case GradientForm::C: {
+      const auto shepard = quotient(gradient_volume(m, p), gamma_value(m));
+      return sum(shepard, gradient_volume(m, Polynomial2::constant(1.0), true), p0);
+    }
+    case GradientForm::D: {
+      const auto g = quotient(grad_gamma_volume(m), gamma_value(m));
+      return sum(gradient_volume(m, p, true), g, p0);
+    }
+  }
+  throw std::logic_error("unknown gradient form");
+}
+
+ScalarEstimate velocity_divergence(DivergenceForm form, const PointMoments& m,
+                                   const Polynomial2& u, const Polynomial2& v) {
+  auto divergence_volume = [&](const Polynomial2& fu, const Polynomial2& fv, bool inverse_gamma) {
+    const auto a = gradient_volume(m, fu, inverse_gamma);
+    const auto b = gradient_volume(m, fv, inverse_gamma);
+    const double value = a.value[0] + b.value[1];
+    return ScalarEstimate{value, a.error + b.error + 2 * kEps * std::abs(value)};
+  };
+  auto divergence_surface = [&](const Polynomial2& fv) {
+    const auto s = gradient_surface(m, fv);  // u*.n* = v* on the flat free surface
+    return ScalarEstimate{s.value[1], s.error};
+  };
+  const Polynomial2 du = without_constant(u), dv = without_constant(v);  // u* - u(x)
+  switch (form) {
+    case DivergenceForm::raw: return sum(divergence_volume(u, v, false), divergence_surface(v));
+    case DivergenceForm::surface: return divergence_surface(dv);
+    case DivergenceForm::B: return divergence_volume(du, dv, false);
+    case DivergenceForm::full: return sum(divergence_volume(du, dv, false), divergence_surface(dv));
+    case DivergenceForm::S:
+      return quotient(sum(divergence_volume(du, dv, false), divergence_surface(dv)), gamma_value(m));
+    case DivergenceForm::C: return divergence_volume(du, dv, true);
+    case DivergenceForm::D: return quotient(divergence_volume(du, dv, false), gamma_value(m));
+  }
+  throw std::logic_error("unknown divergence form");
+}
+
+}  // namespace fsq

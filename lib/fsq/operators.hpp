@@ -1,0 +1,65 @@
+// The smoothed operators of Colagrossi, Antuono & Le Touzé (2009), §2 of PAPER_NOTES, as finite
+// combinations of the moments of the truncated support, for polynomial fields.
+//
+// In local coordinates xi = x* - x a field is f(x + xi) = sum f_ij xi^i eta^j (Polynomial2::
+// shifted), grad W = -W'(r)/r (xi, eta), and on the flat free-surface piece (eta = d, xi = t)
+// n* = (0, 1). Hence, with mu = mu^dW, nu = the 1/Gamma(x*)-weighted mu, sigma the chord moments:
+//
+//   int f* grad W dV*         = -sum f_ij (mu_{i+1,j}, mu_{i,j+1})               (volume part)
+//   int_{dOmega*} f* W n* dS* = (0, sum f_ij d^j sigma_i)                         (surface part)
+//
+// gradp:  std (17), surface, full = std + surface (15), B = std + p(x) gradGamma (31),
+//         S = std / Gamma (37), C = std / Gamma + p(x) int gradW / Gamma(x*) (39),
+//         D = int p* gradW / Gamma(x*) + p(x) gradGamma / Gamma (44)
+// divu:   raw = int u*.gradW + int u*.n W (21), surface = int (u* - u).n W,
+//         B = int (u* - u).gradW (29), full = B + surface (23), S = full / Gamma (38),
+//         C = int (u* - u).gradW / Gamma(x*) (43), D = B / Gamma (44)
+//
+// Error estimates propagate the moments' estimates linearly (sum |c| e) plus the round-off of
+// the combination (4 eps sum |c m|), and for quotients the first-order bound.
+#pragma once
+
+#include <array>
+#include <optional>
+
+#include "fsq/flat_moments.hpp"
+#include "fsq/polynomial.hpp"
+
+namespace fsq {
+
+struct ScalarEstimate {
+  double value = 0.0, error = 0.0;
+};
+struct VectorEstimate {
+  std::array<double, 2> value{0.0, 0.0};
+  double error = 0.0;  ///< bound on the larger component error
+};
+
+/// The moments of one point, and optionally the 1/Gamma(x*)-weighted ones.
+struct PointMoments {
+  const FlatMoments* flat = nullptr;
+  const MomentTable* inverse_gamma = nullptr;  ///< nu, needed by C and D
+};
+
+ScalarEstimate gamma_value(const PointMoments& m);                       // eq. (10)
+VectorEstimate grad_gamma_volume(const PointMoments& m);                 // eq. (16), volume
+VectorEstimate grad_gamma_surface(const PointMoments& m);                // eq. (16), surface
+ScalarEstimate smoothed_value(const PointMoments& m, const Polynomial2& f_local);  // eq. (9)
+
+/// int f* grad W dV* (weighted by 1/Gamma(x*) when inverse_gamma), f in local coordinates.
+VectorEstimate gradient_volume(const PointMoments& m, const Polynomial2& f_local,
+                               bool inverse_gamma = false);
+/// int_{dOmega* ∩ free surface} f* W n* dS*.
+VectorEstimate gradient_surface(const PointMoments& m, const Polynomial2& f_local);
+
+enum class GradientForm { full, std, surface, B, S, C, D };
+enum class DivergenceForm { raw, full, surface, B, S, C, D };
+
+/// One pressure-gradient form for p given in local coordinates (p_local = p.shifted(x)).
+VectorEstimate pressure_gradient(GradientForm form, const PointMoments& m,
+                                 const Polynomial2& p_local);
+/// One velocity-divergence form for u = (u, v) given in local coordinates.
+ScalarEstimate velocity_divergence(DivergenceForm form, const PointMoments& m,
+                                   const Polynomial2& u_local, const Polynomial2& v_local);
+
+}  // namespace fsq
