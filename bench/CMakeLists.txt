@@ -1,4 +1,7 @@
-# benchmarks
+# Google Benchmark binaries (never run as timed tests).
+add_executable(fsq_bench flat_bench.cpp)
+target_link_libraries(fsq_bench PRIVATE fsq fsq_warnings benchmark::benchmark)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sph/CMakeLists.txt)
   add_subdirectory(sph)
 endif()

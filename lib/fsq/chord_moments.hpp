@@ -8,9 +8,8 @@
 // 1/Gamma(x*) factor of the C and D forms) is an outer 1-D integral of them.
 //
 // Gaussian: closed form, e^{-eta^2/h^2} h^{i+1} gamma((i+1)/2, c^2/h^2) (the kernel is separable
-// in xi and eta), with the W - e^{-b^2} part done by a 20-point Gauss rule on short chords where
-// the closed form would cancel. Polynomial kernels: adaptive Gauss-Kronrod in xi, split at the
-// kernel's breakpoints.
+// in xi and eta), summed as a positive series that needs no transcendental function (see the
+// .cpp). Polynomial kernels: adaptive Gauss-Kronrod in xi, split at the kernel's breakpoints.
 #pragma once
 
 #include "fsq/kernel.hpp"
@@ -24,6 +23,11 @@ inline constexpr int kMaxChordOrder = 24;
 /// the caller (e.g. as sqrt((delta - eta)(delta + eta))). Returns the integrand evaluations used.
 int chord_moments(const AnyKernel& kernel, RadialWeight weight, double eta, double c, int i_max,
                   double* value, double* error);
+
+/// The Gaussian's chord moments of W (i <= i_max_value) and W'/r (i <= i_max_gradient) from one
+/// shared series; a negative order skips that table. Relative error a few ulps per entry.
+void gaussian_chord_moments(const GaussianKernel& k, double eta, double c, int i_max_value,
+                            int i_max_gradient, double* value_w, double* value_dw);
 
 template <RadialKernel K>
 int chord_moments(const K& kernel, RadialWeight weight, double eta, double c, int i_max,

@@ -40,16 +40,17 @@ VectorIntegral gaussian_cap(const GaussianKernel& k, double d, FlatMomentOrders 
   const double cuts[] = {0.0, 1.0};
   auto integrand = [&](double u, double* f) {
     const double eta = delta - span * u * u, c = u * std::sqrt(span * (delta + eta));
-    double iw[kMaxChordOrder + 1], id[kMaxChordOrder + 1], e[kMaxChordOrder + 1];
-    if (orders.W >= 0) chord_moments(k, RadialWeight::value, eta, c, orders.W, iw, e);
-    if (orders.dW >= 0) chord_moments(k, RadialWeight::gradient, eta, c, orders.dW, id, e);
+    double iw[kMaxChordOrder + 1], id[kMaxChordOrder + 1];
+    gaussian_chord_moments(k, eta, c, orders.W, orders.dW, iw, id);
     const double jac = 2 * span * u;
     for (std::size_t q = 0; q < comps.size(); ++q) {
       const auto& cp = comps[q];
-      f[q] = jac * std::pow(eta, cp.j) * (cp.gradient ? id : iw)[cp.i];
+      f[q] = jac * ipow(eta, cp.j) * (cp.gradient ? id : iw)[cp.i];
     }
   };
-  return integrate_gauss_kronrod(integrand, cuts, comps.size(), rel_tol);
+  // The integrand is entire in u but varies like e^{b^2 u^2}: one G20-K41 panel usually suffices
+  // where G10-K21 needs 3-5.
+  return integrate_gauss_kronrod<41>(integrand, cuts, comps.size(), rel_tol);
 }
 
 /// Cap for a polynomial kernel, in polar coordinates about the kernel centre (its radial moments
@@ -81,7 +82,7 @@ VectorIntegral polar_cap(const PiecewisePolynomialKernel& k, double d, FlatMomen
     for (std::size_t q = 0; q < comps.size(); ++q) {
       const auto& cp = comps[q];
       // factor 2: theta and pi - theta give the same contribution for even i
-      f[q] = 2.0 * std::pow(c, cp.i) * std::pow(s, cp.j) * (cp.gradient ? rd : rw)[cp.i + cp.j];
+      f[q] = 2.0 * ipow(c, cp.i) * ipow(s, cp.j) * (cp.gradient ? rd : rw)[cp.i + cp.j];
     }
   };
   return integrate_gauss_kronrod(integrand, cuts, comps.size(), rel_tol);

@@ -1,4 +1,4 @@
-// Globally adaptive Gauss-Kronrod (G10-K21) quadrature of a vector-valued integrand on [a, b],
+// Globally adaptive Gauss-Kronrod (G10-K21 or G20-K41) quadrature of a vector-valued integrand on [a, b],
 // starting from given breakpoints (where the caller knows the integrand is not smooth).
 //
 // Why not Boost's or GSL's driver: both integrate one scalar at a time, and fsq's integrands
@@ -36,20 +36,25 @@ struct VectorIntegral {
 
 namespace detail {
 
-struct GK21 {
-  std::array<double, 11> x, wk, wg;  // x[0] = 0; Gauss-10 nodes are x[1], x[3], ..., x[9]
-  GK21() {
-    using K = boost::math::quadrature::gauss_kronrod<double, 21>;
-    using G = boost::math::quadrature::gauss<double, 10>;
-    for (int i = 0; i < 11; ++i) {
+/// The (2n+1)-point Kronrod extension of the n-point Gauss rule, n even (10 or 20): nodes
+/// x[0] = 0, ..., x[n]; the Gauss nodes are x[1], x[3], ..., x[n-1].
+template <int N>
+struct KronrodRule {
+  static constexpr int kGauss = (N - 1) / 2;
+  static constexpr int kHalf = kGauss + 1;  // nonnegative Kronrod nodes
+  std::array<double, kHalf> x, wk, wg;
+  KronrodRule() {
+    using K = boost::math::quadrature::gauss_kronrod<double, N>;
+    using G = boost::math::quadrature::gauss<double, kGauss>;
+    for (int i = 0; i < kHalf; ++i) {
       x[i] = K::abscissa()[i];
       wk[i] = K::weights()[i];
       wg[i] = 0.0;
     }
-    for (int i = 0; i < 5; ++i) wg[2 * i + 1] = G::weights()[i];
+    for (int i = 0; i < kGauss / 2; ++i) wg[2 * i + 1] = G::weights()[i];
   }
-  static const GK21& get() {
-    static const GK21 rule;
+  static const KronrodRule& get() {
+    static const KronrodRule rule;
     return rule;
   }
 };
@@ -63,10 +68,13 @@ struct Panel {
 }  // namespace detail
 
 /// Integrates f over [breaks.front(), breaks.back()], f(t, out) writing m components to out.
-template <class F>
+/// N = 21 (G10-K21, the default) or 41 (G20-K41, for very smooth integrands on long panels).
+template <int N = 21, class F>
 VectorIntegral integrate_gauss_kronrod(F&& f, std::span<const double> breaks, std::size_t m,
                                        double rel_tol = 1e-14, int max_panels = 400) {
-  const auto& rule = detail::GK21::get();
+  static_assert(N == 21 || N == 41, "Kronrod rules with an even Gauss order");
+  const auto& rule = detail::KronrodRule<N>::get();
+  constexpr int half_nodes = detail::KronrodRule<N>::kHalf;
   constexpr double eps = std::numeric_limits<double>::epsilon();
   std::vector<double> fx(m), fp(m), fm(m);
   VectorIntegral total;
@@ -81,7 +89,7 @@ VectorIntegral integrate_gauss_kronrod(F&& f, std::span<const double> breaks, st
       p.value[c] = rule.wk[0] * fx[c];
       p.l1[c] = rule.wk[0] * std::abs(fx[c]);
     }
-    for (int i = 1; i < 11; ++i) {
+    for (int i = 1; i < half_nodes; ++i) {
       f(mid - half * rule.x[i], fm.data());
       f(mid + half * rule.x[i], fp.data());
       for (std::size_t c = 0; c < m; ++c) {
@@ -91,7 +99,7 @@ VectorIntegral integrate_gauss_kronrod(F&& f, std::span<const double> breaks, st
         p.l1[c] += rule.wk[i] * (std::abs(fm[c]) + std::abs(fp[c]));
       }
     }
-    total.evaluations += 21;
+    total.evaluations += N;
     const double scale = std::abs(half);
     for (std::size_t c = 0; c < m; ++c) {
       p.value[c] *= half;

@@ -59,7 +59,7 @@ InverseGammaMoments compute(const K& k, const FlatGammaTable& table, double d,
       double id[kMaxChordOrder + 1], e[kMaxChordOrder + 1];
       out.evaluations += chord_moments(k, RadialWeight::gradient, eta, c, order, id, e);
       for (std::size_t q = 0; q < comps.size(); ++q)
-        f[q] = jac * phi * std::pow(eta, comps[q].j) * id[comps[q].i];
+        f[q] = jac * phi * ipow(eta, comps[q].j) * id[comps[q].i];
     };
     const double range[] = {0.0, std::numbers::pi};
     const auto r = integrate_gauss_kronrod(integrand, range, comps.size(), rel_tol);

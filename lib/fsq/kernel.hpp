@@ -23,6 +23,14 @@
 
 namespace fsq {
 
+/// x^n for small integer n >= 0 by repeated squaring (std::pow is ~20x slower in hot loops).
+inline double ipow(double x, int n) {
+  double r = 1.0;
+  for (; n > 0; n >>= 1, x *= x)
+    if (n & 1) r *= x;
+  return r;
+}
+
 /// Which radial function a moment integrates: W itself, or W'(r)/r (gradient kernels).
 enum class RadialWeight { value, gradient };
 
@@ -41,6 +49,7 @@ class GaussianKernel {
   double b() const { return b_; }
   double support() const { return delta_; }
   double normalisation() const { return c_; }
+  double tail() const { return tail_; }  ///< e^{-b^2}
 
   double W(double r) const;
   double dW(double r) const;          ///< dW/dr

@@ -1,0 +1,69 @@
+// Google Benchmark of the flat-surface oracle at b = 3 and full accuracy (issue 2 targets:
+// Gamma and gradGamma <= 1 us per point; std, B, S of quadratic fields <= 3 us; C and D <= 30 us
+// after a set-up of <= 5 ms). Points sweep the layer 0 <= |y| <= delta. Times are reported,
+// never asserted.
+#include <benchmark/benchmark.h>
+
+#include <nlohmann/json.hpp>
+
+#include "fsq/flat_oracle.hpp"
+#include "fsq/scene.hpp"
+
+namespace {
+
+fsq::Scene scene(const std::string& kernel, const nlohmann::json& quantities) {
+  nlohmann::json k{{"type", kernel}, {"h", 0.05}};
+  if (kernel == "gaussian") k["b"] = 3;
+  return fsq::parse_scene({{"kernel", k},
+                           {"sweep", {{"x", 0.0}, {"y", {-0.15, 0.0}}, {"n", 64}}},
+                           {"p", "-y*(1 + x + y)"},
+                           {"u", {"x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"}},
+                           {"quantities", quantities}});
+}
+
+void run(benchmark::State& state, const fsq::Scene& s) {
+  const fsq::FlatOracle oracle(s);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    auto r = oracle.evaluate(s.points[i++ % s.points.size()]);
+    benchmark::DoNotOptimize(r);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_Gamma(benchmark::State& st) { run(st, scene("gaussian", {"Gamma"})); }
+void BM_GradGammaVolume(benchmark::State& st) { run(st, scene("gaussian", {"gradGamma_volume"})); }
+void BM_GradGammaSurface(benchmark::State& st) { run(st, scene("gaussian", {"gradGamma_surface"})); }
+void BM_GammaAndGradGamma(benchmark::State& st) { run(st, scene("gaussian", {"Gamma", "gradGamma"})); }
+void BM_GradpStdBS(benchmark::State& st) { run(st, scene("gaussian", {"gradp:std,B,S"})); }
+void BM_DivuFullB(benchmark::State& st) { run(st, scene("gaussian", {"divu:full,B"})); }
+void BM_GradpCD(benchmark::State& st) { run(st, scene("gaussian", {"gradp:C,D"})); }
+void BM_DivuC(benchmark::State& st) { run(st, scene("gaussian", {"divu:C"})); }
+void BM_Everything(benchmark::State& st) { run(st, scene("gaussian", nullptr)); }
+void BM_EverythingWendland(benchmark::State& st) { run(st, scene("wendland_c2", nullptr)); }
+void BM_EverythingCubicSpline(benchmark::State& st) { run(st, scene("cubic_spline", nullptr)); }
+
+void BM_GammaTableSetup(benchmark::State& state) {
+  const fsq::AnyKernel k = fsq::GaussianKernel(0.05, 3.0);
+  for (auto _ : state) {
+    fsq::FlatGammaTable t(k);
+    benchmark::DoNotOptimize(t);
+  }
+}
+
+BENCHMARK(BM_Gamma);
+BENCHMARK(BM_GradGammaVolume);
+BENCHMARK(BM_GradGammaSurface);
+BENCHMARK(BM_GammaAndGradGamma);
+BENCHMARK(BM_GradpStdBS);
+BENCHMARK(BM_DivuFullB);
+BENCHMARK(BM_GradpCD);
+BENCHMARK(BM_DivuC);
+BENCHMARK(BM_Everything);
+BENCHMARK(BM_EverythingWendland);
+BENCHMARK(BM_EverythingCubicSpline);
+BENCHMARK(BM_GammaTableSetup)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
