@@ -5,9 +5,12 @@ add_executable(fsq_tests
   expression.test.cpp
   flat_oracle.test.cpp
   flat_reference.test.cpp
+  cli.test.cpp
 )
 target_link_libraries(fsq_tests PRIVATE fsq fsq_warnings GTest::gtest_main)
-target_compile_definitions(fsq_tests PRIVATE FSQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(fsq_tests PRIVATE FSQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                            FSQ_BINARY="$<TARGET_FILE:fsq-cli>")
+add_dependencies(fsq_tests fsq-cli)
 include(GoogleTest)
 gtest_discover_tests(fsq_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sph/CMakeLists.txt)

@@ -239,8 +239,8 @@ Scene parse_scene(const json& j) {
     s.tolerance = number(*t, "tolerance");
     if (!(s.tolerance < 1)) fail("tolerance", "must be below 1");
     if (s.tolerance < kMinTolerance)
-      fail("tolerance", "below what double precision can deliver: the round-off floor of fsq's "
-                        "estimates is about 1e-15 relative; ask for 1e-15 or more");
+      fail("tolerance", "below what double precision can deliver: what can be reached is about "
+                        "1e-15 relative (the round-off floor of fsq's estimates); ask for 1e-15 or more");
   }
   return s;
 }
