@@ -14,6 +14,7 @@ namespace fsq {
 struct FlatGammaTable::Panel {
   double d_right, t_max;  // D = d_right - t^2, t in [0, t_max]
   gsl_cheb_series* series;
+  std::size_t used_order;  // coefficients beyond it are below 1e-18 of the largest: not evaluated
 };
 
 namespace {
@@ -57,17 +58,24 @@ FlatGammaTable::FlatGammaTable(const AnyKernel& kernel, int order) {
   std::sort(ends.begin(), ends.end());
   ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
   for (std::size_t p = 0; p + 1 < ends.size(); ++p) {
-    Panel panel{ends[p + 1], std::sqrt(ends[p + 1] - ends[p]), gsl_cheb_alloc(std::size_t(order))};
+    Panel panel{ends[p + 1], std::sqrt(ends[p + 1] - ends[p]), gsl_cheb_alloc(std::size_t(order)),
+                std::size_t(order)};
     if (panel.series == nullptr) throw std::bad_alloc();
     Sampler sampler{&kernel, panel.d_right};
     gsl_function f{&sample_complement, &sampler};
     gsl_cheb_init(panel.series, &f, 0.0, panel.t_max);
-    // A posteriori check at the midpoints between Chebyshev nodes' images (2 order points).
+    const double* coeffs = gsl_cheb_coeffs(panel.series);
+    double largest = 0.0;
+    for (int q = 0; q <= order; ++q) largest = std::max(largest, std::abs(coeffs[q]));
+    while (panel.used_order > 1 && std::abs(coeffs[panel.used_order]) < 1e-18 * largest)
+      --panel.used_order;
+    // A posteriori check (of the truncated series, as evaluated) at the midpoints between Chebyshev nodes' images (2 order points).
     double max_diff = 0.0;
     const int checks = 2 * order;
     for (int q = 0; q < checks; ++q) {
       const double t = panel.t_max * (q + 0.5) / checks;
-      max_diff = std::max(max_diff, std::abs(gsl_cheb_eval(panel.series, t) - sample_complement(t, &sampler)));
+      max_diff = std::max(max_diff, std::abs(gsl_cheb_eval_n(panel.series, panel.used_order, t) -
+                                             sample_complement(t, &sampler)));
     }
     samples_ += sampler.evaluations;
     error_ = std::max(error_, 2 * max_diff + 4 * GSL_DBL_EPSILON);
@@ -101,7 +109,7 @@ double FlatGammaTable::complement(double depth) const {
   for (const auto& p : panels_) {
     if (depth <= p.d_right) {
       const double t = std::sqrt(std::max(p.d_right - depth, 0.0));
-      return gsl_cheb_eval(p.series, std::min(t, p.t_max));
+      return gsl_cheb_eval_n(p.series, p.used_order, std::min(t, p.t_max));
     }
   }
   return 0.0;

@@ -62,7 +62,8 @@ InverseGammaMoments compute(const K& k, const FlatGammaTable& table, double d,
         f[q] = jac * phi * ipow(eta, comps[q].j) * id[comps[q].i];
     };
     const double range[] = {0.0, std::numbers::pi};
-    const auto r = integrate_gauss_kronrod(integrand, range, comps.size(), rel_tol);
+    // smooth on each piece after the substitution: the G20-K41 rule needs the fewest nodes
+    const auto r = integrate_gauss_kronrod<41>(integrand, range, comps.size(), rel_tol);
     out.converged = out.converged && r.converged;
     for (std::size_t q = 0; q < comps.size(); ++q) {
       j_value[q] += r.value[q];
