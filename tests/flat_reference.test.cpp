@@ -99,7 +99,9 @@ TEST_P(FlatReference, EveryValueWithinToleranceAndEveryEstimateHonest) {
   double worst_ratio = 0.0, worst_under = 0.0;
   int checked = 0;
   for (const Row& r : rows) {
-    const std::string key = r.fields + "|" + std::to_string(r.x) + "|" + std::to_string(r.y);
+    char key_text[96];
+    std::snprintf(key_text, sizeof key_text, "%s|%a|%a", r.fields.c_str(), r.x, r.y);
+    const std::string key = key_text;
     const Scene scene = parse_scene(scene_json(r));
     auto it = cache.find(key);
     if (it == cache.end()) {
