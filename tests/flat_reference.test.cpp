@@ -119,7 +119,7 @@ TEST_P(FlatReference, EveryValueWithinToleranceAndEveryEstimateHonest) {
         << "estimate below the true error: " << r.kernel << " " << r.fields << " y=" << r.y << " "
         << r.quantity << "." << r.component << " est=" << estimate << " true=" << true_error;
     worst_ratio = std::max(worst_ratio, true_error / allowed);
-    if (estimate > 0) worst_under = std::max(worst_under, true_error / estimate);
+    if (estimate > 0) worst_under = std::max(worst_under, (true_error - r.error) / estimate);
     ++checked;
   }
   std::printf("%s: %d values, worst |error|/allowed = %.3g, worst true/estimate = %.3g\n",

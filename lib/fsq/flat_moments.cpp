@@ -48,9 +48,11 @@ VectorIntegral gaussian_cap(const GaussianKernel& k, double d, FlatMomentOrders 
       f[q] = jac * ipow(eta, cp.j) * (cp.gradient ? id : iw)[cp.i];
     }
   };
-  // The integrand is entire in u but varies like e^{b^2 u^2}: one G20-K41 panel usually suffices
-  // where G10-K21 needs 3-5.
-  return integrate_gauss_kronrod<41>(integrand, cuts, comps.size(), rel_tol);
+  // The integrand is entire in u but varies like e^{-eta^2/h^2} over the span delta - d: over a
+  // span above 1.5 h one G20-K41 panel usually suffices where G10-K21 needs 3-5; below, one
+  // G10-K21 panel does.
+  if (span > 1.5 * k.h()) return integrate_gauss_kronrod<41>(integrand, cuts, comps.size(), rel_tol);
+  return integrate_gauss_kronrod<21>(integrand, cuts, comps.size(), rel_tol);
 }
 
 /// Cap for a polynomial kernel, in polar coordinates about the kernel centre (its radial moments
