@@ -11,6 +11,7 @@
 
 #include "fsq/flat_oracle.hpp"
 #include "fsq/scene.hpp"
+#include "fsq_figures.hpp"
 
 namespace {
 
@@ -82,6 +83,22 @@ int main(int argc, char** argv) {
   std::string scene_path;
   auto* eval = app.add_subcommand("eval", "Evaluate a scene (JSON) and print the results as JSON");
   eval->add_option("scene", scene_path, "Scene file (JSON), or - for standard input")->required();
+  fsq_app::FiguresOptions fig_opt;
+  int fig_number = 0;
+  auto add_figure_options = [&fig_opt](CLI::App* c) {
+    c->add_option("--b", fig_opt.b, "Gaussian support ratio delta/h (the paper: b = O(1))")
+        ->capture_default_str();
+    c->add_option("--out-dir", fig_opt.out_dir, "Folder for the gnuplot scripts and pictures")
+        ->capture_default_str();
+    c->add_option("--data-dir", fig_opt.data_dir, "Folder for the curves (CSV)")->capture_default_str();
+    c->add_flag("!--no-render", fig_opt.render, "Write CSV and .gp only; do not run gnuplot");
+  };
+  auto* figure = app.add_subcommand(
+      "figure", "Regenerate one figure of the paper (3, 6, 7, 8, 9, 10, 11): CSV, gnuplot script, PNG, SVG");
+  figure->add_option("N", fig_number, "Figure number")->required()->check(CLI::IsMember({3, 6, 7, 8, 9, 10, 11}));
+  add_figure_options(figure);
+  auto* figures = app.add_subcommand("figures", "Regenerate every figure of the paper (run from the repository root)");
+  add_figure_options(figures);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -89,6 +106,11 @@ int main(int argc, char** argv) {
   }
   try {
     if (*eval) return run_eval(scene_path);
+    if (*figure) {
+      fig_opt.numbers = {fig_number};
+      return fsq_app::run_figures(fig_opt);
+    }
+    if (*figures) return fsq_app::run_figures(fig_opt);
   } catch (const fsq::SceneError& e) {
     std::fprintf(stderr, "fsq: %s\n", e.what());
     return kBadInput;

@@ -10,6 +10,7 @@ add_library(fsq
   fsq/operators.cpp
   fsq/scene.cpp
   fsq/flat_oracle.cpp
+  fsq/figures.cpp
 )
 target_include_directories(fsq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fsq PUBLIC Boost::boost GSL::gsl Eigen3::Eigen nlohmann_json::nlohmann_json

@@ -5,6 +5,8 @@ add_executable(fsq_tests
   expression.test.cpp
   flat_oracle.test.cpp
   flat_reference.test.cpp
+  figures.test.cpp
+  claims.test.cpp
   cli.test.cpp
 )
 target_link_libraries(fsq_tests PRIVATE fsq fsq_warnings GTest::gtest_main)

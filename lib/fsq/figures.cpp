@@ -560,7 +560,7 @@ std::string to_gnuplot(const Figure& fig) {
       double xmax = 0;
       for (const auto& c : panel.curves) xmax = std::max(xmax, c.abs_y.empty() ? 0.0 : c.abs_y.back());
       o << "  set xrange [0:" << g17(xmax) << "]\n";
-      o << "  set key " << panel.key_position << " box opaque spacing 1.3 width 1\n";
+      o << "  set key " << panel.key_position << " Left reverse box opaque spacing 1.3 width 1\n";
       o << "  plot ";
       int computed = 0;
       for (std::size_t i = 0; i < panel.curves.size(); ++i) {

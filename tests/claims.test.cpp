@@ -1,0 +1,410 @@
+// The claims of Colagrossi, Antuono & Le Touzé (2009) that the numbers can check, PAPER_NOTES §5,
+// one named test per claim 1-13. Each test measures, prints the measured numbers, and asserts
+// what they show. Geometry: flat free surface y = 0, fluid below, points x = (0, y), Gaussian
+// kernel (B1) with b = 3 unless said. "The layer" is 0 <= |y| <= delta = b h, sampled at 201
+// equally spaced points; a "mean error over the layer" is the trapezoid mean of |form - exact|.
+// Claims that need h -> 0 (2, 6, 7, 8, 12) use h = 0.1, 0.05, 0.025, 0.0125 and fit
+// log|quantity| = a + s log h by least squares; the asserted slope window says what "O(h)",
+// "O(1/h)" or "does not decrease" means for each.
+//
+// Tolerances: identities (claims 1, 3, 4, 5, 9, 10c, 12a) hold to round-off; the oracle's
+// estimates are ~1e-14 relative (flat_oracle.test.cpp), so they are asserted to 1e-12 relative
+// to the natural scale of the value (1 for Gamma, 1/h for gradients of Gamma, |grad p| for
+// pressure gradients). Comparisons between forms (8, 10, 11, 13) assert the ordering the
+// numbers show with a margin that the printed ratio exceeds by far.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "fsq/flat_oracle.hpp"
+#include "fsq/scene.hpp"
+
+namespace fsq {
+namespace {
+
+constexpr int kLayerPoints = 201;
+const std::vector<double> kHs{0.1, 0.05, 0.025, 0.0125};
+const char* kQuadP = "-y*(1 + x + y)";
+const std::array<std::string, 2> kQuadU{"x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"};
+
+struct Sweep {
+  std::vector<double> abs_y;
+  std::vector<PointResult> r;
+};
+
+// The scene: kernel, h, fields, quantities at the given depths (|y| values).
+Sweep run(const std::vector<double>& abs_y, double h, const std::string& p,
+          const std::array<std::string, 2>& u, const std::vector<std::string>& quantities,
+          const std::string& kernel = "gaussian", double b = 3.0) {
+  nlohmann::json k{{"type", kernel}, {"h", h}};
+  if (kernel == "gaussian") k["b"] = b;
+  nlohmann::json pts = nlohmann::json::array();
+  for (double d : abs_y) pts.push_back({0.0, -d});
+  const Scene s = parse_scene(
+      {{"kernel", k}, {"points", pts}, {"p", p}, {"u", {u[0], u[1]}}, {"quantities", quantities}});
+  const FlatOracle oracle(s);
+  Sweep out{abs_y, {}};
+  for (const auto& x : s.points) out.r.push_back(oracle.evaluate(x));
+  return out;
+}
+
+std::vector<double> layer(double delta, int n = kLayerPoints) {
+  std::vector<double> v(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) v[std::size_t(i)] = delta * double(i) / double(n - 1);
+  return v;
+}
+
+Sweep run_layer(double h, const std::string& p, const std::array<std::string, 2>& u,
+                const std::vector<std::string>& q) {
+  return run(layer(3.0 * h), h, p, u, q);
+}
+
+std::array<double, 2> gradp(const PointResult& r, GradientForm f) {
+  for (const auto& [g, e] : r.gradp)
+    if (g == f) return e.value;
+  ADD_FAILURE() << "form not computed";
+  return {NAN, NAN};
+}
+double divu(const PointResult& r, DivergenceForm f) {
+  for (const auto& [g, e] : r.divu)
+    if (g == f) return e.value;
+  ADD_FAILURE() << "form not computed";
+  return NAN;
+}
+
+// Trapezoid mean over the layer of g(i).
+template <class G>
+double layer_mean(const Sweep& s, G g) {
+  double sum = 0;
+  const std::size_t n = s.abs_y.size();
+  for (std::size_t i = 0; i < n; ++i) sum += (i == 0 || i + 1 == n ? 0.5 : 1.0) * g(i);
+  return sum / double(n - 1);
+}
+template <class G>
+double layer_max(const Sweep& s, G g) {
+  double m = 0;
+  for (std::size_t i = 0; i < s.abs_y.size(); ++i) m = std::max(m, g(i));
+  return m;
+}
+
+// Mean |form - exact| over the layer for one gradient component.
+double mean_grad_error(const Sweep& s, GradientForm f, int c) {
+  return layer_mean(s, [&](std::size_t i) {
+    return std::abs(gradp(s.r[i], f)[std::size_t(c)] - s.r[i].gradp_exact[std::size_t(c)]);
+  });
+}
+
+// Least-squares slope of log|v| against log h.
+double slope(const std::vector<double>& h, const std::vector<double>& v) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double n = double(h.size());
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    const double x = std::log(h[i]), y = std::log(std::abs(v[i]));
+    sx += x, sy += y, sxx += x * x, sxy += x * y;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+void print_series(const char* what, const std::vector<double>& v) {
+  std::printf("  %-44s", what);
+  for (double x : v) std::printf(" %12.5e", x);
+  std::printf("   slope %.3f\n", slope(kHs, v));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Claim 1: Gamma = 1/2 on a flat surface for every h (eq. 10). Reference: the symmetry of the
+// half-disc; tolerance 1e-14 (a few eps on a value of size 1). The curved-surface half of the
+// claim needs the curved geometry, which fsq does not have yet.
+TEST(PaperClaims, Claim01_GammaIsHalfOnFlatSurface) {
+  double worst = 0;
+  for (const std::string kernel : {"gaussian", "wendland_c2", "cubic_spline"})
+    for (double h : {1e-3, 0.0125, 0.05, 0.1, 1.0, 7.3}) {
+      const Sweep s = run({0.0}, h, "-y", {"x", "-y"}, {"Gamma"}, kernel);
+      const double e = std::abs(s.r[0].gamma->value - 0.5);
+      worst = std::max(worst, e);
+      EXPECT_LT(e, 1e-14) << kernel << " h = " << h;
+    }
+  std::printf("claim 1: max |Gamma(0,0) - 1/2| over 3 kernels x 6 h = %.3g\n", worst);
+}
+
+// Claim 2: <f> = f/2 + O(h) on the surface, and O(h) when f = 0 there (eqs. 12, 13).
+// Measured at x = (0, 0) for f = 1 + x + 2y + x^2 - xy + y^2/2 (f = 1 there) and f = -y(1 + x + y);
+// "O(h)" means a fitted slope in [0.9, 1.1] (Taylor: the leading term is h * int eta W).
+TEST(PaperClaims, Claim02_SmoothedValueIsHalfPlusOh) {
+  std::vector<double> e_nonzero, e_zero;
+  for (double h : kHs) {
+    e_nonzero.push_back(run({0.0}, h, "1 + x + 2*y + x^2 - x*y + 0.5*y^2", {"x", "-y"}, {"p"}).r[0].p_mean->value - 0.5);
+    e_zero.push_back(run({0.0}, h, kQuadP, {"x", "-y"}, {"p"}).r[0].p_mean->value);
+  }
+  std::printf("claim 2: at x = (0,0), h = 0.1, 0.05, 0.025, 0.0125\n");
+  print_series("<f> - f/2, f = 1+x+2y+x^2-xy+y^2/2", e_nonzero);
+  print_series("<f>, f = -y(1 + x + y)", e_zero);
+  EXPECT_NEAR(slope(kHs, e_nonzero), 1.0, 0.1);
+  EXPECT_NEAR(slope(kHs, e_zero), 1.0, 0.1);
+}
+
+// Claim 3: grad Gamma as a volume integral = minus the surface integral of W n (eq. 16).
+// Two independent computations (dW-moments vs chord moments); tolerance 1e-12 / h.
+TEST(PaperClaims, Claim03_GradGammaVolumeEqualsSurface) {
+  double worst = 0, biggest = 0;
+  for (const std::string kernel : {"gaussian", "wendland_c2", "cubic_spline"}) {
+    const double h = 0.05, delta = kernel == "gaussian" ? 3 * h : 2 * h;
+    const Sweep s = run(layer(delta, 101), h, "-y", {"x", "-y"}, {"gradGamma"}, kernel);
+    for (const auto& r : s.r) {
+      for (int c : {0, 1}) {
+        const double d = std::abs(r.grad_gamma->value[std::size_t(c)] - r.grad_gamma_surface->value[std::size_t(c)]);
+        worst = std::max(worst, d * h);
+        EXPECT_LT(d * h, 1e-12);
+      }
+      biggest = std::max(biggest, std::abs(r.grad_gamma->value[1]) * h);
+    }
+  }
+  std::printf("claim 3: max h |gradGamma_vol - gradGamma_surf| = %.3g over the layer (max h |gradGamma| = %.3f)\n",
+              worst, biggest);
+}
+
+// Claim 4: [std] of a constant f0 equals f0 grad Gamma (eq. 18), nonzero near the surface.
+// Reference: f0 times the oracle's volume grad Gamma; tolerance 1e-12 f0 / h.
+TEST(PaperClaims, Claim04_StdOfConstantIsF0GradGamma) {
+  const double h = 0.05, f0 = 2.5;
+  const Sweep s = run_layer(h, "2.5", {"x", "-y"}, {"gradGamma_volume", "gradp:std"});
+  double worst = 0, at_surface = 0;
+  for (const auto& r : s.r) {
+    const auto g = gradp(r, GradientForm::std);
+    for (int c : {0, 1})
+      worst = std::max(worst, std::abs(g[std::size_t(c)] - f0 * r.grad_gamma->value[std::size_t(c)]) * h / f0);
+  }
+  at_surface = gradp(s.r[0], GradientForm::std)[1];
+  std::printf("claim 4: f0 = 2.5, h = 0.05: max h|std - f0 gradGamma|/f0 = %.3g; std_y at the surface = %.6f (not 0)\n",
+              worst, at_surface);
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_GT(std::abs(at_surface) * h / f0, 0.1);
+}
+
+// Claim 5: for linear p (zero on the surface), [std] = grad p Gamma (eq. 20): half the exact
+// value on the surface. p = -1.7 y; tolerance 1e-12 |grad p|.
+TEST(PaperClaims, Claim05_StdOfLinearIsGradPTimesGamma) {
+  const double h = 0.05;
+  const Sweep s = run_layer(h, "-1.7*y", {"x", "-y"}, {"Gamma", "gradp:std"});
+  double worst = 0;
+  for (const auto& r : s.r) {
+    const auto g = gradp(r, GradientForm::std);
+    worst = std::max({worst, std::abs(g[1] - (-1.7) * r.gamma->value) / 1.7, std::abs(g[0]) / 1.7});
+  }
+  const double ratio = gradp(s.r[0], GradientForm::std)[1] / -1.7;
+  std::printf("claim 5: p = -1.7y: max |std - gradp Gamma|/|gradp| = %.3g; std/exact at the surface = %.15f\n",
+              worst, ratio);
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_NEAR(ratio, 0.5, 1e-14);
+}
+
+// Claim 6: u = u0 = const: the volume part u0 . int grad W and the surface part
+// int u0 . n* W of [raw] (eq. 21) each grow like 1/h, their sum stays bounded.
+// Measured at (0, 0) with u0 = (0.3, 1): slope in [-1.05, -0.95] for each part, and the sum
+// below 1e-12 / h (here it is exactly 0: eq. 16).
+TEST(PaperClaims, Claim06_RawDivergencePartsGrowLikeOneOverH) {
+  std::vector<double> vol, surf, sum;
+  for (double h : kHs) {
+    const Sweep s = run({0.0}, h, "-y", {"0.3", "1"}, {"gradGamma", "divu:raw"});
+    const auto& r = s.r[0];
+    const double v = 0.3 * r.grad_gamma->value[0] + 1.0 * r.grad_gamma->value[1];
+    const double su = -(0.3 * r.grad_gamma_surface->value[0] + 1.0 * r.grad_gamma_surface->value[1]);
+    vol.push_back(v);
+    surf.push_back(su);
+    sum.push_back(divu(r, DivergenceForm::raw));
+    EXPECT_LT(std::abs(sum.back()) * h, 1e-12);
+    EXPECT_LT(std::abs(v + su - sum.back()) * h, 1e-12);
+  }
+  std::printf("claim 6: u0 = (0.3, 1) at x = (0,0)\n");
+  print_series("volume part  u0 . int grad W", vol);
+  print_series("surface part int u0 . n W", surf);
+  std::printf("  %-44s", "raw = sum");
+  for (double x : sum) std::printf(" %12.5e", x);
+  std::printf("\n");
+  EXPECT_NEAR(slope(kHs, vol), -1.0, 0.05);
+  EXPECT_NEAR(slope(kHs, surf), -1.0, 0.05);
+}
+
+// Claim 7: the volume part [B] and the surface part of [full] div u are each O(h) at the
+// surface (eqs. A6, A9) when div u = 0 there. Two quadratic fields with div u = 0 on y = 0:
+// the paper's u = (x^2+xy+y^2, x^2-2xy+y^2) and u = (x + xy + y^2, -y + x^2 + y^2/2) (a linear
+// part too). "O(h)": fitted slope >= 0.95.
+TEST(PaperClaims, Claim07_FullDivergencePartsAreOhAtSurface) {
+  const std::vector<std::array<std::string, 2>> fields{kQuadU, {"x + x*y + y^2", "-y + x^2 + 0.5*y^2"}};
+  std::printf("claim 7: at x = (0,0)\n");
+  for (const auto& u : fields) {
+    std::vector<double> vol, surf;
+    for (double h : kHs) {
+      const Sweep s = run({0.0}, h, "-y", u, {"divu:B,surface,full"});
+      vol.push_back(divu(s.r[0], DivergenceForm::B));
+      surf.push_back(divu(s.r[0], DivergenceForm::surface));
+    }
+    std::printf("  u = (%s, %s)\n", u[0].c_str(), u[1].c_str());
+    print_series("volume part (B)", vol);
+    print_series("surface part", surf);
+    EXPECT_GE(slope(kHs, vol), 0.95);
+    EXPECT_GE(slope(kHs, surf), 0.95);
+  }
+}
+
+// Claim 8: [B] -> grad p lim Gamma as h -> 0 at the surface (eq. 33), like [std], but its mean
+// error over the layer is below [std]'s (Fig. 6). p = -y(1 + x + y) (grad p = (0, -1) at 0):
+// |B_y(0,0) - (-1/2)| = O(h) (slope in [0.9, 1.1]); mean |error| and mean signed error of B and
+// std over the layer for each h (p = -y: exactly h-independent, it is a function of y/h).
+TEST(PaperClaims, Claim08_BonetLokTendsToHalfButSmallerMeanError) {
+  std::vector<double> dev;
+  for (double h : kHs) dev.push_back(gradp(run({0.0}, h, kQuadP, {"x", "-y"}, {"gradp:B"}).r[0], GradientForm::B)[1] + 0.5);
+  std::printf("claim 8: p = -y(1+x+y) at x = (0,0)\n");
+  print_series("B_y + 1/2 (-> 0: B -> grad p / 2)", dev);
+  EXPECT_NEAR(slope(kHs, dev), 1.0, 0.1);
+  for (const char* p : {"-y", kQuadP}) {
+    std::printf("  p = %s, layer means over 0 <= |y| <= 3h\n", p);
+    std::printf("  %8s %14s %14s %14s %14s %8s\n", "h", "mean|B-ex|", "mean|std-ex|", "mean(B-ex)",
+                "mean(std-ex)", "ratio");
+    for (double h : kHs) {
+      const Sweep s = run_layer(h, p, {"x", "-y"}, {"gradp:std,B"});
+      const double eb = mean_grad_error(s, GradientForm::B, 1), es = mean_grad_error(s, GradientForm::std, 1);
+      const double sb = layer_mean(s, [&](std::size_t i) { return gradp(s.r[i], GradientForm::B)[1] - s.r[i].gradp_exact[1]; });
+      const double ss = layer_mean(s, [&](std::size_t i) { return gradp(s.r[i], GradientForm::std)[1] - s.r[i].gradp_exact[1]; });
+      std::printf("  %8.4f %14.6e %14.6e %14.6e %14.6e %8.4f\n", h, eb, es, sb, ss, eb / es);
+      EXPECT_LT(eb, es) << "mean |error| of B below std's, h = " << h;
+      EXPECT_LT(std::abs(sb), 0.5 * std::abs(ss)) << "signed mean error of B (oscillates) well below std's";
+    }
+  }
+}
+
+// Claim 9: [S] equals the exact gradient for linear p (zero on the surface): p = -1.7 y over
+// the layer; tolerance 1e-12 |grad p|.
+TEST(PaperClaims, Claim09_ShepardExactForLinearP) {
+  for (double h : {0.05, 0.02}) {
+    const Sweep s = run_layer(h, "-1.7*y", {"x", "-y"}, {"gradp:S"});
+    const double worst = layer_max(s, [&](std::size_t i) {
+      const auto g = gradp(s.r[i], GradientForm::S);
+      return std::max(std::abs(g[0]), std::abs(g[1] + 1.7)) / 1.7;
+    });
+    std::printf("claim 9: p = -1.7y, h = %g: max |S - grad p| / |grad p| over the layer = %.3g\n", h, worst);
+    EXPECT_LT(worst, 1e-12);
+  }
+}
+
+// Claim 10: quadratic p = -y(1 + x + y), h = 0.05 (Fig. 7): (a) [S] is the best dp/dy of std,
+// B, S (mean |error| over the layer); (b) in x, [S] is worse than [std]; (c) [B] and [std]
+// coincide in x at x = 0 (p(x) dGamma/dx = 0 by symmetry; tolerance 1e-13 |grad p|).
+TEST(PaperClaims, Claim10_ShepardBestInYWorseInX) {
+  const Sweep s = run_layer(0.05, kQuadP, {"x", "-y"}, {"gradp:std,B,S"});
+  const double ys = mean_grad_error(s, GradientForm::std, 1), yb = mean_grad_error(s, GradientForm::B, 1),
+               yS = mean_grad_error(s, GradientForm::S, 1);
+  const double xs = mean_grad_error(s, GradientForm::std, 0), xS = mean_grad_error(s, GradientForm::S, 0);
+  const double bx = layer_max(s, [&](std::size_t i) {
+    return std::abs(gradp(s.r[i], GradientForm::B)[0] - gradp(s.r[i], GradientForm::std)[0]);
+  });
+  std::printf("claim 10: p = -y(1+x+y), h = 0.05, mean |error| over the layer\n"
+              "  dp/dy: std %.6e  B %.6e  S %.6e   (S/std %.4f, S/B %.4f)\n"
+              "  dp/dx: std %.6e  S %.6e   (S/std %.4f)\n  max |B_x - std_x| = %.3g\n",
+              ys, yb, yS, yS / ys, yS / yb, xs, xS, xS / xs, bx);
+  EXPECT_LT(yS, 0.5 * std::min(ys, yb));
+  EXPECT_GT(xS, 1.5 * xs);
+  EXPECT_LT(bx, 1e-13);
+}
+
+// Claim 11: [C] matches the exact gradient better than [B] for linear and quadratic p
+// (Figs. 8, 9). Mean |error|, max |error| and rms error over the layer, h = 0.05 and 0.02
+// (p = -y: the errors are functions of y/h, so both h give the same numbers). Margins: the
+// asserted factors (0.5, 0.9, 1.05, 2) sit well inside the measured ratios printed.
+TEST(PaperClaims, Claim11_SymmetrisedShepardAgainstBonetLok) {
+  std::printf("claim 11: mean |error| (max |error|) over the layer\n");
+  std::printf("  %-16s %6s %4s %14s %14s %8s %12s %12s %12s %12s\n", "p", "h", "comp", "mean|B-ex|",
+              "mean|C-ex|", "C/B", "max|B-ex|", "max|C-ex|", "rms(B-ex)", "rms(C-ex)");
+  struct Case {
+    const char* p;
+    double h;
+    int comp;
+  };
+  for (const Case& c : {Case{"-y", 0.05, 1}, Case{"-y", 0.02, 1}, Case{kQuadP, 0.05, 1}, Case{kQuadP, 0.05, 0}}) {
+    const Sweep s = run_layer(c.h, c.p, {"x", "-y"}, {"gradp:B,C"});
+    const double eb = mean_grad_error(s, GradientForm::B, c.comp), ec = mean_grad_error(s, GradientForm::C, c.comp);
+    auto max_err = [&](GradientForm f) {
+      return layer_max(s, [&](std::size_t i) {
+        return std::abs(gradp(s.r[i], f)[std::size_t(c.comp)] - s.r[i].gradp_exact[std::size_t(c.comp)]);
+      });
+    };
+    auto rms_err = [&](GradientForm f) {
+      return std::sqrt(layer_mean(s, [&](std::size_t i) {
+        const double e = gradp(s.r[i], f)[std::size_t(c.comp)] - s.r[i].gradp_exact[std::size_t(c.comp)];
+        return e * e;
+      }));
+    };
+    const double mb = max_err(GradientForm::B), mc = max_err(GradientForm::C);
+    const double rb = rms_err(GradientForm::B), rc = rms_err(GradientForm::C);
+    std::printf("  %-16s %6.3f %4s %14.6e %14.6e %8.4f %12.6e %12.6e %12.6e %12.6e\n", c.p, c.h,
+                c.comp ? "y" : "x", eb, ec, ec / eb, mb, mc, rb, rc);
+    // What the numbers show (see README_FIGURES.md): in y, C beats B on the max and the rms
+    // error for both fields (by 2.6x and 1.3x for linear p), but on the mean |error| only for
+    // quadratic p (ratio 0.95): for linear p C's mean |error| is 10 % above B's. In x at x = 0,
+    // C = S (the p(x) term has no x component by symmetry), which is worse than B = std.
+    if (c.comp == 1) {
+      EXPECT_LT(mc, 0.5 * mb) << c.p << " h = " << c.h;
+      EXPECT_LT(rc, 0.9 * rb) << c.p << " h = " << c.h;
+      if (std::string(c.p) == "-y") {
+        EXPECT_GT(ec, 1.05 * eb) << "disagrees with the paper: mean |error| of C above B's for linear p";
+      } else {
+        EXPECT_LT(ec, eb);
+      }
+    } else {
+      EXPECT_GT(ec, 2.0 * eb) << "disagrees with the paper: C worse than B in x";
+    }
+  }
+}
+
+// Claim 12: u = (x, -y): [full] div equals div u = 0 (tolerance 1e-12 / h times |grad u| = 1,
+// i.e. round-off of O(1/h) parts); [B] differs a lot and its maximum over the layer does not
+// decrease with h (fitted slope of max |B| within 0.05 of 0: it is a function of y/h).
+TEST(PaperClaims, Claim12_LinearVelocityFullExactBNot) {
+  std::vector<double> max_full, max_b, where;
+  for (double h : kHs) {
+    const Sweep s = run_layer(h, "-y", {"x", "-y"}, {"divu:full,B"});
+    max_full.push_back(layer_max(s, [&](std::size_t i) { return std::abs(divu(s.r[i], DivergenceForm::full)); }));
+    std::size_t arg = 0;
+    double m = 0;
+    for (std::size_t i = 0; i < s.r.size(); ++i)
+      if (std::abs(divu(s.r[i], DivergenceForm::B)) > m) m = std::abs(divu(s.r[i], DivergenceForm::B)), arg = i;
+    max_b.push_back(m);
+    where.push_back(s.abs_y[arg] / h);
+    EXPECT_LT(max_full.back() * h, 1e-12);
+  }
+  std::printf("claim 12: u = (x, -y), max over the layer\n");
+  std::printf("  %-44s", "max |full|");
+  for (double x : max_full) std::printf(" %12.5e", x);
+  std::printf("\n");
+  print_series("max |B|", max_b);
+  std::printf("  %-44s", "|y|/h at the max of |B|");
+  for (double x : where) std::printf(" %12.5f", x);
+  std::printf("\n");
+  EXPECT_NEAR(slope(kHs, max_b), 0.0, 0.05);
+  EXPECT_GT(max_b.back(), 0.2);
+}
+
+// Claim 13: u = (x^2+xy+y^2, x^2-2xy+y^2) (div u = 3y), h = 0.05: [full] and [B] both close to
+// div u: mean |error| over the layer relative to max |div u| = 3 delta, asserted below 5 %.
+TEST(PaperClaims, Claim13_QuadraticVelocityBothClose) {
+  const double h = 0.05;
+  const Sweep s = run_layer(h, "-y", kQuadU, {"divu:full,B"});
+  const double scale = 3 * 3 * h;
+  const double ef = layer_mean(s, [&](std::size_t i) { return std::abs(divu(s.r[i], DivergenceForm::full) - s.r[i].divu_exact); });
+  const double eb = layer_mean(s, [&](std::size_t i) { return std::abs(divu(s.r[i], DivergenceForm::B) - s.r[i].divu_exact); });
+  const double mf = layer_max(s, [&](std::size_t i) { return std::abs(divu(s.r[i], DivergenceForm::full) - s.r[i].divu_exact); });
+  const double mb = layer_max(s, [&](std::size_t i) { return std::abs(divu(s.r[i], DivergenceForm::B) - s.r[i].divu_exact); });
+  std::printf("claim 13: u quadratic, h = 0.05, relative to max|div u| = %.2f: mean |full - ex| %.4f, "
+              "mean |B - ex| %.4f, max |full - ex| %.4f, max |B - ex| %.4f\n",
+              scale, ef / scale, eb / scale, mf / scale, mb / scale);
+  EXPECT_LT(ef / scale, 0.05);
+  EXPECT_LT(eb / scale, 0.05);
+}
+
+}  // namespace
+}  // namespace fsq
