@@ -1,0 +1,9 @@
+add_executable(fsq_sph_tests
+  operators.test.cpp
+  scene.test.cpp
+  flows.test.cpp
+)
+target_link_libraries(fsq_sph_tests PRIVATE fsq_sph fsq_warnings GTest::gtest_main)
+target_compile_definitions(fsq_sph_tests PRIVATE FSQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+include(GoogleTest)
+gtest_discover_tests(fsq_sph_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
