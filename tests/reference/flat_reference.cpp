@@ -50,7 +50,9 @@ struct Kernel {
     k.type = KType::Gaussian;
     k.h = h;
     k.b = b;
-    k.delta = b * h;
+    // The support radius as fsq (and any double-precision code) holds it: delta = b h rounded to
+    // double. Near d = delta the values are sensitive to its last bit (h = 0.05: 3 h is not exact).
+    k.delta = R(static_cast<double>(b * h));
     k.h2 = h * h;
     k.eb2 = exp(-b * b);
     // 1 - (1 + b^2) e^{-b^2} = P(2, b^2), regularised lower incomplete gamma (no cancellation)
