@@ -14,11 +14,12 @@ namespace {
 fsq::Scene scene(const std::string& kernel, const nlohmann::json& quantities) {
   nlohmann::json k{{"type", kernel}, {"h", 0.05}};
   if (kernel == "gaussian") k["b"] = 3;
-  return fsq::parse_scene({{"kernel", k},
-                           {"sweep", {{"x", 0.0}, {"y", {-0.15, 0.0}}, {"n", 64}}},
-                           {"p", "-y*(1 + x + y)"},
-                           {"u", {"x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"}},
-                           {"quantities", quantities}});
+  nlohmann::json j{{"kernel", k},
+                   {"sweep", {{"x", 0.0}, {"y", {-0.1, 0.0}}, {"n", 64}}},  // inside the layer for every kernel
+                   {"p", "-y*(1 + x + y)"},
+                   {"u", {"x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"}}};
+  if (!quantities.is_null()) j["quantities"] = quantities;  // null: every quantity
+  return fsq::parse_scene(j);
 }
 
 void run(benchmark::State& state, const fsq::Scene& s) {

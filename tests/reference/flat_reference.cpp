@@ -191,6 +191,7 @@ struct Tol {
 Tol g_tol;
 std::string g_extra_args;  // non-default options, echoed in the "# command:" header line
 std::string g_only_depth;  // development aid: restrict to one depth ratio
+bool g_skip_cd = false;    // --skip-cd: leave out the C and D forms (the nested Gamma(x*) ones)
 R g_tol_cd_outer = 0;      // outer tolerance of the integrals that contain Gamma(x*) (0: same as outer)
 
 // One set of quadrature objects per thread and per nesting level.
@@ -547,28 +548,26 @@ std::vector<Row> compute_fields(const Kernel& K, const DepthCase& c, FType f, co
       [&](const R& xi, const R& eta, const R& s) { return -(P(xi, eta) + p0) * K.G(xi * xi + eta * eta, s) * xi; }, false);
   const Res By = vol(
       [&](const R& xi, const R& eta, const R& s) { return -(P(xi, eta) + p0) * K.G(xi * xi + eta * eta, s) * eta; }, false);
+  // gradp_C, gradp_D, divu_C need Gamma(x*) at every outer node (skipped with --skip-cd)
+  const auto vol_cd = [&](auto&& integrand) { return g_skip_cd ? Res{} : vol(integrand, true); };
   // gradp_C
-  const Res Cx = vol(
+  const Res Cx = vol_cd(
       [&](const R& xi, const R& eta, const R& s) {
         return -(P(xi, eta) / Gam0 + p0 / Gstar(eta)) * K.G(xi * xi + eta * eta, s) * xi;
-      },
-      true);
-  const Res Cy = vol(
+      });
+  const Res Cy = vol_cd(
       [&](const R& xi, const R& eta, const R& s) {
         return -(P(xi, eta) / Gam0 + p0 / Gstar(eta)) * K.G(xi * xi + eta * eta, s) * eta;
-      },
-      true);
+      });
   // gradp_D
-  const Res Dx = vol(
+  const Res Dx = vol_cd(
       [&](const R& xi, const R& eta, const R& s) {
         return -(P(xi, eta) / Gstar(eta) + p0 / Gam0) * K.G(xi * xi + eta * eta, s) * xi;
-      },
-      true);
-  const Res Dy = vol(
+      });
+  const Res Dy = vol_cd(
       [&](const R& xi, const R& eta, const R& s) {
         return -(P(xi, eta) / Gstar(eta) + p0 / Gam0) * K.G(xi * xi + eta * eta, s) * eta;
-      },
-      true);
+      });
 
   // divergence integrands
   auto udotgradW = [&](const R& xi, const R& eta, const R& s, bool subtract) {
@@ -593,7 +592,7 @@ std::vector<Row> compute_fields(const Kernel& K, const DepthCase& c, FType f, co
   });
   const Res divB = vol([&](const R& xi, const R& eta, const R& s) { return udotgradW(xi, eta, s, true); }, false);
   const Res divC =
-      vol([&](const R& xi, const R& eta, const R& s) { return udotgradW(xi, eta, s, true) / Gstar(eta); }, true);
+      vol_cd([&](const R& xi, const R& eta, const R& s) { return udotgradW(xi, eta, s, true) / Gstar(eta); });
 
   const R eG = geo.gamma.err;
   auto quot = [&](const Res& a) {  // a / Gamma(x)
@@ -620,17 +619,19 @@ std::vector<Row> compute_fields(const Kernel& K, const DepthCase& c, FType f, co
   add("gradp_B", "y", By);
   add("gradp_S", "x", quot(stdx));
   add("gradp_S", "y", quot(stdy));
-  add("gradp_C", "x", Cx);
-  add("gradp_C", "y", Cy);
-  add("gradp_D", "x", Dx);
-  add("gradp_D", "y", Dy);
+  if (!g_skip_cd) {
+    add("gradp_C", "x", Cx);
+    add("gradp_C", "y", Cy);
+    add("gradp_D", "x", Dx);
+    add("gradp_D", "y", Dy);
+  }
   add("divu_raw", "0", sum(raw_vol, raw_surf));
   add("divu_surface", "0", dsurf);
   add("divu_B", "0", divB);
   const Res full = sum(divB, dsurf);
   add("divu_full", "0", full);
   add("divu_S", "0", quot(full));
-  add("divu_C", "0", divC);
+  if (!g_skip_cd) add("divu_C", "0", divC);
   add("divu_D", "0", quot(divB));
   return rows;
 }
@@ -856,6 +857,7 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
+    if (a == "--skip-cd") g_extra_args += " --skip-cd";
     if (a.rfind("--tol-", 0) == 0 || a == "--max-levels" || a == "--min-complement")
       g_extra_args += " " + a + " " + std::string(i + 1 < argc ? argv[i + 1] : "");
     if (a == "--config") config = next();
@@ -869,6 +871,7 @@ int main(int argc, char** argv) {
     else if (a == "--tol-ginner") g_tol.g_inner = R(next());
     else if (a == "--max-levels") g_tol.max_levels = std::strtoul(next().c_str(), nullptr, 10);
     else if (a == "--only-depth") g_only_depth = next();
+    else if (a == "--skip-cd") g_skip_cd = true;
     else if (a == "--tol-cd-outer") g_tol_cd_outer = R(next());
     else if (a == "--min-complement") g_tol.min_complement = R(next());
     else if (a == "-h" || a == "--help") {
