@@ -65,12 +65,15 @@ TEST(FlatOracle, CheckValuesOfPaperNotes) {
 }
 
 TEST(FlatOracle, GammaIsExactlyOneHalfOnTheSurfaceForEveryKernelAndH) {
-  // Claim 1: Gamma = 1/2 on a flat surface for every h (the half disc).
+  // Claim 1: Gamma = 1/2 on a flat surface for every h (the half disc). Tolerance (8 + 4 b^2) eps:
+  // the cap's chord moments represent e^{-eta^2/h^2} as e^{-b^2} e^{c^2/h^2}, exact up to the
+  // rounding of exponents of size b^2.
   for (const auto& [kernel, b] : kernel_configs()) {
     for (double h : {1.0, 0.1, 0.01}) {
       const auto s = make_scene(kernel, b, h, {{0.0, 0.0}});
       const auto r = FlatOracle(s).evaluate(s.points[0]);
-      EXPECT_NEAR(r.gamma->value, 0.5, 4 * kEps) << kernel << " b=" << b << " h=" << h;
+      // exact in exact arithmetic; in double the Gaussian's exponents (~b^2) carry b^2 eps
+      EXPECT_NEAR(r.gamma->value, 0.5, (8 + 4 * b * b) * kEps) << kernel << " b=" << b << " h=" << h;
     }
   }
 }

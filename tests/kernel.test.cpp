@@ -141,3 +141,39 @@ TEST(Kernel, BadParametersAreRejectedWithTheirName) {
 
 }  // namespace
 }  // namespace fsq
+
+#include "fsq/chord_moments.hpp"
+
+namespace fsq {
+namespace {
+
+TEST(ChordMoments, PolynomialClosedFormMatchesTheAdaptiveRule) {
+  // The closed form (binomial sums and the asinh recurrence) against adaptive Gauss-Kronrod of the
+  // kernel itself, for chords at heights |eta| <= 0.75 delta (where the closed form is used), both
+  // weights, i <= 8; tolerance: the larger of the two error estimates plus 1e-14 of the scale
+  // c^i |I_0| (an upper bound of int |xi^i K| up to the sign changes of K).
+  auto check = [](const auto& k) {
+    const double delta = k.support();
+    for (double f : {0.0, 1e-9, 1e-3, 0.1, 0.37, 0.5, 0.74}) {
+      for (double sign : {1.0, -1.0}) {
+        const double eta = sign * f * delta, c = std::sqrt((delta - eta) * (delta + eta));
+        for (auto weight : {RadialWeight::value, RadialWeight::gradient}) {
+          double closed[9], closed_err[9], adaptive[9], adaptive_err[9];
+          chord_moments(k, weight, eta, c, 8, closed, closed_err);
+          polynomial_chord_adaptive(k, weight, eta, c, 8, adaptive, adaptive_err);
+          for (int i = 0; i <= 8; i += 2) {
+            const double scale = std::abs(adaptive[0]) * std::pow(c, i);
+            EXPECT_NEAR(closed[i], adaptive[i],
+                        std::max(closed_err[i], adaptive_err[i]) + 1e-14 * scale)
+                << k.name() << " eta/delta=" << eta / delta << " i=" << i;
+          }
+        }
+      }
+    }
+  };
+  check(WendlandC2Kernel(0.4));
+  check(CubicSplineKernel(0.4));
+}
+
+}  // namespace
+}  // namespace fsq

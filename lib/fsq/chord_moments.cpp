@@ -85,13 +85,82 @@ int gaussian_chord(const GaussianKernel& k, RadialWeight weight, double eta, dou
     gaussian_chord_moments(k, eta, c, i_max, -1, value, unused);
   else
     gaussian_chord_moments(k, eta, c, -1, i_max, unused, value);
-  // the series and the recurrences add positive terms: a few ulps per term
-  for (int i = 0; i <= i_max; ++i) error[i] = 8 * (i / 2 + 2) * kEps * std::abs(value[i]);
+  // The series and the recurrences add positive terms: a few ulps per term. And e^{-eta^2/h^2} is
+  // represented as e^{-b^2} e^{c^2/h^2}: the roundings of b^2 and c^2/h^2 (each ~b^2 eps absolute)
+  // scale the result by up to 1 + 2 b^2 eps.
+  const double bb = k.b() * k.b();
+  for (int i = 0; i <= i_max; ++i)
+    error[i] = (8 * (i / 2 + 2) + 4 * bb) * kEps * std::abs(value[i]);
   return 1;
 }
 
-int polynomial_chord(const PiecewisePolynomialKernel& k, RadialWeight weight, double eta, double c,
-                     int i_max, double* value, double* error) {
+/// int_{xa}^{xb} r^n d(xi), r = sqrt(xi^2 + eta^2), for n = -1 .. n_max (A[n + 1]).
+/// Even n: the binomial expansion (positive terms); odd n: the upward recurrence
+/// A(n) = ([xi r^n] + n eta^2 A(n-2)) / (n+1) from A(-1) = asinh(xb/|eta|) - asinh(xa/|eta|),
+/// which adds positive terms. eta = 0: r = xi (xa > 0 where n = -1 is needed).
+void power_integrals(double xa, double xb, double eta, int n_max, double* A, double* mag) {
+  const double e2 = eta * eta, ae = std::abs(eta);
+  const double ra = std::hypot(xa, eta), rb = std::hypot(xb, eta);
+  if (ae == 0.0) {
+    A[0] = xa > 0 ? std::log(xb / xa) : 0.0;
+    for (int n = 0; n <= n_max; ++n) A[n + 1] = (ipow(xb, n + 1) - ipow(xa, n + 1)) / (n + 1);
+  } else {
+    A[0] = std::asinh(xb / ae) - std::asinh(xa / ae);
+    for (int n = 1; n <= n_max; n += 2)
+      A[n + 1] = (xb * ipow(rb, n) - xa * ipow(ra, n) + n * e2 * A[n - 1]) / (n + 1);
+    for (int n = 0; n <= n_max; n += 2) {
+      double sum = 0.0, binom = 1.0;
+      const int half = n / 2;
+      for (int j = 0; j <= half; ++j) {
+        sum += binom * ipow(ae, n - 2 * j) * (ipow(xb, 2 * j + 1) - ipow(xa, 2 * j + 1)) / (2 * j + 1);
+        binom = binom * (half - j) / (j + 1);
+      }
+      A[n + 1] = sum;
+    }
+  }
+  for (int n = -1; n <= n_max; ++n) mag[n + 1] = std::abs(A[n + 1]);
+}
+
+/// Closed form for chords away from the top of the disc: piece by piece, K = sum_m b_m r^m and
+/// xi^i = (r^2 - eta^2)^{i/2} expanded, so int xi^i K = sum b_m binom (-eta^2)^{i/2-l} A(m + 2l).
+void polynomial_chord_closed(const PiecewisePolynomialKernel& k, RadialWeight weight, double eta,
+                             double c, int i_max, double* value, double* error) {
+  constexpr int kMaxPower = PiecewisePolynomialKernel::kMaxDegree + kMaxChordOrder + 1;
+  const double ae = std::abs(eta), e2 = eta * eta;
+  double magnitude[kMaxChordOrder + 1] = {};
+  for (int piece = 0; piece < k.pieces(); ++piece) {
+    const double ra = k.radial_break(piece), rb = k.radial_break(piece + 1);
+    if (rb <= ae) continue;
+    const double xa = ra <= ae ? 0.0 : std::sqrt((ra - ae) * (ra + ae));
+    const double xb = std::min(c, std::sqrt((rb - ae) * (rb + ae)));
+    if (!(xb > xa)) continue;
+    const auto b = k.radial_polynomial(weight, piece);
+    double A[kMaxPower + 2], mag[kMaxPower + 2];
+    power_integrals(xa, xb, eta, kMaxPower, A, mag);
+    for (int i = 0; i <= i_max; i += 2) {
+      double sum = 0.0, size = 0.0;
+      for (int m = -1; m <= PiecewisePolynomialKernel::kMaxDegree; ++m) {
+        const double bm = b[m + 1];
+        if (bm == 0.0) continue;
+        double binom = 1.0;  // binom(i/2, l) (-eta^2)^{i/2 - l}, l from i/2 down
+        for (int l = i / 2; l >= 0; --l) {
+          const double t = bm * binom * A[m + 2 * l + 1];
+          sum += t;
+          size += std::abs(t);
+          binom = -binom * e2 * l / (i / 2 - l + 1);
+        }
+      }
+      value[i] += 2.0 * sum;
+      magnitude[i] += 2.0 * size;
+    }
+  }
+  for (int i = 0; i <= i_max; i += 2) error[i] = 64 * kEps * magnitude[i];
+}
+
+}  // namespace
+
+int polynomial_chord_adaptive(const PiecewisePolynomialKernel& k, RadialWeight weight, double eta,
+                              double c, int i_max, double* value, double* error) {
   zero(i_max, value, error);
   if (!(c > 0)) return 0;
   const double delta = k.support(), ae = std::abs(eta);
@@ -117,6 +186,19 @@ int polynomial_chord(const PiecewisePolynomialKernel& k, RadialWeight weight, do
     error[2 * q] = res.error[q];
   }
   return res.evaluations;
+}
+
+namespace {
+
+int polynomial_chord(const PiecewisePolynomialKernel& k, RadialWeight weight, double eta, double c,
+                     int i_max, double* value, double* error) {
+  // Near the top of the disc the kernel is a small difference of O(1) monomials: there the
+  // adaptive rule on the edge-accurate kernel keeps the relative accuracy; elsewhere the closed form.
+  if (std::abs(eta) > 0.75 * k.support()) return polynomial_chord_adaptive(k, weight, eta, c, i_max, value, error);
+  zero(i_max, value, error);
+  if (!(c > 0)) return 0;
+  polynomial_chord_closed(k, weight, eta, c, i_max, value, error);
+  return 1;
 }
 
 }  // namespace

@@ -9,7 +9,9 @@
 //
 // Gaussian: closed form, e^{-eta^2/h^2} h^{i+1} gamma((i+1)/2, c^2/h^2) (the kernel is separable
 // in xi and eta), summed as a positive series that needs no transcendental function (see the
-// .cpp). Polynomial kernels: adaptive Gauss-Kronrod in xi, split at the kernel's breakpoints.
+// .cpp). Polynomial kernels: closed form piece by piece (powers of r integrated along the chord:
+// binomial sums and an asinh recurrence), and adaptive Gauss-Kronrod near the top of the disc,
+// where the kernel is a small difference of its monomials.
 #pragma once
 
 #include "fsq/kernel.hpp"
@@ -28,6 +30,11 @@ int chord_moments(const AnyKernel& kernel, RadialWeight weight, double eta, doub
 /// shared series; a negative order skips that table. Relative error a few ulps per entry.
 void gaussian_chord_moments(const GaussianKernel& k, double eta, double c, int i_max_value,
                             int i_max_gradient, double* value_w, double* value_dw);
+
+/// The polynomial kernels' chord moments by adaptive Gauss-Kronrod (used near the top of the disc,
+/// and as the cross-check of their closed form in the tests).
+int polynomial_chord_adaptive(const PiecewisePolynomialKernel& k, RadialWeight weight, double eta,
+                              double c, int i_max, double* value, double* error);
 
 template <RadialKernel K>
 int chord_moments(const K& kernel, RadialWeight weight, double eta, double c, int i_max,

@@ -51,8 +51,13 @@ VectorIntegral gaussian_cap(const GaussianKernel& k, double d, FlatMomentOrders 
   // The integrand is entire in u but varies like e^{-eta^2/h^2} over the span delta - d: over a
   // span above 1.5 h one G20-K41 panel usually suffices where G10-K21 needs 3-5; below, one
   // G10-K21 panel does.
-  if (span > 1.5 * k.h()) return integrate_gauss_kronrod<41>(integrand, cuts, comps.size(), rel_tol);
-  return integrate_gauss_kronrod<21>(integrand, cuts, comps.size(), rel_tol);
+  auto r = span > 1.5 * k.h() ? integrate_gauss_kronrod<41>(integrand, cuts, comps.size(), rel_tol)
+                              : integrate_gauss_kronrod<21>(integrand, cuts, comps.size(), rel_tol);
+  // The chord moments carry a relative error up to (8 (i/2 + 2) + 4 b^2) eps (the rounding of the
+  // Gaussian's exponents, chord_moments.cpp): add it, over the L1 norm, to the quadrature's estimate.
+  for (std::size_t q = 0; q < comps.size(); ++q)
+    r.error[q] += (8.0 * (comps[q].i / 2 + 2) + 4 * k.b() * k.b()) * kEps * r.l1[q];
+  return r;
 }
 
 /// Cap for a polynomial kernel, in polar coordinates about the kernel centre (its radial moments

@@ -57,10 +57,15 @@ GaussianKernel::GaussianKernel(double h, double b) : h_(h), b_(b) {
                                 " is too large: exp(-b^2) underflows double precision (b <= 26)");
   }
   delta_ = b * h;
-  tail_ = std::exp(-b * b);
+  // The kernel is eq. (B1) with the support radius delta as held in double: b h rounded. Its
+  // e^{-delta^2/h^2} and normalisation use that delta, so that W vanishes exactly there and the
+  // expm1 form of W agrees with e^{-r^2/h^2} - e^{-delta^2/h^2} (with e^{-b^2} and a rounded
+  // delta they would differ by a factor 1 + 2 b (delta - b h)/h, ~1.7e-15 for h = 0.05, b = 3).
+  const double bb = (delta_ / h) * (delta_ / h);
+  tail_ = std::exp(-bb);
   // Zeroth moment: 2 pi h^2 int_0^b q (e^{-q^2} - e^{-b^2}) dq = pi h^2 P(2, b^2); P is the
   // regularised lower incomplete gamma, which avoids the cancellation in 1 - (1 + b^2) e^{-b^2}.
-  c_ = 1.0 / (pi * h * h * boost::math::gamma_p(2.0, b * b));
+  c_ = 1.0 / (pi * h * h * boost::math::gamma_p(2.0, bb));
 }
 
 double GaussianKernel::W(double r) const {
@@ -150,6 +155,7 @@ PiecewisePolynomialKernel::PiecewisePolynomialKernel(double h, int pieces,
   for (int k = 0; k < pieces_; ++k) {
     left_[k] = taylor_shift(w[k], q_breaks_[k]);
     right_[k] = taylor_shift(w[k], q_breaks_[k + 1]);
+    about_zero_[k] = w[k];
   }
   for (int k = 0; k <= pieces_; ++k) breaks_[k] = q_breaks_[k] * h_;
   delta_ = breaks_[pieces_];
@@ -208,6 +214,21 @@ double PiecewisePolynomialKernel::w_prime_last(double t) const {
   double s = 0.0;
   for (int m = kMaxDegree; m >= 1; --m) s = s * t + m * c[m];
   return s;
+}
+
+std::array<double, PiecewisePolynomialKernel::kMaxDegree + 2>
+PiecewisePolynomialKernel::radial_polynomial(RadialWeight weight, int k) const {
+  std::array<double, kMaxDegree + 2> c{};  // c[m + 1] multiplies r^m
+  const auto& w = about_zero_[k];
+  for (int m = 0; m <= kMaxDegree; ++m) {
+    if (weight == RadialWeight::value) {
+      c[m + 1] = c_ * w[m] / ipow(h_, m);  // C w_m (r/h)^m
+    } else if (m >= 1) {
+      // W'/r = C w'(q) / (q h^2) = C sum m w_m q^{m-2} / h^2 = sum C m w_m r^{m-2} / h^m
+      c[m - 1] = c_ * m * w[m] / ipow(h_, m);
+    }
+  }
+  return c;
 }
 
 double PiecewisePolynomialKernel::W_gap(double r, double gap) const {

@@ -87,6 +87,12 @@ class PiecewisePolynomialKernel {
   std::span<const double> breakpoints() const { return {breaks_.data() + 1, size_t(pieces_ - 1)}; }
   void radial_moments(RadialWeight weight, double rho1, double rho2, int n_max, double* out) const;
   void radial_moments_to_edge(RadialWeight weight, double gap, int n_max, double* out) const;
+  /// The pieces as polynomials in r: K(r) = sum_{m=-1}^{kMaxDegree} coeff[m+1] r^m on the k-th
+  /// radial interval [breakpoint k, breakpoint k+1], K = W or W'/r (W'/r of the cubic spline's
+  /// outer piece has an r^-1 term). radial_break(k): the k-th end, 0 .. pieces().
+  std::array<double, kMaxDegree + 2> radial_polynomial(RadialWeight weight, int k) const;
+  int pieces() const { return pieces_; }
+  double radial_break(int k) const { return breaks_[k]; }
 
  protected:
   /// breaks in q: q_0 = 0 < q_1 < ... < q_pieces = support/h; w[k] in ascending powers of q.
@@ -110,7 +116,7 @@ class PiecewisePolynomialKernel {
   /// Each piece twice: in powers of (q - q_k) and of (q - q_{k+1}); a value is evaluated in the
   /// expansion about the nearer end, so that w stays accurate where it vanishes at the support
   /// edge ((2 - q)^3 / 4 near q = 2 would otherwise be a difference of O(1) terms).
-  std::array<Coefficients, kMaxPieces> left_, right_;
+  std::array<Coefficients, kMaxPieces> left_, right_, about_zero_;
 };
 
 /// Wendland C2 in 2-D, support 2h: w(q) = (1 - q/2)^4 (2q + 1); C = 7/(4 pi h^2) (derived).

@@ -54,9 +54,11 @@ struct Kernel {
     // double. Near d = delta the values are sensitive to its last bit (h = 0.05: 3 h is not exact).
     k.delta = R(static_cast<double>(b * h));
     k.h2 = h * h;
-    k.eb2 = exp(-b * b);
+    // eq. (B1) with that delta: b^2 := delta^2 / h^2 (exact in float128 from the doubles)
+    const R bb = k.delta * k.delta / k.h2;
+    k.eb2 = exp(-bb);
     // 1 - (1 + b^2) e^{-b^2} = P(2, b^2), regularised lower incomplete gamma (no cancellation)
-    const R P = boost::math::gamma_p(R(2), b * b);
+    const R P = boost::math::gamma_p(R(2), bb);
     k.C = 1 / (kPi * k.h2 * P);
     return k;
   }
