@@ -1,6 +1,8 @@
 #include "fsq/chord_moments.hpp"
 
 #include <array>
+#include <stdexcept>
+#include <type_traits>
 #include <cmath>
 #include <numbers>
 #include <limits>
@@ -217,6 +219,24 @@ template <>
 int chord_moments(const CubicSplineKernel& k, RadialWeight weight, double eta, double c, int i_max,
                   double* value, double* error) {
   return polynomial_chord(k, weight, eta, c, i_max, value, error);
+}
+
+int chord_moments_absolute(const AnyKernel& kernel, RadialWeight weight, double eta, double c,
+                           int i_max, double* value, double* error) {
+  if (const auto* g = std::get_if<GaussianKernel>(&kernel))
+    return chord_moments(*g, weight, eta, c, i_max, value, error);
+  const auto& k = std::visit(
+      [](const auto& kk) -> const PiecewisePolynomialKernel& {
+        if constexpr (std::is_base_of_v<PiecewisePolynomialKernel, std::decay_t<decltype(kk)>>)
+          return kk;
+        else
+          throw std::logic_error("not a polynomial kernel");
+      },
+      kernel);
+  zero(i_max, value, error);
+  if (!(c > 0)) return 0;
+  polynomial_chord_closed(k, weight, eta, c, i_max, value, error);
+  return 1;
 }
 
 int chord_moments(const AnyKernel& kernel, RadialWeight weight, double eta, double c, int i_max,

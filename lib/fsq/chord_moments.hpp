@@ -36,6 +36,11 @@ void gaussian_chord_moments(const GaussianKernel& k, double eta, double c, int i
 int polynomial_chord_adaptive(const PiecewisePolynomialKernel& k, RadialWeight weight, double eta,
                               double c, int i_max, double* value, double* error);
 
+/// As chord_moments, but accurate only relative to the scale of the whole chord's integral
+/// (enough inside an outer integral): the polynomial kernels use their closed form at every height.
+int chord_moments_absolute(const AnyKernel& kernel, RadialWeight weight, double eta, double c,
+                           int i_max, double* value, double* error);
+
 template <RadialKernel K>
 int chord_moments(const K& kernel, RadialWeight weight, double eta, double c, int i_max,
                   double* value, double* error);

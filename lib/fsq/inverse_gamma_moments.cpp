@@ -15,8 +15,8 @@ namespace {
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 template <RadialKernel K>
-InverseGammaMoments compute(const K& k, const FlatGammaTable& table, double d,
-                            const MomentTable& mu_dW, int order, double rel_tol) {
+InverseGammaMoments compute(const K& k, const AnyKernel& kernel_any, const FlatGammaTable& table,
+                            double d, const MomentTable& mu_dW, int order, double rel_tol) {
   InverseGammaMoments out;
   out.nu = MomentTable(order);
   const double delta = k.support();
@@ -57,7 +57,8 @@ InverseGammaMoments compute(const K& k, const FlatGammaTable& table, double d,
       // c = sqrt(delta^2 - eta^2), accurate near both ends of the chord range
       const double c = std::sqrt(std::max((delta - eta) * (delta + eta), 0.0));
       double id[kMaxChordOrder + 1], e[kMaxChordOrder + 1];
-      out.evaluations += chord_moments(k, RadialWeight::gradient, eta, c, order, id, e);
+      // inside the band integral, accuracy relative to the whole chord suffices
+      out.evaluations += chord_moments_absolute(kernel_any, RadialWeight::gradient, eta, c, order, id, e);
       for (std::size_t q = 0; q < comps.size(); ++q)
         f[q] = jac * phi * ipow(eta, comps[q].j) * id[comps[q].i];
     };
@@ -89,7 +90,7 @@ InverseGammaMoments inverse_gamma_moments(const AnyKernel& kernel, const FlatGam
                                           double depth, const MomentTable& mu_dW, int order,
                                           double rel_tol) {
   return std::visit(
-      [&](const auto& k) { return compute(k, table, depth, mu_dW, order, rel_tol); }, kernel);
+      [&](const auto& k) { return compute(k, kernel, table, depth, mu_dW, order, rel_tol); }, kernel);
 }
 
 }  // namespace fsq
