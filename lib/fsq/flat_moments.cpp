@@ -1,6 +1,7 @@
 #include "fsq/flat_moments.hpp"
 
 #include <boost/math/special_functions/beta.hpp>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -153,7 +154,15 @@ MomentTable::MomentTable(int order)
 
 double full_circle_trig_moment(int i, int j) {
   if (i % 2 != 0 || j % 2 != 0) return 0.0;
-  // int_0^{2pi} cos^i sin^j = 2 B((i+1)/2, (j+1)/2)
+  // int_0^{2pi} cos^i sin^j = 2 B((i+1)/2, (j+1)/2), tabulated once
+  constexpr int kN = kMaxRadialOrder + 1;
+  static const auto table = [] {
+    std::array<std::array<double, kN>, kN> t{};
+    for (int a = 0; a < kN; a += 2)
+      for (int b = 0; b < kN; b += 2) t[a][b] = 2.0 * boost::math::beta((a + 1) / 2.0, (b + 1) / 2.0);
+    return t;
+  }();
+  if (i < kN && j < kN) return table[i][j];
   return 2.0 * boost::math::beta((i + 1) / 2.0, (j + 1) / 2.0);
 }
 

@@ -66,6 +66,17 @@ GaussianKernel::GaussianKernel(double h, double b) : h_(h), b_(b) {
   // Zeroth moment: 2 pi h^2 int_0^b q (e^{-q^2} - e^{-b^2}) dq = pi h^2 P(2, b^2); P is the
   // regularised lower incomplete gamma, which avoids the cancellation in 1 - (1 + b^2) e^{-b^2}.
   c_ = 1.0 / (pi * h * h * boost::math::gamma_p(2.0, bb));
+  full_radial_moments(RadialWeight::value, kMaxRadialOrder, full_value_.data());
+  full_radial_moments(RadialWeight::gradient, kMaxRadialOrder, full_gradient_.data());
+}
+
+void GaussianKernel::full_radial_moments(RadialWeight weight, int n_max, double* out) const {
+  double g[kMaxRadialOrder + 1];
+  gaussian_radial_moments(delta_, n_max, g);
+  double p = delta_ * delta_;  // delta^{n+2}
+  for (int n = 0; n <= n_max; ++n, p *= delta_)
+    out[n] = weight == RadialWeight::value ? c_ * (g[n] - tail_ * p / (n + 2))
+                                           : -2.0 * c_ / (h_ * h_) * g[n];
 }
 
 double GaussianKernel::W(double r) const {
@@ -104,6 +115,11 @@ void GaussianKernel::radial_moments(RadialWeight weight, double rho1, double rho
                                     double* out) const {
   rho2 = std::min(rho2, delta_);
   rho1 = std::max(rho1, 0.0);
+  if (rho1 == 0.0 && rho2 == delta_ && full_value_[0] != 0.0) {  // the full disc: cached
+    const auto& full = weight == RadialWeight::value ? full_value_ : full_gradient_;
+    for (int n = 0; n <= n_max; ++n) out[n] = full[n];
+    return;
+  }
   for (int n = 0; n <= n_max; ++n) out[n] = 0.0;
   if (!(rho1 < rho2)) return;
   if (rho1 > 0.5 * rho2) {

@@ -21,7 +21,7 @@ void vtp_array(std::ofstream& out, const char* name, const Array& a, Eigen::Inde
 }  // namespace
 
 SeriesWriter::SeriesWriter(const std::string& path, std::size_t probes) : out_(open(path)) {
-  out_ << "t,dt,mass,px,py,angular,kinetic,potential,internal,energy,wall_fx,wall_fy,max_speed";
+  out_ << "t,dt,mass,px,py,angular,kinetic,potential,internal,energy,wall_fx,wall_fy,max_speed,eta_left,eta_right,x_front";
   for (std::size_t k = 0; k < probes; ++k) out_ << ",p_probe" << k;
   out_ << '\n';
 }
@@ -29,7 +29,8 @@ SeriesWriter::SeriesWriter(const std::string& path, std::size_t probes) : out_(o
 void SeriesWriter::write(const Diagnostics& d) {
   out_ << d.t << ',' << d.dt << ',' << d.mass << ',' << d.px << ',' << d.py << ',' << d.angular
        << ',' << d.kinetic << ',' << d.potential << ',' << d.internal << ',' << d.energy() << ','
-       << d.wall_fx << ',' << d.wall_fy << ',' << d.max_speed;
+       << d.wall_fx << ',' << d.wall_fy << ',' << d.max_speed << ',' << d.eta_left << ','
+       << d.eta_right << ',' << d.x_front;
   for (double p : d.probe_p) out_ << ',' << p;
   out_ << '\n';
   out_.flush();

@@ -10,7 +10,7 @@
 namespace fsq::sph {
 
 /// series.csv: t, dt, mass, px, py, angular, kinetic, potential, internal, energy, wall_fx,
-/// wall_fy, max_speed, p_probe0, p_probe1, ...
+/// wall_fy, max_speed, eta_left, eta_right, x_front, p_probe0, p_probe1, ...
 class SeriesWriter {
  public:
   SeriesWriter(const std::string& path, std::size_t probes);

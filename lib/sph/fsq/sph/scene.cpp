@@ -192,6 +192,7 @@ void parse_output(const json& root, Scene& s) {
 }  // namespace
 
 double TankMotion::acceleration(double t) const {
+  if (t >= duration) return 0;
   return -amplitude * omega * omega * std::sin(omega * t);
 }
 
@@ -218,6 +219,9 @@ Scene parse_scene(const json& root) {
   const json& tm = object(root, "tank_motion", "tank_motion");
   s.tank.amplitude = number(tm, "amplitude", "tank_motion.amplitude", 0);
   s.tank.omega = number(tm, "omega", "tank_motion.omega", 0);
+  s.tank.duration = number(tm, "duration", "tank_motion.duration",
+                           std::numeric_limits<double>::infinity());
+  if (!(s.tank.duration > 0)) bad("tank_motion.duration", "must be positive");
   s.alpha = number(object(root, "viscosity", "viscosity"), "alpha", "viscosity.alpha", 0.02);
   s.delta = number(object(root, "density_diffusion", "density_diffusion"), "delta",
                    "density_diffusion.delta", 0.0);

@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -50,9 +51,12 @@ struct Initial {
 };
 
 /// Tank sway x_T(t) = amplitude sin(omega t): the solver runs in the tank frame with the body
-/// force g - a_T(t), a_T = -amplitude omega^2 sin(omega t).
+/// force g - a_T(t), a_T = -amplitude omega^2 sin(omega t). With a finite duration the sway
+/// acceleration stops at t = duration (the tank then drifts at constant velocity, which the tank
+/// frame does not see): a burst that excites free sloshing.
 struct TankMotion {
   double amplitude = 0, omega = 0;
+  double duration = std::numeric_limits<double>::infinity();
   double acceleration(double t) const;
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -316,6 +317,19 @@ Diagnostics Solver::diagnostics() {
   }
   d.wall_fx = ev.wall_fx;
   d.wall_fy = ev.wall_fy;
+  if (s.size() > 0) {
+    const double dx = scene_.dx;
+    const double xl = scene_.walls.left ? *scene_.walls.left : s.x.minCoeff();
+    const double xr = scene_.walls.right ? *scene_.walls.right : s.x.maxCoeff();
+    double el = -std::numeric_limits<double>::infinity(), er = el;
+    for (Eigen::Index i = 0; i < s.size(); ++i) {
+      if (s.x[i] < xl + 1.5 * dx) el = std::max(el, s.y[i]);
+      if (s.x[i] > xr - 1.5 * dx) er = std::max(er, s.y[i]);
+    }
+    d.eta_left = el + dx / 2;
+    d.eta_right = er + dx / 2;
+    d.x_front = s.x.maxCoeff() + dx / 2;
+  }
   if (!scene_.output.probes.empty()) {
     const Cloud c = cloud_now();
     for (const auto& pr : scene_.output.probes) {

@@ -25,6 +25,10 @@ struct Diagnostics {
   double kinetic = 0, potential = 0, internal = 0;  ///< sum m|u|^2/2, -sum m g.x, sum m e(rho)
   double wall_fx = 0, wall_fy = 0;                  ///< force of the fluid on the walls
   double max_speed = 0;
+  /// Free-surface height at the left / right wall: the highest particle y + dx/2 among the
+  /// particles within 1.5 dx of the wall (of the leftmost / rightmost particle if there is no
+  /// such wall); x_front: the rightmost particle x + dx/2 (the dam-break front).
+  double eta_left = 0, eta_right = 0, x_front = 0;
   std::vector<double> probe_p;  ///< Shepard-interpolated pressure at the scene's probes
   double energy() const { return kinetic + potential + internal; }
 };
