@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -303,6 +304,103 @@ TEST(StandingWave, PeriodAgainstLinearTheory) {
   std::printf("standing wave: period %.5f s, linear theory %.5f s, error %.3e\n", period, exact,
               period / exact - 1);
   EXPECT_NEAR(period / exact, 1.0, 0.015);
+}
+
+// ---- sloshing in a swaying tank --------------------------------------------------------------
+
+/// Least-squares fit of c + a cos(w t) + b sin(w t) to (t, y), scanning w over [w0, w1] (golden
+/// refinement of the best of a coarse grid). Returns the w of least residual.
+double fitted_frequency(const std::vector<double>& t, const std::vector<double>& y, double w0,
+                        double w1) {
+  auto residual = [&](double w) {
+    // normal equations of the 3 x 3 problem, by Cramer's rule
+    double A[3][3] = {}, r[3] = {}, yy = 0;
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      const double f[3] = {1, std::cos(w * t[k]), std::sin(w * t[k])};
+      for (int i = 0; i < 3; ++i) {
+        r[i] += f[i] * y[k];
+        for (int j = 0; j < 3; ++j) A[i][j] += f[i] * f[j];
+      }
+      yy += y[k] * y[k];
+    }
+    auto det = [](double M[3][3]) {
+      return M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+             M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+             M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+    };
+    const double D = det(A);
+    double c[3];
+    for (int col = 0; col < 3; ++col) {
+      double M[3][3];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) M[i][j] = j == col ? r[i] : A[i][j];
+      c[col] = det(M) / D;
+    }
+    return yy - (c[0] * r[0] + c[1] * r[1] + c[2] * r[2]);  // |y - F c|^2 at the optimum
+  };
+  const int n = 200;
+  double best = w0, rbest = residual(w0);
+  for (int k = 1; k <= n; ++k) {
+    const double w = w0 + (w1 - w0) * k / n, rw = residual(w);
+    if (rw < rbest) rbest = rw, best = w;
+  }
+  double a = best - (w1 - w0) / n, b = best + (w1 - w0) / n;
+  const double phi = (std::sqrt(5.0) - 1) / 2;
+  for (int it = 0; it < 60; ++it) {
+    const double c = b - phi * (b - a), d = a + phi * (b - a);
+    if (residual(c) < residual(d)) b = d; else a = c;
+  }
+  return (a + b) / 2;
+}
+
+// The paper's Fig. 4 setting, in the tank frame with the body force g - a_tank(t): the 1 x 0.5 m
+// tank of scenes/sph/sloshing.json (B,C), at rest and hydrostatic, is swayed at omega_1 with
+// amplitude 5 mm for one period (tank_motion.duration), then left to slosh freely. Free
+// sloshing is dominated by the first mode; the free-surface height at the left wall (highest
+// particle within 1.5 dx of the wall, eta_left) over the free phase, 1.2 .. 3.7 s (about two
+// periods), is fitted by c + a cos(w t) + b sin(w t) and w compared with linear theory
+// omega_1^2 = g k_1 tanh(k_1 H), k_1 = pi/L (omega_1 = 5.3165 rad/s, T_1 = 1.1818 s).
+// Measured at dx = H/10 (200 particles): omega = 5.2793 rad/s, 0.70 % low (period 1.1902 s, the
+// same resolution error as the standing wave at this dx); dx = H/20 via scenes/sph/sloshing_burst.json
+// is in lib/sph/README.md. Tolerance 2 %: about three times the H/10 resolution error, and tight
+// enough to tell the finite-depth dispersion relation from its limits (deep water sqrt(g k_1) is
+// 4.4 % higher, shallow water k_1 sqrt(g H) 31 % higher, the second mode 47 % higher). The
+// burst must excite the mode (range > 5 mm) and keep it linear (range < 0.1 H each way; measured
+// 0.4823..0.5181 m, i.e. about 1.8 cm amplitude against H = 0.5 m). The horizontal force of the
+// fluid on the walls (wall_fx, about +-100 N per metre of span) is fitted the same way: measured
+// 5.2830 rad/s, 0.63 % low; same tolerance.
+TEST(Sloshing, WallElevationFrequencyAgainstLinearTheory) {
+  const double L = 1, H = 0.5, g = 9.81, k1 = std::numbers::pi / L;
+  const double w1 = std::sqrt(g * k1 * std::tanh(k1 * H));
+  const Scene sc = scene("sloshing.json",
+                         {{"dx", 0.05},
+                          {"tank_motion", {{"amplitude", 0.005}, {"omega", w1},
+                                           {"duration", 2 * std::numbers::pi / w1}}},
+                          {"output", {{"probes", json::array()}}}});
+  Solver s(sc);
+  const double t_free = 2 * std::numbers::pi / w1 + 0.02, t_end = t_free + 2.5;
+  std::vector<double> t, eta, fx;
+  run(s, t_end, [&](Solver& sv) {
+    if (sv.time() < t_free) return;
+    const Diagnostics d = sv.diagnostics();
+    t.push_back(sv.time());
+    eta.push_back(d.eta_left);
+    fx.push_back(d.wall_fx);
+  });
+  ASSERT_GT(t.size(), 100u);
+  const double w = fitted_frequency(t, eta, 0.7 * w1, 1.3 * w1);
+  const auto [lo, hi] = std::minmax_element(eta.begin(), eta.end());
+  std::printf("sloshing dx = %g: wall elevation frequency %.4f rad/s (period %.4f s), linear "
+              "theory %.4f rad/s (%.4f s), error %.3e; wall elevation range %.4f..%.4f m\n",
+              sc.dx, w, 2 * std::numbers::pi / w, w1, 2 * std::numbers::pi / w1, w / w1 - 1, *lo,
+              *hi);
+  const double wf = fitted_frequency(t, fx, 0.7 * w1, 1.3 * w1);
+  std::printf("sloshing dx = %g: horizontal wall force frequency %.4f rad/s, error %.3e\n", sc.dx,
+              wf, wf / w1 - 1);
+  EXPECT_NEAR(w / w1, 1.0, 0.02);
+  EXPECT_NEAR(wf / w1, 1.0, 0.02);
+  EXPECT_GT(*hi - *lo, 0.005);     // the burst did excite the mode
+  EXPECT_LT(*hi - *lo, 2 * 0.1 * H);  // and it stays small (linear regime)
 }
 
 // ---- determinism -----------------------------------------------------------------------------

@@ -62,6 +62,23 @@ TEST(Scene, ErrorsNameTheField) {
   j = minimal();
   j["gravity"] = {0, 0};
   EXPECT_NE(error_of(j).find("'fluid.eos.c0'"), std::string::npos);
+  j = minimal();
+  j["tank_motion"] = {{"amplitude", 0.01}, {"omega", 5}, {"duration", 0}};
+  EXPECT_NE(error_of(j).find("'tank_motion.duration'"), std::string::npos);
+}
+
+// A sway burst: the tank acceleration -A w^2 sin(w t) until t = duration, zero after (and for
+// ever without a duration). Exact: the same expression is evaluated.
+TEST(Scene, TankMotionBurst) {
+  auto j = minimal();
+  j["tank_motion"] = {{"amplitude", 0.01}, {"omega", 5}};
+  const Scene forever = parse_scene(j);
+  EXPECT_EQ(forever.tank.acceleration(100.3), -0.01 * 25 * std::sin(5 * 100.3));
+  j["tank_motion"]["duration"] = 2.0;
+  const Scene burst = parse_scene(j);
+  EXPECT_EQ(burst.tank.acceleration(1.3), -0.01 * 25 * std::sin(5 * 1.3));
+  EXPECT_EQ(burst.tank.acceleration(2.0), 0.0);
+  EXPECT_EQ(burst.tank.acceleration(7.0), 0.0);
 }
 
 // p(density(p)) = p and de/drho = p / rho^2 (the definition of the compressible energy).

@@ -326,8 +326,10 @@ Diagnostics Solver::diagnostics() {
       if (s.x[i] < xl + 1.5 * dx) el = std::max(el, s.y[i]);
       if (s.x[i] > xr - 1.5 * dx) er = std::max(er, s.y[i]);
     }
-    d.eta_left = el + dx / 2;
-    d.eta_right = er + dx / 2;
+    // no fluid at a wall: the surface is at the bottom (zero depth)
+    const double ground = (scene_.walls.bottom ? *scene_.walls.bottom : s.y.minCoeff()) - dx / 2;
+    d.eta_left = std::max(el, ground) + dx / 2;
+    d.eta_right = std::max(er, ground) + dx / 2;
     d.x_front = s.x.maxCoeff() + dx / 2;
   }
   if (!scene_.output.probes.empty()) {

@@ -27,7 +27,8 @@ struct Diagnostics {
   double max_speed = 0;
   /// Free-surface height at the left / right wall: the highest particle y + dx/2 among the
   /// particles within 1.5 dx of the wall (of the leftmost / rightmost particle if there is no
-  /// such wall); x_front: the rightmost particle x + dx/2 (the dam-break front).
+  /// such wall; the bottom if no particle is there); x_front: the rightmost particle x + dx/2
+  /// (the dam-break front).
   double eta_left = 0, eta_right = 0, x_front = 0;
   std::vector<double> probe_p;  ///< Shepard-interpolated pressure at the scene's probes
   double energy() const { return kinetic + potential + internal; }
