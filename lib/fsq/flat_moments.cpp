@@ -167,7 +167,6 @@ double full_circle_trig_moment(int i, int j) {
 }
 
 double gaussian_gamma_cap_integrand(const GaussianKernel& k, double depth, double u) {
-  const std::vector<Component> comps{{false, 0, 0}};
   const double delta = k.support(), span = delta - depth;
   const double eta = delta - span * u * u, c = u * std::sqrt(span * (delta + eta));
   double iw[1], e[1];

@@ -37,6 +37,18 @@ PiecewisePolynomialKernel::Coefficients taylor_shift(PiecewisePolynomialKernel::
   return c;
 }
 
+/// sum c_m t^m and its derivative in t, by Horner's rule.
+double horner(const PiecewisePolynomialKernel::Coefficients& c, double t) {
+  double s = 0.0;
+  for (int m = PiecewisePolynomialKernel::kMaxDegree; m >= 0; --m) s = s * t + c[m];
+  return s;
+}
+double horner_derivative(const PiecewisePolynomialKernel::Coefficients& c, double t) {
+  double s = 0.0;
+  for (int m = PiecewisePolynomialKernel::kMaxDegree; m >= 1; --m) s = s * t + m * c[m];
+  return s;
+}
+
 void check_positive_finite(double v, const char* what) {
   if (!(std::isfinite(v) && v > 0)) {
     throw std::invalid_argument(std::string(what) + " must be positive and finite, got " +
@@ -66,17 +78,23 @@ GaussianKernel::GaussianKernel(double h, double b) : h_(h), b_(b) {
   // Zeroth moment: 2 pi h^2 int_0^b q (e^{-q^2} - e^{-b^2}) dq = pi h^2 P(2, b^2); P is the
   // regularised lower incomplete gamma, which avoids the cancellation in 1 - (1 + b^2) e^{-b^2}.
   c_ = 1.0 / (pi * h * h * boost::math::gamma_p(2.0, bb));
-  full_radial_moments(RadialWeight::value, kMaxRadialOrder, full_value_.data());
-  full_radial_moments(RadialWeight::gradient, kMaxRadialOrder, full_gradient_.data());
+  closed_form_moments(RadialWeight::value, 0.0, delta_, kMaxRadialOrder, full_value_.data());
+  closed_form_moments(RadialWeight::gradient, 0.0, delta_, kMaxRadialOrder, full_gradient_.data());
 }
 
-void GaussianKernel::full_radial_moments(RadialWeight weight, int n_max, double* out) const {
-  double g[kMaxRadialOrder + 1];
-  gaussian_radial_moments(delta_, n_max, g);
-  double p = delta_ * delta_;  // delta^{n+2}
-  for (int n = 0; n <= n_max; ++n, p *= delta_)
-    out[n] = weight == RadialWeight::value ? c_ * (g[n] - tail_ * p / (n + 2))
-                                           : -2.0 * c_ / (h_ * h_) * g[n];
+void GaussianKernel::closed_form_moments(RadialWeight weight, double rho1, double rho2, int n_max,
+                                         double* out) const {
+  // int_0^rho r^{n+1} e^{-r^2/h^2} dr = h^{n+2}/2 gamma((n+2)/2, rho^2/h^2), differenced; used
+  // where rho1 <= rho2 / 2, so the difference loses at most a factor ~2.
+  double g1[kMaxRadialOrder + 1], g2[kMaxRadialOrder + 1];
+  gaussian_radial_moments(rho1, n_max, g1);
+  gaussian_radial_moments(rho2, n_max, g2);
+  double p1 = rho1 * rho1, p2 = rho2 * rho2;  // rho^{n+2}
+  for (int n = 0; n <= n_max; ++n, p1 *= rho1, p2 *= rho2) {
+    const double gauss_part = g2[n] - g1[n];
+    out[n] = weight == RadialWeight::value ? c_ * (gauss_part - tail_ * (p2 - p1) / (n + 2))
+                                           : -2.0 * c_ / (h_ * h_) * gauss_part;
+  }
 }
 
 double GaussianKernel::W(double r) const {
@@ -115,7 +133,7 @@ void GaussianKernel::radial_moments(RadialWeight weight, double rho1, double rho
                                     double* out) const {
   rho2 = std::min(rho2, delta_);
   rho1 = std::max(rho1, 0.0);
-  if (rho1 == 0.0 && rho2 == delta_ && full_value_[0] != 0.0) {  // the full disc: cached
+  if (rho1 == 0.0 && rho2 == delta_) {  // the full disc: cached at construction
     const auto& full = weight == RadialWeight::value ? full_value_ : full_gradient_;
     for (int n = 0; n <= n_max; ++n) out[n] = full[n];
     return;
@@ -136,17 +154,7 @@ void GaussianKernel::radial_moments(RadialWeight weight, double rho1, double rho
     }
     return;
   }
-  // rho1 <= rho2 / 2: the closed form, int_0^rho r^{n+1} e^{-r^2/h^2} dr = h^{n+2}/2
-  // gamma((n+2)/2, rho^2/h^2), differenced with a loss of at most a factor ~2.
-  double g1[kMaxRadialOrder + 1], g2[kMaxRadialOrder + 1];
-  gaussian_radial_moments(rho1, n_max, g1);
-  gaussian_radial_moments(rho2, n_max, g2);
-  double p1 = rho1 * rho1, p2 = rho2 * rho2;  // rho^{n+2}
-  for (int n = 0; n <= n_max; ++n, p1 *= rho1, p2 *= rho2) {
-    const double gauss_part = g2[n] - g1[n];
-    out[n] = weight == RadialWeight::value ? c_ * (gauss_part - tail_ * (p2 - p1) / (n + 2))
-                                           : -2.0 * c_ / (h_ * h_) * gauss_part;
-  }
+  closed_form_moments(weight, rho1, rho2, n_max, out);
 }
 
 void GaussianKernel::gaussian_radial_moments(double rho, int n_max, double* g) const {
@@ -192,20 +200,12 @@ int PiecewisePolynomialKernel::piece(double q) const {
 
 double PiecewisePolynomialKernel::w(int k, double q) const {
   const bool left = q - q_breaks_[k] <= q_breaks_[k + 1] - q;
-  const auto& c = left ? left_[k] : right_[k];
-  const double t = q - (left ? q_breaks_[k] : q_breaks_[k + 1]);
-  double s = 0.0;
-  for (int m = kMaxDegree; m >= 0; --m) s = s * t + c[m];
-  return s;
+  return horner(left ? left_[k] : right_[k], q - (left ? q_breaks_[k] : q_breaks_[k + 1]));
 }
 
 double PiecewisePolynomialKernel::w_prime(int k, double q) const {
   const bool left = q - q_breaks_[k] <= q_breaks_[k + 1] - q;
-  const auto& c = left ? left_[k] : right_[k];
-  const double t = q - (left ? q_breaks_[k] : q_breaks_[k + 1]);
-  double s = 0.0;
-  for (int m = kMaxDegree; m >= 1; --m) s = s * t + m * c[m];
-  return s;
+  return horner_derivative(left ? left_[k] : right_[k], q - (left ? q_breaks_[k] : q_breaks_[k + 1]));
 }
 
 double PiecewisePolynomialKernel::w_prime_over_q(int k, double q) const {
@@ -218,18 +218,10 @@ double PiecewisePolynomialKernel::w_prime_over_q(int k, double q) const {
   return w_prime(k, q) / q;
 }
 
-double PiecewisePolynomialKernel::w_last(double t) const {
-  const auto& c = right_[pieces_ - 1];
-  double s = 0.0;
-  for (int m = kMaxDegree; m >= 0; --m) s = s * t + c[m];
-  return s;
-}
+double PiecewisePolynomialKernel::w_last(double t) const { return horner(right_[pieces_ - 1], t); }
 
 double PiecewisePolynomialKernel::w_prime_last(double t) const {
-  const auto& c = right_[pieces_ - 1];
-  double s = 0.0;
-  for (int m = kMaxDegree; m >= 1; --m) s = s * t + m * c[m];
-  return s;
+  return horner_derivative(right_[pieces_ - 1], t);
 }
 
 std::array<double, PiecewisePolynomialKernel::kMaxDegree + 2>

@@ -66,7 +66,7 @@ class GaussianKernel {
 
  private:
   void gaussian_radial_moments(double rho, int n_max, double* g) const;
-  void full_radial_moments(RadialWeight weight, int n_max, double* out) const;
+  void closed_form_moments(RadialWeight weight, double rho1, double rho2, int n_max, double* out) const;
   double h_, b_, delta_, c_, tail_;  // tail_ = exp(-b^2)
   /// int_0^delta r^{n+1} K dr for both weights, computed once (every point needs them)
   std::array<double, kMaxRadialOrder + 1> full_value_{}, full_gradient_{};
