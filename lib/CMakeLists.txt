@@ -9,7 +9,10 @@ add_library(fsq
   fsq/inverse_gamma_moments.cpp
   fsq/operators.cpp
   fsq/scene.cpp
-  fsq/flat_oracle.cpp
+  fsq/oracle.cpp
+  fsq/curve.cpp
+  fsq/surface.cpp
+  fsq/support_moments.cpp
   fsq/figures.cpp
 )
 target_include_directories(fsq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -20,10 +20,13 @@ struct Accumulator {
   double total_error() const { return error + 4 * kEps * magnitude; }
 };
 
+const MomentTable& table(const MomentTable* t, const char* what) {
+  if (t == nullptr) throw std::logic_error(std::string(what) + " moments were not computed");
+  return *t;
+}
+
 const MomentTable& gradient_table(const PointMoments& m, bool inverse_gamma) {
-  if (!inverse_gamma) return m.flat->dW;
-  if (m.inverse_gamma == nullptr) throw std::logic_error("1/Gamma(x*) moments were not computed");
-  return *m.inverse_gamma;
+  return inverse_gamma ? table(m.inverse_gamma, "1/Gamma(x*)") : table(m.dW, "W'/r");
 }
 
 void require_order(const MomentTable& t, int order, const char* what) {
@@ -62,7 +65,8 @@ Polynomial2 without_constant(Polynomial2 f) {
 }  // namespace
 
 ScalarEstimate gamma_value(const PointMoments& m) {
-  return {m.flat->W.value(0, 0), m.flat->W.error(0, 0)};
+  const MomentTable& w = table(m.W, "W");
+  return {w.value(0, 0), w.error(0, 0)};
 }
 
 VectorEstimate grad_gamma_volume(const PointMoments& m) {
@@ -77,11 +81,12 @@ VectorEstimate grad_gamma_surface(const PointMoments& m) {
 }
 
 ScalarEstimate smoothed_value(const PointMoments& m, const Polynomial2& f) {
-  require_order(m.flat->W, f.degree(), "W");
+  const MomentTable& w = table(m.W, "W");
+  require_order(w, f.degree(), "W");
   Accumulator acc;
   for (int i = 0; i <= f.degree(); ++i)
     for (int j = 0; i + j <= f.degree(); ++j)
-      if (f.coeff(i, j) != 0.0) acc.add(f.coeff(i, j), m.flat->W.value(i, j), m.flat->W.error(i, j));
+      if (f.coeff(i, j) != 0.0) acc.add(f.coeff(i, j), w.value(i, j), w.error(i, j));
   return {acc.value, acc.total_error()};
 }
 
@@ -101,22 +106,20 @@ VectorEstimate gradient_volume(const PointMoments& m, const Polynomial2& f, bool
 }
 
 VectorEstimate gradient_surface(const PointMoments& m, const Polynomial2& f) {
-  const auto& sigma = m.flat->chord;
-  const auto& sigma_err = m.flat->chord_error;
-  if (f.degree() >= 0 && int(sigma.size()) <= f.degree())
-    throw std::logic_error("chord moments of too low an order");
-  const double d = m.flat->depth;
-  Accumulator gy;
-  if (!sigma.empty()) {
-    for (int i = 0; i <= f.degree(); ++i) {
-      double dj = 1.0;
-      for (int j = 0; i + j <= f.degree(); ++j, dj *= d) {
-        const double c = f.coeff(i, j) * dj;
-        if (c != 0.0) gy.add(c, sigma[i], sigma_err[i]);
-      }
+  const MomentTable& sx = table(m.surface_x, "surface");
+  const MomentTable& sy = table(m.surface_y, "surface");
+  require_order(sx, f.degree(), "surface");
+  require_order(sy, f.degree(), "surface");
+  Accumulator gx, gy;
+  for (int i = 0; i <= f.degree(); ++i) {
+    for (int j = 0; i + j <= f.degree(); ++j) {
+      const double c = f.coeff(i, j);
+      if (c == 0.0) continue;
+      gx.add(c, sx.value(i, j), sx.error(i, j));
+      gy.add(c, sy.value(i, j), sy.error(i, j));
     }
   }
-  return {{0.0, gy.value}, gy.total_error()};
+  return {{gx.value, gy.value}, std::max(gx.total_error(), gy.total_error())};
 }
 
 VectorEstimate pressure_gradient(GradientForm form, const PointMoments& m, const Polynomial2& p) {
@@ -147,18 +150,19 @@ ScalarEstimate velocity_divergence(DivergenceForm form, const PointMoments& m,
     const double value = a.value[0] + b.value[1];
     return ScalarEstimate{value, a.error + b.error + 2 * kEps * std::abs(value)};
   };
-  auto divergence_surface = [&](const Polynomial2& fv) {
-    const auto s = gradient_surface(m, fv);  // u*.n* = v* on the flat free surface
-    return ScalarEstimate{s.value[1], s.error};
+  auto divergence_surface = [&](const Polynomial2& fu, const Polynomial2& fv) {
+    const auto a = gradient_surface(m, fu), b = gradient_surface(m, fv);  // u*.n* = u* n*_x + v* n*_y
+    const double value = a.value[0] + b.value[1];
+    return ScalarEstimate{value, a.error + b.error + 2 * kEps * std::abs(value)};
   };
   const Polynomial2 du = without_constant(u), dv = without_constant(v);  // u* - u(x)
   switch (form) {
-    case DivergenceForm::raw: return sum(divergence_volume(u, v, false), divergence_surface(v));
-    case DivergenceForm::surface: return divergence_surface(dv);
+    case DivergenceForm::raw: return sum(divergence_volume(u, v, false), divergence_surface(u, v));
+    case DivergenceForm::surface: return divergence_surface(du, dv);
     case DivergenceForm::B: return divergence_volume(du, dv, false);
-    case DivergenceForm::full: return sum(divergence_volume(du, dv, false), divergence_surface(dv));
+    case DivergenceForm::full: return sum(divergence_volume(du, dv, false), divergence_surface(du, dv));
     case DivergenceForm::S:
-      return quotient(sum(divergence_volume(du, dv, false), divergence_surface(dv)), gamma_value(m));
+      return quotient(sum(divergence_volume(du, dv, false), divergence_surface(du, dv)), gamma_value(m));
     case DivergenceForm::C: return divergence_volume(du, dv, true);
     case DivergenceForm::D: return quotient(divergence_volume(du, dv, false), gamma_value(m));
   }

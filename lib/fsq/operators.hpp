@@ -2,11 +2,11 @@
 // combinations of the moments of the truncated support, for polynomial fields.
 //
 // In local coordinates xi = x* - x a field is f(x + xi) = sum f_ij xi^i eta^j (Polynomial2::
-// shifted), grad W = -W'(r)/r (xi, eta), and on the flat free-surface piece (eta = d, xi = t)
-// n* = (0, 1). Hence, with mu = mu^dW, nu = the 1/Gamma(x*)-weighted mu, sigma the chord moments:
+// shifted), grad W = -W'(r)/r (xi, eta), and with mu = mu^dW, nu = the 1/Gamma(x*)-weighted mu and s^x, s^y the free-surface moments
+// (support_moments.hpp; on a flat surface s^x = 0 and s^y_ij = d^j sigma_i, the chord moments):
 //
 //   int f* grad W dV*         = -sum f_ij (mu_{i+1,j}, mu_{i,j+1})               (volume part)
-//   int_{dOmega*} f* W n* dS* = (0, sum f_ij d^j sigma_i)                         (surface part)
+//   int_{dOmega*} f* W n* dS* = sum f_ij (s^x_ij, s^y_ij)                         (surface part)
 //
 // gradp:  std (17), surface, full = std + surface (15), B = std + p(x) gradGamma (31),
 //         S = std / Gamma (37), C = std / Gamma + p(x) int gradW / Gamma(x*) (39),
@@ -35,9 +35,13 @@ struct VectorEstimate {
   double error = 0.0;  ///< bound on the larger component error
 };
 
-/// The moments of one point, and optionally the 1/Gamma(x*)-weighted ones.
+/// The moments of one point (flat_moments.hpp or support_moments.hpp); tables a requested
+/// quantity does not need may be null.
 struct PointMoments {
-  const FlatMoments* flat = nullptr;
+  const MomentTable* W = nullptr;          ///< mu^W
+  const MomentTable* dW = nullptr;         ///< mu^dW
+  const MomentTable* surface_x = nullptr;  ///< int xi^i eta^j W n*_x dS* over the free surface
+  const MomentTable* surface_y = nullptr;  ///< the same with n*_y
   const MomentTable* inverse_gamma = nullptr;  ///< nu, needed by C and D
 };
 

@@ -146,6 +146,55 @@ std::string divergence_form_name(DivergenceForm f) {
   return "?";
 }
 
+Surface parse_surface(const json& surf) {
+  if (!surf.is_object()) fail("surface", "expected an object");
+  const json* st = member(surf, "type");
+  if (st == nullptr || !st->is_string()) fail("surface.type", "missing or not a string");
+  const std::string type = st->get<std::string>();
+  auto required = [&](const char* key) -> const json& {
+    const json* v = member(surf, key);
+    if (v == nullptr) fail(std::string("surface.") + key, "missing (a " + type + " surface needs it)");
+    return *v;
+  };
+  if (type == "flat") {
+    check_keys(surf, "surface", {"type"});
+    return FlatSurface{};
+  }
+  if (type == "disc") {
+    check_keys(surf, "surface", {"type", "center", "radius", "fluid"});
+    DiscSurface d;
+    d.centre = point(required("center"), "surface.center");
+    d.radius = number(required("radius"), "surface.radius");
+    if (!(d.radius > 0)) fail("surface.radius", "must be positive");
+    if (const json* f = member(surf, "fluid")) {
+      if (!f->is_string() || (*f != "inside" && *f != "outside"))
+        fail("surface.fluid", "expected \"inside\" (a drop) or \"outside\" (a cavity)");
+      d.fluid_inside = *f == "inside";
+    }
+    return d;
+  }
+  if (type == "polygon") {
+    check_keys(surf, "surface", {"type", "vertices"});
+    const json& v = required("vertices");
+    if (!v.is_array()) fail("surface.vertices", "expected an array of [x, y]");
+    PolygonSurface p;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      p.vertices.push_back(point(v[i], "surface.vertices[" + std::to_string(i) + "]"));
+    if (const std::string problem = polygon_problem(p); !problem.empty()) fail("surface.vertices", problem);
+    return p;
+  }
+  if (type == "wave") {
+    check_keys(surf, "surface", {"type", "amplitude", "wavenumber", "phase"});
+    WaveSurface w;
+    w.amplitude = number(required("amplitude"), "surface.amplitude");
+    w.wavenumber = number(required("wavenumber"), "surface.wavenumber");
+    if (!(w.wavenumber > 0)) fail("surface.wavenumber", "must be positive");
+    if (const json* ph = member(surf, "phase")) w.phase = number(*ph, "surface.phase");
+    return w;
+  }
+  fail("surface.type", "unknown surface '" + type + "' (expected flat, disc, polygon or wave)");
+}
+
 Scene parse_scene(const json& j) {
   if (!j.is_object()) fail("(top level)", "expected a JSON object");
   check_keys(j, "", {"kernel", "surface", "points", "sweep", "p", "u", "quantities", "tolerance",
@@ -176,14 +225,7 @@ Scene parse_scene(const json& j) {
   }
   const double delta = std::visit([](const auto& kk) { return kk.support(); }, s.kernel);
   // surface
-  if (const json* surf = member(j, "surface")) {
-    if (!surf->is_object()) fail("surface", "expected an object");
-    check_keys(*surf, "surface", {"type"});
-    const json* st = member(*surf, "type");
-    if (st == nullptr || !st->is_string()) fail("surface.type", "missing or not a string");
-    if (st->get<std::string>() != "flat")
-      fail("surface.type", "unknown surface '" + st->get<std::string>() + "' (expected flat)");
-  }
+  if (const json* surf = member(j, "surface")) s.surface = parse_surface(*surf);
   // points or sweep
   const json* pts = member(j, "points");
   const json* sweep = member(j, "sweep");
@@ -194,28 +236,49 @@ Scene parse_scene(const json& j) {
     for (std::size_t i = 0; i < pts->size(); ++i)
       s.points.push_back(point((*pts)[i], "points[" + std::to_string(i) + "]"));
   } else {
-    if (!sweep->is_object()) fail("sweep", "expected {\"x\": x, \"y\": [from, to], \"n\": n}");
-    check_keys(*sweep, "sweep", {"x", "y", "n"});
-    const json* sx = member(*sweep, "x");
-    const json* sy = member(*sweep, "y");
+    if (!sweep->is_object())
+      fail("sweep", "expected {\"x\": x, \"y\": [from, to], \"n\": n} or {\"from\": [x, y], \"to\": [x, y], \"n\": n}");
+    check_keys(*sweep, "sweep", {"x", "y", "from", "to", "n"});
     const json* sn = member(*sweep, "n");
-    if (sx == nullptr || sy == nullptr || sn == nullptr) fail("sweep", "needs x, y and n");
-    const double x = number(*sx, "sweep.x");
-    const auto range = point(*sy, "sweep.y");
+    if (sn == nullptr) fail("sweep.n", "missing");
     if (!sn->is_number_integer() || sn->get<long long>() < 1)
       fail("sweep.n", "expected a positive integer");
     const long long n = sn->get<long long>();
     if (n > 10'000'000) fail("sweep.n", "at most 10^7 points per scene");
-    for (long long i = 0; i < n; ++i)
-      s.points.push_back({x, n == 1 ? range[0] : range[0] + (range[1] - range[0]) * double(i) / double(n - 1)});
+    std::array<double, 2> from{}, to{};
+    if (member(*sweep, "from") != nullptr || member(*sweep, "to") != nullptr) {
+      if (member(*sweep, "x") != nullptr || member(*sweep, "y") != nullptr)
+        fail("sweep", "give either x and y, or from and to");
+      if (member(*sweep, "from") == nullptr || member(*sweep, "to") == nullptr)
+        fail("sweep", "needs both from and to");
+      from = point(*member(*sweep, "from"), "sweep.from");
+      to = point(*member(*sweep, "to"), "sweep.to");
+    } else {
+      const json* sx = member(*sweep, "x");
+      const json* sy = member(*sweep, "y");
+      if (sx == nullptr || sy == nullptr) fail("sweep", "needs x, y and n (or from, to and n)");
+      const double x = number(*sx, "sweep.x");
+      const auto range = point(*sy, "sweep.y");
+      from = {x, range[0]};
+      to = {x, range[1]};
+    }
+    for (long long i = 0; i < n; ++i) {
+      const double f = n == 1 ? 0.0 : double(i) / double(n - 1);
+      s.points.push_back({from[0] + (to[0] - from[0]) * f, from[1] + (to[1] - from[1]) * f});
+    }
   }
   for (std::size_t i = 0; i < s.points.size(); ++i) {
-    if (s.points[i][1] > 0)
-      fail(pts ? "points[" + std::to_string(i) + "]" : "sweep.y",
-           "y = " + std::to_string(s.points[i][1]) +
-               " is above the free surface y = 0: the point is outside the fluid");
+    const Location where = locate(s.surface, s.points[i], delta);
+    if (where.kind == Location::Kind::outside) {
+      std::ostringstream msg;
+      msg.precision(17);
+      msg << "(" << s.points[i][0] << ", " << s.points[i][1] << ") is outside the fluid ("
+          << (std::holds_alternative<FlatSurface>(s.surface) ? "above the free surface y = 0"
+                                                             : "outside the " + surface_name(s.surface))
+          << ", distance " << where.distance << ")";
+      fail(pts ? "points[" + std::to_string(i) + "]" : "sweep", msg.str());
+    }
   }
-  (void)delta;
   // fields
   if (const json* p = member(j, "p")) {
     s.p_text = p->is_string() ? p->get<std::string>() : "";
@@ -235,6 +298,13 @@ Scene parse_scene(const json& j) {
   const int degree = std::max({s.p.degree(), s.u.degree(), s.v.degree()});
   if (degree + 1 > 20) fail(degree == s.p.degree() ? "p" : "u", "degree above 19 is not supported");
   s.request = parse_quantities(member(j, "quantities"));
+  if (member(j, "quantities") == nullptr && !std::holds_alternative<FlatSurface>(s.surface)) {
+    // C and D need Gamma(x*) over the support: so far the flat surface's only (oracle.hpp)
+    std::erase(s.request.gradp, GradientForm::C);
+    std::erase(s.request.gradp, GradientForm::D);
+    std::erase(s.request.divu, DivergenceForm::C);
+    std::erase(s.request.divu, DivergenceForm::D);
+  }
   if (const json* t = member(j, "tolerance")) {
     s.tolerance = number(*t, "tolerance");
     if (!(s.tolerance < 1)) fail("tolerance", "must be below 1");

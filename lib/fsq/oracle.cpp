@@ -1,4 +1,4 @@
-#include "fsq/flat_oracle.hpp"
+#include "fsq/oracle.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 namespace fsq {
 
-FlatOracle::FlatOracle(const Scene& scene) : scene_(scene) {
+Oracle::Oracle(const Scene& scene) : scene_(scene), flat_(std::holds_alternative<FlatSurface>(scene.surface)) {
   const Request& r = scene_.request;
   const int dp = scene_.p.degree(), du = std::max(scene_.u.degree(), scene_.v.degree());
   const bool any_grad = !r.gradp.empty(), any_div = !r.divu.empty();
@@ -26,6 +26,11 @@ FlatOracle::FlatOracle(const Scene& scene) : scene_(scene) {
         f == DivergenceForm::S)
       oc = std::max(oc, std::max(du, 0));
   orders_.chord = oc;
+  support_orders_ = {orders_.W, orders_.dW, oc};
+  if (r.needs_inverse_gamma() && !flat_)
+    throw SceneError("scene: quantities: the C and D forms need Gamma(x*) over the support, so far "
+                     "computed for the flat surface only; ask for other forms on a " +
+                     surface_name(scene_.surface) + " surface");
   if (r.needs_inverse_gamma()) {
     table_ = std::make_unique<FlatGammaTable>(scene_.kernel);
     for (auto f : r.gradp) {
@@ -39,21 +44,44 @@ FlatOracle::FlatOracle(const Scene& scene) : scene_(scene) {
   rel_tol_ = std::clamp(scene_.tolerance / 10, 1e-14, 1e-6);
 }
 
-PointResult FlatOracle::evaluate(std::array<double, 2> x) const {
-  const Request& req = scene_.request;
+PointResult Oracle::evaluate(std::array<double, 2> x) const {
   PointResult out;
   out.x = x;
-  const double depth = -x[1];
-  const auto flat = flat_moments(scene_.kernel, depth, orders_, rel_tol_);
-  out.evaluations += flat.evaluations;
-  out.converged = flat.converged;
+  // the moments, by the flat closed forms or the cone decomposition
+  std::optional<FlatMoments> flat;
+  std::optional<SupportMoments> general;
   std::optional<InverseGammaMoments> nu;
-  if (table_) {
-    nu = inverse_gamma_moments(scene_.kernel, *table_, depth, flat.dW, inverse_gamma_order_, rel_tol_);
-    out.evaluations += nu->evaluations;
-    out.converged = out.converged && nu->converged;
+  MomentTable flat_surface_x, flat_surface_y;
+  PointMoments m;
+  if (flat_) {
+    const double depth = -x[1];
+    flat = flat_moments(scene_.kernel, depth, orders_, rel_tol_);
+    out.evaluations += flat->evaluations;
+    out.converged = flat->converged;
+    if (table_) {
+      nu = inverse_gamma_moments(scene_.kernel, *table_, depth, flat->dW, inverse_gamma_order_, rel_tol_);
+      out.evaluations += nu->evaluations;
+      out.converged = out.converged && nu->converged;
+    }
+    // the free-surface piece eta = d, n* = (0, 1): s^x = 0, s^y_ij = d^j sigma_i
+    if (orders_.chord >= 0) {
+      flat_surface_x = flat_surface_y = MomentTable(orders_.chord);
+      for (int i = 0; i <= orders_.chord; ++i) {
+        double dj = 1.0;
+        for (int j = 0; i + j <= orders_.chord; ++j, dj *= depth) {
+          flat_surface_x.set(i, j, 0.0, 0.0);
+          flat_surface_y.set(i, j, dj * flat->chord[i], dj * flat->chord_error[i]);
+        }
+      }
+    }
+    m = {&flat->W, &flat->dW, &flat_surface_x, &flat_surface_y, nu ? &nu->nu : nullptr};
+  } else {
+    general = support_moments(scene_.kernel, scene_.surface, x, support_orders_, rel_tol_);
+    out.evaluations += general->evaluations;
+    out.converged = general->converged;
+    m = {&general->W, &general->dW, &general->surface_x, &general->surface_y, nullptr};
   }
-  const PointMoments m{&flat, nu ? &nu->nu : nullptr};
+  const Request& req = scene_.request;
   const double h = scene_.h;
   const double delta = std::visit([](const auto& k) { return k.support(); }, scene_.kernel);
   const Polynomial2 p = scene_.p.shifted(x[0], x[1]);

@@ -1,0 +1,95 @@
+// Smooth pieces of a free surface, seen from a kernel centre x: the geometry the cone
+// decomposition (PAPER_NOTES §6) integrates over.
+//
+// Each piece is a parametrised curve gamma(t), t in [t0, t1], traversed in the parameter's
+// direction times `orientation` (+1 or -1) so that the fluid lies on the left of the oriented
+// curve (its outward normal n dS = orientation (gamma'_y, -gamma'_x) dt). Positions are given
+// relative to x and to an anchor point of the piece (its point nearest x):
+//
+//   v(t) = gamma(t) - x = anchor + offset(t),  rho^2(t) = |anchor|^2 + q(t),
+//
+// with offset(t) and q(t) formed without cancellation. This keeps the geometry consistent to
+// the last bit near the anchor, where the integrand of a point close to the surface has a
+// peak of width |anchor|: the angle swept there, int det(v, gamma')/rho^2 dt, then comes out
+// exactly as the analytic geometry says (PAPER_NOTES §6: split, and integrate small things).
+//
+//   SegmentPiece  a straight side (polygon edge, flat surface): v(s) = s e - c n_left;
+//   ArcPiece      a circle of radius R around c (a drop, or a cavity with orientation -1);
+//   WavePiece     the graph y = A sin(k X + phi), fluid below (orientation -1 in X).
+//
+// crossings(piece, r) returns every parameter where rho = r, in order. Segments and arcs solve a
+// quadratic / an acos; the wave isolates roots with a Lipschitz bound on the derivative (an
+// interval whose end values |g(a)| + |g(b)| exceed the bound times its length holds no root),
+// so that no crossing is missed, however close two of them are (down to 1e-13 of the support).
+#pragma once
+
+#include <array>
+#include <variant>
+#include <vector>
+
+namespace fsq {
+
+using Vec2 = std::array<double, 2>;
+
+inline double dot(Vec2 a, Vec2 b) { return a[0] * b[0] + a[1] * b[1]; }
+inline double cross(Vec2 a, Vec2 b) { return a[0] * b[1] - a[1] * b[0]; }
+
+/// Local geometry at one parameter value.
+struct CurvePoint {
+  Vec2 v;         ///< gamma(t) - x
+  Vec2 tangent;   ///< dgamma/dt (in the parameter's direction)
+  double q;       ///< rho^2 - |anchor|^2, accurate
+};
+
+/// gamma(s) = x + s e - c n, n = (-e_y, e_x), |e| = 1, s in [s0, s1]; c > 0: x on the left.
+struct SegmentPiece {
+  Vec2 e;
+  double c;  ///< signed distance of x to the edge's line (positive on the fluid side)
+  CurvePoint at(double s) const {
+    return {{s * e[0] + c * e[1], s * e[1] - c * e[0]}, e, s * s};
+  }
+};
+
+/// gamma(phi) = centre + R (cos(psi + phi), sin(psi + phi)), psi the direction from the centre
+/// to x (phi = 0 nearest x). D = |x - centre|, gap = R - D given separately (accurate sign).
+struct ArcPiece {
+  double R, D, gap;       ///< gap = R - D
+  double cos_psi, sin_psi;
+  CurvePoint at(double phi) const;
+};
+
+/// gamma(X) = (X, A sin(k X + phase)); anchor X_a (the point nearest x over the piece).
+struct WavePiece {
+  double A, k, phase;
+  double X_anchor;
+  Vec2 anchor;  ///< gamma(X_anchor) - x
+  CurvePoint at(double X) const;
+  /// Bounds for |gamma'| and |gamma''| (any X).
+  double speed_bound() const;
+  double acceleration_bound() const;
+};
+
+struct CurvePiece {
+  std::variant<SegmentPiece, ArcPiece, WavePiece> shape;
+  double t0 = 0.0, t1 = 0.0;
+  double orientation = 1.0;
+  /// |anchor|: the distance from x to the anchor point (0 when x lies on the piece).
+  double anchor_distance = 0.0;
+  /// Parameters of the local minima of rho inside (t0, t1) (the points of the piece nearest x).
+  std::vector<double> nearest;
+
+  CurvePoint at(double t) const {
+    return std::visit([t](const auto& s) { return s.at(t); }, shape);
+  }
+  double rho(double t) const;
+};
+
+/// Every t in (piece.t0, piece.t1) with rho(t) = r, in increasing order (tangencies, where rho
+/// touches r without crossing it, may or may not be listed: they change nothing downstream).
+std::vector<double> crossings(const CurvePiece& piece, double r);
+
+/// The local minima of rho on the wave over [a, b] (the critical points of rho^2 where its
+/// derivative goes from - to +), isolated with the same derivative bounds.
+std::vector<double> wave_nearest_points(const WavePiece& w, double a, double b);
+
+}  // namespace fsq

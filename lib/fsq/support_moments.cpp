@@ -1,0 +1,223 @@
+#include "fsq/support_moments.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "fsq/gauss_kronrod.hpp"
+
+namespace fsq {
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+int triangle_size(int n) { return n < 0 ? 0 : (n + 1) * (n + 2) / 2; }
+
+/// Position of (i, j) in a triangular block of order n, i + j <= n, ordered by i then j.
+struct TriangleIndex {
+  int n;
+  int operator()(int i, int j) const { return i * (n + 1) - i * (i - 1) / 2 + j; }
+};
+
+/// The integrand of (*) and of the surface moments at one parameter value, for all requested
+/// orders: [W tail | dW tail | surface x | surface y], each a triangle in (i, j).
+template <RadialKernel K>
+struct PieceIntegrand {
+  const K& kernel;
+  const CurvePiece& piece;
+  MomentOrders orders;
+  double delta;
+  void operator()(double t, double* out) const {
+    const CurvePoint p = piece.at(t);
+    const double da = piece.anchor_distance;
+    const double rho2 = da * da + p.q, rho = std::sqrt(rho2);
+    // delta - rho from delta^2 - rho^2 = (delta - da)(delta + da) - q: no cancellation where
+    // the piece runs close to the support circle
+    const double gap = std::max(((delta - da) * (delta + da) - p.q) / (delta + rho), 0.0);
+    const int nW = orders.W, nd = orders.dW, ns = orders.surface;
+    // at rho = 0 (x on the piece, at this very point) det = 0: the tails vanish
+    const double c = rho > 0 ? p.v[0] / rho : 0.0, s = rho > 0 ? p.v[1] / rho : 0.0;
+    const double theta_prime = rho > 0 ? piece.orientation * (c * p.tangent[1] - s * p.tangent[0]) / rho : 0.0;
+    double tail[kMaxRadialOrder + 1];
+    double* o = out;
+    auto emit_tail = [&](RadialWeight weight, int n) {
+      if (n < 0) return;
+      kernel.radial_moments_to_edge(weight, gap, n, tail);
+      double ci = 1.0;
+      for (int i = 0; i <= n; ++i, ci *= c) {
+        double sj = 1.0;
+        for (int j = 0; i + j <= n; ++j, sj *= s) *o++ = rho > 0 ? ci * sj * tail[i + j] * theta_prime : 0.0;
+      }
+    };
+    emit_tail(RadialWeight::value, nW);
+    emit_tail(RadialWeight::gradient, nd);
+    if (ns >= 0) {
+      const double w = kernel.W_gap(rho, gap) * piece.orientation;
+      const double nx = w * p.tangent[1], ny = -w * p.tangent[0];  // n dS = (gamma'_y, -gamma'_x) dt
+      double* ox = o;
+      double* oy = o + triangle_size(ns);
+      double vi = 1.0;
+      for (int i = 0; i <= ns; ++i, vi *= p.v[0]) {
+        double vj = 1.0;
+        for (int j = 0; i + j <= ns; ++j, vj *= p.v[1]) {
+          *ox++ = vi * vj * nx;
+          *oy++ = vi * vj * ny;
+        }
+      }
+    }
+  }
+};
+
+/// |gamma'| near a parameter (to turn a distance into a parameter length).
+double speed(const CurvePiece& piece, double t) {
+  const Vec2 g = piece.at(t).tangent;
+  return std::hypot(g[0], g[1]);
+}
+
+/// Breakpoints of one inside interval [a, b] of a piece: kernel break radii, points nearest x,
+/// and a geometric grading toward the nearest point by the distance there.
+std::vector<double> interval_breaks(const CurvePiece& piece, double a, double b,
+                                    std::span<const double> radii) {
+  std::vector<double> br{a, b};
+  for (double r : radii)
+    for (double t : crossings(piece, r))
+      if (t > a && t < b) br.push_back(t);
+  // the point of [a, b] nearest x
+  double t_min = piece.rho(a) < piece.rho(b) ? a : b;
+  double r_min = piece.rho(t_min);
+  for (double t : piece.nearest) {
+    if (t > a && t < b) {
+      br.push_back(t);
+      const double r = piece.rho(t);
+      if (r < r_min) r_min = r, t_min = t;
+    }
+  }
+  // (x on the piece: rho -> 0 at t_min, where the integrand is only piecewise smooth; the
+  // breakpoint suffices)
+  const double width = r_min / std::max(speed(piece, t_min), 1e-300);
+  if (r_min > 0 && width < (b - a) / 8) {
+    for (double w = width; w < (b - a); w *= 4) {
+      if (t_min - w > a) br.push_back(t_min - w);
+      if (t_min + w < b) br.push_back(t_min + w);
+    }
+  }
+  std::sort(br.begin(), br.end());
+  br.erase(std::unique(br.begin(), br.end()), br.end());
+  return br;
+}
+
+template <RadialKernel K>
+SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOrders orders, double rel_tol) {
+  const double delta = kernel.support();
+  SupportMoments out;
+  out.location = locate(surface, x, delta);
+  if (out.location.kind == Location::Kind::outside)
+    throw std::domain_error("the point is outside the fluid");
+  const auto pieces = pieces_near(surface, x, delta, out.location);
+
+  const int nW = orders.W, nd = orders.dW, ns = orders.surface;
+  const std::size_t size_W = triangle_size(nW), size_d = triangle_size(nd), size_s = triangle_size(ns);
+  const std::size_t m = size_W + size_d + 2 * size_s;
+  std::vector<double> sum(m, 0.0), err(m, 0.0), l1(m, 0.0);
+  for (const auto& piece : pieces) {
+    std::vector<double> cuts{piece.t0};
+    for (double t : crossings(piece, delta)) cuts.push_back(t);
+    cuts.push_back(piece.t1);
+    const PieceIntegrand<K> integrand{kernel, piece, orders, delta};
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+      const double a = cuts[k], b = cuts[k + 1];
+      if (!(b > a) || piece.rho(0.5 * (a + b)) >= delta) continue;  // outside the support
+      const auto br = interval_breaks(piece, a, b, kernel.breakpoints());
+      const VectorIntegral r = integrate_gauss_kronrod<21>(integrand, br, m, rel_tol, 2000);
+      out.evaluations += r.evaluations;
+      out.converged = out.converged && r.converged;
+      for (std::size_t c = 0; c < m; ++c) {
+        sum[c] += r.value[c];
+        err[c] += r.error[c];
+        l1[c] += r.l1[c];
+      }
+    }
+  }
+
+  // A_ij: the angular integral of d Omega* around x
+  const int n_max = std::max(nW, nd);
+  const bool on_surface = out.location.kind == Location::Kind::boundary;
+  MomentTable angular(std::max(n_max, 0));
+  if (on_surface) {
+    angular = sector_trig_moments(std::max(n_max, 0), out.location.sector_start, out.location.sector_angle);
+  } else {
+    for (int i = 0; i <= n_max; ++i)
+      for (int j = 0; i + j <= n_max; ++j) angular.set(i, j, full_circle_trig_moment(i, j), 0.0);
+  }
+  // a centre snapped onto the surface: its distance times a bound on the moments' gradient
+  const double h = kernel.h(), b = delta / h;
+  const double snap = on_surface ? out.location.distance : 0.0;
+  auto fill = [&](MomentTable& table, RadialWeight weight, int n, std::size_t offset) {
+    if (n < 0) return;
+    table = MomentTable(n);
+    double full[kMaxRadialOrder + 1];
+    kernel.radial_moments(weight, 0.0, delta, n, full);
+    const TriangleIndex idx{n};
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; i + j <= n; ++j) {
+        const std::size_t c = offset + std::size_t(idx(i, j));
+        const double disc = full[i + j] * angular.value(i, j);
+        const double value = disc - sum[c];
+        const double magnitude = std::abs(disc) + l1[c];
+        table.set(i, j, value, err[c] + 4 * kEps * magnitude + snap * (i + j + 2 * b * b + 2) / delta * magnitude);
+      }
+    }
+  };
+  fill(out.W, RadialWeight::value, nW, 0);
+  fill(out.dW, RadialWeight::gradient, nd, size_W);
+  if (ns >= 0) {
+    out.surface_x = MomentTable(ns);
+    out.surface_y = MomentTable(ns);
+    const TriangleIndex idx{ns};
+    for (int i = 0; i <= ns; ++i) {
+      for (int j = 0; i + j <= ns; ++j) {
+        const std::size_t cx = size_W + size_d + std::size_t(idx(i, j)), cy = cx + size_s;
+        const double fx = snap * (i + j + 2 * b * b + 2) / delta;
+        out.surface_x.set(i, j, sum[cx], err[cx] + fx * l1[cx]);
+        out.surface_y.set(i, j, sum[cy], err[cy] + fx * l1[cy]);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+MomentTable sector_trig_moments(int n, double theta0, double alpha) {
+  MomentTable t(n);
+  const double a = theta0, bnd = theta0 + alpha;
+  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(bnd), sb = std::sin(bnd);
+  auto bracket = [&](int p, int q) {  // [cos^p sin^q]_a^b
+    return ipow(cb, p) * ipow(sb, q) - ipow(ca, p) * ipow(sa, q);
+  };
+  // exact endpoints are not needed for a full turn: 2 pi and the periodic parts cancel
+  for (int total = 0; total <= n; ++total) {
+    for (int i = 0; i <= total; ++i) {
+      const int j = total - i;
+      double v;
+      if (total == 0) v = alpha;
+      else if (i == 1 && j == 0) v = sb - sa;
+      else if (i == 0 && j == 1) v = ca - cb;
+      else if (i == 1 && j == 1) v = 0.5 * (sb * sb - sa * sa);
+      else if (j >= 2) v = (-bracket(i + 1, j - 1) + (j - 1) * t.value(i, j - 2)) / total;
+      else v = (bracket(i - 1, j + 1) + (i - 1) * t.value(i - 2, j)) / total;
+      t.set(i, j, v, 0.0);
+    }
+  }
+  return t;
+}
+
+SupportMoments support_moments(const AnyKernel& kernel, const Surface& surface, Vec2 x,
+                               MomentOrders orders, double rel_tol) {
+  if (std::max({orders.W, orders.dW, orders.surface}) > kMaxRadialOrder)
+    throw std::invalid_argument("moment order above kMaxRadialOrder");
+  return std::visit([&](const auto& k) { return compute(k, surface, x, orders, rel_tol); }, kernel);
+}
+
+}  // namespace fsq

@@ -1,0 +1,294 @@
+#include "fsq/surface.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <optional>
+
+namespace fsq {
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+constexpr double kPi = std::numbers::pi;
+
+Vec2 sub(Vec2 a, Vec2 b) { return {a[0] - b[0], a[1] - b[1]}; }
+double norm(Vec2 a) { return std::hypot(a[0], a[1]); }
+double angle_of(Vec2 a) { return std::atan2(a[1], a[0]); }
+
+/// Distance below which a centre counts as on the surface: what double precision cannot
+/// resolve for coordinates of size |x| + L, and at least 1e-14 of the support.
+double snap_distance(Vec2 x, double scale, double delta) {
+  return std::max(8 * kEps * (std::abs(x[0]) + std::abs(x[1]) + scale), 1e-14 * delta);
+}
+
+// ---- polygon -------------------------------------------------------------------------------
+
+struct EdgeFoot {
+  double distance, s;  ///< distance to the side, and the foot's position along it (clamped)
+};
+EdgeFoot edge_foot(Vec2 a, Vec2 b, Vec2 x) {
+  const Vec2 e = sub(b, a);
+  const double L2 = dot(e, e);
+  const double s = std::clamp(dot(sub(x, a), e) / L2, 0.0, 1.0);
+  const Vec2 f{a[0] + s * e[0] - x[0], a[1] + s * e[1] - x[1]};
+  return {norm(f), s};
+}
+
+bool segments_intersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const double d1 = cross(sub(b, a), sub(c, a)), d2 = cross(sub(b, a), sub(d, a));
+  const double d3 = cross(sub(d, c), sub(a, c)), d4 = cross(sub(d, c), sub(b, c));
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
+    return true;
+  auto on = [](Vec2 p, Vec2 q, Vec2 r, double o) {  // r on segment pq, given collinear (o = 0)
+    return o == 0 && std::min(p[0], q[0]) <= r[0] && r[0] <= std::max(p[0], q[0]) &&
+           std::min(p[1], q[1]) <= r[1] && r[1] <= std::max(p[1], q[1]);
+  };
+  return on(a, b, c, d1) || on(a, b, d, d2) || on(c, d, a, d3) || on(c, d, b, d4);
+}
+
+double signed_area(const PolygonSurface& p) {
+  double a = 0;
+  const std::size_t n = p.vertices.size();
+  for (std::size_t i = 0; i < n; ++i) a += cross(p.vertices[i], p.vertices[(i + 1) % n]);
+  return 0.5 * a;
+}
+
+/// Winding number of the polygon around x (x not on it).
+int winding(const PolygonSurface& p, Vec2 x) {
+  int w = 0;
+  const std::size_t n = p.vertices.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = p.vertices[i], b = p.vertices[(i + 1) % n];
+    if (a[1] <= x[1]) {
+      if (b[1] > x[1] && cross(sub(b, a), sub(x, a)) > 0) ++w;
+    } else if (b[1] <= x[1] && cross(sub(b, a), sub(x, a)) < 0) {
+      --w;
+    }
+  }
+  return w;
+}
+
+/// Interior angle at vertex k: from the outgoing side, counter-clockwise to the incoming one.
+double interior_angle(const PolygonSurface& p, std::size_t k, double* start) {
+  const std::size_t n = p.vertices.size();
+  const Vec2 v = p.vertices[k], prev = p.vertices[(k + n - 1) % n], next = p.vertices[(k + 1) % n];
+  const Vec2 out = sub(next, v), back = sub(prev, v);
+  double alpha = std::atan2(cross(out, back), dot(out, back));
+  if (alpha <= 0) alpha += 2 * kPi;
+  *start = angle_of(out);
+  return alpha;
+}
+
+SegmentPiece segment(Vec2 e, Vec2 a, Vec2 x, double* s0) {
+  *s0 = dot(e, sub(a, x));
+  return {e, cross(e, sub(x, a))};
+}
+
+CurvePiece make_segment_piece(Vec2 a, Vec2 b, Vec2 x, bool on_line) {
+  const Vec2 d = sub(b, a);
+  const double L = norm(d);
+  const Vec2 e{d[0] / L, d[1] / L};
+  CurvePiece piece;
+  double s0 = 0;
+  SegmentPiece seg = segment(e, a, x, &s0);
+  if (on_line) seg.c = 0.0;
+  piece.shape = seg;
+  piece.t0 = s0;
+  piece.t1 = s0 + L;
+  piece.anchor_distance = std::abs(seg.c);
+  if (piece.t0 < 0 && piece.t1 > 0) piece.nearest = {0.0};
+  return piece;
+}
+
+// ---- wave ----------------------------------------------------------------------------------
+
+struct WaveLocal {
+  CurvePiece piece;
+  double distance;  ///< to the curve (over the window)
+};
+
+/// The wave over the window |X - x0| <= reach, anchored at its point nearest x.
+WaveLocal wave_local(const WaveSurface& s, Vec2 x, double reach) {
+  WavePiece w{s.amplitude, s.wavenumber, s.phase, x[0], {0.0, 0.0}};
+  w.anchor = {0.0, s.amplitude * std::sin(s.wavenumber * x[0] + s.phase) - x[1]};
+  const double a = x[0] - reach, b = x[0] + reach;
+  CurvePiece piece;
+  piece.t0 = a;
+  piece.t1 = b;
+  piece.orientation = -1.0;  // fluid below: traversed in -X
+  std::vector<double> minima = wave_nearest_points(w, a, b);
+  double best = std::hypot(w.anchor[0], w.anchor[1]), best_X = x[0];
+  for (double X : minima) {
+    const CurvePoint p = w.at(X);
+    const double r = std::hypot(p.v[0], p.v[1]);
+    if (r < best) best = r, best_X = X;
+  }
+  for (double X : {a, b}) {
+    const CurvePoint p = w.at(X);
+    const double r = std::hypot(p.v[0], p.v[1]);
+    if (r < best) best = r, best_X = X;
+  }
+  // re-anchor at the nearest point: offsets stay exact there, where a close centre needs them
+  w.X_anchor = best_X;
+  w.anchor = {best_X - x[0], s.amplitude * std::sin(s.wavenumber * best_X + s.phase) - x[1]};
+  piece.shape = w;
+  piece.anchor_distance = std::hypot(w.anchor[0], w.anchor[1]);
+  piece.nearest = minima;
+  return {piece, piece.anchor_distance};
+}
+
+}  // namespace
+
+std::string surface_name(const Surface& s) {
+  static const char* names[] = {"flat", "disc", "polygon", "wave"};
+  return names[s.index()];
+}
+
+std::string polygon_problem(const PolygonSurface& p) {
+  const std::size_t n = p.vertices.size();
+  if (n < 3) return "a polygon needs at least 3 vertices, got " + std::to_string(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = p.vertices[i], b = p.vertices[(i + 1) % n];
+    if (!std::isfinite(a[0]) || !std::isfinite(a[1])) return "vertex " + std::to_string(i) + " is not finite";
+    if (a == b) return "vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) + " coincide";
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (j == i + 1 || (i == 0 && j == n - 1)) {
+        // adjacent sides meet at their common vertex only: fold-back (a 0 or 360 degree corner)
+        const std::size_t k = j == i + 1 ? j : i;  // the shared vertex
+        const Vec2 v = p.vertices[k], prev = p.vertices[(k + n - 1) % n], next = p.vertices[(k + 1) % n];
+        const Vec2 a = sub(prev, v), b = sub(next, v);
+        if (cross(a, b) == 0 && dot(a, b) > 0)
+          return "sides meeting at vertex " + std::to_string(k) + " fold back on each other";
+        continue;
+      }
+      if (segments_intersect(p.vertices[i], p.vertices[(i + 1) % n], p.vertices[j], p.vertices[(j + 1) % n]))
+        return "sides " + std::to_string(i) + " and " + std::to_string(j) + " intersect: the polygon is not simple";
+    }
+  }
+  if (signed_area(p) <= 0) return "vertices are clockwise: list them counter-clockwise (fluid inside)";
+  return {};
+}
+
+double length_scale(const Surface& s) {
+  if (const auto* d = std::get_if<DiscSurface>(&s)) return d->radius + std::abs(d->centre[0]) + std::abs(d->centre[1]);
+  if (const auto* p = std::get_if<PolygonSurface>(&s)) {
+    double m = 0;
+    for (const auto& v : p->vertices) m = std::max(m, std::abs(v[0]) + std::abs(v[1]));
+    return m;
+  }
+  if (const auto* w = std::get_if<WaveSurface>(&s)) return std::abs(w->amplitude);
+  return 0.0;
+}
+
+Location locate(const Surface& s, Vec2 x, double delta) {
+  Location loc;
+  const double snap = snap_distance(x, length_scale(s), delta);
+  auto finish = [&](bool inside, double distance, double tangent_angle) {
+    loc.distance = distance;
+    if (distance <= snap) {
+      loc.kind = Location::Kind::boundary;
+      loc.sector_start = tangent_angle;  // fluid on the left of the oriented boundary
+      loc.sector_angle = kPi;
+    } else {
+      loc.kind = inside ? Location::Kind::inside : Location::Kind::outside;
+    }
+    return loc;
+  };
+  if (std::holds_alternative<FlatSurface>(s)) return finish(x[1] < 0, std::abs(x[1]), kPi);
+  if (const auto* d = std::get_if<DiscSurface>(&s)) {
+    const Vec2 r = sub(x, d->centre);
+    const double D = norm(r);
+    const double psi = angle_of(r);
+    // oriented tangent: counter-clockwise for a drop, clockwise for a cavity
+    return finish(d->fluid_inside ? D < d->radius : D > d->radius, std::abs(d->radius - D),
+                  d->fluid_inside ? psi + kPi / 2 : psi - kPi / 2);
+  }
+  if (const auto* w = std::get_if<WaveSurface>(&s)) {
+    const WaveLocal local = wave_local(*w, x, std::max(delta, 4 * std::abs(w->amplitude)));
+    const auto& wp = std::get<WavePiece>(local.piece.shape);
+    const double slope = w->amplitude * w->wavenumber * std::cos(w->wavenumber * wp.X_anchor + w->phase);
+    const double surface_y = w->amplitude * std::sin(w->wavenumber * x[0] + w->phase);
+    return finish(x[1] < surface_y, local.distance, angle_of({-1.0, -slope}));
+  }
+  const auto& p = std::get<PolygonSurface>(s);
+  const std::size_t n = p.vertices.size();
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t best_edge = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const EdgeFoot f = edge_foot(p.vertices[i], p.vertices[(i + 1) % n], x);
+    if (f.distance < best) best = f.distance, best_edge = i;
+  }
+  loc.distance = best;
+  if (best > snap) {
+    loc.kind = winding(p, x) != 0 ? Location::Kind::inside : Location::Kind::outside;
+    return loc;
+  }
+  loc.kind = Location::Kind::boundary;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (norm(sub(x, p.vertices[k])) <= snap) {
+      loc.vertex = int(k);
+      loc.distance = norm(sub(x, p.vertices[k]));
+      loc.sector_angle = interior_angle(p, k, &loc.sector_start);
+      return loc;
+    }
+  }
+  loc.edge = int(best_edge);
+  loc.sector_start = angle_of(sub(p.vertices[(best_edge + 1) % n], p.vertices[best_edge]));
+  loc.sector_angle = kPi;
+  return loc;
+}
+
+std::vector<CurvePiece> pieces_near(const Surface& s, Vec2 x, double delta, const Location& where) {
+  const bool on = where.kind == Location::Kind::boundary;
+  std::vector<CurvePiece> out;
+  if (std::holds_alternative<FlatSurface>(s)) {
+    out.push_back(make_segment_piece({x[0] + delta, 0.0}, {x[0] - delta, 0.0}, x, on));
+    if (out.back().anchor_distance >= delta) out.clear();
+    return out;
+  }
+  if (const auto* d = std::get_if<DiscSurface>(&s)) {
+    const Vec2 r = sub(x, d->centre);
+    const double D = norm(r);
+    ArcPiece arc{d->radius, D, d->radius - D, D > 0 ? r[0] / D : 1.0, D > 0 ? r[1] / D : 0.0};
+    if (on) arc.gap = 0.0, arc.D = d->radius;
+    if (std::abs(arc.gap) >= delta) return out;
+    CurvePiece piece;
+    piece.shape = arc;
+    piece.t0 = -kPi;
+    piece.t1 = kPi;
+    piece.orientation = d->fluid_inside ? 1.0 : -1.0;
+    piece.anchor_distance = std::abs(arc.gap);
+    piece.nearest = {0.0};
+    out.push_back(piece);
+    return out;
+  }
+  if (const auto* w = std::get_if<WaveSurface>(&s)) {
+    WaveLocal local = wave_local(*w, x, delta);
+    if (on) {
+      auto& wp = std::get<WavePiece>(local.piece.shape);
+      wp.anchor = {0.0, 0.0};
+      local.piece.anchor_distance = 0.0;
+    }
+    if (local.piece.anchor_distance < delta) out.push_back(local.piece);
+    return out;
+  }
+  const auto& p = std::get<PolygonSurface>(s);
+  const std::size_t n = p.vertices.size();
+  const Vec2 centre = where.vertex >= 0 ? p.vertices[std::size_t(where.vertex)] : x;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = (i + 1) % n;
+    if (edge_foot(p.vertices[i], p.vertices[j], centre).distance >= delta) continue;
+    const bool touches = int(i) == where.edge || int(i) == where.vertex || int(j) == where.vertex;
+    CurvePiece piece = make_segment_piece(p.vertices[i], p.vertices[j], centre, on && touches);
+    if (on && int(i) == where.vertex) piece.t0 = 0.0, piece.t1 = norm(sub(p.vertices[j], p.vertices[i]));
+    if (on && int(j) == where.vertex) piece.t0 = -norm(sub(p.vertices[j], p.vertices[i])), piece.t1 = 0.0;
+    if (on && touches && where.vertex >= 0) piece.nearest.clear();
+    out.push_back(piece);
+  }
+  return out;
+}
+
+}  // namespace fsq

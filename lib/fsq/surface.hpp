@@ -1,0 +1,67 @@
+// Free-surface geometries (issue 4): the fluid domain Omega and its boundary, every side free.
+//
+//   flat     y = 0, fluid y <= 0                       {"type": "flat"}
+//   disc     a drop (fluid inside) or a cavity/bubble  {"type": "disc", "center": [cx, cy],
+//            (fluid outside) of radius R                "radius": R, "fluid": "inside"|"outside"}
+//   polygon  counter-clockwise vertices, fluid inside  {"type": "polygon", "vertices": [[x, y], ...]}
+//            (convex or not; corners of any angle, blocks, thin slabs)
+//   wave     y = A sin(k x + phase), fluid below       {"type": "wave", "amplitude": A,
+//                                                        "wavenumber": k, "phase": phase}
+//
+// locate() says where a kernel centre lies: inside the fluid, on its boundary (within a
+// distance that double precision cannot resolve, or 1e-14 of the support: it is then treated as
+// on the boundary, and the distance is reported so that estimates can include it), or outside.
+// pieces_near() cuts the boundary into the smooth pieces that can meet the support disc, as seen
+// from the centre (curve.hpp).
+#pragma once
+
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "fsq/curve.hpp"
+
+namespace fsq {
+
+struct FlatSurface {};
+struct DiscSurface {
+  Vec2 centre{0.0, 0.0};
+  double radius = 1.0;
+  bool fluid_inside = true;
+};
+struct PolygonSurface {
+  std::vector<Vec2> vertices;  ///< counter-clockwise
+};
+struct WaveSurface {
+  double amplitude = 0.0, wavenumber = 1.0, phase = 0.0;
+};
+
+using Surface = std::variant<FlatSurface, DiscSurface, PolygonSurface, WaveSurface>;
+
+std::string surface_name(const Surface& s);
+
+/// Empty when the polygon is valid; otherwise what is wrong (fewer than 3 vertices, repeated
+/// vertices, zero-length or collinear-degenerate sides, self-intersection, clockwise order).
+std::string polygon_problem(const PolygonSurface& p);
+
+struct Location {
+  enum class Kind { inside, boundary, outside } kind = Kind::inside;
+  double distance = 0.0;  ///< to the free surface
+  /// On the boundary: the directions that point into the fluid, theta in
+  /// [sector_start, sector_start + sector_angle] (pi on a smooth piece, the interior angle at a
+  /// polygon corner).
+  double sector_start = 0.0, sector_angle = 0.0;
+  int vertex = -1;  ///< polygon corner the point sits on, or -1
+  int edge = -1;    ///< polygon side the point sits on (not at a corner), or -1
+};
+
+/// Where x lies relative to the fluid; delta sets the boundary snapping distance (1e-14 delta).
+Location locate(const Surface& s, Vec2 x, double delta);
+
+/// The boundary pieces within distance delta of x, in the local form of curve.hpp.
+std::vector<CurvePiece> pieces_near(const Surface& s, Vec2 x, double delta, const Location& where);
+
+/// A length scale of the geometry (radius, polygon size, 1/k, or 0 for the flat surface).
+double length_scale(const Surface& s);
+
+}  // namespace fsq
