@@ -71,7 +71,8 @@ CurvePoint ArcPiece::at(double phi) const {
   const Vec2 v{radial * cos_psi - tangential * sin_psi, radial * sin_psi + tangential * cos_psi};
   const double tr = -R * s, tt = R * c;
   const Vec2 tangent{tr * cos_psi - tt * sin_psi, tr * sin_psi + tt * cos_psi};
-  return {v, tangent, 4 * R * D * sh * sh};
+  // det = R (gap cos(phi) + 2 R sin^2(phi/2)): exact for a centre on the circle (gap = 0)
+  return {v, tangent, 4 * R * D * sh * sh, R * (gap * c + 2 * R * sh * sh)};
 }
 
 CurvePoint WavePiece::at(double X) const {
@@ -79,7 +80,8 @@ CurvePoint WavePiece::at(double X) const {
   const double dy = 2 * A * std::cos(0.5 * k * (X + X_anchor) + phase) * std::sin(0.5 * k * dX);
   const Vec2 v{anchor[0] + dX, anchor[1] + dy};
   const double q = 2 * (anchor[0] * dX + anchor[1] * dy) + dX * dX + dy * dy;
-  return {v, {1.0, A * k * std::cos(k * X + phase)}, q};
+  const Vec2 tangent{1.0, A * k * std::cos(k * X + phase)};
+  return {v, tangent, q, cross(v, tangent)};
 }
 
 double WavePiece::speed_bound() const { return std::sqrt(1 + A * A * k * k); }

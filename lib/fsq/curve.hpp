@@ -39,6 +39,7 @@ struct CurvePoint {
   Vec2 v;         ///< gamma(t) - x
   Vec2 tangent;   ///< dgamma/dt (in the parameter's direction)
   double q;       ///< rho^2 - |anchor|^2, accurate
+  double det;     ///< det(v, gamma'), formed without cancellation where the shape allows
 };
 
 /// gamma(s) = x + s e - c n, n = (-e_y, e_x), |e| = 1, s in [s0, s1]; c > 0: x on the left.
@@ -46,7 +47,7 @@ struct SegmentPiece {
   Vec2 e;
   double c;  ///< signed distance of x to the edge's line (positive on the fluid side)
   CurvePoint at(double s) const {
-    return {{s * e[0] + c * e[1], s * e[1] - c * e[0]}, e, s * s};
+    return {{s * e[0] + c * e[1], s * e[1] - c * e[0]}, e, s * s, c};
   }
 };
 

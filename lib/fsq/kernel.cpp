@@ -14,6 +14,7 @@ namespace {
 
 using std::numbers::pi;
 using Gauss20 = boost::math::quadrature::gauss<double, 20>;
+using Gauss10 = boost::math::quadrature::gauss<double, 10>;
 
 /// Calls f(r, w) for the 20 Gauss-Legendre nodes r on [a, b] with weights w (exact for degree 39).
 template <class F>
@@ -113,15 +114,41 @@ double GaussianKernel::W_gap(double r, double gap) const {
 void GaussianKernel::radial_moments_to_edge(RadialWeight weight, double gap, int n_max,
                                             double* out) const {
   gap = std::min(gap, delta_);
-  if (gap > 0.5 * delta_ || gap > h_) return radial_moments(weight, delta_ - gap, delta_, n_max, out);
   for (int n = 0; n <= n_max; ++n) out[n] = 0.0;
   if (!(gap > 0)) return;
+  const double rho = delta_ - gap;
+  if (gap > h_ || gap > 0.5 * delta_) {
+    // The tail is then a fair part of the full moment (>= 2% for b = 3, n = 0): the cached full
+    // moment minus one incomplete-gamma ladder loses at most that factor of relative accuracy.
+    double inner[kMaxRadialOrder + 1];
+    closed_form_moments(weight, 0.0, rho, n_max, inner);
+    const auto& full = weight == RadialWeight::value ? full_value_ : full_gradient_;
+    for (int n = 0; n <= n_max; ++n) out[n] = full[n] - inner[n];
+    return;
+  }
   // Nodes placed by their distance g to the edge, so that W(r) ~ g keeps its relative accuracy.
-  for_each_gauss20_node(0.0, gap, [&](double g, double w) {
+  // e^{-r^2/h^2} varies on the scale h^2/(2 delta) there: with phase 2 delta gap / h^2 <= 1.5 a
+  // 10-point Gauss rule errs by ~1.5^20/20! ~ 1e-15 relative; beyond, 20-point rules on panels
+  // of phase <= 3 (3^40/40! ~ 1e-29).
+  auto add = [&](double g, double w) {
     const double r = delta_ - g;
     double term = w * r * (weight == RadialWeight::value ? W_gap(r, g) : dW_over_r(r));
     for (int n = 0; n <= n_max; ++n, term *= r) out[n] += term;
-  });
+  };
+  const double phase = 2 * delta_ * gap / (h_ * h_);
+  if (phase <= 1.5) {
+    const double half = 0.5 * gap;
+    const auto& x = Gauss10::abscissa();
+    const auto& w = Gauss10::weights();
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      add(half - half * x[i], half * w[i]);
+      add(half + half * x[i], half * w[i]);
+    }
+    return;
+  }
+  const int panels = int(std::ceil(phase / 3));
+  for (int p = 0; p < panels; ++p)
+    for_each_gauss20_node(gap * p / panels, gap * (p + 1) / panels, add);
 }
 
 double GaussianKernel::dW_over_r(double r) const {

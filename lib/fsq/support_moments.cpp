@@ -38,7 +38,7 @@ struct PieceIntegrand {
     const int nW = orders.W, nd = orders.dW, ns = orders.surface;
     // at rho = 0 (x on the piece, at this very point) det = 0: the tails vanish
     const double c = rho > 0 ? p.v[0] / rho : 0.0, s = rho > 0 ? p.v[1] / rho : 0.0;
-    const double theta_prime = rho > 0 ? piece.orientation * (c * p.tangent[1] - s * p.tangent[0]) / rho : 0.0;
+    const double theta_prime = rho > 0 ? piece.orientation * p.det / rho2 : 0.0;
     double tail[kMaxRadialOrder + 1];
     double* o = out;
     auto emit_tail = [&](RadialWeight weight, int n) {
@@ -129,7 +129,7 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
       const double a = cuts[k], b = cuts[k + 1];
       if (!(b > a) || piece.rho(0.5 * (a + b)) >= delta) continue;  // outside the support
       const auto br = interval_breaks(piece, a, b, kernel.breakpoints());
-      const VectorIntegral r = integrate_gauss_kronrod<21>(integrand, br, m, rel_tol, 2000);
+      const VectorIntegral r = integrate_gauss_kronrod<41>(integrand, br, m, rel_tol, 2000);
       out.evaluations += r.evaluations;
       out.converged = out.converged && r.converged;
       for (std::size_t c = 0; c < m; ++c) {

@@ -1,0 +1,280 @@
+// Curved and composite free surfaces (issue 4), checked against what does not share their code:
+// - the flat closed forms (flat_moments.cpp: disc minus cap, Cartesian strips) for the cone
+//   decomposition run on a flat surface and on a large polygon with one side at y = 0;
+// - exact values: Gamma = alpha / 2 pi at a corner whose sides leave the support, the moments of
+//   a drop inside the support seen from its centre (the kernel's radial moments);
+// - the divergence theorem applied to every moment: the volume tables (from the tails of the
+//   radial moments) and the surface tables (direct integrals of W n) come from different
+//   integrands, so eq. (16) and its higher-order relatives test them against each other;
+// - the curvature term of Gamma on a drop and a cavity, Gamma -> 1/2 -/+ c kappa h.
+// The comparison with the independent float128 reference is in curved_reference.test.cpp.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "fsq/flat_moments.hpp"
+#include "fsq/oracle.hpp"
+#include "fsq/support_moments.hpp"
+
+namespace fsq {
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+constexpr double kPi = std::numbers::pi;
+
+double support(const AnyKernel& k) {
+  return std::visit([](const auto& kk) { return kk.support(); }, k);
+}
+
+/// The worst violation, relative to the magnitude scale, of the divergence theorem for F =
+/// xi^i eta^j W e_x and e_y (d/dxi (xi^i eta^j W) = i xi^(i-1) eta^j W + xi^(i+1) eta^j W'/r):
+///   i mu^W_{i-1,j} + mu^dW_{i+1,j} = s^x_ij,   j mu^W_{i,j-1} + mu^dW_{i,j+1} = s^y_ij,
+/// each side judged against its own estimate.
+double divergence_theorem_ratio(const SupportMoments& m, int n, double h) {
+  double worst = 0;
+  for (int i = 0; i <= n; ++i) {
+    for (int j = 0; i + j <= n; ++j) {
+      const double lx = (i > 0 ? i * m.W.value(i - 1, j) : 0.0) + m.dW.value(i + 1, j);
+      const double ly = (j > 0 ? j * m.W.value(i, j - 1) : 0.0) + m.dW.value(i, j + 1);
+      const double ex = (i > 0 ? i * m.W.error(i - 1, j) : 0.0) + m.dW.error(i + 1, j) + m.surface_x.error(i, j);
+      const double ey = (j > 0 ? j * m.W.error(i, j - 1) : 0.0) + m.dW.error(i, j + 1) + m.surface_y.error(i, j);
+      // allowed: the estimates, and a floor of a few eps of the moment's natural size delta^n / h
+      const double floor = 16 * kEps * std::pow(3 * h, i + j) / h;
+      worst = std::max(worst, std::abs(lx - m.surface_x.value(i, j)) / (ex + floor));
+      worst = std::max(worst, std::abs(ly - m.surface_y.value(i, j)) / (ey + floor));
+    }
+  }
+  return worst;
+}
+
+TEST(SupportMoments, ConeDecompositionOnAFlatSurfaceAgreesWithTheFlatClosedForms) {
+  // Two algorithms (disc - cap by strips or polar caps; tails of radial moments along the
+  // surface line): agreement within their estimates plus 8 eps of the moment's scale.
+  for (const char* name : {"gaussian", "wendland_c2", "cubic_spline"}) {
+    const AnyKernel k = make_kernel(name, 1.0, 3.0);
+    const double delta = support(k);
+    for (double s : {0.0, 1e-12, 1e-6, 0.01, 0.1, 0.5, 0.9, 0.99, 1 - 1e-9}) {
+      const double d = s * delta;
+      const FlatMoments f = flat_moments(k, d, {3, 4, 3}, 1e-14);
+      const SupportMoments g = support_moments(k, FlatSurface{}, {0.3, -d}, {3, 4, 3}, 1e-14);
+      auto check = [&](const MomentTable& a, const MomentTable& b, const char* what) {
+        for (int i = 0; i <= a.order(); ++i)
+          for (int j = 0; i + j <= a.order(); ++j) {
+            const double scale = std::pow(delta, i + j) * (std::string(what) == "dW" ? 1.0 : 1.0);
+            EXPECT_LE(std::abs(a.value(i, j) - b.value(i, j)), a.error(i, j) + b.error(i, j) + 8 * kEps * scale)
+                << name << " d/delta = " << s << " " << what << " " << i << "," << j;
+          }
+      };
+      check(f.W, g.W, "W");
+      check(f.dW, g.dW, "dW");
+      for (int i = 0; i <= 3; ++i) {
+        double dj = 1;
+        for (int j = 0; i + j <= 3; ++j, dj *= d) {
+          EXPECT_LE(std::abs(dj * f.chord[i] - g.surface_y.value(i, j)),
+                    dj * f.chord_error[i] + g.surface_y.error(i, j) + 8 * kEps * std::pow(delta, i + j))
+              << name << " surface " << i << "," << j;
+          EXPECT_EQ(g.surface_x.value(i, j), 0.0);
+        }
+      }
+    }
+  }
+}
+
+TEST(SupportMoments, LargePolygonWithOneSideOnTheSurfaceIsTheFlatSurface) {
+  const AnyKernel k = make_kernel("gaussian", 0.1, 3.0);
+  const PolygonSurface box{{{-5, -5}, {5, -5}, {5, 0}, {-5, 0}}};
+  for (double d : {0.0, 0.003, 0.15, 0.29}) {
+    const FlatMoments f = flat_moments(k, d, {2, 3, 0}, 1e-14);
+    const SupportMoments g = support_moments(k, box, {0.03, -d}, {2, 3, 0}, 1e-14);
+    EXPECT_NEAR(g.W.value(0, 0), f.W.value(0, 0), 8 * kEps) << d;
+    EXPECT_NEAR(g.dW.value(0, 1), f.dW.value(0, 1), 8 * kEps / 0.1) << d;
+    EXPECT_NEAR(g.dW.value(1, 0), 0.0, 8 * kEps / 0.1) << d;
+  }
+}
+
+TEST(SupportMoments, GammaAtACornerIsTheAngleFraction) {
+  // The wedge seen from its vertex is a cone of directions: Gamma = alpha / 2 pi exactly, and
+  // gradGamma = -R^dW_1(delta) int_wedge (cos, sin) dtheta, for any radial kernel.
+  const AnyKernel k = make_kernel("gaussian", 0.1, 3.0);
+  for (double degrees : {5.0, 45.0, 90.0, 135.0, 270.0, 355.0}) {
+    const double a = degrees * kPi / 180, L = 5.0;
+    PolygonSurface p;
+    if (degrees < 180) {
+      p.vertices = {{0, 0}, {L * std::cos(-a / 2), L * std::sin(-a / 2)}, {L * std::cos(a / 2), L * std::sin(a / 2)}};
+    } else if (degrees == 270) {  // an L: the square without its lower right quadrant
+      p.vertices = {{-L, -L}, {0, -L}, {0, 0}, {L, 0}, {L, L}, {-L, L}};
+    } else {  // a big square with a notch of 360 - alpha degrees at the origin
+      const double t = std::tan((2 * kPi - a) / 2);
+      p.vertices = {{0, 0}, {L, L * t}, {L, L}, {-L, L}, {-L, -L}, {L, -L}, {L, -L * t}};
+    }
+    ASSERT_EQ(polygon_problem(p), "");
+    const SupportMoments m = support_moments(k, p, {0, 0}, {0, 1, 0}, 1e-14);
+    ASSERT_GE(m.location.vertex, 0);
+    EXPECT_NEAR(m.W.value(0, 0), a / (2 * kPi), 4 * kEps) << degrees;
+    printf("corner %5.1f deg: Gamma = %.17g, alpha/2pi = %.17g\n", degrees, m.W.value(0, 0), a / (2 * kPi));
+  }
+}
+
+TEST(SupportMoments, DropInsideTheSupportSeenFromItsCentre) {
+  // Omega* is the whole drop: mu^W_00 = 2 pi int_0^R r W dr, mu^W_20 = pi int_0^R r^3 W dr.
+  for (const char* name : {"gaussian", "wendland_c2", "cubic_spline"}) {
+    const AnyKernel k = make_kernel(name, 0.1, 3.0);
+    for (double R : {0.05, 0.13, 0.19}) {
+      const SupportMoments m = support_moments(k, DiscSurface{{0.2, -0.1}, R, true}, {0.2, -0.1}, {2, 1, 0}, 1e-14);
+      double rm[3];
+      std::visit([&](const auto& kk) { kk.radial_moments(RadialWeight::value, 0.0, R, 2, rm); }, k);
+      // the full disc minus the tail outside the drop: within the estimate (which holds the
+      // round-off of that difference) and 4 eps of the value
+      EXPECT_NEAR(m.W.value(0, 0), 2 * kPi * rm[0], m.W.error(0, 0) + 4 * kEps * m.W.value(0, 0)) << name << " R = " << R;
+      EXPECT_NEAR(m.W.value(2, 0), kPi * rm[2], m.W.error(2, 0) + 4 * kEps * m.W.value(2, 0)) << name;
+      EXPECT_NEAR(m.W.value(1, 1), 0.0, m.W.error(1, 1)) << name;
+      EXPECT_LE(m.W.error(0, 0), 16 * kEps);
+    }
+  }
+}
+
+struct Geometry {
+  const char* name;
+  Surface surface;
+  std::vector<Vec2> points;
+};
+
+std::vector<Geometry> hard_geometries() {
+  const double a = 2.5 * kPi / 180;
+  return {
+      {"drop", DiscSurface{{0.1, -0.2}, 1.0, true}, {{0.1 + std::cos(0.7), -0.2 + std::sin(0.7)}, {0.8, 0.3}, {0.5, 0.2}}},
+      {"cavity", DiscSurface{{0.1, -0.2}, 1.0, false}, {{0.1 + std::cos(0.7), -0.2 + std::sin(0.7)}, {0.9, 0.5}, {1.2, 0.6}}},
+      {"small drop", DiscSurface{{0, 0}, 0.2, true}, {{0, 0}, {0.05, 0.03}, {0.2 * std::cos(1.0), 0.2 * std::sin(1.0)}}},
+      {"square", PolygonSurface{{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}}, {{1, 1}, {0.9, 0.95}, {0, 1}, {0.97, 0.5}}},
+      {"wedge 5", PolygonSurface{{{0, 0}, {5, -5 * std::tan(a)}, {5, 5 * std::tan(a)}}}, {{0, 0}, {0.15, 0}, {0.15, 0.003}}},
+      {"wedge 355", PolygonSurface{{{0, 0}, {5, 5 * std::tan(a)}, {5, 5}, {-5, 5}, {-5, -5}, {5, -5}, {5, -5 * std::tan(a)}}},
+       {{0, 0}, {-0.15, 0}, {0.15, 0.03}, {0.15, -0.03}}},
+      {"thin slab", PolygonSurface{{{-3, -0.02}, {3, -0.02}, {3, 0}, {-3, 0}}}, {{0.1, -0.01}, {0.1, 0}, {0.1, -0.02}}},
+      {"wave", WaveSurface{0.04, 10, 0.3}, {{0.2, 0.04 * std::sin(2.3)}, {0.2, 0.04 * std::sin(2.3) - 0.15}, {0.1, -0.1}}},
+  };
+}
+
+TEST(SupportMoments, DivergenceTheoremRelatesVolumeAndSurfaceTablesEverywhere) {
+  for (const char* name : {"gaussian", "wendland_c2", "cubic_spline"}) {
+    const AnyKernel k = make_kernel(name, 0.1, 3.0);
+    for (const auto& g : hard_geometries()) {
+      for (const auto& x : g.points) {
+        const SupportMoments m = support_moments(k, g.surface, x, {3, 4, 3}, 1e-14);
+        EXPECT_TRUE(m.converged) << g.name;
+        const double ratio = divergence_theorem_ratio(m, 3, 0.1);
+        EXPECT_LE(ratio, 1.0) << name << " " << g.name << " at (" << x[0] << ", " << x[1] << ")";
+      }
+    }
+  }
+}
+
+TEST(SupportMoments, ACentreWithinRoundingOfTheSurfaceIsOnIt) {
+  // The drop at s = 1e-15 delta (snapped) and 1e-12 delta (graded): Gamma moves by ~s |gradGamma| delta
+  const AnyKernel k = make_kernel("gaussian", 0.1, 3.0);
+  const DiscSurface drop{{0.1, -0.2}, 1.0, true};
+  auto at = [&](double s) {
+    const double r = 1.0 - s * 0.3;
+    return support_moments(k, drop, {0.1 + r * std::cos(0.7), -0.2 + r * std::sin(0.7)}, {0, 1, 0}, 1e-14);
+  };
+  const auto m0 = at(0), m15 = at(1e-15), m12 = at(1e-12);
+  EXPECT_EQ(m0.location.kind, Location::Kind::boundary);
+  EXPECT_EQ(m12.location.kind, Location::Kind::inside);
+  EXPECT_NEAR(m15.W.value(0, 0), m0.W.value(0, 0), 1e-14);
+  EXPECT_NEAR(m12.W.value(0, 0), m0.W.value(0, 0), 2e-12);
+  EXPECT_GT(m12.W.value(0, 0), m0.W.value(0, 0));
+}
+
+TEST(SupportMoments, CurvatureTermOfGammaOnADropAndACavity) {
+  // Gamma on a smooth surface -> 1/2 as h -> 0, with an O(h) term set by the curvature kappa =
+  // 1/R: less fluid in a convex support (drop), more in a concave one (cavity), and the same
+  // size. To first order the fluid missing from the half-disc is the sliver between the
+  // tangent and the circle, kappa xi^2 / 2 thick: Gamma = 1/2 -/+ (kappa/2) int xi^2 W(|xi|) dxi,
+  // which for the Gaussian is c(b) kappa h with
+  //   c(b) = [sqrt(pi)/4 erf(b) - (b/2 + b^3/3) e^{-b^2}] / (pi [1 - (1 + b^2) e^{-b^2}]).
+  // The next term is O(h^2) relative (the data show 0.0087 (kappa h)^2): asserted below 0.01 h^2
+  // plus the 2e-11 that a 2e-16 error in Gamma leaves in (Gamma - 1/2)/h at h = 1e-5.
+  for (bool inside : {true, false}) {
+    const DiscSurface disc{{0.1, -0.2}, 1.0, inside};
+    const Vec2 x{0.1 + std::cos(0.7), -0.2 + std::sin(0.7)};
+    std::vector<double> hs{1e-2, 1e-3, 1e-4, 1e-5}, dev;
+    for (double h : hs) {
+      const SupportMoments m = support_moments(make_kernel("gaussian", h, 3.0), disc, x, {0, 1, 0}, 1e-14);
+      dev.push_back(m.W.value(0, 0) - 0.5);
+      printf("%s h = %.0e: Gamma - 1/2 = %.6e, (Gamma - 1/2)/(kappa h) = %.10f\n", inside ? "drop  " : "cavity", h,
+             dev.back(), dev.back() / h);
+    }
+    const double b = 3, e = std::exp(-b * b);
+    const double c = (std::sqrt(kPi) / 4 * std::erf(b) - (b / 2 + b * b * b / 3) * e) / (kPi * (1 - (1 + b * b) * e));
+    for (std::size_t i = 0; i < hs.size(); ++i)
+      EXPECT_NEAR(dev[i] / hs[i], inside ? -c : c, 0.01 * hs[i] * hs[i] + 2e-11) << hs[i];
+    for (std::size_t i = 0; i + 1 < hs.size(); ++i) {
+      EXPECT_EQ(dev[i] < 0, inside);
+      const double order = std::log(dev[i] / dev[i + 1]) / std::log(hs[i] / hs[i + 1]);
+      EXPECT_NEAR(order, 1.0, 0.01);
+    }
+  }
+}
+
+TEST(Oracle, CurvedScenesGiveEveryNonNestedQuantityWithIdentities) {
+  // On a drop, for linear p: full = int grad* p W dV* (eq. 14 = 15) = grad p Gamma exactly, and
+  // std = full - surface, B = std + p(x) gradGamma.
+  Scene s = parse_scene_text(R"({"kernel": {"type": "gaussian", "h": 0.1},
+      "surface": {"type": "disc", "center": [0, 0], "radius": 1, "fluid": "inside"},
+      "points": [[0.3, 0.8], [0.5, 0.5], [0.0, 0.999]], "p": "2*x - 3*y + 1",
+      "quantities": ["Gamma", "gradGamma", "gradp:std,full,surface,B"]})");
+  const Oracle oracle(s);
+  for (const auto& x : s.points) {
+    const PointResult r = oracle.evaluate(x);
+    ASSERT_TRUE(r.gamma && r.grad_gamma);
+    const double g = r.gamma->value;
+    std::map<GradientForm, VectorEstimate> f(r.gradp.begin(), r.gradp.end());
+    const double p0 = 2 * x[0] - 3 * x[1] + 1;
+    for (int c = 0; c < 2; ++c) {
+      EXPECT_NEAR(f[GradientForm::full].value[c], (c == 0 ? 2 : -3) * g, f[GradientForm::full].error + 3 * r.gamma->error);
+      EXPECT_NEAR(f[GradientForm::std].value[c] + f[GradientForm::surface].value[c], f[GradientForm::full].value[c], 1e-13);
+      EXPECT_NEAR(f[GradientForm::B].value[c], f[GradientForm::std].value[c] + p0 * r.grad_gamma->value[c], 1e-12);
+    }
+  }
+  // C and D need Gamma(x*): said clearly, not computed wrongly
+  EXPECT_THROW(Oracle(parse_scene_text(R"({"kernel": {"type": "gaussian", "h": 0.1},
+      "surface": {"type": "disc", "center": [0, 0], "radius": 1}, "points": [[0, 0]],
+      "quantities": ["gradp:C"]})")),
+               SceneError);
+}
+
+TEST(Scene, SurfacesAreReadAndCheckedWithMessagesNamingTheField) {
+  auto message = [](const std::string& text) {
+    try {
+      parse_scene_text(text);
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string k = R"("kernel": {"type": "gaussian", "h": 0.1}, )";
+  EXPECT_NE(message("{" + k + R"("surface": {"type": "polygon", "vertices": [[0,0],[1,0],[0,1],[1,1]]}, "points": [[0.5,0.1]]})")
+                .find("surface.vertices: sides 1 and 3 intersect: the polygon is not simple"), std::string::npos);
+  EXPECT_NE(message("{" + k + R"("surface": {"type": "polygon", "vertices": [[0,0],[0,1],[1,0]]}, "points": [[0.2,0.2]]})")
+                .find("clockwise"), std::string::npos);
+  EXPECT_NE(message("{" + k + R"("surface": {"type": "polygon", "vertices": [[0,0],[1,0]]}, "points": [[0.2,0.2]]})")
+                .find("at least 3 vertices"), std::string::npos);
+  EXPECT_NE(message("{" + k + R"("surface": {"type": "disc", "center": [0,0], "radius": -1}, "points": [[0,0]]})")
+                .find("surface.radius: must be positive"), std::string::npos);
+  EXPECT_NE(message("{" + k + R"("surface": {"type": "disc", "center": [0,0], "radius": 1}, "points": [[2,0]]})")
+                .find("points[0]: (2, 0) is outside the fluid (outside the disc"), std::string::npos);
+  EXPECT_NE(message("{" + k + R"("surface": {"type": "disc", "center": [0,0], "radius": 1, "fluid": "outside"}, "points": [[0,0]]})")
+                .find("outside the fluid"), std::string::npos);
+  EXPECT_NE(message("{" + k + R"("surface": {"type": "wave", "amplitude": 0.1, "wavenumber": 2}, "points": [[0,0.2]]})")
+                .find("points[0]"), std::string::npos);
+  EXPECT_NE(message("{" + k + R"("surface": {"type": "wave", "amplitude": 0.1}, "points": [[0,-1]]})")
+                .find("surface.wavenumber: missing"), std::string::npos);
+  EXPECT_NE(message("{" + k + R"("surface": {"type": "torus"}, "points": [[0,-1]]})")
+                .find("unknown surface 'torus'"), std::string::npos);
+  EXPECT_EQ(message("{" + k + R"("surface": {"type": "disc", "center": [0,0], "radius": 1}, "sweep": {"from": [0,0], "to": [1,0], "n": 5}})"),
+            "no error");
+}
+
+}  // namespace
+}  // namespace fsq
