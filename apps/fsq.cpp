@@ -12,6 +12,7 @@
 #include "fsq/flat_oracle.hpp"
 #include "fsq/scene.hpp"
 #include "fsq_figures.hpp"
+#include "fsq_maps.hpp"
 
 namespace {
 
@@ -99,6 +100,13 @@ int main(int argc, char** argv) {
   add_figure_options(figure);
   auto* figures = app.add_subcommand("figures", "Regenerate every figure of the paper (run from the repository root)");
   add_figure_options(figures);
+  fsq_app::MapsOptions maps_opt;
+  auto* maps = app.add_subcommand("maps", "Maps of Gamma and |grad Gamma| near a corner and a drop: CSV, PNG, SVG");
+  maps->add_option("--b", maps_opt.b, "Gaussian support ratio delta/h")->capture_default_str();
+  maps->add_option("--n", maps_opt.n, "Grid points per side")->capture_default_str()->check(CLI::Range(3, 2001));
+  maps->add_option("--out-dir", maps_opt.out_dir, "Folder for the gnuplot scripts and pictures")->capture_default_str();
+  maps->add_option("--data-dir", maps_opt.data_dir, "Folder for the maps (CSV)")->capture_default_str();
+  maps->add_flag("!--no-render", maps_opt.render, "Write CSV and .gp only; do not run gnuplot");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -111,6 +119,7 @@ int main(int argc, char** argv) {
       return fsq_app::run_figures(fig_opt);
     }
     if (*figures) return fsq_app::run_figures(fig_opt);
+    if (*maps) return fsq_app::run_maps(maps_opt);
   } catch (const fsq::SceneError& e) {
     std::fprintf(stderr, "fsq: %s\n", e.what());
     return kBadInput;

@@ -13,6 +13,7 @@ add_library(fsq
   fsq/curve.cpp
   fsq/surface.cpp
   fsq/support_moments.cpp
+  fsq/maps.cpp
   fsq/figures.cpp
 )
 target_include_directories(fsq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -15,6 +15,7 @@
 #include <numbers>
 
 #include "fsq/flat_moments.hpp"
+#include "fsq/maps.hpp"
 #include "fsq/oracle.hpp"
 #include "fsq/support_moments.hpp"
 
@@ -274,6 +275,45 @@ TEST(Scene, SurfacesAreReadAndCheckedWithMessagesNamingTheField) {
                 .find("unknown surface 'torus'"), std::string::npos);
   EXPECT_EQ(message("{" + k + R"("surface": {"type": "disc", "center": [0,0], "radius": 1}, "sweep": {"from": [0,0], "to": [1,0], "n": 5}})"),
             "no error");
+}
+
+}  // namespace
+}  // namespace fsq
+
+namespace fsq {
+namespace {
+
+TEST(Maps, CornerAndDropMapsKeepTheirSymmetriesAndTheCornerValue) {
+  // The engine does not know the symmetries (the corner's pieces and the drop's arc are cut
+  // where the support circle crosses them, differently for mirrored points): a mirrored grid
+  // point must give the same value to within the estimates (here 1e-14).
+  for (auto spec : maps::standard_maps(3.0, 15)) {
+    const auto g = maps::evaluate(spec);
+    const int n = spec.n;
+    auto at = [&](const std::vector<double>& v, int i, int j) { return v[std::size_t(j) * n + i]; };
+    int inside = 0;
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) {
+        const double v = at(g.gamma, i, j);
+        if (std::isnan(v)) continue;
+        ++inside;
+        EXPECT_GE(v, 0.0);
+        EXPECT_LE(v, 1.0 + 1e-15);
+        if (spec.name == "map_corner") {  // mirror in the diagonal y = x
+          EXPECT_NEAR(at(g.gamma, j, i), v, 1e-14);
+          EXPECT_NEAR(at(g.grad_gamma_norm, j, i), at(g.grad_gamma_norm, i, j), 1e-14);
+        } else {  // mirror in x = 0
+          EXPECT_NEAR(at(g.gamma, n - 1 - i, j), v, 1e-14);
+        }
+      }
+    }
+    EXPECT_GT(inside, n * n / 3) << spec.name;
+    if (spec.name == "map_corner") {
+      // the grid passes through the vertex (0, 0) only if (0 - lo) / step is whole: check it directly
+      const auto m = support_moments(GaussianKernel(1.0, 3.0), spec.surface, {0, 0}, {0, 1, -1});
+      EXPECT_NEAR(m.W.value(0, 0), 0.25, 4 * kEps);
+    }
+  }
 }
 
 }  // namespace
