@@ -9,6 +9,7 @@ add_executable(fsq_tests
   claims.test.cpp
   cli.test.cpp
   curved.test.cpp
+  curved_reference.test.cpp
 )
 target_link_libraries(fsq_tests PRIVATE fsq fsq_warnings GTest::gtest_main)
 target_compile_definitions(fsq_tests PRIVATE FSQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 #include "fsq/gauss_kronrod.hpp"
 
@@ -152,6 +153,9 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
   }
   // a centre snapped onto the surface: its distance times a bound on the moments' gradient
   const double h = kernel.h(), b = delta / h;
+  // the kernel's own rounding: the Gaussian's exponent r^2/h^2 <= b^2 carries a relative error
+  // ~b^2 eps into exp, as in the flat closed forms ((8 + 4 b^2) eps); polynomial pieces ~8 eps
+  const double kernel_rounding = (std::is_same_v<K, GaussianKernel> ? 8 + 4 * b * b : 8) * kEps;
   const double snap = on_surface ? out.location.distance : 0.0;
   auto fill = [&](MomentTable& table, RadialWeight weight, int n, std::size_t offset) {
     if (n < 0) return;
@@ -165,7 +169,8 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
         const double disc = full[i + j] * angular.value(i, j);
         const double value = disc - sum[c];
         const double magnitude = std::abs(disc) + l1[c];
-        table.set(i, j, value, err[c] + 4 * kEps * magnitude + snap * (i + j + 2 * b * b + 2) / delta * magnitude);
+        table.set(i, j, value,
+                  err[c] + (4 * kEps + kernel_rounding) * magnitude + snap * (i + j + 2 * b * b + 2) / delta * magnitude);
       }
     }
   };
@@ -178,7 +183,7 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
     for (int i = 0; i <= ns; ++i) {
       for (int j = 0; i + j <= ns; ++j) {
         const std::size_t cx = size_W + size_d + std::size_t(idx(i, j)), cy = cx + size_s;
-        const double fx = snap * (i + j + 2 * b * b + 2) / delta;
+        const double fx = snap * (i + j + 2 * b * b + 2) / delta + kernel_rounding;
         out.surface_x.set(i, j, sum[cx], err[cx] + fx * l1[cx]);
         out.surface_y.set(i, j, sum[cy], err[cy] + fx * l1[cy]);
       }

@@ -185,7 +185,8 @@ double length_scale(const Surface& s) {
 
 Location locate(const Surface& s, Vec2 x, double delta) {
   Location loc;
-  const double snap = snap_distance(x, length_scale(s), delta);
+  // polygons: the scale of the nearest side's vertices (a far vertex does not blur a distance)
+  const double snap = snap_distance(x, std::holds_alternative<PolygonSurface>(s) ? 0.0 : length_scale(s), delta);
   auto finish = [&](bool inside, double distance, double tangent_angle) {
     loc.distance = distance;
     if (distance <= snap) {
@@ -222,13 +223,16 @@ Location locate(const Surface& s, Vec2 x, double delta) {
     if (f.distance < best) best = f.distance, best_edge = i;
   }
   loc.distance = best;
-  if (best > snap) {
+  const Vec2 a = p.vertices[best_edge], b = p.vertices[(best_edge + 1) % n];
+  const double side_scale = std::max({std::abs(a[0]), std::abs(a[1]), std::abs(b[0]), std::abs(b[1])});
+  const double snap_side = std::max(snap, snap_distance(x, side_scale, delta));
+  if (best > snap_side) {
     loc.kind = winding(p, x) != 0 ? Location::Kind::inside : Location::Kind::outside;
     return loc;
   }
   loc.kind = Location::Kind::boundary;
   for (std::size_t k = 0; k < n; ++k) {
-    if (norm(sub(x, p.vertices[k])) <= snap) {
+    if (norm(sub(x, p.vertices[k])) <= snap_side) {
       loc.vertex = int(k);
       loc.distance = norm(sub(x, p.vertices[k]));
       loc.sector_angle = interior_angle(p, k, &loc.sector_start);

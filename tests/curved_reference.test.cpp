@@ -1,0 +1,93 @@
+// Curved and composite surfaces against the independent float128 reference
+// (reference_data/curved_<group>.csv and curved_cases.json, made by tests/reference/
+// fsq_curved_reference: Cartesian strips whose fluid intervals come from the exact geometry,
+// nested tanh-sinh in 113-bit precision, sharing no code with lib/). Same tolerance and the same
+// promise about estimates as the flat surface (reference_compare.hpp). The hard cases of issue 4
+// are groups of that file: a drop and a cavity at 10 distances from the surface (on it, 1e-12
+// delta, ..., exactly delta: the support tangent from either side), drops smaller than the
+// support, Wendland and cubic spline drops, h from 1e-6 to 1, b from 1 to 8, a square's corner
+// and edge, 5 and 355 degree corners, slabs of 0.2 h and thinner than 2 delta, a steep wave.
+#include <nlohmann/json.hpp>
+
+#include "reference_compare.hpp"
+
+namespace fsq {
+namespace {
+
+using reference::Row;
+
+const std::filesystem::path kData = std::filesystem::path(FSQ_SOURCE_DIR) / "reference_data";
+
+std::vector<std::string> curved_files() {
+  std::vector<std::string> files;
+  if (std::filesystem::exists(kData))
+    for (const auto& e : std::filesystem::directory_iterator(kData)) {
+      const std::string name = e.path().filename().string();
+      if (name.rfind("curved_", 0) == 0 && e.path().extension() == ".csv") files.push_back(name);
+    }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+/// case name -> its surface JSON
+std::map<std::string, nlohmann::json> surfaces() {
+  std::ifstream in(kData / "curved_cases.json");
+  std::map<std::string, nlohmann::json> out;
+  if (!in) return out;
+  for (const auto& c : nlohmann::json::parse(in)) out[c.at("case").get<std::string>()] = c.at("surface");
+  return out;
+}
+
+TEST(CurvedReference, TheFilesAreThere) {
+  EXPECT_GE(curved_files().size(), 10u) << "reference_data/curved_*.csv missing";
+  EXPECT_GE(surfaces().size(), 15u) << "reference_data/curved_cases.json missing or short";
+}
+
+class CurvedReference : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CurvedReference, EveryValueWithinToleranceAndEveryEstimateHonest) {
+  const auto rows = reference::read_rows(kData / GetParam());
+  ASSERT_GT(rows.size(), 20u) << GetParam();
+  const auto cases = surfaces();
+  reference::expect_rows_match(rows, GetParam(), [&](const Row& r) {
+    const auto it = cases.find(r.case_name);
+    if (it == cases.end()) throw std::runtime_error("case '" + r.case_name + "' not in curved_cases.json");
+    return reference::scene_json(r, it->second, nullptr);
+  });
+}
+
+// The cone decomposition against the FLAT references too: a box of side 100 with its top side on
+// y = 0 is the flat surface for every point of those files (delta <= 4); C and D rows left out.
+class ConeDecompositionOnFlatReference : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ConeDecompositionOnFlatReference, EveryValueWithinToleranceAndEveryEstimateHonest) {
+  auto rows = reference::read_rows(kData / GetParam());
+  std::erase_if(rows, [](const Row& r) { return r.quantity.ends_with("_C") || r.quantity.ends_with("_D"); });
+  ASSERT_GT(rows.size(), 100u) << GetParam();
+  const nlohmann::json box{{"type", "polygon"}, {"vertices", {{-50, -100}, {50, -100}, {50, 0}, {-50, 0}}}};
+  reference::expect_rows_match(rows, GetParam() + " (as a polygon)",
+                               [&](const Row& r) { return reference::scene_json(r, box, nullptr); });
+}
+
+INSTANTIATE_TEST_SUITE_P(AllKernels, ConeDecompositionOnFlatReference,
+                         ::testing::Values("flat_gaussian_h1_b2.csv", "flat_gaussian_h1_b3.csv",
+                                           "flat_gaussian_h1_b4.csv", "flat_gaussian_h0.05_b3.csv",
+                                           "flat_wendland_c2_h1.csv", "flat_cubic_spline_h1.csv"),
+                         [](const auto& test_info) {
+                           std::string n = test_info.param.substr(5, test_info.param.size() - 9);
+                           for (char& ch : n)
+                             if (ch == '.') ch = '_';
+                           return n;
+                         });
+
+INSTANTIATE_TEST_SUITE_P(Groups, CurvedReference, ::testing::ValuesIn(curved_files()),
+                         [](const auto& test_info) {
+                           std::string n = test_info.param.substr(7, test_info.param.size() - 11);
+                           for (char& ch : n)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(CurvedReference);
+
+}  // namespace
+}  // namespace fsq
