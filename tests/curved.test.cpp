@@ -131,7 +131,8 @@ TEST(SupportMoments, DropInsideTheSupportSeenFromItsCentre) {
       EXPECT_NEAR(m.W.value(0, 0), 2 * kPi * rm[0], m.W.error(0, 0) + 4 * kEps * m.W.value(0, 0)) << name << " R = " << R;
       EXPECT_NEAR(m.W.value(2, 0), kPi * rm[2], m.W.error(2, 0) + 4 * kEps * m.W.value(2, 0)) << name;
       EXPECT_NEAR(m.W.value(1, 1), 0.0, m.W.error(1, 1)) << name;
-      EXPECT_LE(m.W.error(0, 0), 1e-14);  // and the estimate is that of full accuracy
+      // and the estimate is that of full accuracy (it holds the (8 + 4 b^2) eps exponent rounding of the tail)
+      EXPECT_LE(m.W.error(0, 0), 2e-14);
     }
   }
 }

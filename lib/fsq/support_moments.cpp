@@ -170,7 +170,8 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
         const double value = disc - sum[c];
         const double magnitude = std::abs(disc) + l1[c];
         table.set(i, j, value,
-                  err[c] + (4 * kEps + kernel_rounding) * magnitude + snap * (i + j + 2 * b * b + 2) / delta * magnitude);
+                  err[c] + 4 * kEps * magnitude + kernel_rounding * l1[c] +
+                      snap * (i + j + 2 * b * b + 2) / delta * magnitude);
       }
     }
   };
