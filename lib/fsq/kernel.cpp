@@ -113,30 +113,46 @@ double GaussianKernel::W_gap(double r, double gap) const {
 
 void GaussianKernel::radial_moments_to_edge(RadialWeight weight, double gap, int n_max,
                                             double* out) const {
+  if (weight == RadialWeight::value) radial_tails(gap, n_max, -1, out, nullptr);
+  else radial_tails(gap, -1, n_max, nullptr, out);
+}
+
+void GaussianKernel::radial_tails(double gap, int n_value, int n_gradient, double* value,
+                                  double* gradient) const {
   gap = std::min(gap, delta_);
-  for (int n = 0; n <= n_max; ++n) out[n] = 0.0;
+  for (int n = 0; n <= n_value; ++n) value[n] = 0.0;
+  for (int n = 0; n <= n_gradient; ++n) gradient[n] = 0.0;
   if (!(gap > 0)) return;
   const double rho = delta_ - gap;
   if (gap > h_ || gap > 0.5 * delta_) {
     // The tail is then a fair part of the full moment (>= 2% for b = 3, n = 0): the cached full
     // moment minus one incomplete-gamma ladder loses at most that factor of relative accuracy.
     double inner[kMaxRadialOrder + 1];
-    closed_form_moments(weight, 0.0, rho, n_max, inner);
-    const auto& full = weight == RadialWeight::value ? full_value_ : full_gradient_;
-    for (int n = 0; n <= n_max; ++n) out[n] = full[n] - inner[n];
+    if (n_value >= 0) {
+      closed_form_moments(RadialWeight::value, 0.0, rho, n_value, inner);
+      for (int n = 0; n <= n_value; ++n) value[n] = full_value_[n] - inner[n];
+    }
+    if (n_gradient >= 0) {
+      closed_form_moments(RadialWeight::gradient, 0.0, rho, n_gradient, inner);
+      for (int n = 0; n <= n_gradient; ++n) gradient[n] = full_gradient_[n] - inner[n];
+    }
     return;
   }
-  // Nodes placed by their distance g to the edge, so that W(r) ~ g keeps its relative accuracy.
-  // e^{-r^2/h^2} varies on the scale h^2/(2 delta) there: with phase 2 delta gap / h^2 <= 1.5 a
-  // 10-point Gauss rule errs by ~1.5^20/20! ~ 1e-15 relative; beyond, 20-point rules on panels
-  // of phase <= 3 (3^40/40! ~ 1e-29).
+  // Nodes placed by their distance g to the edge, so that W(r) ~ g keeps its relative accuracy;
+  // W and W'/r share e^{-r^2/h^2} = e^{-b^2} (1 + E), E = expm1(g (delta + r)/h^2). The
+  // integrand varies like e^{2 delta g / h^2}: an m-point Gauss rule errs by about
+  // (m!)^4/((2m)!)^3 phase^{2m}, phase = 2 delta gap / h^2: below 1e-16 for m = 10 up to
+  // phase 4 and for m = 20 up to phase 20; beyond, panels of phase <= 20.
+  const double cw = c_ * tail_, cg = -2.0 * c_ * tail_ / (h_ * h_);
   auto add = [&](double g, double w) {
     const double r = delta_ - g;
-    double term = w * r * (weight == RadialWeight::value ? W_gap(r, g) : dW_over_r(r));
-    for (int n = 0; n <= n_max; ++n, term *= r) out[n] += term;
+    const double E = std::expm1(g * (delta_ + r) / (h_ * h_));
+    double tv = w * r * cw * E, tg = w * r * cg * (1.0 + E);
+    for (int n = 0; n <= n_value; ++n, tv *= r) value[n] += tv;
+    for (int n = 0; n <= n_gradient; ++n, tg *= r) gradient[n] += tg;
   };
   const double phase = 2 * delta_ * gap / (h_ * h_);
-  if (phase <= 1.5) {
+  if (phase <= 4) {
     const double half = 0.5 * gap;
     const auto& x = Gauss10::abscissa();
     const auto& w = Gauss10::weights();
@@ -146,7 +162,7 @@ void GaussianKernel::radial_moments_to_edge(RadialWeight weight, double gap, int
     }
     return;
   }
-  const int panels = int(std::ceil(phase / 3));
+  const int panels = int(std::ceil(phase / 20));
   for (int p = 0; p < panels; ++p)
     for_each_gauss20_node(gap * p / panels, gap * (p + 1) / panels, add);
 }

@@ -62,6 +62,9 @@ class GaussianKernel {
   void radial_moments(RadialWeight weight, double rho1, double rho2, int n_max, double* out) const;
   /// out[n] = int_{delta - gap}^{delta} r^{n+1} K(r) dr, accurate relative to its size for small gap.
   void radial_moments_to_edge(RadialWeight weight, double gap, int n_max, double* out) const;
+  /// Both weights at once (n_value or n_gradient < 0: that one is not wanted): the nodes near
+  /// the edge share one exponential.
+  void radial_tails(double gap, int n_value, int n_gradient, double* value, double* gradient) const;
   std::string name() const { return "gaussian"; }
 
  private:
@@ -90,6 +93,10 @@ class PiecewisePolynomialKernel {
   std::span<const double> breakpoints() const { return {breaks_.data() + 1, size_t(pieces_ - 1)}; }
   void radial_moments(RadialWeight weight, double rho1, double rho2, int n_max, double* out) const;
   void radial_moments_to_edge(RadialWeight weight, double gap, int n_max, double* out) const;
+  void radial_tails(double gap, int n_value, int n_gradient, double* value, double* gradient) const {
+    if (n_value >= 0) radial_moments_to_edge(RadialWeight::value, gap, n_value, value);
+    if (n_gradient >= 0) radial_moments_to_edge(RadialWeight::gradient, gap, n_gradient, gradient);
+  }
   /// The pieces as polynomials in r: K(r) = sum_{m=-1}^{kMaxDegree} coeff[m+1] r^m on the k-th
   /// radial interval [breakpoint k, breakpoint k+1], K = W or W'/r (W'/r of the cubic spline's
   /// outer piece has an r^-1 term). radial_break(k): the k-th end, 0 .. pieces().

@@ -40,19 +40,19 @@ struct PieceIntegrand {
     // at rho = 0 (x on the piece, at this very point) det = 0: the tails vanish
     const double c = rho > 0 ? p.v[0] / rho : 0.0, s = rho > 0 ? p.v[1] / rho : 0.0;
     const double theta_prime = rho > 0 ? piece.orientation * p.det / rho2 : 0.0;
-    double tail[kMaxRadialOrder + 1];
+    double tail_W[kMaxRadialOrder + 1], tail_dW[kMaxRadialOrder + 1];
+    kernel.radial_tails(gap, nW, nd, tail_W, tail_dW);
     double* o = out;
-    auto emit_tail = [&](RadialWeight weight, int n) {
+    auto emit_tail = [&](const double* tail, int n) {
       if (n < 0) return;
-      kernel.radial_moments_to_edge(weight, gap, n, tail);
       double ci = 1.0;
       for (int i = 0; i <= n; ++i, ci *= c) {
         double sj = 1.0;
         for (int j = 0; i + j <= n; ++j, sj *= s) *o++ = rho > 0 ? ci * sj * tail[i + j] * theta_prime : 0.0;
       }
     };
-    emit_tail(RadialWeight::value, nW);
-    emit_tail(RadialWeight::gradient, nd);
+    emit_tail(tail_W, nW);
+    emit_tail(tail_dW, nd);
     if (ns >= 0) {
       const double w = kernel.W_gap(rho, gap) * piece.orientation;
       const double nx = w * p.tangent[1], ny = -w * p.tangent[0];  // n dS = (gamma'_y, -gamma'_x) dt
