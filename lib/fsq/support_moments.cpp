@@ -76,10 +76,19 @@ double speed(const CurvePiece& piece, double t) {
   return std::hypot(g[0], g[1]);
 }
 
-/// Breakpoints of one inside interval [a, b] of a piece: kernel break radii, points nearest x,
-/// and a geometric grading toward the nearest point by the distance there.
-std::vector<double> interval_breaks(const CurvePiece& piece, double a, double b,
-                                    std::span<const double> radii) {
+/// How one inside interval [a, b] of a piece is integrated: its breakpoints (kernel break
+/// radii, the points nearest x) and, when the point nearest x is much closer than the interval
+/// is long, the substitution t = t_min + w sinh(u), w = rho_min / |gamma'|. Near a centre at
+/// distance w from the surface the angle swept, theta'(t) ~ w / (w^2 + (t - t_min)^2), has a
+/// peak of width w; in u it becomes ~ 1/cosh(u), analytic in a strip, and the whole interval
+/// spans only ~2 ln(2 L / w) in u: Gauss-Kronrod converges exponentially without grading.
+struct IntervalPlan {
+  std::vector<double> breaks;  ///< in t, or in u when w > 0
+  double t_min = 0.0, w = 0.0;
+  double t_of(double u) const { return t_min + w * std::sinh(u); }
+};
+
+IntervalPlan plan_interval(const CurvePiece& piece, double a, double b, std::span<const double> radii) {
   std::vector<double> br{a, b};
   for (double r : radii)
     for (double t : crossings(piece, r))
@@ -94,18 +103,21 @@ std::vector<double> interval_breaks(const CurvePiece& piece, double a, double b,
       if (r < r_min) r_min = r, t_min = t;
     }
   }
+  std::sort(br.begin(), br.end());
+  br.erase(std::unique(br.begin(), br.end()), br.end());
+  IntervalPlan plan;
+  plan.t_min = t_min;
   // (x on the piece: rho -> 0 at t_min, where the integrand is only piecewise smooth; the
   // breakpoint suffices)
   const double width = r_min / std::max(speed(piece, t_min), 1e-300);
   if (r_min > 0 && width < (b - a) / 8) {
-    for (double w = width; w < (b - a); w *= 4) {
-      if (t_min - w > a) br.push_back(t_min - w);
-      if (t_min + w < b) br.push_back(t_min + w);
-    }
+    plan.w = width;
+    for (double& t : br) t = std::asinh((t - t_min) / width);
+    br.front() = std::asinh((a - t_min) / width);  // ends exactly where the interval ends
+    br.back() = std::asinh((b - t_min) / width);
   }
-  std::sort(br.begin(), br.end());
-  br.erase(std::unique(br.begin(), br.end()), br.end());
-  return br;
+  plan.breaks = std::move(br);
+  return plan;
 }
 
 template <RadialKernel K>
@@ -129,8 +141,14 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
     for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
       const double a = cuts[k], b = cuts[k + 1];
       if (!(b > a) || piece.rho(0.5 * (a + b)) >= delta) continue;  // outside the support
-      const auto br = interval_breaks(piece, a, b, kernel.breakpoints());
-      const VectorIntegral r = integrate_gauss_kronrod<41>(integrand, br, m, rel_tol, 2000);
+      const IntervalPlan plan = plan_interval(piece, a, b, kernel.breakpoints());
+      auto in_u = [&](double u, double* o) {  // the integrand after t = t_min + w sinh(u)
+        integrand(plan.t_of(u), o);
+        const double dt = plan.w * std::cosh(u);
+        for (std::size_t c = 0; c < m; ++c) o[c] *= dt;
+      };
+      const VectorIntegral r = plan.w > 0 ? integrate_gauss_kronrod<41>(in_u, plan.breaks, m, rel_tol, 2000)
+                                          : integrate_gauss_kronrod<41>(integrand, plan.breaks, m, rel_tol, 2000);
       out.evaluations += r.evaluations;
       out.converged = out.converged && r.converged;
       for (std::size_t c = 0; c < m; ++c) {
