@@ -299,11 +299,11 @@ Scene parse_scene(const json& j) {
   if (degree + 1 > 20) fail(degree == s.p.degree() ? "p" : "u", "degree above 19 is not supported");
   s.request = parse_quantities(member(j, "quantities"));
   if (member(j, "quantities") == nullptr && !std::holds_alternative<FlatSurface>(s.surface)) {
-    // C and D need Gamma(x*) over the support: so far the flat surface's only (oracle.hpp)
+    // gradp C and D and divu C need Gamma(x*) over the support: so far the flat surface's only
+    // (oracle.hpp); divu D = B / Gamma(x) does not
     std::erase(s.request.gradp, GradientForm::C);
     std::erase(s.request.gradp, GradientForm::D);
     std::erase(s.request.divu, DivergenceForm::C);
-    std::erase(s.request.divu, DivergenceForm::D);
   }
   if (const json* t = member(j, "tolerance")) {
     s.tolerance = number(*t, "tolerance");
