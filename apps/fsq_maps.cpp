@@ -36,20 +36,23 @@ int run_maps(const MapsOptions& opt) {
       const fs::path csv = fs::path(opt.data_dir) / (spec.name + ".csv");
       const fs::path gp = fs::path(opt.out_dir) / (spec.name + ".gp");
       write_file(csv, fsq::maps::to_csv(spec, grid));
-      write_file(gp, fsq::maps::to_gnuplot(spec, fs::absolute(csv).string(),
-                                            fs::absolute(fs::path(opt.out_dir) / spec.name).string()));
-      std::fprintf(stderr, "fsq maps: %s (%d x %d points, largest estimate %.1e)\n", csv.string().c_str(),
-                   spec.n, spec.n, grid.worst_error);
+      write_file(gp,
+                 fsq::maps::to_gnuplot(spec, fs::absolute(csv).string(),
+                                       fs::absolute(fs::path(opt.out_dir) / spec.name).string()));
+      std::fprintf(stderr, "fsq maps: %s (%d x %d points, largest estimate %.1e)\n",
+                   csv.string().c_str(), spec.n, spec.n, grid.worst_error);
       if (!scripts.empty()) scripts.append(" ");
       scripts.append(gp.string());
     }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::fprintf(stderr, "fsq maps: computed in %.2f s\n", seconds);
     if (!opt.render) return 0;
     std::string cmd = "gnuplot";
     cmd.append(" ").append(scripts);
     if (std::system(cmd.c_str()) != 0) {
-      std::fprintf(stderr, "fsq maps: gnuplot failed (is it installed?); CSV and .gp are written\n");
+      std::fprintf(stderr,
+                   "fsq maps: gnuplot failed (is it installed?); CSV and .gp are written\n");
       return 3;
     }
     return 0;

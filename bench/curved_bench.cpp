@@ -16,12 +16,14 @@ namespace {
 using nlohmann::json;
 
 /// 64 points from 0.001 to 0.149 below the surface point s0 along the inward normal n.
-fsq::Scene scene(const json& surface, std::array<double, 2> s0, std::array<double, 2> n, const json& quantities) {
+fsq::Scene scene(const json& surface, std::array<double, 2> s0, std::array<double, 2> n,
+                 const json& quantities) {
   json j{{"kernel", {{"type", "gaussian"}, {"h", 0.05}, {"b", 3}}},
          {"surface", surface},
-         {"sweep", {{"from", {s0[0] + 0.001 * n[0], s0[1] + 0.001 * n[1]}},
-                    {"to", {s0[0] + 0.149 * n[0], s0[1] + 0.149 * n[1]}},
-                    {"n", 64}}},
+         {"sweep",
+          {{"from", {s0[0] + 0.001 * n[0], s0[1] + 0.001 * n[1]}},
+           {"to", {s0[0] + 0.149 * n[0], s0[1] + 0.149 * n[1]}},
+           {"n", 64}}},
          {"p", "-y*(1 + x + y)"},
          {"u", {"x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"}},
          {"quantities", quantities}};
@@ -38,7 +40,8 @@ void run(benchmark::State& state, const fsq::Scene& s) {
   state.SetItemsProcessed(state.iterations());
 }
 
-const json kAll = {"Gamma", "gradGamma", "gradGamma_surface", "p", "gradp:full,std,B,S", "divu:raw,full,B,S,D"};
+const json kAll = {"Gamma", "gradGamma",          "gradGamma_surface",
+                   "p",     "gradp:full,std,B,S", "divu:raw,full,B,S,D"};
 const double c = std::cos(0.7), s = std::sin(0.7);
 
 const json flat = {{"type", "flat"}};
@@ -48,20 +51,24 @@ const json block = {{"type", "polygon"}, {"vertices", {{-1, -1}, {1, -1}, {1, 0}
 const json wave = {{"type", "wave"}, {"amplitude", 0.04}, {"wavenumber", 10}, {"phase", 0.3}};
 const double wave_y = 0.04 * std::sin(0.3);
 
-#define FSQ_SURFACE_BENCHMARKS(Quantity, q)                                                            \
-  void BM_##Quantity##_Flat(benchmark::State& st) { run(st, scene(flat, {0.01, 0}, {0, -1}, q)); }      \
-  void BM_##Quantity##_Drop(benchmark::State& st) { run(st, scene(drop, {c, s}, {-c, -s}, q)); }        \
-  void BM_##Quantity##_Cavity(benchmark::State& st) { run(st, scene(cavity, {c, s}, {c, s}, q)); }      \
-  void BM_##Quantity##_BlockSide(benchmark::State& st) { run(st, scene(block, {0.01, 0}, {0, -1}, q)); } \
-  void BM_##Quantity##_BlockCorner(benchmark::State& st) {                                              \
-    run(st, scene(block, {1, 0}, {-M_SQRT1_2, -M_SQRT1_2}, q));                                         \
-  }                                                                                                     \
-  void BM_##Quantity##_Wave(benchmark::State& st) { run(st, scene(wave, {0, wave_y}, {0, -1}, q)); }   \
-  BENCHMARK(BM_##Quantity##_Flat);                                                                      \
-  BENCHMARK(BM_##Quantity##_Drop);                                                                      \
-  BENCHMARK(BM_##Quantity##_Cavity);                                                                    \
-  BENCHMARK(BM_##Quantity##_BlockSide);                                                                 \
-  BENCHMARK(BM_##Quantity##_BlockCorner);                                                               \
+#define FSQ_SURFACE_BENCHMARKS(Quantity, q)                                                        \
+  void BM_##Quantity##_Flat(benchmark::State& st) { run(st, scene(flat, {0.01, 0}, {0, -1}, q)); } \
+  void BM_##Quantity##_Drop(benchmark::State& st) { run(st, scene(drop, {c, s}, {-c, -s}, q)); }   \
+  void BM_##Quantity##_Cavity(benchmark::State& st) { run(st, scene(cavity, {c, s}, {c, s}, q)); } \
+  void BM_##Quantity##_BlockSide(benchmark::State& st) {                                           \
+    run(st, scene(block, {0.01, 0}, {0, -1}, q));                                                  \
+  }                                                                                                \
+  void BM_##Quantity##_BlockCorner(benchmark::State& st) {                                         \
+    run(st, scene(block, {1, 0}, {-M_SQRT1_2, -M_SQRT1_2}, q));                                    \
+  }                                                                                                \
+  void BM_##Quantity##_Wave(benchmark::State& st) {                                                \
+    run(st, scene(wave, {0, wave_y}, {0, -1}, q));                                                 \
+  }                                                                                                \
+  BENCHMARK(BM_##Quantity##_Flat);                                                                 \
+  BENCHMARK(BM_##Quantity##_Drop);                                                                 \
+  BENCHMARK(BM_##Quantity##_Cavity);                                                               \
+  BENCHMARK(BM_##Quantity##_BlockSide);                                                            \
+  BENCHMARK(BM_##Quantity##_BlockCorner);                                                          \
   BENCHMARK(BM_##Quantity##_Wave);
 
 FSQ_SURFACE_BENCHMARKS(Gamma, json({"Gamma"}))

@@ -39,8 +39,10 @@ double divergence_theorem_ratio(const SupportMoments& m, int n, double h) {
     for (int j = 0; i + j <= n; ++j) {
       const double lx = (i > 0 ? i * m.W.value(i - 1, j) : 0.0) + m.dW.value(i + 1, j);
       const double ly = (j > 0 ? j * m.W.value(i, j - 1) : 0.0) + m.dW.value(i, j + 1);
-      const double ex = (i > 0 ? i * m.W.error(i - 1, j) : 0.0) + m.dW.error(i + 1, j) + m.surface_x.error(i, j);
-      const double ey = (j > 0 ? j * m.W.error(i, j - 1) : 0.0) + m.dW.error(i, j + 1) + m.surface_y.error(i, j);
+      const double ex =
+          (i > 0 ? i * m.W.error(i - 1, j) : 0.0) + m.dW.error(i + 1, j) + m.surface_x.error(i, j);
+      const double ey =
+          (j > 0 ? j * m.W.error(i, j - 1) : 0.0) + m.dW.error(i, j + 1) + m.surface_y.error(i, j);
       // allowed: the estimates, and a floor of a few eps of the moment's natural size delta^n / h
       const double floor = 16 * kEps * std::pow(3 * h, i + j) / h;
       worst = std::max(worst, std::abs(lx - m.surface_x.value(i, j)) / (ex + floor));
@@ -64,7 +66,8 @@ TEST(SupportMoments, ConeDecompositionOnAFlatSurfaceAgreesWithTheFlatClosedForms
         for (int i = 0; i <= a.order(); ++i)
           for (int j = 0; i + j <= a.order(); ++j) {
             const double scale = std::pow(delta, i + j) * (std::string(what) == "dW" ? 1.0 : 1.0);
-            EXPECT_LE(std::abs(a.value(i, j) - b.value(i, j)), a.error(i, j) + b.error(i, j) + 8 * kEps * scale)
+            EXPECT_LE(std::abs(a.value(i, j) - b.value(i, j)),
+                      a.error(i, j) + b.error(i, j) + 8 * kEps * scale)
                 << name << " d/delta = " << s << " " << what << " " << i << "," << j;
           }
       };
@@ -73,8 +76,9 @@ TEST(SupportMoments, ConeDecompositionOnAFlatSurfaceAgreesWithTheFlatClosedForms
       for (int i = 0; i <= 3; ++i) {
         double dj = 1;
         for (int j = 0; i + j <= 3; ++j, dj *= d) {
-          EXPECT_LE(std::abs(dj * f.chord[i] - g.surface_y.value(i, j)),
-                    dj * f.chord_error[i] + g.surface_y.error(i, j) + 8 * kEps * std::pow(delta, i + j))
+          EXPECT_LE(
+              std::abs(dj * f.chord[i] - g.surface_y.value(i, j)),
+              dj * f.chord_error[i] + g.surface_y.error(i, j) + 8 * kEps * std::pow(delta, i + j))
               << name << " surface " << i << "," << j;
           EXPECT_EQ(g.surface_x.value(i, j), 0.0);
         }
@@ -103,7 +107,9 @@ TEST(SupportMoments, GammaAtACornerIsTheAngleFraction) {
     const double a = degrees * kPi / 180, L = 5.0;
     PolygonSurface p;
     if (degrees < 180) {
-      p.vertices = {{0, 0}, {L * std::cos(-a / 2), L * std::sin(-a / 2)}, {L * std::cos(a / 2), L * std::sin(a / 2)}};
+      p.vertices = {{0, 0},
+                    {L * std::cos(-a / 2), L * std::sin(-a / 2)},
+                    {L * std::cos(a / 2), L * std::sin(a / 2)}};
     } else if (degrees == 270) {  // an L: the square without its lower right quadrant
       p.vertices = {{-L, -L}, {0, -L}, {0, 0}, {L, 0}, {L, L}, {-L, L}};
     } else {  // a big square with a notch of 360 - alpha degrees at the origin
@@ -114,7 +120,8 @@ TEST(SupportMoments, GammaAtACornerIsTheAngleFraction) {
     const SupportMoments m = support_moments(k, p, {0, 0}, {0, 1, 0}, 1e-14);
     ASSERT_GE(m.location.vertex, 0);
     EXPECT_NEAR(m.W.value(0, 0), a / (2 * kPi), 4 * kEps) << degrees;
-    printf("corner %5.1f deg: Gamma = %.17g, alpha/2pi = %.17g\n", degrees, m.W.value(0, 0), a / (2 * kPi));
+    printf("corner %5.1f deg: Gamma = %.17g, alpha/2pi = %.17g\n", degrees, m.W.value(0, 0),
+           a / (2 * kPi));
   }
 }
 
@@ -123,15 +130,19 @@ TEST(SupportMoments, DropInsideTheSupportSeenFromItsCentre) {
   for (const char* name : {"gaussian", "wendland_c2", "cubic_spline"}) {
     const AnyKernel k = make_kernel(name, 0.1, 3.0);
     for (double R : {0.05, 0.13, 0.19}) {
-      const SupportMoments m = support_moments(k, DiscSurface{{0.2, -0.1}, R, true}, {0.2, -0.1}, {2, 1, 0}, 1e-14);
+      const SupportMoments m =
+          support_moments(k, DiscSurface{{0.2, -0.1}, R, true}, {0.2, -0.1}, {2, 1, 0}, 1e-14);
       double rm[3];
       std::visit([&](const auto& kk) { kk.radial_moments(RadialWeight::value, 0.0, R, 2, rm); }, k);
       // the full disc minus the tail outside the drop: within the estimate (which holds the
       // round-off of that difference) and 4 eps of the value
-      EXPECT_NEAR(m.W.value(0, 0), 2 * kPi * rm[0], m.W.error(0, 0) + 4 * kEps * m.W.value(0, 0)) << name << " R = " << R;
-      EXPECT_NEAR(m.W.value(2, 0), kPi * rm[2], m.W.error(2, 0) + 4 * kEps * m.W.value(2, 0)) << name;
+      EXPECT_NEAR(m.W.value(0, 0), 2 * kPi * rm[0], m.W.error(0, 0) + 4 * kEps * m.W.value(0, 0))
+          << name << " R = " << R;
+      EXPECT_NEAR(m.W.value(2, 0), kPi * rm[2], m.W.error(2, 0) + 4 * kEps * m.W.value(2, 0))
+          << name;
       EXPECT_NEAR(m.W.value(1, 1), 0.0, m.W.error(1, 1)) << name;
-      // and the estimate is that of full accuracy (it holds the (8 + 4 b^2) eps exponent rounding of the tail)
+      // and the estimate is that of full accuracy (it holds the (8 + 4 b^2) eps exponent rounding
+      // of the tail)
       EXPECT_LE(m.W.error(0, 0), 2e-14);
     }
   }
@@ -146,15 +157,36 @@ struct Geometry {
 std::vector<Geometry> hard_geometries() {
   const double a = 2.5 * kPi / 180;
   return {
-      {"drop", DiscSurface{{0.1, -0.2}, 1.0, true}, {{0.1 + std::cos(0.7), -0.2 + std::sin(0.7)}, {0.8, 0.3}, {0.5, 0.2}}},
-      {"cavity", DiscSurface{{0.1, -0.2}, 1.0, false}, {{0.1 + std::cos(0.7), -0.2 + std::sin(0.7)}, {0.9, 0.5}, {1.2, 0.6}}},
-      {"small drop", DiscSurface{{0, 0}, 0.2, true}, {{0, 0}, {0.05, 0.03}, {0.2 * std::cos(1.0), 0.2 * std::sin(1.0)}}},
-      {"square", PolygonSurface{{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}}, {{1, 1}, {0.9, 0.95}, {0, 1}, {0.97, 0.5}}},
-      {"wedge 5", PolygonSurface{{{0, 0}, {5, -5 * std::tan(a)}, {5, 5 * std::tan(a)}}}, {{0, 0}, {0.15, 0}, {0.15, 0.003}}},
-      {"wedge 355", PolygonSurface{{{0, 0}, {5, 5 * std::tan(a)}, {5, 5}, {-5, 5}, {-5, -5}, {5, -5}, {5, -5 * std::tan(a)}}},
+      {"drop",
+       DiscSurface{{0.1, -0.2}, 1.0, true},
+       {{0.1 + std::cos(0.7), -0.2 + std::sin(0.7)}, {0.8, 0.3}, {0.5, 0.2}}},
+      {"cavity",
+       DiscSurface{{0.1, -0.2}, 1.0, false},
+       {{0.1 + std::cos(0.7), -0.2 + std::sin(0.7)}, {0.9, 0.5}, {1.2, 0.6}}},
+      {"small drop",
+       DiscSurface{{0, 0}, 0.2, true},
+       {{0, 0}, {0.05, 0.03}, {0.2 * std::cos(1.0), 0.2 * std::sin(1.0)}}},
+      {"square",
+       PolygonSurface{{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}},
+       {{1, 1}, {0.9, 0.95}, {0, 1}, {0.97, 0.5}}},
+      {"wedge 5",
+       PolygonSurface{{{0, 0}, {5, -5 * std::tan(a)}, {5, 5 * std::tan(a)}}},
+       {{0, 0}, {0.15, 0}, {0.15, 0.003}}},
+      {"wedge 355",
+       PolygonSurface{{{0, 0},
+                       {5, 5 * std::tan(a)},
+                       {5, 5},
+                       {-5, 5},
+                       {-5, -5},
+                       {5, -5},
+                       {5, -5 * std::tan(a)}}},
        {{0, 0}, {-0.15, 0}, {0.15, 0.03}, {0.15, -0.03}}},
-      {"thin slab", PolygonSurface{{{-3, -0.02}, {3, -0.02}, {3, 0}, {-3, 0}}}, {{0.1, -0.01}, {0.1, 0}, {0.1, -0.02}}},
-      {"wave", WaveSurface{0.04, 10, 0.3}, {{0.2, 0.04 * std::sin(2.3)}, {0.2, 0.04 * std::sin(2.3) - 0.15}, {0.1, -0.1}}},
+      {"thin slab",
+       PolygonSurface{{{-3, -0.02}, {3, -0.02}, {3, 0}, {-3, 0}}},
+       {{0.1, -0.01}, {0.1, 0}, {0.1, -0.02}}},
+      {"wave",
+       WaveSurface{0.04, 10, 0.3},
+       {{0.2, 0.04 * std::sin(2.3)}, {0.2, 0.04 * std::sin(2.3) - 0.15}, {0.1, -0.1}}},
   };
 }
 
@@ -173,12 +205,14 @@ TEST(SupportMoments, DivergenceTheoremRelatesVolumeAndSurfaceTablesEverywhere) {
 }
 
 TEST(SupportMoments, ACentreWithinRoundingOfTheSurfaceIsOnIt) {
-  // The drop at s = 1e-15 delta (snapped) and 1e-12 delta (graded): Gamma moves by ~s |gradGamma| delta
+  // The drop at s = 1e-15 delta (snapped) and 1e-12 delta (graded): Gamma moves by ~s |gradGamma|
+  // delta
   const AnyKernel k = make_kernel("gaussian", 0.1, 3.0);
   const DiscSurface drop{{0.1, -0.2}, 1.0, true};
   auto at = [&](double s) {
     const double r = 1.0 - s * 0.3;
-    return support_moments(k, drop, {0.1 + r * std::cos(0.7), -0.2 + r * std::sin(0.7)}, {0, 1, 0}, 1e-14);
+    return support_moments(k, drop, {0.1 + r * std::cos(0.7), -0.2 + r * std::sin(0.7)}, {0, 1, 0},
+                           1e-14);
   };
   const auto m0 = at(0), m15 = at(1e-15), m12 = at(1e-12);
   EXPECT_EQ(m0.location.kind, Location::Kind::boundary);
@@ -202,13 +236,15 @@ TEST(SupportMoments, CurvatureTermOfGammaOnADropAndACavity) {
     const Vec2 x{0.1 + std::cos(0.7), -0.2 + std::sin(0.7)};
     std::vector<double> hs{1e-2, 1e-3, 1e-4, 1e-5}, dev;
     for (double h : hs) {
-      const SupportMoments m = support_moments(make_kernel("gaussian", h, 3.0), disc, x, {0, 1, 0}, 1e-14);
+      const SupportMoments m =
+          support_moments(make_kernel("gaussian", h, 3.0), disc, x, {0, 1, 0}, 1e-14);
       dev.push_back(m.W.value(0, 0) - 0.5);
-      printf("%s h = %.0e: Gamma - 1/2 = %.6e, (Gamma - 1/2)/(kappa h) = %.10f\n", inside ? "drop  " : "cavity", h,
-             dev.back(), dev.back() / h);
+      printf("%s h = %.0e: Gamma - 1/2 = %.6e, (Gamma - 1/2)/(kappa h) = %.10f\n",
+             inside ? "drop  " : "cavity", h, dev.back(), dev.back() / h);
     }
     const double b = 3, e = std::exp(-b * b);
-    const double c = (std::sqrt(kPi) / 4 * std::erf(b) - (b / 2 + b * b * b / 3) * e) / (kPi * (1 - (1 + b * b) * e));
+    const double c = (std::sqrt(kPi) / 4 * std::erf(b) - (b / 2 + b * b * b / 3) * e) /
+                     (kPi * (1 - (1 + b * b) * e));
     for (std::size_t i = 0; i < hs.size(); ++i)
       EXPECT_NEAR(dev[i] / hs[i], inside ? -c : c, 0.01 * hs[i] * hs[i] + 2e-11) << hs[i];
     for (std::size_t i = 0; i + 1 < hs.size(); ++i) {
@@ -234,9 +270,12 @@ TEST(Oracle, CurvedScenesGiveEveryNonNestedQuantityWithIdentities) {
     std::map<GradientForm, VectorEstimate> f(r.gradp.begin(), r.gradp.end());
     const double p0 = 2 * x[0] - 3 * x[1] + 1;
     for (int c = 0; c < 2; ++c) {
-      EXPECT_NEAR(f[GradientForm::full].value[c], (c == 0 ? 2 : -3) * g, f[GradientForm::full].error + 3 * r.gamma->error);
-      EXPECT_NEAR(f[GradientForm::std].value[c] + f[GradientForm::surface].value[c], f[GradientForm::full].value[c], 1e-13);
-      EXPECT_NEAR(f[GradientForm::B].value[c], f[GradientForm::std].value[c] + p0 * r.grad_gamma->value[c], 1e-12);
+      EXPECT_NEAR(f[GradientForm::full].value[c], (c == 0 ? 2 : -3) * g,
+                  f[GradientForm::full].error + 3 * r.gamma->error);
+      EXPECT_NEAR(f[GradientForm::std].value[c] + f[GradientForm::surface].value[c],
+                  f[GradientForm::full].value[c], 1e-13);
+      EXPECT_NEAR(f[GradientForm::B].value[c],
+                  f[GradientForm::std].value[c] + p0 * r.grad_gamma->value[c], 1e-12);
     }
   }
   // C and D need Gamma(x*): said clearly, not computed wrongly
@@ -256,26 +295,58 @@ TEST(Scene, SurfacesAreReadAndCheckedWithMessagesNamingTheField) {
     return std::string("no error");
   };
   const std::string k = R"("kernel": {"type": "gaussian", "h": 0.1}, )";
-  EXPECT_NE(message("{" + k + R"("surface": {"type": "polygon", "vertices": [[0,0],[1,0],[0,1],[1,1]]}, "points": [[0.5,0.1]]})")
-                .find("surface.vertices: sides 1 and 3 intersect: the polygon is not simple"), std::string::npos);
-  EXPECT_NE(message("{" + k + R"("surface": {"type": "polygon", "vertices": [[0,0],[0,1],[1,0]]}, "points": [[0.2,0.2]]})")
-                .find("clockwise"), std::string::npos);
-  EXPECT_NE(message("{" + k + R"("surface": {"type": "polygon", "vertices": [[0,0],[1,0]]}, "points": [[0.2,0.2]]})")
-                .find("at least 3 vertices"), std::string::npos);
-  EXPECT_NE(message("{" + k + R"("surface": {"type": "disc", "center": [0,0], "radius": -1}, "points": [[0,0]]})")
-                .find("surface.radius: must be positive"), std::string::npos);
-  EXPECT_NE(message("{" + k + R"("surface": {"type": "disc", "center": [0,0], "radius": 1}, "points": [[2,0]]})")
-                .find("points[0]: (2, 0) is outside the fluid (outside the disc"), std::string::npos);
-  EXPECT_NE(message("{" + k + R"("surface": {"type": "disc", "center": [0,0], "radius": 1, "fluid": "outside"}, "points": [[0,0]]})")
-                .find("outside the fluid"), std::string::npos);
-  EXPECT_NE(message("{" + k + R"("surface": {"type": "wave", "amplitude": 0.1, "wavenumber": 2}, "points": [[0,0.2]]})")
-                .find("points[0]"), std::string::npos);
-  EXPECT_NE(message("{" + k + R"("surface": {"type": "wave", "amplitude": 0.1}, "points": [[0,-1]]})")
-                .find("surface.wavenumber: missing"), std::string::npos);
+  EXPECT_NE(
+      message(
+          "{" + k +
+          R"("surface": {"type": "polygon", "vertices": [[0,0],[1,0],[0,1],[1,1]]}, "points": [[0.5,0.1]]})")
+          .find("surface.vertices: sides 1 and 3 intersect: the polygon is not simple"),
+      std::string::npos);
+  EXPECT_NE(
+      message(
+          "{" + k +
+          R"("surface": {"type": "polygon", "vertices": [[0,0],[0,1],[1,0]]}, "points": [[0.2,0.2]]})")
+          .find("clockwise"),
+      std::string::npos);
+  EXPECT_NE(
+      message(
+          "{" + k +
+          R"("surface": {"type": "polygon", "vertices": [[0,0],[1,0]]}, "points": [[0.2,0.2]]})")
+          .find("at least 3 vertices"),
+      std::string::npos);
+  EXPECT_NE(
+      message("{" + k +
+              R"("surface": {"type": "disc", "center": [0,0], "radius": -1}, "points": [[0,0]]})")
+          .find("surface.radius: must be positive"),
+      std::string::npos);
+  EXPECT_NE(
+      message("{" + k +
+              R"("surface": {"type": "disc", "center": [0,0], "radius": 1}, "points": [[2,0]]})")
+          .find("points[0]: (2, 0) is outside the fluid (outside the disc"),
+      std::string::npos);
+  EXPECT_NE(
+      message(
+          "{" + k +
+          R"("surface": {"type": "disc", "center": [0,0], "radius": 1, "fluid": "outside"}, "points": [[0,0]]})")
+          .find("outside the fluid"),
+      std::string::npos);
+  EXPECT_NE(
+      message(
+          "{" + k +
+          R"("surface": {"type": "wave", "amplitude": 0.1, "wavenumber": 2}, "points": [[0,0.2]]})")
+          .find("points[0]"),
+      std::string::npos);
+  EXPECT_NE(
+      message("{" + k + R"("surface": {"type": "wave", "amplitude": 0.1}, "points": [[0,-1]]})")
+          .find("surface.wavenumber: missing"),
+      std::string::npos);
   EXPECT_NE(message("{" + k + R"("surface": {"type": "torus"}, "points": [[0,-1]]})")
-                .find("unknown surface 'torus'"), std::string::npos);
-  EXPECT_EQ(message("{" + k + R"("surface": {"type": "disc", "center": [0,0], "radius": 1}, "sweep": {"from": [0,0], "to": [1,0], "n": 5}})"),
-            "no error");
+                .find("unknown surface 'torus'"),
+            std::string::npos);
+  EXPECT_EQ(
+      message(
+          "{" + k +
+          R"("surface": {"type": "disc", "center": [0,0], "radius": 1}, "sweep": {"from": [0,0], "to": [1,0], "n": 5}})"),
+      "no error");
 }
 
 }  // namespace
@@ -310,7 +381,8 @@ TEST(Maps, CornerAndDropMapsKeepTheirSymmetriesAndTheCornerValue) {
     }
     EXPECT_GT(inside, n * n / 3) << spec.name;
     if (spec.name == "map_corner") {
-      // the grid passes through the vertex (0, 0) only if (0 - lo) / step is whole: check it directly
+      // the grid passes through the vertex (0, 0) only if (0 - lo) / step is whole: check it
+      // directly
       const auto m = support_moments(GaussianKernel(1.0, 3.0), spec.surface, {0, 0}, {0, 1, -1});
       EXPECT_NEAR(m.W.value(0, 0), 0.25, 4 * kEps);
     }

@@ -34,7 +34,8 @@ std::map<std::string, nlohmann::json> surfaces() {
   std::ifstream in(kData / "curved_cases.json");
   std::map<std::string, nlohmann::json> out;
   if (!in) return out;
-  for (const auto& c : nlohmann::json::parse(in)) out[c.at("case").get<std::string>()] = c.at("surface");
+  for (const auto& c : nlohmann::json::parse(in))
+    out[c.at("case").get<std::string>()] = c.at("surface");
   return out;
 }
 
@@ -51,7 +52,8 @@ TEST_P(CurvedReference, EveryValueWithinToleranceAndEveryEstimateHonest) {
   const auto cases = surfaces();
   reference::expect_rows_match(rows, GetParam(), [&](const Row& r) {
     const auto it = cases.find(r.case_name);
-    if (it == cases.end()) throw std::runtime_error("case '" + r.case_name + "' not in curved_cases.json");
+    if (it == cases.end())
+      throw std::runtime_error("case '" + r.case_name + "' not in curved_cases.json");
     return reference::scene_json(r, it->second, nullptr);
   });
 }
@@ -62,11 +64,14 @@ class ConeDecompositionOnFlatReference : public ::testing::TestWithParam<std::st
 
 TEST_P(ConeDecompositionOnFlatReference, EveryValueWithinToleranceAndEveryEstimateHonest) {
   auto rows = reference::read_rows(kData / GetParam());
-  std::erase_if(rows, [](const Row& r) { return r.quantity.ends_with("_C") || r.quantity.ends_with("_D"); });
+  std::erase_if(
+      rows, [](const Row& r) { return r.quantity.ends_with("_C") || r.quantity.ends_with("_D"); });
   ASSERT_GT(rows.size(), 100u) << GetParam();
-  const nlohmann::json box{{"type", "polygon"}, {"vertices", {{-50, -100}, {50, -100}, {50, 0}, {-50, 0}}}};
-  reference::expect_rows_match(rows, GetParam() + " (as a polygon)",
-                               [&](const Row& r) { return reference::scene_json(r, box, nullptr); });
+  const nlohmann::json box{{"type", "polygon"},
+                           {"vertices", {{-50, -100}, {50, -100}, {50, 0}, {-50, 0}}}};
+  reference::expect_rows_match(rows, GetParam() + " (as a polygon)", [&](const Row& r) {
+    return reference::scene_json(r, box, nullptr);
+  });
 }
 
 INSTANTIATE_TEST_SUITE_P(AllKernels, ConeDecompositionOnFlatReference,

@@ -53,14 +53,16 @@ inline std::vector<Row> read_rows(const std::filesystem::path& path) {
       for (std::size_t i = 0; i < f.size(); ++i) column[f[i]] = int(i);
       continue;
     }
-    auto text = [&](const char* name) { return column.count(name) ? f.at(column[name]) : std::string(); };
+    auto text = [&](const char* name) {
+      return column.count(name) ? f.at(column[name]) : std::string();
+    };
     auto number = [&](const char* name, double fallback) {
       const std::string t = text(name);
       return t.empty() ? fallback : std::stod(t);
     };
-    rows.push_back({text("case"), text("kernel"), text("fields"), text("quantity"), text("component"),
-                    number("h", 1), number("b", 3), number("x", 0), number("y", 0), number("value", 0),
-                    number("error", 0)});
+    rows.push_back({text("case"), text("kernel"), text("fields"), text("quantity"),
+                    text("component"), number("h", 1), number("b", 3), number("x", 0),
+                    number("y", 0), number("value", 0), number("error", 0)});
   }
   return rows;
 }
@@ -76,12 +78,13 @@ inline const std::map<std::string, std::array<const char*, 3>>& field_sets() {
 }
 
 /// A one-point scene for a row: its kernel, point and fields; the surface given by the caller.
-inline nlohmann::json scene_json(const Row& r, const nlohmann::json& surface, const nlohmann::json& quantities) {
+inline nlohmann::json scene_json(const Row& r, const nlohmann::json& surface,
+                                 const nlohmann::json& quantities) {
   nlohmann::json k{{"type", r.kernel}, {"h", r.h}};
   if (r.kernel == "gaussian") k["b"] = r.b;
   const auto& f = field_sets().at(r.fields);
-  nlohmann::json j{{"kernel", k}, {"surface", surface}, {"points", {{r.x, r.y}}}, {"p", f[0]},
-                   {"u", {f[1], f[2]}}, {"tolerance", 1e-13}};
+  nlohmann::json j{{"kernel", k}, {"surface", surface}, {"points", {{r.x, r.y}}},
+                   {"p", f[0]},   {"u", {f[1], f[2]}},  {"tolerance", 1e-13}};
   if (!quantities.is_null()) j["quantities"] = quantities;
   return j;
 }
@@ -123,27 +126,29 @@ inline void expect_rows_match(const std::vector<Row>& rows, const std::string& l
   int checked = 0;
   for (const Row& r : rows) {
     char key_text[160];
-    std::snprintf(key_text, sizeof key_text, "%s|%s|%s|%a|%a|%a", r.case_name.c_str(), r.kernel.c_str(),
-                  r.fields.c_str(), r.h, r.x, r.y);
+    std::snprintf(key_text, sizeof key_text, "%s|%s|%s|%a|%a|%a", r.case_name.c_str(),
+                  r.kernel.c_str(), r.fields.c_str(), r.h, r.x, r.y);
     const Scene scene = parse_scene(scene_for(r));
     auto it = cache.find(key_text);
-    if (it == cache.end()) it = cache.emplace(key_text, to_json(Oracle(scene).evaluate(scene.points[0]))).first;
+    if (it == cache.end())
+      it = cache.emplace(key_text, to_json(Oracle(scene).evaluate(scene.points[0]))).first;
     const auto [value, estimate] = fast_value(it->second, r);
     const double true_error = std::abs(value - r.value);
     const double allowed = 1e-13 * std::abs(r.value) + 1e-14 * natural_scale(r, scene);
-    const std::string where = r.case_name + " " + r.kernel + " h=" + std::to_string(r.h) + " " + r.fields +
-                              " (" + std::to_string(r.x) + ", " + std::to_string(r.y) + ") " + r.quantity +
-                              "." + r.component;
+    const std::string where = r.case_name + " " + r.kernel + " h=" + std::to_string(r.h) + " " +
+                              r.fields + " (" + std::to_string(r.x) + ", " + std::to_string(r.y) +
+                              ") " + r.quantity + "." + r.component;
     EXPECT_LE(true_error, allowed) << where << " fsq=" << value << " ref=" << r.value;
     // the promise: estimate >= true error (the reference's own error is far below)
     EXPECT_GE(estimate + 1e-300, true_error - r.error)
-        << "estimate below the true error: " << where << " est=" << estimate << " true=" << true_error;
+        << "estimate below the true error: " << where << " est=" << estimate
+        << " true=" << true_error;
     worst_ratio = std::max(worst_ratio, true_error / allowed);
     if (estimate > 0) worst_under = std::max(worst_under, (true_error - r.error) / estimate);
     ++checked;
   }
-  std::printf("%s: %d values, worst |error|/allowed = %.3g, worst true/estimate = %.3g\n", label.c_str(),
-              checked, worst_ratio, worst_under);
+  std::printf("%s: %d values, worst |error|/allowed = %.3g, worst true/estimate = %.3g\n",
+              label.c_str(), checked, worst_ratio, worst_under);
 }
 
 }  // namespace fsq::reference

@@ -17,7 +17,9 @@ double bracketed_root(F f, double a, double b, double fa, double fb) {
   if (fa == 0.0) return a;
   if (fb == 0.0) return b;
   std::uintmax_t iterations = 200;
-  const auto tol = [](double lo, double hi) { return std::abs(hi - lo) <= 2 * kEps * std::max(std::abs(lo), std::abs(hi)); };
+  const auto tol = [](double lo, double hi) {
+    return std::abs(hi - lo) <= 2 * kEps * std::max(std::abs(lo), std::abs(hi));
+  };
   const auto [lo, hi] = boost::math::tools::toms748_solve(f, a, b, fa, fb, tol, iterations);
   return 0.5 * (lo + hi);
 }
@@ -164,7 +166,8 @@ std::vector<double> wave_nearest_points(const WavePiece& w, double a, double b) 
   for (const auto& iv : part.intervals) {
     if (iv.monotone) continue;
     const double ga = gp(iv.a), gb = gp(iv.b);
-    if (ga < 0 && gb >= 0) out.push_back(bracketed_root(gp, iv.a, iv.b, ga, gb));  // a minimum of rho
+    if (ga < 0 && gb >= 0)
+      out.push_back(bracketed_root(gp, iv.a, iv.b, ga, gb));  // a minimum of rho
   }
   // adjacent ambiguous intervals around one critical point give one minimum each side: dedupe
   std::vector<double> merged;

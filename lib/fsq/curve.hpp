@@ -36,10 +36,10 @@ inline double cross(Vec2 a, Vec2 b) { return a[0] * b[1] - a[1] * b[0]; }
 
 /// Local geometry at one parameter value.
 struct CurvePoint {
-  Vec2 v;         ///< gamma(t) - x
-  Vec2 tangent;   ///< dgamma/dt (in the parameter's direction)
-  double q;       ///< rho^2 - |anchor|^2, accurate
-  double det;     ///< det(v, gamma'), formed without cancellation where the shape allows
+  Vec2 v;        ///< gamma(t) - x
+  Vec2 tangent;  ///< dgamma/dt (in the parameter's direction)
+  double q;      ///< rho^2 - |anchor|^2, accurate
+  double det;    ///< det(v, gamma'), formed without cancellation where the shape allows
 };
 
 /// gamma(s) = x + s e - c n, n = (-e_y, e_x), |e| = 1, s in [s0, s1]; c > 0: x on the left.
@@ -54,7 +54,7 @@ struct SegmentPiece {
 /// gamma(phi) = centre + R (cos(psi + phi), sin(psi + phi)), psi the direction from the centre
 /// to x (phi = 0 nearest x). D = |x - centre|, gap = R - D given separately (accurate sign).
 struct ArcPiece {
-  double R, D, gap;       ///< gap = R - D
+  double R, D, gap;  ///< gap = R - D
   double cos_psi, sin_psi;
   CurvePoint at(double phi) const;
 };

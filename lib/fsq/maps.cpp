@@ -41,21 +41,23 @@ std::string outline(const Surface& s) {
 
 std::vector<MapSpec> standard_maps(double b, int n) {
   const double delta = b, L = 12 * delta;
-  MapSpec corner{"map_corner",
-                 "Corner of a block (interior angle 90°): Γ → 1/4 at the vertex, 1/2 along the sides",
-                 PolygonSurface{{{-L, -L}, {0, -L}, {0, 0}, {-L, 0}}},
-                 b,
-                 {-1.5 * delta, -1.5 * delta},
-                 {0.25 * delta, 0.25 * delta},
-                 n};
+  MapSpec corner{
+      "map_corner",
+      "Corner of a block (interior angle 90°): Γ → 1/4 at the vertex, 1/2 along the sides",
+      PolygonSurface{{{-L, -L}, {0, -L}, {0, 0}, {-L, 0}}},
+      b,
+      {-1.5 * delta, -1.5 * delta},
+      {0.25 * delta, 0.25 * delta},
+      n};
   const double R = 2 * delta;
-  MapSpec drop{"map_drop",
-               "Drop of radius R = 2δ: Γ below 1/2 on its convex surface, |∇Γ| over the whole layer",
-               DiscSurface{{0, 0}, R, true},
-               b,
-               {-1.1 * R, -1.1 * R},
-               {1.1 * R, 1.1 * R},
-               n};
+  MapSpec drop{
+      "map_drop",
+      "Drop of radius R = 2δ: Γ below 1/2 on its convex surface, |∇Γ| over the whole layer",
+      DiscSurface{{0, 0}, R, true},
+      b,
+      {-1.1 * R, -1.1 * R},
+      {1.1 * R, 1.1 * R},
+      n};
   return {corner, drop};
 }
 
@@ -80,7 +82,8 @@ MapGrid evaluate(const MapSpec& spec) {
       const std::size_t k = std::size_t(j) * n + i;
       g.gamma[k] = m.W.value(0, 0);
       g.grad_gamma_norm[k] = std::hypot(m.dW.value(1, 0), m.dW.value(0, 1));
-      g.worst_error = std::max({g.worst_error, m.W.error(0, 0), m.dW.error(1, 0), m.dW.error(0, 1)});
+      g.worst_error =
+          std::max({g.worst_error, m.W.error(0, 0), m.dW.error(1, 0), m.dW.error(0, 1)});
     }
   }
   return g;
@@ -88,9 +91,11 @@ MapGrid evaluate(const MapSpec& spec) {
 
 std::string to_csv(const MapSpec& spec, const MapGrid& grid) {
   std::ostringstream o;
-  o << "# what: " << spec.title << " (" << surface_name(spec.surface) << "), Gaussian kernel h = 1, b = "
-    << spec.b << ", a " << spec.n << " x " << spec.n << " grid; NaN outside the fluid\n";
-  o << "# how: fsq's cone decomposition (lib/fsq/support_moments.hpp) at every grid point, tolerance 1e-14\n";
+  o << "# what: " << spec.title << " (" << surface_name(spec.surface)
+    << "), Gaussian kernel h = 1, b = " << spec.b << ", a " << spec.n << " x " << spec.n
+    << " grid; NaN outside the fluid\n";
+  o << "# how: fsq's cone decomposition (lib/fsq/support_moments.hpp) at every grid point, "
+       "tolerance 1e-14\n";
   o << "# command: fsq maps\n";
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.1e", grid.worst_error);
@@ -114,12 +119,14 @@ std::string to_csv(const MapSpec& spec, const MapGrid& grid) {
   return o.str();
 }
 
-std::string to_gnuplot(const MapSpec& spec, const std::string& csv_path, const std::string& out_stem) {
+std::string to_gnuplot(const MapSpec& spec, const std::string& csv_path,
+                       const std::string& out_stem) {
   std::ostringstream o;
   o << "# " << spec.name << ".gp, written by `fsq maps` from lib/fsq/maps.cpp (edit there).\n";
   o << "set encoding utf8\nset datafile separator ','\n";
   o << "do for [fmt in \"png svg\"] {\n";
-  o << "  if (fmt eq \"png\") { set terminal pngcairo size 1400,640 enhanced font 'DejaVu Sans,14' }"
+  o << "  if (fmt eq \"png\") { set terminal pngcairo size 1400,640 enhanced font 'DejaVu Sans,14' "
+       "}"
        " else { set terminal svg size 1400,640 enhanced font 'DejaVu Sans,14' }\n";
   o << "  set output " << quote(out_stem) << ".'.'.fmt\n";
   o << "  set multiplot layout 1,2 title " << quote(spec.title) << " font ',15'\n";
@@ -130,7 +137,8 @@ std::string to_gnuplot(const MapSpec& spec, const std::string& csv_path, const s
   o << "  set title 'Γ (Gaussian, b = " << spec.b << ")'\n";
   o << "  set palette defined (0 '#2c7bb6', 0.5 '#ffffbf', 1 '#d7191c')\n  set cbrange [0:1]\n";
   o << "  plot " << quote(csv_path) << " skip 5 using 1:2:3 with image notitle\n";
-  o << "  set title '|∇Γ| h'\n  set palette defined (0 '#ffffff', 1 '#fdae61', 2 '#7b3294')\n  set autoscale cb\n";
+  o << "  set title '|∇Γ| h'\n  set palette defined (0 '#ffffff', 1 '#fdae61', 2 '#7b3294')\n  set "
+       "autoscale cb\n";
   o << "  plot " << quote(csv_path) << " skip 5 using 1:2:4 with image notitle\n";
   o << "  unset multiplot\n  set output\n}\n";
   return o.str();

@@ -13,12 +13,12 @@
 namespace fsq::maps {
 
 struct MapSpec {
-  std::string name;     ///< file stem, e.g. "map_corner"
+  std::string name;  ///< file stem, e.g. "map_corner"
   std::string title;
   Surface surface;
-  double b = 3.0;       ///< Gaussian, h = 1
-  Vec2 lo{}, hi{};      ///< the rectangle shown
-  int n = 121;          ///< grid points per side
+  double b = 3.0;   ///< Gaussian, h = 1
+  Vec2 lo{}, hi{};  ///< the rectangle shown
+  int n = 121;      ///< grid points per side
 };
 
 struct MapGrid {
@@ -35,6 +35,7 @@ MapGrid evaluate(const MapSpec& spec);
 /// CSV with a header saying what, how and the command; columns x, y, Gamma, abs_gradGamma.
 std::string to_csv(const MapSpec& spec, const MapGrid& grid);
 /// A gnuplot script drawing both panels from csv_path into out_stem.png and out_stem.svg.
-std::string to_gnuplot(const MapSpec& spec, const std::string& csv_path, const std::string& out_stem);
+std::string to_gnuplot(const MapSpec& spec, const std::string& csv_path,
+                       const std::string& out_stem);
 
 }  // namespace fsq::maps

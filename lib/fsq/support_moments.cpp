@@ -48,14 +48,16 @@ struct PieceIntegrand {
       double ci = 1.0;
       for (int i = 0; i <= n; ++i, ci *= c) {
         double sj = 1.0;
-        for (int j = 0; i + j <= n; ++j, sj *= s) *o++ = rho > 0 ? ci * sj * tail[i + j] * theta_prime : 0.0;
+        for (int j = 0; i + j <= n; ++j, sj *= s)
+          *o++ = rho > 0 ? ci * sj * tail[i + j] * theta_prime : 0.0;
       }
     };
     emit_tail(tail_W, nW);
     emit_tail(tail_dW, nd);
     if (ns >= 0) {
       const double w = kernel.W_gap(rho, gap) * piece.orientation;
-      const double nx = w * p.tangent[1], ny = -w * p.tangent[0];  // n dS = (gamma'_y, -gamma'_x) dt
+      const double nx = w * p.tangent[1],
+                   ny = -w * p.tangent[0];  // n dS = (gamma'_y, -gamma'_x) dt
       double* ox = o;
       double* oy = o + triangle_size(ns);
       double vi = 1.0;
@@ -88,7 +90,8 @@ struct IntervalPlan {
   double t_of(double u) const { return t_min + w * std::sinh(u); }
 };
 
-IntervalPlan plan_interval(const CurvePiece& piece, double a, double b, std::span<const double> radii) {
+IntervalPlan plan_interval(const CurvePiece& piece, double a, double b,
+                           std::span<const double> radii) {
   std::vector<double> br{a, b};
   for (double r : radii)
     for (double t : crossings(piece, r))
@@ -121,7 +124,8 @@ IntervalPlan plan_interval(const CurvePiece& piece, double a, double b, std::spa
 }
 
 template <RadialKernel K>
-SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOrders orders, double rel_tol) {
+SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOrders orders,
+                       double rel_tol) {
   const double delta = kernel.support();
   SupportMoments out;
   out.location = locate(surface, x, delta);
@@ -130,7 +134,8 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
   const auto pieces = pieces_near(surface, x, delta, out.location);
 
   const int nW = orders.W, nd = orders.dW, ns = orders.surface;
-  const std::size_t size_W = triangle_size(nW), size_d = triangle_size(nd), size_s = triangle_size(ns);
+  const std::size_t size_W = triangle_size(nW), size_d = triangle_size(nd),
+                    size_s = triangle_size(ns);
   const std::size_t m = size_W + size_d + 2 * size_s;
   std::vector<double> sum(m, 0.0), err(m, 0.0), l1(m, 0.0);
   for (const auto& piece : pieces) {
@@ -147,8 +152,9 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
         const double dt = plan.w * std::cosh(u);
         for (std::size_t c = 0; c < m; ++c) o[c] *= dt;
       };
-      const VectorIntegral r = plan.w > 0 ? integrate_gauss_kronrod<41>(in_u, plan.breaks, m, rel_tol, 2000)
-                                          : integrate_gauss_kronrod<41>(integrand, plan.breaks, m, rel_tol, 2000);
+      const VectorIntegral r =
+          plan.w > 0 ? integrate_gauss_kronrod<41>(in_u, plan.breaks, m, rel_tol, 2000)
+                     : integrate_gauss_kronrod<41>(integrand, plan.breaks, m, rel_tol, 2000);
       out.evaluations += r.evaluations;
       out.converged = out.converged && r.converged;
       for (std::size_t c = 0; c < m; ++c) {
@@ -164,7 +170,8 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
   const bool on_surface = out.location.kind == Location::Kind::boundary;
   MomentTable angular(std::max(n_max, 0));
   if (on_surface) {
-    angular = sector_trig_moments(std::max(n_max, 0), out.location.sector_start, out.location.sector_angle);
+    angular = sector_trig_moments(std::max(n_max, 0), out.location.sector_start,
+                                  out.location.sector_angle);
   } else {
     for (int i = 0; i <= n_max; ++i)
       for (int j = 0; i + j <= n_max; ++j) angular.set(i, j, full_circle_trig_moment(i, j), 0.0);
@@ -225,12 +232,18 @@ MomentTable sector_trig_moments(int n, double theta0, double alpha) {
     for (int i = 0; i <= total; ++i) {
       const int j = total - i;
       double v;
-      if (total == 0) v = alpha;
-      else if (i == 1 && j == 0) v = sb - sa;
-      else if (i == 0 && j == 1) v = ca - cb;
-      else if (i == 1 && j == 1) v = 0.5 * (sb * sb - sa * sa);
-      else if (j >= 2) v = (-bracket(i + 1, j - 1) + (j - 1) * t.value(i, j - 2)) / total;
-      else v = (bracket(i - 1, j + 1) + (i - 1) * t.value(i - 2, j)) / total;
+      if (total == 0)
+        v = alpha;
+      else if (i == 1 && j == 0)
+        v = sb - sa;
+      else if (i == 0 && j == 1)
+        v = ca - cb;
+      else if (i == 1 && j == 1)
+        v = 0.5 * (sb * sb - sa * sa);
+      else if (j >= 2)
+        v = (-bracket(i + 1, j - 1) + (j - 1) * t.value(i, j - 2)) / total;
+      else
+        v = (bracket(i - 1, j + 1) + (i - 1) * t.value(i - 2, j)) / total;
       t.set(i, j, v, 0.0);
     }
   }

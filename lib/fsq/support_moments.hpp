@@ -21,7 +21,8 @@
 // integrated correction to the full-disc value (the cancellation of PAPER_NOTES §6 avoided).
 // Each piece is split at its crossings of the support circle and of the kernel's break radii,
 // at its points nearest x (where, for a centre close to the surface, t - t_min = w sinh(u)
-// turns theta's peak of width w into a smooth bump), and integrated by the vector adaptive Gauss-Kronrod rule (gauss_kronrod.hpp).
+// turns theta's peak of width w into a smooth bump), and integrated by the vector adaptive
+// Gauss-Kronrod rule (gauss_kronrod.hpp).
 //
 // A centre closer to the surface than double precision resolves (surface.hpp, locate) is taken
 // on the surface; its distance times a bound on the moments' gradient is added to the estimates.

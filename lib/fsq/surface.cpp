@@ -150,30 +150,37 @@ std::string polygon_problem(const PolygonSurface& p) {
   if (n < 3) return "a polygon needs at least 3 vertices, got " + std::to_string(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 a = p.vertices[i], b = p.vertices[(i + 1) % n];
-    if (!std::isfinite(a[0]) || !std::isfinite(a[1])) return "vertex " + std::to_string(i) + " is not finite";
-    if (a == b) return "vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) + " coincide";
+    if (!std::isfinite(a[0]) || !std::isfinite(a[1]))
+      return "vertex " + std::to_string(i) + " is not finite";
+    if (a == b)
+      return "vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) + " coincide";
   }
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
       if (j == i + 1 || (i == 0 && j == n - 1)) {
         // adjacent sides meet at their common vertex only: fold-back (a 0 or 360 degree corner)
         const std::size_t k = j == i + 1 ? j : i;  // the shared vertex
-        const Vec2 v = p.vertices[k], prev = p.vertices[(k + n - 1) % n], next = p.vertices[(k + 1) % n];
+        const Vec2 v = p.vertices[k], prev = p.vertices[(k + n - 1) % n],
+                   next = p.vertices[(k + 1) % n];
         const Vec2 a = sub(prev, v), b = sub(next, v);
         if (cross(a, b) == 0 && dot(a, b) > 0)
           return "sides meeting at vertex " + std::to_string(k) + " fold back on each other";
         continue;
       }
-      if (segments_intersect(p.vertices[i], p.vertices[(i + 1) % n], p.vertices[j], p.vertices[(j + 1) % n]))
-        return "sides " + std::to_string(i) + " and " + std::to_string(j) + " intersect: the polygon is not simple";
+      if (segments_intersect(p.vertices[i], p.vertices[(i + 1) % n], p.vertices[j],
+                             p.vertices[(j + 1) % n]))
+        return "sides " + std::to_string(i) + " and " + std::to_string(j) +
+               " intersect: the polygon is not simple";
     }
   }
-  if (signed_area(p) <= 0) return "vertices are clockwise: list them counter-clockwise (fluid inside)";
+  if (signed_area(p) <= 0)
+    return "vertices are clockwise: list them counter-clockwise (fluid inside)";
   return {};
 }
 
 double length_scale(const Surface& s) {
-  if (const auto* d = std::get_if<DiscSurface>(&s)) return d->radius + std::abs(d->centre[0]) + std::abs(d->centre[1]);
+  if (const auto* d = std::get_if<DiscSurface>(&s))
+    return d->radius + std::abs(d->centre[0]) + std::abs(d->centre[1]);
   if (const auto* p = std::get_if<PolygonSurface>(&s)) {
     double m = 0;
     for (const auto& v : p->vertices) m = std::max(m, std::abs(v[0]) + std::abs(v[1]));
@@ -186,7 +193,8 @@ double length_scale(const Surface& s) {
 Location locate(const Surface& s, Vec2 x, double delta) {
   Location loc;
   // polygons: the scale of the nearest side's vertices (a far vertex does not blur a distance)
-  const double snap = snap_distance(x, std::holds_alternative<PolygonSurface>(s) ? 0.0 : length_scale(s), delta);
+  const double snap =
+      snap_distance(x, std::holds_alternative<PolygonSurface>(s) ? 0.0 : length_scale(s), delta);
   auto finish = [&](bool inside, double distance, double tangent_angle) {
     loc.distance = distance;
     if (distance <= snap) {
@@ -210,7 +218,8 @@ Location locate(const Surface& s, Vec2 x, double delta) {
   if (const auto* w = std::get_if<WaveSurface>(&s)) {
     const WaveLocal local = wave_local(*w, x, std::max(delta, 4 * std::abs(w->amplitude)));
     const auto& wp = std::get<WavePiece>(local.piece.shape);
-    const double slope = w->amplitude * w->wavenumber * std::cos(w->wavenumber * wp.X_anchor + w->phase);
+    const double slope =
+        w->amplitude * w->wavenumber * std::cos(w->wavenumber * wp.X_anchor + w->phase);
     const double surface_y = w->amplitude * std::sin(w->wavenumber * x[0] + w->phase);
     return finish(x[1] < surface_y, local.distance, angle_of({-1.0, -slope}));
   }
@@ -224,7 +233,8 @@ Location locate(const Surface& s, Vec2 x, double delta) {
   }
   loc.distance = best;
   const Vec2 a = p.vertices[best_edge], b = p.vertices[(best_edge + 1) % n];
-  const double side_scale = std::max({std::abs(a[0]), std::abs(a[1]), std::abs(b[0]), std::abs(b[1])});
+  const double side_scale =
+      std::max({std::abs(a[0]), std::abs(a[1]), std::abs(b[0]), std::abs(b[1])});
   const double snap_side = std::max(snap, snap_distance(x, side_scale, delta));
   if (best > snap_side) {
     loc.kind = winding(p, x) != 0 ? Location::Kind::inside : Location::Kind::outside;
@@ -287,8 +297,10 @@ std::vector<CurvePiece> pieces_near(const Surface& s, Vec2 x, double delta, cons
     if (edge_foot(p.vertices[i], p.vertices[j], centre).distance >= delta) continue;
     const bool touches = int(i) == where.edge || int(i) == where.vertex || int(j) == where.vertex;
     CurvePiece piece = make_segment_piece(p.vertices[i], p.vertices[j], centre, on && touches);
-    if (on && int(i) == where.vertex) piece.t0 = 0.0, piece.t1 = norm(sub(p.vertices[j], p.vertices[i]));
-    if (on && int(j) == where.vertex) piece.t0 = -norm(sub(p.vertices[j], p.vertices[i])), piece.t1 = 0.0;
+    if (on && int(i) == where.vertex)
+      piece.t0 = 0.0, piece.t1 = norm(sub(p.vertices[j], p.vertices[i]));
+    if (on && int(j) == where.vertex)
+      piece.t0 = -norm(sub(p.vertices[j], p.vertices[i])), piece.t1 = 0.0;
     if (on && touches && where.vertex >= 0) piece.nearest.clear();
     out.push_back(piece);
   }

@@ -3,7 +3,8 @@
 //   flat     y = 0, fluid y <= 0                       {"type": "flat"}
 //   disc     a drop (fluid inside) or a cavity/bubble  {"type": "disc", "center": [cx, cy],
 //            (fluid outside) of radius R                "radius": R, "fluid": "inside"|"outside"}
-//   polygon  counter-clockwise vertices, fluid inside  {"type": "polygon", "vertices": [[x, y], ...]}
+//   polygon  counter-clockwise vertices, fluid inside  {"type": "polygon", "vertices": [[x, y],
+//   ...]}
 //            (convex or not; corners of any angle, blocks, thin slabs)
 //   wave     y = A sin(k x + phase), fluid below       {"type": "wave", "amplitude": A,
 //                                                        "wavenumber": k, "phase": phase}
