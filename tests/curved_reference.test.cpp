@@ -75,22 +75,14 @@ TEST_P(ConeDecompositionOnFlatReference, EveryValueWithinToleranceAndEveryEstima
 }
 
 INSTANTIATE_TEST_SUITE_P(AllKernels, ConeDecompositionOnFlatReference,
-                         ::testing::Values("flat_gaussian_h1_b2.csv", "flat_gaussian_h1_b3.csv",
-                                           "flat_gaussian_h1_b4.csv", "flat_gaussian_h0.05_b3.csv",
-                                           "flat_wendland_c2_h1.csv", "flat_cubic_spline_h1.csv"),
+                         ::testing::ValuesIn(reference::flat_reference_files()),
                          [](const auto& test_info) {
-                           std::string n = test_info.param.substr(5, test_info.param.size() - 9);
-                           for (char& ch : n)
-                             if (ch == '.') ch = '_';
-                           return n;
+                           return reference::test_name(test_info.param, "flat_");
                          });
 
 INSTANTIATE_TEST_SUITE_P(Groups, CurvedReference, ::testing::ValuesIn(curved_files()),
                          [](const auto& test_info) {
-                           std::string n = test_info.param.substr(7, test_info.param.size() - 11);
-                           for (char& ch : n)
-                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           return n;
+                           return reference::test_name(test_info.param, "curved_");
                          });
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(CurvedReference);
 

@@ -21,14 +21,9 @@ TEST_P(FlatReference, EveryValueWithinToleranceAndEveryEstimateHonest) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllKernels, FlatReference,
-                         ::testing::Values("flat_gaussian_h1_b2.csv", "flat_gaussian_h1_b3.csv",
-                                           "flat_gaussian_h1_b4.csv", "flat_gaussian_h0.05_b3.csv",
-                                           "flat_wendland_c2_h1.csv", "flat_cubic_spline_h1.csv"),
+                         ::testing::ValuesIn(reference::flat_reference_files()),
                          [](const auto& test_info) {
-                           std::string n = test_info.param.substr(5, test_info.param.size() - 9);
-                           for (char& ch : n)
-                             if (ch == '.') ch = '_';
-                           return n;
+                           return reference::test_name(test_info.param, "flat_");
                          });
 
 }  // namespace

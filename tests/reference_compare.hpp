@@ -151,4 +151,17 @@ inline void expect_rows_match(const std::vector<Row>& rows, const std::string& l
               label.c_str(), checked, worst_ratio, worst_under);
 }
 
+/// The flat-surface reference files (tests/reference/SPEC.md), and a test name for a file.
+inline std::vector<std::string> flat_reference_files() {
+  return {"flat_gaussian_h1_b2.csv",    "flat_gaussian_h1_b3.csv", "flat_gaussian_h1_b4.csv",
+          "flat_gaussian_h0.05_b3.csv", "flat_wendland_c2_h1.csv", "flat_cubic_spline_h1.csv"};
+}
+inline std::string test_name(const std::string& file, const std::string& prefix) {
+  std::string n =
+      file.substr(prefix.size(), file.size() - prefix.size() - 4);  // no prefix, no .csv
+  for (char& ch : n)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return n;
+}
+
 }  // namespace fsq::reference
