@@ -11,6 +11,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <map>
 #include <numbers>
 
@@ -387,6 +390,33 @@ TEST(Maps, CornerAndDropMapsKeepTheirSymmetriesAndTheCornerValue) {
       EXPECT_NEAR(m.W.value(0, 0), 0.25, 4 * kEps);
     }
   }
+}
+
+}  // namespace
+}  // namespace fsq
+
+namespace fsq {
+namespace {
+
+TEST(Scenes, EveryExampleSceneEvaluatesToItsTolerance) {
+  // The scenes the README points to (scenes/*.json, not the particle solver's scenes/sph/):
+  // every point converges and every estimate is within the scene's tolerance.
+  int scenes = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(FSQ_SOURCE_DIR) / "scenes")) {
+    if (e.path().extension() != ".json") continue;
+    std::ifstream in(e.path());
+    std::stringstream text;
+    text << in.rdbuf();
+    const Scene s = parse_scene_text(text.str());
+    const Oracle oracle(s);
+    for (const auto& x : s.points) {
+      const PointResult r = oracle.evaluate(x);
+      EXPECT_TRUE(r.converged) << e.path().filename();
+      EXPECT_LE(r.worst_relative, s.tolerance) << e.path().filename() << " at (" << x[0] << ", " << x[1] << ")";
+    }
+    ++scenes;
+  }
+  EXPECT_GE(scenes, 7);
 }
 
 }  // namespace

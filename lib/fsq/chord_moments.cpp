@@ -200,6 +200,10 @@ int polynomial_chord(const PiecewisePolynomialKernel& k, RadialWeight weight, do
   zero(i_max, value, error);
   if (!(c > 0)) return 0;
   polynomial_chord_closed(k, weight, eta, c, i_max, value, error);
+  // The binomial sums cancel for some chords (terms 10^3 times their sum): where the closed
+  // form's round-off bound exceeds 1e-14 of a moment, the adaptive rule gives it to full accuracy.
+  for (int i = 0; i <= i_max; i += 2)
+    if (error[i] > 1e-14 * std::abs(value[i])) return polynomial_chord_adaptive(k, weight, eta, c, i_max, value, error);
   return 1;
 }
 

@@ -77,11 +77,11 @@ CurvePoint ArcPiece::at(double phi) const {
   return {v, tangent, 4 * R * D * sh * sh, R * (gap * c + 2 * R * sh * sh)};
 }
 
-CurvePoint WavePiece::at(double X) const {
-  const double dX = X - X_anchor;
-  const double dy = 2 * A * std::cos(0.5 * k * (X + X_anchor) + phase) * std::sin(0.5 * k * dX);
-  const Vec2 v{anchor[0] + dX, anchor[1] + dy};
-  const double q = 2 * (anchor[0] * dX + anchor[1] * dy) + dX * dX + dy * dy;
+CurvePoint WavePiece::at(double t) const {
+  const double X = X_anchor + t;
+  const double dy = 2 * A * std::cos(k * (X_anchor + 0.5 * t) + phase) * std::sin(0.5 * k * t);
+  const Vec2 v{anchor[0] + t, anchor[1] + dy};
+  const double q = 2 * (anchor[0] * t + anchor[1] * dy) + t * t + dy * dy;
   const Vec2 tangent{1.0, A * k * std::cos(k * X + phase)};
   return {v, tangent, q, cross(v, tangent)};
 }

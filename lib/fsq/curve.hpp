@@ -59,12 +59,13 @@ struct ArcPiece {
   CurvePoint at(double phi) const;
 };
 
-/// gamma(X) = (X, A sin(k X + phase)); anchor X_a (the point nearest x over the piece).
+/// gamma = (X, A sin(k X + phase)) at X = X_anchor + t: the parameter is the offset t from the
+/// anchor (the point nearest x), so that near it offsets are exact (X itself would round them).
 struct WavePiece {
   double A, k, phase;
   double X_anchor;
   Vec2 anchor;  ///< gamma(X_anchor) - x
-  CurvePoint at(double X) const;
+  CurvePoint at(double t) const;
   /// Bounds for |gamma'| and |gamma''| (any X).
   double speed_bound() const;
   double acceleration_bound() const;
@@ -89,8 +90,8 @@ struct CurvePiece {
 /// touches r without crossing it, may or may not be listed: they change nothing downstream).
 std::vector<double> crossings(const CurvePiece& piece, double r);
 
-/// The local minima of rho on the wave over [a, b] (the critical points of rho^2 where its
-/// derivative goes from - to +), isolated with the same derivative bounds.
+/// The local minima of rho on the wave over parameters [a, b] (the critical points of rho^2 where
+/// its derivative goes from - to +), isolated with the same derivative bounds.
 std::vector<double> wave_nearest_points(const WavePiece& w, double a, double b);
 
 }  // namespace fsq

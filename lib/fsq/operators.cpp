@@ -90,36 +90,52 @@ ScalarEstimate smoothed_value(const PointMoments& m, const Polynomial2& f) {
   return {acc.value, acc.total_error()};
 }
 
-VectorEstimate gradient_volume(const PointMoments& m, const Polynomial2& f, bool inverse_gamma) {
+namespace {
+
+/// The x (axis 0) or y (axis 1) component of int f* grad W dV*, with its own error.
+ScalarEstimate gradient_volume_component(const PointMoments& m, const Polynomial2& f, int axis,
+                                         bool inverse_gamma) {
   const MomentTable& t = gradient_table(m, inverse_gamma);
   require_order(t, f.degree() + 1, "W'/r");
-  Accumulator gx, gy;
+  Accumulator g;
   for (int i = 0; i <= f.degree(); ++i) {
     for (int j = 0; i + j <= f.degree(); ++j) {
       const double c = f.coeff(i, j);
       if (c == 0.0) continue;
-      gx.add(-c, t.value(i + 1, j), t.error(i + 1, j));
-      gy.add(-c, t.value(i, j + 1), t.error(i, j + 1));
+      const int di = axis == 0 ? 1 : 0, dj = 1 - di;
+      g.add(-c, t.value(i + di, j + dj), t.error(i + di, j + dj));
     }
   }
-  return {{gx.value, gy.value}, std::max(gx.total_error(), gy.total_error())};
+  return {g.value, g.total_error()};
+}
+
+/// The x or y component of int_{dOmega*} f* W n* dS*.
+ScalarEstimate gradient_surface_component(const PointMoments& m, const Polynomial2& f, int axis) {
+  const MomentTable& s = table(axis == 0 ? m.surface_x : m.surface_y, "surface");
+  require_order(s, f.degree(), "surface");
+  Accumulator g;
+  for (int i = 0; i <= f.degree(); ++i) {
+    for (int j = 0; i + j <= f.degree(); ++j) {
+      const double c = f.coeff(i, j);
+      if (c != 0.0) g.add(c, s.value(i, j), s.error(i, j));
+    }
+  }
+  return {g.value, g.total_error()};
+}
+
+VectorEstimate vector_of(const ScalarEstimate& x, const ScalarEstimate& y) {
+  return {{x.value, y.value}, std::max(x.error, y.error)};
+}
+
+}  // namespace
+
+VectorEstimate gradient_volume(const PointMoments& m, const Polynomial2& f, bool inverse_gamma) {
+  return vector_of(gradient_volume_component(m, f, 0, inverse_gamma),
+                   gradient_volume_component(m, f, 1, inverse_gamma));
 }
 
 VectorEstimate gradient_surface(const PointMoments& m, const Polynomial2& f) {
-  const MomentTable& sx = table(m.surface_x, "surface");
-  const MomentTable& sy = table(m.surface_y, "surface");
-  require_order(sx, f.degree(), "surface");
-  require_order(sy, f.degree(), "surface");
-  Accumulator gx, gy;
-  for (int i = 0; i <= f.degree(); ++i) {
-    for (int j = 0; i + j <= f.degree(); ++j) {
-      const double c = f.coeff(i, j);
-      if (c == 0.0) continue;
-      gx.add(c, sx.value(i, j), sx.error(i, j));
-      gy.add(c, sy.value(i, j), sy.error(i, j));
-    }
-  }
-  return {{gx.value, gy.value}, std::max(gx.total_error(), gy.total_error())};
+  return vector_of(gradient_surface_component(m, f, 0), gradient_surface_component(m, f, 1));
 }
 
 VectorEstimate pressure_gradient(GradientForm form, const PointMoments& m, const Polynomial2& p) {
@@ -144,16 +160,13 @@ VectorEstimate pressure_gradient(GradientForm form, const PointMoments& m, const
 
 ScalarEstimate velocity_divergence(DivergenceForm form, const PointMoments& m,
                                    const Polynomial2& u, const Polynomial2& v) {
+  // div = d/dx of the u part + d/dy of the v part: each with its own component's error
   auto divergence_volume = [&](const Polynomial2& fu, const Polynomial2& fv, bool inverse_gamma) {
-    const auto a = gradient_volume(m, fu, inverse_gamma);
-    const auto b = gradient_volume(m, fv, inverse_gamma);
-    const double value = a.value[0] + b.value[1];
-    return ScalarEstimate{value, a.error + b.error + 2 * kEps * std::abs(value)};
+    return sum(gradient_volume_component(m, fu, 0, inverse_gamma),
+               gradient_volume_component(m, fv, 1, inverse_gamma));
   };
-  auto divergence_surface = [&](const Polynomial2& fu, const Polynomial2& fv) {
-    const auto a = gradient_surface(m, fu), b = gradient_surface(m, fv);  // u*.n* = u* n*_x + v* n*_y
-    const double value = a.value[0] + b.value[1];
-    return ScalarEstimate{value, a.error + b.error + 2 * kEps * std::abs(value)};
+  auto divergence_surface = [&](const Polynomial2& fu, const Polynomial2& fv) {  // u*.n* = u n_x + v n_y
+    return sum(gradient_surface_component(m, fu, 0), gradient_surface_component(m, fv, 1));
   };
   const Polynomial2 du = without_constant(u), dv = without_constant(v);  // u* - u(x)
   switch (form) {

@@ -108,33 +108,29 @@ struct WaveLocal {
   double distance;  ///< to the curve (over the window)
 };
 
-/// The wave over the window |X - x0| <= reach, anchored at its point nearest x.
+/// The wave over the window |X - x0| <= reach, anchored at its point nearest x (the piece's
+/// parameter is the offset from there).
 WaveLocal wave_local(const WaveSurface& s, Vec2 x, double reach) {
   WavePiece w{s.amplitude, s.wavenumber, s.phase, x[0], {0.0, 0.0}};
   w.anchor = {0.0, s.amplitude * std::sin(s.wavenumber * x[0] + s.phase) - x[1]};
-  const double a = x[0] - reach, b = x[0] + reach;
-  CurvePiece piece;
-  piece.t0 = a;
-  piece.t1 = b;
-  piece.orientation = -1.0;  // fluid below: traversed in -X
+  const double a = -reach, b = reach;  // offsets from x0
   std::vector<double> minima = wave_nearest_points(w, a, b);
-  double best = std::hypot(w.anchor[0], w.anchor[1]), best_X = x[0];
-  for (double X : minima) {
-    const CurvePoint p = w.at(X);
+  double best = std::hypot(w.anchor[0], w.anchor[1]), best_t = 0.0;
+  for (double t : minima) {
+    const CurvePoint p = w.at(t);
     const double r = std::hypot(p.v[0], p.v[1]);
-    if (r < best) best = r, best_X = X;
-  }
-  for (double X : {a, b}) {
-    const CurvePoint p = w.at(X);
-    const double r = std::hypot(p.v[0], p.v[1]);
-    if (r < best) best = r, best_X = X;
+    if (r < best) best = r, best_t = t;
   }
   // re-anchor at the nearest point: offsets stay exact there, where a close centre needs them
-  w.X_anchor = best_X;
-  w.anchor = {best_X - x[0], s.amplitude * std::sin(s.wavenumber * best_X + s.phase) - x[1]};
+  w.X_anchor = x[0] + best_t;
+  w.anchor = {w.X_anchor - x[0], s.amplitude * std::sin(s.wavenumber * w.X_anchor + s.phase) - x[1]};
+  CurvePiece piece;
   piece.shape = w;
+  piece.t0 = a - best_t;
+  piece.t1 = b - best_t;
+  piece.orientation = -1.0;  // fluid below: traversed in -X
   piece.anchor_distance = std::hypot(w.anchor[0], w.anchor[1]);
-  piece.nearest = minima;
+  for (double t : minima) piece.nearest.push_back(t == best_t ? 0.0 : t - best_t);
   return {piece, piece.anchor_distance};
 }
 
