@@ -31,6 +31,7 @@ find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
 
 add_subdirectory(lib)
+add_subdirectory(bench/baselines)  # the work-precision baselines, linked into `fsq bench`
 add_subdirectory(apps)
 if(FSQ_BUILD_TESTS)
   enable_testing()

@@ -11,6 +11,7 @@
 
 #include "fsq/flat_oracle.hpp"
 #include "fsq/scene.hpp"
+#include "fsq_bench.hpp"
 #include "fsq_figures.hpp"
 
 namespace {
@@ -99,6 +100,14 @@ int main(int argc, char** argv) {
   add_figure_options(figure);
   auto* figures = app.add_subcommand("figures", "Regenerate every figure of the paper (run from the repository root)");
   add_figure_options(figures);
+  fsq_app::BenchOptions bench_opt;
+  auto* bench = app.add_subcommand("bench", "Work-precision study: fsq against generic quadrature (issue 6)");
+  bench->add_flag("--quick", bench_opt.quick, "CI smoke run (< 1 min): one setting per method");
+  bench->add_flag("--json", bench_opt.json, "Print the measurements as JSON instead of the summary table");
+  bench->add_option("--out-dir", bench_opt.out_dir, "Write work_precision.{json,csv,md,png,svg} and cost_growth.* here");
+  bench->add_option("--reference", bench_opt.reference, "float128 reference CSV")->capture_default_str();
+  bench->add_option("--methods", bench_opt.methods, "Only these methods (fsq and/or baseline names)")->delimiter(',');
+  bench->add_flag("!--no-render", bench_opt.render, "Do not run gnuplot");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -111,6 +120,7 @@ int main(int argc, char** argv) {
       return fsq_app::run_figures(fig_opt);
     }
     if (*figures) return fsq_app::run_figures(fig_opt);
+    if (*bench) return fsq_app::run_bench(bench_opt);
   } catch (const fsq::SceneError& e) {
     std::fprintf(stderr, "fsq: %s\n", e.what());
     return kBadInput;

@@ -5,3 +5,11 @@ target_link_libraries(fsq_bench PRIVATE fsq fsq_warnings benchmark::benchmark)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sph/CMakeLists.txt)
   add_subdirectory(sph)
 endif()
+
+# float128 reference values at the work-precision study's depths (bench/reference/README.md)
+add_subdirectory(reference)
+
+# The work-precision study as Google Benchmark cases (counters: true error, evaluations)
+add_executable(fsq_work_precision_bench work_precision_bench.cpp)
+target_link_libraries(fsq_work_precision_bench PRIVATE fsq_baselines fsq_warnings benchmark::benchmark)
+target_compile_definitions(fsq_work_precision_bench PRIVATE FSQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -11,10 +11,11 @@ add_library(fsq
   fsq/scene.cpp
   fsq/flat_oracle.cpp
   fsq/figures.cpp
+  fsq/sweep.cpp
 )
 target_include_directories(fsq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fsq PUBLIC Boost::boost GSL::gsl Eigen3::Eigen nlohmann_json::nlohmann_json
-                      PRIVATE fsq_warnings)
+                      PRIVATE fsq_warnings OpenMP::OpenMP_CXX)
 target_compile_features(fsq PUBLIC cxx_std_20)
 
 # The particle solver (issue 7) lives in lib/sph/ with its own target fsq_sph.

@@ -8,8 +8,11 @@ add_executable(fsq_tests
   figures.test.cpp
   claims.test.cpp
   cli.test.cpp
+  sweep.test.cpp
+  bench.test.cpp
+  baselines.test.cpp
 )
-target_link_libraries(fsq_tests PRIVATE fsq fsq_warnings GTest::gtest_main)
+target_link_libraries(fsq_tests PRIVATE fsq fsq_baselines fsq_warnings GTest::gtest_main)
 target_compile_definitions(fsq_tests PRIVATE FSQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                             FSQ_BINARY="$<TARGET_FILE:fsq-cli>")
 add_dependencies(fsq_tests fsq-cli)

@@ -1,0 +1,31 @@
+// `fsq bench` (issue 6): the work-precision study. Time per evaluation against the true error
+// (against the float128 reference reference_data/bench_gaussian_h1_b3.csv) of fsq and of the
+// generic baselines of bench/baselines/, all in the same run, for Gamma, gradGamma, gradp B and
+// C, div u full and C at d/h in {0, 0.5, 1, 2, 2.99} (Gaussian h = 1, b = 3, x0 = 0.3 h,
+// quadratic fields); then the cost growth of sweeps (figure quantities, C/D sharing one
+// Gamma(x*) table, the set-up separately) with 1 and 2 OpenMP threads.
+//
+//   fsq bench --quick --json         CI smoke run (< 1 min): one setting per method
+//   fsq bench --out-dir plots        the full study: plots/work_precision.{json,csv,md,gp,png,svg}
+//                                    and plots/cost_growth.{gp,png,svg}
+// Without --json a summary table (markdown) goes to standard output; progress to standard error.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace fsq_app {
+
+struct BenchOptions {
+  bool quick = false;
+  bool json = false;
+  bool render = true;  ///< run gnuplot when out_dir is given
+  std::string out_dir;  ///< empty: write no files
+  std::string reference = "reference_data/bench_gaussian_h1_b3.csv";
+  std::vector<std::string> methods;  ///< empty: fsq and every baseline
+};
+
+/// 0 on success, 1 on bad input (missing reference, unknown method), 3 when gnuplot failed.
+int run_bench(const BenchOptions& opt);
+
+}  // namespace fsq_app

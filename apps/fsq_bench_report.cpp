@@ -1,0 +1,315 @@
+// Reports of `fsq bench`: JSON, CSV, the markdown summary and the gnuplot scripts.
+//
+// Summary statistics, per method, quantity and setting: the error is the worst over the depths
+// (a method is as good as its worst point), the time the mean over the depths.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "fsq_bench_rows.hpp"
+
+namespace fsq_app::bench_report {
+namespace {
+
+std::string num(double v, const char* f = "%.3g") {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+/// "1.2 us", "35 ms", ...
+std::string duration(double s) {
+  if (s < 1e-6) return num(s * 1e9, "%.3g") + " ns";
+  if (s < 1e-3) return num(s * 1e6, "%.3g") + " us";
+  if (s < 1.0) return num(s * 1e3, "%.3g") + " ms";
+  return num(s, "%.3g") + " s";
+}
+
+const std::vector<std::string> kQuantityOrder = {"Gamma", "gradGamma", "gradp_B", "gradp_C", "divu_full", "divu_C"};
+
+struct Point {  // one (method, quantity, setting) over the depths
+  double setting = 0, worst_error = 0, mean_seconds = 0;
+  int depths = 0;
+  bool converged = true;
+};
+
+/// (method, quantity) -> points by setting, in the order run (loosest first).
+std::map<std::pair<std::string, std::string>, std::vector<Point>> aggregate(const Study& s) {
+  std::map<std::pair<std::string, std::string>, std::vector<Point>> out;
+  for (const Row& r : s.rows) {
+    auto& v = out[{r.method, r.quantity}];
+    auto it = std::find_if(v.begin(), v.end(), [&](const Point& p) { return p.setting == r.setting; });
+    if (it == v.end()) {
+      v.push_back({r.setting, 0, 0, 0, true});
+      it = v.end() - 1;
+    }
+    it->worst_error = std::max(it->worst_error, r.error);
+    it->mean_seconds += r.seconds_per_eval;
+    it->converged = it->converged && r.converged;
+    ++it->depths;
+  }
+  for (auto& [k, v] : out)
+    for (auto& p : v) p.mean_seconds /= p.depths;
+  return out;
+}
+
+const Row* fastest_within(const Study& s, const std::string& method, const std::string& q, double d, double target) {
+  const Row* best = nullptr;
+  for (const Row& r : s.rows)
+    if (r.method == method && r.quantity == q && r.d_over_h == d && r.error <= target &&
+        (!best || r.seconds_per_eval < best->seconds_per_eval))
+      best = &r;
+  return best;
+}
+
+double best_error(const Study& s, const std::string& method, const std::string& q, double d) {
+  double e = 1e300;
+  for (const Row& r : s.rows)
+    if (r.method == method && r.quantity == q && r.d_over_h == d) e = std::min(e, r.error);
+  return e;
+}
+
+/// | method | Gamma | ... | and the separator line.
+void quantity_header(std::ostringstream& o) {
+  o << "| method |";
+  for (const auto& q : kQuantityOrder) o << ' ' << q << " |";
+  o << "\n|---|";
+  for (std::size_t i = 0; i < kQuantityOrder.size(); ++i) o << "---|";
+  o << '\n';
+}
+
+}  // namespace
+
+nlohmann::json to_json(const Study& s) {
+  using nlohmann::json;
+  json j;
+  j["what"] = "fsq work-precision study (issue 6): time per evaluation against the true error";
+  j["configuration"] = {{"kernel", "gaussian"}, {"h", 1.0}, {"b", 3.0}, {"x0", 0.3},
+                        {"p", "-y*(1 + x + y)"}, {"u", {"x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"}},
+                        {"surface", "flat"},
+                        {"error", "max_c |value_c - reference_c| / max(|reference|_inf, natural scale)"},
+                        {"reference", "reference_data/bench_gaussian_h1_b3.csv (float128)"}};
+  j["quick"] = s.quick;
+  j["machine"] = s.machine;
+  j["rows"] = json::array();
+  for (const Row& r : s.rows)
+    j["rows"].push_back({{"method", r.method}, {"quantity", r.quantity}, {"d_over_h", r.d_over_h},
+                         {"setting_name", r.setting_name}, {"setting", r.setting}, {"error", r.error},
+                         {"seconds_per_eval", r.seconds_per_eval}, {"error_estimate", r.error_estimate},
+                         {"evaluations", r.evaluations}, {"converged", r.converged},
+                         {"gamma_star", r.gamma_star}});
+  j["scaling"] = json::array();
+  for (const ScalingRow& r : s.scaling)
+    j["scaling"].push_back({{"kind", r.kind}, {"points", r.points}, {"threads", r.threads},
+                            {"setup_seconds", r.setup_seconds}, {"sweep_seconds", r.sweep_seconds}});
+  j["setup"] = json::array();
+  for (const SetupRow& r : s.setup) j["setup"].push_back({{"what", r.what}, {"seconds", r.seconds}});
+  return j;
+}
+
+std::string to_csv(const Study& s) {
+  std::ostringstream o;
+  o << "# fsq bench" << (s.quick ? " --quick" : "") << ": work-precision rows (" << s.machine << ")\n";
+  o << "method,quantity,d_over_h,setting_name,setting,error,seconds_per_eval,error_estimate,evaluations,converged,gamma_star\n";
+  for (const Row& r : s.rows)
+    o << r.method << ',' << r.quantity << ',' << num(r.d_over_h, "%.17g") << ',' << r.setting_name << ','
+      << num(r.setting, "%.17g") << ',' << num(r.error, "%.6e") << ',' << num(r.seconds_per_eval, "%.6e") << ','
+      << num(r.error_estimate, "%.3e") << ',' << r.evaluations << ',' << (r.converged ? 1 : 0) << ','
+      << r.gamma_star << '\n';
+  return o.str();
+}
+
+std::string to_markdown(const Study& s) {
+  std::ostringstream o;
+  const auto agg = aggregate(s);
+  o << "Command: `fsq bench" << (s.quick ? " --quick" : "") << " --out-dir plots` (" << s.machine << "). "
+    << "Gaussian h = 1, b = 3, x0 = 0.3 h, quadratic fields, flat surface, d/h in {";
+  for (std::size_t i = 0; i < s.depths.size(); ++i) o << (i ? ", " : "") << num(s.depths[i], "%g");
+  o << "}. Error: the largest component error over max(|reference|, natural scale), worst over the depths; "
+       "time: per evaluation, best of the repeats, mean over the depths.\n\n";
+
+  // 1. where each method stalls
+  o << "**Best error each method reached** (worst over the depths) and its time per evaluation; "
+       "`*`: the method reported that it did not meet its target (stalled or hit its cap).\n\n";
+  quantity_header(o);
+  for (const auto& m : s.methods) {
+    o << "| " << m << " |";
+    for (const auto& q : kQuantityOrder) {
+      const auto it = agg.find({m, q});
+      if (it == agg.end()) {
+        o << " - |";
+        continue;
+      }
+      const Point* best = &it->second.front();
+      for (const Point& p : it->second)
+        if (p.worst_error < best->worst_error) best = &p;
+      o << ' ' << num(best->worst_error, "%.1e") << " in " << duration(best->mean_seconds) << (best->converged ? "" : "*")
+        << " |";
+    }
+    o << '\n';
+  }
+
+  // 2. goal ratios at equal accuracy
+  for (const double target : {1e-6, 1e-10}) {
+    o << "\n**Time ratio at equal accuracy " << num(target, "%.0e")
+      << "**: the fastest setting of each method with error <= the target, divided by fsq's; "
+         "minimum and maximum over the depths (`n/r`: never reached at some depth, with the best error reached).\n\n";
+    quantity_header(o);
+    for (const auto& m : s.methods) {
+      if (m == "fsq") continue;
+      o << "| " << m << " |";
+      for (const auto& q : kQuantityOrder) {
+        if (agg.find({m, q}) == agg.end()) {
+          o << " - |";
+          continue;
+        }
+        double lo = 1e300, hi = 0, worst_best = 0;
+        bool reached = true;
+        for (double d : s.depths) {
+          const Row* f = fastest_within(s, "fsq", q, d, target);
+          const Row* b = fastest_within(s, m, q, d, target);
+          if (!b || !f) {
+            reached = false;
+            worst_best = std::max(worst_best, best_error(s, m, q, d));
+            continue;
+          }
+          const double ratio = b->seconds_per_eval / f->seconds_per_eval;
+          lo = std::min(lo, ratio);
+          hi = std::max(hi, ratio);
+        }
+        if (reached) o << ' ' << num(lo, "%.3g") << " - " << num(hi, "%.3g") << " |";
+        else o << " n/r (" << num(worst_best, "%.0e") << ") |";
+      }
+      o << '\n';
+    }
+  }
+
+  // 3. fsq itself
+  o << "\n**fsq at its tightest tolerance**: worst true error over the depths, and time per evaluation "
+       "(mean; min - max over the depths).\n\n| quantity | worst error | time per evaluation |\n|---|---|---|\n";
+  for (const auto& q : kQuantityOrder) {
+    double tight = 1e300;
+    for (const Row& r : s.rows)
+      if (r.method == "fsq" && r.quantity == q) tight = std::min(tight, r.setting);
+    double err = 0, mean = 0, lo = 1e300, hi = 0;
+    int n = 0;
+    for (const Row& r : s.rows)
+      if (r.method == "fsq" && r.quantity == q && r.setting == tight) {
+        err = std::max(err, r.error);
+        mean += r.seconds_per_eval;
+        lo = std::min(lo, r.seconds_per_eval);
+        hi = std::max(hi, r.seconds_per_eval);
+        ++n;
+      }
+    if (n == 0) continue;
+    o << "| " << q << " (tolerance " << num(tight, "%.0e") << ") | " << num(err, "%.1e") << " | "
+      << duration(mean / n) << " (" << duration(lo) << " - " << duration(hi) << ") |\n";
+  }
+
+  // 4. cost growth
+  if (!s.scaling.empty()) {
+    o << "\n**Cost growth** (sweep at x = 0.3 h through |y| <= delta, tolerance 1e-13; `figure`: Gamma, gradGamma, "
+         "<p>, gradp std/B/S, divu full/B/S; `CD`: gradp C/D and divu C/D sharing one Gamma(x*) table; the set-up, "
+         "building the oracle and its table, is separate):\n\n"
+         "| kind | points | set-up | sweep, 1 thread | per point | sweep, 2 threads | speed-up |\n|---|---|---|---|---|---|---|\n";
+    for (const ScalingRow& r : s.scaling) {
+      if (r.threads != 1) continue;
+      const ScalingRow* two = nullptr;
+      for (const ScalingRow& t : s.scaling)
+        if (t.kind == r.kind && t.points == r.points && t.threads == 2) two = &t;
+      o << "| " << r.kind << " | " << r.points << " | " << duration(r.setup_seconds) << " | "
+        << duration(r.sweep_seconds) << " | " << duration(r.sweep_seconds / static_cast<double>(r.points)) << " | "
+        << (two ? duration(two->sweep_seconds) : "-") << " | "
+        << (two ? num(r.sweep_seconds / two->sweep_seconds, "%.2f") : "-") << " |\n";
+    }
+  }
+  for (const SetupRow& r : s.setup) o << "\nSet-up: " << r.what << ": " << duration(r.seconds) << ".\n";
+  return o.str();
+}
+
+std::string work_precision_data(const Study& s) {
+  // one gnuplot index block per (quantity, method): worst error, mean seconds, by setting
+  std::ostringstream o;
+  const auto agg = aggregate(s);
+  o << "# fsq bench: work-precision points (worst error over the depths, mean time); index = quantity x method\n";
+  int block = 0;
+  for (const auto& q : kQuantityOrder)
+    for (const auto& m : s.methods) {
+      o << "# block " << block++ << ": " << q << " " << m << "\n";
+      const auto it = agg.find({m, q});
+      if (it != agg.end())
+        for (const Point& p : it->second)
+          o << num(std::max(p.worst_error, 1e-17), "%.6e") << ' ' << num(p.mean_seconds, "%.6e") << ' '
+            << num(p.setting, "%.6g") << '\n';
+      else
+        o << "NaN NaN NaN\n";  // keeps the block (gnuplot skips the point)
+      o << "\n\n";
+    }
+  return o.str();
+}
+
+std::string work_precision_gnuplot(const Study& s) {
+  std::ostringstream o;
+  const std::vector<std::string> colours = {"#000000", "#1f77b4", "#2ca02c", "#17becf", "#ff7f0e",
+                                            "#d62728", "#9467bd", "#8c564b", "#e377c2"};
+  o << "# fsq bench: work-precision plot (run in the folder of work_precision.dat)\n"
+       "do for [fmt in 'png svg'] {\n"
+       "  if (fmt eq 'png') { set terminal pngcairo size 1800,1000 enhanced font 'DejaVu Sans,12' }"
+       " else { set terminal svg size 1800,1000 enhanced font 'DejaVu Sans,12' }\n"
+       "  set output 'work_precision.'.fmt\n"
+       "  set multiplot layout 2,3 title 'Time per evaluation against the true error (worst over d/h = 0, 0.5, 1, 2, 2.99; "
+       "Gaussian b = 3, flat surface; errors < 1e-17 drawn at 1e-17)'\n"
+       "  set logscale xy\n  set format x '10^{%L}'\n  set format y '10^{%L}'\n"
+       "  set xlabel 'true error'\n  set ylabel 'seconds per evaluation'\n  set grid\n"
+       "  set xrange [1e-17:10]\n  set key top right font ',9'\n";
+  const std::size_t nm = s.methods.size();
+  for (std::size_t qi = 0; qi < kQuantityOrder.size(); ++qi) {
+    o << "  set title '" << kQuantityOrder[qi] << "' noenhanced\n  plot ";
+    for (std::size_t mi = 0; mi < nm; ++mi) {
+      o << (mi ? ", \\\n       " : "") << "'work_precision.dat' index " << qi * nm + mi
+        << " using 1:2 with linespoints lw 2 pt " << (mi % 13) + 1 << " lc rgb '" << colours[mi % colours.size()]
+        << "' title '" << s.methods[mi] << "' noenhanced";
+    }
+    o << "\n";
+  }
+  o << "  unset multiplot\n  set output\n}\n";
+  return o.str();
+}
+
+std::string cost_growth_data(const Study& s) {
+  std::ostringstream o;
+  o << "# fsq bench: cost growth; index 0..3 = figure 1 thread, figure 2 threads, CD 1 thread, CD 2 threads\n"
+       "# points sweep_seconds setup_seconds\n";
+  for (const std::string kind : {"figure", "CD"})
+    for (int threads : {1, 2}) {
+      o << "# " << kind << " " << threads << " thread(s)\n";
+      for (const ScalingRow& r : s.scaling)
+        if (r.kind == kind && r.threads == threads)
+          o << r.points << ' ' << num(r.sweep_seconds, "%.6e") << ' ' << num(r.setup_seconds, "%.6e") << '\n';
+      o << "\n\n";
+    }
+  return o.str();
+}
+
+std::string cost_growth_gnuplot(const Study&) {
+  return "# fsq bench: cost growth of sweeps (run in the folder of cost_growth.dat)\n"
+         "do for [fmt in 'png svg'] {\n"
+         "  if (fmt eq 'png') { set terminal pngcairo size 900,650 enhanced font 'DejaVu Sans,12' }"
+         " else { set terminal svg size 900,650 enhanced font 'DejaVu Sans,12' }\n"
+         "  set output 'cost_growth.'.fmt\n"
+         "  set title 'Sweep time against the number of points (tolerance 1e-13; set-up separate)'\n"
+         "  set logscale xy\n  set format x '10^{%L}'\n  set format y '10^{%L}'\n  set grid\n"
+         "  set xlabel 'points'\n  set ylabel 'seconds'\n  set key top left\n"
+         "  plot 'cost_growth.dat' index 0 using 1:2 with linespoints lw 2 lc rgb '#1f77b4' title 'figure quantities, 1 thread', \\\n"
+         "       'cost_growth.dat' index 1 using 1:2 with linespoints lw 2 dt 2 lc rgb '#1f77b4' title 'figure quantities, 2 threads', \\\n"
+         "       'cost_growth.dat' index 2 using 1:2 with linespoints lw 2 lc rgb '#d62728' title 'C and D forms, 1 thread', \\\n"
+         "       'cost_growth.dat' index 3 using 1:2 with linespoints lw 2 dt 2 lc rgb '#d62728' title 'C and D forms, 2 threads', \\\n"
+         "       'cost_growth.dat' index 2 using 1:3 with lines lw 1 dt 3 lc rgb '#d62728' title 'C/D set-up (oracle + Gamma(x*) table)', \\\n"
+         "       'cost_growth.dat' index 0 using 1:3 with lines lw 1 dt 3 lc rgb '#1f77b4' title 'figure set-up (oracle)'\n"
+         "  set output\n}\n";
+}
+
+}  // namespace fsq_app::bench_report

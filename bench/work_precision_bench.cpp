@@ -1,0 +1,100 @@
+// Google Benchmark of the work-precision study (issue 6): fsq and every baseline of
+// bench/baselines/ on the same integrals (Gaussian h = 1, b = 3, x0 = 0.3 h, quadratic fields,
+// flat surface), each over its range of settings, at one depth d/h (default 1; FSQ_BENCH_DEPTH
+// to change it: 0, 0.5, 1, 2, 2.99). Counters: `error` (the true error against the float128
+// reference reference_data/bench_gaussian_h1_b3.csv, as in `fsq bench`) and `evaluations`.
+// Names: <method>/<quantity>/<setting>; filter with --benchmark_filter. Times are reported,
+// never asserted. `fsq bench` is the same study with all depths, the plot and the table.
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "baselines.hpp"
+#include "fsq/flat_oracle.hpp"
+#include "fsq/gamma_table.hpp"
+#include "fsq/scene.hpp"
+#include "reference.hpp"
+#include "study.hpp"
+
+namespace {
+
+using fsq::bench::Quantity;
+
+namespace study = fsq::bench::study;
+
+struct Setup {
+  double d = 1.0;
+  fsq::FlatGammaTable table{study::kernel()};
+  fsq::bench::Reference reference{std::string(FSQ_SOURCE_DIR) + "/reference_data/bench_gaussian_h1_b3.csv"};
+};
+
+const Setup& setup() {
+  static const Setup s = [] {
+    Setup v;
+    if (const char* d = std::getenv("FSQ_BENCH_DEPTH")) v.d = std::atof(d);
+    return v;
+  }();
+  return s;
+}
+
+void run_fsq(benchmark::State& state, Quantity q, double tol) {
+  const Setup& s = setup();
+  const auto x = study::point(s.d);
+  const fsq::Scene scene = fsq::parse_scene(study::scene_json({x}, {study::scene_quantity(q)}, tol));
+  const fsq::FlatOracle oracle(scene);
+  fsq::PointResult r;
+  for (auto _ : state) {
+    r = oracle.evaluate(x);
+    benchmark::DoNotOptimize(r);
+  }
+  double estimate = 0;
+  const auto p = study::problem(q, s.d, s.table);
+  state.counters["error"] =
+      fsq::bench::true_error(study::fsq_value(r, q, &estimate), s.reference.at(x[1], q), p.components(), p.scale());
+  state.counters["evaluations"] = r.evaluations;
+}
+
+void run_baseline(benchmark::State& state, const fsq::bench::MethodInfo& m, Quantity q, double setting) {
+  const Setup& s = setup();
+  const auto p = study::problem(q, s.d, s.table);
+  fsq::bench::Estimate e;
+  for (auto _ : state) {
+    e = m.run(p, setting);
+    benchmark::DoNotOptimize(e);
+  }
+  state.counters["error"] = fsq::bench::true_error(e.value, s.reference.at(study::point(s.d)[1], q), p.components(), p.scale());
+  state.counters["evaluations"] = static_cast<double>(e.evaluations);
+}
+
+std::string setting_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+void register_all() {
+  for (Quantity q : fsq::bench::kQuantities) {
+    const std::string qn = fsq::bench::quantity_name(q);
+    for (double tol : {1e-5, 1e-9, 1e-13})
+      benchmark::RegisterBenchmark(("fsq/" + qn + "/" + setting_text(tol)).c_str(),
+                                   [q, tol](benchmark::State& st) { run_fsq(st, q, tol); });
+    for (const auto& m : fsq::bench::all_baselines()) {
+      if (m.c_forms_only && !fsq::bench::needs_gamma_star(q)) continue;
+      for (double setting : m.settings)
+        benchmark::RegisterBenchmark((m.name + "/" + qn + "/" + setting_text(setting)).c_str(),
+                                     [m, q, setting](benchmark::State& st) { run_baseline(st, m, q, setting); })
+            ->Unit(benchmark::kMicrosecond);
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  register_all();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
