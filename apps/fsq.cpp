@@ -11,6 +11,7 @@
 
 #include "fsq/flat_oracle.hpp"
 #include "fsq/scene.hpp"
+#include "fsq_bench.hpp"
 #include "fsq_figures.hpp"
 #include "fsq_maps.hpp"
 
@@ -107,6 +108,14 @@ int main(int argc, char** argv) {
   maps->add_option("--out-dir", maps_opt.out_dir, "Folder for the gnuplot scripts and pictures")->capture_default_str();
   maps->add_option("--data-dir", maps_opt.data_dir, "Folder for the maps (CSV)")->capture_default_str();
   maps->add_flag("!--no-render", maps_opt.render, "Write CSV and .gp only; do not run gnuplot");
+  fsq_app::BenchOptions bench_opt;
+  auto* bench = app.add_subcommand("bench", "Work-precision study: fsq against generic quadrature (issue 6)");
+  bench->add_flag("--quick", bench_opt.quick, "CI smoke run (< 1 min): one setting per method");
+  bench->add_flag("--json", bench_opt.json, "Print the measurements as JSON instead of the summary table");
+  bench->add_option("--out-dir", bench_opt.out_dir, "Write work_precision.{json,csv,md,png,svg} and cost_growth.* here");
+  bench->add_option("--reference", bench_opt.reference, "float128 reference CSV")->capture_default_str();
+  bench->add_option("--methods", bench_opt.methods, "Only these methods (fsq and/or baseline names)")->delimiter(',');
+  bench->add_flag("!--no-render", bench_opt.render, "Do not run gnuplot");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -120,6 +129,7 @@ int main(int argc, char** argv) {
     }
     if (*figures) return fsq_app::run_figures(fig_opt);
     if (*maps) return fsq_app::run_maps(maps_opt);
+    if (*bench) return fsq_app::run_bench(bench_opt);
   } catch (const fsq::SceneError& e) {
     std::fprintf(stderr, "fsq: %s\n", e.what());
     return kBadInput;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
 
@@ -17,8 +18,10 @@ struct CliRun {
 };
 
 CliRun run_fsq(const std::string& scene_text) {
-  const std::string dir = ::testing::TempDir();
-  const std::string scene = dir + "/fsq_cli_scene.json", err = dir + "/fsq_cli_err.txt";
+  // one file name per process and call: ctest runs the tests of this file in parallel processes
+  static int calls = 0;
+  const std::string stem = ::testing::TempDir() + "/fsq_cli_" + std::to_string(getpid()) + "_" + std::to_string(calls++);
+  const std::string scene = stem + "_scene.json", err = stem + "_err.txt";
   std::ofstream(scene) << scene_text;
   const std::string cmd = std::string(FSQ_BINARY) + " eval " + scene + " 2>" + err;
   FILE* pipe = popen(cmd.c_str(), "r");
@@ -28,6 +31,8 @@ CliRun run_fsq(const std::string& scene_text) {
   const int status = pclose(pipe);
   std::ifstream e(err);
   std::string err_text((std::istreambuf_iterator<char>(e)), {});
+  std::remove(scene.c_str());
+  std::remove(err.c_str());
   return {WEXITSTATUS(status), out, err_text};
 }
 
