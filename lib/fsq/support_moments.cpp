@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "fsq/gauss_kronrod.hpp"
+#include <boost/math/quadrature/gauss.hpp>
 
 namespace fsq {
 namespace {
@@ -182,6 +183,13 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
   // ~b^2 eps into exp, as in the flat closed forms ((8 + 4 b^2) eps); polynomial pieces ~8 eps
   const double kernel_rounding = (std::is_same_v<K, GaussianKernel> ? 8 + 4 * b * b : 8) * kEps;
   const double snap = on_surface ? out.location.distance : 0.0;
+  // The centre and the surface are known to double precision only: distances carry an error
+  // ~4 eps (|x| + L). Near d = delta a tail scales like (delta - d)^p, p <= 4, so that error
+  // moves it by up to 4 (error / (delta - d_min)) of its size (its L1 norm bounds the size).
+  double d_min = delta;
+  for (const auto& piece : pieces) d_min = std::min(d_min, piece.anchor_distance);
+  const double geometry = 4 * kEps * (std::abs(x[0]) + std::abs(x[1]) + length_scale(surface));
+  const double geometry_factor = 4 * geometry / std::max(delta - d_min, geometry);
   auto fill = [&](MomentTable& table, RadialWeight weight, int n, std::size_t offset) {
     if (n < 0) return;
     table = MomentTable(n);
@@ -195,7 +203,7 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
         const double value = disc - sum[c];
         const double magnitude = std::abs(disc) + l1[c];
         table.set(i, j, value,
-                  err[c] + 4 * kEps * magnitude + kernel_rounding * l1[c] +
+                  err[c] + 4 * kEps * magnitude + (kernel_rounding + geometry_factor) * l1[c] +
                       snap * (i + j + 2 * b * b + 2) / delta * magnitude);
       }
     }
@@ -209,7 +217,7 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
     for (int i = 0; i <= ns; ++i) {
       for (int j = 0; i + j <= ns; ++j) {
         const std::size_t cx = size_W + size_d + std::size_t(idx(i, j)), cy = cx + size_s;
-        const double fx = snap * (i + j + 2 * b * b + 2) / delta + kernel_rounding;
+        const double fx = snap * (i + j + 2 * b * b + 2) / delta + kernel_rounding + geometry_factor;
         out.surface_x.set(i, j, sum[cx], err[cx] + fx * l1[cx]);
         out.surface_y.set(i, j, sum[cy], err[cy] + fx * l1[cy]);
       }
@@ -222,6 +230,24 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
 
 MomentTable sector_trig_moments(int n, double theta0, double alpha) {
   MomentTable t(n);
+  if (alpha < 0.5) {
+    // a thin sector (a sharp corner): the recurrences' endpoint differences would cancel; the
+    // 20-point Gauss rule errs by ~ (n alpha / 2)^40 / 40! < 1e-16 relative for n <= 24
+    const auto& x = boost::math::quadrature::gauss<double, 20>::abscissa();
+    const auto& w = boost::math::quadrature::gauss<double, 20>::weights();
+    const double half = 0.5 * alpha, mid = theta0 + half;
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; i + j <= n; ++j) {
+        double sum = 0;
+        for (std::size_t k = 0; k < x.size(); ++k)
+          for (double sign : {-1.0, 1.0}) {
+            const double th = mid + sign * half * x[k];
+            sum += w[k] * ipow(std::cos(th), i) * ipow(std::sin(th), j);
+          }
+        t.set(i, j, half * sum, 0.0);
+      }
+    return t;
+  }
   const double a = theta0, bnd = theta0 + alpha;
   const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(bnd), sb = std::sin(bnd);
   auto bracket = [&](int p, int q) {  // [cos^p sin^q]_a^b

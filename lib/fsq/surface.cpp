@@ -262,7 +262,13 @@ std::vector<CurvePiece> pieces_near(const Surface& s, Vec2 x, double delta, cons
   if (const auto* d = std::get_if<DiscSurface>(&s)) {
     const Vec2 r = sub(x, d->centre);
     const double D = norm(r);
-    ArcPiece arc{d->radius, D, d->radius - D, D > 0 ? r[0] / D : 1.0, D > 0 ? r[1] / D : 0.0};
+    // R - D from R^2 - D^2 in 113-bit arithmetic (the differences and squares of doubles are
+    // exact there): a centre within a small support of a large drop (h = 1e-6 R) would
+    // otherwise see its distance to the surface with an error eps R, not eps (R - D).
+    const __float128 dx = __float128(x[0]) - d->centre[0], dy = __float128(x[1]) - d->centre[1];
+    const __float128 R = d->radius;
+    const double gap = double((R * R - (dx * dx + dy * dy)) / (R + __float128(D)));
+    ArcPiece arc{d->radius, D, gap, D > 0 ? r[0] / D : 1.0, D > 0 ? r[1] / D : 0.0};
     if (on) arc.gap = 0.0, arc.D = d->radius;
     if (std::abs(arc.gap) >= delta) return out;
     CurvePiece piece;
