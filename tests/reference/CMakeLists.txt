@@ -20,3 +20,9 @@ add_executable(fsq_flat_reference flat_reference.cpp)
 target_link_libraries(fsq_flat_reference PRIVATE Boost::boost OpenMP::OpenMP_CXX quadmath)
 target_compile_options(fsq_flat_reference PRIVATE -Wall -Wextra)
 set_target_properties(fsq_flat_reference PROPERTIES CXX_EXTENSIONS ON)
+
+# fsq_curved_reference: the same for disc / polygon / wave free surfaces (CURVED_SPEC.md, issue 4).
+add_executable(fsq_curved_reference curved_reference.cpp)
+target_link_libraries(fsq_curved_reference PRIVATE Boost::boost OpenMP::OpenMP_CXX quadmath)
+target_compile_options(fsq_curved_reference PRIVATE -Wall -Wextra)
+set_target_properties(fsq_curved_reference PROPERTIES CXX_EXTENSIONS ON)

@@ -1,0 +1,1358 @@
+// fsq_curved_reference: independent high-precision reference values for curved and composite
+// free surfaces (disc, polygon, wave).
+//
+// Contract: tests/reference/CURVED_SPEC.md.  Every quantity is its own integral of its own
+// integrand over Omega_* = B_delta(x) ∩ Omega, computed by nested Boost tanh_sinh quadrature in
+// boost::multiprecision::float128 over vertical strips (outer xi = x* - x0, inner eta = y* - y0):
+// at each xi the fluid part of the support chord is a union of eta-intervals computed exactly
+// from the geometry, and the outer integral is split wherever that structure or the integrand is
+// not smooth.  Surface integrals run along a parametrisation of ∂Omega ∩ B_delta(x).
+//
+// Deliberately no fsq header and no fsq code: own kernels, own fields, own geometry, own algorithm,
+// own precision.  (The kernel and field formulas repeat those of flat_reference.cpp on purpose:
+// both files are stand-alone.)
+
+#include <boost/math/quadrature/tanh_sinh.hpp>
+#include <boost/math/special_functions/gamma.hpp>
+#include <boost/math/tools/toms748_solve.hpp>
+#include <boost/multiprecision/float128.hpp>
+
+#include <omp.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+extern "C" {
+#include <quadmath.h>
+}
+
+namespace {
+
+using R = boost::multiprecision::float128;
+using boost::math::quadrature::tanh_sinh;
+
+const R kPi = boost::math::constants::pi<R>();
+
+std::string fmt(const R& v, const char* f) {
+  char buf[128];
+  quadmath_snprintf(buf, sizeof buf, f, v.backend().value());
+  return buf;
+}
+std::string fmt17(double v) {  // a double with 17 significant digits (round-trips)
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+std::string shortest(double v) {  // the shortest decimal that parses back to v
+  char buf[64];
+  for (int p = 1; p <= 17; ++p) {
+    std::snprintf(buf, sizeof buf, "%.*g", p, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+double now_s() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+// ------------------------------------------------------------------------------------------
+// Kernels (h = smoothing length, q = r/h, delta = support radius)
+// ------------------------------------------------------------------------------------------
+enum class KType { Gaussian, Wendland, Cubic };
+const char* kernel_name(KType t) {
+  switch (t) {
+    case KType::Gaussian: return "gaussian";
+    case KType::Wendland: return "wendland_c2";
+    case KType::Cubic: return "cubic_spline";
+  }
+  return "?";
+}
+
+struct Kernel {
+  KType type{};
+  R h, delta, C;  // C: normalisation constant in front of the shape function
+  R h2, eb2;      // h^2, exp(-delta^2/h^2) (Gaussian)
+
+  // The support radius as fsq (double precision) holds it: delta = double(b h).
+  static Kernel make(KType t, double h, double b) {
+    Kernel k;
+    k.type = t;
+    k.h = h;
+    k.h2 = k.h * k.h;
+    switch (t) {
+      case KType::Gaussian: {
+        k.delta = R(b * h);  // the double product, as fsq forms it
+        const R bb = k.delta * k.delta / k.h2;  // b^2 := delta^2/h^2 with that delta (eq. B1)
+        k.eb2 = exp(-bb);
+        // 1 - (1 + b^2) e^{-b^2} = P(2, b^2), regularised lower incomplete gamma (no cancellation)
+        k.C = 1 / (kPi * k.h2 * boost::math::gamma_p(R(2), bb));
+        break;
+      }
+      case KType::Wendland:
+        k.delta = R(2 * h);
+        k.C = R(7) / (4 * kPi * k.h2);
+        break;
+      case KType::Cubic:
+        k.delta = R(2 * h);
+        k.C = R(10) / (7 * kPi * k.h2);
+        break;
+    }
+    return k;
+  }
+
+  // W as a function of r^2 and s = delta^2 - r^2 >= 0 (s supplied accurately by the caller near
+  // the support circle, where the Gaussian's exp(-r^2/h^2) - exp(-b^2) would cancel).  No cut-off:
+  // callers integrate inside the support by construction.
+  R W(const R& r2, const R& s) const {
+    switch (type) {
+      case KType::Gaussian:
+        return C * eb2 * expm1(s / h2);  // exp(-r^2/h^2) - exp(-b^2) = e^{-b^2} expm1(s/h^2)
+      case KType::Wendland: {
+        const R r = sqrt(r2);
+        const R t = s / (delta * (delta + r));  // 1 - q/2
+        const R t2 = t * t;
+        return C * t2 * t2 * (2 * r / h + 1);
+      }
+      case KType::Cubic: {
+        const R r = sqrt(r2);
+        const R q = r / h;
+        if (q < 1) return C * (1 - R(1.5) * q * q + R(0.75) * q * q * q);
+        const R t = s / (h * (delta + r));  // 2 - q
+        return C * R(0.25) * t * t * t;
+      }
+    }
+    return 0;
+  }
+  // G = W'(r)/r, so that gradW = G (x - x*) = G (-xi, -eta)
+  R G(const R& r2, const R& s) const {
+    switch (type) {
+      case KType::Gaussian:
+        return -2 * C / h2 * exp(-r2 / h2);
+      case KType::Wendland: {
+        const R t = s / (delta * (delta + sqrt(r2)));
+        return -5 * C / h2 * t * t * t;
+      }
+      case KType::Cubic: {
+        const R r = sqrt(r2);
+        const R q = r / h;
+        if (q < 1) return C / h2 * (-3 + R(2.25) * q);
+        const R t = s / (h * (delta + r));
+        return -R(0.75) * C * t * t / (h2 * q);
+      }
+    }
+    return 0;
+  }
+  bool inner_circle() const { return type == KType::Cubic; }  // the q = 1 circle
+  bool odd_powers() const { return type != KType::Gaussian; }  // not analytic at r = 0
+};
+
+// ------------------------------------------------------------------------------------------
+// Fields (global coordinates)
+// ------------------------------------------------------------------------------------------
+enum class FType { Linear, Quadratic };
+const char* field_name(FType f) { return f == FType::Linear ? "linear" : "quadratic"; }
+R field_p(FType f, const R& x, const R& y) {
+  return f == FType::Linear ? R(-y) : R(-y * (1 + x + y));
+}
+void field_u(FType f, const R& x, const R& y, R& ux, R& uy) {
+  if (f == FType::Linear) {
+    ux = x;
+    uy = -y;
+  } else {
+    ux = x * x + x * y + y * y;
+    uy = x * x - 2 * x * y + y * y;
+  }
+}
+// analytic grad p and div u (only for the integration-by-parts self-checks)
+void field_gradp(FType f, const R& x, const R& y, R& px, R& py) {
+  if (f == FType::Linear) {
+    px = 0;
+    py = -1;
+  } else {
+    px = -y;
+    py = -1 - x - 2 * y;
+  }
+}
+R field_divu(FType f, const R& x, const R& y) {
+  return f == FType::Linear ? R(0) : R((2 * x + y) + (-2 * x + 2 * y));
+}
+
+// ------------------------------------------------------------------------------------------
+// Scene definitions (doubles, exactly as written to curved_cases.json)
+// ------------------------------------------------------------------------------------------
+enum class SType { Disc, Polygon, Wave };
+struct SurfaceDef {
+  SType type{};
+  double cx = 0, cy = 0, radius = 0;  // disc
+  bool inside = true;                 // disc: fluid inside
+  std::vector<std::array<double, 2>> vertices;  // polygon, counter-clockwise, fluid inside
+  double A = 0, k = 0, phi = 0;       // wave y = A sin(k x + phi), fluid below
+};
+struct KernelDef {
+  KType type{};
+  double h = 0, b = 3;  // b only for the Gaussian (delta = 2h for the others)
+  double delta() const { return type == KType::Gaussian ? b * h : 2 * h; }
+};
+struct CaseDef {
+  std::string name;
+  KernelDef kernel;
+  SurfaceDef surface;
+  std::vector<std::array<double, 2>> points;
+};
+struct Group {
+  std::string name, what;
+  std::vector<CaseDef> cases;
+};
+
+// ------------------------------------------------------------------------------------------
+// Quadrature
+// ------------------------------------------------------------------------------------------
+struct Tol {
+  // relative tolerances (Boost stops when |I_k - I_{k-1}| <= tol * L1).  Going from 1e-22/1e-24
+  // to these changed the values by < 2e-34 and costs ~1.5x.
+  R outer = R("1e-25");
+  R inner = R("1e-27");
+  std::size_t max_levels = 12;
+  // smallest abscissa complement kept in the tanh-sinh tables; every integrand is bounded, so
+  // the neglected end pieces are < 1e-40 |f| length
+  R min_complement = R("1e-40");
+};
+Tol g_tol;
+
+struct Quads {
+  tanh_sinh<R> outer, inner;
+  Quads() : outer(g_tol.max_levels, g_tol.min_complement), inner(g_tol.max_levels, g_tol.min_complement) {}
+};
+Quads& quads() {
+  static thread_local Quads q;
+  return q;
+}
+
+struct Res {
+  R val = 0, err = 0, l1 = 0;
+};
+Res operator+(const Res& a, const Res& b) { return {a.val + b.val, a.err + b.err, a.l1 + b.l1}; }
+Res operator-(const Res& a) { return {-a.val, a.err, a.l1}; }
+
+// Boost tanh_sinh with a two-argument functor f(x, c): c = a - x (< 0) on the left half of [a, b],
+// c = b - x (> 0) on the right half.  Non-const reference: with GCC 12 / Boost 1.74, integrate()
+// through a const tanh_sinh& fails to compile.
+template <class F>
+R ts_integrate(tanh_sinh<R>& q, F&& f, const R& a, const R& b, const R& tol, R* err, R* l1) {
+  const R v = q.integrate(f, a, b, tol, err, l1);
+  // Boost 1.74 scales value and L1 by (b - a)/2 but not the error estimate: rescale it.
+  if (err) *err *= (b - a) / 2;
+  return v;
+}
+
+// lo, the points strictly inside (lo, hi) (sorted, duplicates dropped), hi
+std::vector<R> sorted_inside(std::vector<R> pts, const R& lo, const R& hi) {
+  std::vector<R> out{lo};
+  std::sort(pts.begin(), pts.end());
+  for (const R& p : pts)
+    if (p > lo && p < hi && p != out.back()) out.push_back(p);
+  out.push_back(hi);
+  return out;
+}
+
+// 1-D tanh-sinh over [lo, hi] split at `splits`; f(x, c, a, b) gets the piece [a, b] and the Boost
+// complement c so that it can form distances to the piece ends without cancellation.
+template <class F>
+Res integrate_pieces(tanh_sinh<R>& q, F&& f, const R& lo, const R& hi, const std::vector<R>& splits,
+                     const R& tol) {
+  Res r;
+  if (!(hi > lo)) return r;
+  const auto pts = sorted_inside(splits, lo, hi);
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const R a = pts[i], b = pts[i + 1];
+    R err = 0, l1 = 0;
+    r.val += ts_integrate(q, [&](const R& x, const R& c) { return f(x, c, a, b); }, a, b, tol, &err, &l1);
+    r.err += err;
+    r.l1 += l1;
+  }
+  return r;
+}
+
+// ------------------------------------------------------------------------------------------
+// Geometry seen from the point x: every coordinate relative to x (xi = x* - x0, eta = y* - y0),
+// exact in float128 (differences of doubles).
+// ------------------------------------------------------------------------------------------
+struct Iv {
+  R lo, hi;  // an endpoint equal to -Y or +Y (exactly) lies on the support circle
+};
+
+// A piece of ∂Omega ∩ B_delta(x), parametrised by t in [a, b]: at(t) gives the point and
+// n* dS/dt (outward normal of Omega times the line element).
+struct Piece {
+  R a, b;
+  std::vector<R> splits;
+  std::function<void(const R& t, R& xi, R& eta, R& nx, R& ny)> at;
+};
+
+struct Geometry {
+  SType type{};
+  // disc: centre relative to x, radius, fluid side, |c - x|, angle of x - c
+  R cx, cy, rad, D, theta_x;
+  bool inside = true;
+  // polygon: vertices relative to x
+  std::vector<std::array<R, 2>> v;
+  // wave: eta_s(xi) = A sin(k (x0 + xi) + phi) - y0
+  R A, k, phi, x0, y0;
+
+  Geometry(const SurfaceDef& s, double px, double py) : type(s.type) {
+    x0 = px;
+    y0 = py;
+    switch (type) {
+      case SType::Disc:
+        cx = R(s.cx) - x0;
+        cy = R(s.cy) - y0;
+        rad = s.radius;
+        inside = s.inside;
+        D = sqrt(cx * cx + cy * cy);
+        theta_x = D > 0 ? R(atan2(-cy, -cx)) : R(0);
+        break;
+      case SType::Polygon:
+        for (const auto& p : s.vertices) v.push_back({R(p[0]) - x0, R(p[1]) - y0});
+        break;
+      case SType::Wave:
+        A = s.A;
+        k = s.k;
+        phi = s.phi;
+        break;
+    }
+  }
+
+  R wave_eta(const R& xi) const { return A * sin(k * (x0 + xi) + phi) - y0; }
+  R wave_slope(const R& xi) const { return A * k * cos(k * (x0 + xi) + phi); }
+
+  // The fluid part of the vertical chord {xi} x [-Y, Y] of the support disc, as eta-intervals.
+  void section(const R& xi, const R& Y, std::vector<Iv>& out) const {
+    auto clip = [&](const R& lo, const R& hi) {
+      const R l = lo > -Y ? lo : R(-Y);
+      const R u = hi < Y ? hi : Y;
+      if (u > l) out.push_back({l, u});
+    };
+    switch (type) {
+      case SType::Disc: {
+        const R u = xi - cx;
+        if (abs(u) < rad) {
+          const R half = sqrt((rad - u) * (rad + u));
+          if (inside) {
+            clip(cy - half, cy + half);
+          } else {
+            if (cy - half > -Y) clip(-Y, cy - half);
+            if (cy + half < Y) clip(cy + half, Y);
+          }
+        } else if (!inside) {
+          clip(-Y, Y);
+        }
+        return;
+      }
+      case SType::Polygon: {
+        // crossings of the vertical line with the edges; half-open rule at the vertices
+        std::vector<R> ys;
+        const std::size_t n = v.size();
+        for (std::size_t i = 0; i < n; ++i) {
+          const auto& P = v[i];
+          const auto& Q = v[(i + 1) % n];
+          if ((P[0] <= xi) != (Q[0] <= xi)) ys.push_back(P[1] + (xi - P[0]) * (Q[1] - P[1]) / (Q[0] - P[0]));
+        }
+        std::sort(ys.begin(), ys.end());
+        for (std::size_t i = 0; i + 1 < ys.size(); i += 2) clip(ys[i], ys[i + 1]);
+        return;
+      }
+      case SType::Wave: {
+        const R e = wave_eta(xi);
+        if (e > -Y) clip(-Y, e);
+        return;
+      }
+    }
+  }
+
+  // Disc: half-angle theta_rho of the arc of the disc circle inside |x* - x| < rho (around
+  // theta_x): sin^2(theta_rho/2) = (rho^2 - (R - D)^2) / (4 R D), without cancellation.
+  // Returns -1: no intersection, circle outside (or enclosing) the rho-disc; 4 (> pi): circle inside.
+  R disc_half_angle(const R& rho) const {
+    if (D == 0) return rad < rho ? R(4) : R(-1);
+    const R val = (rho - rad + D) * (rho + rad - D) / (4 * rad * D);
+    if (val <= 0) return R(-1);
+    if (val >= 1) return R(4);
+    return 2 * asin(sqrt(val));
+  }
+
+  // Wave: the roots of g(xi) = eta_s(xi)^2 + xi^2 - rho^2 in [-rho, rho] (the crossings of the
+  // surface with the circle of radius rho about x), and the points where a root cannot be
+  // separated at 1e-30 rho (tangencies).  Cannot miss a root: on a piece [m - w, m + w] a bound
+  // M >= |g''| proves either monotonicity (|g'(m)| > M w: at most one root, found by bracketing)
+  // or the absence of roots (|g(m)| > |g'(m)| w + M w^2/2); otherwise the piece is halved.
+  std::vector<R> wave_roots(const R& rho) const {
+    auto g = [&](const R& t) {
+      const R e = wave_eta(t);
+      return e * e + (t - rho) * (t + rho);
+    };
+    auto gp = [&](const R& t) { return 2 * wave_eta(t) * wave_slope(t) + 2 * t; };
+    const R emax = abs(A) + abs(y0);
+    const R M = 2 * (A * A * k * k + emax * abs(A) * k * k + 1);
+    std::vector<R> roots;
+    std::function<void(const R&, const R&)> rec = [&](const R& a, const R& b) {
+      const R m = (a + b) / 2, w = (b - a) / 2;
+      const R gm = g(m), gpm = gp(m);
+      if (abs(gpm) > M * w) {
+        const R ga = g(a), gb = g(b);
+        if (ga == 0) roots.push_back(a);
+        if (gb == 0) roots.push_back(b);
+        if ((ga < 0 && gb > 0) || (ga > 0 && gb < 0)) {
+          boost::uintmax_t it = 400;
+          const auto br = boost::math::tools::toms748_solve(g, a, b, ga, gb,
+                                                           boost::math::tools::eps_tolerance<R>(112), it);
+          roots.push_back((br.first + br.second) / 2);
+        }
+        return;
+      }
+      if (abs(gm) > abs(gpm) * w + M * w * w / 2) return;
+      if (w < R("1e-30") * rho) {
+        roots.push_back(m);  // tangency (or a root pair closer than 1e-30 rho)
+        return;
+      }
+      rec(a, m);
+      rec(m, b);
+    };
+    // start from pieces of width rho/16 (the bound M is global, so this only saves levels)
+    const int n0 = 32;
+    for (int i = 0; i < n0; ++i) rec(-rho + 2 * rho * i / n0, -rho + 2 * rho * (i + 1) / n0);
+    std::sort(roots.begin(), roots.end());
+    roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
+    return roots;
+  }
+
+  // xi-coordinates of the points where ∂Omega meets the circle |x* - x| = rho
+  std::vector<R> crossings(const R& rho) const {
+    std::vector<R> out;
+    switch (type) {
+      case SType::Disc: {
+        const R t = disc_half_angle(rho);
+        if (t >= 0 && t <= kPi) {
+          out.push_back(cx + rad * cos(theta_x - t));
+          out.push_back(cx + rad * cos(theta_x + t));
+        }
+        break;
+      }
+      case SType::Polygon:
+        for (std::size_t i = 0; i < v.size(); ++i) {
+          const auto& P = v[i];
+          const auto& Q = v[(i + 1) % v.size()];
+          for (const R& t : edge_circle(P, Q, rho))
+            if (t >= 0 && t <= 1) out.push_back(P[0] + t * (Q[0] - P[0]));
+        }
+        break;
+      case SType::Wave:
+        out = wave_roots(rho);
+        break;
+    }
+    return out;
+  }
+
+  // Roots t of |P + t (Q - P)|^2 = rho^2 (none, or two, ascending; stable quadratic formula).
+  static std::vector<R> edge_circle(const std::array<R, 2>& P, const std::array<R, 2>& Q, const R& rho) {
+    const R dx = Q[0] - P[0], dy = Q[1] - P[1];
+    const R a = dx * dx + dy * dy;
+    const R bh = P[0] * dx + P[1] * dy;  // half of the linear coefficient
+    const R c = P[0] * P[0] + P[1] * P[1] - rho * rho;
+    const R disc = bh * bh - a * c;
+    if (!(disc > 0)) return {};
+    const R sq = sqrt(disc);
+    const R qq = bh >= 0 ? R(-(bh + sq)) : R(-bh + sq);
+    R t1 = qq / a, t2 = qq != 0 ? R(c / qq) : R(-t1);
+    if (t1 > t2) std::swap(t1, t2);
+    return {t1, t2};
+  }
+
+  // xi where the section structure changes, independently of the circles: polygon vertices,
+  // the disc's leftmost and rightmost points.
+  std::vector<R> structure() const {
+    std::vector<R> out;
+    if (type == SType::Disc) {
+      out.push_back(cx - rad);
+      out.push_back(cx + rad);
+    }
+    if (type == SType::Polygon)
+      for (const auto& p : v) out.push_back(p[0]);
+    return out;
+  }
+
+  // ∂Omega ∩ B_delta(x) as parametrised pieces, split where the kernel is not smooth along them.
+  std::vector<Piece> pieces(const Kernel& K) const {
+    std::vector<Piece> out;
+    const R delta = K.delta;
+    switch (type) {
+      case SType::Disc: {
+        const R t0 = disc_half_angle(delta);
+        if (t0 < 0) break;
+        const R half = t0 > kPi ? kPi : t0;  // full circle: theta in [theta_x - pi, theta_x + pi]
+        Piece p;
+        p.a = theta_x - half;
+        p.b = theta_x + half;
+        if (K.odd_powers()) p.splits.push_back(theta_x);  // the point of the circle nearest to x
+        if (K.inner_circle()) {
+          const R th = disc_half_angle(K.h);
+          if (th >= 0 && th <= kPi) {
+            p.splits.push_back(theta_x - th);
+            p.splits.push_back(theta_x + th);
+          }
+        }
+        const R sgn = inside ? 1 : -1;  // outward normal of Omega
+        const R ccx = cx, ccy = cy, rr = rad;
+        p.at = [ccx, ccy, rr, sgn](const R& t, R& xi, R& eta, R& nx, R& ny) {
+          const R c = cos(t), s = sin(t);
+          xi = ccx + rr * c;
+          eta = ccy + rr * s;
+          nx = sgn * rr * c;
+          ny = sgn * rr * s;
+        };
+        out.push_back(p);
+        break;
+      }
+      case SType::Polygon:
+        for (std::size_t i = 0; i < v.size(); ++i) {
+          const auto P = v[i];
+          const auto Q = v[(i + 1) % v.size()];
+          const auto ts = edge_circle(P, Q, delta);
+          if (ts.empty()) continue;
+          Piece p;
+          p.a = std::max(R(0), ts[0]);
+          p.b = std::min(R(1), ts[1]);
+          if (!(p.b > p.a)) continue;
+          const R dx = Q[0] - P[0], dy = Q[1] - P[1];
+          if (K.odd_powers()) p.splits.push_back(-(P[0] * dx + P[1] * dy) / (dx * dx + dy * dy));  // foot
+          if (K.inner_circle())
+            for (const R& t : edge_circle(P, Q, K.h)) p.splits.push_back(t);
+          p.at = [P, dx, dy](const R& t, R& xi, R& eta, R& nx, R& ny) {
+            xi = P[0] + t * dx;
+            eta = P[1] + t * dy;
+            nx = dy;  // counter-clockwise: outward normal = direction turned clockwise
+            ny = -dx;
+          };
+          out.push_back(p);
+        }
+        break;
+      case SType::Wave: {
+        const auto roots = wave_roots(delta);
+        const auto cuts = sorted_inside(roots, -delta, delta);
+        std::vector<R> splits;
+        if (K.odd_powers()) splits.push_back(R(0));
+        if (K.inner_circle())
+          for (const R& t : wave_roots(K.h)) splits.push_back(t);
+        for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+          const R m = (cuts[i] + cuts[i + 1]) / 2;
+          const R e = wave_eta(m);
+          if (!(e * e + m * m < delta * delta)) continue;  // this stretch lies outside the support
+          Piece p;
+          p.a = cuts[i];
+          p.b = cuts[i + 1];
+          p.splits = splits;
+          p.at = [g = *this](const R& t, R& xi, R& eta, R& nx, R& ny) {
+            xi = t;
+            eta = g.wave_eta(t);
+            nx = -g.wave_slope(t);  // n dS = (-y', 1) dx
+            ny = 1;
+          };
+          out.push_back(p);
+        }
+        break;
+      }
+    }
+    return out;
+  }
+};
+
+// Everything the integrals at one point need.
+struct Setup {
+  Kernel K;
+  Geometry G;
+  R x0, y0;
+  std::vector<R> outer;  // outer (xi) break points, from -delta to delta
+  std::vector<Piece> pieces;
+
+  Setup(const KernelDef& kd, const SurfaceDef& sd, double px, double py)
+      : K(Kernel::make(kd.type, kd.h, kd.b)), G(sd, px, py), x0(px), y0(py) {
+    std::vector<R> pts = G.structure();
+    auto add = [&](const std::vector<R>& more) { pts.insert(pts.end(), more.begin(), more.end()); };
+    add(G.crossings(K.delta));
+    if (K.odd_powers()) pts.push_back(R(0));  // kernel centre
+    if (K.inner_circle()) {                   // the q = 1 circle
+      pts.push_back(-K.h);
+      pts.push_back(K.h);
+      add(G.crossings(K.h));
+    }
+    outer = sorted_inside(pts, -K.delta, K.delta);
+    pieces = G.pieces(K);
+  }
+
+  std::vector<R> inner_splits(const R& xi) const {
+    std::vector<R> s;
+    if (K.odd_powers()) s.push_back(R(0));
+    if (K.inner_circle() && abs(xi) < K.h) {
+      const R c = sqrt((K.h - xi) * (K.h + xi));
+      s.push_back(-c);
+      s.push_back(c);
+    }
+    return s;
+  }
+
+  // ∫_{Omega_*} f(xi, eta, s) dV*, s = delta^2 - xi^2 - eta^2.  Error: per outer piece, the outer
+  // estimate + piece length x the largest inner estimate (sum over the strip's intervals).
+  template <class F>
+  Res volume(F&& f) const {
+    Quads& q = quads();
+    const R& delta = K.delta;
+    Res total;
+    std::vector<Iv> ivs;
+    for (std::size_t i = 0; i + 1 < outer.size(); ++i) {
+      const R a_o = outer[i], b_o = outer[i + 1];
+      R max_inner = 0;
+      auto F_xi = [&](const R& xi, const R& c) -> R {
+        // Y^2 = delta^2 - xi^2, from the complement when the outer end is at -delta or +delta
+        R Y2;
+        if (c < 0 && a_o == -delta) Y2 = (-c) * (delta - xi);
+        else if (c > 0 && b_o == delta) Y2 = c * (delta + xi);
+        else Y2 = (delta - xi) * (delta + xi);
+        if (!(Y2 > 0)) return R(0);
+        const R Y = sqrt(Y2);
+        ivs.clear();
+        G.section(xi, Y, ivs);
+        const auto splits = inner_splits(xi);
+        R sum = 0, err = 0;
+        for (const Iv& iv : ivs) {
+          auto g = [&](const R& eta, const R& ce, const R& a, const R& b) -> R {
+            R s;  // delta^2 - r^2 = Y^2 - eta^2, from the complement at the circle ends
+            if (ce > 0 && b == Y) s = ce * (Y + eta);
+            else if (ce < 0 && a == -Y) s = (-ce) * (Y - eta);
+            else s = (Y - eta) * (Y + eta);
+            return f(xi, eta, s);
+          };
+          const Res in = integrate_pieces(q.inner, g, iv.lo, iv.hi, splits, g_tol.inner);
+          sum += in.val;
+          err += in.err;
+        }
+        if (err > max_inner) max_inner = err;
+        return sum;
+      };
+      R err = 0, l1 = 0;
+      total.val += ts_integrate(q.outer, F_xi, a_o, b_o, g_tol.outer, &err, &l1);
+      total.err += err + (b_o - a_o) * max_inner;
+      total.l1 += l1;
+    }
+    return total;
+  }
+
+  // ∫_{∂Omega ∩ B} f(xi, eta, nx, ny, s) with (nx, ny) = n* dS/dt.
+  template <class F>
+  Res surface(F&& f) const {
+    Quads& q = quads();
+    const R d2 = K.delta * K.delta;
+    Res total;
+    for (const Piece& p : pieces) {
+      auto g = [&](const R& t, const R&, const R&, const R&) -> R {
+        R xi, eta, nx, ny;
+        p.at(t, xi, eta, nx, ny);
+        return f(xi, eta, nx, ny, d2 - xi * xi - eta * eta);
+      };
+      total = total + integrate_pieces(q.inner, g, p.a, p.b, p.splits, g_tol.inner);
+    }
+    return total;
+  }
+
+  R r2(const R& xi, const R& eta) const { return xi * xi + eta * eta; }
+  R W(const R& xi, const R& eta, const R& s) const { return K.W(r2(xi, eta), s); }
+  R G_(const R& xi, const R& eta, const R& s) const { return K.G(r2(xi, eta), s); }
+};
+
+// ------------------------------------------------------------------------------------------
+// Quantities
+// ------------------------------------------------------------------------------------------
+struct Row {
+  std::string fields, quantity, component;
+  Res r;
+};
+
+// Field-independent quantities: Gamma (eq. 10), gradGamma volume and surface (eq. 16).
+std::vector<Row> compute_geo(const Setup& S) {
+  const Res gam = S.volume([&](const R& xi, const R& eta, const R& s) { return S.W(xi, eta, s); });
+  const Res ggx = S.volume([&](const R& xi, const R& eta, const R& s) { return -S.G_(xi, eta, s) * xi; });
+  const Res ggy = S.volume([&](const R& xi, const R& eta, const R& s) { return -S.G_(xi, eta, s) * eta; });
+  // gradGamma_surface = - ∫ W n* dS*
+  const Res gsx = -S.surface([&](const R& xi, const R& eta, const R& nx, const R&, const R& s) {
+    return S.W(xi, eta, s) * nx;
+  });
+  const Res gsy = -S.surface([&](const R& xi, const R& eta, const R&, const R& ny, const R& s) {
+    return S.W(xi, eta, s) * ny;
+  });
+  return {{"none", "Gamma", "0", gam},           {"none", "gradGamma", "x", ggx},
+          {"none", "gradGamma", "y", ggy},       {"none", "gradGamma_surface", "x", gsx},
+          {"none", "gradGamma_surface", "y", gsy}};
+}
+
+// Field quantities; the ones divided by Gamma(x) (S, D forms) are formed in finish_rows().
+std::vector<Row> compute_fields(const Setup& S, FType f) {
+  const std::string fn = field_name(f);
+  const R x0 = S.x0, y0 = S.y0;
+  const R p0 = field_p(f, x0, y0);
+  R u0x, u0y;
+  field_u(f, x0, y0, u0x, u0y);
+  auto P = [&](const R& xi, const R& eta) { return field_p(f, x0 + xi, y0 + eta); };
+  auto udotgradW = [&](const R& xi, const R& eta, const R& s, bool subtract) {
+    R ux, uy;
+    field_u(f, x0 + xi, y0 + eta, ux, uy);
+    if (subtract) {
+      ux -= u0x;
+      uy -= u0y;
+    }
+    return -S.G_(xi, eta, s) * (ux * xi + uy * eta);  // gradW = G (-xi, -eta)
+  };
+  auto udotn = [&](const R& xi, const R& eta, const R& nx, const R& ny, bool subtract) {
+    R ux, uy;
+    field_u(f, x0 + xi, y0 + eta, ux, uy);
+    if (subtract) {
+      ux -= u0x;
+      uy -= u0y;
+    }
+    return ux * nx + uy * ny;
+  };
+  using V = const R&;
+  const Res pmean = S.volume([&](V xi, V eta, V s) { return P(xi, eta) * S.W(xi, eta, s); });
+  const Res stdx = S.volume([&](V xi, V eta, V s) { return -P(xi, eta) * S.G_(xi, eta, s) * xi; });
+  const Res stdy = S.volume([&](V xi, V eta, V s) { return -P(xi, eta) * S.G_(xi, eta, s) * eta; });
+  const Res surfx = S.surface([&](V xi, V eta, V nx, V, V s) { return P(xi, eta) * S.W(xi, eta, s) * nx; });
+  const Res surfy = S.surface([&](V xi, V eta, V, V ny, V s) { return P(xi, eta) * S.W(xi, eta, s) * ny; });
+  const Res Bx = S.volume([&](V xi, V eta, V s) { return -(P(xi, eta) + p0) * S.G_(xi, eta, s) * xi; });
+  const Res By = S.volume([&](V xi, V eta, V s) { return -(P(xi, eta) + p0) * S.G_(xi, eta, s) * eta; });
+  const Res raw_vol = S.volume([&](V xi, V eta, V s) { return udotgradW(xi, eta, s, false); });
+  const Res raw_surf =
+      S.surface([&](V xi, V eta, V nx, V ny, V s) { return udotn(xi, eta, nx, ny, false) * S.W(xi, eta, s); });
+  const Res dsurf =
+      S.surface([&](V xi, V eta, V nx, V ny, V s) { return udotn(xi, eta, nx, ny, true) * S.W(xi, eta, s); });
+  const Res divB = S.volume([&](V xi, V eta, V s) { return udotgradW(xi, eta, s, true); });
+  return {{fn, "p_mean", "0", pmean},
+          {fn, "gradp_std", "x", stdx},
+          {fn, "gradp_std", "y", stdy},
+          {fn, "gradp_surface", "x", surfx},
+          {fn, "gradp_surface", "y", surfy},
+          {fn, "gradp_full", "x", stdx + surfx},
+          {fn, "gradp_full", "y", stdy + surfy},
+          {fn, "gradp_B", "x", Bx},
+          {fn, "gradp_B", "y", By},
+          {fn, "divu_raw", "0", raw_vol + raw_surf},
+          {fn, "divu_surface", "0", dsurf},
+          {fn, "divu_B", "0", divB},
+          {fn, "divu_full", "0", divB + dsurf}};
+}
+
+// Append the forms divided by Gamma(x) (eqs. 37, 38, 44) and put the rows in the flat files' order.
+std::vector<Row> finish_rows(const std::vector<Row>& rows, const Res& gam) {
+  auto quot = [&](const Res& a) {  // a / Gamma(x), error propagated
+    Res r;
+    r.val = a.val / gam.val;
+    r.err = a.err / gam.val + abs(a.val) * gam.err / (gam.val * gam.val);
+    return r;
+  };
+  auto find = [&](const std::string& fn, const std::string& q, const std::string& c) -> const Res& {
+    for (const Row& r : rows)
+      if (r.fields == fn && r.quantity == q && r.component == c) return r.r;
+    throw std::logic_error("missing row " + q);
+  };
+  std::vector<Row> out;
+  for (const Row& r : rows)
+    if (r.fields == "none") out.push_back(r);
+  for (FType f : {FType::Linear, FType::Quadratic}) {
+    const std::string fn = field_name(f);
+    auto put = [&](const std::string& q, const std::string& c) { out.push_back({fn, q, c, find(fn, q, c)}); };
+    put("p_mean", "0");
+    for (const char* q : {"gradp_std", "gradp_surface", "gradp_full", "gradp_B"}) {
+      put(q, "x");
+      put(q, "y");
+    }
+    out.push_back({fn, "gradp_S", "x", quot(find(fn, "gradp_std", "x"))});
+    out.push_back({fn, "gradp_S", "y", quot(find(fn, "gradp_std", "y"))});
+    for (const char* q : {"divu_raw", "divu_surface", "divu_B", "divu_full"}) put(q, "0");
+    out.push_back({fn, "divu_S", "0", quot(find(fn, "divu_full", "0"))});
+    out.push_back({fn, "divu_D", "0", quot(find(fn, "divu_B", "0"))});
+  }
+  return out;
+}
+
+// ------------------------------------------------------------------------------------------
+// The cases (points computed in double from the definitions; the float128 computation uses
+// exactly these doubles)
+// ------------------------------------------------------------------------------------------
+constexpr double kDeg = std::numbers::pi / 180;
+
+SurfaceDef disc(double cx, double cy, double R0, bool inside) {
+  SurfaceDef s;
+  s.type = SType::Disc;
+  s.cx = cx;
+  s.cy = cy;
+  s.radius = R0;
+  s.inside = inside;
+  return s;
+}
+SurfaceDef polygon(std::vector<std::array<double, 2>> v) {
+  SurfaceDef s;
+  s.type = SType::Polygon;
+  s.vertices = std::move(v);
+  return s;
+}
+SurfaceDef rectangle(double x0, double x1, double y0, double y1) {
+  return polygon({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
+}
+SurfaceDef wave(double A, double k, double phi) {
+  SurfaceDef s;
+  s.type = SType::Wave;
+  s.A = A;
+  s.k = k;
+  s.phi = phi;
+  return s;
+}
+KernelDef gaussian(double h, double b = 3) { return {KType::Gaussian, h, b}; }
+
+// points c + (R -+ s delta)(cos a, sin a): s = distance into the fluid in units of delta
+CaseDef radial_case(const std::string& name, const KernelDef& k, const SurfaceDef& s, double angle,
+                    const std::vector<double>& depths) {
+  CaseDef c{name, k, s, {}};
+  const double delta = k.delta();
+  for (double d : depths) {
+    const double r = s.inside ? s.radius - d * delta : s.radius + d * delta;
+    c.points.push_back({s.cx + r * std::cos(angle), s.cy + r * std::sin(angle)});
+  }
+  return c;
+}
+
+std::vector<Group> all_groups() {
+  const SurfaceDef drop = disc(0.1, -0.2, 1, true);
+  const SurfaceDef cavity = disc(0.1, -0.2, 1, false);
+  const std::vector<double> s10 = {0, 1e-12, 1e-6, 0.01, 0.25, 0.5, 0.9, 0.99, 1, 1.25};
+  const std::vector<double> s4 = {0, 0.25, 0.5, 0.99};
+  const KernelDef g01 = gaussian(0.1);
+  const double d01 = g01.delta();
+  std::vector<Group> G;
+
+  G.push_back({"drop", "disc centre (0.1,-0.2) R=1 fluid inside, points c+(R-s delta)(cos .7, sin .7)",
+               {radial_case("drop", g01, drop, 0.7, s10)}});
+  G.push_back({"cavity", "disc centre (0.1,-0.2) R=1 fluid outside, points c+(R+s delta)(cos .7, sin .7)",
+               {radial_case("cavity", g01, cavity, 0.7, s10)}});
+  G.push_back({"drop_wendland", "the drop with wendland_c2 h=0.15",
+               {radial_case("drop_wendland", {KType::Wendland, 0.15, 2}, drop, 0.7, s4)}});
+  G.push_back({"drop_cubic", "the drop with cubic_spline h=0.15",
+               {radial_case("drop_cubic", {KType::Cubic, 0.15, 2}, drop, 0.7, s4)}});
+  G.push_back({"drop_tiny_h", "the drop with gaussian b=3, h=1e-6 and h=1e-3",
+               {radial_case("drop_tiny_h_1e-6", gaussian(1e-6), drop, 0.7, {0, 0.5}),
+                radial_case("drop_tiny_h_1e-3", gaussian(1e-3), drop, 0.7, {0, 0.5})}});
+  G.push_back({"drop_b1", "the drop with gaussian h=0.1 b=1",
+               {radial_case("drop_b1", gaussian(0.1, 1), drop, 0.7, {0, 0.5, 0.99})}});
+  G.push_back({"drop_b8", "the drop with gaussian h=0.1 b=8",
+               {radial_case("drop_b8", gaussian(0.1, 8), drop, 0.7, {0, 0.5, 0.99})}});
+  {
+    const double a = 0.7;
+    CaseDef c{"drop_h1", gaussian(1), drop, {}};
+    for (double t : {0.0, 0.5, 1.0}) c.points.push_back({0.1 + t * std::cos(a), -0.2 + t * std::sin(a)});
+    G.push_back({"drop_h1", "the drop with gaussian h=1 b=3 (support covers the whole drop)", {c}});
+  }
+  G.push_back({"small_drop", "discs smaller than the support: centre (0,0) R=0.2 and R=0.05, gaussian h=0.1 b=3",
+               {CaseDef{"small_drop", g01, disc(0, 0, 0.2, true),
+                        {{0, 0}, {0.05, 0.03}, {0.2 * std::cos(1.0), 0.2 * std::sin(1.0)},
+                         {0.19 * std::cos(1.0), 0.19 * std::sin(1.0)}}},
+                CaseDef{"tiny_drop", g01, disc(0, 0, 0.05, true),
+                        {{0, 0}, {0.01, -0.02}, {0.05 * std::cos(2.0), 0.05 * std::sin(2.0)}}}}});
+  {
+    CaseDef c{"square", g01, rectangle(-1, 1, -1, 1), {{1, 1}}};
+    for (double t : {1e-9, 0.1, 0.5, 1.0, 1.5}) {
+      const double o = t * d01 / std::sqrt(2.0);
+      c.points.push_back({1 - o, 1 - o});
+    }
+    c.points.push_back({0, 1});
+    c.points.push_back({0, 1 - 0.5 * d01});
+    c.points.push_back({1 - 0.3 * d01, 1 - 0.8 * d01});
+    G.push_back({"square", "polygon square [-1,1]^2, gaussian h=0.1 b=3: vertex, diagonal, edge", {c}});
+  }
+  {
+    const double t = 5 * std::tan(2.5 * kDeg);
+    G.push_back({"wedge5", "polygon (0,0),(5,-5 tan 2.5deg),(5,5 tan 2.5deg): interior angle 5 deg at the origin",
+                 {CaseDef{"wedge5", g01, polygon({{0, 0}, {5, -t}, {5, t}}),
+                          {{0, 0}, {0.01 * d01, 0}, {0.5 * d01, 0}, {0.5 * d01, 0.01 * d01}}}}});
+    G.push_back({"wedge355", "polygon with interior angle 355 deg at the origin (square [-5,5]^2 minus a 5 deg wedge)",
+                 {CaseDef{"wedge355", g01, polygon({{0, 0}, {5, t}, {5, 5}, {-5, 5}, {-5, -5}, {5, -5}, {5, -t}}),
+                          {{0, 0}, {-0.01 * d01, 0}, {-0.5 * d01, 0}, {0.5 * d01, 0.1 * d01}, {0.5 * d01, -0.1 * d01}}}}});
+  }
+  G.push_back({"slab_thin", "polygon rectangle [-3,3]x[-0.02,0] (thickness 0.2 h), gaussian h=0.1 b=3",
+               {CaseDef{"slab_thin", g01, rectangle(-3, 3, -0.02, 0), {{0.1, -0.01}, {0.1, 0}, {0.1, -0.02}, {0.1, -0.005}}}}});
+  G.push_back({"slab", "polygon rectangle [-3,3]x[-0.4,0] (thinner than 2 delta), gaussian h=0.1 b=3",
+               {CaseDef{"slab", g01, rectangle(-3, 3, -0.4, 0), {{0.1, -0.2}, {0.1, -0.05}, {0.1, 0}, {0.1, -0.4}}}}});
+  {
+    const double A = 0.04, k = 10, phi = 0.3;
+    auto ys = [&](double x) { return A * std::sin(k * x + phi); };
+    std::vector<CaseDef> cs;
+    for (double h : {0.1, 0.02}) {
+      const KernelDef kd = gaussian(h);
+      const double d = kd.delta();
+      const double xs = 0.2, xc = (std::numbers::pi / 2 - phi) / k, xt = (3 * std::numbers::pi / 2 - phi) / k;
+      cs.push_back({h == 0.1 ? "wave_h0.1" : "wave_h0.02", kd, wave(A, k, phi),
+                    {{xs, ys(xs)}, {xs, ys(xs) - 0.5 * d}, {xc, ys(xc)}, {xc, ys(xc) - 0.1 * d}, {xt, ys(xt)},
+                     {xt, ys(xt) - d}}});
+    }
+    G.push_back({"wave", "wave y = 0.04 sin(10 x + 0.3) fluid below, gaussian b=3 h=0.1 and h=0.02", cs});
+  }
+  return G;
+}
+
+// ------------------------------------------------------------------------------------------
+// Output
+// ------------------------------------------------------------------------------------------
+std::string kernel_json(const KernelDef& k) {
+  std::string s = "{\"type\": \"";
+  s.append(kernel_name(k.type)).append("\", \"h\": ").append(fmt17(k.h));
+  if (k.type == KType::Gaussian) s.append(", \"b\": ").append(fmt17(k.b));
+  return s.append("}");
+}
+std::string surface_json(const SurfaceDef& s) {
+  std::string j;
+  switch (s.type) {
+    case SType::Disc:
+      j.append("{\"type\": \"disc\", \"center\": [").append(fmt17(s.cx)).append(", ").append(fmt17(s.cy));
+      j.append("], \"radius\": ").append(fmt17(s.radius)).append(", \"fluid\": \"");
+      j.append(s.inside ? "inside" : "outside").append("\"}");
+      break;
+    case SType::Polygon:
+      j.append("{\"type\": \"polygon\", \"vertices\": [");
+      for (std::size_t i = 0; i < s.vertices.size(); ++i) {
+        if (i) j.append(", ");
+        j.append("[").append(fmt17(s.vertices[i][0])).append(", ").append(fmt17(s.vertices[i][1])).append("]");
+      }
+      j.append("]}");
+      break;
+    case SType::Wave:
+      j.append("{\"type\": \"wave\", \"amplitude\": ").append(fmt17(s.A)).append(", \"wavenumber\": ");
+      j.append(fmt17(s.k)).append(", \"phase\": ").append(fmt17(s.phi)).append("}");
+      break;
+  }
+  return j;
+}
+std::string cases_json(const std::vector<Group>& groups) {
+  std::string j = "[\n";
+  bool first = true;
+  for (const Group& g : groups)
+    for (const CaseDef& c : g.cases) {
+      if (!first) j.append(",\n");
+      first = false;
+      j.append("  {\"case\": \"").append(c.name).append("\", \"group\": \"").append(g.name).append("\",\n");
+      j.append("   \"kernel\": ").append(kernel_json(c.kernel)).append(",\n");
+      j.append("   \"surface\": ").append(surface_json(c.surface)).append(",\n");
+      j.append("   \"points\": [");
+      for (std::size_t i = 0; i < c.points.size(); ++i) {
+        if (i) j.append(", ");
+        j.append("[").append(fmt17(c.points[i][0])).append(", ").append(fmt17(c.points[i][1])).append("]");
+      }
+      j.append("]}");
+    }
+  return j.append("\n]\n");
+}
+
+std::string g_extra_args;  // non-default options, echoed in the "# command:" header line
+std::string g_out_dir = "reference_data";
+int g_only_point = -1;  // development aid
+
+struct PointResult {
+  std::vector<Row> rows;
+};
+
+// One group: tasks = (point, {geometry, linear, quadratic}), OpenMP over tasks.
+int run_group(const Group& grp, int threads) {
+  const double t0 = now_s();
+  struct Task {
+    int ci, pi, kind;  // kind 0: geometry, 1: linear, 2: quadratic
+  };
+  std::vector<Task> tasks;
+  for (int ci = 0; ci < static_cast<int>(grp.cases.size()); ++ci)
+    for (int pi = 0; pi < static_cast<int>(grp.cases[ci].points.size()); ++pi)
+      if (g_only_point < 0 || pi == g_only_point)
+        for (int kind = 0; kind < 3; ++kind) tasks.push_back({ci, pi, kind});
+  const int nt = static_cast<int>(tasks.size());
+  std::vector<std::vector<Row>> res(nt);
+  std::vector<double> secs(nt);
+  std::fprintf(stderr, "[%s] %d tasks on %d threads\n", grp.name.c_str(), nt, threads);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (int t = 0; t < nt; ++t) {
+    const double ts = now_s();
+    const Task& T = tasks[t];
+    const CaseDef& c = grp.cases[T.ci];
+    const Setup S(c.kernel, c.surface, c.points[T.pi][0], c.points[T.pi][1]);
+    res[t] = T.kind == 0 ? compute_geo(S) : compute_fields(S, T.kind == 1 ? FType::Linear : FType::Quadratic);
+    secs[t] = now_s() - ts;
+    std::fprintf(stderr, "[%s]   %s point %d %s done in %.1f s (%.1f s)\n", grp.name.c_str(), c.name.c_str(), T.pi,
+                 T.kind == 0 ? "geometry" : (T.kind == 1 ? "linear" : "quadratic"), secs[t], now_s() - t0);
+  }
+  const double elapsed = now_s() - t0;
+
+  // assemble per point
+  struct Out {
+    const CaseDef* c;
+    int pi;
+    Row row;
+  };
+  std::vector<Out> out;
+  R maxerr = 0, max_eq16 = 0;
+  for (int t = 0; t < nt; t += 3) {
+    std::vector<Row> all = res[t];
+    all.insert(all.end(), res[t + 1].begin(), res[t + 1].end());
+    all.insert(all.end(), res[t + 2].begin(), res[t + 2].end());
+    const Res gam = res[t][0].r;
+    for (const Row& r : finish_rows(all, gam)) {
+      out.push_back({&grp.cases[tasks[t].ci], tasks[t].pi, r});
+      maxerr = std::max(maxerr, r.r.err);
+    }
+    // eq. (16): volume and surface forms of gradGamma
+    for (int c = 0; c < 2; ++c) max_eq16 = std::max(max_eq16, R(abs(res[t][1 + c].r.val - res[t][3 + c].r.val)));
+  }
+
+  const std::string path = g_out_dir + "/curved_" + grp.name + ".csv";
+  std::FILE* fp = std::fopen(path.c_str(), "w");
+  if (!fp) {
+    std::fprintf(stderr, "cannot write %s\n", path.c_str());
+    return 1;
+  }
+  std::fprintf(fp, "# what: curved/composite free-surface reference values for fsq (issue 4), group %s: %s\n",
+               grp.name.c_str(), grp.what.c_str());
+  std::fprintf(fp,
+               "# how: vertical strips (outer xi = x*-x0, inner eta = y*-y0 over the exact fluid intervals of each "
+               "support chord), nested Boost tanh_sinh in boost::multiprecision::float128, outer split at the "
+               "crossings of the free surface with the support circle (and the q=1 circle), polygon vertices, disc "
+               "extremes, xi=+-delta (and xi=0, +-h for the polynomial kernels), inner split at eta=0 / the q=1 circle "
+               "(polynomial kernels); surface integrals along the parametrised free surface; tolerances outer %s "
+               "inner %s (relative); independent of lib/ (tests/reference/CURVED_SPEC.md); points and surfaces in "
+               "reference_data/curved_cases.json (the doubles used); b column = delta/h\n",
+               fmt(g_tol.outer, "%.0Qe").c_str(), fmt(g_tol.inner, "%.0Qe").c_str());
+  std::fprintf(fp, "# command: nice -n 10 build/release/tests/reference/fsq_curved_reference --group %s --threads %d%s\n",
+               grp.name.c_str(), threads, g_extra_args.c_str());
+  std::fprintf(fp,
+               "# precision: largest error estimate over the file %s (absolute; per value: outer tanh-sinh estimate "
+               "+ piece length x largest inner estimate, summed over pieces; pessimistic: |I_k - I_{k-1}|); largest "
+               "|gradGamma - gradGamma_surface| (eq. 16, two independent integrals) %s\n",
+               fmt(maxerr, "%.2Qe").c_str(), fmt(max_eq16, "%.2Qe").c_str());
+  std::fprintf(fp, "# run time: %.0f s wall on %d threads (2-core shared machine, Release, GCC 12)\n", elapsed, threads);
+  std::fprintf(fp, "case,kernel,h,b,fields,x,y,quantity,component,value,error\n");
+  for (const Out& o : out) {
+    const KernelDef& k = o.c->kernel;
+    const double bcol = k.type == KType::Gaussian ? k.b : 2.0;
+    std::fprintf(fp, "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n", o.c->name.c_str(), kernel_name(k.type), shortest(k.h).c_str(),
+                 shortest(bcol).c_str(), o.row.fields.c_str(), fmt17(o.c->points[o.pi][0]).c_str(),
+                 fmt17(o.c->points[o.pi][1]).c_str(), o.row.quantity.c_str(), o.row.component.c_str(),
+                 fmt(o.row.r.val == 0 ? R(0) : o.row.r.val, "%.19Qe").c_str(), fmt(o.row.r.err, "%.1Qe").c_str());
+  }
+  std::fclose(fp);
+  std::fprintf(stderr, "[%s] wrote %s: %.1f s, max error estimate %s, max |eq. 16 difference| %s\n", grp.name.c_str(),
+               path.c_str(), elapsed, fmt(maxerr, "%.2Qe").c_str(), fmt(max_eq16, "%.2Qe").c_str());
+  return 0;
+}
+
+int write_json(const std::vector<Group>& groups) {
+  const std::string path = g_out_dir + "/curved_cases.json";
+  std::ofstream f(path);
+  if (!f) {
+    std::fprintf(stderr, "cannot write %s\n", path.c_str());
+    return 1;
+  }
+  f << cases_json(groups);
+  std::fprintf(stderr, "wrote %s\n", path.c_str());
+  return 0;
+}
+
+// ------------------------------------------------------------------------------------------
+// Self-checks
+// ------------------------------------------------------------------------------------------
+struct Check {
+  R worst = 0;
+  void report(const std::string& what, const R& diff, const R& est) {
+    std::printf("  %-72s %s  (err est %s)\n", what.c_str(), fmt(diff, "%+.3Qe").c_str(), fmt(est, "%.1Qe").c_str());
+    std::fflush(stdout);
+    worst = std::max(worst, R(abs(diff)));
+  }
+};
+
+// (1) a huge square with its top side on y = 0 against the flat reference file
+void check_flat(const std::string& flat_csv, Check& chk) {
+  std::printf("(1) polygon [-1000,1000]x[-1000,0] vs %s (gaussian h=1 b=3)\n", flat_csv.c_str());
+  std::ifstream in(flat_csv);
+  if (!in) {
+    std::printf("  cannot read %s\n", flat_csv.c_str());
+    chk.worst = 1;
+    return;
+  }
+  struct FlatRow {
+    std::string fields, quantity, component;
+    R value, error;
+  };
+  std::map<std::string, std::vector<FlatRow>> by_depth;  // d_over_delta -> rows
+  std::map<std::string, std::array<double, 2>> point;
+  std::string line;
+  bool header = false;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {
+      header = true;
+      continue;
+    }
+    std::stringstream ss(line);
+    std::string f[11];
+    for (auto& s : f) std::getline(ss, s, ',');
+    by_depth[f[6]].push_back({f[3], f[7], f[8], R(f[9]), R(f[10])});
+    point[f[6]] = {std::strtod(f[4].c_str(), nullptr), std::strtod(f[5].c_str(), nullptr)};
+  }
+  const SurfaceDef sq = rectangle(-1000, 1000, -1000, 0);
+  for (const char* dep : {"0", "0.01", "0.5", "0.99", "1.25"}) {
+    const auto& p = point.at(dep);
+    const Setup S(gaussian(1), sq, p[0], p[1]);
+    std::vector<Row> rows = compute_geo(S);
+    for (FType f : {FType::Linear, FType::Quadratic}) {
+      const auto fr = compute_fields(S, f);
+      rows.insert(rows.end(), fr.begin(), fr.end());
+    }
+    rows = finish_rows(rows, rows[0].r);
+    // the flat file prints 20 significant digits: agreement to all of them is |diff| <= 0.5 unit
+    R worst = 0, worst_est = 0, worst_units = 0;
+    std::string worst_q;
+    int n = 0;
+    for (const FlatRow& fr : by_depth.at(dep))
+      for (const Row& r : rows)
+        if (r.fields == fr.fields && r.quantity == fr.quantity && r.component == fr.component) {
+          ++n;
+          const R d = abs(r.r.val - fr.value);
+          // one unit in the 20th significant digit of the printed value (%.19e)
+          const R unit = fr.value == 0 ? R("1e-38") : R(pow(R(10), floor(log10(abs(fr.value))) - 19));
+          worst_units = std::max(worst_units, R(d / unit));
+          if (d >= worst) {
+            worst = d;
+            worst_est = r.r.err + fr.error;
+            worst_q = r.fields + " " + r.quantity + " " + r.component;
+          }
+        }
+    chk.report("d/delta = " + std::string(dep) + ": largest |diff| over " + std::to_string(n) + " values (" + worst_q +
+                   ")",
+               worst, worst_est);
+    std::printf("  %-72s %s\n", "  largest |diff| in units of the flat file's 20th printed digit",
+                fmt(worst_units, "%.2Qf").c_str());
+  }
+}
+
+// (2) Gamma at a polygon vertex whose other edges lie beyond the support = alpha / (2 pi)
+void check_vertices(Check& chk) {
+  std::printf("(2) Gamma at a polygon vertex = alpha/(2 pi)\n");
+  const double t = 5 * std::tan(2.5 * kDeg);
+  struct V {
+    std::string name;
+    SurfaceDef s;
+    std::size_t vi;
+  };
+  const std::vector<V> vs = {{"square (1,1)", rectangle(-1, 1, -1, 1), 2},
+                             {"wedge5 (0,0)", polygon({{0, 0}, {5, -t}, {5, t}}), 0},
+                             {"wedge355 (0,0)", polygon({{0, 0}, {5, t}, {5, 5}, {-5, 5}, {-5, -5}, {5, -5}, {5, -t}}), 0}};
+  for (const KernelDef& k : {gaussian(0.1), KernelDef{KType::Wendland, 0.15, 2}, KernelDef{KType::Cubic, 0.15, 2}})
+    for (const V& v : vs) {
+      const auto& P = v.s.vertices;
+      const std::size_t n = P.size();
+      const auto& A = P[v.vi];
+      const auto& Nx = P[(v.vi + 1) % n];
+      const auto& Pv = P[(v.vi + n - 1) % n];
+      const R ax = R(Nx[0]) - A[0], ay = R(Nx[1]) - A[1], bx = R(Pv[0]) - A[0], by = R(Pv[1]) - A[1];
+      R alpha = atan2(ax * by - ay * bx, ax * bx + ay * by);
+      if (alpha < 0) alpha += 2 * kPi;
+      const Setup S(k, v.s, A[0], A[1]);
+      const Res g = S.volume([&](const R& xi, const R& eta, const R& s) { return S.W(xi, eta, s); });
+      chk.report(std::string(kernel_name(k.type)) + " " + v.name + ": Gamma - alpha/(2 pi)", g.val - alpha / (2 * kPi),
+                 g.err);
+    }
+}
+
+// (3) eq. (16) at every point of every group; (4) integration by parts with the analytic
+// derivatives at one point per case: gradp_full = ∫ W grad p, divu_raw = ∫ W div u (quadratic)
+void check_identities(const std::vector<Group>& groups, int threads, Check& chk16, Check& chkibp) {
+  std::printf("(3) gradGamma (volume) - gradGamma_surface (eq. 16), every point\n");
+  struct Job {
+    const CaseDef* c;
+    int pi;
+  };
+  std::vector<Job> jobs;
+  for (const Group& g : groups)
+    for (const CaseDef& c : g.cases)
+      for (int i = 0; i < static_cast<int>(c.points.size()); ++i) jobs.push_back({&c, i});
+  const int n = static_cast<int>(jobs.size());
+  std::vector<std::array<R, 4>> out(n);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (int j = 0; j < n; ++j) {
+    const Setup S(jobs[j].c->kernel, jobs[j].c->surface, jobs[j].c->points[jobs[j].pi][0],
+                  jobs[j].c->points[jobs[j].pi][1]);
+    const auto g = compute_geo(S);
+    out[j] = {g[1].r.val - g[3].r.val, g[2].r.val - g[4].r.val, g[1].r.err + g[3].r.err, g[2].r.err + g[4].r.err};
+  }
+  for (int j = 0; j < n; ++j) {
+    const std::string w = jobs[j].c->name + " point " + std::to_string(jobs[j].pi);
+    chk16.report(w + " x", out[j][0], out[j][2]);
+    chk16.report(w + " y", out[j][1], out[j][3]);
+  }
+
+  std::printf("(4) integration by parts (quadratic fields): gradp_full - ∫W grad p, divu_raw - ∫W div u\n");
+  std::vector<Job> ibp;
+  for (const Group& g : groups)
+    for (const CaseDef& c : g.cases) ibp.push_back({&c, static_cast<int>(c.points.size() > 1 ? 1 : 0)});
+  const int m = static_cast<int>(ibp.size());
+  std::vector<std::array<R, 6>> o2(m);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (int j = 0; j < m; ++j) {
+    const Setup S(ibp[j].c->kernel, ibp[j].c->surface, ibp[j].c->points[ibp[j].pi][0], ibp[j].c->points[ibp[j].pi][1]);
+    const FType f = FType::Quadratic;
+    const auto rows = compute_fields(S, f);
+    auto get = [&](const char* q, const char* c) {
+      for (const Row& r : rows)
+        if (r.quantity == q && r.component == c) return r.r;
+      return Res{};
+    };
+    using V = const R&;
+    const Res wpx = S.volume([&](V xi, V eta, V s) {
+      R px, py;
+      field_gradp(f, S.x0 + xi, S.y0 + eta, px, py);
+      return px * S.W(xi, eta, s);
+    });
+    const Res wpy = S.volume([&](V xi, V eta, V s) {
+      R px, py;
+      field_gradp(f, S.x0 + xi, S.y0 + eta, px, py);
+      return py * S.W(xi, eta, s);
+    });
+    const Res wdu = S.volume([&](V xi, V eta, V s) { return field_divu(f, S.x0 + xi, S.y0 + eta) * S.W(xi, eta, s); });
+    const Res fx = get("gradp_full", "x"), fy = get("gradp_full", "y"), dr = get("divu_raw", "0");
+    o2[j] = {fx.val - wpx.val, fy.val - wpy.val, dr.val - wdu.val, fx.err + wpx.err, fy.err + wpy.err, dr.err + wdu.err};
+  }
+  for (int j = 0; j < m; ++j) {
+    const std::string w = ibp[j].c->name + " point " + std::to_string(ibp[j].pi);
+    chkibp.report(w + " gradp_full x", o2[j][0], o2[j][3]);
+    chkibp.report(w + " gradp_full y", o2[j][1], o2[j][4]);
+    chkibp.report(w + " divu_raw", o2[j][2], o2[j][5]);
+  }
+}
+
+// (5) closed form: a disc inside the support, point at its centre:
+// Gamma = [1 - exp(-R^2/h^2) - (R^2/h^2) exp(-b^2)] / P(2, b^2)
+void check_closed_form(Check& chk) {
+  std::printf("(5) Gamma at the centre of a disc inside the support (closed form)\n");
+  struct C {
+    double cx, cy, rad, h;
+  };
+  for (const C& c : {C{0.1, -0.2, 1, 1}, C{0, 0, 0.2, 0.1}, C{0, 0, 0.05, 0.1}}) {
+    const Setup S(gaussian(c.h), disc(c.cx, c.cy, c.rad, true), c.cx, c.cy);
+    const Res g = S.volume([&](const R& xi, const R& eta, const R& s) { return S.W(xi, eta, s); });
+    const R bb = S.K.delta * S.K.delta / S.K.h2, rr = R(c.rad) * R(c.rad) / S.K.h2;
+    const R exact = (-expm1(-rr) - rr * S.K.eb2) / boost::math::gamma_p(R(2), bb);
+    chk.report("R=" + shortest(c.rad) + " h=" + shortest(c.h) + ": Gamma - closed form", g.val - exact, g.err);
+  }
+}
+
+int selfcheck(const std::vector<Group>& groups, int threads, const std::string& flat_csv, bool quick) {
+  const double t0 = now_s();
+  Check c1, c2, c3, c4, c5;
+  check_closed_form(c5);
+  check_vertices(c2);
+  check_flat(flat_csv, c1);
+  if (!quick) check_identities(groups, threads, c3, c4);
+  std::printf("summary (largest |difference|):\n");
+  std::printf("  (1) flat file            %s\n", fmt(c1.worst, "%.2Qe").c_str());
+  std::printf("  (2) vertex alpha/2pi     %s\n", fmt(c2.worst, "%.2Qe").c_str());
+  if (!quick) {
+    std::printf("  (3) eq. 16, all points   %s\n", fmt(c3.worst, "%.2Qe").c_str());
+    std::printf("  (4) integration by parts %s\n", fmt(c4.worst, "%.2Qe").c_str());
+  }
+  std::printf("  (5) closed-form Gamma    %s\n", fmt(c5.worst, "%.2Qe").c_str());
+  std::printf("selfcheck time %.0f s on %d threads\n", now_s() - t0, threads);
+  return 0;
+}
+
+void usage() {
+  std::fprintf(stderr,
+               "usage: fsq_curved_reference --group NAME [--threads N] [--out DIR]   writes DIR/curved_NAME.csv\n"
+               "       fsq_curved_reference --all [--threads N] [--out DIR]          every group + curved_cases.json\n"
+               "       fsq_curved_reference --json [--out DIR]                        only DIR/curved_cases.json\n"
+               "       fsq_curved_reference --list\n"
+               "       fsq_curved_reference --selfcheck [--quick] [--flat FILE] [--threads N]\n"
+               "options: --tol-outer X --tol-inner X --max-levels N --only-point I (development)\n"
+               "DIR defaults to reference_data (run from the repository root)\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string group, flat_csv = "reference_data/flat_gaussian_h1_b3.csv";
+  int threads = 1;
+  bool all = false, list = false, check = false, json = false, quick = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        usage();
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a.rfind("--tol-", 0) == 0 || a == "--max-levels")
+      g_extra_args.append(" ").append(a).append(" ").append(i + 1 < argc ? argv[i + 1] : "");
+    if (a == "--group") group = next();
+    else if (a == "--all") all = true;
+    else if (a == "--json") json = true;
+    else if (a == "--list") list = true;
+    else if (a == "--selfcheck") check = true;
+    else if (a == "--quick") quick = true;
+    else if (a == "--flat") flat_csv = next();
+    else if (a == "--threads") threads = std::atoi(next().c_str());
+    else if (a == "--out") g_out_dir = next();
+    else if (a == "--tol-outer") g_tol.outer = R(next());
+    else if (a == "--tol-inner") g_tol.inner = R(next());
+    else if (a == "--max-levels") g_tol.max_levels = std::strtoul(next().c_str(), nullptr, 10);
+    else if (a == "--only-point") g_only_point = std::atoi(next().c_str());
+    else if (a == "-h" || a == "--help") {
+      usage();
+      return 0;
+    } else {
+      usage();
+      return 2;
+    }
+  }
+  if (threads < 1) threads = 1;
+  const auto groups = all_groups();
+  if (list) {
+    for (const Group& g : groups) {
+      std::size_t n = 0;
+      for (const CaseDef& c : g.cases) n += c.points.size();
+      std::printf("%-14s %2zu points  %s\n", g.name.c_str(), n, g.what.c_str());
+    }
+    return 0;
+  }
+  if (check) return selfcheck(groups, threads, flat_csv, quick);
+  if (json) return write_json(groups);
+  if (all) {
+    int rc = write_json(groups);
+    for (const Group& g : groups) rc |= run_group(g, threads);
+    return rc;
+  }
+  for (const Group& g : groups)
+    if (g.name == group) return run_group(g, threads);
+  std::fprintf(stderr, "unknown group '%s' (use --list)\n", group.c_str());
+  usage();
+  return 2;
+}
