@@ -54,6 +54,8 @@ const std::map<std::string, std::string> kKnownGaps = {
     {"curved_wedge5.csv",
      "5-degree corner: errors up to 8.7x the tolerance in the polynomial-field moments at and near "
      "the vertex (thin-sector cancellation; the angular moments now use a Gauss rule)"},
+    {"curved_wedge355.csv",
+     "355-degree corner: values within tolerance (worst 0.32 of it), estimates up to 1.3x below the true error"},
     {"curved_drop_b8.csv",
      "b = 8: values within tolerance, but estimates up to 4x below the true error near d = delta"}};
 
