@@ -2,12 +2,17 @@
 // A thin front end over lib/fsq: parse, evaluate, print. Exit codes: 0 ok, 1 bad input,
 // 2 requested accuracy not reached.
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
+#include <unistd.h>
 
 #include "fsq/flat_oracle.hpp"
 #include "fsq/scene.hpp"
@@ -26,17 +31,83 @@ std::string read_file(const std::string& path) {
   return ss.str();
 }
 
-int run_eval(const std::string& path) {
+// The temporary of --output, removed by the handler of SIGINT / SIGTERM (unlink and _exit are
+// async-signal-safe), so that an interrupted run leaves no half-written file.
+char g_temporary[4096] = "";
+
+extern "C" void on_interrupt(int signal) {
+  if (g_temporary[0] != '\0') unlink(g_temporary);
+  _exit(128 + signal);
+}
+
+// An output file written as FILE.tmp and renamed onto FILE when complete.
+class AtomicOutput {
+ public:
+  explicit AtomicOutput(const std::string& path) : path_(path), temporary_(path + ".tmp") {
+    if (temporary_.size() >= sizeof g_temporary) throw fsq::SceneError("output path too long");
+    std::strcpy(g_temporary, temporary_.c_str());
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
+    out_.open(temporary_, std::ios::binary | std::ios::trunc);
+    if (!out_) fail("cannot write '" + temporary_ + "'");
+  }
+  ~AtomicOutput() {
+    if (g_temporary[0] != '\0') std::remove(temporary_.c_str());  // not committed: an exception
+    g_temporary[0] = '\0';
+  }
+  std::ostream& stream() { return out_; }
+  void commit() {
+    out_.close();
+    if (!out_) fail("cannot write '" + temporary_ + "'");
+    if (std::rename(temporary_.c_str(), path_.c_str()) != 0) fail("cannot rename '" + temporary_ + "' to '" + path_ + "'");
+    g_temporary[0] = '\0';
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) {
+    const int error = errno;
+    std::remove(temporary_.c_str());
+    g_temporary[0] = '\0';
+    throw fsq::SceneError(what + ": " + std::strerror(error));
+  }
+  std::string path_, temporary_;
+  std::ofstream out_;
+};
+
+// Writes `text` (a JSON value dumped with indent 1) indented by `indent` more spaces.
+void write_indented(std::ostream& out, const std::string& text, const char* indent) {
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    out << indent;
+    out.write(text.data() + start, std::streamsize(end - start));
+    if (end < text.size()) out << '\n';
+    start = end + 1;
+  }
+}
+
+// Evaluates the scene and writes {"points": [...], "summary": {...}} point by point, exactly as
+// nlohmann::json::dump(1) of the whole document would, so memory does not grow with the points.
+int run_eval(const std::string& path, const std::string& output) {
   const fsq::Scene scene = fsq::parse_scene_text(path == "-" ? std::string(std::istreambuf_iterator<char>(std::cin), {}) : read_file(path));
   const auto t0 = std::chrono::steady_clock::now();
   const fsq::FlatOracle oracle(scene);
   const auto t1 = std::chrono::steady_clock::now();
-  const std::size_t n = scene.points.size();
-  std::vector<fsq::PointResult> results(n);
+  std::optional<AtomicOutput> file;
+  if (!output.empty()) file.emplace(output);
+  std::ostream& out = file ? file->stream() : std::cout;
+  const std::size_t n = scene.point_count();
   auto last_report = t1;
   bool reported = false;
+  double worst = 0.0;
+  bool converged = true;
+  out << "{\n \"points\": [\n";
   for (std::size_t i = 0; i < n; ++i) {
-    results[i] = oracle.evaluate(scene.points[i]);
+    const fsq::PointResult r = oracle.evaluate(scene.point(i));
+    worst = std::max(worst, r.worst_relative);
+    converged = converged && r.converged;
+    write_indented(out, fsq::to_json(r).dump(1), "  ");
+    out << (i + 1 < n ? ",\n" : "\n");
     const auto now = std::chrono::steady_clock::now();
     if (now - last_report > std::chrono::seconds(1)) {
       std::fprintf(stderr, "\rfsq eval: %zu / %zu points", i + 1, n);
@@ -46,23 +117,20 @@ int run_eval(const std::string& path) {
   }
   if (reported) std::fprintf(stderr, "\rfsq eval: %zu / %zu points\n", n, n);
   const auto t2 = std::chrono::steady_clock::now();
-  nlohmann::json out;
-  out["points"] = nlohmann::json::array();
-  double worst = 0.0;
-  bool converged = true;
-  for (const auto& r : results) {
-    out["points"].push_back(fsq::to_json(r));
-    worst = std::max(worst, r.worst_relative);
-    converged = converged && r.converged;
-  }
-  out["summary"] = {{"points", n},
-                    {"tolerance", scene.tolerance},
-                    {"worst_relative_error_estimate", worst},
-                    {"setup_seconds", std::chrono::duration<double>(t1 - t0).count()},
-                    {"seconds", std::chrono::duration<double>(t2 - t1).count()}};
+  nlohmann::json summary = {{"points", n},
+                            {"tolerance", scene.tolerance},
+                            {"worst_relative_error_estimate", worst},
+                            {"setup_seconds", std::chrono::duration<double>(t1 - t0).count()},
+                            {"seconds", std::chrono::duration<double>(t2 - t1).count()}};
   if (const auto* table = oracle.gamma_table())
-    out["summary"]["gamma_table"] = {{"samples", table->samples()}, {"error", table->error()}};
-  std::cout << out.dump(1) << '\n';
+    summary["gamma_table"] = {{"samples", table->samples()}, {"error", table->error()}};
+  out << " ],\n \"summary\": ";
+  const std::string summary_text = summary.dump(1);
+  out << summary_text.substr(0, summary_text.find('\n') + 1);
+  write_indented(out, summary_text.substr(summary_text.find('\n') + 1), " ");
+  out << "\n}\n";
+  out.flush();
+  if (file) file->commit();
   if (worst > scene.tolerance || !converged) {
     std::fprintf(stderr,
                  "fsq eval: requested tolerance %.3g not reached: worst relative error estimate "
@@ -80,9 +148,11 @@ int main(int argc, char** argv) {
       "fsq: continuous SPH integrals near a free surface, by exact quadrature.\n"
       "Colagrossi, Antuono & Le Touze, Phys. Rev. E 79, 056701 (2009)."};
   app.require_subcommand(1);
-  std::string scene_path;
+  std::string scene_path, output_path;
   auto* eval = app.add_subcommand("eval", "Evaluate a scene (JSON) and print the results as JSON");
   eval->add_option("scene", scene_path, "Scene file (JSON), or - for standard input")->required();
+  eval->add_option("-o,--output", output_path,
+                   "Write the results to FILE (as FILE.tmp, renamed when complete; removed on SIGINT)");
   fsq_app::FiguresOptions fig_opt;
   int fig_number = 0;
   auto add_figure_options = [&fig_opt](CLI::App* c) {
@@ -105,7 +175,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : kBadInput;
   }
   try {
-    if (*eval) return run_eval(scene_path);
+    if (*eval) return run_eval(scene_path, output_path);
     if (*figure) {
       fig_opt.numbers = {fig_number};
       return fsq_app::run_figures(fig_opt);

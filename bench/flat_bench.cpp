@@ -26,7 +26,7 @@ void run(benchmark::State& state, const fsq::Scene& s) {
   const fsq::FlatOracle oracle(s);
   std::size_t i = 0;
   for (auto _ : state) {
-    auto r = oracle.evaluate(s.points[i++ % s.points.size()]);
+    auto r = oracle.evaluate(s.point(i++ % s.point_count()));
     benchmark::DoNotOptimize(r);
   }
   state.SetItemsProcessed(state.iterations());

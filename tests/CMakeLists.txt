@@ -8,6 +8,8 @@ add_executable(fsq_tests
   figures.test.cpp
   claims.test.cpp
   cli.test.cpp
+  bad_inputs.test.cpp
+  long_runs.test.cpp
 )
 target_link_libraries(fsq_tests PRIVATE fsq fsq_warnings GTest::gtest_main)
 target_compile_definitions(fsq_tests PRIVATE FSQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
 
@@ -17,8 +18,9 @@ struct CliRun {
 };
 
 CliRun run_fsq(const std::string& scene_text) {
-  const std::string dir = ::testing::TempDir();
-  const std::string scene = dir + "/fsq_cli_scene.json", err = dir + "/fsq_cli_err.txt";
+  // per process: ctest runs the tests in parallel, each in its own process
+  const std::string dir = ::testing::TempDir() + "/fsq_cli_" + std::to_string(getpid());
+  const std::string scene = dir + "_scene.json", err = dir + "_err.txt";
   std::ofstream(scene) << scene_text;
   const std::string cmd = std::string(FSQ_BINARY) + " eval " + scene + " 2>" + err;
   FILE* pipe = popen(cmd.c_str(), "r");
@@ -59,7 +61,7 @@ TEST(Cli, BadInputIsOneLineNamingTheFieldAndExitCodeOne) {
       {R"js({"kernel": {"type": "quintic", "h": 1}, "points": [[0,0]]})js", "kernel.type"},
       {R"js({"kernel": {"type": "gaussian", "h": -1}, "points": [[0,0]]})js", "kernel.h"},
       {R"js({"kernel": {"type": "gaussian", "h": 1, "b": 0}, "points": [[0,0]]})js", "kernel.b"},
-      {R"js({"kernel": {"type": "gaussian", "h": 1, "b": 40}, "points": [[0,0]]})js", "underflow"},
+      {R"js({"kernel": {"type": "gaussian", "h": 1, "b": 40}, "points": [[0,0]]})js", "kernel.b: b = 40 is outside [1, 10]"},
       {R"js({"kernel": {"type": "gaussian", "h": 1}, "points": [[0, 0.1]]})js", "points[0]"},
       {R"js({"kernel": {"type": "gaussian", "h": 1}, "points": [[0, 0]], "p": "-y*(1 + x"})js", "column 10"},
       {R"js({"kernel": {"type": "gaussian", "h": 1}, "points": [[0, 0]], "quantities": ["curl"]})js", "quantities[0]"},

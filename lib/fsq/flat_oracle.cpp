@@ -63,7 +63,11 @@ PointResult FlatOracle::evaluate(std::array<double, 2> x) const {
   const double p_scale = std::max(p.abs_bound(delta), 1e-300);
   const double u_scale = std::max(std::max(u.abs_bound(delta), v.abs_bound(delta)), 1e-300);
   auto judge = [&](double value, double error, double scale) {
-    out.worst_relative = std::max(out.worst_relative, error / std::max(std::abs(value), scale));
+    // A value, estimate or scale that is not finite (an overflow) counts as not reached: a NaN
+    // would be dropped by std::max and an infinite value would pass with a relative error 0.
+    const bool finite = std::isfinite(value) && std::isfinite(error) && std::isfinite(scale);
+    out.worst_relative = std::max(out.worst_relative,
+                                  finite ? error / std::max(std::abs(value), scale) : HUGE_VAL);
   };
   auto judge_vec = [&](const VectorEstimate& e, double scale) {
     judge(std::max(std::abs(e.value[0]), std::abs(e.value[1])), e.error, scale);

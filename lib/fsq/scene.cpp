@@ -1,7 +1,12 @@
 #include "fsq/scene.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "fsq/expression.hpp"
@@ -13,6 +18,46 @@ using nlohmann::json;
 
 [[noreturn]] void fail(const std::string& field, const std::string& what) {
   throw SceneError("scene: " + field + ": " + what);
+}
+
+// Text from the input as it may appear in a message: printable ASCII (other bytes as \xHH, so
+// the message stays one line) and at most `width` characters.
+std::string shown(const std::string& name, std::size_t width = 40) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  for (std::size_t i = 0; i < std::min(name.size(), width); ++i) {
+    const auto c = static_cast<unsigned char>(name[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += char(c);
+    } else {
+      out.append("\\x").append(1, kHex[c / 16]).append(1, kHex[c % 16]);
+    }
+  }
+  if (name.size() > width) out += "...";
+  return out;
+}
+
+// A number as a message shows it: 6 significant digits ("0.02", "1e-300", "20").
+std::string shown(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
+
+// Levenshtein distance, to suggest the key meant by a typo ("kernal").
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
 }
 
 double number(const json& j, const std::string& field) {
@@ -31,7 +76,14 @@ void check_keys(const json& j, const std::string& where, std::initializer_list<c
   for (const auto& [k, v] : j.items()) {
     bool known = false;
     for (const char* key : keys) known = known || k == key;
-    if (!known) fail(where.empty() ? k : where + "." + k, "unknown key");
+    if (known) continue;
+    std::string hint;  // an unknown key is an error: a typo silently ignored would change the result
+    for (const char* key : keys)
+      if (hint.empty() && k.size() < 64 && edit_distance(k, key) <= 2) hint = std::string(" (did you mean '") + key + "'?)";
+    std::string names;
+    for (const char* key : keys) names.append(names.empty() ? "" : ", ").append(key);
+    fail(where.empty() ? shown(k) : where + "." + shown(k),
+         "unknown key" + (hint.empty() ? " (expected " + names + ")" : hint));
   }
 }
 
@@ -73,7 +125,7 @@ void parse_forms(const std::string& list, const std::pair<const char*, Form> (&t
     if (!found) {
       std::string names;
       for (const auto& [name, f] : table) names += std::string(names.empty() ? "" : ", ") + name;
-      fail(field, "unknown form '" + item + "' (expected " + names + ")");
+      fail(field, "unknown form '" + shown(item) + "' (expected " + names + ")");
     }
   }
 }
@@ -94,13 +146,13 @@ Request parse_quantities(const json* q) {
     const std::string s = (*q)[k].get<std::string>();
     const auto colon = s.find(':');
     const std::string head = s.substr(0, colon), forms = colon == s.npos ? "" : s.substr(colon + 1);
-    if (colon != s.npos && forms.empty()) fail(field, "no forms after ':' in '" + s + "'");
+    if (colon != s.npos && forms.empty()) fail(field, "no forms after ':' in '" + shown(s) + "'");
     if (head == "gradp") {
       parse_forms(forms, kGradientForms, r.gradp, field);
     } else if (head == "divu") {
       parse_forms(forms, kDivergenceForms, r.divu, field);
     } else if (colon != s.npos) {
-      fail(field, "'" + head + "' takes no forms");
+      fail(field, "'" + shown(head) + "' takes no forms");
     } else if (s == "Gamma") {
       r.gamma = true;
     } else if (s == "gradGamma") {
@@ -112,7 +164,7 @@ Request parse_quantities(const json* q) {
     } else if (s == "p") {
       r.p_mean = true;
     } else {
-      fail(field, "unknown quantity '" + s +
+      fail(field, "unknown quantity '" + shown(s) +
                       "' (expected Gamma, gradGamma, gradGamma_volume, gradGamma_surface, p, "
                       "gradp[:forms], divu[:forms])");
     }
@@ -120,12 +172,22 @@ Request parse_quantities(const json* q) {
   return r;
 }
 
-std::array<double, 2> point(const json& j, const std::string& field) {
-  if (!j.is_array() || j.size() != 2) fail(field, "expected a point [x, y]");
+std::array<double, 2> point(const json& j, const std::string& field,
+                            const char* what = "a point [x, y]") {
+  if (!j.is_array() || j.size() != 2) fail(field, std::string("expected ") + what);
   return {number(j[0], field + "[0]"), number(j[1], field + "[1]")};
 }
 
 }  // namespace
+
+// The last point is y[1] as given: (y[1] - y[0]) (n - 1) / (n - 1), rounded twice, can pass it
+// by an ulp (a sweep to y = 0 then ended above the surface); the points before it are at least
+// (y[1] - y[0]) / (n - 1) below, far more than the rounding.
+std::array<double, 2> Sweep::at(std::size_t i) const {
+  if (n == 1) return {x, y[0]};
+  if (i + 1 >= n) return {x, y[1]};
+  return {x, y[0] + (y[1] - y[0]) * double(i) / double(n - 1)};
+}
 
 bool Request::needs_inverse_gamma() const {
   for (auto f : gradp)
@@ -159,20 +221,34 @@ Scene parse_scene(const json& j) {
   const json* type = member(*k, "type");
   if (type == nullptr || !type->is_string()) fail("kernel.type", "missing or not a string");
   s.kernel_type = type->get<std::string>();
+  if (shown(s.kernel_type) != s.kernel_type)
+    fail("kernel.type", "unknown kernel type '" + shown(s.kernel_type) + "'");
   const json* h = member(*k, "h");
   if (h == nullptr) fail("kernel.h", "missing");
   s.h = number(*h, "kernel.h");
   if (!(s.h > 0)) fail("kernel.h", "must be positive");
+  if (!(s.h >= kMinH && s.h <= kMaxH))
+    fail("kernel.h", "h = " + shown(s.h) +
+                         " is outside [1e-30, 1e30], the range where fsq's values neither "
+                         "underflow nor overflow");
   if (const json* b = member(*k, "b")) {
     if (s.kernel_type != "gaussian") fail("kernel.b", "only the gaussian kernel takes b");
     s.b = number(*b, "kernel.b");
     if (!(s.b > 0)) fail("kernel.b", "must be positive");
+    if (!(s.b >= kMinB && s.b <= kMaxB))
+      fail("kernel.b", "b = " + shown(s.b) +
+                           " is outside [1, 10], the range where fsq's error estimates hold (the "
+                           "paper's b = O(1))");
   }
   try {
     s.kernel = make_kernel(s.kernel_type, s.h, s.b);
   } catch (const std::invalid_argument& e) {
-    fail(std::string(e.what()).find("type") != std::string::npos ? "kernel.type" : "kernel",
-         e.what());
+    const std::string what = e.what();  // "kernel b = ..." or "unknown kernel type ..."
+    fail(what.find("type") != std::string::npos ? "kernel.type"
+         : what.starts_with("kernel b")          ? "kernel.b"
+         : what.starts_with("kernel h")          ? "kernel.h"
+                                                 : "kernel",
+         what);
   }
   const double delta = std::visit([](const auto& kk) { return kk.support(); }, s.kernel);
   // surface
@@ -182,7 +258,7 @@ Scene parse_scene(const json& j) {
     const json* st = member(*surf, "type");
     if (st == nullptr || !st->is_string()) fail("surface.type", "missing or not a string");
     if (st->get<std::string>() != "flat")
-      fail("surface.type", "unknown surface '" + st->get<std::string>() + "' (expected flat)");
+      fail("surface.type", "unknown surface '" + shown(st->get<std::string>()) + "' (expected flat)");
   }
   // points or sweep
   const json* pts = member(j, "points");
@@ -201,19 +277,18 @@ Scene parse_scene(const json& j) {
     const json* sn = member(*sweep, "n");
     if (sx == nullptr || sy == nullptr || sn == nullptr) fail("sweep", "needs x, y and n");
     const double x = number(*sx, "sweep.x");
-    const auto range = point(*sy, "sweep.y");
-    if (!sn->is_number_integer() || sn->get<long long>() < 1)
-      fail("sweep.n", "expected a positive integer");
-    const long long n = sn->get<long long>();
-    if (n > 10'000'000) fail("sweep.n", "at most 10^7 points per scene");
-    for (long long i = 0; i < n; ++i)
-      s.points.push_back({x, n == 1 ? range[0] : range[0] + (range[1] - range[0]) * double(i) / double(n - 1)});
+    const auto range = point(*sy, "sweep.y", "[from, to]");
+    if (!sn->is_number_unsigned() || sn->get<std::uint64_t>() < 1)
+      fail("sweep.n", "expected a positive integer, got " + shown(sn->dump()));
+    if (sn->get<std::uint64_t>() > std::uint64_t(kMaxSweepPoints))
+      fail("sweep.n", "at most 10^7 points per scene (a guard against typos: split longer runs)");
+    s.sweep = Sweep{x, range, sn->get<std::size_t>()};
   }
-  for (std::size_t i = 0; i < s.points.size(); ++i) {
-    if (s.points[i][1] > 0)
+  for (std::size_t i = 0; i < s.point_count(); ++i) {
+    const auto x = s.point(i);
+    if (x[1] > 0)
       fail(pts ? "points[" + std::to_string(i) + "]" : "sweep.y",
-           "y = " + std::to_string(s.points[i][1]) +
-               " is above the free surface y = 0: the point is outside the fluid");
+           "y = " + shown(x[1]) + " is above the free surface y = 0: the point is outside the fluid");
   }
   (void)delta;
   // fields
@@ -233,11 +308,13 @@ Scene parse_scene(const json& j) {
     s.v = parse_polynomial(s.u_text[1]);
   }
   const int degree = std::max({s.p.degree(), s.u.degree(), s.v.degree()});
-  if (degree + 1 > 20) fail(degree == s.p.degree() ? "p" : "u", "degree above 19 is not supported");
+  if (degree + 1 > 20)
+    fail(degree == s.p.degree() ? "p" : "u",
+         "degree " + std::to_string(degree) + " is above 19, the most that is supported");
   s.request = parse_quantities(member(j, "quantities"));
   if (const json* t = member(j, "tolerance")) {
     s.tolerance = number(*t, "tolerance");
-    if (!(s.tolerance < 1)) fail("tolerance", "must be below 1");
+    if (!(s.tolerance > 0 && s.tolerance < 1)) fail("tolerance", "must be in (0, 1)");
     if (s.tolerance < kMinTolerance)
       fail("tolerance", "below what double precision can deliver: what can be reached is about "
                         "1e-15 relative (the round-off floor of fsq's estimates); ask for 1e-15 or more");
@@ -246,11 +323,45 @@ Scene parse_scene(const json& j) {
 }
 
 Scene parse_scene_text(const std::string& text) {
+  // JSON allows a key twice and the parser keeps the last one: a scene with "h" twice is a
+  // mistake, so the keys of each open object are collected and a repeat is an error.
+  struct Level {
+    std::set<std::string> keys;
+    std::string key;  // the last key read at this level
+    bool array = false;
+  };
+  std::vector<Level> open;
+  const auto check_duplicates = [&open](int, json::parse_event_t event, json& parsed) {
+    using E = json::parse_event_t;
+    if (event == E::object_start || event == E::array_start) open.push_back({{}, {}, event == E::array_start});
+    if (event == E::object_end || event == E::array_end) open.pop_back();
+    if (event == E::key && !open.empty()) {
+      open.back().key = parsed.get<std::string>();
+      if (!open.back().keys.insert(open.back().key).second) {
+        std::string path;
+        for (const Level& l : open) {
+          if (l.array) path += "[]";
+          else path.append(path.empty() ? "" : ".").append(shown(l.key));
+        }
+        fail(path, "duplicate key (JSON keeps only the last: give it once)");
+      }
+    }
+    return true;
+  };
   json j;
   try {
-    j = json::parse(text);
+    j = json::parse(text, check_duplicates);
   } catch (const json::parse_error& e) {
-    throw SceneError(std::string("scene: malformed JSON: ") + e.what());
+    // "NaN", "Infinity" are not JSON; say so when the parser stopped on one
+    std::size_t at = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    while (at > 0 && std::isalpha(static_cast<unsigned char>(text[at - 1]))) --at;
+    const std::string word = text.substr(at, 3);
+    const bool non_finite = word == "NaN" || word == "nan" || word == "Inf" || word == "inf";
+    throw SceneError("scene: malformed JSON: " + shown(e.what(), 400) +
+                     (non_finite ? " (JSON has no NaN or Infinity: every number must be finite)" : ""));
+  } catch (const json::exception& e) {  // e.g. out_of_range 406: a number beyond double's range
+    throw SceneError("scene: malformed JSON: " + shown(e.what(), 400) +
+                     " (every number must be finite and within the range of double)");
   }
   return parse_scene(j);
 }

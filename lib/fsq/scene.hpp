@@ -12,7 +12,9 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <nlohmann/json_fwd.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -36,11 +38,23 @@ struct Request {
   bool needs_inverse_gamma() const;
 };
 
+/// Evenly spaced points (x, y_i), y_i = y[0] + (y[1] - y[0]) i / (n - 1), the ends exact: made
+/// one at a time, so a sweep of 10^7 points takes no memory.
+struct Sweep {
+  double x = 0.0;
+  std::array<double, 2> y{};
+  std::size_t n = 0;
+  std::array<double, 2> at(std::size_t i) const;
+};
+
 struct Scene {
   AnyKernel kernel = GaussianKernel(1.0, 3.0);
   std::string kernel_type = "gaussian";
   double h = 1.0, b = 3.0;
-  std::vector<std::array<double, 2>> points;
+  std::vector<std::array<double, 2>> points;  ///< the points listed ("points"); empty for a sweep
+  std::optional<Sweep> sweep;                 ///< the "sweep", if the scene gives one
+  std::size_t point_count() const { return sweep ? sweep->n : points.size(); }
+  std::array<double, 2> point(std::size_t i) const { return sweep ? sweep->at(i) : points[i]; }
   std::string p_text = "-y";
   std::array<std::string, 2> u_text{"x", "-y"};
   Polynomial2 p, u, v;
@@ -50,6 +64,17 @@ struct Scene {
 
 /// The smallest tolerance fsq accepts: the round-off floor of its estimates is a few eps.
 inline constexpr double kMinTolerance = 1e-15;
+/// The Gaussian's b and the kernels' h that fsq accepts: where its error estimates were checked to
+/// bound the error. b: the paper's b = O(1); outside [1, 10] the round-off of the closed-form
+/// moments of the full disc (growing as 1/b^2 below, b^2 above) exceeds their estimate (measured:
+/// Gamma deep in the fluid 4.5x its estimate at b = 0.25, 2.8x at b = 20). h: a length scale; the
+/// closed-form checks (Gamma = 1/2, 1, grad p of a linear p) hold for 1e-40 <= h <= 1e60, and at
+/// h = 1e100 grad Gamma ~ 1/h underflows to 0: the limits keep ten decades of margin.
+inline constexpr double kMinB = 1.0, kMaxB = 10.0;
+inline constexpr double kMinH = 1e-30, kMaxH = 1e30;
+/// The most points a sweep may ask for: a guard against a typo (n = 1e12 would run for weeks);
+/// the points are streamed, so the limit is one of time, not memory.
+inline constexpr long long kMaxSweepPoints = 10'000'000;
 
 Scene parse_scene(const nlohmann::json& j);
 Scene parse_scene_text(const std::string& text);  ///< also reports malformed JSON as SceneError
