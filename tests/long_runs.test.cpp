@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 
+#include "fsq/scene.hpp"
 #include "subprocess.hpp"
 
 namespace {
@@ -37,6 +39,18 @@ json without_timings(json j) {
   j["summary"].erase("seconds");
   j["summary"].erase("setup_seconds");
   return j;
+}
+
+TEST(LongRuns, SweepIsMadePointByPointAndEndsExactlyAtItsEnds) {
+  // (y1 - y0) (n - 1) / (n - 1) rounds to 0.2 + 2^-55 for y = [-0.2, 0], n = 10^5: the last
+  // point was 2.8e-17 above the surface and the scene was refused. Nothing is stored per point.
+  const fsq::Scene s = fsq::parse_scene(sweep_scene(100'000, {"Gamma"}));
+  EXPECT_TRUE(s.points.empty());
+  ASSERT_EQ(s.point_count(), 100'000u);
+  EXPECT_EQ(s.point(0)[1], -0.2);
+  EXPECT_EQ(s.point(99'999)[1], 0.0);
+  EXPECT_EQ(s.point(50'000)[1], -0.2 + 0.2 * 50'000.0 / 99'999.0);  // y0 + (y1 - y0) i / (n - 1)
+  for (std::size_t i = 0; i < s.point_count(); ++i) ASSERT_LE(s.point(i)[1], 0.0) << i;
 }
 
 TEST(LongRuns, StreamedOutputIsExactlyTheDumpOfTheWholeDocument) {
@@ -85,11 +99,12 @@ TEST(LongRuns, InterruptedRunLeavesThePreviousFileAndNoTemporary) {
 }
 
 TEST(LongRuns, PeakMemoryDoesNotGrowWithTheNumberOfPoints) {
-  // Before streaming, every point's result and JSON were held to the end: about 1 KiB a point,
-  // so 9 * 10^4 more points took about 90 MiB more. Streamed, the sweep's points are made one at a
-  // time and nothing is kept per point: the peak may differ only by allocator noise, allowed
-  // 4 MiB (under 50 bytes a point). Under AddressSanitizer freed memory is quarantined (256 MiB
-  // by default), which would count every allocation ever made: the quarantine is turned off.
+  // Before streaming, every point's result and JSON were held to the end: the peak grew from
+  // 56 MiB at 10^4 points to 309 MiB at 10^5 (ASan build, measured), about 2.9 KiB a point.
+  // Streamed, the points are made one at a time and nothing is kept per point: the two peaks may
+  // differ only by allocator noise, allowed 4 MiB (under 50 bytes a point, 1/60 of before).
+  // AddressSanitizer quarantines freed memory (256 MiB by default), which would count every
+  // allocation ever made: the quarantine is turned off for the child.
   const std::vector<std::string> env{"ASAN_OPTIONS=quarantine_size_mb=0:detect_leaks=1"};
   long rss[2] = {0, 0};
   const long long n[2] = {10'000, 100'000};
@@ -99,8 +114,8 @@ TEST(LongRuns, PeakMemoryDoesNotGrowWithTheNumberOfPoints) {
     ASSERT_EQ(r.exit.code, 0) << r.err;
     rss[k] = r.exit.max_rss_kb;
   }
-  EXPECT_LT(rss[1] - rss[0], 4 * 1024) << "peak RSS " << rss[0] << " KiB for 10^4 points, " << rss[1]
-                                       << " KiB for 10^5";
+  std::printf("peak RSS: %ld KiB for 10^4 points, %ld KiB for 10^5\n", rss[0], rss[1]);
+  EXPECT_LT(rss[1] - rss[0], 4 * 1024);
 }
 
 TEST(LongRuns, UnreachableToleranceExitsTwoAndSaysWhatWasReached) {

@@ -29,7 +29,7 @@ inline std::string read_text(const std::string& path) {
 }
 
 /// Starts FSQ_BINARY with `args`, standard output to `out`, error to `err`; `env` entries
-/// ("NAME=value") are added to the environment.
+/// ("NAME=value") are set in its environment.
 inline pid_t spawn_fsq(const std::vector<std::string>& args, const std::string& out,
                        const std::string& err, const std::vector<std::string>& env = {}) {
   std::vector<std::string> all{FSQ_BINARY};
@@ -40,7 +40,12 @@ inline pid_t spawn_fsq(const std::vector<std::string>& args, const std::string& 
   std::vector<std::string> env_text(env);
   std::vector<char*> envp;
   for (auto& e : env_text) envp.push_back(e.data());
-  for (char** e = environ; *e != nullptr; ++e) envp.push_back(*e);
+  for (char** e = environ; *e != nullptr; ++e) {  // less the variables overridden
+    const std::string entry = *e;
+    bool overridden = false;
+    for (const auto& o : env) overridden = overridden || entry.starts_with(o.substr(0, o.find('=') + 1));
+    if (!overridden) envp.push_back(*e);
+  }
   envp.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);

@@ -278,8 +278,10 @@ Scene parse_scene(const json& j) {
     if (sx == nullptr || sy == nullptr || sn == nullptr) fail("sweep", "needs x, y and n");
     const double x = number(*sx, "sweep.x");
     const auto range = point(*sy, "sweep.y", "[from, to]");
-    if (!sn->is_number_unsigned() || sn->get<std::uint64_t>() < 1)
-      fail("sweep.n", "expected a positive integer, got " + shown(sn->dump()));
+    // parsed text gives unsigned integers, a json built in C++ signed ones: both are accepted
+    const bool positive = sn->is_number_unsigned() ? sn->get<std::uint64_t>() >= 1
+                                                   : sn->is_number_integer() && sn->get<std::int64_t>() >= 1;
+    if (!positive) fail("sweep.n", "expected a positive integer, got " + shown(sn->dump()));
     if (sn->get<std::uint64_t>() > std::uint64_t(kMaxSweepPoints))
       fail("sweep.n", "at most 10^7 points per scene (a guard against typos: split longer runs)");
     s.sweep = Sweep{x, range, sn->get<std::size_t>()};

@@ -1,7 +1,7 @@
-// libFuzzer target for parse_polynomial. Build and run, e.g.:
-//   clang++ -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -Ilib -o fuzz_expression \
-//     tests/fuzz/fuzz_expression.cpp lib/fsq/expression.cpp lib/fsq/polynomial.cpp
-//   ./fuzz_expression -max_total_time=60 -max_len=512
+// libFuzzer target for parse_polynomial, built (preset fuzz) and run by .ci/fuzz; by hand:
+//   cmake --preset fuzz && cmake --build --preset fuzz
+//   build/fuzz/tests/fuzz/fuzz_expression -max_total_time=60 -dict=tests/fuzz/expression.dict \
+//     build/fuzz/corpus/fuzz_expression tests/fuzz/corpus/fuzz_expression
 // Any text must either parse or throw ExpressionError positioned within it; an accepted
 // polynomial must respect the limits and read back exactly from its to_string().
 #include <cstddef>

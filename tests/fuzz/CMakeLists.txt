@@ -1,0 +1,6 @@
+# libFuzzer targets (configure preset "fuzz": clang, ASan + UBSan); .ci/fuzz builds and runs them.
+foreach(target fuzz_expression fuzz_scene)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE fsq fsq_warnings)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
