@@ -34,7 +34,7 @@ void run(benchmark::State& state, const fsq::Scene& s) {
   const fsq::Oracle oracle(s);
   std::size_t i = 0;
   for (auto _ : state) {
-    auto r = oracle.evaluate(s.points[i++ % s.points.size()]);
+    auto r = oracle.evaluate(s.point(i++ % s.point_count()));
     benchmark::DoNotOptimize(r);
   }
   state.SetItemsProcessed(state.iterations());

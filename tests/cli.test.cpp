@@ -64,7 +64,7 @@ TEST(Cli, BadInputIsOneLineNamingTheFieldAndExitCodeOne) {
       {R"js({"kernel": {"type": "quintic", "h": 1}, "points": [[0,0]]})js", "kernel.type"},
       {R"js({"kernel": {"type": "gaussian", "h": -1}, "points": [[0,0]]})js", "kernel.h"},
       {R"js({"kernel": {"type": "gaussian", "h": 1, "b": 0}, "points": [[0,0]]})js", "kernel.b"},
-      {R"js({"kernel": {"type": "gaussian", "h": 1, "b": 40}, "points": [[0,0]]})js", "underflow"},
+      {R"js({"kernel": {"type": "gaussian", "h": 1, "b": 40}, "points": [[0,0]]})js", "kernel.b: b = 40 is outside [1, 10]"},
       {R"js({"kernel": {"type": "gaussian", "h": 1}, "points": [[0, 0.1]]})js", "points[0]"},
       {R"js({"kernel": {"type": "gaussian", "h": 1}, "points": [[0, 0]], "p": "-y*(1 + x"})js", "column 10"},
       {R"js({"kernel": {"type": "gaussian", "h": 1}, "points": [[0, 0]], "quantities": ["curl"]})js", "quantities[0]"},

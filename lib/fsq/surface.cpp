@@ -202,7 +202,10 @@ Location locate(const Surface& s, Vec2 x, double delta) {
     }
     return loc;
   };
-  if (std::holds_alternative<FlatSurface>(s)) return finish(x[1] < 0, std::abs(x[1]), kPi);
+  if (std::holds_alternative<FlatSurface>(s)) {
+    if (x[1] > 0) return loc = {Location::Kind::outside, x[1]}, loc;  // exactly: y > 0 is outside
+    return finish(x[1] < 0, -x[1], kPi);
+  }
   if (const auto* d = std::get_if<DiscSurface>(&s)) {
     const Vec2 r = sub(x, d->centre);
     const double D = norm(r);
