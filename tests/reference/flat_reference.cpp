@@ -8,6 +8,7 @@
 // Deliberately no fsq header and no fsq code: own kernels, own fields, own algorithm, own precision.
 
 #include <boost/math/quadrature/tanh_sinh.hpp>
+#include <boost/math/special_functions/chebyshev.hpp>
 #include <boost/math/special_functions/gamma.hpp>
 #include <boost/multiprecision/float128.hpp>
 
@@ -368,13 +369,17 @@ struct GammaStar {
     tol_i = g_tol.g_inner > 0 ? g_tol.g_inner : R(gauss ? "1e-14" : "1e-20");
   }
 
-  Res eval(const R& D, const R& to, const R& ti) {
+  // 1 - Gamma(D) = ∫_{eta in [D, delta]} W: the part of the support disc above the surface.
+  Res cap(const R& D, const R& to, const R& ti) {
     Quads& q = quads();
     auto w = [&](const R& xi, const R& eta, const R& s) { return K.W(xi * xi + eta * eta, s); };
-    // complement form: Gamma(D) = 1 - ∫_{eta in [D, delta]} W (the part of the support disc above
-    // the surface; the full-disc integral is 1, checked to 1e-33 by --selfcheck).  Fewer split
-    // strips than the direct form, and no cancellation problem since Gamma is O(1).
-    Res r = integrate_strips(K, D, K.delta, w, {}, q.g_outer, q.g_inner, to, ti, true);
+    return integrate_strips(K, D, K.delta, w, {}, q.g_outer, q.g_inner, to, ti, true);
+  }
+  Res eval(const R& D, const R& to, const R& ti) {
+    // complement form: Gamma(D) = 1 - cap(D) (the full-disc integral is 1, checked to 1e-33 by
+    // --selfcheck).  Fewer split strips than the direct form, and no cancellation problem since
+    // Gamma is O(1).
+    Res r = cap(D, to, ti);
     r.val = 1 - r.val;
     return r;
   }
@@ -477,15 +482,27 @@ struct Geo {
   Res gamma, ggx, ggy, ggs_y;
 };
 
-Geo compute_geo(const Kernel& K, const DepthCase& c) {
+// Gamma(x), eq. (10), at depth d.
+Res gamma_at(const Kernel& K, const R& d) {
   Quads& q = quads();
-  Geo g;
   auto w = [&](const R& xi, const R& eta, const R& s) { return K.W(xi * xi + eta * eta, s); };
-  auto gx = [&](const R& xi, const R& eta, const R& s) { return -K.G(xi * xi + eta * eta, s) * xi; };
-  auto gy = [&](const R& xi, const R& eta, const R& s) { return -K.G(xi * xi + eta * eta, s) * eta; };
-  g.gamma = integrate_region(K, c.d, w, {}, q.outer, q.inner, g_tol.outer, g_tol.inner);
-  g.ggx = integrate_region(K, c.d, gx, {}, q.outer, q.inner, g_tol.outer, g_tol.inner);
-  g.ggy = integrate_region(K, c.d, gy, {}, q.outer, q.inner, g_tol.outer, g_tol.inner);
+  return integrate_region(K, d, w, {}, q.outer, q.inner, g_tol.outer, g_tol.inner);
+}
+
+// gradGamma (volume form, eq. 16) at depth d, component 0 = x, 1 = y.
+Res grad_gamma_at(const Kernel& K, const R& d, int comp) {
+  Quads& q = quads();
+  auto g = [&](const R& xi, const R& eta, const R& s) {
+    return -K.G(xi * xi + eta * eta, s) * (comp == 0 ? xi : eta);
+  };
+  return integrate_region(K, d, g, {}, q.outer, q.inner, g_tol.outer, g_tol.inner);
+}
+
+Geo compute_geo(const Kernel& K, const DepthCase& c) {
+  Geo g;
+  g.gamma = gamma_at(K, c.d);
+  g.ggx = grad_gamma_at(K, c.d, 0);
+  g.ggy = grad_gamma_at(K, c.d, 1);
   // gradGamma_surface = - ∫_fs W n* dS*, n* = (0, 1)
   auto ws = [&](const R& xi, const R& s) { return K.W(xi * xi + c.d * c.d, s); };
   g.ggs_y = integrate_chord(K, c.d, ws);
@@ -493,148 +510,172 @@ Geo compute_geo(const Kernel& K, const DepthCase& c) {
   return g;
 }
 
-std::vector<Row> compute_fields(const Kernel& K, const DepthCase& c, FType f, const Geo& geo, GammaStar& gs) {
-  Quads& q = quads();
-  const std::string fn = field_name(f);
-  const R x0 = c.x0, y0 = c.y0, d = c.d;
-  const R p0 = field_p(f, x0, y0);
-  R u0x, u0y;
-  field_u(f, x0, y0, u0x, u0y);
-  const R Gam0 = geo.gamma.val;
+// The field integrals at one point x = (x0, -d) for one field set (SPEC.md), each its own nested
+// integral of its own integrand. Gamma(x*) in the C and D forms comes from gamma_star(D) (Gamma
+// at depth D; 1 for D >= delta) with the absolute error bound gamma_star_err; gamma_x is Gamma(x).
+class PointIntegrals {
+ public:
+  using GammaAtDepth = std::function<R(const R&)>;
+  PointIntegrals(const Kernel& K, FType f, const R& x0, const R& d, const Res& gamma_x, GammaAtDepth gamma_star,
+                 const R& gamma_star_err)
+      : K_(K), f_(f), x0_(x0), y0_(-d), d_(d), gam0_(gamma_x), gstar_(std::move(gamma_star)),
+        gstar_err_(gamma_star_err) {
+    p0_ = field_p(f, x0_, y0_);
+    field_u(f, x0_, y0_, u0x_, u0y_);
+    // Outer split points where Gamma(x*) changes regime: depth -y* = delta (and h, cubic spline).
+    gsplits_.push_back(d - K.delta);
+    if (K.has_inner_circle()) gsplits_.push_back(d - K.h);
+  }
 
-  // Outer split points where Gamma(x*) changes regime: depth -y* = delta (and h, cubic spline).
-  std::vector<R> gsplits{d - K.delta};
-  if (K.has_inner_circle()) gsplits.push_back(d - K.h);
-
-  auto vol = [&](auto&& integrand, bool uses_gstar) {
-
-    Res r = uses_gstar ? integrate_region(K, d, integrand, gsplits, q.outer, q.inner,
-                                          g_tol_cd_outer > 0 ? g_tol_cd_outer : g_tol.outer, g_tol.inner)
-                       : integrate_region(K, d, integrand, {}, q.outer, q.inner, g_tol.outer, g_tol.inner);
-    if (uses_gstar) {
-      // propagate the (measured) Gamma(x*) error: |delta(1/G)| <= 4 |delta G| for G >= 1/2
-      r.err += 4 * gs.calib_err * r.l1;
-    }
-    return r;
-  };
-  // depth of x* = -(y0 + eta) = d - eta; one-entry cache (the inner loop runs at fixed eta)
-  R last_eta = R(-1e300), last_g = 0;
-  auto Gstar = [&](const R& eta) {
-    if (eta != last_eta) {
-      last_g = gs(d - eta);
-      last_eta = eta;
-    }
-    return last_g;
-  };
-
-  // helpers for the integrands (gradW = G * (-xi, -eta))
-  auto P = [&](const R& pxi, const R& peta) { return field_p(f, x0 + pxi, y0 + peta); };
-
-  std::vector<Row> rows;
-  auto add = [&](const std::string& qn, const std::string& comp, const Res& r) {
-    rows.push_back({fn, qn, comp, r.val, r.err});
-  };
-
-  // p_mean
-  const Res pmean = vol([&](const R& xi, const R& eta, const R& s) { return P(xi, eta) * K.W(xi * xi + eta * eta, s); }, false);
-  // gradp_std
-  const Res stdx =
-      vol([&](const R& xi, const R& eta, const R& s) { return -P(xi, eta) * K.G(xi * xi + eta * eta, s) * xi; }, false);
-  const Res stdy =
-      vol([&](const R& xi, const R& eta, const R& s) { return -P(xi, eta) * K.G(xi * xi + eta * eta, s) * eta; }, false);
-  // gradp_surface = ∫_fs p* W n* dS*
-  const Res surfy = integrate_chord(K, d, [&](const R& xi, const R& s) { return field_p(f, x0 + xi, R(0)) * K.W(xi * xi + d * d, s); });
-  const Res surfx{};  // n*_x = 0
-  // gradp_B
-  const Res Bx = vol(
-      [&](const R& xi, const R& eta, const R& s) { return -(P(xi, eta) + p0) * K.G(xi * xi + eta * eta, s) * xi; }, false);
-  const Res By = vol(
-      [&](const R& xi, const R& eta, const R& s) { return -(P(xi, eta) + p0) * K.G(xi * xi + eta * eta, s) * eta; }, false);
-  // gradp_C, gradp_D, divu_C need Gamma(x*) at every outer node (skipped with --skip-cd)
-  const auto vol_cd = [&](auto&& integrand) { return g_skip_cd ? Res{} : vol(integrand, true); };
-  // gradp_C
-  const Res Cx = vol_cd(
-      [&](const R& xi, const R& eta, const R& s) {
-        return -(P(xi, eta) / Gam0 + p0 / Gstar(eta)) * K.G(xi * xi + eta * eta, s) * xi;
-      });
-  const Res Cy = vol_cd(
-      [&](const R& xi, const R& eta, const R& s) {
-        return -(P(xi, eta) / Gam0 + p0 / Gstar(eta)) * K.G(xi * xi + eta * eta, s) * eta;
-      });
-  // gradp_D
-  const Res Dx = vol_cd(
-      [&](const R& xi, const R& eta, const R& s) {
-        return -(P(xi, eta) / Gstar(eta) + p0 / Gam0) * K.G(xi * xi + eta * eta, s) * xi;
-      });
-  const Res Dy = vol_cd(
-      [&](const R& xi, const R& eta, const R& s) {
-        return -(P(xi, eta) / Gstar(eta) + p0 / Gam0) * K.G(xi * xi + eta * eta, s) * eta;
-      });
-
-  // divergence integrands
-  auto udotgradW = [&](const R& xi, const R& eta, const R& s, bool subtract) {
-    R ux, uy;
-    field_u(f, x0 + xi, y0 + eta, ux, uy);
-    if (subtract) {
-      ux -= u0x;
-      uy -= u0y;
-    }
-    return -K.G(xi * xi + eta * eta, s) * (ux * xi + uy * eta);
-  };
-  const Res raw_vol = vol([&](const R& xi, const R& eta, const R& s) { return udotgradW(xi, eta, s, false); }, false);
-  const Res raw_surf = integrate_chord(K, d, [&](const R& xi, const R& s) {
-    R ux, uy;
-    field_u(f, x0 + xi, R(0), ux, uy);
-    return uy * K.W(xi * xi + d * d, s);
-  });
-  const Res dsurf = integrate_chord(K, d, [&](const R& xi, const R& s) {
-    R ux, uy;
-    field_u(f, x0 + xi, R(0), ux, uy);
-    return (uy - u0y) * K.W(xi * xi + d * d, s);
-  });
-  const Res divB = vol([&](const R& xi, const R& eta, const R& s) { return udotgradW(xi, eta, s, true); }, false);
-  const Res divC =
-      vol_cd([&](const R& xi, const R& eta, const R& s) { return udotgradW(xi, eta, s, true) / Gstar(eta); });
-
-  const R eG = geo.gamma.err;
-  auto quot = [&](const Res& a) {  // a / Gamma(x)
+  // comp: 0 = x, 1 = y; grad W = G * (-xi, -eta)
+  Res p_mean() {
+    return vol([&](const R& xi, const R& eta, const R& s) { return P(xi, eta) * K_.W(xi * xi + eta * eta, s); });
+  }
+  Res gradp_std(int comp) {
+    return vol([&](const R& xi, const R& eta, const R& s) {
+      return -P(xi, eta) * K_.G(xi * xi + eta * eta, s) * along(comp, xi, eta);
+    });
+  }
+  // ∫_fs p* W n* dS*, n* = (0, 1) (the x component is 0)
+  Res gradp_surface_y() {
+    return integrate_chord(K_, d_, [&](const R& xi, const R& s) {
+      return field_p(f_, x0_ + xi, R(0)) * K_.W(xi * xi + d_ * d_, s);
+    });
+  }
+  Res gradp_B(int comp) {
+    return vol([&](const R& xi, const R& eta, const R& s) {
+      return -(P(xi, eta) + p0_) * K_.G(xi * xi + eta * eta, s) * along(comp, xi, eta);
+    });
+  }
+  Res gradp_C(int comp) {  // eq. (39)
+    return vol_gstar([&](const R& xi, const R& eta, const R& s) {
+      return -(P(xi, eta) / gam0_.val + p0_ / Gstar(eta)) * K_.G(xi * xi + eta * eta, s) * along(comp, xi, eta);
+    });
+  }
+  Res gradp_D(int comp) {  // eq. (44)
+    return vol_gstar([&](const R& xi, const R& eta, const R& s) {
+      return -(P(xi, eta) / Gstar(eta) + p0_ / gam0_.val) * K_.G(xi * xi + eta * eta, s) * along(comp, xi, eta);
+    });
+  }
+  Res divu_raw_volume() {
+    return vol([&](const R& xi, const R& eta, const R& s) { return udotgradW(xi, eta, s, false); });
+  }
+  Res divu_raw_surface() {
+    return integrate_chord(K_, d_, [&](const R& xi, const R& s) {
+      R ux, uy;
+      field_u(f_, x0_ + xi, R(0), ux, uy);
+      return uy * K_.W(xi * xi + d_ * d_, s);
+    });
+  }
+  Res divu_surface() {
+    return integrate_chord(K_, d_, [&](const R& xi, const R& s) {
+      R ux, uy;
+      field_u(f_, x0_ + xi, R(0), ux, uy);
+      return (uy - u0y_) * K_.W(xi * xi + d_ * d_, s);
+    });
+  }
+  Res divu_B() {
+    return vol([&](const R& xi, const R& eta, const R& s) { return udotgradW(xi, eta, s, true); });
+  }
+  Res divu_C() {  // eq. (43)
+    return vol_gstar([&](const R& xi, const R& eta, const R& s) { return udotgradW(xi, eta, s, true) / Gstar(eta); });
+  }
+  // a / Gamma(x), with Gamma(x)'s error propagated
+  Res over_gamma(const Res& a) const {
     Res r;
-    r.val = a.val / Gam0;
-    r.err = a.err / Gam0 + abs(a.val) * eG / (Gam0 * Gam0);
+    r.val = a.val / gam0_.val;
+    r.err = a.err / gam0_.val + abs(a.val) * gam0_.err / (gam0_.val * gam0_.val);
     return r;
-  };
-  auto sum = [](const Res& a, const Res& b) {
+  }
+  static Res sum(const Res& a, const Res& b) {
     Res r;
     r.val = a.val + b.val;
     r.err = a.err + b.err;
     return r;
-  };
+  }
 
-  add("p_mean", "0", pmean);
+ private:
+  static const R& along(int comp, const R& xi, const R& eta) { return comp == 0 ? xi : eta; }
+  R P(const R& pxi, const R& peta) const { return field_p(f_, x0_ + pxi, y0_ + peta); }
+  R udotgradW(const R& xi, const R& eta, const R& s, bool subtract) const {
+    R ux, uy;
+    field_u(f_, x0_ + xi, y0_ + eta, ux, uy);
+    if (subtract) {
+      ux -= u0x_;
+      uy -= u0y_;
+    }
+    return -K_.G(xi * xi + eta * eta, s) * (ux * xi + uy * eta);
+  }
+  // depth of x* = -(y0 + eta) = d - eta; one-entry cache (the inner loop runs at fixed eta)
+  R Gstar(const R& eta) {
+    if (eta != last_eta_) {
+      last_g_ = gstar_(d_ - eta);
+      last_eta_ = eta;
+    }
+    return last_g_;
+  }
+  template <class F>
+  Res vol(F&& integrand) {
+    Quads& q = quads();
+    return integrate_region(K_, d_, integrand, {}, q.outer, q.inner, g_tol.outer, g_tol.inner);
+  }
+  template <class F>
+  Res vol_gstar(F&& integrand) {
+    Quads& q = quads();
+    Res r = integrate_region(K_, d_, integrand, gsplits_, q.outer, q.inner,
+                             g_tol_cd_outer > 0 ? g_tol_cd_outer : g_tol.outer, g_tol.inner);
+    // propagate the Gamma(x*) error: |delta(1/G)| <= 4 |delta G| for G >= 1/2
+    r.err += 4 * gstar_err_ * r.l1;
+    return r;
+  }
+
+  const Kernel& K_;
+  FType f_;
+  R x0_, y0_, d_;
+  Res gam0_;
+  GammaAtDepth gstar_;
+  R gstar_err_;
+  R p0_, u0x_ = 0, u0y_ = 0;
+  std::vector<R> gsplits_;
+  R last_eta_ = R(-1e300), last_g_ = 0;
+};
+
+std::vector<Row> compute_fields(const Kernel& K, const DepthCase& c, FType f, const Geo& geo, GammaStar& gs) {
+  PointIntegrals I(K, f, c.x0, c.d, geo.gamma, [&gs](const R& D) { return gs(D); }, gs.calib_err);
+  const std::string fn = field_name(f);
+  std::vector<Row> rows;
+  auto add = [&](const std::string& qn, const std::string& comp, const Res& r) {
+    rows.push_back({fn, qn, comp, r.val, r.err});
+  };
+  const Res stdx = I.gradp_std(0), stdy = I.gradp_std(1);
+  const Res surfx{}, surfy = I.gradp_surface_y();  // n*_x = 0
+  add("p_mean", "0", I.p_mean());
   add("gradp_std", "x", stdx);
   add("gradp_std", "y", stdy);
   add("gradp_surface", "x", surfx);
   add("gradp_surface", "y", surfy);
-  add("gradp_full", "x", sum(stdx, surfx));
-  add("gradp_full", "y", sum(stdy, surfy));
-  add("gradp_B", "x", Bx);
-  add("gradp_B", "y", By);
-  add("gradp_S", "x", quot(stdx));
-  add("gradp_S", "y", quot(stdy));
+  add("gradp_full", "x", PointIntegrals::sum(stdx, surfx));
+  add("gradp_full", "y", PointIntegrals::sum(stdy, surfy));
+  add("gradp_B", "x", I.gradp_B(0));
+  add("gradp_B", "y", I.gradp_B(1));
+  add("gradp_S", "x", I.over_gamma(stdx));
+  add("gradp_S", "y", I.over_gamma(stdy));
+  // C and D need Gamma(x*) at every outer node (skipped with --skip-cd)
   if (!g_skip_cd) {
-    add("gradp_C", "x", Cx);
-    add("gradp_C", "y", Cy);
-    add("gradp_D", "x", Dx);
-    add("gradp_D", "y", Dy);
+    add("gradp_C", "x", I.gradp_C(0));
+    add("gradp_C", "y", I.gradp_C(1));
+    add("gradp_D", "x", I.gradp_D(0));
+    add("gradp_D", "y", I.gradp_D(1));
   }
-  add("divu_raw", "0", sum(raw_vol, raw_surf));
+  add("divu_raw", "0", PointIntegrals::sum(I.divu_raw_volume(), I.divu_raw_surface()));
+  const Res dsurf = I.divu_surface(), divB = I.divu_B();
   add("divu_surface", "0", dsurf);
   add("divu_B", "0", divB);
-  const Res full = sum(divB, dsurf);
+  const Res full = PointIntegrals::sum(divB, dsurf);
   add("divu_full", "0", full);
-  add("divu_S", "0", quot(full));
-  if (!g_skip_cd) add("divu_C", "0", divC);
-  add("divu_D", "0", quot(divB));
+  add("divu_S", "0", I.over_gamma(full));
+  if (!g_skip_cd) add("divu_C", "0", I.divu_C());
+  add("divu_D", "0", I.over_gamma(divB));
   return rows;
 }
 
@@ -740,6 +781,411 @@ int run_config(const Config& cfg, int threads) {
 }
 
 // ------------------------------------------------------------------------------------------
+// Figure mode (issue 3): the flat-surface curves of the paper's Fig. 3 and Figs. 6-11
+// ------------------------------------------------------------------------------------------
+// Gamma(D) at depth D as a Chebyshev series in t = sqrt(delta - D), for the Gaussian.
+// The C curves need Gamma(x*) at every outer node of every C integral at 201 points: as a nested
+// strip integral each, hours in float128. Gamma at depth D depends on D only, and for the
+// Gaussian 1 - Gamma(D) = ∫_D^delta sqrt(delta^2 - eta^2) E(eta) deta with E entire, which is
+// analytic in t on [0, sqrt(delta)] (the cap's (delta - D)^{5/2} at D = delta becomes t^5 times a
+// series); its nearest singularity, D = -delta, is at t = sqrt(2 delta), so a Chebyshev series in
+// t converges geometrically. The table is built from tight strip integrals at kNodes first-kind
+// Chebyshev nodes and checked against the other (direct, eta in [-delta, D]) strip form at
+// depths between the nodes; the error bound used is 10x the largest difference.
+struct GammaDepthTable {
+  static constexpr int kNodes = 96;
+  R delta, sqrt_delta;
+  std::vector<R> c;      // Chebyshev coefficients of 1 - Gamma in x = 2 t / sqrt(delta) - 1
+  R check_diff = 0;      // largest |table - direct strip integral| at the check depths
+  R node_est = 0;        // largest tanh-sinh estimate of the node values
+  R bound = 0;           // error bound used for Gamma(x*): 10 x max(check_diff, node_est), >= 1e-32
+  int checks = 0;
+
+  R one_minus_gamma(const R& D) const {
+    if (D >= delta) return R(0);
+    const R t = sqrt(delta - D);
+    return boost::math::chebyshev_clenshaw_recurrence(c.data(), c.size(), 2 * t / sqrt_delta - 1);
+  }
+  R operator()(const R& D) const { return D >= delta ? R(1) : 1 - one_minus_gamma(D); }
+
+  GammaDepthTable(const Kernel& K, int threads) : delta(K.delta), sqrt_delta(sqrt(K.delta)) {
+    if (K.type != KType::Gaussian) throw std::runtime_error("GammaDepthTable: Gaussian kernel only");
+    GammaStar gs(K);
+    const int n = kNodes;
+    std::vector<R> g(n), est(n);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (int j = 0; j < n; ++j) {
+      const R x = cos(kPi * (j + R(0.5)) / n);
+      const R t = sqrt_delta * (x + 1) / 2;
+      const Res r = gs.cap(delta - t * t, R("1e-27"), R("1e-29"));
+      g[j] = r.val;
+      est[j] = r.err;
+    }
+    c.assign(n, R(0));
+    for (int k = 0; k < n; ++k) {
+      R s = 0;
+      for (int j = 0; j < n; ++j) s += g[j] * cos(kPi * k * (j + R(0.5)) / n);
+      c[k] = 2 * s / n;
+    }
+    for (const R& e : est) node_est = std::max(node_est, e);
+    // Check depths: between the nodes, near the surface, next to D = delta (the regime change).
+    std::vector<R> fr;
+    for (int m = 0; m < 20; ++m) fr.push_back((m + R("0.3183")) / 20);
+    for (const char* f : {"0", "1e-9", "0.999", "0.999999", "0.999999999"}) fr.push_back(R(f));
+    std::vector<R> diff(fr.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (int m = 0; m < int(fr.size()); ++m) {
+      const R D = fr[m] * delta;
+      diff[m] = abs((*this)(D) - gs.eval_direct(D, R("1e-24"), R("1e-26")).val);
+    }
+    for (const R& d : diff) check_diff = std::max(check_diff, d);
+    checks = int(fr.size());
+    bound = std::max(R(10) * std::max(check_diff, node_est), R("1e-32"));
+  }
+};
+
+// Exact derivatives of the SPEC fields (the "analytic" curves).
+void field_grad_p(FType f, const R& x, const R& y, R& px, R& py) {
+  switch (f) {
+    case FType::Linear:  // p = -y
+      px = 0;
+      py = -1;
+      return;
+    case FType::Quadratic:  // p = -y - x y - y^2
+      px = -y;
+      py = -1 - x - 2 * y;
+      return;
+    case FType::Cubic:  // p = -y - x^2 y + 2 x y^2 - y^3
+      px = -2 * x * y + 2 * y * y;
+      py = -1 - x * x + 4 * x * y - 3 * y * y;
+      return;
+  }
+}
+R field_div_u(FType f, const R& x, const R& y) {
+  switch (f) {
+    case FType::Linear: return R(0);                        // 1 - 1
+    case FType::Quadratic: return 2 * x + y + (-2 * x + 2 * y);  // = 3 y
+    case FType::Cubic: return 3 * x * x - y * y + 3 * y * y - 3 * x * x + x;  // = 2 y^2 + x
+  }
+  return 0;
+}
+
+// One curve of a figure: quantity (SPEC name, or gradp_exact / divu_exact), component, field set,
+// kernel, and the abscissae |y| = extent * i / 200 at x = (0, -|y|) (the doubles fsq computes).
+struct FigCurve {
+  int panel = 1;
+  std::string quantity;
+  std::string component;  // "x", "y" or "0"
+  FType fields = FType::Linear;
+  std::string kernel = "gaussian";  // gaussian, wendland_c2, cubic_spline
+  double h = 0.05, b = 3;           // b: delta / h for the Gaussian
+  double extent = 0;                // 0: the support delta
+  int points = 201;                 // abscissae; Fig. 3: 241 (its kernels' d = h, 2h, 3h on the grid)
+};
+
+int g_figure_points = 0;  // --figure-points N: every curve at N points (development aid; 0: the figure's own)
+int figure_points(const FigCurve& c) { return g_figure_points > 0 ? g_figure_points : c.points; }
+
+Kernel figure_kernel(const FigCurve& c) {
+  if (c.kernel == "wendland_c2") return Kernel::wendland(R(c.h));
+  if (c.kernel == "cubic_spline") return Kernel::cubic(R(c.h));
+  return Kernel::gaussian(R(c.h), R(c.b));
+}
+double figure_extent(const FigCurve& c) {
+  if (c.extent > 0) return c.extent;
+  return c.kernel == "gaussian" ? c.b * c.h : 2.0 * c.h;  // the support delta, as a double
+}
+// The field the curve's quantity reads, in fsq's scene syntax (the fields of field_p / field_u).
+std::string figure_field_text(const FigCurve& c) {
+  const bool gradp = c.quantity.rfind("gradp", 0) == 0, divu = c.quantity.rfind("divu", 0) == 0;
+  if (gradp) return c.fields == FType::Linear ? "p = -y" : "p = -y*(1 + x + y)";
+  if (divu) return c.fields == FType::Linear ? "u = (x, -y)" : "u = (x^2 + x*y + y^2, x^2 - 2*x*y + y^2)";
+  return "-";
+}
+
+const std::vector<int> kFigureNumbers = {3, 6, 7, 8, 9, 10, 11};
+
+// PAPER_NOTES §4 (Appendix B of the paper), b = 3. The arrow sketches of Figs. 10 and 11 (right
+// panels) are the field itself, not integrals: no reference.
+std::vector<FigCurve> figure_curves(int n, double b) {
+  auto gp = [b](int panel, const char* q, const char* comp, FType f, double h) {
+    return FigCurve{panel, q, comp, f, "gaussian", h, b, 0.0, 201};
+  };
+  const FType L = FType::Linear, Q = FType::Quadratic;
+  switch (n) {
+    case 3: {
+      std::vector<FigCurve> v;
+      for (int panel : {1, 2})
+        for (const char* k : {"gaussian", "wendland_c2", "cubic_spline"}) {
+          FigCurve c = gp(panel, panel == 1 ? "Gamma" : "gradGamma", panel == 1 ? "0" : "y", L, 1.0);
+          c.kernel = k;
+          c.extent = std::max(b, 2.0);  // |y|/h over the Gaussian's support, at least the others' 2h
+          c.points = 241;               // |y|/h = 3 i / 240: d = h (cubic spline's q = 1), 2h, 3h are grid points
+          v.push_back(c);
+        }
+      return v;
+    }
+    case 6:
+      return {gp(1, "gradp_exact", "y", L, 0.05), gp(1, "gradp_std", "y", L, 0.05), gp(1, "gradp_std", "y", L, 0.02),
+              gp(2, "gradp_exact", "y", L, 0.05), gp(2, "gradp_B", "y", L, 0.05), gp(2, "gradp_std", "y", L, 0.05)};
+    case 7:
+      return {gp(1, "gradp_exact", "y", Q, 0.05), gp(1, "gradp_std", "y", Q, 0.05), gp(1, "gradp_B", "y", Q, 0.05),
+              gp(1, "gradp_S", "y", Q, 0.05),     gp(2, "gradp_exact", "x", Q, 0.05), gp(2, "gradp_std", "x", Q, 0.05),
+              gp(2, "gradp_S", "x", Q, 0.05)};
+    case 8:
+      return {gp(1, "gradp_exact", "y", L, 0.05), gp(1, "gradp_B", "y", L, 0.05), gp(1, "gradp_C", "y", L, 0.05),
+              gp(2, "gradp_exact", "y", L, 0.02), gp(2, "gradp_B", "y", L, 0.02), gp(2, "gradp_C", "y", L, 0.02)};
+    case 9:
+      return {gp(1, "gradp_exact", "y", Q, 0.05), gp(1, "gradp_B", "y", Q, 0.05), gp(1, "gradp_C", "y", Q, 0.05),
+              gp(2, "gradp_exact", "x", Q, 0.05), gp(2, "gradp_B", "x", Q, 0.05), gp(2, "gradp_C", "x", Q, 0.05)};
+    case 10:
+      return {gp(1, "divu_exact", "0", L, 0.05), gp(1, "divu_full", "0", L, 0.05), gp(1, "divu_full", "0", L, 0.02),
+              gp(1, "divu_B", "0", L, 0.05),     gp(1, "divu_B", "0", L, 0.02)};
+    case 11:
+      return {gp(1, "divu_exact", "0", Q, 0.05), gp(1, "divu_full", "0", Q, 0.05), gp(1, "divu_B", "0", Q, 0.05)};
+    default: throw std::runtime_error("no figure " + std::to_string(n) + " (3, 6, 7, 8, 9, 10, 11)");
+  }
+}
+
+// The curves sharing a kernel, field set and abscissae are computed together, point by point.
+struct FigGroup {
+  FigCurve proto;                 // kernel, h, b, fields, extent
+  std::vector<std::string> need;  // "quantity:component" keys, sorted, unique
+  std::vector<double> abs_y;
+  std::vector<std::map<std::string, Res>> values;  // per point
+};
+std::string group_key(const FigCurve& c) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%s|%.17g|%.17g|%s|%.17g|%d", c.kernel.c_str(), c.h,
+                c.kernel == "gaussian" ? c.b : 0.0, field_name(c.fields), figure_extent(c), figure_points(c));
+  return buf;
+}
+std::string value_key(const FigCurve& c) { return c.quantity + ":" + c.component; }
+
+bool needs(const FigGroup& g, const std::string& key) {
+  return std::binary_search(g.need.begin(), g.need.end(), key);
+}
+bool needs_prefix(const FigGroup& g, const std::string& prefix) {
+  for (const auto& k : g.need)
+    if (k.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
+// Every value a group asks for at depth d (x0 = 0), each its own integral (SPEC.md).
+std::map<std::string, Res> figure_point(const FigGroup& g, const Kernel& K, const R& d, const GammaDepthTable* table) {
+  std::map<std::string, Res> out;
+  const FType f = g.proto.fields;
+  const R x0 = 0, y0 = -d;
+  const bool with_gamma = needs(g, "Gamma:0") || needs_prefix(g, "gradp_S") || needs_prefix(g, "gradp_C");
+  const Res gam = with_gamma ? gamma_at(K, d) : Res{};
+  if (needs(g, "Gamma:0")) out["Gamma:0"] = gam;
+  if (needs(g, "gradGamma:y")) out["gradGamma:y"] = grad_gamma_at(K, d, 1);
+  if (needs_prefix(g, "gradp_C") && table == nullptr) throw std::runtime_error("figure_point: C needs the Gamma table");
+  PointIntegrals I(
+      K, f, x0, d, gam, [table](const R& D) { return (*table)(D); }, table ? table->bound : R(0));
+  R px, py;
+  field_grad_p(f, x0, y0, px, py);
+  const char* comps[2] = {"x", "y"};
+  for (int c = 0; c < 2; ++c) {
+    const std::string cs = comps[c];
+    if (needs(g, "gradp_exact:" + cs)) out["gradp_exact:" + cs] = Res{c == 0 ? px : py, 0, 0};
+    if (needs(g, "gradp_std:" + cs) || needs(g, "gradp_S:" + cs)) {
+      const Res s = I.gradp_std(c);
+      if (needs(g, "gradp_std:" + cs)) out["gradp_std:" + cs] = s;
+      if (needs(g, "gradp_S:" + cs)) out["gradp_S:" + cs] = I.over_gamma(s);
+    }
+    if (needs(g, "gradp_B:" + cs)) out["gradp_B:" + cs] = I.gradp_B(c);
+    if (needs(g, "gradp_C:" + cs)) out["gradp_C:" + cs] = I.gradp_C(c);
+  }
+  if (needs(g, "divu_exact:0")) out["divu_exact:0"] = Res{field_div_u(f, x0, y0), 0, 0};
+  if (needs(g, "divu_full:0") || needs(g, "divu_B:0")) {
+    const Res divB = I.divu_B();
+    if (needs(g, "divu_B:0")) out["divu_B:0"] = divB;
+    if (needs(g, "divu_full:0")) out["divu_full:0"] = PointIntegrals::sum(divB, I.divu_surface());
+  }
+  return out;
+}
+
+std::string figure_kernel_text(const FigCurve& c) {
+  char buf[160];
+  const double delta = c.kernel == "gaussian" ? c.b * c.h : 2.0 * c.h;
+  if (c.kernel == "gaussian")
+    std::snprintf(buf, sizeof buf, "kernel=gaussian (B1) | h=%g | b=%g | delta=%.17g", c.h, c.b, delta);
+  else
+    std::snprintf(buf, sizeof buf, "kernel=%s | h=%g | b=- | delta=%.17g (2h)", c.kernel.c_str(), c.h, delta);
+  return buf;
+}
+
+// Writes one figure's reference CSV from the computed groups.
+void write_figure(std::FILE* out, int n, double b, const std::vector<FigCurve>& curves,
+                  const std::map<std::string, FigGroup>& groups, const std::map<std::string, GammaDepthTable>& tables,
+                  const std::string& command, double seconds, int threads) {
+  // Precision: each value's error estimate relative to its curve's scale (the largest |value| of
+  // the curve; for a curve that is identically zero, the panel's largest |value|).
+  std::map<int, R> panel_scale;
+  std::vector<R> scale(curves.size());
+  for (std::size_t k = 0; k < curves.size(); ++k) {
+    const FigGroup& g = groups.at(group_key(curves[k]));
+    R s = 0;
+    for (const auto& v : g.values) s = std::max(s, R(abs(v.at(value_key(curves[k])).val)));
+    scale[k] = s;
+    panel_scale[curves[k].panel] = std::max(panel_scale[curves[k].panel], s);
+  }
+  R worst_abs = 0, worst_rel = 0;
+  for (std::size_t k = 0; k < curves.size(); ++k) {
+    const R sc = scale[k] > R("1e-20") * panel_scale[curves[k].panel] ? scale[k] : panel_scale[curves[k].panel];
+    for (const auto& v : groups.at(group_key(curves[k])).values) {
+      const R e = v.at(value_key(curves[k])).err;
+      worst_abs = std::max(worst_abs, e);
+      worst_rel = std::max(worst_rel, R(e / sc));
+    }
+  }
+  std::string cheb;
+  for (const auto& [key, t] : tables) {
+    bool used = false;
+    for (const auto& c : curves) used = used || (c.quantity == "gradp_C" && group_key(c) == key);
+    if (!used) continue;
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "; Gamma(x*) for C [%s]: Chebyshev series in t = sqrt(delta - D), %d terms, |c_%d| + |c_%d| = %s, "
+                  "max |table - direct strip integral| at %d check depths %s, bound used %s (x 4 L1 in the C error)",
+                  key.substr(0, key.find('|', key.find('|') + 1)).c_str(), int(t.c.size()), int(t.c.size()) - 2,
+                  int(t.c.size()) - 1, fmt(abs(t.c[t.c.size() - 2]) + abs(t.c.back()), "%.1Qe").c_str(), t.checks,
+                  fmt(t.check_diff, "%.1Qe").c_str(), fmt(t.bound, "%.1Qe").c_str());
+    cheb += buf;
+  }
+  std::fprintf(out,
+               "# what: independent high-precision reference for fsq's Fig. %d curves (issue 3): Colagrossi, "
+               "Antuono & Le Touze, Phys. Rev. E 79, 056701 (2009), flat-surface panels\n",
+               n);
+  std::fprintf(out,
+               "# geometry: flat free surface y = 0, fluid y <= 0, points x = (0, -|y|), |y| = extent * i / %d "
+               "(i = 0..%d, in double, as fsq computes them; the grid holds the depths where a curve is not "
+               "smooth: d = delta%s), b = %g\n",
+               figure_points(curves.front()) - 1, figure_points(curves.front()) - 1,
+               n == 3 ? " = 2h for Wendland C2 and the cubic spline, 3h for the Gaussian, and d = h (the cubic spline's q = 1)"
+                      : ", the last point",
+               b);
+  std::fprintf(out,
+               "# how: tests/reference (no lib/ code): Cartesian strips, nested Boost tanh_sinh in "
+               "boost::multiprecision::float128, tolerances outer %s inner %s; every quantity its own integral "
+               "(S = std / Gamma(x), full div = B + surface); analytic curves from the fields' hand-written "
+               "derivatives; run time %.0f s on %d threads (values do not depend on the thread count)\n",
+               fmt(g_tol.outer, "%.0Qe").c_str(), fmt(g_tol.inner, "%.0Qe").c_str(), seconds, threads);
+  std::fprintf(out, "# command: %s\n", command.c_str());
+  std::fprintf(out,
+               "# precision: largest error estimate %s absolute, %s relative to its curve's scale (the curve's "
+               "largest |value|; for an identically zero curve the panel's)%s\n",
+               fmt(worst_abs, "%.1Qe").c_str(), fmt(worst_rel, "%.1Qe").c_str(), cheb.c_str());
+  std::fprintf(out, "# layout: one '# curve k' line per curve, then rows curve,abs_y,value,error (all curves)\n");
+  for (std::size_t k = 0; k < curves.size(); ++k) {
+    const FigCurve& c = curves[k];
+    std::fprintf(out, "# curve %zu: panel %d | quantity=%s | component=%s | field=%s | %s | abs_y in [0, %.17g] | points=%d\n",
+                 k, c.panel, c.quantity.c_str(), c.component.c_str(), figure_field_text(c).c_str(),
+                 figure_kernel_text(c).c_str(), figure_extent(c), figure_points(c));
+  }
+  std::fprintf(out, "curve,abs_y,value,error\n");
+  for (std::size_t k = 0; k < curves.size(); ++k) {
+    const FigGroup& g = groups.at(group_key(curves[k]));
+    for (std::size_t i = 0; i < g.abs_y.size(); ++i) {
+      const Res& r = g.values[i].at(value_key(curves[k]));
+      std::fprintf(out, "%zu,%.17g,%s,%s\n", k, g.abs_y[i], fmt(r.val, "%.19Qe").c_str(), fmt(r.err, "%.1Qe").c_str());
+    }
+  }
+  std::fflush(out);
+}
+
+// --figure N (to stdout) or --figures DIR (DIR/figNN_reference.csv for all).
+int run_figures(const std::vector<int>& numbers, const std::string& out_dir, double b, int threads) {
+  const double t0 = now_s();
+  std::map<int, std::vector<FigCurve>> curves;
+  std::map<std::string, FigGroup> groups;
+  for (int n : numbers) {
+    curves[n] = figure_curves(n, b);
+    for (const auto& c : curves[n]) {
+      FigGroup& g = groups[group_key(c)];
+      g.proto = c;
+      g.need.push_back(value_key(c));
+    }
+  }
+  for (auto& [key, g] : groups) {
+    std::sort(g.need.begin(), g.need.end());
+    g.need.erase(std::unique(g.need.begin(), g.need.end()), g.need.end());
+    const double extent = figure_extent(g.proto);
+    const int np = figure_points(g.proto);
+    for (int i = 0; i < np; ++i) g.abs_y.push_back(extent * double(i) / double(np - 1));
+    g.values.resize(g.abs_y.size());
+  }
+  // The Gamma(x*) tables (one per Gaussian kernel with a C curve).
+  std::map<std::string, GammaDepthTable> tables;
+  for (auto& [key, g] : groups) {
+    if (!needs_prefix(g, "gradp_C")) continue;
+    std::fprintf(stderr, "[figures] Gamma(x*) table for %s\n", key.c_str());
+    tables.emplace(key, GammaDepthTable(figure_kernel(g.proto), threads));
+    const GammaDepthTable& t = tables.at(key);
+    std::fprintf(stderr, "[figures]   |c_k| at k = 20, 40, 60, 80, %d: %s %s %s %s %s; check %s, bound %s (%.1f s)\n",
+                 int(t.c.size()) - 1, fmt(abs(t.c[20]), "%.1Qe").c_str(), fmt(abs(t.c[40]), "%.1Qe").c_str(),
+                 fmt(abs(t.c[60]), "%.1Qe").c_str(), fmt(abs(t.c[80]), "%.1Qe").c_str(),
+                 fmt(abs(t.c.back()), "%.1Qe").c_str(), fmt(t.check_diff, "%.1Qe").c_str(),
+                 fmt(t.bound, "%.1Qe").c_str(), now_s() - t0);
+  }
+  // Tasks: (group, point), the costliest groups first.
+  struct Task {
+    FigGroup* g;
+    const GammaDepthTable* table;
+    int i;
+  };
+  std::vector<Task> tasks;
+  std::vector<FigGroup*> order;
+  for (auto& [key, g] : groups) order.push_back(&g);
+  std::stable_sort(order.begin(), order.end(), [](const FigGroup* a, const FigGroup* b) { return a->need.size() > b->need.size(); });
+  for (FigGroup* g : order) {
+    const auto it = tables.find(group_key(g->proto));
+    for (int i = 0; i < int(g->abs_y.size()); ++i) tasks.push_back({g, it == tables.end() ? nullptr : &it->second, i});
+  }
+  std::fprintf(stderr, "[figures] %zu groups, %zu points (%d threads)\n", groups.size(), tasks.size(), threads);
+  std::vector<Kernel> kernels;
+  for (FigGroup* g : order) kernels.push_back(figure_kernel(g->proto));
+  long done = 0;
+  std::mutex mu;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (int t = 0; t < int(tasks.size()); ++t) {
+    const Task& task = tasks[t];
+    const std::size_t gi = std::size_t(std::find(order.begin(), order.end(), task.g) - order.begin());
+    const R d = R(task.g->abs_y[task.i]);
+    task.g->values[task.i] = figure_point(*task.g, kernels[gi], d, task.table);
+    std::lock_guard<std::mutex> lock(mu);
+    if (++done % 50 == 0 || done == long(tasks.size()))
+      std::fprintf(stderr, "[figures]   %ld / %zu points (%.0f s)\n", done, tasks.size(), now_s() - t0);
+  }
+  const double seconds = now_s() - t0;
+  for (int n : numbers) {
+    char name[64];
+    std::snprintf(name, sizeof name, "fig%02d_reference.csv", n);
+    std::string command = "build/release/tests/reference/fsq_flat_reference";
+    if (out_dir.empty()) {
+      command.append(" --figure ").append(std::to_string(n)).append(g_extra_args).append(" > reference_data/").append(name);
+      write_figure(stdout, n, b, curves[n], groups, tables, command, seconds, threads);
+    } else {
+      command.append(" --figures ").append(out_dir).append(g_extra_args);
+      command.append(" (writes every figNN_reference.csv; --figure ").append(std::to_string(n));
+      command.append(" > ").append(name).append(" makes this one alone, with the same values)");
+      const std::string path = out_dir + "/" + name;
+      std::FILE* f = std::fopen(path.c_str(), "w");
+      if (!f) {
+        std::fprintf(stderr, "cannot write %s\n", path.c_str());
+        return 1;
+      }
+      write_figure(f, n, b, curves[n], groups, tables, command, seconds, threads);
+      std::fclose(f);
+      std::fprintf(stderr, "[figures] wrote %s\n", path.c_str());
+    }
+  }
+  std::fprintf(stderr, "[figures] done in %.1f s\n", seconds);
+  return 0;
+}
+
+// ------------------------------------------------------------------------------------------
 // Self-checks
 // ------------------------------------------------------------------------------------------
 int selfcheck(int threads) {
@@ -841,13 +1287,16 @@ void usage() {
                "usage: fsq_flat_reference --config NAME [--threads N] > flat_NAME.csv\n"
                "       fsq_flat_reference --list\n"
                "       fsq_flat_reference --selfcheck\n"
+               "       fsq_flat_reference --figure N [--threads N] > figNN_reference.csv   (N in 3 6 7 8 9 10 11)\n"
+               "       fsq_flat_reference --figures DIR [--threads N]   (DIR/figNN_reference.csv for all)\n"
                "options: --tol-outer X --tol-inner X --tol-gouter X --tol-ginner X --max-levels N\n");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string config;
+  std::string config, figures_dir;
+  std::vector<int> figures;
   int threads = 2;
   bool list = false, check = false, probe = false;
   for (int i = 1; i < argc; ++i) {
@@ -864,7 +1313,12 @@ int main(int argc, char** argv) {
       g_extra_args += " " + a + " " + std::string(i + 1 < argc ? argv[i + 1] : "");
     if (a == "--config") config = next();
     else if (a == "--threads") threads = std::atoi(next().c_str());
-    else if (a == "--list") list = true;
+    else if (a == "--figure") figures.push_back(std::atoi(next().c_str()));
+    else if (a == "--figures") figures_dir = next();
+    else if (a == "--figure-points") {
+      g_figure_points = std::max(2, std::atoi(next().c_str()));
+      g_extra_args += " --figure-points " + std::to_string(g_figure_points);
+    } else if (a == "--list") list = true;
     else if (a == "--selfcheck") check = true;
     else if (a == "--probe") probe = true;
     else if (a == "--tol-outer") g_tol.outer = R(next());
@@ -892,6 +1346,19 @@ int main(int argc, char** argv) {
   }
   if (check) return selfcheck(threads);
   if (probe) return probe_main();
+  if (!figures_dir.empty() || !figures.empty()) {
+    if (!figures_dir.empty() && figures.empty()) figures = kFigureNumbers;
+    if (figures_dir.empty() && figures.size() != 1) {
+      std::fprintf(stderr, "--figure N writes one figure to stdout; use --figures DIR for several\n");
+      return 2;
+    }
+    try {
+      return run_figures(figures, figures_dir, 3.0, threads);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "fsq_flat_reference: %s\n", e.what());
+      return 2;
+    }
+  }
   for (const auto& c : cfgs)
     if (c.name == config) return run_config(c, threads);
   std::fprintf(stderr, "unknown config '%s' (use --list)\n", config.c_str());
