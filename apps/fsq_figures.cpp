@@ -1,8 +1,12 @@
 // `fsq figure N` and `fsq figures`: the paper's figures, regenerated (issue 3).
 //
-// For each figure: evaluate its curves (lib/fsq/figures.hpp), write reference_data/figNN.csv and
-// plots/figNN.gp, and render plots/figNN.png and .svg with gnuplot (one gnuplot process for all).
+// For each figure: evaluate its curves (lib/fsq/figures.hpp), write plots/data/figNN.csv (the
+// fast-path curves it plots; the independent reference is reference_data/figNN_reference.csv) and
+// plots/figNN.gp, and render plots/figNN.png and .svg with gnuplot.
 //
+#include <spawn.h>
+#include <sys/wait.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -16,9 +20,9 @@
 
 #include "fsq/figures.hpp"
 
+extern char** environ;
+
 namespace fsq_app {
-
-
 
 inline void write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -26,10 +30,15 @@ inline void write_text(const std::filesystem::path& path, const std::string& tex
   out << text;
 }
 
-inline std::string shell_quote(const std::string& s) {
-  std::string r = "'";
-  for (char c : s) r += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return r + "'";
+/// Starts `gnuplot -e VARS SCRIPT...` (no shell); returns its pid, or -1 if it could not start.
+inline pid_t spawn_gnuplot(const std::string& vars, const std::vector<std::string>& scripts) {
+  std::vector<std::string> args{"gnuplot", "-e", vars};
+  args.insert(args.end(), scripts.begin(), scripts.end());
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  return posix_spawnp(&pid, "gnuplot", nullptr, nullptr, argv.data(), environ) == 0 ? pid : -1;
 }
 
 inline std::string number_text(double v) {
@@ -83,18 +92,19 @@ inline int run_figures_unguarded(const FiguresOptions& opt) {
   const auto t1 = std::chrono::steady_clock::now();
   int status = 0;
   if (opt.render) {
-    // One gnuplot process runs every script in turn (process start-up dominates its time).
-    // (appends rather than "literal" + std::string: GCC 12 warns falsely with -Wrestrict there)
+    // One gnuplot process runs every script in turn. Measured on this 2-core machine under the
+    // usual load (10-15): two processes in parallel cost 0.1 s more CPU (a second start-up) and
+    // were slower in wall time (median 1.43 s against 1.18 s); they only win on an idle machine.
+    // No shell: posix_spawnp. (appends rather than "literal" + std::string: GCC 12 warns falsely
+    // with -Wrestrict there)
     std::string vars = "datadir='";
     vars.append(data_dir.string()).append("'; outdir='").append(out_dir.string()).append("'");
-    std::string cmd = "gnuplot -e ";
-    cmd.append(shell_quote(vars));
-    for (int n : numbers) {
-      cmd.append(" ");
-      cmd.append(shell_quote((out_dir / (fsq::figures::make_figure(n, opt.b).name + ".gp")).string()));
-    }
-    const int rc = std::system(cmd.c_str());
-    if (rc != 0) {
+    std::vector<std::string> scripts;
+    for (int n : numbers) scripts.push_back((out_dir / (fsq::figures::make_figure(n, opt.b).name + ".gp")).string());
+    const pid_t pid = spawn_gnuplot(vars, scripts);
+    int wstatus = 0;
+    const bool ok = pid > 0 && waitpid(pid, &wstatus, 0) == pid && WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0;
+    if (!ok) {
       std::fprintf(stderr, "fsq figure: gnuplot failed (is it installed?); CSV and .gp are written\n");
       status = 3;
     }

@@ -10,7 +10,7 @@ struct FiguresOptions {
   std::vector<int> numbers;          ///< empty: all
   double b = 3.0;
   std::string out_dir = "plots";     ///< .gp, .png, .svg
-  std::string data_dir = "reference_data";  ///< .csv
+  std::string data_dir = "plots/data";     ///< .csv (the fast-path curves the pictures plot)
   bool render = true;                ///< run gnuplot
 };
 

@@ -1,7 +1,8 @@
 # fig06.gp: Colagrossi et al. (2009), Fig. 6.
 # Written by `fsq figure 6` from lib/fsq/figures.cpp (edit there, not here).
 # Run from plots/: gnuplot fig06.gp   (or gnuplot -e "datadir='...'; outdir='...'" fig06.gp)
-if (!exists("datadir")) datadir = '../reference_data'
+reset
+if (!exists("datadir")) datadir = 'data'
 if (!exists("outdir")) outdir = '.'
 data = datadir.'/fig06.csv'
 set encoding utf8
@@ -18,6 +19,7 @@ do for [fmt in "png svg"] {
   set border lw 1.2
   set autoscale y
   set xrange [0:0.15000000000000002]
+  set offsets 0, 0, graph 0.05, graph 0.05
   set key top right Left reverse box opaque spacing 1.3 width 1
   plot data index 0 skip 1 using 1:2 with lines lc rgb '#505050' lw 5 dt solid title "analytic", \
        data index 1 skip 1 using 1:2 with lines lc rgb '#d62728' lw 2.5 dt (12,6) title "⟨∇p⟩, h = 0.05", \
@@ -31,10 +33,11 @@ do for [fmt in "png svg"] {
   set border lw 1.2
   set autoscale y
   set xrange [0:0.15000000000000002]
+  set offsets 0, 0, graph 0.05, graph 0.05
   set key top right Left reverse box opaque spacing 1.3 width 1
   plot data index 3 skip 1 using 1:2 with lines lc rgb '#505050' lw 5 dt solid title "analytic", \
-       data index 4 skip 1 using 1:2 with lines lc rgb '#1f77b4' lw 2.5 dt (12,6) title "⟨∇p⟩^B, h = 0.05", \
-       data index 5 skip 1 using 1:2 with lines lc rgb '#d62728' lw 2.5 dt (2,4) title "⟨∇p⟩, h = 0.05"
+       data index 4 skip 1 using 1:2 with lines lc rgb '#1f77b4' lw 2.5 dt (12,5,2,5) title "⟨∇p⟩^B, h = 0.05", \
+       data index 5 skip 1 using 1:2 with lines lc rgb '#d62728' lw 2.5 dt (12,6) title "⟨∇p⟩, h = 0.05"
   unset multiplot
   set output
 }

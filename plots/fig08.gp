@@ -1,7 +1,8 @@
 # fig08.gp: Colagrossi et al. (2009), Fig. 8.
 # Written by `fsq figure 8` from lib/fsq/figures.cpp (edit there, not here).
 # Run from plots/: gnuplot fig08.gp   (or gnuplot -e "datadir='...'; outdir='...'" fig08.gp)
-if (!exists("datadir")) datadir = '../reference_data'
+reset
+if (!exists("datadir")) datadir = 'data'
 if (!exists("outdir")) outdir = '.'
 data = datadir.'/fig08.csv'
 set encoding utf8
@@ -18,10 +19,11 @@ do for [fmt in "png svg"] {
   set border lw 1.2
   set autoscale y
   set xrange [0:0.15000000000000002]
+  set offsets 0, 0, graph 0.05, graph 0.05
   set key top right Left reverse box opaque spacing 1.3 width 1
   plot data index 0 skip 1 using 1:2 with lines lc rgb '#505050' lw 5 dt solid title "analytic", \
-       data index 1 skip 1 using 1:2 with lines lc rgb '#1f77b4' lw 2.5 dt (12,6) title "⟨∇p⟩^B, h = 0.05", \
-       data index 2 skip 1 using 1:2 with lines lc rgb '#9467bd' lw 2.5 dt (12,5,2,5) title "⟨∇p⟩^C, h = 0.05"
+       data index 1 skip 1 using 1:2 with lines lc rgb '#1f77b4' lw 2.5 dt (12,5,2,5) title "⟨∇p⟩^B, h = 0.05", \
+       data index 2 skip 1 using 1:2 with lines lc rgb '#9467bd' lw 2.5 dt (24,7) title "⟨∇p⟩^C, h = 0.05"
   unset object; unset arrow; unset label; unset key; set size noratio
   set datafile separator ','
   set title "p = -y, h = 0.02"
@@ -31,10 +33,11 @@ do for [fmt in "png svg"] {
   set border lw 1.2
   set autoscale y
   set xrange [0:0.059999999999999998]
+  set offsets 0, 0, graph 0.05, graph 0.05
   set key top right Left reverse box opaque spacing 1.3 width 1
   plot data index 3 skip 1 using 1:2 with lines lc rgb '#505050' lw 5 dt solid title "analytic", \
-       data index 4 skip 1 using 1:2 with lines lc rgb '#08306b' lw 2.5 dt (12,6) title "⟨∇p⟩^B, h = 0.02", \
-       data index 5 skip 1 using 1:2 with lines lc rgb '#4a1486' lw 2.5 dt (12,5,2,5) title "⟨∇p⟩^C, h = 0.02"
+       data index 4 skip 1 using 1:2 with lines lc rgb '#08306b' lw 2.5 dt (12,5,2,5) title "⟨∇p⟩^B, h = 0.02", \
+       data index 5 skip 1 using 1:2 with lines lc rgb '#4a1486' lw 2.5 dt (24,7) title "⟨∇p⟩^C, h = 0.02"
   unset multiplot
   set output
 }

@@ -1,7 +1,8 @@
 # fig10.gp: Colagrossi et al. (2009), Fig. 10.
 # Written by `fsq figure 10` from lib/fsq/figures.cpp (edit there, not here).
 # Run from plots/: gnuplot fig10.gp   (or gnuplot -e "datadir='...'; outdir='...'" fig10.gp)
-if (!exists("datadir")) datadir = '../reference_data'
+reset
+if (!exists("datadir")) datadir = 'data'
 if (!exists("outdir")) outdir = '.'
 data = datadir.'/fig10.csv'
 set encoding utf8
@@ -18,10 +19,11 @@ do for [fmt in "png svg"] {
   set border lw 1.2
   set autoscale y
   set xrange [0:0.15000000000000002]
+  set offsets 0, 0, graph 0.05, graph 0.05
   set key top right Left reverse box opaque spacing 1.3 width 1
   plot data index 0 skip 1 using 1:2 with lines lc rgb '#505050' lw 5 dt solid title "analytic", \
        data index 1 skip 1 using 1:2 with lines lc rgb '#d62728' lw 2.5 dt (12,6) title "⟨div {/:Bold u}⟩, h = 0.05", \
-       data index 2 skip 1 using 1:2 with lines lc rgb '#7f0000' lw 2.5 dt (12,6) title "⟨div {/:Bold u}⟩, h = 0.02", \
+       data index 2 skip 1 using 1:2 with lines lc rgb '#7f0000' lw 2.5 dt (24,7) title "⟨div {/:Bold u}⟩, h = 0.02", \
        data index 3 skip 1 using 1:2 with lines lc rgb '#1f77b4' lw 2.5 dt (12,5,2,5) title "⟨div {/:Bold u}⟩^B, h = 0.05", \
        data index 4 skip 1 using 1:2 with lines lc rgb '#08306b' lw 2.5 dt (2,4) title "⟨div {/:Bold u}⟩^B, h = 0.02"
   unset object; unset arrow; unset label; unset key; set size noratio
@@ -35,6 +37,7 @@ do for [fmt in "png svg"] {
   set xrange [-0.16200000000000003:0.16200000000000003]
   set yrange [-0.18750000000000003:0.037500000000000006]
   set size ratio -1
+  set offsets 0, 0, 0, 0
   set object 1 rect from -0.16200000000000003,-0.18750000000000003 to 0.16200000000000003,0 fc rgb '#dbe9f6' fs solid 1.0 noborder behind
   set arrow 1 from -0.16200000000000003,0 to 0.16200000000000003,0 nohead lw 2.5 lc rgb '#1f4e79' front
   set label 1 'free surface y = 0' at -0.15000000000000002,0.016875000000000005 tc rgb '#1f4e79' front

@@ -1,19 +1,25 @@
-// The figures of the paper (lib/fsq/figures.hpp), regenerated in memory and compared with the
-// committed curves reference_data/figNN.csv.
-//
-// Reference: reference_data/figNN.csv, written by `fsq figures` through the same fast path
-// (FlatOracle) - so this is a regression test, not an independent check; the CSV header says so.
-// An independent high-precision version of these curves is a follow-up (issue 3).
-// Tolerance: 1e-12 relative to the panel's scale (the largest |value| of any curve in the
-// panel), as the issue asks; the abscissae must agree to 1e-15 relative to the curve's extent.
+// The figures of the paper (lib/fsq/figures.hpp), regenerated in memory with the fast path and
+// compared with
+// 1. the independent reference reference_data/figNN_reference.csv (tests/reference, float128,
+//    nested tanh-sinh on Cartesian strips, no lib/ code): every curve, >= 201 points each (d = delta
+//    among them), to 1e-12 of the curve's scale. Scale: the curve's largest |reference value| over |y| in
+//    [0, extent]; for a curve that is zero to that precision (the full divergence and div u of
+//    u = (x, -y), Fig. 10) the panel's largest |reference value|. The reference's own error
+//    estimates must be below 1e-15 of that scale, so that the comparison measures fsq;
+// 2. the committed plot data plots/data/figNN.csv (written by `fsq figures` through the same fast
+//    path: a regression check that the committed pictures' data are current, not an independent
+//    one), to 1e-12 of the panel's largest |value|.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "fsq/figures.hpp"
+#include "fsq/scene.hpp"
 
 namespace fsq::figures {
 namespace {
@@ -25,16 +31,146 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-class FigureReference : public ::testing::TestWithParam<int> {};
+// One curve of reference_data/figNN_reference.csv: the '# curve k: panel P | key=value | ...'
+// header fields and the rows of that curve.
+struct RefCurve {
+  int panel = 0;
+  std::map<std::string, std::string> meta;
+  std::vector<double> abs_y, value, error;
+};
 
-TEST_P(FigureReference, CurvesMatchCommittedCsv) {
+std::vector<RefCurve> read_reference(const std::string& text) {
+  std::vector<RefCurve> out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("# curve ", 0) == 0) {
+      RefCurve c;
+      std::string rest = line.substr(line.find(':') + 2);
+      std::size_t pos = 0;
+      while (pos != std::string::npos) {
+        const std::size_t bar = rest.find(" | ", pos);
+        const std::string item = rest.substr(pos, bar == std::string::npos ? std::string::npos : bar - pos);
+        const std::size_t eq = item.find('=');
+        if (item.rfind("panel ", 0) == 0) c.panel = std::stoi(item.substr(6));
+        else if (eq != std::string::npos) c.meta[item.substr(0, eq)] = item.substr(eq + 1);
+        pos = bar == std::string::npos ? bar : bar + 3;
+      }
+      out.push_back(c);
+      continue;
+    }
+    if (line.empty() || line[0] == '#' || line[0] == 'c') continue;
+    std::size_t k = 0;
+    double y = 0, v = 0, e = 0;
+    if (std::sscanf(line.c_str(), "%zu,%lf,%lf,%lf", &k, &y, &v, &e) == 4 && k < out.size()) {
+      out[k].abs_y.push_back(y);
+      out[k].value.push_back(v);
+      out[k].error.push_back(e);
+    }
+  }
+  return out;
+}
+
+// The reference's name of what a fast-path curve plots (tests/reference/SPEC.md names).
+std::string reference_quantity(const Curve& c) {
+  switch (c.source) {
+    case Source::gamma: return "Gamma";
+    case Source::grad_gamma_y: return "gradGamma";
+    case Source::gradp: return "gradp_" + gradient_form_name(c.gradient_form);
+    case Source::gradp_exact: return "gradp_exact";
+    case Source::divu: return "divu_" + divergence_form_name(c.divergence_form);
+    case Source::divu_exact: return "divu_exact";
+  }
+  return "?";
+}
+std::string reference_component(const Curve& c) {
+  switch (c.source) {
+    case Source::gradp:
+    case Source::gradp_exact: return c.component == 0 ? "x" : "y";
+    case Source::grad_gamma_y: return "y";
+    default: return "0";
+  }
+}
+
+class FigureIndependentReference : public ::testing::TestWithParam<int> {};
+
+TEST_P(FigureIndependentReference, EveryCurveWithin1e12OfItsScale) {
+  const int n = GetParam();
+  Figure fig = make_figure(n, 3.0);
+  evaluate(fig);
+  const std::string path = std::string(FSQ_SOURCE_DIR) + "/reference_data/" + fig.name + "_reference.csv";
+  const auto ref = read_reference(read_text(path));
+  std::size_t curves = 0;
+  for (const auto& panel : fig.panels) curves += panel.curves.size();
+  ASSERT_EQ(ref.size(), curves) << path << ": one reference curve per fast-path curve";
+  std::size_t k = 0;
+  double worst_fig = 0.0;
+  for (std::size_t p = 0; p < fig.panels.size(); ++p) {
+    const auto& panel = fig.panels[p];
+    double panel_scale = 0.0;
+    for (std::size_t j = 0; j < panel.curves.size(); ++j)
+      for (double v : ref[k + j].value) panel_scale = std::max(panel_scale, std::abs(v));
+    for (const auto& c : panel.curves) {
+      const RefCurve& r = ref[k];
+      const std::string what = "fig " + std::to_string(n) + " curve " + std::to_string(k) + " (" + c.label + ")";
+      // The reference curve is the same curve: panel, quantity, component, field, kernel, h, b.
+      EXPECT_EQ(r.panel, int(p) + 1) << what;
+      EXPECT_EQ(r.meta.at("quantity"), reference_quantity(c)) << what;
+      EXPECT_EQ(r.meta.at("component"), reference_component(c)) << what;
+      EXPECT_EQ(r.meta.at("field"), c.field()) << what;
+      EXPECT_EQ(r.meta.at("kernel").substr(0, r.meta.at("kernel").find(' ')), c.kernel) << what;
+      EXPECT_EQ(std::stod(r.meta.at("h")), c.h) << what;
+      if (c.kernel == "gaussian") {
+        EXPECT_EQ(std::stod(r.meta.at("b")), c.b) << what;
+      }
+      ASSERT_EQ(r.abs_y.size(), c.abs_y.size()) << what;
+      ASSERT_GE(c.abs_y.size(), 201u) << what;
+      // The curve is not smooth at d = delta (Gamma reaches 1 there): that depth is a grid point.
+      const double delta = std::stod(r.meta.at("delta"));
+      if (delta <= c.abs_y.back()) {
+        EXPECT_NE(std::find(c.abs_y.begin(), c.abs_y.end(), delta), c.abs_y.end()) << what << ": d = delta missing";
+      }
+      double scale = 0.0;
+      for (double v : r.value) scale = std::max(scale, std::abs(v));
+      if (scale <= 1e-12 * panel_scale) scale = panel_scale;  // a curve that is zero
+      double worst = 0.0, worst_at = 0.0, worst_ref_err = 0.0;
+      for (std::size_t i = 0; i < c.abs_y.size(); ++i) {
+        // the same abscissae, bit for bit (both are extent * i / 200 in double)
+        ASSERT_EQ(r.abs_y[i], c.abs_y[i]) << what << " point " << i;
+        worst_ref_err = std::max(worst_ref_err, r.error[i] / scale);
+        const double ratio = std::abs(c.value[i] - r.value[i]) / (1e-12 * scale);
+        if (ratio > worst) {
+          worst = ratio;
+          worst_at = c.abs_y[i];
+        }
+        EXPECT_LE(ratio, 1.0) << what << " at |y| = " << c.abs_y[i] << ": fsq " << c.value[i] << ", reference "
+                              << r.value[i];
+      }
+      EXPECT_LE(worst_ref_err, 1e-15) << what << ": reference not precise enough";
+      std::printf("fig %2d curve %zu %-28s %-13s %-34s h=%-5g scale %-9.3g worst |fsq-ref|/(1e-12 scale) %.3g at |y| = %g\n",
+                  n, k, (r.meta.at("quantity") + " " + r.meta.at("component")).c_str(),
+                  r.meta.at("kernel").substr(0, r.meta.at("kernel").find(' ')).c_str(), r.meta.at("field").c_str(),
+                  c.h, scale, worst, worst_at);
+      worst_fig = std::max(worst_fig, worst);
+      ++k;
+    }
+  }
+  std::printf("fig %2d: %zu curves, worst |fsq - reference| / (1e-12 x curve scale) = %.3g\n", n, k, worst_fig);
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, FigureIndependentReference, ::testing::ValuesIn(figure_numbers()),
+                         [](const ::testing::TestParamInfo<int>& p) { return "Fig" + std::to_string(p.param); });
+
+class FigurePlotData : public ::testing::TestWithParam<int> {};
+
+TEST_P(FigurePlotData, CurvesMatchCommittedCsv) {
   const int n = GetParam();
   Figure fig = make_figure(n, 3.0);
   const double worst = evaluate(fig);
   // The oracle's own error estimate, relative to each panel's scale; the scene asks 1e-13, and
   // the C form's nested Gamma table brings it to ~1e-12 (Fig. 9); 1e-11 leaves room.
   EXPECT_LT(worst, 1e-11) << "worst relative error estimate";
-  const std::string path = std::string(FSQ_SOURCE_DIR) + "/reference_data/" + fig.name + ".csv";
+  const std::string path = std::string(FSQ_SOURCE_DIR) + "/plots/data/" + fig.name + ".csv";
   const std::string text = read_text(path);
   ASSERT_FALSE(text.empty()) << "missing " << path << " (run `fsq figures` from the repository root)";
   const auto committed = read_csv_curves(text);
@@ -65,7 +201,7 @@ TEST_P(FigureReference, CurvesMatchCommittedCsv) {
               worst_seen);
 }
 
-INSTANTIATE_TEST_SUITE_P(Paper, FigureReference, ::testing::ValuesIn(figure_numbers()),
+INSTANTIATE_TEST_SUITE_P(Paper, FigurePlotData, ::testing::ValuesIn(figure_numbers()),
                          [](const ::testing::TestParamInfo<int>& p) { return "Fig" + std::to_string(p.param); });
 
 // The gnuplot script plots every block of the CSV once, with the paper's legends.

@@ -38,9 +38,9 @@ std::string div_label(const std::string& form) {
 }
 
 Curve gradp_curve(GradientForm f, const std::string& form_label, int component, const std::string& p,
-                  double h, double b, const std::string& style, bool with_h = true) {
+                  double h, double b, const std::string& style) {
   Curve c;
-  c.label = grad_label(form_label) + (with_h ? ", h = " + fmt_h(h) : "");
+  c.label = grad_label(form_label) + ", h = " + fmt_h(h);  // h in every legend
   c.source = Source::gradp;
   c.gradient_form = f;
   c.component = component;
@@ -64,9 +64,9 @@ Curve gradp_exact_curve(int component, const std::string& p, double h, double b)
 }
 
 Curve divu_curve(DivergenceForm f, const std::string& form_label, const std::array<std::string, 2>& u,
-                 double h, double b, const std::string& style, bool with_h = true) {
+                 double h, double b, const std::string& style) {
   Curve c;
-  c.label = div_label(form_label) + (with_h ? ", h = " + fmt_h(h) : "");
+  c.label = div_label(form_label) + ", h = " + fmt_h(h);
   c.source = Source::divu;
   c.divergence_form = f;
   c.u = u;
@@ -137,15 +137,16 @@ Figure figure3(double b) {
   f.number = 3;
   f.name = "fig03";
   f.caption = "Γ(x) and its gradient against the distance from a flat free surface (h = 1)";
+  f.points = 241;  // |y|/h = 3 i / 240: the cubic spline's q = 1 (d = h) and d = 2h, 3h on the grid
   const double extent = std::max(b, 2.0);  // the Gaussian support b h, at least the 2h of the others
   struct K {
     const char* type;
     std::string label;
     const char* style;
   };
-  const std::vector<K> kernels{{"gaussian", "Gaussian (B1), b = " + fmt_h(b), "solid"},
-                               {"wendland_c2", "Wendland C2", "dashed"},
-                               {"cubic_spline", "cubic B-spline", "dotted"}};
+  const std::vector<K> kernels{{"gaussian", "Gaussian (B1), b = " + fmt_h(b) + ", h = 1", "solid"},
+                               {"wendland_c2", "Wendland C2, h = 1", "dashed"},
+                               {"cubic_spline", "cubic B-spline, h = 1", "dotted"}};
   Panel left, right;
   left.title = "Γ = ∫_{Ω*} W dV*";
   left.xlabel = "|y| / h";
@@ -185,8 +186,8 @@ Figure figure6(double b) {
                  gradp_curve(GradientForm::std, "", 1, kLinearP, kH2, b, "dotted")};
   right.title = "p = -y, h = 0.05";
   right.curves = {gradp_exact_curve(1, kLinearP, kH1, b),
-                  gradp_curve(GradientForm::B, "B", 1, kLinearP, kH1, b, "dashed"),
-                  gradp_curve(GradientForm::std, "", 1, kLinearP, kH1, b, "dotted")};
+                  gradp_curve(GradientForm::B, "B", 1, kLinearP, kH1, b, "dashdot"),
+                  gradp_curve(GradientForm::std, "", 1, kLinearP, kH1, b, "dashed")};
   f.panels = {left, right};
   return f;
 }
@@ -203,12 +204,12 @@ Figure figure7(double b) {
   left.ylabel = kDpDy;
   right.ylabel = kDpDx;
   left.curves = {gradp_exact_curve(1, kQuadraticP, kH1, b),
-                 gradp_curve(GradientForm::std, "", 1, kQuadraticP, kH1, b, "dashed", false),
-                 gradp_curve(GradientForm::B, "B", 1, kQuadraticP, kH1, b, "dashdot", false),
-                 gradp_curve(GradientForm::S, "S", 1, kQuadraticP, kH1, b, "dotted", false)};
+                 gradp_curve(GradientForm::std, "", 1, kQuadraticP, kH1, b, "dashed"),
+                 gradp_curve(GradientForm::B, "B", 1, kQuadraticP, kH1, b, "dashdot"),
+                 gradp_curve(GradientForm::S, "S", 1, kQuadraticP, kH1, b, "dotted")};
   right.curves = {gradp_exact_curve(0, kQuadraticP, kH1, b),
-                  gradp_curve(GradientForm::std, "", 0, kQuadraticP, kH1, b, "dashed", false),
-                  gradp_curve(GradientForm::S, "S", 0, kQuadraticP, kH1, b, "dotted", false)};
+                  gradp_curve(GradientForm::std, "", 0, kQuadraticP, kH1, b, "dashed"),
+                  gradp_curve(GradientForm::S, "S", 0, kQuadraticP, kH1, b, "dotted")};
   right.key_position = "top left";
   f.panels = {left, right};
   return f;
@@ -225,8 +226,8 @@ Figure figure8(double b) {
   for (auto [panel, h] : {std::pair{&left, kH1}, std::pair{&right, kH2}}) {
     panel->title = "p = -y, h = " + fmt_h(h);
     panel->curves = {gradp_exact_curve(1, kLinearP, h, b),
-                     gradp_curve(GradientForm::B, "B", 1, kLinearP, h, b, "dashed"),
-                     gradp_curve(GradientForm::C, "C", 1, kLinearP, h, b, "dashdot")};
+                     gradp_curve(GradientForm::B, "B", 1, kLinearP, h, b, "dashdot"),
+                     gradp_curve(GradientForm::C, "C", 1, kLinearP, h, b, "longdash")};
   }
   f.panels = {left, right};
   return f;
@@ -245,8 +246,8 @@ Figure figure9(double b) {
   right.ylabel = kDpDx;
   for (auto [panel, comp] : {std::pair{&left, 1}, std::pair{&right, 0}}) {
     panel->curves = {gradp_exact_curve(comp, kQuadraticP, kH1, b),
-                     gradp_curve(GradientForm::B, "B", comp, kQuadraticP, kH1, b, "dashed", false),
-                     gradp_curve(GradientForm::C, "C", comp, kQuadraticP, kH1, b, "dashdot", false)};
+                     gradp_curve(GradientForm::B, "B", comp, kQuadraticP, kH1, b, "dashdot"),
+                     gradp_curve(GradientForm::C, "C", comp, kQuadraticP, kH1, b, "longdash")};
   }
   right.key_position = "top left";
   f.panels = {left, right};
@@ -264,7 +265,7 @@ Figure figure10(double b) {
   left.ylabel = "div {/:Bold u}";
   left.curves = {divu_exact_curve(kLinearU, kH1, b),
                  divu_curve(DivergenceForm::full, "", kLinearU, kH1, b, "dashed"),
-                 divu_curve(DivergenceForm::full, "", kLinearU, kH2, b, "dashed"),
+                 divu_curve(DivergenceForm::full, "", kLinearU, kH2, b, "longdash"),
                  divu_curve(DivergenceForm::B, "B", kLinearU, kH1, b, "dashdot"),
                  divu_curve(DivergenceForm::B, "B", kLinearU, kH2, b, "dotted")};
   left.key_position = "top right";
@@ -282,8 +283,8 @@ Figure figure11(double b) {
   left.xlabel = kAbsY;
   left.ylabel = "div {/:Bold u}";
   left.curves = {divu_exact_curve(kQuadraticU, kH1, b),
-                 divu_curve(DivergenceForm::full, "", kQuadraticU, kH1, b, "dashed", false),
-                 divu_curve(DivergenceForm::B, "B", kQuadraticU, kH1, b, "dotted", false)};
+                 divu_curve(DivergenceForm::full, "", kQuadraticU, kH1, b, "dashed"),
+                 divu_curve(DivergenceForm::B, "B", kQuadraticU, kH1, b, "dashdot")};
   left.key_position = "top right";
   f.panels = {left, arrow_panel(kQuadraticU, "u near the free surface y = 0", b * kH1)};
   return f;
@@ -319,6 +320,7 @@ GroupKey key_of(const Curve& c) {
 }  // namespace
 
 double evaluate(Figure& fig, int n) {
+  if (n == 0) n = fig.points;
   if (n < 2) throw std::invalid_argument("figures::evaluate: at least two points per curve");
   std::map<GroupKey, std::vector<Curve*>> groups;
   for (auto& panel : fig.panels)
@@ -456,8 +458,9 @@ std::string to_csv(const Figure& fig, const std::string& command, double worst_r
   o << "# command: " << command << "\n";
   o << "# precision: fsq fast path (FlatOracle, scene tolerance 1e-13); worst error estimate "
     << g17(worst_relative)
-    << " relative to each panel's largest |value|. NOT an independent high-precision reference "
-       "(that is a follow-up).\n";
+    << " relative to each panel's largest |value|. The data the pictures plot, NOT an independent "
+       "reference: that is reference_data/" << fig.name << "_reference.csv (float128, tests/reference), "
+       "which tests/figures.test.cpp compares with these curves.\n";
   o << "# layout: one block per curve ('# curve k' then rows abs_y,value,error_estimate), blocks "
        "separated by two blank lines (gnuplot index k); arrow sketches follow as x,y,ux,uy,dx,dy\n";
   int k = 0;
@@ -495,6 +498,7 @@ std::string style_spec(const Curve& c, int index_in_panel) {
   const std::string dt = c.style == "dashed"    ? "dt (12,6)"
                          : c.style == "dotted"  ? "dt (2,4)"
                          : c.style == "dashdot" ? "dt (12,5,2,5)"
+                         : c.style == "longdash" ? "dt (24,7)"
                                                 : "dt solid";
   const bool analytic = c.source == Source::gradp_exact || c.source == Source::divu_exact;
   if (analytic)  // wide and dark grey underneath, so that a form on top of it (Fig. 10) shows
@@ -537,7 +541,9 @@ std::string to_gnuplot(const Figure& fig) {
     << "` from lib/fsq/figures.cpp (edit there, not here).\n";
   o << "# Run from plots/: gnuplot " << fig.name << ".gp   (or gnuplot -e \"datadir='...'; outdir='...'\" "
     << fig.name << ".gp)\n";
-  o << "if (!exists(\"datadir\")) datadir = '../reference_data'\n";
+  // reset: a script's picture must not depend on the scripts run before it in the same gnuplot
+  o << "reset\n";
+  o << "if (!exists(\"datadir\")) datadir = 'data'\n";
   o << "if (!exists(\"outdir\")) outdir = '.'\n";
   o << "data = datadir.'/" << fig.name << ".csv'\n";
   o << "set encoding utf8\n";
@@ -560,6 +566,8 @@ std::string to_gnuplot(const Figure& fig) {
       double xmax = 0;
       for (const auto& c : panel.curves) xmax = std::max(xmax, c.abs_y.empty() ? 0.0 : c.abs_y.back());
       o << "  set xrange [0:" << g17(xmax) << "]\n";
+      // a margin above and below, so that no curve (the analytic -1 of Fig. 6) runs along the frame
+      o << "  set offsets 0, 0, graph 0.05, graph 0.05\n";
       o << "  set key " << panel.key_position << " Left reverse box opaque spacing 1.3 width 1\n";
       o << "  plot ";
       int computed = 0;
@@ -578,7 +586,7 @@ std::string to_gnuplot(const Figure& fig) {
       const double mx = 0.08 * w, my = 0.25 * d;
       o << "  set xrange [" << g17(-w - mx) << ":" << g17(w + mx) << "]\n";
       o << "  set yrange [" << g17(-d - my) << ":" << g17(my) << "]\n";
-      o << "  set size ratio -1\n";
+      o << "  set size ratio -1\n  set offsets 0, 0, 0, 0\n";
       o << "  set object 1 rect from " << g17(-w - mx) << "," << g17(-d - my) << " to " << g17(w + mx)
         << ",0 fc rgb '#dbe9f6' fs solid 1.0 noborder behind\n";
       o << "  set arrow 1 from " << g17(-w - mx) << ",0 to " << g17(w + mx)

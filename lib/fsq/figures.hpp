@@ -37,7 +37,7 @@ struct Curve {
   std::string p = "-y";                       ///< the pressure field (scene syntax)
   std::array<std::string, 2> u{"x", "-y"};    ///< the velocity field (scene syntax)
   double y_extent = 0.0;  ///< |y| runs over [0, y_extent]; 0 means the kernel support delta
-  std::string style = "solid";  ///< solid, dashed, dashdot, dotted (the paper's line styles)
+  std::string style = "solid";  ///< solid, dashed, dashdot, longdash, dotted
   // Filled by evaluate():
   std::vector<double> abs_y, value, error;
 
@@ -62,8 +62,15 @@ struct Panel {
   std::string key_position = "top right";  ///< gnuplot `set key` position
 };
 
+/// Number of abscissae per curve (>= 201, PAPER_NOTES/issue 3).
+inline constexpr int kPointsPerCurve = 201;
+
 struct Figure {
   int number = 0;
+  /// Abscissae per curve, |y| = extent * i / (points - 1): the grid holds the depths where a
+  /// curve is not smooth (d = delta is the last point; Fig. 3 takes 241 so that its kernels'
+  /// d = h, 2h and 3h are grid points).
+  int points = kPointsPerCurve;
   std::string name;     ///< "fig06"
   std::string caption;  ///< one line: what the paper shows
   std::vector<Panel> panels;
@@ -84,13 +91,12 @@ Figure figure11(double b = 3.0);  ///< u = (x^2+xy+y^2, x^2-2xy+y^2): full and B
 /// Figure n (one of figure_numbers()); throws std::invalid_argument otherwise.
 Figure make_figure(int n, double b = 3.0);
 
-/// Number of abscissae per curve (>= 201, PAPER_NOTES/issue 3).
-inline constexpr int kPointsPerCurve = 201;
-
-/// Fills every curve (and arrow field) of the figure. Curves sharing kernel, h, b and fields
-/// share one oracle. Parallel over points with OpenMP; results do not depend on thread count.
+/// Fills every curve (and arrow field) of the figure at points_per_curve abscissae (0: the
+/// figure's own `points`). Curves sharing kernel, h, b and fields share one oracle. The points are
+/// independent (an OpenMP loop when lib/fsq is built with OpenMP, which it is not today: the whole
+/// sweep costs ~0.07 s of CPU); results do not depend on the thread count.
 /// Returns the worst relative error estimate of any value (error / max(|value|, curve scale)).
-double evaluate(Figure& fig, int points_per_curve = kPointsPerCurve);
+double evaluate(Figure& fig, int points_per_curve = 0);
 
 /// The CSV of a filled figure: a '#' header (figure, what each curve is, command, precision),
 /// then one block per curve ("# curve k" line, rows "abs_y,value,error"), blocks separated by
@@ -98,8 +104,8 @@ double evaluate(Figure& fig, int points_per_curve = kPointsPerCurve);
 std::string to_csv(const Figure& fig, const std::string& command, double worst_relative);
 
 /// The gnuplot script for a filled figure: reads `datadir . '/figNN.csv'`, writes
-/// `outdir . '/figNN.png'` and `.svg`; datadir and outdir default to ../reference_data and '.'
-/// (the script's own folder, plots/), and may be set with gnuplot -e.
+/// `outdir . '/figNN.png'` and `.svg`; datadir and outdir default to 'data' and '.' (relative to
+/// the script's own folder, plots/: plots/data/figNN.csv), and may be set with gnuplot -e.
 std::string to_gnuplot(const Figure& fig);
 
 /// A curve read back from a CSV written by to_csv (for the regression test).
