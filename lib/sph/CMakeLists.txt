@@ -7,6 +7,9 @@ add_library(fsq_sph
   fsq/sph/scene.cpp
   fsq/sph/solver.cpp
   fsq/sph/output.cpp
+  fsq/sph/linear_sloshing.cpp
+  fsq/sph/elliptical_drop.cpp
+  fsq/sph/validation.cpp
 )
 target_include_directories(fsq_sph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fsq_sph PUBLIC fsq Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX

@@ -1,7 +1,9 @@
 // Validation flows at CI size (each a few seconds on 2 cores); bigger runs are documented in
 // lib/sph/README.md. Every test states its reference and its tolerance, and prints the measured
 // numbers (they are quoted in the README).
-#include "fsq/sph/solver.hpp"
+#include "fsq/sph/elliptical_drop.hpp"
+#include "fsq/sph/linear_sloshing.hpp"
+#include "fsq/sph/validation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,9 +11,9 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <omp.h>
-#include <random>
 #include <sstream>
 
 namespace fsq::sph {
@@ -21,72 +23,28 @@ using json = nlohmann::json;
 
 /// A scene of scenes/sph/ with fields replaced (JSON merge patch).
 Scene scene(const std::string& file, const json& patch) {
-  std::ifstream in(std::string(FSQ_SOURCE_DIR) + "/scenes/sph/" + file);
-  json j = json::parse(in, nullptr, true, true);
-  j.merge_patch(patch);
-  return parse_scene(j);
+  return scene_file(std::string(FSQ_SOURCE_DIR) + "/scenes/sph/" + file, patch);
 }
 
-/// Steps to t_end exactly; calls probe(solver) after every step; fails the test on blow-up.
-template <class Probe>
-void run(Solver& s, double t_end, Probe&& probe) {  // probe(Solver&)
-  while (s.time() < t_end * (1 - 1e-12)) {
-    s.step(t_end - s.time());
-    probe(s);
-    const auto why = s.failure();
-    ASSERT_FALSE(why) << *why;
-  }
+/// Steps to t_end exactly, recording diagnostics after every step; fails the test on blow-up.
+Recording run(Solver& s, double t_end) {
+  Recording r = run_recorded(s, t_end);
+  EXPECT_FALSE(r.failure) << *r.failure;
+  return r;
 }
-void run(Solver& s, double t_end) { run(s, t_end, [](Solver&) {}); }
 
 // ---- elliptical drop (Monaghan 1994) ---------------------------------------------------------
-
-/// The incompressible reference: dA/dt = A^2 (a^4 - 1)/(a^4 + 1), da/dt = -a A, A(0) = A0,
-/// a(0) = 1, by RK4 with 20000 steps (step error ~1e-16 at these rates). Returns a(t).
-double drop_semi_axis(double A0, double t) {
-  auto f = [](double A, double a) {
-    const double a4 = a * a * a * a;
-    return std::array<double, 2>{A * A * (a4 - 1) / (a4 + 1), -a * A};
-  };
-  double A = A0, a = 1;
-  const int n = 20000;
-  const double h = t / n;
-  for (int k = 0; k < n; ++k) {
-    const auto k1 = f(A, a);
-    const auto k2 = f(A + h / 2 * k1[0], a + h / 2 * k1[1]);
-    const auto k3 = f(A + h / 2 * k2[0], a + h / 2 * k2[1]);
-    const auto k4 = f(A + h * k3[0], a + h * k3[1]);
-    A += h / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0]);
-    a += h / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1]);
-  }
-  return a;
-}
-
-/// Semi-axes of the SPH drop as the least-squares linear map x -> alpha x0, y -> beta y0 of
-/// the particles (the exact flow is linear, so every material point obeys it).
-std::array<double, 2> fitted_semi_axes(const State& s0, const State& s) {
-  return {(s.x * s0.x).sum() / s0.x.square().sum(), (s.y * s0.y).sum() / s0.y.square().sum()};
-}
 
 double drop_error(const std::string& formulation, double dx, double h_over_dx) {
   const Scene sc = scene("elliptical_drop.json", {{"dx", dx},
                                                   {"formulation", formulation},
                                                   {"kernel", {{"h_over_dx", h_over_dx}}}});
-  Solver s(sc);
-  const State s0 = s.state();
-  run(s, 0.0076);
-  const double a = drop_semi_axis(100, 0.0076);
-  const auto ab = fitted_semi_axes(s0, s.state());
-  const double err = std::max(std::abs(ab[0] - a) / a, std::abs(ab[1] - 1 / a) * a);
+  const DropHistory h = drop_history(sc, {0.0076});
+  EXPECT_FALSE(h.failure) << *h.failure;
   std::printf("elliptical drop %s dx = %g h/dx = %g: a = %.6f (ODE %.6f), b = %.6f (ODE %.6f), error %.3e\n",
-              formulation.c_str(), dx, h_over_dx, ab[0], a, ab[1], 1 / a, err);
-  return err;
-}
-
-// The reference ODE is resolved: 20000 and 40000 RK4 steps agree to 1e-12 (its value at
-// t = 0.0076 s is a = 0.514266, b = 1/a = 1.94452).
-TEST(EllipticalDrop, ReferenceOdeIsResolved) {
-  EXPECT_NEAR(drop_semi_axis(100, 0.0076), 0.514266, 1e-6);
+              formulation.c_str(), dx, h_over_dx, h.a.back(), h.a_ode.back(), h.b.back(),
+              1 / h.a_ode.back(), h.error);
+  return h.error;
 }
 
 // SPH (B,C) against the ODE. At the default h/dx = 1.33 the error stalls near 2 % as dx -> 0
@@ -103,62 +61,57 @@ TEST(EllipticalDrop, SemiAxesConvergeToTheOde) {
 
 // ---- conservation per Table II pair, on the elliptical drop -----------------------------------
 
-struct Drift {
-  double momentum, angular, energy;
-  std::string failure;  ///< non-empty if the run blew up
-};
-
-/// The drop at dx = 0.1 with positions perturbed by up to 0.1 dx (deterministic RNG), so that
-/// lattice symmetry cannot cancel a non-conservative form; no viscosity.
-Drift drop_drift(const std::string& formulation) {
-  const Scene sc = scene("elliptical_drop.json", {{"dx", 0.1}, {"formulation", formulation}});
-  State s0;
-  Array m;
-  initial_particles(sc, s0, m);
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> d(-0.01, 0.01);
-  for (Eigen::Index i = 0; i < s0.size(); ++i) s0.x[i] += d(rng), s0.y[i] += d(rng);
-  Solver s(sc, s0, m);
-  const Diagnostics d0 = s.diagnostics();
-  std::string failure;
-  while (s.time() < 0.0076 * (1 - 1e-12) && failure.empty()) {
-    s.step(0.0076 - s.time());
-    if (auto why = s.failure()) failure = *why;
+/// The verdicts of reference_data/sph/table2_drift.csv (written by fsq-sph-validate table2).
+std::map<std::string, std::pair<std::string, std::string>> committed_table2_verdicts() {
+  std::ifstream in(std::string(FSQ_SOURCE_DIR) + "/reference_data/sph/table2_drift.csv");
+  std::map<std::string, std::pair<std::string, std::string>> out;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    for (std::string cell; std::getline(ls, cell, ',');) f.push_back(cell);
+    if (f.size() < 7 || f[6] == "refused") continue;
+    // the pair "B,C" is quoted and so split in two cells
+    const std::string pair = f[6].substr(1) + "," + f[7].substr(0, f[7].size() - 1);
+    out[pair] = {f[f.size() - 2], f.back()};
   }
-  const Diagnostics d1 = s.diagnostics();
-  // Scales: sum m |u| and sum m |x| |u| at t = 0.
-  const double pu = (m * (s0.u.square() + s0.v.square()).sqrt()).sum();
-  const double lu =
-      (m * (s0.u.square() + s0.v.square()).sqrt() * (s0.x.square() + s0.y.square()).sqrt()).sum();
-  return {std::hypot(d1.px - d0.px, d1.py - d0.py) / pu, std::abs(d1.angular - d0.angular) / lu,
-          (d1.energy() - d0.energy()) / d0.energy(), failure};
+  return out;
 }
 
-// Table II's "momenta conservation" column: the antisymmetric gradients (B, C, D) keep linear
-// momentum to round-off (tolerance 1e-13 relative to sum m|u|: ~1000 steps of ~1e-16) and
-// angular momentum to the RK4 truncation error (it is a quadratic invariant, which RK4 does not
-// preserve exactly: tolerance 1e-8, measured <= 5e-10). The PVW column: (B,B), (C,C), (D,D)
-// conserve total energy to the RK4 error (tolerance 2e-5, measured <= 8e-6). The others drift
-// (printed; (B,std) blows up: the std gradient lacks the surface term, eq. 17-18).
+// Table II on the jittered drop (dx = 0.1, alpha = 0, t = 0.0076 s), every runnable row at cfl
+// 0.5 and 0.25: what the drifts show (drift_verdict: linear momentum to round-off and angular
+// momentum to an RK4 error that falls with dt; energy to an error that falls with dt) must be
+// Table II's "momenta" and "PVW" columns, and the verdicts of the committed file
+// reference_data/sph/table2_drift.csv (same setup, written by fsq-sph-validate table2).
+// Measured: linear momentum <= 8e-16 for B, C, D gradients, 0.18-0.52 for std and S (which blow
+// up before the end); energy of the PVW pairs -1.4e-6..-7.3e-6, falling 31x at dt/2, of (B,D)
+// -1.5e-4 and of (B,C) +3.3e-2, not falling.
 TEST(TableII, DriftsOnTheEllipticalDrop) {
-  std::printf("%-6s %-12s %-12s %-12s | Table II: PVW momenta\n", "pair", "d momentum",
-              "d angular", "d energy");
-  for (const char* name : {"B,std", "B,S", "B,D", "C,C", "D,D", "B,B", "B,C"}) {
-    const Formulation f = parse_formulation(name);
-    const Drift d = drop_drift(name);
-    std::printf("%-6s %-12.3e %-12.3e %-12.3e | %s %s %s\n", name, d.momentum, d.angular,
-                d.energy, f.is_adjoint() ? "Yes" : "No ", f.conserves_momenta() ? "Yes" : "No ",
-                d.failure.c_str());
-    if (f.conserves_momenta()) {
-      EXPECT_TRUE(d.failure.empty()) << name << ": " << d.failure;
-      EXPECT_LT(d.momentum, 1e-13) << name;
-      EXPECT_LT(d.angular, 1e-8) << name;
-    } else {
-      EXPECT_TRUE(!d.failure.empty() || d.momentum + d.angular > 1e-6) << name;
+  const auto committed = committed_table2_verdicts();
+  EXPECT_EQ(committed.size(), 7u);
+  for (const TableIIRow& row : table_ii()) {
+    if (!row.pair) {
+      EXPECT_THROW((void)parse_formulation(std::string(row.div) + "," + row.grad),
+                   std::invalid_argument) << row.div << "," << row.grad;
+      continue;
     }
-    if (f.is_adjoint()) {
-      EXPECT_LT(std::abs(d.energy), 2e-5) << name;
-    }
+    const Scene sc = scene("elliptical_drop.json", {{"dx", 0.1}, {"formulation", row.pair}});
+    Scene half = sc;
+    half.cfl = sc.cfl / 2;
+    const Drift d = drop_drift(sc), dh = drop_drift(half);
+    const DriftVerdict v = drift_verdict(d, dh);
+    std::printf("%-6s momentum %.2e angular %.2e (dt/2 %.2e) energy %+.2e (dt/2 %+.2e) %s | "
+                "measured: momenta %s energy %s | Table II: momenta %s PVW %s\n", row.pair,
+                d.momentum, d.angular, dh.angular, d.energy, dh.energy,
+                d.failure ? d.failure->c_str() : "", v.momenta ? "Yes" : "No",
+                v.energy ? "Yes" : "No", row.momenta, row.pvw);
+    EXPECT_EQ(v.momenta ? "Yes" : "No", std::string(row.momenta)) << row.pair;
+    EXPECT_EQ(v.energy ? "Yes" : "No", std::string(row.pvw)) << row.pair;
+    const auto it = committed.find(row.pair);
+    ASSERT_NE(it, committed.end()) << row.pair;
+    EXPECT_EQ(it->second.first, v.momenta ? "Yes" : "No") << row.pair;
+    EXPECT_EQ(it->second.second, v.energy ? "Yes" : "No") << row.pair;
   }
 }
 
@@ -174,7 +127,7 @@ TEST(EllipticalDrop, SymplecticIntegrator) {
   const Diagnostics d0 = s.diagnostics();
   run(s, 0.0076);
   const Diagnostics d1 = s.diagnostics();
-  const double a = drop_semi_axis(100, 0.0076);
+  const double a = elliptical_drop(100, 0.0076).a;
   const auto ab = fitted_semi_axes(s0, s.state());
   const double pu = (s.mass() * (s0.u.square() + s0.v.square()).sqrt()).sum();
   std::printf("symplectic drop: a = %.6f (ODE %.6f), energy drift %.3e, momentum drift %.3e\n",
@@ -191,28 +144,23 @@ TEST(EllipticalDrop, SymplecticIntegrator) {
 TEST(Hydrostatic, PressureAfterSettling) {
   const Scene sc = scene("hydrostatic.json", {{"walls", {{"right", 1.0}}},
                                               {"output", {{"probes", {{0.5, 0.5}}}}},
+                                              {"time", {{"end", 1.0}}},
                                               {"fluid", {{"blocks", {{{"shape", "rectangle"},
                                                                       {"min", {0, 0}},
                                                                       {"max", {1, 1}}}}}}}});
-  Solver s(sc);
-  run(s, 1.0);
-  const Cloud c = s.cloud_now();
-  const double rg = sc.eos.rho0 * 9.81, H = 1.0;
-  double sq = 0;
-  for (Eigen::Index i = 0; i < c.n_fluid; ++i) sq += std::pow(c.p[i] - rg * (H - c.y[i]), 2);
-  const double rms = std::sqrt(sq / double(c.n_fluid)) / (rg * H);
-  const double spurious = s.diagnostics().max_speed / std::sqrt(9.81 * H);
-  const Diagnostics d = s.diagnostics();
-  const double weight = d.mass * 9.81;
+  const HydrostaticResult r = hydrostatic(sc);
+  ASSERT_FALSE(r.recording.failure) << *r.recording.failure;
   std::printf("hydrostatic: rms |p - rho g (H - y)| / (rho g H) = %.3e, max|u| / sqrt(gH) = %.3e, "
-              "bottom force / weight = %.5f\n", rms, spurious, -d.wall_fy / weight);
-  EXPECT_LT(rms, 0.03);
-  EXPECT_LT(spurious, 0.02);
-  EXPECT_NEAR(-d.wall_fy / weight, 1.0, 0.02);  // the walls carry the weight
+              "bottom force / weight = %.5f\n", r.rms_pressure_error, r.spurious_speed,
+              r.bottom_force);
+  EXPECT_LT(r.rms_pressure_error, 0.03);
+  EXPECT_LT(r.spurious_speed, 0.02);
+  EXPECT_NEAR(r.bottom_force, 1.0, 0.02);  // the walls carry the weight
   // Probe (Shepard interpolation) at mid-depth against rho0 g H / 2: measured within 0.5 %.
-  std::printf("hydrostatic: probe p(0.5, 0.5) = %.2f Pa, rho g (H - y) = %.2f Pa\n", d.probe_p[0],
-              0.5 * rg);
-  EXPECT_NEAR(d.probe_p[0] / (0.5 * rg), 1.0, 0.01);
+  const double half = 0.5 * sc.eos.rho0 * 9.81;
+  std::printf("hydrostatic: probe p(0.5, 0.5) = %.2f Pa, rho g (H - y) = %.2f Pa\n", r.probe_p[0],
+              half);
+  EXPECT_NEAR(r.probe_p[0] / half, 1.0, 0.01);
 }
 
 // ---- dam break (Martin & Moyce 1952) ---------------------------------------------------------
@@ -253,13 +201,12 @@ double interpolate(const std::vector<Point>& sph, double T) {
 TEST(DamBreak, FrontAgainstMartinMoyce) {
   const auto data = martin_moyce_front();
   ASSERT_EQ(data.size(), 15u);  // the front rows of the file
-  const Scene sc = scene("dam_break.json", json::object());
+  const Scene sc = scene("dam_break.json", {{"output", {{"probes", json::array()}}}});
   Solver s(sc);
-  std::vector<Point> sph{{0, 1}};
   const double tscale = std::sqrt(2 * 9.81 / 1.0);
-  run(s, data.back().T / tscale + 0.01, [&](Solver& sv) {
-    sph.push_back({sv.time() * tscale, sv.state().x.maxCoeff() + sc.dx / 2});
-  });
+  std::vector<Point> sph;
+  for (const Diagnostics& d : run(s, data.back().T / tscale + 0.01).series)
+    sph.push_back({d.t * tscale, d.x_front});
   double worst = 0, lead_min = 1e9, lead_max = -1e9;
   std::vector<Point> fit;
   for (const Point& p : data) {
@@ -290,68 +237,15 @@ TEST(DamBreak, FrontAgainstMartinMoyce) {
 TEST(StandingWave, PeriodAgainstLinearTheory) {
   const Scene sc = scene("standing_wave.json", {{"dx", 0.05}});
   Solver s(sc);
-  std::vector<double> zeros;
-  double t_prev = 0, p_prev = s.diagnostics().px;
-  run(s, 1.7, [&](Solver& sv) {
-    const double p = sv.diagnostics().px;
-    if (p * p_prev < 0) zeros.push_back(t_prev + (sv.time() - t_prev) * p_prev / (p_prev - p));
-    t_prev = sv.time();
-    p_prev = p;
-  });
-  ASSERT_GE(zeros.size(), 3u);
-  const double period = 2 * (zeros.back() - zeros.front()) / double(zeros.size() - 1);
-  const double k = std::numbers::pi, exact = 2 * std::numbers::pi / std::sqrt(9.81 * k * std::tanh(k * 0.5));
+  const double period = standing_wave_period(run(s, 1.7));
+  ASSERT_GT(period, 0);
+  const double exact = 2 * std::numbers::pi / RectangularTank{1.0, 0.5, 9.81}.omega(1);
   std::printf("standing wave: period %.5f s, linear theory %.5f s, error %.3e\n", period, exact,
               period / exact - 1);
   EXPECT_NEAR(period / exact, 1.0, 0.015);
 }
 
 // ---- sloshing in a swaying tank --------------------------------------------------------------
-
-/// Least-squares fit of c + a cos(w t) + b sin(w t) to (t, y), scanning w over [w0, w1] (golden
-/// refinement of the best of a coarse grid). Returns the w of least residual.
-double fitted_frequency(const std::vector<double>& t, const std::vector<double>& y, double w0,
-                        double w1) {
-  auto residual = [&](double w) {
-    // normal equations of the 3 x 3 problem, by Cramer's rule
-    double A[3][3] = {}, r[3] = {}, yy = 0;
-    for (std::size_t k = 0; k < t.size(); ++k) {
-      const double f[3] = {1, std::cos(w * t[k]), std::sin(w * t[k])};
-      for (int i = 0; i < 3; ++i) {
-        r[i] += f[i] * y[k];
-        for (int j = 0; j < 3; ++j) A[i][j] += f[i] * f[j];
-      }
-      yy += y[k] * y[k];
-    }
-    auto det = [](double M[3][3]) {
-      return M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
-             M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
-             M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
-    };
-    const double D = det(A);
-    double c[3];
-    for (int col = 0; col < 3; ++col) {
-      double M[3][3];
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) M[i][j] = j == col ? r[i] : A[i][j];
-      c[col] = det(M) / D;
-    }
-    return yy - (c[0] * r[0] + c[1] * r[1] + c[2] * r[2]);  // |y - F c|^2 at the optimum
-  };
-  const int n = 200;
-  double best = w0, rbest = residual(w0);
-  for (int k = 1; k <= n; ++k) {
-    const double w = w0 + (w1 - w0) * k / n, rw = residual(w);
-    if (rw < rbest) rbest = rw, best = w;
-  }
-  double a = best - (w1 - w0) / n, b = best + (w1 - w0) / n;
-  const double phi = (std::sqrt(5.0) - 1) / 2;
-  for (int it = 0; it < 60; ++it) {
-    const double c = b - phi * (b - a), d = a + phi * (b - a);
-    if (residual(c) < residual(d)) b = d; else a = c;
-  }
-  return (a + b) / 2;
-}
 
 // The paper's Fig. 4 setting, in the tank frame with the body force g - a_tank(t): the 1 x 0.5 m
 // tank of scenes/sph/sloshing.json (B,C), at rest and hydrostatic, is swayed at omega_1 with
@@ -370,8 +264,7 @@ double fitted_frequency(const std::vector<double>& t, const std::vector<double>&
 // fluid on the walls (wall_fx, about +-100 N per metre of span) is fitted the same way: measured
 // 5.2830 rad/s, 0.63 % low; same tolerance.
 TEST(Sloshing, WallElevationFrequencyAgainstLinearTheory) {
-  const double L = 1, H = 0.5, g = 9.81, k1 = std::numbers::pi / L;
-  const double w1 = std::sqrt(g * k1 * std::tanh(k1 * H));
+  const double H = 0.5, w1 = RectangularTank{1.0, H, 9.81}.omega(1);
   const Scene sc = scene("sloshing.json",
                          {{"dx", 0.05},
                           {"tank_motion", {{"amplitude", 0.005}, {"omega", w1},
@@ -380,13 +273,12 @@ TEST(Sloshing, WallElevationFrequencyAgainstLinearTheory) {
   Solver s(sc);
   const double t_free = 2 * std::numbers::pi / w1 + 0.02, t_end = t_free + 2.5;
   std::vector<double> t, eta, fx;
-  run(s, t_end, [&](Solver& sv) {
-    if (sv.time() < t_free) return;
-    const Diagnostics d = sv.diagnostics();
-    t.push_back(sv.time());
+  for (const Diagnostics& d : run(s, t_end).series) {
+    if (d.t < t_free) continue;
+    t.push_back(d.t);
     eta.push_back(d.eta_left);
     fx.push_back(d.wall_fx);
-  });
+  }
   ASSERT_GT(t.size(), 100u);
   const double w = fitted_frequency(t, eta, 0.7 * w1, 1.3 * w1);
   const auto [lo, hi] = std::minmax_element(eta.begin(), eta.end());
@@ -401,6 +293,67 @@ TEST(Sloshing, WallElevationFrequencyAgainstLinearTheory) {
   EXPECT_NEAR(wf / w1, 1.0, 0.02);
   EXPECT_GT(*hi - *lo, 0.005);     // the burst did excite the mode
   EXPECT_LT(*hi - *lo, 2 * 0.1 * H);  // and it stays small (linear regime)
+}
+
+// The "forced_sway" start: flat, hydrostatic, with the steady-state velocity of the sway at t = 0,
+// whose horizontal momentum is rho0 int u dA = (F_hat - rho0 L H X w^2) / w (eq. 6, dP/dt = -F - M a_T;
+// linear_sloshing.test.cpp checks the identity by quadrature). Here rho0 sum_i V_i u_i, V_i = dx^2
+// (a midpoint rule over the dx-cells; sum_i m_i u_i would be 0.4 % higher, the hydrostatic
+// compression of the Tait fluid) against it at dx = H/10 and H/20: measured 4e-6 and 5e-7
+// (O(dx^2)); tolerance 1e-4.
+TEST(Sloshing, ForcedSwayStartsOnTheLinearSteadyState) {
+  const double X = 0.005, w = 0.7 * RectangularTank{1.0, 0.5, 9.81}.omega(1);
+  const LinearSway th(RectangularTank{1.0, 0.5, 9.81}, X, w);
+  const double P = (th.force_amplitude(1000) - 1000 * 0.5 * X * w * w) / w;
+  for (double dx : {0.05, 0.025}) {
+    Solver s(scene("sloshing.json", {{"dx", dx},
+                                     {"fluid", {{"initial", {{"type", "forced_sway"}}}}},
+                                     {"tank_motion", {{"amplitude", X}, {"omega", w}}}}));
+    const double px = 1000 * dx * dx * s.state().u.sum();
+    std::printf("forced_sway start dx = %g: rho0 sum V u = %.6e kg m/s per m, linear %.6e\n", dx,
+                px, P);
+    EXPECT_NEAR(px / P, 1.0, 1e-4) << dx;
+    EXPECT_NEAR(s.state().y.maxCoeff(), 0.5 - dx / 2, 1e-12);  // flat
+  }
+}
+
+// Forced sway against linear sloshing theory (linear_sloshing.hpp, eqs. 4 and 6): the tank of
+// scenes/sph/sloshing.json swayed continuously, X = 5 mm, at 0.7 and 1.3 omega_1 (away from
+// resonance, on either side of it: the response changes sign), started on the linear steady
+// state (fluid.initial "forced_sway"); the forced part of each observable fitted over the last
+// 3 (0.7) and 5 (1.3) forcing periods (validation.hpp, forced_sway). dx = H/10 (200 particles).
+// Measured (lib/sph/README.md, fsq-sph-validate forced-sway):
+//   surface mode-1 amplitude vs Ahat_1:  H/10 +2.0 % / -2.8 %, H/20 -0.19 % / +0.52 %
+//   wall force, part beyond the rigid rho L H X w^2:  H/10 +0.9 % / -4.1 %, H/20 +0.21 % / -0.39 %
+//   wall elevation vs eta(0, t):  H/10 -7.3 % / -0.4 %, H/20 -2.3 % / +3.8 % (the corner)
+// so the H/10 errors are resolution errors that shrink 4-10x at H/20. Tolerances at H/10: mode 1
+// 4 %, sloshing force 6 %, wall elevation 10 %; all well inside what wrong physics would give
+// (the quasi-static response at 0.7 omega_1 is 49 % smaller, dropping tanh(k_n H) changes
+// Ahat_1 by 8 %, the sign flips across resonance). The quadrature part (theory 0; SPH's
+// viscosity lags the phase) is within 6 % of the in-phase part for mode 1 (measured 3.5 %).
+TEST(Sloshing, ForcedSwayAgainstLinearTheory) {
+  const double w1 = RectangularTank{1.0, 0.5, 9.81}.omega(1);
+  for (double ratio : {0.7, 1.3}) {
+    const double w = ratio * w1, T = 2 * std::numbers::pi / w, periods = ratio < 1 ? 4 : 6;
+    const Scene sc = scene("sloshing.json",
+                           {{"dx", 0.05},
+                            {"fluid", {{"initial", {{"type", "forced_sway"}}}}},
+                            {"tank_motion", {{"amplitude", 0.005}, {"omega", w}}},
+                            {"time", {{"end", periods * T}}},
+                            {"output", {{"probes", json::array()}}}});
+    const ForcedSwayResult r = forced_sway(sc, T);
+    ASSERT_FALSE(r.recording.failure) << *r.recording.failure;
+    std::printf("forced sway %.1f omega_1, dx = H/10: mode 1 %.5e (linear %.5e, error %+.3e, "
+                "quadrature %.2e); mode 3 %.4e (linear %.4e); wall %.5e (linear %.5e, error "
+                "%+.3e); force %.4e N/m (linear %.4e, error %+.3e; beyond rigid: error %+.3e)\n",
+                ratio, r.mode1.s, r.mode1.theory, r.mode1.error(), r.mode1.c, r.mode3.s,
+                r.mode3.theory, r.wall.s, r.wall.theory, r.wall.error(), r.force.s,
+                r.force.theory, r.force.error(), r.sloshing_force_error());
+    EXPECT_NEAR(r.mode1.s / r.mode1.theory, 1.0, 0.04) << ratio;
+    EXPECT_LT(std::abs(r.mode1.c), 0.06 * std::abs(r.mode1.s)) << ratio;
+    EXPECT_NEAR(r.sloshing_force_error(), 0.0, 0.06) << ratio;
+    EXPECT_NEAR(r.wall.s / r.wall.theory, 1.0, 0.10) << ratio;
+  }
 }
 
 // ---- determinism -----------------------------------------------------------------------------

@@ -65,6 +65,13 @@ TEST(Scene, ErrorsNameTheField) {
   j = minimal();
   j["tank_motion"] = {{"amplitude", 0.01}, {"omega", 5}, {"duration", 0}};
   EXPECT_NE(error_of(j).find("'tank_motion.duration'"), std::string::npos);
+  j = minimal();  // forced_sway starts on the response to a continuous sway: it needs one
+  j["fluid"]["initial"] = {{"type", "forced_sway"}};
+  EXPECT_NE(error_of(j).find("'fluid.initial.type'"), std::string::npos);
+  j["tank_motion"] = {{"amplitude", 0.01}, {"omega", 5}, {"duration", 1}};
+  EXPECT_NE(error_of(j).find("'fluid.initial.type'"), std::string::npos);
+  j["tank_motion"].erase("duration");
+  EXPECT_EQ(error_of(j), "");
 }
 
 // A sway burst: the tank acceleration -A w^2 sin(w t) until t = duration, zero after (and for

@@ -132,9 +132,13 @@ void parse_fluid(const json& root, Scene& s) {
     s.initial.mode = static_cast<int>(number(in, "mode", "fluid.initial.mode", 1, true));
     if (s.blocks.size() != 1 || s.blocks[0].shape != Block::Shape::rectangle)
       bad("fluid.initial.type", "standing_wave needs exactly one rectangle block");
+  } else if (it == "forced_sway") {
+    s.initial.type = Initial::Type::forced_sway;
+    if (s.blocks.size() != 1 || s.blocks[0].shape != Block::Shape::rectangle)
+      bad("fluid.initial.type", "forced_sway needs exactly one rectangle block");
   } else {
-    bad("fluid.initial.type",
-        "expected \"rest\", \"hydrostatic\", \"elliptical_drop\" or \"standing_wave\"");
+    bad("fluid.initial.type", "expected \"rest\", \"hydrostatic\", \"elliptical_drop\", "
+                              "\"standing_wave\" or \"forced_sway\"");
   }
 }
 
@@ -222,6 +226,10 @@ Scene parse_scene(const json& root) {
   s.tank.duration = number(tm, "duration", "tank_motion.duration",
                            std::numeric_limits<double>::infinity());
   if (!(s.tank.duration > 0)) bad("tank_motion.duration", "must be positive");
+  if (s.initial.type == Initial::Type::forced_sway &&
+      !(s.tank.omega > 0 && s.tank.amplitude != 0 && std::isinf(s.tank.duration)))
+    bad("fluid.initial.type",
+        "forced_sway needs a continuous tank_motion (amplitude, omega > 0, no duration)");
   s.alpha = number(object(root, "viscosity", "viscosity"), "alpha", "viscosity.alpha", 0.02);
   s.delta = number(object(root, "density_diffusion", "density_diffusion"), "delta",
                    "density_diffusion.delta", 0.0);

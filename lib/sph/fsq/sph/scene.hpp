@@ -40,7 +40,7 @@ struct Block {
 };
 
 struct Initial {
-  enum class Type { rest, hydrostatic, elliptical_drop, standing_wave } type = Type::rest;
+  enum class Type { rest, hydrostatic, elliptical_drop, standing_wave, forced_sway } type = Type::rest;
   double A = 0;  ///< elliptical drop: u = (-A x, A y) about the disc centre
   /// standing wave in one rectangular block [x0, x0 + L] x [y0, y0 + H], hydrostatic pressure
   /// plus the linear mode n at its zero crossing (flat surface, peak velocity):
@@ -48,6 +48,10 @@ struct Initial {
   ///   omega^2 = g k tanh(k H),  eta(x0, t) = a sin(omega t).
   double amplitude = 0;
   int mode = 1;
+  // forced_sway: one rectangular block (the tank, walls at its sides) under the scene's
+  // continuous tank_motion, started on the linear steady state of linear_sloshing.hpp at t = 0
+  // (flat surface, hydrostatic pressure, the forced-response velocity), so that linear theory
+  // excites no free sloshing; the fluid then stays on the forced response if the solver does.
 };
 
 /// Tank sway x_T(t) = amplitude sin(omega t): the solver runs in the tank frame with the body

@@ -1,5 +1,7 @@
 #include "fsq/sph/solver.hpp"
 
+#include "fsq/sph/linear_sloshing.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -128,14 +130,26 @@ void initial_particles(const Scene& sc, State& s, Array& mass) {
   s = State(n);
   mass.resize(n);
   const double g = std::hypot(sc.gravity[0], sc.gravity[1]);
+  std::optional<LinearSway> sway;
+  if (sc.initial.type == Initial::Type::forced_sway) {
+    const Block& b = sc.blocks[0];
+    sway.emplace(RectangularTank{b.max[0] - b.min[0], b.max[1] - b.min[1], g}, sc.tank.amplitude,
+                 sc.tank.omega);
+  }
   for (Eigen::Index i = 0; i < n; ++i) {
     s.x[i] = pts[i][0];
     s.y[i] = pts[i][1];
     double p = 0;
     if (sc.initial.type == Initial::Type::hydrostatic ||
-        sc.initial.type == Initial::Type::standing_wave)
+        sc.initial.type == Initial::Type::standing_wave ||
+        sc.initial.type == Initial::Type::forced_sway)
       p = sc.eos.rho0 * g * (top[i] - s.y[i]);
     if (sc.initial.type == Initial::Type::standing_wave) standing_wave_velocity(sc, g, s, i);
+    if (sway) {
+      const auto uv = sway->velocity(s.x[i] - sc.blocks[0].min[0], s.y[i] - sc.blocks[0].min[1], 0);
+      s.u[i] = uv[0];
+      s.v[i] = uv[1];
+    }
     if (sc.initial.type == Initial::Type::elliptical_drop) {
       // Incompressible solution at t = 0 (a = 1, dA/dt = 0): p = rho A^2 (R^2 - r^2) / 2.
       const Block& b = sc.blocks[0];
