@@ -136,6 +136,7 @@ struct Runner {
     const auto reference = ref.at(study::point(d_over_h)[1], q);
     const fsq::bench::Problem problem = study::problem(q, d_over_h, *table);
     for (double setting : opt.quick ? m.quick_settings : m.settings) {
+      if (m.prepare) m.prepare(problem, setting);
       fsq::bench::Estimate e;
       const double s = time_per_call([&] { e = m.run(problem, setting); }, timing);
       Row row{m.name, fsq::bench::quantity_name(q), m.setting_name,

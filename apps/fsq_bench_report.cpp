@@ -188,12 +188,16 @@ std::string to_markdown(const Study& s) {
   }
 
   // 3. fsq itself
-  o << "\n**fsq at its tightest tolerance**: worst true error over the depths, and time per evaluation "
-       "(mean; min - max over the depths).\n\n| quantity | worst error | time per evaluation |\n|---|---|---|\n";
+  o << "\n**fsq at full accuracy** (its default tolerance 1e-13): worst true error over the depths, and time per "
+       "evaluation (mean; min - max over the depths).\n\n| quantity | worst error | time per evaluation |\n|---|---|---|\n";
   for (const auto& q : kQuantityOrder) {
-    double tight = 1e300;
-    for (const Row& r : s.rows)
-      if (r.method == "fsq" && r.quantity == q) tight = std::min(tight, r.setting);
+    double tight = 1e-13;
+    bool has_default = false;
+    for (const Row& r : s.rows) has_default = has_default || (r.method == "fsq" && r.quantity == q && r.setting == 1e-13);
+    if (!has_default) tight = 1e300;
+    if (!has_default)
+      for (const Row& r : s.rows)
+        if (r.method == "fsq" && r.quantity == q) tight = std::min(tight, r.setting);
     double err = 0, mean = 0, lo = 1e300, hi = 0;
     int n = 0;
     for (const Row& r : s.rows)

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fsq/flat_moments.hpp"
 #include "fsq/flat_oracle.hpp"
 #include "fsq/scene.hpp"
 
@@ -52,7 +53,32 @@ void BM_GammaTableSetup(benchmark::State& state) {
   }
 }
 
+// Where the time of BM_Gamma goes (issue 6: Gamma at full accuracy <= 1 us): the moment
+// computation alone (no scene, no result assembly), and the Gamma(x*) table lookup that the C and
+// D forms use (accurate to its error(), ~1e-16, and a function of the depth only).
+void BM_GammaMomentsOnly(benchmark::State& state) {
+  const fsq::AnyKernel k = fsq::GaussianKernel(0.05, 3.0);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const double depth = 0.15 * static_cast<double>(i++ % 64) / 63.0;
+    auto m = fsq::flat_moments(k, depth, {0, -1, -1}, 1e-14);
+    benchmark::DoNotOptimize(m);
+  }
+}
+void BM_GammaTableLookup(benchmark::State& state) {
+  const fsq::AnyKernel k = fsq::GaussianKernel(0.05, 3.0);
+  const fsq::FlatGammaTable t(k);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const double g = t.gamma(0.15 * static_cast<double>(i++ % 64) / 63.0);
+    benchmark::DoNotOptimize(g);
+  }
+  state.counters["table_error"] = t.error();
+}
+
 BENCHMARK(BM_Gamma);
+BENCHMARK(BM_GammaMomentsOnly);
+BENCHMARK(BM_GammaTableLookup);
 BENCHMARK(BM_GradGammaVolume);
 BENCHMARK(BM_GradGammaSurface);
 BENCHMARK(BM_GammaAndGradGamma);

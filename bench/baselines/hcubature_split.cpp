@@ -37,7 +37,7 @@ Estimate split(const Problem& p, double tol, std::size_t max_eval) {
 
 MethodInfo hcubature_split_method() {
   return {"hcubature_split", "tolerance", "libcubature hcubature on polar sectors mapped to squares",
-          {1e-3, 1e-5, 1e-7, 1e-9, 1e-10, 1e-11, 1e-12, 1e-13},
+          {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12, 1e-13},
           {1e-6},
           [](const Problem& p, double tol) { return split(p, tol, kHcubatureMaxEval); }};
 }

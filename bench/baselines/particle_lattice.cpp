@@ -8,8 +8,7 @@
 // Gamma(x) the same sum at x (nothing continuous is used). An SPH step computes every Gamma_j once
 // and shares it among the particle's neighbours, so the amortised cost of one C evaluation is the
 // operator sum plus one Gamma_j sum: each call does exactly that (the Gamma_j of all particles
-// are kept between calls for one point and spacing, built on the first call, which the timing
-// harness discards).
+// are kept between calls for one point and spacing, built by MethodInfo::prepare before timing).
 //
 // div u full: the free-surface piece by the midpoint rule at spacing ~dx along the surface (an SPH
 // code has no such term; here it keeps the comparison on the same integral).
@@ -60,27 +59,35 @@ struct GammaCache {
   std::vector<double> gamma_j;
 };
 
+Lattice lattice(const Problem& p, double h_over_dx) {
+  const double h = std::visit([](const auto& k) { return k.h(); }, p.kernel());
+  return {h / h_over_dx, p.geometry().lattice_origin(h / h_over_dx)};
+}
+
+/// The Gamma_j of the particles around p's point on this lattice (built on first use).
+GammaCache& gamma_cache(const Problem& p, const Lattice& lat, const std::vector<std::array<double, 2>>& particles) {
+  static thread_local std::vector<GammaCache> caches;  // a few points and spacings
+  const auto x = p.geometry().point();
+  const double h = std::visit([](const auto& k) { return k.h(); }, p.kernel());
+  for (auto& c : caches)
+    if (c.x == x && c.dx == lat.dx && c.h == h && c.gamma_j.size() == particles.size()) return c;
+  if (caches.size() >= 16) caches.erase(caches.begin());
+  GammaCache c{x, lat.dx, h, discrete_gamma(p, lat, x), {}};
+  for (const auto& xj : particles) c.gamma_j.push_back(discrete_gamma(p, lat, xj));
+  caches.push_back(std::move(c));
+  return caches.back();
+}
+
 Estimate lattice_sum(const Problem& p, double h_over_dx) {
   const Geometry& g = p.geometry();
-  const double h = std::visit([](const auto& k) { return k.h(); }, p.kernel());
-  const Lattice lat{h / h_over_dx, g.lattice_origin(h / h_over_dx)};
-  const auto x = g.point();
-  const auto particles = lat.around(g, x);
+  const Lattice lat = lattice(p, h_over_dx);
+  const auto particles = lat.around(g, g.point());
   const double v = lat.dx * lat.dx;
   Estimate e;
   const bool cform = needs_gamma_star(p.quantity());
-  static thread_local std::vector<GammaCache> caches;  // a few points and spacings
   GammaCache* found = nullptr;
   if (cform) {
-    for (auto& c : caches)
-      if (c.x == x && c.dx == lat.dx && c.h == h && c.gamma_j.size() == particles.size()) found = &c;
-    if (!found) {
-      if (caches.size() >= 16) caches.erase(caches.begin());
-      GammaCache c{x, lat.dx, h, discrete_gamma(p, lat, x), {}};
-      for (const auto& xj : particles) c.gamma_j.push_back(discrete_gamma(p, lat, xj));
-      caches.push_back(std::move(c));
-      found = &caches.back();
-    }
+    found = &gamma_cache(p, lat, particles);
     GammaCache& cache = *found;
     // the amortised share of an SPH step: one Gamma_j sum per evaluation (same value as cached)
     const std::size_t j = particles.size() / 2;
@@ -116,6 +123,11 @@ MethodInfo particle_lattice_method() {
                {1.33, 4},
                lattice_sum};
   m.own_gamma_star = true;
+  m.prepare = [](const Problem& p, double h_over_dx) {
+    if (!needs_gamma_star(p.quantity())) return;
+    const Lattice lat = lattice(p, h_over_dx);
+    gamma_cache(p, lat, lat.around(p.geometry(), p.geometry().point()));
+  };
   return m;
 }
 

@@ -164,6 +164,9 @@ struct MethodInfo {
   std::string name, setting_name, description;
   std::vector<double> settings, quick_settings;  ///< loosest first
   Method run;
+  /// Work done once per problem and setting before the timing (the lattice's Gamma_j of every
+  /// particle, which an SPH step shares among the neighbours); empty: none.
+  std::function<void(const Problem&, double setting)> prepare = nullptr;
   bool own_gamma_star = false;  ///< ignores the Problem's Gamma(x*) provider (the lattice)
   bool c_forms_only = false;    ///< differs from another method only on the C forms
 };
