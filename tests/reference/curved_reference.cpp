@@ -231,6 +231,7 @@ struct Tol {
   R min_complement = R("1e-40");
 };
 Tol g_tol;
+const bool g_debug = std::getenv("FSQ_REF_DEBUG") != nullptr;  // development aid: trace the outer pieces
 
 struct Quads {
   tanh_sinh<R> outer, inner;
@@ -268,20 +269,36 @@ std::vector<R> sorted_inside(std::vector<R> pts, const R& lo, const R& hi) {
   return out;
 }
 
+// One piece [a, b] of a 1-D integral of f(x, c).  A piece narrower than `tiny` (ends that coincide
+// up to rounding: e.g. the crossings of two symmetric edges with the support circle, computed
+// separately) has an integrand that is rounding noise at the relative tolerances used here, and
+// tanh-sinh would run to its last level; its contribution is below tiny x max|f|: midpoint rule,
+// the whole value counted as error.
+template <class F>
+Res ts_piece(tanh_sinh<R>& q, F&& f, const R& a, const R& b, const R& tol, const R& tiny) {
+  Res r;
+  if (b - a < tiny) {
+    const R m = (a + b) / 2;
+    r.val = (b - a) * f(m, b - m);
+    r.err = r.l1 = abs(r.val);
+    return r;
+  }
+  r.val = ts_integrate(q, f, a, b, tol, &r.err, &r.l1);
+  return r;
+}
+
 // 1-D tanh-sinh over [lo, hi] split at `splits`; f(x, c, a, b) gets the piece [a, b] and the Boost
-// complement c so that it can form distances to the piece ends without cancellation.
+// complement c (c = a - x < 0 on the left half, b - x > 0 on the right half, centre included), so
+// that it can form distances to the piece ends without cancellation.
 template <class F>
 Res integrate_pieces(tanh_sinh<R>& q, F&& f, const R& lo, const R& hi, const std::vector<R>& splits,
-                     const R& tol) {
+                     const R& tol, const R& tiny) {
   Res r;
   if (!(hi > lo)) return r;
   const auto pts = sorted_inside(splits, lo, hi);
   for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
     const R a = pts[i], b = pts[i + 1];
-    R err = 0, l1 = 0;
-    r.val += ts_integrate(q, [&](const R& x, const R& c) { return f(x, c, a, b); }, a, b, tol, &err, &l1);
-    r.err += err;
-    r.l1 += l1;
+    r = r + ts_piece(q, [&](const R& x, const R& c) { return f(x, c, a, b); }, a, b, tol, tiny);
   }
   return r;
 }
@@ -618,17 +635,18 @@ struct Setup {
   Res volume(F&& f) const {
     Quads& q = quads();
     const R& delta = K.delta;
+    const R tiny = R("1e-28") * delta;  // pieces narrower than this: see ts_piece
     Res total;
     std::vector<Iv> ivs;
     for (std::size_t i = 0; i + 1 < outer.size(); ++i) {
       const R a_o = outer[i], b_o = outer[i + 1];
       R max_inner = 0;
       auto F_xi = [&](const R& xi, const R& c) -> R {
-        // Y^2 = delta^2 - xi^2, from the complement when the outer end is at -delta or +delta
-        R Y2;
-        if (c < 0 && a_o == -delta) Y2 = (-c) * (delta - xi);
-        else if (c > 0 && b_o == delta) Y2 = c * (delta + xi);
-        else Y2 = (delta - xi) * (delta + xi);
+        // Y^2 = (delta - xi)(delta + xi) with both factors from the distance c to the nearer piece
+        // end (exact at the ends +-delta, and smooth at the rounding level on any piece)
+        const R dm = c > 0 ? R((delta - b_o) + c) : R((delta - a_o) + c);  // delta - xi
+        const R dp = c > 0 ? R((delta + b_o) - c) : R((delta + a_o) - c);  // delta + xi
+        const R Y2 = dm * dp;
         if (!(Y2 > 0)) return R(0);
         const R Y = sqrt(Y2);
         ivs.clear();
@@ -637,23 +655,30 @@ struct Setup {
         R sum = 0, err = 0;
         for (const Iv& iv : ivs) {
           auto g = [&](const R& eta, const R& ce, const R& a, const R& b) -> R {
-            R s;  // delta^2 - r^2 = Y^2 - eta^2, from the complement at the circle ends
-            if (ce > 0 && b == Y) s = ce * (Y + eta);
-            else if (ce < 0 && a == -Y) s = (-ce) * (Y - eta);
-            else s = (Y - eta) * (Y + eta);
-            return f(xi, eta, s);
+            // delta^2 - r^2 = (Y - eta)(Y + eta), both factors from the distance ce to the nearer
+            // piece end (exact at the circle ends -Y, Y)
+            const R ym = ce > 0 ? R((Y - b) + ce) : R((Y - a) + ce);  // Y - eta
+            const R yp = ce > 0 ? R((Y + b) - ce) : R((Y + a) - ce);  // Y + eta
+            return f(xi, eta, ym * yp);
           };
-          const Res in = integrate_pieces(q.inner, g, iv.lo, iv.hi, splits, g_tol.inner);
+          const Res in = integrate_pieces(q.inner, g, iv.lo, iv.hi, splits, g_tol.inner, tiny);
           sum += in.val;
           err += in.err;
         }
         if (err > max_inner) max_inner = err;
         return sum;
       };
-      R err = 0, l1 = 0;
-      total.val += ts_integrate(q.outer, F_xi, a_o, b_o, g_tol.outer, &err, &l1);
-      total.err += err + (b_o - a_o) * max_inner;
-      total.l1 += l1;
+      long n = 0;
+      const double t0 = g_debug ? now_s() : 0;
+      const Res piece = ts_piece(q.outer, [&](const R& xi, const R& c) { ++n; return F_xi(xi, c); }, a_o, b_o,
+                                 g_tol.outer, tiny);
+      if (g_debug)
+        std::fprintf(stderr, "  outer [%s, %s]: %ld nodes, err %s, l1 %s, max inner err %s, %.2f s\n",
+                     fmt(a_o, "%.8Qg").c_str(), fmt(b_o, "%.8Qg").c_str(), n, fmt(piece.err, "%.2Qe").c_str(),
+                     fmt(piece.l1, "%.2Qe").c_str(), fmt(max_inner, "%.2Qe").c_str(), now_s() - t0);
+      total.val += piece.val;
+      total.err += piece.err + (b_o - a_o) * max_inner;
+      total.l1 += piece.l1;
     }
     return total;
   }
@@ -670,7 +695,7 @@ struct Setup {
         p.at(t, xi, eta, nx, ny);
         return f(xi, eta, nx, ny, d2 - xi * xi - eta * eta);
       };
-      total = total + integrate_pieces(q.inner, g, p.a, p.b, p.splits, g_tol.inner);
+      total = total + integrate_pieces(q.inner, g, p.a, p.b, p.splits, g_tol.inner, R(0));
     }
     return total;
   }
@@ -1284,6 +1309,36 @@ int selfcheck(const std::vector<Group>& groups, int threads, const std::string& 
   return 0;
 }
 
+// development aid: the outer break points and the sections near them, for one point
+int probe(const std::vector<Group>& groups, const std::string& name, int pi) {
+  for (const Group& g : groups)
+    for (const CaseDef& c : g.cases) {
+      if (c.name != name) continue;
+      const Setup S(c.kernel, c.surface, c.points[pi][0], c.points[pi][1]);
+      std::vector<Iv> ivs;
+      for (std::size_t i = 0; i + 1 < S.outer.size(); ++i) {
+        const R a = S.outer[i], b = S.outer[i + 1];
+        std::printf("outer piece [%s, %s]\n", fmt(a, "%.30Qe").c_str(), fmt(b, "%.30Qe").c_str());
+        for (const R& f : {R("1e-30"), R("1e-20"), R("1e-10"), R("0.5"), R(1) - R("1e-10"), R(1) - R("1e-30")}) {
+          const R xi = a + f * (b - a);
+          const R Y = sqrt((S.K.delta - xi) * (S.K.delta + xi));
+          ivs.clear();
+          S.G.section(xi, Y, ivs);
+          std::printf("  xi = a + %s (b-a): Y %s:", fmt(f, "%.0Qe").c_str(), fmt(Y, "%.6Qe").c_str());
+          for (const Iv& iv : ivs)
+            std::printf(" [%s, %s] (len %s)", fmt(iv.lo, "%.6Qe").c_str(), fmt(iv.hi, "%.6Qe").c_str(),
+                        fmt(iv.hi - iv.lo, "%.3Qe").c_str());
+          std::printf("\n");
+        }
+      }
+      for (const Piece& p : S.pieces)
+        std::printf("surface piece [%s, %s], %zu splits\n", fmt(p.a, "%.20Qe").c_str(), fmt(p.b, "%.20Qe").c_str(),
+                    p.splits.size());
+      return 0;
+    }
+  return 2;
+}
+
 void usage() {
   std::fprintf(stderr,
                "usage: fsq_curved_reference --group NAME [--threads N] [--out DIR]   writes DIR/curved_NAME.csv\n"
@@ -1291,14 +1346,16 @@ void usage() {
                "       fsq_curved_reference --json [--out DIR]                        only DIR/curved_cases.json\n"
                "       fsq_curved_reference --list\n"
                "       fsq_curved_reference --selfcheck [--quick] [--flat FILE] [--threads N]\n"
-               "options: --tol-outer X --tol-inner X --max-levels N --only-point I (development)\n"
+               "options: --tol-outer X --tol-inner X --max-levels N\n"
+               "development: --only-point I, --probe CASE [--only-point I] (break points and sections),\n"
+               "             FSQ_REF_DEBUG=1 (trace of the outer pieces)\n"
                "DIR defaults to reference_data (run from the repository root)\n");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string group, flat_csv = "reference_data/flat_gaussian_h1_b3.csv";
+  std::string group, flat_csv = "reference_data/flat_gaussian_h1_b3.csv", probe_case;
   int threads = 1;
   bool all = false, list = false, check = false, json = false, quick = false;
   for (int i = 1; i < argc; ++i) {
@@ -1325,6 +1382,7 @@ int main(int argc, char** argv) {
     else if (a == "--tol-inner") g_tol.inner = R(next());
     else if (a == "--max-levels") g_tol.max_levels = std::strtoul(next().c_str(), nullptr, 10);
     else if (a == "--only-point") g_only_point = std::atoi(next().c_str());
+    else if (a == "--probe") probe_case = next();
     else if (a == "-h" || a == "--help") {
       usage();
       return 0;
@@ -1344,6 +1402,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (check) return selfcheck(groups, threads, flat_csv, quick);
+  if (!probe_case.empty()) return probe(groups, probe_case, std::max(g_only_point, 0));
   if (json) return write_json(groups);
   if (all) {
     int rc = write_json(groups);
