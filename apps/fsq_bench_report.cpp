@@ -260,6 +260,7 @@ std::string work_precision_gnuplot(const Study& s) {
   const std::vector<std::string> colours = {"#000000", "#1f77b4", "#2ca02c", "#17becf", "#ff7f0e",
                                             "#d62728", "#9467bd", "#8c564b", "#e377c2"};
   o << "# fsq bench: work-precision plot (run in the folder of work_precision.dat)\n"
+       "reset\n"
        "do for [fmt in 'png svg'] {\n"
        "  if (fmt eq 'png') { set terminal pngcairo size 1800,1000 enhanced font 'DejaVu Sans,12' }"
        " else { set terminal svg size 1800,1000 enhanced font 'DejaVu Sans,12' }\n"
@@ -300,6 +301,7 @@ std::string cost_growth_data(const Study& s) {
 
 std::string cost_growth_gnuplot(const Study&) {
   return "# fsq bench: cost growth of sweeps (run in the folder of cost_growth.dat)\n"
+         "reset\n"
          "do for [fmt in 'png svg'] {\n"
          "  if (fmt eq 'png') { set terminal pngcairo size 900,650 enhanced font 'DejaVu Sans,12' }"
          " else { set terminal svg size 900,650 enhanced font 'DejaVu Sans,12' }\n"

@@ -58,6 +58,7 @@ void run_fsq(benchmark::State& state, Quantity q, double tol) {
 void run_baseline(benchmark::State& state, const fsq::bench::MethodInfo& m, Quantity q, double setting) {
   const Setup& s = setup();
   const auto p = study::problem(q, s.d, s.table);
+  if (m.prepare) m.prepare(p, setting);  // untimed, as in `fsq bench`
   fsq::bench::Estimate e;
   for (auto _ : state) {
     e = m.run(p, setting);
