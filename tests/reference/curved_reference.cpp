@@ -936,7 +936,18 @@ std::vector<Group> all_groups() {
                     {{xs, ys(xs)}, {xs, ys(xs) - 0.5 * d}, {xc, ys(xc)}, {xc, ys(xc) - 0.1 * d}, {xt, ys(xt)},
                      {xt, ys(xt) - d}}});
     }
-    G.push_back({"wave", "wave y = 0.04 sin(10 x + 0.3) fluid below, gaussian b=3 h=0.1 and h=0.02", cs});
+    // Added (not in the brief): with A << delta the points above cross the support circle only
+    // twice; 1.002 delta below the crest the support's top arc grazes the crest and the wave dips
+    // into the disc in two caps: four crossings (xi = +-0.046, +-0.118).
+    {
+      const KernelDef kd = gaussian(0.1);
+      const double xc = (std::numbers::pi / 2 - phi) / k;
+      cs.push_back({"wave_h0.1_4crossings", kd, wave(A, k, phi), {{xc, ys(xc) - 1.002 * kd.delta()}}});
+    }
+    G.push_back({"wave",
+                 "wave y = 0.04 sin(10 x + 0.3) fluid below, gaussian b=3 h=0.1 and h=0.02 (+ one point with four "
+                 "crossings)",
+                 cs});
   }
   return G;
 }
