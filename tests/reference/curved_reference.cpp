@@ -1165,17 +1165,24 @@ void check_flat(const std::string& flat_csv, Check& chk) {
     }
     rows = finish_rows(rows, rows[0].r);
     // the flat file prints 20 significant digits: agreement to all of them is |diff| <= 0.5 unit
-    R worst = 0, worst_est = 0, worst_units = 0;
-    std::string worst_q;
+    // (values below 1e-6 are zero up to quadrature noise: compared in absolute terms only)
+    R worst = 0, worst_est = 0, worst_units = 0, worst_zero = 0;
+    std::string worst_q, worst_uq;
     int n = 0;
     for (const FlatRow& fr : by_depth.at(dep))
       for (const Row& r : rows)
         if (r.fields == fr.fields && r.quantity == fr.quantity && r.component == fr.component) {
           ++n;
           const R d = abs(r.r.val - fr.value);
-          // one unit in the 20th significant digit of the printed value (%.19e)
-          const R unit = fr.value == 0 ? R("1e-38") : R(pow(R(10), floor(log10(abs(fr.value))) - 19));
-          worst_units = std::max(worst_units, R(d / unit));
+          if (abs(fr.value) >= R("1e-6")) {
+            const R unit = pow(R(10), floor(log10(abs(fr.value))) - 19);  // 20th significant digit
+            if (d / unit > worst_units) {
+              worst_units = d / unit;
+              worst_uq = r.fields + " " + r.quantity + " " + r.component + " = " + fmt(fr.value, "%.6Qe");
+            }
+          } else {
+            worst_zero = std::max(worst_zero, d);
+          }
           if (d >= worst) {
             worst = d;
             worst_est = r.r.err + fr.error;
@@ -1185,8 +1192,8 @@ void check_flat(const std::string& flat_csv, Check& chk) {
     chk.report("d/delta = " + std::string(dep) + ": largest |diff| over " + std::to_string(n) + " values (" + worst_q +
                    ")",
                worst, worst_est);
-    std::printf("  %-72s %s\n", "  largest |diff| in units of the flat file's 20th printed digit",
-                fmt(worst_units, "%.2Qf").c_str());
+    std::printf("    largest |diff| in units of the 20th printed digit %s (%s); values < 1e-6: largest |diff| %s\n",
+                fmt(worst_units, "%.2Qf").c_str(), worst_uq.c_str(), fmt(worst_zero, "%.1Qe").c_str());
   }
 }
 
