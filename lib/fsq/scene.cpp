@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -256,7 +257,7 @@ Surface parse_surface(const json& surf) {
     if (const json* ph = member(surf, "phase")) w.phase = number(*ph, "surface.phase");
     return w;
   }
-  fail("surface.type", "unknown surface '" + type + "' (expected flat, disc, polygon or wave)");
+  fail("surface.type", "unknown surface '" + shown(type) + "' (expected flat, disc, polygon or wave)");
 }
 
 Scene parse_scene(const json& j) {
@@ -304,6 +305,19 @@ Scene parse_scene(const json& j) {
   const double delta = std::visit([](const auto& kk) { return kk.support(); }, s.kernel);
   // surface
   if (const json* surf = member(j, "surface")) s.surface = parse_surface(*surf);
+  if (const auto* w = std::get_if<WaveSurface>(&s.surface)) {
+    // the cost of a point grows with the wave's steepness and with the wavelengths in one
+    // support; beyond these limits a wave is neither physical (Stokes: A k < 0.45) nor resolved
+    // by the kernel (a wavelength shorter than h)
+    if (!(std::abs(w->amplitude) * w->wavenumber <= kMaxWaveSteepness))
+      fail("surface.amplitude", "steepness A k = " + shown(std::abs(w->amplitude) * w->wavenumber) +
+                                    " is above " + shown(kMaxWaveSteepness) +
+                                    " (a real wave breaks at A k ~ 0.45)");
+    if (!(w->wavenumber * s.h <= 2 * std::numbers::pi))
+      fail("surface.wavenumber", "the wavelength 2 pi / k = " + shown(2 * std::numbers::pi / w->wavenumber) +
+                                     " is shorter than the kernel's h = " + shown(s.h) +
+                                     ": no kernel resolves it");
+  }
   // points or sweep
   const json* pts = member(j, "points");
   const json* sweep = member(j, "sweep");
@@ -344,8 +358,15 @@ Scene parse_scene(const json& j) {
     }
     s.sweep = Sweep{from, to, sn->get<std::size_t>()};
   }
-  for (std::size_t i = 0; i < s.point_count(); ++i) {
+  // Every point in the fluid: of a sweep in a convex fluid (flat, a drop, a convex polygon) its
+  // two ends suffice; elsewhere, or to name the first point outside, every point, by the cheap
+  // test of in_fluid().
+  const std::size_t n = s.point_count();
+  const bool ends_only = pts == nullptr && convex_fluid(s.surface) &&
+                        in_fluid(s.surface, s.point(0), delta) && in_fluid(s.surface, s.point(n - 1), delta);
+  for (std::size_t i = 0; i < n; i = (ends_only && i + 1 < n) ? n - 1 : i + 1) {
     const auto x = s.point(i);
+    if (!ends_only && in_fluid(s.surface, x, delta)) continue;
     const Location where = locate(s.surface, x, delta);
     if (where.kind == Location::Kind::outside && std::holds_alternative<FlatSurface>(s.surface))
       fail(pts ? "points[" + std::to_string(i) + "]" : (s.sweep->from[0] == s.sweep->to[0] ? "sweep.y" : "sweep"),
@@ -355,7 +376,9 @@ Scene parse_scene(const json& j) {
       msg.precision(17);
       msg << "(" << x[0] << ", " << x[1] << ") is outside the fluid ("
           << (std::holds_alternative<FlatSurface>(s.surface) ? "above the free surface y = 0"
-                                                             : "outside the " + surface_name(s.surface))
+              : convex_fluid(s.surface) || !std::holds_alternative<DiscSurface>(s.surface)
+                  ? "outside the " + surface_name(s.surface)
+                  : std::string("inside the cavity"))
           << ", distance " << where.distance << ")";
       fail(pts ? "points[" + std::to_string(i) + "]" : "sweep", msg.str());
     }

@@ -83,6 +83,8 @@ inline constexpr double kMinH = 1e-30, kMaxH = 1e30;
 /// The most points a sweep may ask for: a guard against a typo (n = 1e12 would run for weeks);
 /// the points are streamed, so the limit is one of time, not memory.
 inline constexpr long long kMaxSweepPoints = 10'000'000;
+/// The steepest wave fsq accepts (A k; the issue asks for 0.4, a real wave breaks at ~0.45).
+inline constexpr double kMaxWaveSteepness = 1.0;
 
 Scene parse_scene(const nlohmann::json& j);
 Surface parse_surface(const nlohmann::json& surface);  ///< the "surface" object

@@ -1,5 +1,6 @@
 #include "fsq/support_moments.hpp"
 
+#include <numbers>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -190,6 +191,22 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
   for (const auto& piece : pieces) d_min = std::min(d_min, piece.anchor_distance);
   const double geometry = 4 * kEps * (std::abs(x[0]) + std::abs(x[1]) + length_scale(surface));
   const double geometry_factor = 4 * geometry / std::max(delta - d_min, geometry);
+  // A support that only grazes the surface (its distance within `geometry` of delta, or none
+  // of its pieces found inside): the part cut off, or not, lies in the annulus
+  // delta - g < r < delta, g = delta + geometry - distance, of area <= 2 pi delta g; the
+  // surface inside it is shorter than 2 pi delta (a drop filling the annulus). Each bounds the
+  // moments it may have missed by its weight's largest value there times delta^(i+j).
+  const double graze = pieces.empty() && !on_surface
+                           ? std::max(0.0, delta + geometry - out.location.distance)
+                           : 0.0;
+  auto graze_bound = [&](double weight_max, bool area) {
+    if (!(graze > 0)) return 0.0;
+    return (area ? 2 * std::numbers::pi * delta * graze : 2 * std::numbers::pi * delta) * weight_max;
+  };
+  const double r_graze = std::max(delta - graze, 0.0);
+  const double W_graze = std::max(std::abs(kernel.W(r_graze)), std::abs(kernel.W(delta)));
+  const double dW_graze =
+      std::max(std::abs(kernel.dW_over_r(r_graze)), std::abs(kernel.dW_over_r(delta)));
   auto fill = [&](MomentTable& table, RadialWeight weight, int n, std::size_t offset) {
     if (n < 0) return;
     table = MomentTable(n);
@@ -204,7 +221,9 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
         const double magnitude = std::abs(disc) + l1[c];
         table.set(i, j, value,
                   err[c] + 4 * kEps * magnitude + (kernel_rounding + geometry_factor) * l1[c] +
-                      snap * (i + j + 2 * b * b + 2) / delta * magnitude);
+                      snap * (i + j + 2 * b * b + 2) / delta * magnitude +
+                      graze_bound(weight == RadialWeight::value ? W_graze : dW_graze, true) *
+                          std::pow(delta, i + j));
       }
     }
   };
@@ -218,8 +237,9 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
       for (int j = 0; i + j <= ns; ++j) {
         const std::size_t cx = size_W + size_d + std::size_t(idx(i, j)), cy = cx + size_s;
         const double fx = snap * (i + j + 2 * b * b + 2) / delta + kernel_rounding + geometry_factor;
-        out.surface_x.set(i, j, sum[cx], err[cx] + fx * l1[cx]);
-        out.surface_y.set(i, j, sum[cy], err[cy] + fx * l1[cy]);
+        const double missed = graze_bound(W_graze, false) * std::pow(delta, i + j);
+        out.surface_x.set(i, j, sum[cx], err[cx] + fx * l1[cx] + missed);
+        out.surface_y.set(i, j, sum[cy], err[cy] + fx * l1[cy] + missed);
       }
     }
   }

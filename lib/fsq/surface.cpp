@@ -254,6 +254,37 @@ Location locate(const Surface& s, Vec2 x, double delta) {
   return loc;
 }
 
+bool in_fluid(const Surface& s, Vec2 x, double delta) {
+  // the cheap test decides outside a band wider than the snapping distance and its own rounding
+  const double band = 4 * snap_distance(x, length_scale(s), delta);
+  if (std::holds_alternative<FlatSurface>(s)) return x[1] <= 0 || locate(s, x, delta).kind != Location::Kind::outside;
+  if (const auto* w = std::get_if<WaveSurface>(&s)) {
+    // the vertical gap bounds the distance from above and, over sqrt(1 + (A k)^2), from below
+    const double gap = x[1] - w->amplitude * std::sin(w->wavenumber * x[0] + w->phase);
+    const double slope = std::hypot(1.0, w->amplitude * w->wavenumber);
+    if (gap <= -band * slope) return true;
+    if (gap >= band * slope) return false;
+  } else if (const auto* d = std::get_if<DiscSurface>(&s)) {
+    const double gap = norm(sub(x, d->centre)) - d->radius;  // > 0 outside the circle
+    if (std::abs(gap) >= band) return (gap < 0) == d->fluid_inside;
+  }
+  return locate(s, x, delta).kind != Location::Kind::outside;
+}
+
+bool convex_fluid(const Surface& s) {
+  if (std::holds_alternative<FlatSurface>(s)) return true;
+  if (const auto* d = std::get_if<DiscSurface>(&s)) return d->fluid_inside;
+  if (const auto* p = std::get_if<PolygonSurface>(&s)) {
+    const std::size_t n = p->vertices.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 a = p->vertices[i], b = p->vertices[(i + 1) % n], c = p->vertices[(i + 2) % n];
+      if ((b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]) < 0) return false;
+    }
+    return true;
+  }
+  return false;
+}
+
 std::vector<CurvePiece> pieces_near(const Surface& s, Vec2 x, double delta, const Location& where) {
   const bool on = where.kind == Location::Kind::boundary;
   std::vector<CurvePiece> out;

@@ -59,6 +59,14 @@ struct Location {
 /// Where x lies relative to the fluid; delta sets the boundary snapping distance (1e-14 delta).
 Location locate(const Surface& s, Vec2 x, double delta);
 
+/// Whether x is in the fluid or on its boundary, exactly as locate() decides, but at the cost of a
+/// comparison where that decides it (a wave's height, a disc's distance): for sweeps of 10^7 points.
+bool in_fluid(const Surface& s, Vec2 x, double delta);
+
+/// Whether the fluid is convex (flat, a drop, a convex polygon): then a segment between two points
+/// in the fluid stays in it.
+bool convex_fluid(const Surface& s);
+
 /// The boundary pieces within distance delta of x, in the local form of curve.hpp.
 std::vector<CurvePiece> pieces_near(const Surface& s, Vec2 x, double delta, const Location& where);
 

@@ -2,13 +2,15 @@
 // Any text must either give a valid scene or throw SceneError with one line of printable ASCII:
 // any other exception, a crash, a hang or a sanitizer report is a bug. An accepted scene must
 // satisfy what parse_scene promises (scene.hpp): h and b within their limits, every point finite
-// and in the fluid, a tolerance in [kMinTolerance, 1), something to compute, finite fields.
+// and in the fluid (not outside it, by locate()), a tolerance in [kMinTolerance, 1), something to compute, finite fields.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <variant>
 
 #include "fsq/scene.hpp"
+#include "fsq/surface.hpp"
 
 namespace {
 
@@ -35,11 +37,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   check(s.point_count() > 0 && s.point_count() <= std::size_t(fsq::kMaxSweepPoints));
   // the first and last points (a sweep's range) and every listed point
   const std::size_t n = s.point_count();
-  for (std::size_t i : {std::size_t{0}, n - 1}) {
-    const auto x = s.point(i);
-    check(std::isfinite(x[0]) && std::isfinite(x[1]) && x[1] <= 0);
-  }
-  for (const auto& x : s.points) check(std::isfinite(x[0]) && std::isfinite(x[1]) && x[1] <= 0);
+  const double delta = std::visit([](const auto& k) { return k.support(); }, s.kernel);
+  auto in_fluid = [&](const fsq::Vec2& x) {
+    return std::isfinite(x[0]) && std::isfinite(x[1]) &&
+           fsq::locate(s.surface, x, delta).kind != fsq::Location::Kind::outside;
+  };
+  for (std::size_t i : {std::size_t{0}, n - 1}) check(in_fluid(s.point(i)));
+  for (const auto& x : s.points) check(in_fluid(x));
   const auto& r = s.request;
   check(r.gamma || r.grad_gamma || r.grad_gamma_surface || r.p_mean || !r.gradp.empty() ||
         !r.divu.empty());
