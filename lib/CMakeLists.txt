@@ -7,6 +7,7 @@ add_library(fsq
   fsq/expression.cpp
   fsq/gamma_table.cpp
   fsq/inverse_gamma_moments.cpp
+  fsq/disc_inverse_gamma_moments.cpp
   fsq/operators.cpp
   fsq/scene.cpp
   fsq/oracle.cpp

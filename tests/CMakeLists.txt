@@ -10,6 +10,7 @@ add_executable(fsq_tests
   cli.test.cpp
   curved.test.cpp
   curved_reference.test.cpp
+  disc_inverse_gamma.test.cpp
   sweep.test.cpp
   bench.test.cpp
   baselines.test.cpp

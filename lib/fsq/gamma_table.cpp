@@ -11,7 +11,7 @@
 
 namespace fsq {
 
-struct FlatGammaTable::Panel {
+struct GammaTable::Panel {
   double d_right, t_max;  // D = d_right - t^2, t in [0, t_max]
   gsl_cheb_series* series;
   std::size_t used_order;  // coefficients beyond it are below 1e-18 of the largest: not evaluated
@@ -20,24 +20,34 @@ struct FlatGammaTable::Panel {
 namespace {
 
 struct Sampler {
-  const AnyKernel* kernel;
+  const GammaTable::DepthGamma* gamma;
   double d_right;
-  double max_error = 0.0;
+  std::vector<std::pair<double, double>> samples;  // 1 - Gamma and its error estimate
   int evaluations = 0;
 };
 
 double sample_complement(double t, void* params) {
   auto* s = static_cast<Sampler*>(params);
   const double depth = std::max(s->d_right - t * t, 0.0);
-  const auto m = flat_moments(*s->kernel, depth, {0, -1, -1});
-  s->max_error = std::max(s->max_error, m.W.error(0, 0));
+  const auto [gamma, error] = (*s->gamma)(depth);
+  const double complement = 1.0 - gamma;
+  s->samples.emplace_back(complement, error);
   ++s->evaluations;
-  return 1.0 - m.W.value(0, 0);
+  return complement;
 }
 
 }  // namespace
 
-FlatGammaTable::FlatGammaTable(const AnyKernel& kernel, int order) {
+GammaTable::GammaTable(const AnyKernel& kernel, int order)
+    : GammaTable(
+          kernel,
+          [&kernel](double depth) {
+            const auto m = flat_moments(kernel, depth, {0, -1, -1});
+            return std::pair{m.W.value(0, 0), m.W.error(0, 0)};
+          },
+          order) {}
+
+GammaTable::GammaTable(const AnyKernel& kernel, DepthGamma gamma_at_depth, int order) {
   std::vector<double> ends{0.0};
   std::visit(
       [&](const auto& k) {
@@ -57,11 +67,12 @@ FlatGammaTable::FlatGammaTable(const AnyKernel& kernel, int order) {
   ends.push_back(delta_);
   std::sort(ends.begin(), ends.end());
   ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+  std::vector<std::pair<double, double>> all_samples;
   for (std::size_t p = 0; p + 1 < ends.size(); ++p) {
     Panel panel{ends[p + 1], std::sqrt(ends[p + 1] - ends[p]), gsl_cheb_alloc(std::size_t(order)),
                 std::size_t(order)};
     if (panel.series == nullptr) throw std::bad_alloc();
-    Sampler sampler{&kernel, panel.d_right};
+    Sampler sampler{&gamma_at_depth, panel.d_right};
     gsl_function f{&sample_complement, &sampler};
     gsl_cheb_init(panel.series, &f, 0.0, panel.t_max);
     const double* coeffs = gsl_cheb_coeffs(panel.series);
@@ -79,31 +90,48 @@ FlatGammaTable::FlatGammaTable(const AnyKernel& kernel, int order) {
     }
     samples_ += sampler.evaluations;
     error_ = std::max(error_, 2 * max_diff + 4 * GSL_DBL_EPSILON);
+    all_samples.insert(all_samples.end(), sampler.samples.begin(), sampler.samples.end());
     panels_.push_back(panel);
   }
+  // The samples' errors as e_abs + rho (1 - Gamma), any split being a valid bound: the one that
+  // minimises e_abs |mu_00| + rho |J_00| when |J_00| = |mu_00| / 4 (typical near the surface).
+  auto excess_over = [&](double rho) {
+    double excess = 0.0;
+    for (const auto& [c, e] : all_samples) excess = std::max(excess, e - rho * std::abs(c));
+    return excess;
+  };
+  double excess = excess_over(0.0);
+  for (const auto& [c, e] : all_samples) {
+    if (!(c > 0)) continue;
+    const double rho = e / c, candidate = excess_over(rho);
+    if (candidate + rho / 4 < excess + relative_error_ / 4) excess = candidate, relative_error_ = rho;
+  }
+  error_ += excess;
 }
 
-FlatGammaTable::~FlatGammaTable() {
+GammaTable::~GammaTable() {
   for (auto& p : panels_) gsl_cheb_free(p.series);
 }
-FlatGammaTable::FlatGammaTable(FlatGammaTable&& o) noexcept
+GammaTable::GammaTable(GammaTable&& o) noexcept
     : panels_(std::move(o.panels_)),
       inner_breaks_(std::move(o.inner_breaks_)),
       delta_(o.delta_),
       error_(o.error_),
+      relative_error_(o.relative_error_),
       samples_(o.samples_) {
   o.panels_.clear();
 }
-FlatGammaTable& FlatGammaTable::operator=(FlatGammaTable&& o) noexcept {
+GammaTable& GammaTable::operator=(GammaTable&& o) noexcept {
   std::swap(panels_, o.panels_);
   std::swap(inner_breaks_, o.inner_breaks_);
   std::swap(delta_, o.delta_);
   std::swap(error_, o.error_);
+  std::swap(relative_error_, o.relative_error_);
   std::swap(samples_, o.samples_);
   return *this;
 }
 
-double FlatGammaTable::complement(double depth) const {
+double GammaTable::complement(double depth) const {
   if (depth >= delta_) return 0.0;
   depth = std::max(depth, 0.0);
   for (const auto& p : panels_) {

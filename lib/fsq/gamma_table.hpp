@@ -1,5 +1,8 @@
-// Gamma(x*) for a flat free surface as a function of depth D, tabulated once per scene for the
-// C and D forms (eqs. 39-44), whose integrands contain 1/Gamma(x*) at every quadrature point.
+// Gamma(x*) as a function of the depth D alone (the distance into the fluid from the free
+// surface), tabulated once per scene for the C and D forms (eqs. 39-44), whose integrands contain
+// 1/Gamma(x*) at every quadrature point. Gamma depends on D only for a flat surface (the default
+// constructor: flat_moments) and a disc (a drop or a cavity: by rotational symmetry; the caller
+// passes Gamma at depth D, e.g. from support_moments).
 //
 // Near D = delta, 1 - Gamma behaves like (delta - D)^{k + 3/2} (k the order to which W vanishes
 // at the support edge: 1 for the Gaussian, 4 Wendland C2, 3 cubic spline), so a polynomial in D
@@ -7,12 +10,14 @@
 // Chebyshev series (GSL gsl_cheb) of 1 - Gamma in t on each panel between the kernel's
 // breakpoints (the cubic spline's q = 1 makes Gamma non-smooth at D = h).
 //
-// error() bounds |interpolant - Gamma| over [0, delta]: twice the largest deviation from direct
-// evaluation at 2 x order check points between the nodes, plus 4 eps. (The direct Gamma values
+// error() bounds |interpolant - samples| over [0, delta]: twice the largest deviation from direct
+// evaluation at 2 x order check points between the nodes, plus 4 eps; relative_error() is the
+// samples' own largest error estimate relative to 1 - Gamma. (The direct Gamma values
 // are themselves checked against the float128 reference in the tests; the table is checked
 // against direct evaluation at other random depths.)
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -20,17 +25,25 @@
 
 namespace fsq {
 
-class FlatGammaTable {
+class GammaTable {
  public:
-  explicit FlatGammaTable(const AnyKernel& kernel, int order = 48);
-  ~FlatGammaTable();
-  FlatGammaTable(FlatGammaTable&&) noexcept;
-  FlatGammaTable& operator=(FlatGammaTable&&) noexcept;
+  /// Gamma at depth D in [0, delta] and its error estimate.
+  using DepthGamma = std::function<std::pair<double, double>(double depth)>;
+  /// The flat free surface (Gamma from the closed forms of flat_moments).
+  explicit GammaTable(const AnyKernel& kernel, int order = 48);
+  /// A surface where Gamma depends on the depth only; gamma_at_depth is sampled at the nodes.
+  GammaTable(const AnyKernel& kernel, DepthGamma gamma_at_depth, int order = 48);
+  ~GammaTable();
+  GammaTable(GammaTable&&) noexcept;
+  GammaTable& operator=(GammaTable&&) noexcept;
 
   /// 1 - Gamma at depth D >= 0 (0 for D >= delta).
   double complement(double depth) const;
   double gamma(double depth) const { return 1.0 - complement(depth); }
+  /// |interpolant - Gamma| <= error() + relative_error() (1 - Gamma): the interpolation's bound
+  /// (absolute) and the samples' own error estimates (relative to 1 - Gamma).
   double error() const { return error_; }
+  double relative_error() const { return relative_error_; }
   double support() const { return delta_; }
   /// Depths where Gamma is not smooth (panel ends), excluding 0 and delta.
   const std::vector<double>& breakpoints() const { return inner_breaks_; }
@@ -40,8 +53,11 @@ class FlatGammaTable {
   struct Panel;
   std::vector<Panel> panels_;
   std::vector<double> inner_breaks_;
-  double delta_ = 0.0, error_ = 0.0;
+  double delta_ = 0.0, error_ = 0.0, relative_error_ = 0.0;
   int samples_ = 0;
 };
+
+/// The flat surface's table (the name of the first version).
+using FlatGammaTable = GammaTable;
 
 }  // namespace fsq

@@ -15,7 +15,7 @@ namespace {
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 template <RadialKernel K>
-InverseGammaMoments compute(const K& k, const AnyKernel& kernel_any, const FlatGammaTable& table,
+InverseGammaMoments compute(const K& k, const AnyKernel& kernel_any, const GammaTable& table,
                             double d, const MomentTable& mu_dW, int order, double rel_tol) {
   InverseGammaMoments out;
   out.nu = MomentTable(order);
@@ -44,6 +44,10 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel_any, const FlatG
     for (int j = 0; i + j <= order; ++j) comps.push_back({i, j});
 
   std::vector<double> j_value(comps.size(), 0.0), j_error(comps.size(), 0.0);
+  bool all_converged = true;
+  // int_band |W'/r| / Gamma*^2 and int_band |W'/r| phi (1 + phi): the table error e + rho (1 - Gamma)
+  // moves phi by (e + rho (1 - Gamma)) / Gamma^2 <= e (1 + phi)^2 + rho phi (1 + phi)
+  double table_weight = 0.0, table_relative_weight = 0.0;
   for (std::size_t p = 0; p + 1 < cuts.size(); ++p) {
     const double alpha = cuts[p], beta = cuts[p + 1];
     if (!(beta > alpha)) continue;
@@ -61,22 +65,34 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel_any, const FlatG
       out.evaluations += chord_moments_absolute(kernel_any, RadialWeight::gradient, eta, c, order, id, e);
       for (std::size_t q = 0; q < comps.size(); ++q)
         f[q] = jac * phi * ipow(eta, comps[q].j) * id[comps[q].i];
+      // the table error's weights: |I_0| = int |W'/r| over the chord (W'/r <= 0), 1/Gamma^2 = (1 + phi)^2
+      f[comps.size()] = jac * std::abs(id[0]) * (1 + phi) * (1 + phi);
+      f[comps.size() + 1] = jac * std::abs(id[0]) * phi * (1 + phi);
     };
     const double range[] = {0.0, std::numbers::pi};
     // smooth on each piece after the substitution: the G20-K41 rule needs the fewest nodes
-    const auto r = integrate_gauss_kronrod<41>(integrand, range, comps.size(), rel_tol);
-    out.converged = out.converged && r.converged;
+    const auto r = integrate_gauss_kronrod<41>(integrand, range, comps.size() + 2, rel_tol);
+    table_weight += r.value[comps.size()] + r.error[comps.size()];
+    table_relative_weight += r.value[comps.size() + 1] + r.error[comps.size() + 1];
+    // J is needed only to the accuracy of nu = mu + J: a band far thinner than the support (a
+    // point near depth 2 delta) may stop at the panel limit on its own round-off and still be
+    // well within that (judged below, once J is summed)
+    all_converged = all_converged && r.converged;
     for (std::size_t q = 0; q < comps.size(); ++q) {
       j_value[q] += r.value[q];
       j_error[q] += r.error[q];
     }
   }
+  bool within = true;
+  for (std::size_t q = 0; q < comps.size(); ++q)
+    within = within && j_error[q] <= rel_tol * std::pow(delta, comps[q].i + comps[q].j) *
+                                         std::abs(mu_dW.value(0, 0));
+  out.converged = out.converged && (all_converged || within);
   for (std::size_t q = 0; q < comps.size(); ++q) {
     const int i = comps[q].i, j = comps[q].j;
     const double mu = mu_dW.value(i, j);
-    // A table error e moves phi = (1 - G)/G by at most e/G^2 <= 4e (G >= 1/2); W' <= 0 for all
-    // fsq kernels, so int |xi^i eta^j W'/r| over Omega* <= delta^{i+j} (-mu^dW_00).
-    const double table_term = 4 * table.error() * std::pow(delta, i + j) * std::abs(mu_dW.value(0, 0));
+    const double table_term = std::pow(delta, i + j) * (table.error() * table_weight +
+                                                         table.relative_error() * table_relative_weight);
     out.nu.set(i, j, mu + j_value[q],
                mu_dW.error(i, j) + j_error[q] + table_term +
                    4 * kEps * (std::abs(mu) + std::abs(j_value[q])));
@@ -86,7 +102,7 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel_any, const FlatG
 
 }  // namespace
 
-InverseGammaMoments inverse_gamma_moments(const AnyKernel& kernel, const FlatGammaTable& table,
+InverseGammaMoments inverse_gamma_moments(const AnyKernel& kernel, const GammaTable& table,
                                           double depth, const MomentTable& mu_dW, int order,
                                           double rel_tol) {
   return std::visit(

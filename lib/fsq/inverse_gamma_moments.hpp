@@ -11,8 +11,10 @@
 // eta = alpha + (beta - alpha)(1 - cos s)/2 on each piece, which makes the (.)^{k+3/2} behaviour
 // of phi at eta = d - delta and the square root of c(eta) at eta = -delta analytic.
 //
-// The error estimate adds to the quadrature estimate the table's error bound e propagated as a
-// bound: |d phi| <= 4e (Gamma >= 1/2), and int |xi^i eta^j W'/r| <= delta^{i+j} |mu^dW_00|.
+// The error estimate adds to the quadrature estimate the table's error bound (e absolute, rho
+// relative to 1 - Gamma) propagated exactly: it moves phi by at most e (1 + phi)^2 +
+// rho phi (1 + phi), integrated against |W'/r| over the band as two more components, times
+// delta^{i+j} (a bound on |xi^i eta^j| in the support).
 #pragma once
 
 #include "fsq/flat_moments.hpp"
@@ -27,7 +29,7 @@ struct InverseGammaMoments {
 };
 
 /// nu_ij given mu^dW (from flat_moments, at least to the same order) for a point at depth d.
-InverseGammaMoments inverse_gamma_moments(const AnyKernel& kernel, const FlatGammaTable& table,
+InverseGammaMoments inverse_gamma_moments(const AnyKernel& kernel, const GammaTable& table,
                                           double depth, const MomentTable& mu_dW, int order,
                                           double rel_tol = 1e-14);
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "fsq/disc_inverse_gamma_moments.hpp"
 #include "fsq/inverse_gamma_moments.hpp"
 
 namespace fsq {
@@ -27,12 +28,25 @@ Oracle::Oracle(const Scene& scene) : scene_(scene), flat_(std::holds_alternative
       oc = std::max(oc, std::max(du, 0));
   orders_.chord = oc;
   support_orders_ = {orders_.W, orders_.dW, oc};
-  if (r.needs_inverse_gamma() && !flat_)
+  const double delta = std::visit([](const auto& k) { return k.support(); }, scene_.kernel);
+  const auto* disc = std::get_if<DiscSurface>(&scene_.surface);
+  if (r.needs_inverse_gamma() && !flat_ && disc == nullptr)
     throw SceneError("scene: quantities: the C and D forms need Gamma(x*) over the support, so far "
-                     "computed for the flat surface only; ask for other forms on a " +
+                     "computed for the flat surface and a disc only; ask for other forms on a " +
                      surface_name(scene_.surface) + " surface");
+  if (r.needs_inverse_gamma() && disc != nullptr && !(disc->radius >= delta))
+    throw SceneError("scene: quantities: the C and D forms on a disc need its radius at least the "
+                     "support delta = " + std::to_string(delta) +
+                     " (then Gamma(x*) depends on the depth alone with the flat table's breakpoints)");
+  if (r.needs_inverse_gamma() && flat_) table_ = std::make_unique<GammaTable>(scene_.kernel);
+  if (r.needs_inverse_gamma() && disc != nullptr) {
+    // Gamma(depth) by the disc's radial integral (accurate relative to 1 - Gamma)
+    table_ = std::make_unique<GammaTable>(scene_.kernel, [&](double depth) {
+      const auto [complement, error] = disc_gamma_complement(scene_.kernel, *disc, depth);
+      return std::pair{1.0 - complement, error};
+    });
+  }
   if (r.needs_inverse_gamma()) {
-    table_ = std::make_unique<FlatGammaTable>(scene_.kernel);
     for (auto f : r.gradp) {
       if (f == GradientForm::C) inverse_gamma_order_ = std::max(inverse_gamma_order_, 1);
       if (f == GradientForm::D) inverse_gamma_order_ = std::max(inverse_gamma_order_, dp + 1);
@@ -79,7 +93,13 @@ PointResult Oracle::evaluate(std::array<double, 2> x) const {
     general = support_moments(scene_.kernel, scene_.surface, x, support_orders_, rel_tol_);
     out.evaluations += general->evaluations;
     out.converged = general->converged;
-    m = {&general->W, &general->dW, &general->surface_x, &general->surface_y, nullptr};
+    if (table_) {
+      nu = disc_inverse_gamma_moments(scene_.kernel, *table_, std::get<DiscSurface>(scene_.surface), x,
+                                      general->dW, inverse_gamma_order_, rel_tol_);
+      out.evaluations += nu->evaluations;
+      out.converged = out.converged && nu->converged;
+    }
+    m = {&general->W, &general->dW, &general->surface_x, &general->surface_y, nu ? &nu->nu : nullptr};
   }
   const Request& req = scene_.request;
   const double h = scene_.h;

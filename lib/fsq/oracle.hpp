@@ -38,12 +38,12 @@ class Oracle {
   /// Throws SceneError when the scene asks for what this surface cannot give.
   explicit Oracle(const Scene& scene);
   PointResult evaluate(std::array<double, 2> x) const;
-  const FlatGammaTable* gamma_table() const { return table_.get(); }
+  const GammaTable* gamma_table() const { return table_.get(); }
   const Scene& scene() const { return scene_; }
 
  private:
   Scene scene_;
-  std::unique_ptr<FlatGammaTable> table_;
+  std::unique_ptr<GammaTable> table_;
   FlatMomentOrders orders_;
   MomentOrders support_orders_;
   bool flat_ = true;

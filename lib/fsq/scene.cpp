@@ -404,9 +404,11 @@ Scene parse_scene(const json& j) {
     fail(degree == s.p.degree() ? "p" : "u",
          "degree " + std::to_string(degree) + " is above 19, the most that is supported");
   s.request = parse_quantities(member(j, "quantities"));
-  if (member(j, "quantities") == nullptr && !std::holds_alternative<FlatSurface>(s.surface)) {
-    // gradp C and D and divu C need Gamma(x*) over the support: so far the flat surface's only
-    // (oracle.hpp); divu D = B / Gamma(x) does not
+  const auto* disc = std::get_if<DiscSurface>(&s.surface);
+  if (member(j, "quantities") == nullptr && !std::holds_alternative<FlatSurface>(s.surface) &&
+      !(disc != nullptr && disc->radius >= delta)) {
+    // gradp C and D and divu C need Gamma(x*) over the support: so far the flat surface's and a
+    // disc's of radius >= delta (oracle.hpp); divu D = B / Gamma(x) does not
     std::erase(s.request.gradp, GradientForm::C);
     std::erase(s.request.gradp, GradientForm::D);
     std::erase(s.request.divu, DivergenceForm::C);

@@ -1,0 +1,193 @@
+#include "fsq/disc_inverse_gamma_moments.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include "fsq/gauss_kronrod.hpp"
+
+namespace fsq {
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+constexpr double kPi = std::numbers::pi;
+
+struct Comp {
+  int i, j;
+};
+
+template <RadialKernel K>
+InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurface& disc, Vec2 x,
+                            const MomentTable& mu_dW, int order, double rel_tol) {
+  InverseGammaMoments out;
+  out.nu = MomentTable(order);
+  const double delta = k.support(), R = disc.radius;
+  const double ax = x[0] - disc.centre[0], ay = x[1] - disc.centre[1];
+  const double D = std::hypot(ax, ay);
+  const double cb = D > 0 ? ax / D : 1.0, sb = D > 0 ? ay / D : 0.0;
+  auto depth_of = [&](double s) { return disc.fluid_inside ? R - s : s - R; };
+
+  std::vector<Comp> comps;
+  for (int i = 0; i <= order; ++i)
+    for (int j = 0; i + j <= order; ++j) comps.push_back({i, j});
+  const std::size_t n = comps.size();
+
+  // the band where phi may be nonzero, within the support's annulus
+  const double band_lo = disc.fluid_inside ? std::max(R - delta, 0.0) : R;
+  const double band_hi = disc.fluid_inside ? R : R + delta;
+  const double lo = std::max(band_lo, D - delta), hi = std::min(band_hi, D + delta);
+  std::vector<double> j_value(n, 0.0), j_error(n, 0.0);
+  // int_band |W'/r| / Gamma*^2 and int_band |W'/r| phi (1 + phi): the table error e + rho (1 - Gamma)
+  // moves phi by (e + rho (1 - Gamma)) / Gamma^2 <= e (1 + phi)^2 + rho phi (1 + phi)
+  double table_weight = 0.0, table_relative_weight = 0.0;
+  if (hi > lo) {
+    std::vector<double> cuts{lo, hi};
+    auto add = [&](double s) {
+      if (s > lo && s < hi) cuts.push_back(s);
+    };
+    add(D);
+    add(delta - D);
+    for (double r : k.breakpoints()) {
+      add(D + r);
+      add(std::abs(D - r));
+    }
+    for (double b : table.breakpoints()) add(disc.fluid_inside ? R - b : R + b);
+    std::sort(cuts.begin(), cuts.end());
+
+    // M_ij(s) into m[0..n); the inner quadratures' largest error relative to delta^{i+j} |M_00|
+    double inner_ratio = 0.0;
+    const auto radii = k.breakpoints();
+    auto inner = [&](double s, double* m) {
+      std::fill(m, m + n, 0.0);
+      // 1 - cos theta_m = (delta^2 - (s - D)^2) / (2 s D), accurate near theta_m = 0
+      double theta_m = kPi;
+      if (s * D > 0) {
+        const double one_minus_c = (delta - (s - D)) * (delta + (s - D)) / (2 * s * D);
+        if (one_minus_c <= 0) return;
+        if (one_minus_c < 2) theta_m = 2 * std::asin(std::sqrt(0.5 * one_minus_c));
+      }
+      std::vector<double> breaks{0.0, theta_m};
+      for (double r : radii) {
+        if (s * D <= 0) break;
+        const double omc = (r - (s - D)) * (r + (s - D)) / (2 * s * D);
+        if (omc > 0 && omc < 2) {
+          const double t = 2 * std::asin(std::sqrt(0.5 * omc));
+          if (t > 0 && t < theta_m) breaks.push_back(t);
+        }
+      }
+      std::sort(breaks.begin(), breaks.end());
+      auto arc = [&](double theta, double* f) {
+        const double st = std::sin(theta), half = std::sin(0.5 * theta);
+        const double r = std::sqrt((s - D) * (s - D) + 4 * s * D * half * half);
+        const double w = k.dW_over_r(r);
+        const double xr = s * std::cos(theta) - D;  // in the frame where x - c is along +x
+        std::fill(f, f + n, 0.0);
+        for (double sign : {1.0, -1.0}) {
+          const double yr = sign * s * st;
+          const double xi = cb * xr - sb * yr, eta = sb * xr + cb * yr;
+          for (std::size_t q = 0; q < n; ++q) f[q] += w * ipow(xi, comps[q].i) * ipow(eta, comps[q].j);
+        }
+      };
+      // G20-K41: one panel resolves the arc (the Gaussian in theta spans at most b widths)
+      const VectorIntegral r = integrate_gauss_kronrod<41>(arc, breaks, n, rel_tol);
+      out.evaluations += r.evaluations;
+      out.converged = out.converged && r.converged;
+      // W'/r <= 0 for every fsq kernel: |xi^i eta^j W'/r| <= delta^{i+j} |W'/r|, so each
+      // component's error is a multiple of delta^{i+j} |M_00|, the largest kept for J_00
+      const double scale = std::abs(r.value[0]);
+      for (std::size_t q = 0; q < n; ++q) {
+        m[q] = r.value[q];
+        if (scale > 0)
+          inner_ratio = std::max(inner_ratio, r.error[q] / (std::pow(delta, comps[q].i + comps[q].j) * scale));
+      }
+    };
+
+    std::vector<double> m(n);
+    for (std::size_t p = 0; p + 1 < cuts.size(); ++p) {
+      const double alpha = cuts[p], beta = cuts[p + 1];
+      if (!(beta > alpha)) continue;
+      auto integrand = [&](double u, double* f) {
+        const double s = alpha + (beta - alpha) * 0.5 * (1 - std::cos(u));
+        const double jac = 0.5 * (beta - alpha) * std::sin(u);
+        const double comp = table.complement(std::max(depth_of(s), 0.0));
+        const double phi = comp / (1.0 - comp);
+        if (phi == 0.0 || jac == 0.0) {
+          std::fill(f, f + n + 2, 0.0);
+          return;
+        }
+        inner(s, m.data());
+        for (std::size_t c = 0; c < n; ++c) f[c] = jac * phi * s * m[c];
+        // the table error's weights: |M_00| = int |W'/r| (W'/r <= 0), 1/Gamma^2 = (1 + phi)^2
+        f[n] = jac * s * std::abs(m[0]) * (1 + phi) * (1 + phi);
+        f[n + 1] = jac * s * std::abs(m[0]) * phi * (1 + phi);
+      };
+      const double range[] = {0.0, kPi};
+      const auto r = integrate_gauss_kronrod<21>(integrand, range, n + 2, rel_tol);
+      out.converged = out.converged && r.converged;
+      for (std::size_t q = 0; q < n; ++q) {
+        j_value[q] += r.value[q];
+        j_error[q] += r.error[q];
+      }
+      table_weight += r.value[n] + r.error[n];
+      table_relative_weight += r.value[n + 1] + r.error[n + 1];
+    }
+    for (std::size_t q = 0; q < n; ++q)
+      j_error[q] += inner_ratio * std::pow(delta, comps[q].i + comps[q].j) * std::abs(j_value[0]);
+  }
+  for (std::size_t q = 0; q < n; ++q) {
+    const int i = comps[q].i, j = comps[q].j;
+    const double mu = mu_dW.value(i, j);
+    const double table_term = std::pow(delta, i + j) * (table.error() * table_weight +
+                                                         table.relative_error() * table_relative_weight);
+    out.nu.set(i, j, mu + j_value[q],
+               mu_dW.error(i, j) + j_error[q] + table_term +
+                   4 * kEps * (std::abs(mu) + std::abs(j_value[q])));
+  }
+  return out;
+}
+
+template <RadialKernel K>
+std::pair<double, double> complement(const K& k, const DiscSurface& disc, double D) {
+  const double delta = k.support(), R = disc.radius;
+  if (!(D < delta)) return {0.0, 0.0};
+  D = std::max(D, 0.0);
+  const double s = disc.fluid_inside ? R - D : R + D;
+  std::vector<double> cuts{0.0, kPi};
+  for (double r : k.breakpoints())
+    if (r > D && r < delta) cuts.push_back(std::acos(1 - 2 * (r - D) / (delta - D)));
+  std::sort(cuts.begin(), cuts.end());
+  auto integrand = [&](double u, double* f) {
+    const double r = D + (delta - D) * 0.5 * (1 - std::cos(u));
+    const double gap = (delta - D) * 0.5 * (1 + std::cos(u));  // delta - r, accurate near delta
+    const double jac = 0.5 * (delta - D) * std::sin(u);
+    const double w = disc.fluid_inside ? (r - D) * (r - D + 2 * R) / (2 * s * r)
+                                       : (r - D) * (2 * R + D - r) / (2 * s * r);
+    const double omega = 4 * std::asin(std::sqrt(std::clamp(0.5 * w, 0.0, 1.0)));
+    f[0] = jac * r * k.W_gap(r, gap) * omega;
+  };
+  const VectorIntegral v = integrate_gauss_kronrod<21>(integrand, cuts, 1, 1e-15);
+  const double b = delta / k.h();
+  const double rounding = (std::is_same_v<K, GaussianKernel> ? 8 + 4 * b * b : 8) * kEps;
+  return {v.value[0], v.error[0] + rounding * v.l1[0]};
+}
+
+}  // namespace
+
+std::pair<double, double> disc_gamma_complement(const AnyKernel& kernel, const DiscSurface& disc,
+                                                double depth) {
+  return std::visit([&](const auto& k) { return complement(k, disc, depth); }, kernel);
+}
+
+InverseGammaMoments disc_inverse_gamma_moments(const AnyKernel& kernel, const GammaTable& table,
+                                               const DiscSurface& disc, Vec2 x,
+                                               const MomentTable& mu_dW, int order,
+                                               double rel_tol) {
+  return std::visit(
+      [&](const auto& k) { return compute(k, table, disc, x, mu_dW, order, rel_tol); }, kernel);
+}
+
+}  // namespace fsq

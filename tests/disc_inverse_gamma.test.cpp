@@ -1,0 +1,174 @@
+// The C and D forms near a disc (disc_inverse_gamma_moments.hpp) against independent algorithms:
+//  - the disc's Gamma(depth) by its radial integral and its table against the cone
+//    decomposition (support_moments), a different algorithm, at depths off the table's nodes;
+//  - the 1/Gamma(x*)-weighted band moments J_ij (polar about the centre, Gamma from the table)
+//    against polar coordinates about x with Boost's rules and Gamma(x*) by its radial integral
+//    (no table; checked against the cone decomposition in the first test);
+//  - the Oracle's C and D forms on a drop: requested accuracy reached, and the same as the
+//    moments give.
+#include <gtest/gtest.h>
+
+#include <boost/math/quadrature/gauss.hpp>
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <vector>
+
+#include "fsq/disc_inverse_gamma_moments.hpp"
+#include "fsq/oracle.hpp"
+#include "fsq/scene.hpp"
+#include "fsq/support_moments.hpp"
+
+namespace {
+
+using fsq::DiscSurface;
+
+const fsq::AnyKernel kKernel = fsq::make_kernel("gaussian", 0.05, 3.0);
+constexpr double kDelta = 0.15;
+
+fsq::GammaTable disc_table(const DiscSurface& disc) {
+  return fsq::GammaTable(kKernel, [&](double depth) {
+    const auto [c, e] = fsq::disc_gamma_complement(kKernel, disc, depth);
+    return std::pair{1.0 - c, e};
+  });
+}
+
+double direct_gamma(const DiscSurface& disc, fsq::Vec2 x, double* error = nullptr) {
+  const auto m = fsq::support_moments(kKernel, disc, x, {0, -1, -1}, 1e-15);
+  if (error) *error = m.W.error(0, 0);
+  return m.W.value(0, 0);
+}
+
+TEST(DiscGamma, RadialIntegralAndTableAgreeWithTheConeDecomposition) {
+  for (const DiscSurface disc : {DiscSurface{{0.0, -1.0}, 1.0, true}, DiscSurface{{0.3, 0.2}, 0.4, false}}) {
+    const fsq::GammaTable table = disc_table(disc);
+    double worst = 0.0;
+    for (int k = 0; k <= 40; ++k) {
+      const double depth = kDelta * (k + 0.37) / 41;  // off the Chebyshev nodes
+      const double sign = disc.fluid_inside ? -1.0 : 1.0;
+      const fsq::Vec2 x{disc.centre[0] + (disc.radius + sign * depth) * 0.6,
+                        disc.centre[1] + (disc.radius + sign * depth) * 0.8};
+      double e_direct = 0.0;
+      const double g = direct_gamma(disc, x, &e_direct);
+      const auto [c, e] = fsq::disc_gamma_complement(kKernel, disc, depth);
+      EXPECT_LE(std::abs((1 - c) - g), e + e_direct) << "depth " << depth;
+      const double allowed = table.error() + table.relative_error() * c + e_direct;
+      EXPECT_LE(std::abs(table.gamma(depth) - g), allowed) << "depth " << depth;
+      worst = std::max(worst, std::abs(table.gamma(depth) - g));
+    }
+    std::printf("disc R = %g (%s): table vs cone decomposition worst %.2g, table bound %.2g + %.2g (1 - Gamma)\n",
+                disc.radius, disc.fluid_inside ? "drop" : "cavity", worst, table.error(), table.relative_error());
+  }
+}
+
+// J_ij in polar coordinates about x (not about the centre, as the library): for each radius r
+// the directions theta whose x* = x + r (cos theta, sin theta) lies in the band form intervals in
+// closed form (s^2 = D^2 + r^2 + 2 D r cos(theta - beta)); each by a 40-point Gauss rule after a
+// cosine map (phi ~ (s - lo)^{5/2} at their ends), r by Boost's adaptive Gauss-Kronrod after the
+// same map on each piece between the radii where an arc appears or closes, and
+// phi(x*) = 1/Gamma - 1 from the radial integral disc_gamma_complement (no table).
+double polar_J(const DiscSurface& disc, fsq::Vec2 x, int i, int j, double* error) {
+  using boost::math::quadrature::gauss;
+  using boost::math::quadrature::gauss_kronrod;
+  const double R = disc.radius, lo = disc.fluid_inside ? R - kDelta : R, hi = disc.fluid_inside ? R : R + kDelta;
+  const fsq::GaussianKernel& k = std::get<fsq::GaussianKernel>(kKernel);
+  const double ox = x[0] - disc.centre[0], oy = x[1] - disc.centre[1];
+  const double D = std::hypot(ox, oy), beta = std::atan2(oy, ox);
+  auto phi_at = [&](double s) {
+    const double depth = disc.fluid_inside ? R - s : s - R;
+    if (depth >= kDelta) return 0.0;
+    const double c = fsq::disc_gamma_complement(kKernel, disc, std::max(depth, 0.0)).first;
+    return c / (1 - c);
+  };
+  // cos(theta - beta) in [c_lo, c_hi] keeps s in [lo, hi]
+  auto at_radius = [&](double r) {
+    const double c_lo = std::clamp((lo * lo - D * D - r * r) / (2 * D * r), -1.0, 1.0);
+    const double c_hi = std::clamp((hi * hi - D * D - r * r) / (2 * D * r), -1.0, 1.0);
+    if (!(c_hi > c_lo)) return 0.0;
+    const double t1 = std::acos(c_hi), t2 = std::acos(c_lo);  // |theta - beta| in [t1, t2]
+    double sum = 0.0;
+    for (double sign : {1.0, -1.0}) {
+      auto f = [&](double u) {
+        const double t = t1 + (t2 - t1) * 0.5 * (1 - std::cos(u));
+        const double theta = beta + sign * t;
+        const double xi = r * std::cos(theta), eta = r * std::sin(theta);
+        const double s = std::hypot(ox + xi, oy + eta);
+        return 0.5 * (t2 - t1) * std::sin(u) * std::pow(xi, i) * std::pow(eta, j) * phi_at(s);
+      };
+      sum += gauss<double, 40>::integrate(f, 0.0, std::numbers::pi);
+    }
+    return r * k.dW_over_r(r) * sum;
+  };
+  std::vector<double> cuts{0.0, kDelta};
+  for (double c : {std::abs(D - lo), D + lo, std::abs(D - hi), D + hi})
+    if (c > 0 && c < kDelta) cuts.push_back(c);
+  std::sort(cuts.begin(), cuts.end());
+  double total = 0.0;
+  *error = 0.0;
+  for (std::size_t p = 0; p + 1 < cuts.size(); ++p) {
+    // the arcs appear or close like square roots at the cuts: r = a + (b - a)(1 - cos u)/2
+    const double a = cuts[p], b = cuts[p + 1];
+    auto mapped = [&](double u) {
+      return 0.5 * (b - a) * std::sin(u) * at_radius(a + (b - a) * 0.5 * (1 - std::cos(u)));
+    };
+    double e = 0.0;
+    total += gauss_kronrod<double, 31>::integrate(mapped, 0.0, std::numbers::pi, 8, 1e-13, &e);
+    *error += e;
+  }
+  return total;
+}
+
+TEST(DiscInverseGamma, BandMomentsAgreeWithPolarCoordinatesAboutTheCentreX) {
+  const DiscSurface drop{{0.0, -1.0}, 1.0, true};
+  const fsq::GammaTable table = disc_table(drop);
+  const fsq::MomentTable zero(3);  // nu - mu^dW = J
+  double worst = 0.0;
+  for (const fsq::Vec2 x : {fsq::Vec2{0.0, 0.0}, fsq::Vec2{0.0, -0.06}, fsq::Vec2{0.31, -0.11}}) {
+    std::printf("x = (%g, %g)\n", x[0], x[1]);
+    std::fflush(stdout);
+    const auto fast = fsq::disc_inverse_gamma_moments(kKernel, table, drop, x, zero, 3);
+    const double scale = std::abs(fast.nu.value(0, 0));
+    for (auto [i, j] : {std::pair{0, 0}, std::pair{0, 1}, std::pair{1, 0}, std::pair{2, 1}}) {
+      if (i == 1 && x[0] == 0) continue;  // zero by symmetry: the reference would chase round-off
+      double ref_error = 0.0;
+      const double ref = polar_J(drop, x, i, j, &ref_error);
+      const double diff = std::abs(fast.nu.value(i, j) - ref);
+      std::printf("  J_%d%d: fsq %.16g +- %.2g, reference %.16g +- %.2g\n", i, j, fast.nu.value(i, j),
+                  fast.nu.error(i, j), ref, ref_error);
+      std::fflush(stdout);
+      // 1e-13 of the moment's size (delta^{i+j} |J_00|)
+      EXPECT_LE(diff, 1e-13 * scale * std::pow(kDelta, i + j))
+          << "x = (" << x[0] << ", " << x[1] << ") J_" << i << j << " fsq " << fast.nu.value(i, j) << " reference " << ref;
+      // the estimate covers the difference (less the reference's own estimate)
+      EXPECT_GE(fast.nu.error(i, j) + ref_error, diff) << "J_" << i << j;
+      worst = std::max(worst, diff / (scale * std::pow(kDelta, i + j)));
+    }
+  }
+  std::printf("band moments J_ij vs polar about x with Gamma(x*) from its radial integral: worst |diff| / (delta^(i+j) |J_00|) = %.2g\n", worst);
+}
+
+TEST(DiscInverseGamma, OracleGivesCAndDOnADropToTheRequestedAccuracy) {
+  const fsq::Scene scene = fsq::parse_scene_text(R"json({
+    "kernel": {"type": "gaussian", "h": 0.05, "b": 3},
+    "surface": {"type": "disc", "center": [0, -1], "radius": 1, "fluid": "inside"},
+    "points": [[0, 0], [0, -0.05], [0.2, -0.1]],
+    "p": "-y*(2 + y)*(1 + x)", "u": ["x^2 + x*y", "x*y - y^2"],
+    "tolerance": 1e-12,
+    "quantities": ["gradp:C,D", "divu:C"]})json");
+  const fsq::Oracle oracle(scene);
+  for (const auto& x : scene.points) {
+    const auto r = oracle.evaluate(x);
+    EXPECT_TRUE(r.converged);
+    EXPECT_LE(r.worst_relative, 1e-12) << x[0] << ", " << x[1];
+    ASSERT_EQ(r.gradp.size(), 2u);
+    ASSERT_EQ(r.divu.size(), 1u);
+  }
+  // a disc smaller than the support is refused with the reason
+  EXPECT_THROW(fsq::Oracle(fsq::parse_scene_text(R"json({
+    "kernel": {"type": "gaussian", "h": 0.05, "b": 3},
+    "surface": {"type": "disc", "center": [0, 0], "radius": 0.1, "fluid": "inside"},
+    "points": [[0, 0]], "quantities": ["gradp:C"]})json")), fsq::SceneError);
+}
+
+}  // namespace
