@@ -56,12 +56,17 @@ Scene sway_scene(double dx, double ratio, double X, double periods, bool from_re
                 {"output", {{"probes", json::array()}}}});
 }
 
-/// t, then SPH and linear steady state of: mode-1 amplitude, wall particle, wall force.
+/// t, then SPH and linear steady state of: mode-1 and mode-3 amplitudes, wall particle, wall
+/// force; the first step at or after every multiple of 5 ms (the fits use every step).
 void write_sway_csv(const std::string& path, const ForcedSwayResult& r) {
   auto out = open_csv(path);
   out << "t,mode1_sph,mode1_linear,mode3_sph,mode3_linear,wall_sph,wall_linear,force_sph,"
          "force_linear\n";
+  const double every = 0.005;
+  double next = 0;
   for (std::size_t k = 0; k < r.t.size(); ++k) {
+    if (r.t[k] < next) continue;
+    while (next <= r.t[k]) next += every;
     const double t = r.t[k], sn = std::sin(r.omega * t);
     out << t << ',' << r.p1[k] << ',' << r.mode1.theory * sn << ',' << r.p3[k] << ','
         << r.mode3.theory * sn << ',' << r.zeta_wall[k] << ',' << r.wall.theory * sn << ','
@@ -425,6 +430,7 @@ int data_command(const std::filesystem::path& dir, std::vector<std::string> case
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // results appear as they are measured
   CLI::App app{"fsq-sph-validate: validation runs, plot data and the Table II drift file"};
   app.add_option("--scenes", scenes_dir, "directory of the sph scenes")->capture_default_str();
   app.require_subcommand(1);
