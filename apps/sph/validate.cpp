@@ -4,6 +4,7 @@
 //       -> table2_drift.{md,csv,json}: drifts of linear and angular momentum and energy on the
 //          elliptical drop for the nine pairs of Table II, beside the table's columns
 //   fsq-sph-validate forced-sway [--dx 0.025] [--ratio 0.7] [--amplitude 0.005] [--periods 6]
+//                                [--from-rest] [--c0 C] [--csv FILE]
 //       -> the forced response at the wall against linear theory (printed)
 //   fsq-sph-validate data [--out reference_data/sph] [--case NAME]...
 //       -> the CSVs of the plots (hydrostatic, elliptical drop, standing wave, forced sway, dam
@@ -46,14 +47,16 @@ std::ofstream open_csv(const std::filesystem::path& path) {
 
 /// The forced-sway scene: the 1 x 0.5 m tank of sloshing.json swayed continuously at
 /// ratio * omega_1, started on the linear steady state (or from rest), periods forcing periods.
-Scene sway_scene(double dx, double ratio, double X, double periods, bool from_rest) {
+Scene sway_scene(double dx, double ratio, double X, double periods, bool from_rest,
+                 double c0 = 0) {
   const double w1 = RectangularTank{1.0, 0.5, 9.81}.omega(1), w = ratio * w1;
-  return scene("sloshing.json",
-               {{"dx", dx},
+  json patch = {{"dx", dx},
                 {"fluid", {{"initial", {{"type", from_rest ? "hydrostatic" : "forced_sway"}}}}},
                 {"tank_motion", {{"amplitude", X}, {"omega", w}}},
                 {"time", {{"end", periods * 2 * std::numbers::pi / w}}},
-                {"output", {{"probes", json::array()}}}});
+                {"output", {{"probes", json::array()}}}};
+  if (c0 > 0) patch["fluid"]["eos"] = {{"c0", c0}};
+  return scene("sloshing.json", patch);
 }
 
 /// t, then SPH and linear steady state of: mode-1 and mode-3 amplitudes, wall particle, wall
@@ -93,8 +96,8 @@ void print_sway(const Scene& sc, const ForcedSwayResult& r) {
 }
 
 int forced_sway_command(double dx, double ratio, double X, double periods, bool from_rest,
-                        const std::string& csv) {
-  const Scene sc = sway_scene(dx, ratio, X, periods, from_rest);
+                        double c0, const std::string& csv) {
+  const Scene sc = sway_scene(dx, ratio, X, periods, from_rest, c0);
   const double T = 2 * std::numbers::pi / sc.tank.omega;
   const ForcedSwayResult r = forced_sway(sc, from_rest ? 0.0 : T);
   if (r.recording.failure) {
@@ -444,7 +447,9 @@ int main(int argc, char** argv) {
   sway->add_option("--amplitude", X, "sway amplitude X (m)")->capture_default_str();
   sway->add_option("--periods", periods, "forcing periods to run")->capture_default_str();
   sway->add_flag("--from-rest", from_rest, "start from rest instead of the linear steady state");
-  sway->add_option("--csv", csv, "write t, eta and wall force (SPH and linear) to this file");
+  sway->add_option("--csv", csv, "write the SPH and linear time series to this file");
+  double c0 = 0;
+  sway->add_option("--c0", c0, "speed of sound (default the scene's, 10 sqrt(g H) = 22.1 m/s)");
 
   auto* table2 = app.add_subcommand("table2", "Table II drift table on the elliptical drop");
   double t2_dx = 0.1;
@@ -462,7 +467,7 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   try {
-    if (*sway) return forced_sway_command(dx, ratio, X, periods, from_rest, csv);
+    if (*sway) return forced_sway_command(dx, ratio, X, periods, from_rest, c0, csv);
     if (*table2) return table2_command(t2_dx, t2_out);
     if (*data) return data_command(data_out, cases);
   } catch (const std::exception& e) {

@@ -69,6 +69,18 @@ void BM_ForceLoop(benchmark::State& st) {
 }
 BENCHMARK(BM_ForceLoop)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
+/// One whole RK4 step (four right-hand sides and the CFL step): particle-steps per second.
+void BM_Rk4Step(benchmark::State& st) {
+  Solver solver(block_scene(st.range(0)));
+  const std::int64_t pairs0 = solver.pair_interactions();
+  for (auto _ : st) benchmark::DoNotOptimize(solver.step(1.0));
+  st.counters["particle_steps_per_s"] = benchmark::Counter(
+      double(st.iterations()) * double(solver.state().size()), benchmark::Counter::kIsRate);
+  st.counters["pairs_per_s"] = benchmark::Counter(double(solver.pair_interactions() - pairs0),
+                                                  benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Rk4Step)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

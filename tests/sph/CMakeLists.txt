@@ -3,6 +3,7 @@ add_executable(fsq_sph_tests
   scene.test.cpp
   flows.test.cpp
   linear_sloshing.test.cpp
+  output.test.cpp
 )
 target_link_libraries(fsq_sph_tests PRIVATE fsq_sph fsq_warnings GTest::gtest_main)
 target_compile_definitions(fsq_sph_tests PRIVATE FSQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

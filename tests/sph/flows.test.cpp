@@ -374,7 +374,7 @@ TEST(Determinism, IndependentOfThreadCount) {
   omp_set_num_threads(saved);
   parallel_min_rows = saved_min;
   EXPECT_TRUE((a.x == b.x).all() && (a.y == b.y).all() && (a.u == b.u).all() &&
-              (a.rho == b.rho).all());
+              (a.v == b.v).all() && (a.rho == b.rho).all());
 }
 
 }  // namespace

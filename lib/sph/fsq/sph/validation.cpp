@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <random>
+#include <stdexcept>
 
 namespace fsq::sph {
 
@@ -34,7 +35,14 @@ Recording run_recorded(Solver& s, double t_end, double every,
   r.series.push_back(s.diagnostics());
   double next = every > 0 ? every : t_end;
   while (s.time() < t_end * (1 - 1e-12)) {
-    const double dt = s.step(std::min(t_end, next) - s.time());
+    double dt = 0;
+    try {
+      dt = s.step(std::min(t_end, next) - s.time());
+    } catch (const std::runtime_error& e) {  // e.g. a NaN position inside an RK4 stage
+      r.failure = std::string(e.what()).append(" at t = ").append(std::to_string(s.time()));
+      r.series.push_back(s.diagnostics());
+      break;
+    }
     if (each_step) each_step(s);
     if (auto why = s.failure()) {
       r.failure = why;

@@ -27,7 +27,8 @@ struct Recording {
 
   std::vector<double> column(double Diagnostics::*field) const;
 };
-/// Runs the solver to t_end; each_step(solver) is called after every step.
+/// Runs the solver to t_end; each_step(solver) is called after every step. Stops early with the
+/// reason in failure on a NaN or density blow-up (Solver::failure) or an error inside a step.
 Recording run_recorded(Solver& solver, double t_end, double every = 0,
                        const std::function<void(Solver&)>& each_step = {});
 
