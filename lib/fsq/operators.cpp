@@ -20,10 +20,13 @@ struct Accumulator {
   double total_error() const { return error + 4 * kEps * magnitude; }
 };
 
+const MomentTable& table(const MomentTable* t, const char* what) {
+  if (t == nullptr) throw std::logic_error(std::string(what) + " moments were not computed");
+  return *t;
+}
+
 const MomentTable& gradient_table(const PointMoments& m, bool inverse_gamma) {
-  if (!inverse_gamma) return m.flat->dW;
-  if (m.inverse_gamma == nullptr) throw std::logic_error("1/Gamma(x*) moments were not computed");
-  return *m.inverse_gamma;
+  return inverse_gamma ? table(m.inverse_gamma, "1/Gamma(x*)") : table(m.dW, "W'/r");
 }
 
 void require_order(const MomentTable& t, int order, const char* what) {
@@ -62,7 +65,8 @@ Polynomial2 without_constant(Polynomial2 f) {
 }  // namespace
 
 ScalarEstimate gamma_value(const PointMoments& m) {
-  return {m.flat->W.value(0, 0), m.flat->W.error(0, 0)};
+  const MomentTable& w = table(m.W, "W");
+  return {w.value(0, 0), w.error(0, 0)};
 }
 
 VectorEstimate grad_gamma_volume(const PointMoments& m) {
@@ -77,46 +81,61 @@ VectorEstimate grad_gamma_surface(const PointMoments& m) {
 }
 
 ScalarEstimate smoothed_value(const PointMoments& m, const Polynomial2& f) {
-  require_order(m.flat->W, f.degree(), "W");
+  const MomentTable& w = table(m.W, "W");
+  require_order(w, f.degree(), "W");
   Accumulator acc;
   for (int i = 0; i <= f.degree(); ++i)
     for (int j = 0; i + j <= f.degree(); ++j)
-      if (f.coeff(i, j) != 0.0) acc.add(f.coeff(i, j), m.flat->W.value(i, j), m.flat->W.error(i, j));
+      if (f.coeff(i, j) != 0.0) acc.add(f.coeff(i, j), w.value(i, j), w.error(i, j));
   return {acc.value, acc.total_error()};
 }
 
-VectorEstimate gradient_volume(const PointMoments& m, const Polynomial2& f, bool inverse_gamma) {
+namespace {
+
+/// The x (axis 0) or y (axis 1) component of int f* grad W dV*, with its own error.
+ScalarEstimate gradient_volume_component(const PointMoments& m, const Polynomial2& f, int axis,
+                                         bool inverse_gamma) {
   const MomentTable& t = gradient_table(m, inverse_gamma);
   require_order(t, f.degree() + 1, "W'/r");
-  Accumulator gx, gy;
+  Accumulator g;
   for (int i = 0; i <= f.degree(); ++i) {
     for (int j = 0; i + j <= f.degree(); ++j) {
       const double c = f.coeff(i, j);
       if (c == 0.0) continue;
-      gx.add(-c, t.value(i + 1, j), t.error(i + 1, j));
-      gy.add(-c, t.value(i, j + 1), t.error(i, j + 1));
+      const int di = axis == 0 ? 1 : 0, dj = 1 - di;
+      g.add(-c, t.value(i + di, j + dj), t.error(i + di, j + dj));
     }
   }
-  return {{gx.value, gy.value}, std::max(gx.total_error(), gy.total_error())};
+  return {g.value, g.total_error()};
+}
+
+/// The x or y component of int_{dOmega*} f* W n* dS*.
+ScalarEstimate gradient_surface_component(const PointMoments& m, const Polynomial2& f, int axis) {
+  const MomentTable& s = table(axis == 0 ? m.surface_x : m.surface_y, "surface");
+  require_order(s, f.degree(), "surface");
+  Accumulator g;
+  for (int i = 0; i <= f.degree(); ++i) {
+    for (int j = 0; i + j <= f.degree(); ++j) {
+      const double c = f.coeff(i, j);
+      if (c != 0.0) g.add(c, s.value(i, j), s.error(i, j));
+    }
+  }
+  return {g.value, g.total_error()};
+}
+
+VectorEstimate vector_of(const ScalarEstimate& x, const ScalarEstimate& y) {
+  return {{x.value, y.value}, std::max(x.error, y.error)};
+}
+
+}  // namespace
+
+VectorEstimate gradient_volume(const PointMoments& m, const Polynomial2& f, bool inverse_gamma) {
+  return vector_of(gradient_volume_component(m, f, 0, inverse_gamma),
+                   gradient_volume_component(m, f, 1, inverse_gamma));
 }
 
 VectorEstimate gradient_surface(const PointMoments& m, const Polynomial2& f) {
-  const auto& sigma = m.flat->chord;
-  const auto& sigma_err = m.flat->chord_error;
-  if (f.degree() >= 0 && int(sigma.size()) <= f.degree())
-    throw std::logic_error("chord moments of too low an order");
-  const double d = m.flat->depth;
-  Accumulator gy;
-  if (!sigma.empty()) {
-    for (int i = 0; i <= f.degree(); ++i) {
-      double dj = 1.0;
-      for (int j = 0; i + j <= f.degree(); ++j, dj *= d) {
-        const double c = f.coeff(i, j) * dj;
-        if (c != 0.0) gy.add(c, sigma[i], sigma_err[i]);
-      }
-    }
-  }
-  return {{0.0, gy.value}, gy.total_error()};
+  return vector_of(gradient_surface_component(m, f, 0), gradient_surface_component(m, f, 1));
 }
 
 VectorEstimate pressure_gradient(GradientForm form, const PointMoments& m, const Polynomial2& p) {
@@ -141,24 +160,22 @@ VectorEstimate pressure_gradient(GradientForm form, const PointMoments& m, const
 
 ScalarEstimate velocity_divergence(DivergenceForm form, const PointMoments& m,
                                    const Polynomial2& u, const Polynomial2& v) {
+  // div = d/dx of the u part + d/dy of the v part: each with its own component's error
   auto divergence_volume = [&](const Polynomial2& fu, const Polynomial2& fv, bool inverse_gamma) {
-    const auto a = gradient_volume(m, fu, inverse_gamma);
-    const auto b = gradient_volume(m, fv, inverse_gamma);
-    const double value = a.value[0] + b.value[1];
-    return ScalarEstimate{value, a.error + b.error + 2 * kEps * std::abs(value)};
+    return sum(gradient_volume_component(m, fu, 0, inverse_gamma),
+               gradient_volume_component(m, fv, 1, inverse_gamma));
   };
-  auto divergence_surface = [&](const Polynomial2& fv) {
-    const auto s = gradient_surface(m, fv);  // u*.n* = v* on the flat free surface
-    return ScalarEstimate{s.value[1], s.error};
+  auto divergence_surface = [&](const Polynomial2& fu, const Polynomial2& fv) {  // u*.n* = u n_x + v n_y
+    return sum(gradient_surface_component(m, fu, 0), gradient_surface_component(m, fv, 1));
   };
   const Polynomial2 du = without_constant(u), dv = without_constant(v);  // u* - u(x)
   switch (form) {
-    case DivergenceForm::raw: return sum(divergence_volume(u, v, false), divergence_surface(v));
-    case DivergenceForm::surface: return divergence_surface(dv);
+    case DivergenceForm::raw: return sum(divergence_volume(u, v, false), divergence_surface(u, v));
+    case DivergenceForm::surface: return divergence_surface(du, dv);
     case DivergenceForm::B: return divergence_volume(du, dv, false);
-    case DivergenceForm::full: return sum(divergence_volume(du, dv, false), divergence_surface(dv));
+    case DivergenceForm::full: return sum(divergence_volume(du, dv, false), divergence_surface(du, dv));
     case DivergenceForm::S:
-      return quotient(sum(divergence_volume(du, dv, false), divergence_surface(dv)), gamma_value(m));
+      return quotient(sum(divergence_volume(du, dv, false), divergence_surface(du, dv)), gamma_value(m));
     case DivergenceForm::C: return divergence_volume(du, dv, true);
     case DivergenceForm::D: return quotient(divergence_volume(du, dv, false), gamma_value(m));
   }

@@ -1,0 +1,306 @@
+#include "fsq/support_moments.hpp"
+
+#include <numbers>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <type_traits>
+
+#include "fsq/gauss_kronrod.hpp"
+#include <boost/math/quadrature/gauss.hpp>
+
+namespace fsq {
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+int triangle_size(int n) { return n < 0 ? 0 : (n + 1) * (n + 2) / 2; }
+
+/// Position of (i, j) in a triangular block of order n, i + j <= n, ordered by i then j.
+struct TriangleIndex {
+  int n;
+  int operator()(int i, int j) const { return i * (n + 1) - i * (i - 1) / 2 + j; }
+};
+
+/// The integrand of (*) and of the surface moments at one parameter value, for all requested
+/// orders: [W tail | dW tail | surface x | surface y], each a triangle in (i, j).
+template <RadialKernel K>
+struct PieceIntegrand {
+  const K& kernel;
+  const CurvePiece& piece;
+  MomentOrders orders;
+  double delta;
+  void operator()(double t, double* out) const {
+    const CurvePoint p = piece.at(t);
+    const double da = piece.anchor_distance;
+    const double rho2 = da * da + p.q, rho = std::sqrt(rho2);
+    // delta - rho from delta^2 - rho^2 = (delta - da)(delta + da) - q: no cancellation where
+    // the piece runs close to the support circle
+    const double gap = std::max(((delta - da) * (delta + da) - p.q) / (delta + rho), 0.0);
+    const int nW = orders.W, nd = orders.dW, ns = orders.surface;
+    // at rho = 0 (x on the piece, at this very point) det = 0: the tails vanish
+    const double c = rho > 0 ? p.v[0] / rho : 0.0, s = rho > 0 ? p.v[1] / rho : 0.0;
+    const double theta_prime = rho > 0 ? piece.orientation * p.det / rho2 : 0.0;
+    double tail_W[kMaxRadialOrder + 1], tail_dW[kMaxRadialOrder + 1];
+    kernel.radial_tails(gap, nW, nd, tail_W, tail_dW);
+    double* o = out;
+    auto emit_tail = [&](const double* tail, int n) {
+      if (n < 0) return;
+      double ci = 1.0;
+      for (int i = 0; i <= n; ++i, ci *= c) {
+        double sj = 1.0;
+        for (int j = 0; i + j <= n; ++j, sj *= s)
+          *o++ = rho > 0 ? ci * sj * tail[i + j] * theta_prime : 0.0;
+      }
+    };
+    emit_tail(tail_W, nW);
+    emit_tail(tail_dW, nd);
+    if (ns >= 0) {
+      const double w = kernel.W_gap(rho, gap) * piece.orientation;
+      const double nx = w * p.tangent[1],
+                   ny = -w * p.tangent[0];  // n dS = (gamma'_y, -gamma'_x) dt
+      double* ox = o;
+      double* oy = o + triangle_size(ns);
+      double vi = 1.0;
+      for (int i = 0; i <= ns; ++i, vi *= p.v[0]) {
+        double vj = 1.0;
+        for (int j = 0; i + j <= ns; ++j, vj *= p.v[1]) {
+          *ox++ = vi * vj * nx;
+          *oy++ = vi * vj * ny;
+        }
+      }
+    }
+  }
+};
+
+/// |gamma'| near a parameter (to turn a distance into a parameter length).
+double speed(const CurvePiece& piece, double t) {
+  const Vec2 g = piece.at(t).tangent;
+  return std::hypot(g[0], g[1]);
+}
+
+/// How one inside interval [a, b] of a piece is integrated: its breakpoints (kernel break
+/// radii, the points nearest x) and, when the point nearest x is much closer than the interval
+/// is long, the substitution t = t_min + w sinh(u), w = rho_min / |gamma'|. Near a centre at
+/// distance w from the surface the angle swept, theta'(t) ~ w / (w^2 + (t - t_min)^2), has a
+/// peak of width w; in u it becomes ~ 1/cosh(u), analytic in a strip, and the whole interval
+/// spans only ~2 ln(2 L / w) in u: Gauss-Kronrod converges exponentially without grading.
+struct IntervalPlan {
+  std::vector<double> breaks;  ///< in t, or in u when w > 0
+  double t_min = 0.0, w = 0.0;
+  double t_of(double u) const { return t_min + w * std::sinh(u); }
+};
+
+IntervalPlan plan_interval(const CurvePiece& piece, double a, double b,
+                           std::span<const double> radii) {
+  std::vector<double> br{a, b};
+  for (double r : radii)
+    for (double t : crossings(piece, r))
+      if (t > a && t < b) br.push_back(t);
+  // the point of [a, b] nearest x
+  double t_min = piece.rho(a) < piece.rho(b) ? a : b;
+  double r_min = piece.rho(t_min);
+  for (double t : piece.nearest) {
+    if (t > a && t < b) {
+      br.push_back(t);
+      const double r = piece.rho(t);
+      if (r < r_min) r_min = r, t_min = t;
+    }
+  }
+  std::sort(br.begin(), br.end());
+  br.erase(std::unique(br.begin(), br.end()), br.end());
+  IntervalPlan plan;
+  plan.t_min = t_min;
+  // (x on the piece: rho -> 0 at t_min, where the integrand is only piecewise smooth; the
+  // breakpoint suffices)
+  const double width = r_min / std::max(speed(piece, t_min), 1e-300);
+  if (r_min > 0 && width < (b - a) / 8) {
+    plan.w = width;
+    for (double& t : br) t = std::asinh((t - t_min) / width);
+    br.front() = std::asinh((a - t_min) / width);  // ends exactly where the interval ends
+    br.back() = std::asinh((b - t_min) / width);
+  }
+  plan.breaks = std::move(br);
+  return plan;
+}
+
+template <RadialKernel K>
+SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOrders orders,
+                       double rel_tol) {
+  const double delta = kernel.support();
+  SupportMoments out;
+  out.location = locate(surface, x, delta);
+  if (out.location.kind == Location::Kind::outside)
+    throw std::domain_error("the point is outside the fluid");
+  const auto pieces = pieces_near(surface, x, delta, out.location);
+
+  const int nW = orders.W, nd = orders.dW, ns = orders.surface;
+  const std::size_t size_W = triangle_size(nW), size_d = triangle_size(nd),
+                    size_s = triangle_size(ns);
+  const std::size_t m = size_W + size_d + 2 * size_s;
+  std::vector<double> sum(m, 0.0), err(m, 0.0), l1(m, 0.0);
+  for (const auto& piece : pieces) {
+    std::vector<double> cuts{piece.t0};
+    for (double t : crossings(piece, delta)) cuts.push_back(t);
+    cuts.push_back(piece.t1);
+    const PieceIntegrand<K> integrand{kernel, piece, orders, delta};
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+      const double a = cuts[k], b = cuts[k + 1];
+      if (!(b > a) || piece.rho(0.5 * (a + b)) >= delta) continue;  // outside the support
+      const IntervalPlan plan = plan_interval(piece, a, b, kernel.breakpoints());
+      auto in_u = [&](double u, double* o) {  // the integrand after t = t_min + w sinh(u)
+        integrand(plan.t_of(u), o);
+        const double dt = plan.w * std::cosh(u);
+        for (std::size_t c = 0; c < m; ++c) o[c] *= dt;
+      };
+      const VectorIntegral r =
+          plan.w > 0 ? integrate_gauss_kronrod<41>(in_u, plan.breaks, m, rel_tol, 2000)
+                     : integrate_gauss_kronrod<41>(integrand, plan.breaks, m, rel_tol, 2000);
+      out.evaluations += r.evaluations;
+      out.converged = out.converged && r.converged;
+      for (std::size_t c = 0; c < m; ++c) {
+        sum[c] += r.value[c];
+        err[c] += r.error[c];
+        l1[c] += r.l1[c];
+      }
+    }
+  }
+
+  // A_ij: the angular integral of d Omega* around x
+  const int n_max = std::max(nW, nd);
+  const bool on_surface = out.location.kind == Location::Kind::boundary;
+  MomentTable angular(std::max(n_max, 0));
+  if (on_surface) {
+    angular = sector_trig_moments(std::max(n_max, 0), out.location.sector_start,
+                                  out.location.sector_angle);
+  } else {
+    for (int i = 0; i <= n_max; ++i)
+      for (int j = 0; i + j <= n_max; ++j) angular.set(i, j, full_circle_trig_moment(i, j), 0.0);
+  }
+  // a centre snapped onto the surface: its distance times a bound on the moments' gradient
+  const double h = kernel.h(), b = delta / h;
+  // the kernel's own rounding: the Gaussian's exponent r^2/h^2 <= b^2 carries a relative error
+  // ~b^2 eps into exp, as in the flat closed forms ((8 + 4 b^2) eps); polynomial pieces ~8 eps
+  const double kernel_rounding = (std::is_same_v<K, GaussianKernel> ? 8 + 4 * b * b : 8) * kEps;
+  const double snap = on_surface ? out.location.distance : 0.0;
+  // The centre and the surface are known to double precision only: distances carry an error
+  // ~4 eps (|x| + L). Near d = delta a tail scales like (delta - d)^p, p <= 4, so that error
+  // moves it by up to 4 (error / (delta - d_min)) of its size (its L1 norm bounds the size).
+  double d_min = delta;
+  for (const auto& piece : pieces) d_min = std::min(d_min, piece.anchor_distance);
+  const double geometry = 4 * kEps * (std::abs(x[0]) + std::abs(x[1]) + length_scale(surface));
+  const double geometry_factor = 4 * geometry / std::max(delta - d_min, geometry);
+  // A support that only grazes the surface (its distance within `geometry` of delta, or none
+  // of its pieces found inside): the part cut off, or not, lies in the annulus
+  // delta - g < r < delta, g = delta + geometry - distance, of area <= 2 pi delta g; the
+  // surface inside it is shorter than 2 pi delta (a drop filling the annulus). Each bounds the
+  // moments it may have missed by its weight's largest value there times delta^(i+j).
+  const double graze = pieces.empty() && !on_surface
+                           ? std::max(0.0, delta + geometry - out.location.distance)
+                           : 0.0;
+  auto graze_bound = [&](double weight_max, bool area) {
+    if (!(graze > 0)) return 0.0;
+    return (area ? 2 * std::numbers::pi * delta * graze : 2 * std::numbers::pi * delta) * weight_max;
+  };
+  const double r_graze = std::max(delta - graze, 0.0);
+  const double W_graze = std::max(std::abs(kernel.W(r_graze)), std::abs(kernel.W(delta)));
+  const double dW_graze =
+      std::max(std::abs(kernel.dW_over_r(r_graze)), std::abs(kernel.dW_over_r(delta)));
+  auto fill = [&](MomentTable& table, RadialWeight weight, int n, std::size_t offset) {
+    if (n < 0) return;
+    table = MomentTable(n);
+    double full[kMaxRadialOrder + 1];
+    kernel.radial_moments(weight, 0.0, delta, n, full);
+    const TriangleIndex idx{n};
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; i + j <= n; ++j) {
+        const std::size_t c = offset + std::size_t(idx(i, j));
+        const double disc = full[i + j] * angular.value(i, j);
+        const double value = disc - sum[c];
+        const double magnitude = std::abs(disc) + l1[c];
+        table.set(i, j, value,
+                  err[c] + 4 * kEps * magnitude + (kernel_rounding + geometry_factor) * l1[c] +
+                      snap * (i + j + 2 * b * b + 2) / delta * magnitude +
+                      graze_bound(weight == RadialWeight::value ? W_graze : dW_graze, true) *
+                          std::pow(delta, i + j));
+      }
+    }
+  };
+  fill(out.W, RadialWeight::value, nW, 0);
+  fill(out.dW, RadialWeight::gradient, nd, size_W);
+  if (ns >= 0) {
+    out.surface_x = MomentTable(ns);
+    out.surface_y = MomentTable(ns);
+    const TriangleIndex idx{ns};
+    for (int i = 0; i <= ns; ++i) {
+      for (int j = 0; i + j <= ns; ++j) {
+        const std::size_t cx = size_W + size_d + std::size_t(idx(i, j)), cy = cx + size_s;
+        const double fx = snap * (i + j + 2 * b * b + 2) / delta + kernel_rounding + geometry_factor;
+        const double missed = graze_bound(W_graze, false) * std::pow(delta, i + j);
+        out.surface_x.set(i, j, sum[cx], err[cx] + fx * l1[cx] + missed);
+        out.surface_y.set(i, j, sum[cy], err[cy] + fx * l1[cy] + missed);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+MomentTable sector_trig_moments(int n, double theta0, double alpha) {
+  MomentTable t(n);
+  if (alpha < 0.5) {
+    // a thin sector (a sharp corner): the recurrences' endpoint differences would cancel; the
+    // 20-point Gauss rule errs by ~ (n alpha / 2)^40 / 40! < 1e-16 relative for n <= 24
+    const auto& x = boost::math::quadrature::gauss<double, 20>::abscissa();
+    const auto& w = boost::math::quadrature::gauss<double, 20>::weights();
+    const double half = 0.5 * alpha, mid = theta0 + half;
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; i + j <= n; ++j) {
+        double sum = 0;
+        for (std::size_t k = 0; k < x.size(); ++k)
+          for (double sign : {-1.0, 1.0}) {
+            const double th = mid + sign * half * x[k];
+            sum += w[k] * ipow(std::cos(th), i) * ipow(std::sin(th), j);
+          }
+        t.set(i, j, half * sum, 0.0);
+      }
+    return t;
+  }
+  const double a = theta0, bnd = theta0 + alpha;
+  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(bnd), sb = std::sin(bnd);
+  auto bracket = [&](int p, int q) {  // [cos^p sin^q]_a^b
+    return ipow(cb, p) * ipow(sb, q) - ipow(ca, p) * ipow(sa, q);
+  };
+  // exact endpoints are not needed for a full turn: 2 pi and the periodic parts cancel
+  for (int total = 0; total <= n; ++total) {
+    for (int i = 0; i <= total; ++i) {
+      const int j = total - i;
+      double v;
+      if (total == 0)
+        v = alpha;
+      else if (i == 1 && j == 0)
+        v = sb - sa;
+      else if (i == 0 && j == 1)
+        v = ca - cb;
+      else if (i == 1 && j == 1)
+        v = 0.5 * (sb * sb - sa * sa);
+      else if (j >= 2)
+        v = (-bracket(i + 1, j - 1) + (j - 1) * t.value(i, j - 2)) / total;
+      else
+        v = (bracket(i - 1, j + 1) + (i - 1) * t.value(i - 2, j)) / total;
+      t.set(i, j, v, 0.0);
+    }
+  }
+  return t;
+}
+
+SupportMoments support_moments(const AnyKernel& kernel, const Surface& surface, Vec2 x,
+                               MomentOrders orders, double rel_tol) {
+  if (std::max({orders.W, orders.dW, orders.surface}) > kMaxRadialOrder)
+    throw std::invalid_argument("moment order above kMaxRadialOrder");
+  return std::visit([&](const auto& k) { return compute(k, surface, x, orders, rel_tol); }, kernel);
+}
+
+}  // namespace fsq
