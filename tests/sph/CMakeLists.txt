@@ -4,8 +4,11 @@ add_executable(fsq_sph_tests
   flows.test.cpp
   linear_sloshing.test.cpp
   output.test.cpp
+  app.test.cpp
 )
 target_link_libraries(fsq_sph_tests PRIVATE fsq_sph fsq_warnings GTest::gtest_main)
-target_compile_definitions(fsq_sph_tests PRIVATE FSQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(fsq_sph_tests PRIVATE FSQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                FSQ_BINARY="$<TARGET_FILE:fsq-sph>")
+add_dependencies(fsq_sph_tests fsq-sph)
 include(GoogleTest)
 gtest_discover_tests(fsq_sph_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
