@@ -19,6 +19,7 @@
 #include "fsq_bench.hpp"
 #include "fsq_figures.hpp"
 #include "fsq_maps.hpp"
+#include "fsq_table1.hpp"
 
 namespace {
 
@@ -186,6 +187,10 @@ int main(int argc, char** argv) {
   bench->add_option("--reference", bench_opt.reference, "float128 reference CSV")->capture_default_str();
   bench->add_option("--methods", bench_opt.methods, "Only these methods (fsq and/or baseline names)")->delimiter(',');
   bench->add_flag("!--no-render", bench_opt.render, "Do not run gnuplot");
+  fsq_app::Table1Options table1_opt;
+  auto* table1 = app.add_subcommand("table1", "Table I of the paper, measured: consistency of the 12 forms (issue 5)");
+  table1->add_flag("--json", table1_opt.json, "Print JSON instead of Markdown");
+  table1->add_option("--out-dir", table1_opt.out_dir, "Write table1.md and table1.json here")->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -200,6 +205,7 @@ int main(int argc, char** argv) {
     if (*figures) return fsq_app::run_figures(fig_opt);
     if (*maps) return fsq_app::run_maps(maps_opt);
     if (*bench) return fsq_app::run_bench(bench_opt);
+    if (*table1) return fsq_app::run_table1(table1_opt);
   } catch (const fsq::SceneError& e) {
     std::fprintf(stderr, "fsq: %s\n", e.what());
     return kBadInput;
