@@ -9,8 +9,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
+#include "fsq/expression.hpp"
 #include "fsq/oracle.hpp"
+#include "fsq/polynomial.hpp"
 #include "fsq/scene.hpp"
 
 namespace fsq::table1 {
@@ -30,6 +33,7 @@ Form divu(DivergenceForm d) { return {Kind::divu, GradientForm::std, d}; }
 
 std::string number(double v, const char* format = "%.3g") {
   if (std::isnan(v)) return "–";
+  if (std::string_view(format) == "%.4f" && std::abs(v) < 5e-5) v = 0.0;  // no "-0.0000"
   char buf[48];
   std::snprintf(buf, sizeof buf, format, v);
   return buf;
@@ -67,9 +71,22 @@ Scene make_scene(const Form& f, const Probe& pr, const TestField& field, double 
   return parse_scene(j);
 }
 
+// |∇p(x0)|, or |t·(∇u)·t| at x0 (t = the tangent, (∇u)_kl = ∂_k u_l).
+double field_scale(Kind k, const Probe& pr, const TestField& field) {
+  const auto [x, y] = pr.x0;
+  if (k == Kind::gradp) {
+    const Polynomial2 p = parse_polynomial(field.p);
+    return std::hypot(p.dx()(x, y), p.dy()(x, y));
+  }
+  const Polynomial2 u = parse_polynomial(field.u[0]), v = parse_polynomial(field.u[1]);
+  const double tx = pr.inward[1], ty = -pr.inward[0];
+  return std::abs(tx * tx * u.dx()(x, y) + tx * ty * (v.dx()(x, y) + u.dy()(x, y)) + ty * ty * v.dy()(x, y));
+}
+
 Series measure_series(const Form& f, const Probe& pr, const TestField& field, const Options& opt) {
   Series s;
   s.field = field;
+  s.scale = field_scale(f.kind, pr, field);
   for (double h : opt.h()) {
     const Scene scene = make_scene(f, pr, field, h, opt);  // SceneError: the caller marks pending
     const Oracle oracle(scene);
@@ -140,6 +157,28 @@ nlohmann::json fit_json(const Fit& f) {
 std::string verdict_text(const Fit& f) {
   if (f.exact) return "Yes (exact)";
   return f.consistent ? "Yes" : "No";
+}
+
+// The largest ratio of the oracle's bound to the measured error over every series not exact,
+// and where it is.
+struct WorstBound {
+  double ratio = 0;
+  std::string where;
+};
+WorstBound worst_bound(const Table& t) {
+  WorstBound w;
+  auto consider = [&w](double bound, double e, const Row& r, const char* part, std::size_t k) {
+    if (bound / e <= w.ratio) return;
+    w.ratio = bound / e;
+    w.where = r.form.name() + ", " + geometry_name(r.geometry) + ", " + part + ", k = " + std::to_string(k);
+  };
+  for (const Row& r : t.rows)
+    for (const Series& s : r.series)
+      for (std::size_t k = 0; k < s.surface.size(); ++k) {
+        if (!s.surface_fit.exact) consider(s.surface_estimate[k], s.surface[k], r, "surface", k);
+        if (!s.layer_fit.exact) consider(s.layer_estimate[k], s.layer[k], r, "layer", k);
+      }
+  return w;
 }
 
 }  // namespace
@@ -327,6 +366,7 @@ nlohmann::json to_json(const Table& t) {
   json out = {{"options", {{"kernel", "gaussian"}, {"b", o.b}, {"h0", o.h0}, {"levels", o.levels},
                            {"h", o.h()}, {"layer_step", o.layer_step}, {"fit_from", o.fit_from},
                            {"probes", probes}}},
+              {"worst_bound_ratio", worst_bound(t).ratio},
               {"rows", json::array()}};
   for (const Row& r : t.rows) {
     const Prediction th = theory(r.form);
@@ -351,6 +391,7 @@ nlohmann::json to_json(const Table& t) {
       row["fields"].push_back({{"field", s.field.label(r.form.kind)},
                                {"surface", fit_json(s.surface_fit)},
                                {"layer", fit_json(s.layer_fit)},
+                               {"scale", s.scale},
                                {"surface_error", s.surface},
                                {"surface_error_bound", s.surface_estimate},
                                {"layer_error", s.layer},
@@ -372,7 +413,7 @@ std::string to_markdown(const Table& t, const std::string& command) {
         "for ∇p). Layer: E(h) = max of the same over |y|/h = 0, " << number(o.layer_step) << ", …, "
      << number(o.b) << " along the inward normal. Order: least-squares slope of log e on log h, k = "
      << o.fit_from << "…" << o.levels - 1 << ". Limit: Richardson's e_inf on the last three levels "
-        "(e = e_inf + C h^q). Consistent: e_inf < e(h_min)/10. Flat: y = 0, x0 = (0.5, 0); drop: unit "
+        "(e = e_inf + C h^q; for a consistent form it is the O(h_min^2) remainder, or round-off). Consistent: e_inf < e(h_min)/10. Flat: y = 0, x0 = (0.5, 0); drop: unit "
         "disc, fluid inside, x0 = (cos 0.6, sin 0.6). Two test fields per row (below), each with p = 0 "
         "or div u = 0 on the surface; the row's order is the smaller, its limit the larger.\n\n";
   md << "| form | geometry | paper | surface | order | e(h→0) | layer | order | E(h→0) | theory (surface, layer) |\n"
@@ -395,18 +436,26 @@ std::string to_markdown(const Table& t, const std::string& command) {
     cells(r.layer, false);
     md << (th.surface ? "Yes" : "No") << ", " << (th.layer ? "Yes" : "No") << " |\n";
   }
+  const WorstBound wb = worst_bound(t);
+  md << "\nEvery error comes with the oracle's bound on it: the largest bound is "
+     << number(100 * wb.ratio, "%.2f") << " % of its error (" << wb.where
+     << "); rows marked exact have errors within 100x their bound.\n";
   md << "\nThe paper's Table I is about the surface (x on ∂Ω_F, h → 0); the layer columns are fsq's. "
         "\"(text)\": a form Table I leaves out, with the verdict of the paper's text.\n\n";
   md << "## Per field\n\n"
-     << "| form | geometry | field | e(h0) | e(h_min) | order | e_inf | E(h0) | E(h_min) | worst \\|y\\|/h | E_inf |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+     << "Scale: |∇p(x0)| for ∇p, |∂_t u_t(x0)| = |∂_n u_n(x0)| for div u; the theory's limits are "
+        "multiples of it (table1.hpp). Slope: of log e on log h, k = " << o.fit_from << "…" << o.levels - 1
+     << " (≈ 0 for an inconsistent form).\n\n"
+     << "| form | geometry | field | e(h0) | e(h_min) | slope | e_inf | e_inf/scale | E(h0) | E(h_min) | worst \\|y\\|/h | E_inf | E_inf/scale |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& r : t.rows)
     for (const Series& s : r.series)
       md << "| " << r.form.name() << " | " << geometry_name(r.geometry) << " | `" << s.field.label(r.form.kind)
          << "` | " << number(s.surface.front()) << " | " << number(s.surface.back()) << " | "
          << number(s.surface_fit.order, "%.3f") << " | " << number(s.surface_fit.limit, "%.2e") << " | "
-         << number(s.layer.front()) << " | " << number(s.layer.back()) << " | "
-         << number(s.layer_worst_s.back(), "%.2f") << " | " << number(s.layer_fit.limit, "%.2e") << " |\n";
+         << number(s.surface_fit.limit / s.scale, "%.4f") << " | " << number(s.layer.front()) << " | "
+         << number(s.layer.back()) << " | " << number(s.layer_worst_s.back(), "%.2f") << " | "
+         << number(s.layer_fit.limit, "%.2e") << " | " << number(s.layer_fit.limit / s.scale, "%.4f") << " |\n";
   md << "\n## Theory (the predicted verdicts; every consistent form O(h), order 1)\n\n";
   for (const Form& f : forms()) md << "- `" << f.name() << "`: " << theory(f).why << "\n";
   return md.str();

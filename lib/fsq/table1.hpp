@@ -109,6 +109,9 @@ struct Series {
   std::vector<double> surface, surface_estimate;  ///< e(h_k) and the oracle's bound on it
   std::vector<double> layer, layer_estimate;      ///< E(h_k)
   std::vector<double> layer_worst_s;              ///< the s = |y|/h where E(h_k) is attained
+  /// The field's size at x0 that the limits scale with: |∇p(x0)| for ∇p, |∂_t u_t(x0)| (t the
+  /// tangent; = |∂_n u_n| since div u(x0) = 0) for div u.
+  double scale = 0.0;
   Fit surface_fit, layer_fit;
 };
 
