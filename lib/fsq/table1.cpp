@@ -121,8 +121,8 @@ Fit combine(const std::vector<Series>& series, Fit Series::*which) {
     const Fit& f = s.*which;
     out.consistent = out.consistent && f.consistent;
     out.exact = out.exact && f.exact;
-    out.order = std::min(out.order, f.order);
-    out.approach_order = std::min(out.approach_order, f.approach_order);
+    out.order = std::fmin(out.order, f.order);  // fmin: an exact field's NaN order does not count
+    out.approach_order = std::fmin(out.approach_order, f.approach_order);
     out.limit = std::max(out.limit, f.limit);
     out.limit_uncertainty = std::max(out.limit_uncertainty, f.limit_uncertainty);
   }
