@@ -19,6 +19,7 @@
 #include "fsq_bench.hpp"
 #include "fsq_figures.hpp"
 #include "fsq_maps.hpp"
+#include "fsq_table2.hpp"
 
 namespace {
 
@@ -186,6 +187,10 @@ int main(int argc, char** argv) {
   bench->add_option("--reference", bench_opt.reference, "float128 reference CSV")->capture_default_str();
   bench->add_option("--methods", bench_opt.methods, "Only these methods (fsq and/or baseline names)")->delimiter(',');
   bench->add_flag("!--no-render", bench_opt.render, "Do not run gnuplot");
+  fsq_app::Table2Options table2_opt;
+  auto* table2 = app.add_subcommand("table2", "Table II of the paper measured: PVW and momentum residuals of the nine pairs");
+  table2->add_flag("--json", table2_opt.json, "Print the JSON instead of the Markdown table");
+  table2->add_option("--out-dir", table2_opt.out_dir, "Write table2.md and table2.json here")->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -200,6 +205,7 @@ int main(int argc, char** argv) {
     if (*figures) return fsq_app::run_figures(fig_opt);
     if (*maps) return fsq_app::run_maps(maps_opt);
     if (*bench) return fsq_app::run_bench(bench_opt);
+    if (*table2) return fsq_app::run_table2(table2_opt);
   } catch (const fsq::SceneError& e) {
     std::fprintf(stderr, "fsq: %s\n", e.what());
     return kBadInput;

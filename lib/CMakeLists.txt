@@ -16,6 +16,8 @@ add_library(fsq
   fsq/maps.cpp
   fsq/figures.cpp
   fsq/sweep.cpp
+  fsq/domain_integral.cpp
+  fsq/table2.cpp
 )
 target_include_directories(fsq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fsq PUBLIC Boost::boost GSL::gsl Eigen3::Eigen nlohmann_json::nlohmann_json
