@@ -15,6 +15,7 @@ add_executable(fsq_tests
   baselines.test.cpp
   bad_inputs.test.cpp
   long_runs.test.cpp
+  table2.test.cpp
 )
 target_link_libraries(fsq_tests PRIVATE fsq fsq_baselines fsq_warnings GTest::gtest_main)
 target_compile_definitions(fsq_tests PRIVATE FSQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

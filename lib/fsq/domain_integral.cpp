@@ -99,6 +99,20 @@ DomainRule corner(std::array<double, 2> v, double sx, double sy, double delta, i
   return out;
 }
 
+/// Neumaier's compensated sum.
+class CompensatedSum {
+ public:
+  void add(double x) {
+    const double t = sum_ + x;
+    compensation_ += std::abs(sum_) >= std::abs(x) ? (sum_ - t) + x : (x - t) + sum_;
+    sum_ = t;
+  }
+  double value() const { return sum_ + compensation_; }
+
+ private:
+  double sum_ = 0.0, compensation_ = 0.0;
+};
+
 }  // namespace
 
 void DomainRule::append(const DomainRule& other) {
@@ -168,24 +182,27 @@ DomainIntegral integrate_domain(const DomainRule& rule, std::size_t m, const Dom
     }
   }
   if (failure) std::rethrow_exception(failure);
-  // summed in node order: the same for any number of threads
+  // summed in node order (the same for any number of threads), compensated: 10^5 terms summed
+  // plainly lose ~ sqrt(n) eps, more than the rules' error
   DomainIntegral out;
-  out.value.assign(m, 0.0);
   out.error.assign(m, 0.0);
   out.l1.assign(m, 0.0);
   out.evaluations = n;
-  std::vector<double> coarse(m, 0.0), propagated(m, 0.0);
+  std::vector<CompensatedSum> fine(m), coarse(m);
+  std::vector<double> propagated(m, 0.0);
   for (std::size_t k = 0; k < n; ++k)
     for (std::size_t c = 0; c < m; ++c) {
       const double v = values[k * m + c];
-      out.value[c] += rule.fine[k] * v;
-      coarse[c] += rule.coarse[k] * v;
+      fine[c].add(rule.fine[k] * v);
+      coarse[c].add(rule.coarse[k] * v);
       out.l1[c] += std::abs(rule.fine[k] * v);
       propagated[c] += std::abs(rule.fine[k]) * errors[k * m + c];
     }
   constexpr double eps = std::numeric_limits<double>::epsilon();
-  for (std::size_t c = 0; c < m; ++c)
-    out.error[c] = std::abs(out.value[c] - coarse[c]) + propagated[c] + 4.0 * eps * out.l1[c];
+  for (std::size_t c = 0; c < m; ++c) {
+    out.value.push_back(fine[c].value());
+    out.error[c] = std::abs(out.value[c] - coarse[c].value()) + propagated[c] + 4.0 * eps * out.l1[c];
+  }
   return out;
 }
 

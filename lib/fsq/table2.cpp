@@ -76,7 +76,8 @@ std::string number_text(double v) {
 // " + c*term" or " - |c|*term".
 std::string signed_term(double c, const char* term) {
   std::string s = c < 0 ? " - " : " + ";
-  return s.append(number_text(std::abs(c))).append("*").append(term);
+  if (std::abs(c) != 1.0) s.append(number_text(std::abs(c))).append("*");
+  return s.append(term);
 }
 
 std::vector<DomainCase> domain_cases(const Table2Config& c) {
