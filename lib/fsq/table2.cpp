@@ -196,7 +196,7 @@ Measured ratio(double numerator, double numerator_error, double denominator, dou
   return {v, (numerator_error + v * denominator_error) / denominator};
 }
 
-Table2Row measure_row(const Table2Pair& pair, const DomainCase& d, const DomainIntegral* I,
+Table2Row measure_row(const Table2Pair& pair, const DomainCase& d, const DomainIntegral& I,
                       const std::string& refusal, const json& table1) {
   Table2Row row;
   row.div = pair.div;
@@ -215,13 +215,13 @@ Table2Row measure_row(const Table2Pair& pair, const DomainCase& d, const DomainI
   const auto needs_gamma_star = [](std::size_t i, bool grad) {
     return grad ? (kGrad[i] == GradientForm::C || kGrad[i] == GradientForm::D) : kDiv[i] == DivergenceForm::C;
   };
-  if (I == nullptr || ((needs_gamma_star(f, false) || needs_gamma_star(g, true)) && !refusal.empty())) {
+  if ((needs_gamma_star(f, false) || needs_gamma_star(g, true)) && !refusal.empty()) {
     row.pending = true;
     row.pending_reason = refusal;
     return row;
   }
-  const auto& val = I->value;
-  const auto& err = I->error;
+  const auto& val = I.value;
+  const auto& err = I.error;
   row.pvw_div_term = {val[div_slot(f)], err[div_slot(f)]};
   row.pvw_grad_term = {val[grad_slot(g, 0)], err[grad_slot(g, 0)]};
   const double scale = std::abs(row.pvw_div_term.value) + std::abs(row.pvw_grad_term.value);
@@ -292,7 +292,7 @@ Table2 compute_table2(const Table2Config& config) {
         d.rule, kComponents,
         [&](std::array<double, 2> x, std::span<double> v, std::span<double> e) { integrand(o, d.centre, x, v, e); },
         config.threads);
-    for (const Table2Pair& pair : table2_pairs()) out.rows.push_back(measure_row(pair, d, &I, refusal, table1));
+    for (const Table2Pair& pair : table2_pairs()) out.rows.push_back(measure_row(pair, d, I, refusal, table1));
   }
   return out;
 }
