@@ -20,6 +20,7 @@
 #include "fsq_figures.hpp"
 #include "fsq_maps.hpp"
 #include "fsq_table1.hpp"
+#include "fsq_table2.hpp"
 
 namespace {
 
@@ -191,6 +192,10 @@ int main(int argc, char** argv) {
   auto* table1 = app.add_subcommand("table1", "Table I of the paper, measured: consistency of the 12 forms (issue 5)");
   table1->add_flag("--json", table1_opt.json, "Print JSON instead of Markdown");
   table1->add_option("--out-dir", table1_opt.out_dir, "Write table1.md and table1.json here")->capture_default_str();
+  fsq_app::Table2Options table2_opt;
+  auto* table2 = app.add_subcommand("table2", "Table II of the paper measured: PVW and momentum residuals of the nine pairs");
+  table2->add_flag("--json", table2_opt.json, "Print the JSON instead of the Markdown table");
+  table2->add_option("--out-dir", table2_opt.out_dir, "Write table2.md and table2.json here")->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -206,6 +211,7 @@ int main(int argc, char** argv) {
     if (*maps) return fsq_app::run_maps(maps_opt);
     if (*bench) return fsq_app::run_bench(bench_opt);
     if (*table1) return fsq_app::run_table1(table1_opt);
+    if (*table2) return fsq_app::run_table2(table2_opt);
   } catch (const fsq::SceneError& e) {
     std::fprintf(stderr, "fsq: %s\n", e.what());
     return kBadInput;
