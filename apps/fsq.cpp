@@ -17,6 +17,7 @@
 #include "fsq/flat_oracle.hpp"
 #include "fsq/scene.hpp"
 #include "fsq_bench.hpp"
+#include "fsq_crosscheck.hpp"
 #include "fsq_figures.hpp"
 #include "fsq_maps.hpp"
 
@@ -186,6 +187,17 @@ int main(int argc, char** argv) {
   bench->add_option("--reference", bench_opt.reference, "float128 reference CSV")->capture_default_str();
   bench->add_option("--methods", bench_opt.methods, "Only these methods (fsq and/or baseline names)")->delimiter(',');
   bench->add_flag("!--no-render", bench_opt.render, "Do not run gnuplot");
+  fsq_app::CrosscheckOptions cc_opt;
+  auto* crosscheck = app.add_subcommand("crosscheck", "The oracle against particles: a snapshot (CSV) against its scene, or --study (issue 8)");
+  crosscheck->add_option("snapshot", cc_opt.snapshot, "Particle snapshot (CSV; header in lib/fsq/snapshot.hpp)");
+  crosscheck->add_option("scene", cc_opt.scene, "Scene (JSON): kernel, surface, fields, quantities; points may be left out");
+  crosscheck->add_option("--columns", cc_opt.columns, "Column mapping field=header,... (e.g. x=Points:0,y=Points:2,p=Pressure)");
+  crosscheck->add_flag("--json", cc_opt.json, "Print the summary as JSON instead of Markdown");
+  crosscheck->add_option("--plot", cc_opt.plot, "Picture of the errors (PNG; .dat and .gp beside it)");
+  crosscheck->add_option("-o,--output", cc_opt.output, "Per-particle CSV");
+  crosscheck->add_flag("--study", cc_opt.study, "The lattice convergence study (flat surface, drop)");
+  crosscheck->add_option("--ratios", cc_opt.ratios, "h/dx of the study")->delimiter(',')->capture_default_str();
+  crosscheck->add_flag("!--no-render", cc_opt.render, "Do not run gnuplot");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -200,6 +212,7 @@ int main(int argc, char** argv) {
     if (*figures) return fsq_app::run_figures(fig_opt);
     if (*maps) return fsq_app::run_maps(maps_opt);
     if (*bench) return fsq_app::run_bench(bench_opt);
+    if (*crosscheck) return fsq_app::run_crosscheck(cc_opt);
   } catch (const fsq::SceneError& e) {
     std::fprintf(stderr, "fsq: %s\n", e.what());
     return kBadInput;

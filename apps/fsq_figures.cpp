@@ -31,7 +31,7 @@ inline void write_text(const std::filesystem::path& path, const std::string& tex
 }
 
 /// Starts `gnuplot -e VARS SCRIPT...` (no shell); returns its pid, or -1 if it could not start.
-inline pid_t spawn_gnuplot(const std::string& vars, const std::vector<std::string>& scripts) {
+static pid_t spawn_gnuplot(const std::string& vars, const std::vector<std::string>& scripts) {
   std::vector<std::string> args{"gnuplot", "-e", vars};
   args.insert(args.end(), scripts.begin(), scripts.end());
   std::vector<char*> argv;
@@ -39,6 +39,12 @@ inline pid_t spawn_gnuplot(const std::string& vars, const std::vector<std::strin
   argv.push_back(nullptr);
   pid_t pid = -1;
   return posix_spawnp(&pid, "gnuplot", nullptr, nullptr, argv.data(), environ) == 0 ? pid : -1;
+}
+
+bool run_gnuplot(const std::string& vars, const std::vector<std::string>& scripts) {
+  const pid_t pid = spawn_gnuplot(vars, scripts);
+  int wstatus = 0;
+  return pid > 0 && waitpid(pid, &wstatus, 0) == pid && WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0;
 }
 
 inline std::string number_text(double v) {
@@ -101,10 +107,7 @@ inline int run_figures_unguarded(const FiguresOptions& opt) {
     vars.append(data_dir.string()).append("'; outdir='").append(out_dir.string()).append("'");
     std::vector<std::string> scripts;
     for (int n : numbers) scripts.push_back((out_dir / (fsq::figures::make_figure(n, opt.b).name + ".gp")).string());
-    const pid_t pid = spawn_gnuplot(vars, scripts);
-    int wstatus = 0;
-    const bool ok = pid > 0 && waitpid(pid, &wstatus, 0) == pid && WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0;
-    if (!ok) {
+    if (!run_gnuplot(vars, scripts)) {
       std::fprintf(stderr, "fsq figure: gnuplot failed (is it installed?); CSV and .gp are written\n");
       status = 3;
     }

@@ -17,4 +17,7 @@ struct FiguresOptions {
 /// Writes the CSV and gnuplot script of each requested figure and renders PNG and SVG.
 int run_figures(const FiguresOptions& opt);
 
+/// Runs `gnuplot -e VARS SCRIPT...` (no shell) and waits; true when it exited with status 0.
+bool run_gnuplot(const std::string& vars, const std::vector<std::string>& scripts);
+
 }  // namespace fsq_app

@@ -26,3 +26,10 @@ target_compile_features(fsq PUBLIC cxx_std_20)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sph/CMakeLists.txt)
   add_subdirectory(sph)
 endif()
+
+# The oracle against particles (issue 8): snapshots, particle sums (reusing fsq_sph's cell list
+# and pair coefficients) and the cross-check.
+if(TARGET fsq_sph)
+  add_library(fsq_crosscheck fsq/snapshot.cpp fsq/particle_sum.cpp fsq/crosscheck.cpp)
+  target_link_libraries(fsq_crosscheck PUBLIC fsq fsq_sph PRIVATE fsq_warnings)
+endif()

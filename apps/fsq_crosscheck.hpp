@@ -1,0 +1,26 @@
+// `fsq crosscheck` (issue 8): the oracle against particles, the command-line side of
+// lib/fsq/crosscheck.hpp.
+//
+//   fsq crosscheck SNAPSHOT.csv SCENE.json [--columns field=header,...] [--json]
+//                  [--plot plots/crosscheck.png] [-o per-particle.csv]
+//   fsq crosscheck --study [--ratios 1.33,2,4,8,16] [--plot plots/crosscheck_convergence.png] [--json]
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace fsq_app {
+
+struct CrosscheckOptions {
+  std::string snapshot, scene, columns, plot, output;
+  bool json = false;
+  bool study = false;
+  std::vector<double> ratios{1.33, 2, 4, 8, 16};  ///< h / dx of the convergence study
+  bool render = true;
+};
+
+/// 0 ok, 1 bad input (SnapshotError, SceneError), 2 an oracle value missed its tolerance,
+/// 3 gnuplot failed (the data and the script are written).
+int run_crosscheck(const CrosscheckOptions& opt);
+
+}  // namespace fsq_app
