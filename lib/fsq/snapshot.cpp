@@ -271,7 +271,12 @@ Snapshot parse_snapshot_text(const std::string& text, const std::string& source,
   } else {
     const auto& m = values["mass"];
     const auto& rho = values["rho"];
-    for (std::size_t i = 0; i < m.size(); ++i) s.volume.push_back(m[i] / rho[i]);
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      s.volume.push_back(m[i] / rho[i]);
+      if (!(s.volume.back() > 0 && std::isfinite(s.volume.back())))  // m / rho under- or overflows
+        fail(at(source, s.line[i]), "mass / rho = " + std::to_string(s.volume.back()) +
+                                        " is not a positive finite volume");
+    }
   }
   for (auto [name, target] : std::array<std::pair<const char*, std::vector<double>*>, 4>{
            {{"gradp_x", &s.gradp_x}, {"gradp_y", &s.gradp_y}, {"divu", &s.divu}, {"gamma", &s.gamma}}})
