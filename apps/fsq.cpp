@@ -195,6 +195,8 @@ int main(int argc, char** argv) {
   crosscheck->add_flag("--json", cc_opt.json, "Print the summary as JSON instead of Markdown");
   crosscheck->add_option("--plot", cc_opt.plot, "Picture of the errors (PNG; .dat and .gp beside it)");
   crosscheck->add_option("-o,--output", cc_opt.output, "Per-particle CSV");
+  crosscheck->add_option("--shift", cc_opt.shift, "DX,DY added to every particle position (a code's surface onto the scene's)")->delimiter(',');
+  crosscheck->add_option("--region", cc_opt.region, "X0,X1,Y0,Y1: summarise only these particles (all enter the sums)")->delimiter(',');
   crosscheck->add_flag("--study", cc_opt.study, "The lattice convergence study (flat surface, drop)");
   crosscheck->add_option("--ratios", cc_opt.ratios, "h/dx of the study")->delimiter(',')->capture_default_str();
   crosscheck->add_flag("!--no-render", cc_opt.render, "Do not run gnuplot");

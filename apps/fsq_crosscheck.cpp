@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "fsq/crosscheck.hpp"
@@ -45,21 +46,32 @@ std::string quoted(const std::string& s) {
   return q;
 }
 
+/// Text for gnuplot's enhanced mode inside single quotes: '_' and '^' literal.
+std::string gp_text(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '_' || c == '^') out.push_back('\\');
+    out.push_back(c);
+  }
+  return out;
+}
+
 /// The picture of both errors against depth: PNG at `png`, the data and the script beside it.
-bool plot_errors(const fsq::Crosscheck& c, const fs::path& png, bool render) {
+bool plot_errors(const fsq::Crosscheck& c, const std::optional<fsq::Region>& region, const fs::path& png,
+                 bool render) {
   const fs::path data = fs::path(png).replace_extension(".dat"), script = fs::path(png).replace_extension(".gp");
   std::ostringstream d;
-  fsq::write_error_blocks(d, c);
+  fsq::write_error_blocks(d, c, region);
   write_file(data, d.str());
   std::ostringstream gp;
   gp << "# fsq crosscheck: |smoothing| and |discretisation| error against depth (written by fsq)\n"
      << "set terminal pngcairo size 1400,560 font ',10'\nset output " << quoted(png.string()) << "\n"
-     << "set multiplot layout 1,2 title " << quoted(cat({"fsq crosscheck: ", c.source})) << "\n"
+     << "set multiplot layout 1,2 title " << quoted(gp_text(cat({"fsq crosscheck: ", c.source}))) << "\n"
      << "set logscale y\nset format y '10^{%L}'\nset xlabel 'depth / h'\nset key outside right font ',8'\n"
      << "set arrow from " << c.delta / c.h << ", graph 0 to " << c.delta / c.h
      << ", graph 1 nohead dt 2\n"
      << "names = '";
-  for (const auto& col : c.columns) gp << col.spec.name << ' ';
+  for (const auto& col : c.columns) gp << gp_text(col.spec.name) << ' ';
   gp << "'\nset title 'smoothing error: continuous - exact'\n"
      << "plot for [k=0:" << c.columns.size() - 1 << "] " << quoted(data.string())
      << " index k using 1:($2 > 0 ? $2 : 1/0) with points pt 7 ps 0.4 title word(names, k+1)\n"
@@ -72,11 +84,31 @@ bool plot_errors(const fsq::Crosscheck& c, const fs::path& png, bool render) {
 }
 
 int run_snapshot(const CrosscheckOptions& opt) {
-  const fsq::Snapshot snapshot =
+  fsq::Snapshot snapshot =
       fsq::read_snapshot(opt.snapshot, opt.columns.empty() ? fsq::ColumnMap{} : fsq::parse_column_map(opt.columns));
+  if (!opt.shift.empty() && opt.shift.size() != 2) throw fsq::SceneError("--shift: expected DX,DY");
+  if (!opt.region.empty() && opt.region.size() != 4) throw fsq::SceneError("--region: expected X0,X1,Y0,Y1");
+  if (!opt.shift.empty()) fsq::shift_snapshot(snapshot, opt.shift[0], opt.shift[1]);
   const fsq::Scene scene = fsq::crosscheck_scene(read_text(opt.scene), snapshot);
-  const fsq::Crosscheck c = fsq::run_crosscheck(snapshot, scene);
-  const auto summary = fsq::summarise(c);
+  fsq::Crosscheck c = fsq::run_crosscheck(snapshot, scene);
+  std::optional<fsq::Region> region;
+  if (!opt.region.empty()) {
+    region = fsq::Region{opt.region[0], opt.region[1], opt.region[2], opt.region[3]};
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < c.x.size(); ++i) n += region->contains(c.x[i], c.y[i]);
+    char note[200];
+    std::snprintf(note, sizeof note,
+                  "summary over the %zu of %zu particles in x in [%g, %g], y in [%g, %g] (--region; "
+                  "every particle enters the sums and the per-particle CSV)",
+                  n, c.x.size(), region->x0, region->x1, region->y0, region->y1);
+    c.notes.push_back(note);
+  }
+  if (!opt.shift.empty()) {
+    char note[120];
+    std::snprintf(note, sizeof note, "positions shifted by (%g, %g) (--shift)", opt.shift[0], opt.shift[1]);
+    c.notes.push_back(note);
+  }
+  const auto summary = fsq::summarise(c, region);
   if (opt.json)
     std::cout << fsq::summary_json(c, summary).dump(1) << '\n';
   else
@@ -88,7 +120,7 @@ int run_snapshot(const CrosscheckOptions& opt) {
   }
   int status = c.converged ? 0 : 2;
   if (!c.converged) std::fprintf(stderr, "fsq crosscheck: an oracle value missed its tolerance\n");
-  if (!opt.plot.empty() && !plot_errors(c, opt.plot, opt.render)) {
+  if (!opt.plot.empty() && !plot_errors(c, region, opt.plot, opt.render)) {
     std::fprintf(stderr, "fsq crosscheck: gnuplot failed (is it installed?); data and .gp are written\n");
     status = 3;
   }
@@ -161,7 +193,7 @@ bool plot_study(const std::vector<fsq::StudyResult>& results, const fs::path& pn
       char order[32];
       std::snprintf(order, sizeof order, "%.2f", r.order[c]);
       gp << (c ? ", " : "") << quoted(data.string()) << " index " << block
-         << " using 1:($2 > 0 ? $2 : 1/0) with linespoints title '" << r.columns[c] << " (order "
+         << " using 1:($2 > 0 ? $2 : 1/0) with linespoints title '" << gp_text(r.columns[c]) << " (order "
          << order << ")'";
     }
     gp << ", 0.05*x**2 dt 2 lc 'black' title 'dx^2'\n";

@@ -2,7 +2,8 @@
 // lib/fsq/crosscheck.hpp.
 //
 //   fsq crosscheck SNAPSHOT.csv SCENE.json [--columns field=header,...] [--json]
-//                  [--plot plots/crosscheck.png] [-o per-particle.csv]
+//                  [--plot plots/crosscheck.png] [-o per-particle.csv] [--shift DX,DY]
+//                  [--region X0,X1,Y0,Y1]
 //   fsq crosscheck --study [--ratios 1.33,2,4,8,16] [--plot plots/crosscheck_convergence.png] [--json]
 #pragma once
 
@@ -13,6 +14,8 @@ namespace fsq_app {
 
 struct CrosscheckOptions {
   std::string snapshot, scene, columns, plot, output;
+  std::vector<double> shift;   ///< dx, dy added to every particle position (empty: none)
+  std::vector<double> region;  ///< x0, x1, y0, y1 of the particles summarised (empty: all)
   bool json = false;
   bool study = false;
   std::vector<double> ratios{1.33, 2, 4, 8, 16};  ///< h / dx of the convergence study

@@ -214,7 +214,12 @@ Crosscheck run_crosscheck(const Snapshot& s, const Scene& scene) {
   return out;
 }
 
-std::vector<ColumnSummary> summarise(const Crosscheck& c) {
+void shift_snapshot(Snapshot& s, double dx, double dy) {
+  for (auto& x : s.x) x += dx;
+  for (auto& y : s.y) y += dy;
+}
+
+std::vector<ColumnSummary> summarise(const Crosscheck& c, const std::optional<Region>& region) {
   // band edges in units of h: 0, 0.5, 1, ..., delta/h, then beyond
   std::vector<double> edges;
   const double dh = c.delta / c.h;
@@ -226,6 +231,7 @@ std::vector<ColumnSummary> summarise(const Crosscheck& c) {
     ColumnSummary s{col.spec.name, !col.code.empty(), {}};
     for (std::size_t b = 0; b + 1 < edges.size(); ++b) s.bands.push_back({edges[b], edges[b + 1]});
     for (std::size_t i = 0; i < c.depth.size(); ++i) {
+      if (region && !region->contains(c.x[i], c.y[i])) continue;
       const double d = c.depth[i] / c.h;
       std::size_t b = 0;
       while (b + 1 < s.bands.size() && d >= s.bands[b].hi) ++b;
@@ -320,13 +326,14 @@ void write_crosscheck_csv(std::ostream& out, const Crosscheck& c) {
   }
 }
 
-void write_error_blocks(std::ostream& out, const Crosscheck& c) {
+void write_error_blocks(std::ostream& out, const Crosscheck& c, const std::optional<Region>& region) {
   out.precision(6);
   for (std::size_t k = 0; k < c.columns.size(); ++k) {
     const auto& col = c.columns[k];
     out << "# " << col.spec.name << ": depth_h, |smoothing|, |discretisation|\n";
     for (std::size_t i = 0; i < c.x.size(); ++i)
-      out << c.depth[i] / c.h << ' ' << std::abs(col.continuous[i] - col.exact[i]) << ' '
+      if (!region || region->contains(c.x[i], c.y[i]))
+        out << c.depth[i] / c.h << ' ' << std::abs(col.continuous[i] - col.exact[i]) << ' '
           << std::abs(col.particle[i] - col.continuous[i]) << '\n';
     out << "\n\n";
   }

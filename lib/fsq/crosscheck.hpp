@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <iosfwd>
 #include <nlohmann/json_fwd.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -86,14 +87,23 @@ struct ColumnSummary {
   bool has_code = false;
   std::vector<BandStats> bands;
 };
-std::vector<ColumnSummary> summarise(const Crosscheck& c);
+/// The particles a summary reports (all of them still enter every sum), e.g. those whose
+/// supports see no wall of the code's tank: x0 <= x <= x1, y0 <= y <= y1.
+struct Region {
+  double x0, x1, y0, y1;
+  bool contains(double x, double y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
+};
+/// By depth band; with a region, over its particles only (Crosscheck::notes should say so).
+std::vector<ColumnSummary> summarise(const Crosscheck& c, const std::optional<Region>& region = {});
+/// Moves every particle by (dx, dy): a code's surface onto the scene's (y = 0 for "flat").
+void shift_snapshot(Snapshot& s, double dx, double dy);
 std::string summary_markdown(const Crosscheck& c, const std::vector<ColumnSummary>& s);
 nlohmann::json summary_json(const Crosscheck& c, const std::vector<ColumnSummary>& s);
 /// Per particle: x, y, depth_h, then per column NAME_continuous, NAME_particle, NAME_exact,
 /// NAME_smoothing, NAME_discretisation[, NAME_code].
 void write_crosscheck_csv(std::ostream& out, const Crosscheck& c);
 /// Blocks (gnuplot index k, one per column): depth_h, |smoothing|, |discretisation|.
-void write_error_blocks(std::ostream& out, const Crosscheck& c);
+void write_error_blocks(std::ostream& out, const Crosscheck& c, const std::optional<Region>& region = {});
 
 // ---- convergence study ------------------------------------------------------------------------
 
