@@ -27,7 +27,7 @@ std::string cat(std::initializer_list<std::string> parts) {
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw fsq::SceneError(cat({"cannot read scene file '", fsq::printable(path), "'"}));
+  if (!in) throw fsq::SceneError(cat({"cannot read scene file '", fsq::printable(path, 1000), "'"}));
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -182,7 +182,7 @@ bool plot_study(const std::vector<fsq::StudyResult>& results, const fs::path& pn
      << "set terminal pngcairo size 1500,520 font ',10'\nset output " << quoted(png.string()) << "\n"
      << "set multiplot layout 1," << results.size()
      << " title 'fsq crosscheck --study: max |particle - continuous|, h fixed, dx/h -> 0 (lattice)'\n"
-     << "set logscale xy\nset format y '10^{%L}'\nset xlabel 'dx / h'\nset key bottom right font ',7'\n";
+     << "set logscale xy\nset format y '10^{%L}'\nset xlabel 'dx / h'\nset key top left font ',7'\n";
   std::size_t block = 0;
   for (const auto& r : results) {
     gp << "set title " << quoted(r.name) << "\nplot ";

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "fsq/crosscheck.hpp"
 #include "fsq/particle_sum.hpp"
 #include "fsq/snapshot.hpp"
+#include "subprocess.hpp"
 
 namespace {
 
@@ -342,6 +344,34 @@ TEST(Crosscheck, DiscretisationErrorOfTheSurfaceLayerIsSecondOrder) {
     EXPECT_LT(r.rows[2].error[c], r.rows[0].error[c] / 10);  // and it does fall: 16x in theory
   }
   EXPECT_EQ(r.limit[0], fsq::Oracle(scene).evaluate(scene.points[0]).gamma->value);  // the limit
+}
+
+// ---- the command ---------------------------------------------------------------------------------
+
+TEST(CrosscheckCli, ExitCodesOutputsAndOneLineErrors) {
+  const std::string dir = (kSource / "tests/bad_snapshots").string();
+  const auto bad = fsq_test::run_fsq_args(
+      {"crosscheck", dir + "/09_text_in_number.csv", dir + "/scene.json"}, "crosscheck_bad");
+  EXPECT_EQ(bad.exit.code, 1);
+  EXPECT_EQ(bad.err, "fsq crosscheck: " + dir + "/09_text_in_number.csv:3:19: column 'p': '0.02abc' is not a number\n");
+  EXPECT_TRUE(bad.out.empty());
+  const std::string csv = fsq_test::temp_path("crosscheck_dualsphysics.csv");
+  const auto ok = fsq_test::run_fsq_args(
+      {"crosscheck", (kSource / "tests/data/dualsphysics_paraview.csv").string(),
+       (kSource / "tests/data/dualsphysics_paraview.scene.json").string(), "--columns",
+       "x=Points:0,y=Points:2,p=Press,rho=Rhop,mass=Mass,u=Vel:0,v=Vel:2", "--json", "-o", csv},
+      "crosscheck_ok");
+  EXPECT_EQ(ok.exit.code, 0) << ok.err;
+  const auto j = nlohmann::json::parse(ok.out);
+  EXPECT_EQ(j["particles"], 96);
+  std::size_t counted = 0;
+  for (const auto& band : j["columns"][0]["bands"]) counted += band["count"].get<std::size_t>();
+  EXPECT_EQ(counted, 96u);
+  const std::string table = fsq_test::read_text(csv);
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 97);  // header + every particle
+  const auto missing = fsq_test::run_fsq_args({"crosscheck", "/nonexistent.csv", dir + "/scene.json"}, "crosscheck_missing");
+  EXPECT_EQ(missing.exit.code, 1);
+  EXPECT_EQ(missing.err, "fsq crosscheck: /nonexistent.csv: cannot read the snapshot file\n");
 }
 
 }  // namespace

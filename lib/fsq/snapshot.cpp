@@ -10,6 +10,8 @@
 namespace fsq {
 namespace {
 
+constexpr std::size_t kNameLength = 1000;  ///< of a file name in a message
+
 /// A field of the snapshot: its name and the header names read for it by default.
 struct Field {
   const char* name;
@@ -49,7 +51,7 @@ std::string field_list() {
 }
 
 std::string at(const std::string& source, std::size_t line, std::size_t column = 0) {
-  std::string w = printable(source);
+  std::string w = printable(source, kNameLength);
   w.append(":").append(std::to_string(line));
   if (column > 0) w.append(":").append(std::to_string(column));
   return w;
@@ -121,9 +123,9 @@ double number(const Cell& c, const std::string& where, const std::string& header
 
 }  // namespace
 
-std::string printable(const std::string& text) {
+std::string printable(const std::string& text, std::size_t max) {
   std::string out;
-  for (std::size_t i = 0; i < text.size() && i < 40; ++i) {
+  for (std::size_t i = 0; i < text.size() && i < max; ++i) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
     if (c >= 0x20 && c < 0x7f) {
       out.push_back(static_cast<char>(c));
@@ -133,7 +135,7 @@ std::string printable(const std::string& text) {
       out.append(buf);
     }
   }
-  if (text.size() > 40) out.append("...");
+  if (text.size() > max) out.append("...");
   return out;
 }
 
@@ -286,7 +288,7 @@ Snapshot parse_snapshot_text(const std::string& text, const std::string& source,
 
 Snapshot read_snapshot(const std::string& path, const ColumnMap& columns) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw SnapshotError(printable(path) + ": cannot read the snapshot file");
+  if (!in) throw SnapshotError(printable(path, kNameLength) + ": cannot read the snapshot file");
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_snapshot_text(ss.str(), path, columns);

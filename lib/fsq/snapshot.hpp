@@ -64,7 +64,8 @@ Snapshot read_snapshot(const std::string& path, const ColumnMap& columns = {});
 /// particle that is not in the fluid (in_fluid of surface.hpp; delta the kernel support).
 void check_in_fluid(const Snapshot& s, const Surface& surface, double delta);
 
-/// Text safe to put in a one-line message: printable ASCII, others as \xNN, at most 40 chars.
-std::string printable(const std::string& text);
+/// Text safe to put in a one-line message: printable ASCII, others as \xNN, cut at `max` chars
+/// (40 for text from the file; file names are shown up to 1000).
+std::string printable(const std::string& text, std::size_t max = 40);
 
 }  // namespace fsq
