@@ -17,6 +17,7 @@
 #include "fsq/flat_oracle.hpp"
 #include "fsq/scene.hpp"
 #include "fsq_bench.hpp"
+#include "fsq_crosscheck.hpp"
 #include "fsq_figures.hpp"
 #include "fsq_maps.hpp"
 #include "fsq_table1.hpp"
@@ -196,6 +197,19 @@ int main(int argc, char** argv) {
   auto* table2 = app.add_subcommand("table2", "Table II of the paper measured: PVW and momentum residuals of the nine pairs");
   table2->add_flag("--json", table2_opt.json, "Print the JSON instead of the Markdown table");
   table2->add_option("--out-dir", table2_opt.out_dir, "Write table2.md and table2.json here")->capture_default_str();
+  fsq_app::CrosscheckOptions cc_opt;
+  auto* crosscheck = app.add_subcommand("crosscheck", "The oracle against particles: a snapshot (CSV) against its scene, or --study (issue 8)");
+  crosscheck->add_option("snapshot", cc_opt.snapshot, "Particle snapshot (CSV; header in lib/fsq/snapshot.hpp)");
+  crosscheck->add_option("scene", cc_opt.scene, "Scene (JSON): kernel, surface, fields, quantities; points may be left out");
+  crosscheck->add_option("--columns", cc_opt.columns, "Column mapping field=header,... (e.g. x=Points:0,y=Points:2,p=Pressure)");
+  crosscheck->add_flag("--json", cc_opt.json, "Print the summary as JSON instead of Markdown");
+  crosscheck->add_option("--plot", cc_opt.plot, "Picture of the errors (PNG; .dat and .gp beside it)");
+  crosscheck->add_option("-o,--output", cc_opt.output, "Per-particle CSV");
+  crosscheck->add_option("--shift", cc_opt.shift, "DX,DY added to every particle position (a code's surface onto the scene's)")->delimiter(',');
+  crosscheck->add_option("--region", cc_opt.region, "X0,X1,Y0,Y1: summarise only these particles (all enter the sums)")->delimiter(',');
+  crosscheck->add_flag("--study", cc_opt.study, "The lattice convergence study (flat surface, drop)");
+  crosscheck->add_option("--ratios", cc_opt.ratios, "h/dx of the study")->delimiter(',')->capture_default_str();
+  crosscheck->add_flag("!--no-render", cc_opt.render, "Do not run gnuplot");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -212,6 +226,7 @@ int main(int argc, char** argv) {
     if (*bench) return fsq_app::run_bench(bench_opt);
     if (*table1) return fsq_app::run_table1(table1_opt);
     if (*table2) return fsq_app::run_table2(table2_opt);
+    if (*crosscheck) return fsq_app::run_crosscheck(cc_opt);
   } catch (const fsq::SceneError& e) {
     std::fprintf(stderr, "fsq: %s\n", e.what());
     return kBadInput;
