@@ -16,10 +16,6 @@ namespace {
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kPi = std::numbers::pi;
 
-struct Comp {
-  int i, j;
-};
-
 template <RadialKernel K>
 InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurface& disc, Vec2 x,
                             const MomentTable& mu_dW, int order, double rel_tol) {
@@ -29,51 +25,59 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
   const double ax = x[0] - disc.centre[0], ay = x[1] - disc.centre[1];
   const double D = std::hypot(ax, ay);
   const double cb = D > 0 ? ax / D : 1.0, sb = D > 0 ? ay / D : 0.0;
-  auto depth_of = [&](double s) { return disc.fluid_inside ? R - s : s - R; };
+  // Everything in the offset sigma = s - D from x's own radius: near a large disc (h << R)
+  // s - D and the depth R - s would lose all but |s - D| / R of their digits. g, x's depth, from
+  // R^2 - D^2 in 113-bit arithmetic (as locate() does).
+  const __float128 qx = ax, qy = ay, qR = R;
+  const double g_drop = double((qR * qR - (qx * qx + qy * qy)) / (qR + __float128(D)));
+  const double g = disc.fluid_inside ? g_drop : -g_drop;  // >= 0 in the fluid
+  auto depth_of = [&](double sigma) { return disc.fluid_inside ? g - sigma : g + sigma; };
 
-  std::vector<Comp> comps;
+  std::vector<MomentIndex> comps;
   for (int i = 0; i <= order; ++i)
     for (int j = 0; i + j <= order; ++j) comps.push_back({i, j});
   const std::size_t n = comps.size();
 
-  // the band where phi may be nonzero, within the support's annulus
-  const double band_lo = disc.fluid_inside ? std::max(R - delta, 0.0) : R;
-  const double band_hi = disc.fluid_inside ? R : R + delta;
-  const double lo = std::max(band_lo, D - delta), hi = std::min(band_hi, D + delta);
+  // the band where phi may be nonzero (depth < delta, s >= 0), within the support's annulus
+  const double band_lo = disc.fluid_inside ? std::max(g - delta, -D) : -g;
+  const double band_hi = disc.fluid_inside ? g : delta - g;
+  const double lo = std::max(band_lo, -delta), hi = std::min(band_hi, delta);
   std::vector<double> j_value(n, 0.0), j_error(n, 0.0);
   // int_band |W'/r| / Gamma*^2 and int_band |W'/r| phi (1 + phi): the table error e + rho (1 - Gamma)
   // moves phi by (e + rho (1 - Gamma)) / Gamma^2 <= e (1 + phi)^2 + rho phi (1 + phi)
   double table_weight = 0.0, table_relative_weight = 0.0;
   if (hi > lo) {
     std::vector<double> cuts{lo, hi};
-    auto add = [&](double s) {
-      if (s > lo && s < hi) cuts.push_back(s);
+    auto add = [&](double sigma) {
+      if (sigma > lo && sigma < hi) cuts.push_back(sigma);
     };
-    add(D);
-    add(delta - D);
+    add(0.0);                // s = D: x* = x on the circle
+    add(delta - 2 * D);      // s = delta - D: the circle inside the support
     for (double r : k.breakpoints()) {
-      add(D + r);
-      add(std::abs(D - r));
+      add(r);                                  // s = D + r
+      add(D >= r ? -r : r - 2 * D);            // s = |D - r|
     }
-    for (double b : table.breakpoints()) add(disc.fluid_inside ? R - b : R + b);
+    for (double b : table.breakpoints()) add(disc.fluid_inside ? g - b : b - g);
     std::sort(cuts.begin(), cuts.end());
 
-    // M_ij(s) into m[0..n); the inner quadratures' largest error relative to delta^{i+j} |M_00|
+    // M_ij at offset sigma into m[0..n); the inner quadratures' largest error relative to
+    // delta^{i+j} |M_00|
     double inner_ratio = 0.0;
     const auto radii = k.breakpoints();
-    auto inner = [&](double s, double* m) {
+    auto inner = [&](double sigma, double* m) {
       std::fill(m, m + n, 0.0);
-      // 1 - cos theta_m = (delta^2 - (s - D)^2) / (2 s D), accurate near theta_m = 0
+      const double s = D + sigma;
+      // 1 - cos theta_m = (delta^2 - sigma^2) / (2 s D), accurate near theta_m = 0
       double theta_m = kPi;
       if (s * D > 0) {
-        const double one_minus_c = (delta - (s - D)) * (delta + (s - D)) / (2 * s * D);
+        const double one_minus_c = (delta - sigma) * (delta + sigma) / (2 * s * D);
         if (one_minus_c <= 0) return;
         if (one_minus_c < 2) theta_m = 2 * std::asin(std::sqrt(0.5 * one_minus_c));
       }
       std::vector<double> breaks{0.0, theta_m};
       for (double r : radii) {
         if (s * D <= 0) break;
-        const double omc = (r - (s - D)) * (r + (s - D)) / (2 * s * D);
+        const double omc = (r - sigma) * (r + sigma) / (2 * s * D);
         if (omc > 0 && omc < 2) {
           const double t = 2 * std::asin(std::sqrt(0.5 * omc));
           if (t > 0 && t < theta_m) breaks.push_back(t);
@@ -82,9 +86,10 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
       std::sort(breaks.begin(), breaks.end());
       auto arc = [&](double theta, double* f) {
         const double st = std::sin(theta), half = std::sin(0.5 * theta);
-        const double r = std::sqrt((s - D) * (s - D) + 4 * s * D * half * half);
+        const double r = std::sqrt(sigma * sigma + 4 * s * D * half * half);
         const double w = k.dW_over_r(r);
-        const double xr = s * std::cos(theta) - D;  // in the frame where x - c is along +x
+        // x* - x in the frame where x - c is along +x: s cos theta - D without cancellation
+        const double xr = sigma - 2 * s * half * half;
         std::fill(f, f + n, 0.0);
         for (double sign : {1.0, -1.0}) {
           const double yr = sign * s * st;
@@ -111,15 +116,16 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
       const double alpha = cuts[p], beta = cuts[p + 1];
       if (!(beta > alpha)) continue;
       auto integrand = [&](double u, double* f) {
-        const double s = alpha + (beta - alpha) * 0.5 * (1 - std::cos(u));
+        const double sigma = alpha + (beta - alpha) * 0.5 * (1 - std::cos(u));
+        const double s = D + sigma;
         const double jac = 0.5 * (beta - alpha) * std::sin(u);
-        const double comp = table.complement(std::max(depth_of(s), 0.0));
+        const double comp = table.complement(std::max(depth_of(sigma), 0.0));
         const double phi = comp / (1.0 - comp);
         if (phi == 0.0 || jac == 0.0) {
           std::fill(f, f + n + 2, 0.0);
           return;
         }
-        inner(s, m.data());
+        inner(sigma, m.data());
         for (std::size_t c = 0; c < n; ++c) f[c] = jac * phi * s * m[c];
         // the table error's weights: |M_00| = int |W'/r| (W'/r <= 0), 1/Gamma^2 = (1 + phi)^2
         f[n] = jac * s * std::abs(m[0]) * (1 + phi) * (1 + phi);
@@ -138,15 +144,8 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
     for (std::size_t q = 0; q < n; ++q)
       j_error[q] += inner_ratio * std::pow(delta, comps[q].i + comps[q].j) * std::abs(j_value[0]);
   }
-  for (std::size_t q = 0; q < n; ++q) {
-    const int i = comps[q].i, j = comps[q].j;
-    const double mu = mu_dW.value(i, j);
-    const double table_term = std::pow(delta, i + j) * (table.error() * table_weight +
-                                                         table.relative_error() * table_relative_weight);
-    out.nu.set(i, j, mu + j_value[q],
-               mu_dW.error(i, j) + j_error[q] + table_term +
-                   4 * kEps * (std::abs(mu) + std::abs(j_value[q])));
-  }
+  assemble_inverse_gamma_moments(out.nu, mu_dW, comps, j_value, j_error, delta, table, table_weight,
+                                 table_relative_weight);
   return out;
 }
 

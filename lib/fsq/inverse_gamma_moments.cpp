@@ -36,10 +36,7 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel_any, const Gamma
   std::sort(cuts.begin(), cuts.end());
 
   // Components (i even, j): J_ij.
-  struct Comp {
-    int i, j;
-  };
-  std::vector<Comp> comps;
+  std::vector<MomentIndex> comps;
   for (int i = 0; i <= order; i += 2)
     for (int j = 0; i + j <= order; ++j) comps.push_back({i, j});
 
@@ -88,19 +85,26 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel_any, const Gamma
     within = within && j_error[q] <= rel_tol * std::pow(delta, comps[q].i + comps[q].j) *
                                          std::abs(mu_dW.value(0, 0));
   out.converged = out.converged && (all_converged || within);
-  for (std::size_t q = 0; q < comps.size(); ++q) {
-    const int i = comps[q].i, j = comps[q].j;
-    const double mu = mu_dW.value(i, j);
-    const double table_term = std::pow(delta, i + j) * (table.error() * table_weight +
-                                                         table.relative_error() * table_relative_weight);
-    out.nu.set(i, j, mu + j_value[q],
-               mu_dW.error(i, j) + j_error[q] + table_term +
-                   4 * kEps * (std::abs(mu) + std::abs(j_value[q])));
-  }
+  assemble_inverse_gamma_moments(out.nu, mu_dW, comps, j_value, j_error, delta, table, table_weight,
+                                 table_relative_weight);
   return out;
 }
 
 }  // namespace
+
+void assemble_inverse_gamma_moments(MomentTable& nu, const MomentTable& mu_dW,
+                                    std::span<const MomentIndex> comps, std::span<const double> J,
+                                    std::span<const double> J_error, double delta,
+                                    const GammaTable& table, double K, double L) {
+  for (std::size_t q = 0; q < comps.size(); ++q) {
+    const int i = comps[q].i, j = comps[q].j;
+    const double mu = mu_dW.value(i, j);
+    const double table_term =
+        std::pow(delta, i + j) * (table.error() * K + table.relative_error() * L);
+    nu.set(i, j, mu + J[q],
+           mu_dW.error(i, j) + J_error[q] + table_term + 4 * kEps * (std::abs(mu) + std::abs(J[q])));
+  }
+}
 
 InverseGammaMoments inverse_gamma_moments(const AnyKernel& kernel, const GammaTable& table,
                                           double depth, const MomentTable& mu_dW, int order,
