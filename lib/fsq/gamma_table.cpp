@@ -72,7 +72,7 @@ GammaTable::GammaTable(const AnyKernel& kernel, DepthGamma gamma_at_depth, int o
     Panel panel{ends[p + 1], std::sqrt(ends[p + 1] - ends[p]), gsl_cheb_alloc(std::size_t(order)),
                 std::size_t(order)};
     if (panel.series == nullptr) throw std::bad_alloc();
-    Sampler sampler{&gamma_at_depth, panel.d_right};
+    Sampler sampler{&gamma_at_depth, panel.d_right, {}, 0};
     gsl_function f{&sample_complement, &sampler};
     gsl_cheb_init(panel.series, &f, 0.0, panel.t_max);
     const double* coeffs = gsl_cheb_coeffs(panel.series);
