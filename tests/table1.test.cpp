@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -304,13 +305,19 @@ TEST(Table1, VerdictsOrdersLimitsAndTheCommittedTable) {
       const double expected = layer_of_B(gradient_form(u, v, fr.n, fr.n, pr.x0), t.options);
       EXPECT_NEAR(s.layer_fit.limit, expected, 1e-5 * expected) << t1::geometry_name(g);
     }
-    // C = S on the surface (eq. 40, p(x0) = 0): the same errors at every h
+    // C = S on the surface (eq. 40, p(x0) = 0): the same errors at every h, to the oracle's
+    // accuracy plus C - S = p(x0) int grad W / Gamma(x*): x0 on the drop is a double, so p(x0) is
+    // up to |grad p| eps |x0| (a few eps), and |int grad W / Gamma| <= 3 int |grad W| = 3 sqrt(pi) / h
+    // (Gamma(x*) >= 1/2 - O(h/R) > 1/3 in the support; the Gaussian's int |grad W| = sqrt(pi) / h)
     const t1::Row *c = find(t, "gradp:C", g), *sh = find(t, "gradp:S", g);
-    if (c->pending.empty()) {
-      for (std::size_t i = 0; i < 2; ++i)
-        for (std::size_t k = 0; k < t.options.h().size(); ++k)
-          EXPECT_NEAR(c->series[i].surface[k], sh->series[i].surface[k], 1e-12) << t1::geometry_name(g);
-    }
+    ASSERT_TRUE(c->pending.empty()) << t1::geometry_name(g);
+    for (std::size_t i = 0; i < 2; ++i)
+      for (std::size_t k = 0; k < t.options.h().size(); ++k) {
+        const double p_x0 = 4 * std::numeric_limits<double>::epsilon() * std::hypot(pr.x0[0], pr.x0[1]) *
+                            norm_grad(c->series[i].field.p, pr.x0);
+        const double tolerance = 1e-12 + p_x0 * 3 * std::sqrt(std::numbers::pi) / t.options.h()[k];
+        EXPECT_NEAR(c->series[i].surface[k], sh->series[i].surface[k], tolerance) << t1::geometry_name(g);
+      }
   }
   // D's limit is |1 - N_nn| |grad p|, div C's |N_tt - N_nn| |d_t u_t|: one constant of the
   // kernel each, the same for every field and, as h -> 0, for the drop (locally flat)
@@ -318,13 +325,15 @@ TEST(Table1, VerdictsOrdersLimitsAndTheCommittedTable) {
   for (t1::Geometry g : {t1::Geometry::flat, t1::Geometry::drop}) {
     const t1::Probe pr = t1::probe(g);
     const Frame fr = frame(g);
-    if (const t1::Row* d = find(t, "gradp:D", g); d->pending.empty())
-      for (const t1::Series& s : d->series) d_ratio.push_back(s.surface_fit.limit / norm_grad(s.field.p, pr.x0));
-    if (const t1::Row* c = find(t, "divu:C", g); c->pending.empty())
-      for (const t1::Series& s : c->series) {
-        const Polynomial2 u = fsq::parse_polynomial(s.field.u[0]), v = fsq::parse_polynomial(s.field.u[1]);
-        c_ratio.push_back(s.surface_fit.limit / std::abs(gradient_form(u, v, fr.t, fr.t, pr.x0)));
-      }
+    const t1::Row* d = find(t, "gradp:D", g);
+    ASSERT_TRUE(d->pending.empty()) << t1::geometry_name(g);
+    for (const t1::Series& s : d->series) d_ratio.push_back(s.surface_fit.limit / norm_grad(s.field.p, pr.x0));
+    const t1::Row* c = find(t, "divu:C", g);
+    ASSERT_TRUE(c->pending.empty()) << t1::geometry_name(g);
+    for (const t1::Series& s : c->series) {
+      const Polynomial2 u = fsq::parse_polynomial(s.field.u[0]), v = fsq::parse_polynomial(s.field.u[1]);
+      c_ratio.push_back(s.surface_fit.limit / std::abs(gradient_form(u, v, fr.t, fr.t, pr.x0)));
+    }
   }
   ASSERT_GE(d_ratio.size(), 2u);
   ASSERT_GE(c_ratio.size(), 2u);

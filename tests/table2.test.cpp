@@ -159,7 +159,11 @@ TEST(DomainIntegral, RefusesDomainsTooSmallForTheSplit) {
 // Whether the oracle gives C and D on this surface (else those rows must be pending).
 bool oracle_has_c_and_d(const json& surface) {
   try {
-    fsq::Oracle(fsq::parse_scene(json{{"surface", surface}, {"points", {{0.5, 0.4}}}, {"quantities", {"gradp:C,D", "divu:C"}}}));
+    // the table's kernel (h = 0.1, b = 3): a disc's C and D need R >= delta
+    fsq::Oracle(fsq::parse_scene(json{{"kernel", {{"type", "gaussian"}, {"h", 0.1}, {"b", 3}}},
+                                      {"surface", surface},
+                                      {"points", {{0.5, 0.4}}},
+                                      {"quantities", {"gradp:C,D", "divu:C"}}}));
     return true;
   } catch (const fsq::SceneError&) {
     return false;

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <limits>
 #include <numbers>
+#include <span>
+#include <utility>
 #include <vector>
 
 #include "fsq/gauss_kronrod.hpp"
@@ -15,6 +17,50 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kPi = std::numbers::pi;
+
+// The moments J_ij in the global frame from the local frame's J'_ab (b even; the odd ones vanish):
+// xi = c xi' - s eta', eta = s xi' + c eta' (c, s = cos, sin of the direction of x - c), so
+// xi^i eta^j = sum_ab P_ab xi'^a eta'^b and J_ij = sum_ab P_ab J'_ab. The error: sum |P_ab| times
+// the local errors, plus the sum's rounding, 2 (i + j + 2) eps sum |P_ab J'_ab|.
+std::pair<std::vector<double>, std::vector<double>> rotate_moments(
+    double c, double s, int order, std::span<const MomentIndex> local, std::span<const double> value,
+    std::span<const double> error, std::span<const MomentIndex> global) {
+  const int m = order + 1;
+  std::vector<double> local_value(m * m, 0.0), local_error(m * m, 0.0);
+  for (std::size_t q = 0; q < local.size(); ++q) {
+    local_value[local[q].i * m + local[q].j] = value[q];
+    local_error[local[q].i * m + local[q].j] = error[q];
+  }
+  std::vector<double> J(global.size()), J_error(global.size());
+  std::vector<double> P(m * m), next(m * m);
+  for (std::size_t q = 0; q < global.size(); ++q) {
+    std::fill(P.begin(), P.end(), 0.0);
+    P[0] = 1.0;
+    // multiply by (c xi' - s eta') i times, then by (s xi' + c eta') j times
+    auto times = [&](double along, double across) {
+      std::fill(next.begin(), next.end(), 0.0);
+      for (int a = 0; a < m; ++a)
+        for (int b = 0; a + b < m; ++b) {
+          if (P[a * m + b] == 0.0) continue;
+          if (a + 1 < m) next[(a + 1) * m + b] += along * P[a * m + b];
+          if (b + 1 < m) next[a * m + b + 1] += across * P[a * m + b];
+        }
+      std::swap(P, next);
+    };
+    for (int k = 0; k < global[q].i; ++k) times(c, -s);
+    for (int k = 0; k < global[q].j; ++k) times(s, c);
+    double v = 0.0, e = 0.0, magnitude = 0.0;
+    for (int a = 0; a < m; ++a)
+      for (int b = 0; a + b < m; b += 2) {
+        v += P[a * m + b] * local_value[a * m + b];
+        e += std::abs(P[a * m + b]) * local_error[a * m + b];
+        magnitude += std::abs(P[a * m + b] * local_value[a * m + b]);
+      }
+    J[q] = v;
+    J_error[q] = e + 2 * (global[q].i + global[q].j + 2) * kEps * magnitude;
+  }
+  return {J, J_error};
+}
 
 template <RadialKernel K>
 InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurface& disc, Vec2 x,
@@ -36,13 +82,21 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
   std::vector<MomentIndex> comps;
   for (int i = 0; i <= order; ++i)
     for (int j = 0; i + j <= order; ++j) comps.push_back({i, j});
-  const std::size_t n = comps.size();
+  // The band integrals are taken in x's local frame (xi', eta') = (along x - c, across it), where
+  // the disc is symmetric about eta' = 0: the moments odd in eta' vanish and the two halves of an
+  // arc (theta and -theta) add without cancellation. (Summed in the global frame, xi and eta of
+  // the two halves cancel to |sigma| / delta of their size: at h = 1e-4 R the inner rules could
+  // not converge and a point took up to a minute.) rotate_moments() turns them into the global ones.
+  std::vector<MomentIndex> local;
+  for (int i = 0; i <= order; ++i)
+    for (int j = 0; i + j <= order; j += 2) local.push_back({i, j});
+  const std::size_t nl = local.size();
 
   // the band where phi may be nonzero (depth < delta, s >= 0), within the support's annulus
   const double band_lo = disc.fluid_inside ? std::max(g - delta, -D) : -g;
   const double band_hi = disc.fluid_inside ? g : delta - g;
   const double lo = std::max(band_lo, -delta), hi = std::min(band_hi, delta);
-  std::vector<double> j_value(n, 0.0), j_error(n, 0.0);
+  std::vector<double> j_value(nl, 0.0), j_error(nl, 0.0);  // local frame
   // int_band |W'/r| / Gamma*^2 and int_band |W'/r| phi (1 + phi): the table error e + rho (1 - Gamma)
   // moves phi by (e + rho (1 - Gamma)) / Gamma^2 <= e (1 + phi)^2 + rho phi (1 + phi)
   double table_weight = 0.0, table_relative_weight = 0.0;
@@ -60,12 +114,12 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
     for (double b : table.breakpoints()) add(disc.fluid_inside ? g - b : b - g);
     std::sort(cuts.begin(), cuts.end());
 
-    // M_ij at offset sigma into m[0..n); the inner quadratures' largest error relative to
+    // M'_ij (local frame) at offset sigma into m[0..nl); the inner quadratures' largest error relative to
     // delta^{i+j} |M_00|
     double inner_ratio = 0.0;
     const auto radii = k.breakpoints();
     auto inner = [&](double sigma, double* m) {
-      std::fill(m, m + n, 0.0);
+      std::fill(m, m + nl, 0.0);
       const double s = D + sigma;
       // 1 - cos theta_m = (delta^2 - sigma^2) / (2 s D), accurate near theta_m = 0
       double theta_m = kPi;
@@ -88,30 +142,34 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
         const double st = std::sin(theta), half = std::sin(0.5 * theta);
         const double r = std::sqrt(sigma * sigma + 4 * s * D * half * half);
         const double w = k.dW_over_r(r);
-        // x* - x in the frame where x - c is along +x: s cos theta - D without cancellation
-        const double xr = sigma - 2 * s * half * half;
-        std::fill(f, f + n, 0.0);
-        for (double sign : {1.0, -1.0}) {
-          const double yr = sign * s * st;
-          const double xi = cb * xr - sb * yr, eta = sb * xr + cb * yr;
-          for (std::size_t q = 0; q < n; ++q) f[q] += w * ipow(xi, comps[q].i) * ipow(eta, comps[q].j);
-        }
+        // x* - x in the local frame: xi' = s cos theta - D without cancellation, eta' = s sin theta;
+        // the arc's halves +-theta give 2 xi'^i eta'^j (j even)
+        const double xr = sigma - 2 * s * half * half, yr = s * st;
+        for (std::size_t q = 0; q < nl; ++q) f[q] = 2 * w * ipow(xr, local[q].i) * ipow(yr, local[q].j);
       };
       // G20-K41: one panel resolves the arc (the Gaussian in theta spans at most b widths)
-      const VectorIntegral r = integrate_gauss_kronrod<41>(arc, breaks, n, rel_tol);
+      const VectorIntegral r = integrate_gauss_kronrod<41>(arc, breaks, nl, rel_tol);
       out.evaluations += r.evaluations;
       out.converged = out.converged && r.converged;
       // W'/r <= 0 for every fsq kernel: |xi^i eta^j W'/r| <= delta^{i+j} |W'/r|, so each
       // component's error is a multiple of delta^{i+j} |M_00|, the largest kept for J_00
       const double scale = std::abs(r.value[0]);
-      for (std::size_t q = 0; q < n; ++q) {
+      for (std::size_t q = 0; q < nl; ++q) {
         m[q] = r.value[q];
         if (scale > 0)
-          inner_ratio = std::max(inner_ratio, r.error[q] / (std::pow(delta, comps[q].i + comps[q].j) * scale));
+          inner_ratio = std::max(inner_ratio, r.error[q] / (std::pow(delta, local[q].i + local[q].j) * scale));
       }
     };
 
-    std::vector<double> m(n);
+    std::vector<double> m(nl);
+    // J is needed only to the accuracy of nu = mu + J, rel_tol delta^{i+j} |mu_00| (where phi is
+    // small, e.g. near the band's inner edge, the table's rounding is all the integrand's
+    // relative precision: chasing J's own L1 norm there bisects to the panel limit); shared by
+    // the pieces and by the rotation's coefficients (|P_ab| sum to at most 2^order)
+    std::vector<double> abs_tol(nl + 2, std::numeric_limits<double>::infinity());
+    for (std::size_t q = 0; q < nl; ++q)
+      abs_tol[q] = rel_tol * std::pow(delta, local[q].i + local[q].j) * std::abs(mu_dW.value(0, 0)) /
+                   (double(cuts.size()) * std::ldexp(1.0, order));
     for (std::size_t p = 0; p + 1 < cuts.size(); ++p) {
       const double alpha = cuts[p], beta = cuts[p + 1];
       if (!(beta > alpha)) continue;
@@ -122,29 +180,30 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
         const double comp = table.complement(std::max(depth_of(sigma), 0.0));
         const double phi = comp / (1.0 - comp);
         if (phi == 0.0 || jac == 0.0) {
-          std::fill(f, f + n + 2, 0.0);
+          std::fill(f, f + nl + 2, 0.0);
           return;
         }
         inner(sigma, m.data());
-        for (std::size_t c = 0; c < n; ++c) f[c] = jac * phi * s * m[c];
+        for (std::size_t c = 0; c < nl; ++c) f[c] = jac * phi * s * m[c];
         // the table error's weights: |M_00| = int |W'/r| (W'/r <= 0), 1/Gamma^2 = (1 + phi)^2
-        f[n] = jac * s * std::abs(m[0]) * (1 + phi) * (1 + phi);
-        f[n + 1] = jac * s * std::abs(m[0]) * phi * (1 + phi);
+        f[nl] = jac * s * std::abs(m[0]) * (1 + phi) * (1 + phi);
+        f[nl + 1] = jac * s * std::abs(m[0]) * phi * (1 + phi);
       };
       const double range[] = {0.0, kPi};
-      const auto r = integrate_gauss_kronrod<21>(integrand, range, n + 2, rel_tol);
+      const auto r = integrate_gauss_kronrod<21>(integrand, range, nl + 2, rel_tol, 400, abs_tol);
       out.converged = out.converged && r.converged;
-      for (std::size_t q = 0; q < n; ++q) {
+      for (std::size_t q = 0; q < nl; ++q) {
         j_value[q] += r.value[q];
         j_error[q] += r.error[q];
       }
-      table_weight += r.value[n] + r.error[n];
-      table_relative_weight += r.value[n + 1] + r.error[n + 1];
+      table_weight += r.value[nl] + r.error[nl];
+      table_relative_weight += r.value[nl + 1] + r.error[nl + 1];
     }
-    for (std::size_t q = 0; q < n; ++q)
-      j_error[q] += inner_ratio * std::pow(delta, comps[q].i + comps[q].j) * std::abs(j_value[0]);
+    for (std::size_t q = 0; q < nl; ++q)
+      j_error[q] += inner_ratio * std::pow(delta, local[q].i + local[q].j) * std::abs(j_value[0]);
   }
-  assemble_inverse_gamma_moments(out.nu, mu_dW, comps, j_value, j_error, delta, table, table_weight,
+  const auto [J, J_error] = rotate_moments(cb, sb, order, local, j_value, j_error, comps);
+  assemble_inverse_gamma_moments(out.nu, mu_dW, comps, J, J_error, delta, table, table_weight,
                                  table_relative_weight);
   return out;
 }

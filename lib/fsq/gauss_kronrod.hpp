@@ -69,9 +69,12 @@ struct Panel {
 
 /// Integrates f over [breaks.front(), breaks.back()], f(t, out) writing m components to out.
 /// N = 21 (G10-K21, the default) or 41 (G20-K41, for very smooth integrands on long panels).
+/// abs_tol (empty, or one per component): a component also counts as converged when its summed
+/// estimate is at most abs_tol[c] (for a part of a sum whose other terms set the accuracy needed).
 template <int N = 21, class F>
 VectorIntegral integrate_gauss_kronrod(F&& f, std::span<const double> breaks, std::size_t m,
-                                       double rel_tol = 1e-14, int max_panels = 400) {
+                                       double rel_tol = 1e-14, int max_panels = 400,
+                                       std::span<const double> abs_tol = {}) {
   static_assert(N == 21 || N == 41, "Kronrod rules with an even Gauss order");
   const auto& rule = detail::KronrodRule<N>::get();
   constexpr int half_nodes = detail::KronrodRule<N>::kHalf;
@@ -124,8 +127,11 @@ VectorIntegral integrate_gauss_kronrod(F&& f, std::span<const double> breaks, st
         l1[c] += p.l1[c];
       }
     }
+    auto allowed = [&](std::size_t c) {
+      return abs_tol.empty() ? rel_tol * l1[c] : std::max(rel_tol * l1[c], abs_tol[c]);
+    };
     bool done = true;
-    for (std::size_t c = 0; c < m; ++c) done = done && err[c] <= rel_tol * l1[c];
+    for (std::size_t c = 0; c < m; ++c) done = done && err[c] <= allowed(c);
     for (std::size_t c = 0; c < m; ++c) err[c] += 4 * eps * l1[c];  // round-off floor
     if (done || int(panels.size()) >= max_panels) {
       total.converged = done;
@@ -137,8 +143,8 @@ VectorIntegral integrate_gauss_kronrod(F&& f, std::span<const double> breaks, st
     for (std::size_t k = 0; k < panels.size(); ++k) {
       double badness = 0.0;
       for (std::size_t c = 0; c < m; ++c) {
-        const double allowed = rel_tol * l1[c];
-        if (err[c] - 4 * eps * l1[c] > allowed) badness = std::max(badness, panels[k].error[c] / (allowed + 1e-300));
+        const double a = allowed(c);
+        if (err[c] - 4 * eps * l1[c] > a) badness = std::max(badness, panels[k].error[c] / (a + 1e-300));
       }
       if (badness > worst_badness) {
         worst_badness = badness;

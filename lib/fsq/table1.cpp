@@ -333,15 +333,6 @@ Row measure_row(const Form& f, Geometry g, const Options& opt, std::vector<TestF
   row.form = f;
   row.geometry = g;
   const Probe pr = probe(g);
-  // The oracle has the drop's C and D forms since session 3 (disc_inverse_gamma_moments.hpp, 5-10
-  // ms a point), but Table I's drop rows with them (4000 points down to h = 1e-4) did not finish
-  // in 10 minutes: kept pending until that is sped up.
-  const bool nested = (f.kind == Kind::gradp && (f.gradient == GradientForm::C || f.gradient == GradientForm::D)) ||
-                      (f.kind == Kind::divu && f.divergence == DivergenceForm::C);
-  if (g == Geometry::drop && nested) {
-    row.pending = "the drop's C/D forms are in the oracle but too slow for this table so far";
-    return row;
-  }
   for (const TestField& field : fields) {
     try {
       row.series.push_back(measure_series(f, pr, field, opt));

@@ -281,11 +281,7 @@ Table2 compute_table2(const Table2Config& config) {
     // every form at once when the oracle has C and D on this surface; else all but those
     std::optional<Oracle> oracle;
     std::string refusal;
-    // The oracle has a disc's C and D forms since session 3 (5-10 ms a point), but over the
-    // domain's ~4e4 points that is minutes: kept pending until the table has a faster path.
-    const bool disc = std::holds_alternative<DiscSurface>(make_scene(config, d, kQuantitiesBase).surface);
     try {
-      if (disc) throw SceneError("C/D on a disc are in the oracle but too slow for this table so far");
       oracle.emplace(make_scene(config, d, kQuantitiesAll));
     } catch (const SceneError& e) {
       refusal = e.what();
