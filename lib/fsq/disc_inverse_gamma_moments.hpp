@@ -20,7 +20,11 @@
 // integral is split at all of these and at s = D (where x* = x lies on the circle), each piece
 // mapped by s = alpha + (beta - alpha)(1 - cos u)/2, which makes square roots at both ends
 // analytic; the inner integral is adaptive Gauss-Kronrod over [0, theta_m] (theta and -theta
-// together), split at the kernel breakpoints' angles.
+// together), split at the kernel breakpoints' angles. Both are taken in x's local frame (along
+// x - c and across it), where the moments odd across vanish and the arc's two halves add without
+// cancellation, and rotated to the global frame at the end (exact polynomial algebra; its
+// rounding is in the estimate). J needs only the accuracy of nu = mu + J, rel_tol delta^{i+j}
+// |mu_00|: the outer rule stops there instead of chasing J's own L1 norm where phi is small.
 //
 // Error estimate: the outer quadrature's, plus the inner quadratures' (their largest ratio to
 // delta^{i+j} |M_00|, as W'/r <= 0, times delta^{i+j} |J_00|), plus the table's error bound (e
