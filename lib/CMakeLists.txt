@@ -8,6 +8,7 @@ add_library(fsq
   fsq/gamma_table.cpp
   fsq/inverse_gamma_moments.cpp
   fsq/disc_inverse_gamma_moments.cpp
+  fsq/polygon_inverse_gamma_moments.cpp
   fsq/operators.cpp
   fsq/scene.cpp
   fsq/oracle.cpp

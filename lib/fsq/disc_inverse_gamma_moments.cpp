@@ -203,8 +203,8 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
       j_error[q] += inner_ratio * std::pow(delta, local[q].i + local[q].j) * std::abs(j_value[0]);
   }
   const auto [J, J_error] = rotate_moments(cb, sb, order, local, j_value, j_error, comps);
-  assemble_inverse_gamma_moments(out.nu, mu_dW, comps, J, J_error, delta, table, table_weight,
-                                 table_relative_weight);
+  assemble_inverse_gamma_moments(out.nu, mu_dW, comps, J, J_error, delta,
+                                 table.error() * table_weight + table.relative_error() * table_relative_weight);
   return out;
 }
 

@@ -45,6 +45,12 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel_any, const Gamma
   // int_band |W'/r| / Gamma*^2 and int_band |W'/r| phi (1 + phi): the table error e + rho (1 - Gamma)
   // moves phi by (e + rho (1 - Gamma)) / Gamma^2 <= e (1 + phi)^2 + rho phi (1 + phi)
   double table_weight = 0.0, table_relative_weight = 0.0;
+  // J is needed only to the accuracy of nu = mu + J, rel_tol delta^{i+j} |mu_00|, shared by the
+  // pieces (the weights' components are not chased: their estimates are added to them)
+  std::vector<double> abs_tol(comps.size() + 2, std::numeric_limits<double>::infinity());
+  for (std::size_t q = 0; q < comps.size(); ++q)
+    abs_tol[q] = rel_tol * std::pow(delta, comps[q].i + comps[q].j) * std::abs(mu_dW.value(0, 0)) /
+                 double(cuts.size());
   for (std::size_t p = 0; p + 1 < cuts.size(); ++p) {
     const double alpha = cuts[p], beta = cuts[p + 1];
     if (!(beta > alpha)) continue;
@@ -68,7 +74,7 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel_any, const Gamma
     };
     const double range[] = {0.0, std::numbers::pi};
     // smooth on each piece after the substitution: the G20-K41 rule needs the fewest nodes
-    const auto r = integrate_gauss_kronrod<41>(integrand, range, comps.size() + 2, rel_tol);
+    const auto r = integrate_gauss_kronrod<41>(integrand, range, comps.size() + 2, rel_tol, 400, abs_tol);
     table_weight += r.value[comps.size()] + r.error[comps.size()];
     table_relative_weight += r.value[comps.size() + 1] + r.error[comps.size() + 1];
     // J is needed only to the accuracy of nu = mu + J: a band far thinner than the support (a
@@ -85,8 +91,8 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel_any, const Gamma
     within = within && j_error[q] <= rel_tol * std::pow(delta, comps[q].i + comps[q].j) *
                                          std::abs(mu_dW.value(0, 0));
   out.converged = out.converged && (all_converged || within);
-  assemble_inverse_gamma_moments(out.nu, mu_dW, comps, j_value, j_error, delta, table, table_weight,
-                                 table_relative_weight);
+  assemble_inverse_gamma_moments(out.nu, mu_dW, comps, j_value, j_error, delta,
+                                 table.error() * table_weight + table.relative_error() * table_relative_weight);
   return out;
 }
 
@@ -94,13 +100,11 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel_any, const Gamma
 
 void assemble_inverse_gamma_moments(MomentTable& nu, const MomentTable& mu_dW,
                                     std::span<const MomentIndex> comps, std::span<const double> J,
-                                    std::span<const double> J_error, double delta,
-                                    const GammaTable& table, double K, double L) {
+                                    std::span<const double> J_error, double delta, double gamma_error) {
   for (std::size_t q = 0; q < comps.size(); ++q) {
     const int i = comps[q].i, j = comps[q].j;
     const double mu = mu_dW.value(i, j);
-    const double table_term =
-        std::pow(delta, i + j) * (table.error() * K + table.relative_error() * L);
+    const double table_term = std::pow(delta, i + j) * gamma_error;
     nu.set(i, j, mu + J[q],
            mu_dW.error(i, j) + J_error[q] + table_term + 4 * kEps * (std::abs(mu) + std::abs(J[q])));
   }

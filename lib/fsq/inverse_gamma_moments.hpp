@@ -35,13 +35,13 @@ struct MomentIndex {
   int i, j;
 };
 
-/// Fills nu_ij = mu^dW_ij + J_ij for the listed (i, j) with the error: mu's, J's, the table's
-/// (e absolute, rho relative) through the band weights K = int_band |W'/r| / Gamma*^2 and
-/// L = int_band |W'/r| phi (1 + phi) times delta^{i+j}, and 4 eps of the magnitudes.
+/// Fills nu_ij = mu^dW_ij + J_ij for the listed (i, j) with the error: mu's, J's, Gamma(x*)'s
+/// through phi, delta^{i+j} gamma_error (a bound on int_band |W'/r| |d phi|: for a table with
+/// error e absolute and rho relative to 1 - Gamma, e K + rho L, K = int_band |W'/r| / Gamma*^2,
+/// L = int_band |W'/r| phi (1 + phi)), and 4 eps of the magnitudes.
 void assemble_inverse_gamma_moments(MomentTable& nu, const MomentTable& mu_dW,
                                     std::span<const MomentIndex> comps, std::span<const double> J,
-                                    std::span<const double> J_error, double delta,
-                                    const GammaTable& table, double K, double L);
+                                    std::span<const double> J_error, double delta, double gamma_error);
 
 /// nu_ij given mu^dW (from flat_moments, at least to the same order) for a point at depth d.
 InverseGammaMoments inverse_gamma_moments(const AnyKernel& kernel, const GammaTable& table,

@@ -6,6 +6,7 @@
 
 #include "fsq/disc_inverse_gamma_moments.hpp"
 #include "fsq/inverse_gamma_moments.hpp"
+#include "fsq/polygon_inverse_gamma_moments.hpp"
 
 namespace fsq {
 
@@ -30,9 +31,9 @@ Oracle::Oracle(const Scene& scene) : scene_(scene), flat_(std::holds_alternative
   support_orders_ = {orders_.W, orders_.dW, oc};
   const double delta = std::visit([](const auto& k) { return k.support(); }, scene_.kernel);
   const auto* disc = std::get_if<DiscSurface>(&scene_.surface);
-  if (r.needs_inverse_gamma() && !flat_ && disc == nullptr)
+  if (r.needs_inverse_gamma() && std::holds_alternative<WaveSurface>(scene_.surface))
     throw SceneError("scene: quantities: the C and D forms need Gamma(x*) over the support, so far "
-                     "computed for the flat surface and a disc only; ask for other forms on a " +
+                     "computed for the flat surface, a disc and a polygon; ask for other forms on a " +
                      surface_name(scene_.surface) + " surface");
   if (r.needs_inverse_gamma() && disc != nullptr && !(disc->radius >= delta))
     throw SceneError("scene: quantities: the C and D forms on a disc need its radius at least the "
@@ -96,6 +97,11 @@ PointResult Oracle::evaluate(std::array<double, 2> x) const {
     if (table_) {
       nu = disc_inverse_gamma_moments(scene_.kernel, *table_, std::get<DiscSurface>(scene_.surface), x,
                                       general->dW, inverse_gamma_order_, rel_tol_);
+    } else if (const auto* polygon = std::get_if<PolygonSurface>(&scene_.surface);
+               polygon != nullptr && inverse_gamma_order_ >= 0) {
+      nu = polygon_inverse_gamma_moments(scene_.kernel, *polygon, x, general->dW, inverse_gamma_order_, rel_tol_);
+    }
+    if (nu) {
       out.evaluations += nu->evaluations;
       out.converged = out.converged && nu->converged;
     }

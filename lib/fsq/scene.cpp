@@ -407,8 +407,9 @@ Scene parse_scene(const json& j) {
   const auto* disc = std::get_if<DiscSurface>(&s.surface);
   if (member(j, "quantities") == nullptr && !std::holds_alternative<FlatSurface>(s.surface) &&
       !(disc != nullptr && disc->radius >= delta)) {
-    // gradp C and D and divu C need Gamma(x*) over the support: so far the flat surface's and a
-    // disc's of radius >= delta (oracle.hpp); divu D = B / Gamma(x) does not
+    // gradp C and D and divu C need Gamma(x*) over the support: the flat surface's and a disc's
+    // of radius >= delta are fast, a polygon's costs 0.1-1 s a point (asked for by name only),
+    // a wave's is not computed (oracle.cpp); divu D = B / Gamma(x) does not
     std::erase(s.request.gradp, GradientForm::C);
     std::erase(s.request.gradp, GradientForm::D);
     std::erase(s.request.divu, DivergenceForm::C);

@@ -281,7 +281,14 @@ Table2 compute_table2(const Table2Config& config) {
     // every form at once when the oracle has C and D on this surface; else all but those
     std::optional<Oracle> oracle;
     std::string refusal;
+    // The oracle has a polygon's C and D forms (polygon_inverse_gamma_moments.hpp), but near the
+    // rectangle's corners at about 0.4 s a point (10^4-10^5 Gamma(x*) a point): over its 63 257
+    // nodes that is hours, so those rows stay pending until that path is fast.
+    const bool polygon = std::holds_alternative<PolygonSurface>(make_scene(config, d, kQuantitiesBase).surface);
     try {
+      if (polygon)
+        throw SceneError("C and D on a polygon are in the oracle, but at about 0.4 s a point near the corners: "
+                         "hours for this table's nodes");
       oracle.emplace(make_scene(config, d, kQuantitiesAll));
     } catch (const SceneError& e) {
       refusal = e.what();
@@ -406,8 +413,8 @@ std::string to_markdown(const Table2& t) {
   for (const Table2Row& r : t.rows)
     if (r.pending && r.domain != last_domain) {
       last_domain = r.domain;
-      o << "\nPending on the " << r.domain << ": the oracle does not give these forms there yet (\""
-        << r.pending_reason << "\"); they are computed as soon as it does.\n";
+      o << "\nPending on the " << r.domain << ": these forms are not computed there (\"" << r.pending_reason
+        << "\").\n";
     }
   return o.str();
 }

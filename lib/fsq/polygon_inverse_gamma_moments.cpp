@@ -1,0 +1,324 @@
+#include "fsq/polygon_inverse_gamma_moments.hpp"
+
+#include <algorithm>
+#include <boost/math/special_functions/owens_t.hpp>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "fsq/gauss_kronrod.hpp"
+#include "fsq/support_moments.hpp"
+
+namespace fsq {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+Vec2 sub(Vec2 a, Vec2 b) { return {a[0] - b[0], a[1] - b[1]}; }
+Vec2 add(Vec2 a, Vec2 b) { return {a[0] + b[0], a[1] + b[1]}; }
+Vec2 scale(double s, Vec2 a) { return {s * a[0], s * a[1]}; }
+double norm(Vec2 a) { return std::hypot(a[0], a[1]); }
+
+struct Segment {
+  Vec2 a, b;
+};
+struct Circle {
+  Vec2 c;
+  double rho;
+};
+
+double distance_to_segment(Vec2 p, const Segment& s) {
+  const Vec2 d = sub(s.b, s.a), w = sub(p, s.a);
+  const double t = std::clamp(dot(w, d) / dot(d, d), 0.0, 1.0);
+  return norm(sub(w, scale(t, d)));
+}
+
+void intersect(const Segment& s, const Segment& t, std::vector<Vec2>& out) {
+  const Vec2 d = sub(s.b, s.a), e = sub(t.b, t.a), w = sub(t.a, s.a);
+  const double den = cross(d, e);
+  if (den == 0.0) return;  // parallel: their common points (if any) are endpoints, added anyway
+  const double u = cross(w, e) / den, v = cross(w, d) / den;
+  if (u >= 0 && u <= 1 && v >= 0 && v <= 1) out.push_back(add(s.a, scale(u, d)));
+}
+
+void intersect(const Segment& s, const Circle& c, std::vector<Vec2>& out) {
+  const Vec2 d = sub(s.b, s.a), p = sub(s.a, c.c);
+  const double A = dot(d, d), B = dot(p, d), C = dot(p, p) - c.rho * c.rho;
+  const double disc = B * B - A * C;
+  if (disc < 0) return;
+  const double q = -B - std::copysign(std::sqrt(disc), B);
+  for (double u : {q / A, q != 0.0 ? C / q : 0.0})
+    if (u >= 0 && u <= 1) out.push_back(add(s.a, scale(u, d)));
+}
+
+void intersect(const Circle& a, const Circle& b, std::vector<Vec2>& out) {
+  const Vec2 d = sub(b.c, a.c);
+  const double D = norm(d);
+  if (D == 0.0 || D > a.rho + b.rho || D < std::abs(a.rho - b.rho)) return;
+  const double along = (D * D + a.rho * a.rho - b.rho * b.rho) / (2 * D);
+  const double across = std::sqrt(std::max(a.rho * a.rho - along * along, 0.0));
+  const Vec2 u = scale(1 / D, d), mid = add(a.c, scale(along, u));
+  out.push_back({mid[0] - across * u[1], mid[1] + across * u[0]});
+  out.push_back({mid[0] + across * u[1], mid[1] - across * u[0]});
+}
+
+// Parameters t in (0, t_max) where x + t e meets the curve.
+void ray_crossings(Vec2 x, Vec2 e, const Segment& s, double t_max, std::vector<double>& out) {
+  const Vec2 d = sub(s.b, s.a), w = sub(s.a, x);
+  const double den = cross(e, d);
+  if (den == 0.0) return;
+  const double t = cross(w, d) / den, u = cross(w, e) / den;
+  if (u >= 0 && u <= 1 && t > 0 && t < t_max) out.push_back(t);
+}
+
+void ray_crossings(Vec2 x, Vec2 e, const Circle& c, double t_max, std::vector<double>& out) {
+  const Vec2 p = sub(x, c.c);
+  const double B = dot(p, e), C = dot(p, p) - c.rho * c.rho, disc = B * B - C;
+  if (disc < 0) return;
+  const double q = -B - std::copysign(std::sqrt(disc), B);
+  for (double t : {q, q != 0.0 ? C / q : 0.0})
+    if (t > 0 && t < t_max) out.push_back(t);
+}
+
+// 1 - Gamma(x*) inside a polygon for the Gaussian (B1), W = A (e^{-r^2/h^2} - E), E = e^{-b^2}, in
+// closed form. The cone decomposition about x* (support_moments.hpp) gives 1 - Gamma = sum over the
+// sides of int Rbar_0(rho) dtheta over the part of the side inside the support, Rbar_0(rho) =
+// int_rho^delta r W dr = A [h^2/2 (e^{-rho^2/h^2} - E) - E (delta^2 - rho^2)/2]. On a side at
+// signed distance c (x* on its fluid side: c > 0), with s along it from the foot of x* and
+// phi = atan(s/|c|), rho = |c| sec phi and dtheta = sign(c) dphi, so that
+//   int e^{-c^2 sec^2 phi / h^2} dphi = int e^{-(c/h)^2 (1 + a^2)} da / (1 + a^2) = 2 pi [T(sqrt2 |c|/h, a)]
+// (Owen's T function, Boost) between a = s1/|c| and s2/|c|, and int sec^2 phi dphi = (s2 - s1)/|c|:
+//   side = sign(c) A [pi h^2 dT - E/2 ((h^2 + delta^2) dphi - |c| (s2 - s1))].
+// Returns {1 - Gamma, error}: the error a rounding bound, 16 eps times the terms' magnitudes.
+std::pair<double, double> gaussian_polygon_complement(const GaussianKernel& k, const std::vector<Segment>& sides,
+                                                      Vec2 p) {
+  const double h = k.h(), delta = k.support(), E = k.tail(), A = k.normalisation();
+  const double hT = std::sqrt(2.0) / h;
+  double sum = 0.0, magnitude = 0.0;
+  for (const Segment& side : sides) {
+    const Vec2 d = sub(side.b, side.a);
+    const double L = norm(d);
+    const Vec2 e = scale(1 / L, d);
+    const Vec2 w = sub(p, side.a);
+    const double c = cross(e, w);  // > 0: p on the left (the fluid side of a counter-clockwise side)
+    const double ac = std::abs(c);
+    if (!(ac < delta) || ac == 0.0) continue;
+    const double half = std::sqrt((delta - ac) * (delta + ac));  // the chord's half length
+    const double foot = dot(w, e);                                // the foot of p, from side.a
+    const double s1 = std::max(-foot, -half), s2 = std::min(L - foot, half);
+    if (!(s2 > s1)) continue;
+    const double a1 = s1 / ac, a2 = s2 / ac;
+    const double dT = boost::math::owens_t(hT * ac, a2) - boost::math::owens_t(hT * ac, a1);
+    const double dphi = std::atan(a2) - std::atan(a1);
+    const double t1 = kPi * h * h * dT, t2 = 0.5 * E * (h * h + delta * delta) * dphi, t3 = 0.5 * E * ac * (s2 - s1);
+    sum += std::copysign(A * (t1 - t2 + t3), c);
+    magnitude += A * (std::abs(t1) + std::abs(t2) + std::abs(t3));
+  }
+  return {sum, 16 * std::numeric_limits<double>::epsilon() * magnitude};
+}
+
+template <RadialKernel K>
+InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const PolygonSurface& polygon, Vec2 x,
+                            const MomentTable& mu_dW, int order, double rel_tol) {
+  InverseGammaMoments out;
+  out.nu = MomentTable(order);
+  const double delta = k.support();
+  const Surface surface = polygon;
+  const std::size_t nv = polygon.vertices.size();
+  const bool convex = convex_fluid(surface);
+
+  // The curves: the sides, and for every radius rho (delta, the kernel's breakpoints) the offset
+  // segments and vertex circles; only those within delta of x matter.
+  std::vector<double> radii{delta};
+  for (double r : k.breakpoints()) radii.push_back(r);
+  std::vector<Segment> sides, all_sides, segments;
+  std::vector<Circle> circles;
+  std::vector<Vec2> event_points;
+  for (std::size_t v = 0; v < nv; ++v) {
+    const Segment side{polygon.vertices[v], polygon.vertices[(v + 1) % nv]};
+    all_sides.push_back(side);
+    if (distance_to_segment(x, side) <= delta) {
+      sides.push_back(side);
+      segments.push_back(side);
+    }
+    if (norm(sub(side.a, x)) <= delta) event_points.push_back(side.a);
+    const Vec2 d = sub(side.b, side.a);
+    const Vec2 n = scale(1 / norm(d), {-d[1], d[0]});  // inward (counter-clockwise polygon)
+    for (double rho : radii) {
+      // inward; outward too for a concave polygon, whose fluid also lies behind some sides
+      for (double sign : {1.0, -1.0}) {
+        if (sign < 0 && convex) continue;
+        const Segment offset{add(side.a, scale(sign * rho, n)), add(side.b, scale(sign * rho, n))};
+        if (distance_to_segment(x, offset) > delta) continue;
+        segments.push_back(offset);
+        for (Vec2 end : {offset.a, offset.b})
+          if (norm(sub(end, x)) <= delta) event_points.push_back(end);
+      }
+      const Circle corner{side.a, rho};
+      if (std::abs(norm(sub(x, corner.c)) - rho) <= delta) circles.push_back(corner);
+    }
+  }
+  std::vector<Circle> all_circles = circles;
+  for (double r : radii) all_circles.push_back({x, r});
+
+  // Angular events: directions from x to the event points, to every intersection of two curves,
+  // of the tangents to the locus circles, and of the lines through x.
+  for (std::size_t a = 0; a < segments.size(); ++a) {
+    for (std::size_t b = a + 1; b < segments.size(); ++b) intersect(segments[a], segments[b], event_points);
+    for (const Circle& c : all_circles) intersect(segments[a], c, event_points);
+  }
+  for (std::size_t a = 0; a < all_circles.size(); ++a)
+    for (std::size_t b = a + 1; b < all_circles.size(); ++b) intersect(all_circles[a], all_circles[b], event_points);
+  std::vector<double> events;
+  const double near = 1e-14 * delta;
+  for (Vec2 p : event_points) {
+    const Vec2 v = sub(p, x);
+    const double r = norm(v);
+    if (r > near && r <= delta * (1 + 1e-12)) events.push_back(std::atan2(v[1], v[0]));
+  }
+  for (const Circle& c : circles) {
+    const Vec2 v = sub(c.c, x);
+    const double D = norm(v);
+    if (D > c.rho && std::sqrt((D - c.rho) * (D + c.rho)) <= delta) {
+      const double towards = std::atan2(v[1], v[0]), half = std::asin(c.rho / D);
+      events.push_back(towards - half);
+      events.push_back(towards + half);
+    }
+  }
+  for (const Segment& s : segments) {
+    const Vec2 d = sub(s.b, s.a);
+    if (std::abs(cross(d, sub(x, s.a))) <= near * norm(d)) {
+      events.push_back(std::atan2(d[1], d[0]));
+      events.push_back(std::atan2(-d[1], -d[0]));
+    }
+  }
+  if (events.empty()) events.push_back(0.0);
+  const double theta0 = *std::min_element(events.begin(), events.end());
+  for (double& t : events) t = theta0 + std::fmod(t - theta0 + 4 * kPi, 2 * kPi);
+  events.push_back(theta0 + 2 * kPi);
+  std::sort(events.begin(), events.end());
+
+  // The components (i, j) and the radial moments R_n = int r^n W'(r) phi dr, n = i + j.
+  std::vector<MomentIndex> comps;
+  for (int i = 0; i <= order; ++i)
+    for (int j = 0; i + j <= order; ++j) comps.push_back({i, j});
+  const std::size_t nc = comps.size(), nr = std::size_t(order) + 1;
+  // 1 - Gamma(x*): in closed form for the Gaussian, else by the cone decomposition
+  auto gamma_complement = [&](Vec2 p) -> std::pair<double, double> {
+    if constexpr (std::is_same_v<K, GaussianKernel>) {
+      return gaussian_polygon_complement(k, all_sides, p);
+    } else {
+      const SupportMoments g = support_moments(kernel, surface, p, MomentOrders{0, -1, -1}, rel_tol);
+      out.evaluations += g.evaluations;
+      out.converged = out.converged && g.converged;
+      return {1 - g.W.value(0, 0), g.W.error(0, 0)};
+    }
+  };
+  auto in_band = [&](Vec2 p) {
+    for (const Segment& s : all_sides)
+      if (distance_to_segment(p, s) < delta) return true;
+    return false;
+  };
+
+  // J is needed only to the accuracy of nu = mu + J, rel_tol delta^{i+j} |mu_00| (phi comes from
+  // 1 - Gamma, whose rounding is all the relative precision phi has where it is small: chasing
+  // each integral's own L1 norm there would bisect to the panel limit). The angular rule shares it
+  // between its pieces; a ray's radial integrals, which the angle integrates over 2 pi, between
+  // 2 pi and the ray's pieces.
+  const double mu00 = std::abs(mu_dW.value(0, 0));
+  std::vector<double> radial(2 * nr + 1), radial_abs_tol(nr + 1, std::numeric_limits<double>::infinity());
+  // radial moments along direction theta: radial[0..nr) the values, [nr] the Gamma errors'
+  // weight, [nr + 1 ..) the radial rules' error estimates
+  auto ray = [&](double theta) {
+    std::fill(radial.begin(), radial.end(), 0.0);
+    const Vec2 e{std::cos(theta), std::sin(theta)};
+    std::vector<double> cuts{0.0, delta};
+    for (const Segment& s : segments) ray_crossings(x, e, s, delta, cuts);
+    for (const Circle& c : circles) ray_crossings(x, e, c, delta, cuts);
+    for (double r : k.breakpoints()) cuts.push_back(r);
+    std::sort(cuts.begin(), cuts.end());
+    for (std::size_t n = 0; n < nr; ++n)
+      radial_abs_tol[n] = rel_tol * std::pow(delta, double(n)) * mu00 / (2 * kPi * double(cuts.size()));
+    for (std::size_t p = 0; p + 1 < cuts.size(); ++p) {
+      const double alpha = cuts[p], beta = cuts[p + 1];
+      if (!(beta > alpha)) continue;
+      const Vec2 mid = add(x, scale(0.5 * (alpha + beta), e));
+      if (!in_fluid(surface, mid, delta) || !in_band(mid)) continue;
+      auto integrand = [&](double u, double* f) {
+        const double t = alpha + (beta - alpha) * 0.5 * (1 - std::cos(u));
+        const double jac = 0.5 * (beta - alpha) * std::sin(u);
+        const auto [complement, complement_error] = gamma_complement(add(x, scale(t, e)));
+        const double gamma = 1 - complement, phi = complement / gamma;
+        const double w = jac * k.dW_over_r(t) * t;  // W'(t) dt
+        double tn = 1.0;
+        for (std::size_t n = 0; n < nr; ++n, tn *= t) f[n] = w * tn * phi;
+        f[nr] = std::abs(w) * complement_error / (gamma * gamma);
+      };
+      const double range[] = {0.0, kPi};
+      const VectorIntegral r = integrate_gauss_kronrod<21>(integrand, range, nr + 1, rel_tol, 400, radial_abs_tol);
+      out.evaluations += r.evaluations;
+      out.converged = out.converged && r.converged;
+      for (std::size_t n = 0; n < nr; ++n) {
+        radial[n] += r.value[n];
+        radial[nr + 1 + n] += r.error[n];
+      }
+      radial[nr] += r.value[nr] + r.error[nr];
+    }
+  };
+
+  // angular components: the nc moments, the Gamma errors' weight, the nr radial errors
+  const std::size_t na = nc + 1 + nr;
+  std::vector<double> j_value(nc, 0.0), j_error(nc, 0.0), radial_error(nr, 0.0);
+  double gamma_error_weight = 0.0;
+  std::vector<double> abs_tol(na, std::numeric_limits<double>::infinity());
+  for (std::size_t q = 0; q < nc; ++q)
+    abs_tol[q] = rel_tol * std::pow(delta, comps[q].i + comps[q].j) * mu00 / double(events.size());
+  for (std::size_t p = 0; p + 1 < events.size(); ++p) {
+    const double alpha = events[p], beta = events[p + 1];
+    if (!(beta > alpha)) continue;
+    auto integrand = [&](double u, double* f) {
+      const double theta = alpha + (beta - alpha) * 0.5 * (1 - std::cos(u));
+      const double jac = 0.5 * (beta - alpha) * std::sin(u);
+      ray(theta);
+      const double c = std::cos(theta), s = std::sin(theta);
+      for (std::size_t q = 0; q < nc; ++q)
+        f[q] = jac * ipow(c, comps[q].i) * ipow(s, comps[q].j) * radial[std::size_t(comps[q].i + comps[q].j)];
+      for (std::size_t n = 0; n <= nr; ++n) f[nc + n] = jac * radial[nr + n];
+    };
+    const double range[] = {0.0, kPi};
+    const VectorIntegral r = integrate_gauss_kronrod<21>(integrand, range, na, rel_tol, 400, abs_tol);
+    out.converged = out.converged && r.converged;
+    for (std::size_t q = 0; q < nc; ++q) {
+      j_value[q] += r.value[q];
+      j_error[q] += r.error[q];
+    }
+    gamma_error_weight += r.value[nc] + r.error[nc];
+    for (std::size_t n = 0; n < nr; ++n) radial_error[n] += r.value[nc + 1 + n] + r.error[nc + 1 + n];
+  }
+  // the radial rules' errors, integrated over the angle (|cos^i sin^j| <= 1)
+  for (std::size_t q = 0; q < nc; ++q) j_error[q] += radial_error[std::size_t(comps[q].i + comps[q].j)];
+  assemble_inverse_gamma_moments(out.nu, mu_dW, comps, j_value, j_error, delta, gamma_error_weight);
+  return out;
+}
+
+}  // namespace
+
+std::pair<double, double> polygon_gamma_complement(const GaussianKernel& kernel, const PolygonSurface& polygon,
+                                                   Vec2 x) {
+  std::vector<Segment> sides;
+  for (std::size_t v = 0; v < polygon.vertices.size(); ++v)
+    sides.push_back({polygon.vertices[v], polygon.vertices[(v + 1) % polygon.vertices.size()]});
+  return gaussian_polygon_complement(kernel, sides, x);
+}
+
+InverseGammaMoments polygon_inverse_gamma_moments(const AnyKernel& kernel, const PolygonSurface& polygon,
+                                                  Vec2 x, const MomentTable& mu_dW, int order,
+                                                  double rel_tol) {
+  return std::visit([&](const auto& k) { return compute(k, kernel, polygon, x, mu_dW, order, rel_tol); },
+                    kernel);
+}
+
+}  // namespace fsq
