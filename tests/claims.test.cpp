@@ -17,11 +17,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <Eigen/Dense>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <string>
 #include <vector>
 
 #include "fsq/flat_oracle.hpp"
+#include "fsq/oracle.hpp"
 #include "fsq/scene.hpp"
 
 namespace fsq {
@@ -118,8 +121,8 @@ void print_series(const char* what, const std::vector<double>& v) {
 
 // ---------------------------------------------------------------------------------------------
 // Claim 1: Gamma = 1/2 on a flat surface for every h (eq. 10). Reference: the symmetry of the
-// half-disc; tolerance 1e-14 (a few eps on a value of size 1). The curved-surface half of the
-// claim needs the curved geometry, which fsq does not have yet.
+// half-disc; tolerance 1e-14 (a few eps on a value of size 1). The curved surface and corners:
+// Claim01b below.
 TEST(PaperClaims, Claim01_GammaIsHalfOnFlatSurface) {
   double worst = 0;
   for (const std::string kernel : {"gaussian", "wendland_c2", "cubic_spline"})
@@ -130,6 +133,123 @@ TEST(PaperClaims, Claim01_GammaIsHalfOnFlatSurface) {
       EXPECT_LT(e, 1e-14) << kernel << " h = " << h;
     }
   std::printf("claim 1: max |Gamma(0,0) - 1/2| over 3 kernels x 6 h = %.3g\n", worst);
+}
+
+// Claim 1, curved part: Gamma -> 1/2 on a smooth curve as h -> 0, with an O(h) curvature term,
+// and Gamma = alpha / (2 pi) at a corner of angle alpha.
+//
+// Closed form of the curvature term. At a surface point of a disc of curvature kappa = 1/R the
+// fluid near the point is y <= -kappa x^2/2 + O(x^4) (drop) or y <= +kappa x^2/2 + O(x^4)
+// (cavity), so Gamma = 1/2 -/+ int W(|x|, 0) kappa x^2/2 dx + ... = 1/2 -/+ c kappa h with
+//   c h = int_0^delta W(x, 0) x^2 dx   (W radial, dW/dy = 0 on y = 0: no O(kappa h) term from
+//   the variation of W across the thin crescent).
+// Drop and cavity of the same circle fill the support between them, Gamma_drop + Gamma_cavity = 1
+// exactly, so Gamma - 1/2 is odd in kappa: Gamma = 1/2 -/+ c (h/R) + O((h/R)^3). The constants:
+//   truncated Gaussian (B1): c = [sqrt(pi)/4 erf(b) - (b/2 + b^3/3) e^{-b^2}] / (pi [1 - (1 + b^2) e^{-b^2}])
+//                            = 0.140805581084349 for b = 3 (untruncated: 1/(4 sqrt(pi)) = 0.141047);
+//   Wendland C2:  c = (7/(4 pi)) int_0^2 (1 - q/2)^4 (2q + 1) q^2 dq = 1/(3 pi);
+//   cubic spline: c = (10/(7 pi)) [int_0^1 (1 - 3q^2/2 + 3q^3/4) q^2 dq + int_1^2 (2 - q)^3/4 q^2 dq] = 5/(14 pi)
+// (sympy). Measured: Gamma at the surface point for h = R 2^-k, k = 3..10 (R = 1); the
+// least-squares fit (Gamma - 1/2)/(h/R) = -/+ c + d (h/R)^2 over the eight h gives c.
+double curvature_constant(const std::string& kernel, double b) {
+  const double pi = std::numbers::pi;
+  if (kernel == "wendland_c2") return 1.0 / (3.0 * pi);
+  if (kernel == "cubic_spline") return 5.0 / (14.0 * pi);
+  const double e = std::exp(-b * b);
+  return (std::sqrt(pi) / 4 * std::erf(b) - (b / 2 + b * b * b / 3) * e) / (pi * (1 - (1 + b * b) * e));
+}
+
+// Gamma at the points x of a scene on the given surface (the general oracle, oracle.hpp).
+std::vector<double> gamma_on(const nlohmann::json& surface, const std::vector<std::array<double, 2>>& xs,
+                             const std::string& kernel, double h, double b = 3.0) {
+  nlohmann::json k{{"type", kernel}, {"h", h}};
+  if (kernel == "gaussian") k["b"] = b;
+  nlohmann::json pts = nlohmann::json::array();
+  for (const auto& x : xs) pts.push_back({x[0], x[1]});
+  const Scene s = parse_scene({{"kernel", k}, {"surface", surface}, {"points", pts}, {"quantities", {"Gamma"}}});
+  const Oracle oracle(s);
+  std::vector<double> g;
+  for (const auto& x : s.points) g.push_back(oracle.evaluate(x).gamma->value);
+  return g;
+}
+
+TEST(PaperClaims, Claim01b_GammaOnCurvedSurfaceTendsToHalf) {
+  const double R = 1.0;
+  const nlohmann::json drop{{"type", "disc"}, {"center", {0.0, -R}}, {"radius", R}, {"fluid", "inside"}};
+  const nlohmann::json cavity{{"type", "disc"}, {"center", {0.0, R}}, {"radius", R}, {"fluid", "outside"}};
+  std::printf("claim 1b: Gamma at the surface point (0, 0) of a disc R = 1, h = R 2^-k\n");
+  for (const std::string kernel : {"gaussian", "wendland_c2", "cubic_spline"}) {
+    const double c = curvature_constant(kernel, 3.0);
+    std::vector<double> t, drop_c, cavity_c;  // t = h/R; (Gamma - 1/2)/(h/R)
+    std::printf("  %s: closed form c = %.15f\n", kernel.c_str(), c);
+    for (int k = 3; k <= 10; ++k) {
+      const double h = R * std::ldexp(1.0, -k);
+      const double gd = gamma_on(drop, {{0.0, 0.0}}, kernel, h)[0];
+      const double gc = gamma_on(cavity, {{0.0, 0.0}}, kernel, h)[0];
+      // drop and cavity fill the support: an identity, to round-off (values of size 1)
+      EXPECT_NEAR(gd + gc, 1.0, 1e-14) << kernel << " h = " << h;
+      t.push_back(h / R);
+      drop_c.push_back((gd - 0.5) / (h / R));
+      cavity_c.push_back((gc - 0.5) / (h / R));
+      std::printf("    k = %2d  Gamma drop %.15f  cavity %.15f  (Gamma - 1/2)/(h/R): %+.12f %+.12f\n", k, gd, gc,
+                  drop_c.back(), cavity_c.back());
+    }
+    // least squares v = a + d t^2 + e t^4: the correction is odd in kappa, so even in t after
+    // dividing by t (Eigen's column-pivoting QR)
+    auto fit = [&](const std::vector<double>& v) {
+      Eigen::MatrixXd A(Eigen::Index(t.size()), 3);
+      Eigen::VectorXd rhs(Eigen::Index(t.size()));
+      for (std::size_t i = 0; i < t.size(); ++i) {
+        const double t2 = t[i] * t[i];
+        A.row(Eigen::Index(i)) << 1.0, t2, t2 * t2;
+        rhs(Eigen::Index(i)) = v[i];
+      }
+      const Eigen::VectorXd x = A.colPivHouseholderQr().solve(rhs);
+      return std::array<double, 2>{x(0), x(1)};
+    };
+    const auto fd = fit(drop_c), fc = fit(cavity_c);
+    std::printf("    fit: drop c = %.12f (d = %+.4f), cavity c = %.12f (d = %+.4f); closed form %.12f; "
+                "|fit - closed form| / c = %.2e, %.2e\n",
+                -fd[0], fd[1], fc[0], fc[1], c, std::abs(-fd[0] - c) / c, std::abs(fc[0] - c) / c);
+    // Tolerance on c, relative: the oracle's Gamma is good to its tolerance 1e-13 (~1e-15 in
+    // fact), which becomes <= 1e-10 in (Gamma - 1/2)/(h/R) at h/R = 2^-10, i.e. ~1e-9 of c, times
+    // the fit's amplification (a few); the neglected t^6 term is smaller still (measured: 7e-11
+    // Gaussian, 1e-11 Wendland and cubic). 1e-8 holds that; a wrong constant fails by far (the
+    // untruncated Gaussian's 1/(4 sqrt(pi)) is 1.7e-3 off, the fit without t^4 1.3e-7).
+    const double kFitTolerance = 1e-8;
+    EXPECT_NEAR(-fd[0], c, kFitTolerance * c) << kernel << " drop";
+    EXPECT_NEAR(fc[0], c, kFitTolerance * c) << kernel << " cavity";
+    EXPECT_LT(drop_c.back(), 0.0) << "a drop has Gamma below 1/2";
+    EXPECT_GT(cavity_c.back(), 0.0) << "a cavity has Gamma above 1/2";
+  }
+
+  // Corners: at the vertex of a straight-sided corner of angle alpha whose other sides lie
+  // beyond the support, Omega* is a circular sector of angle alpha and W is radial, so
+  // Gamma = alpha/(2 pi) exactly, for every h (as long as the support stays inside the two
+  // sides). Tolerance 1e-14: round-off on a value of size 1.
+  const double pi = std::numbers::pi, L = 10.0;
+  struct Corner {
+    double degrees;
+    nlohmann::json polygon;
+  };
+  const double a30 = 30.0 * pi / 180.0;
+  const std::vector<Corner> corners{
+      {30.0, {{"type", "polygon"}, {"vertices", {{0.0, 0.0}, {L, 0.0}, {L * std::cos(a30), L * std::sin(a30)}}}}},
+      {90.0, {{"type", "polygon"}, {"vertices", {{0.0, 0.0}, {L, 0.0}, {L, L}, {0.0, L}}}}},
+      {270.0,
+       {{"type", "polygon"}, {"vertices", {{0.0, 0.0}, {-L, L}, {-L, -L}, {L, -L}, {L, L}}}}}};
+  double worst = 0;
+  for (const auto& corner : corners)
+    for (const std::string kernel : {"gaussian", "wendland_c2", "cubic_spline"})
+      for (double h : {0.01, 0.1, 1.0}) {
+        const double g = gamma_on(corner.polygon, {{0.0, 0.0}}, kernel, h)[0];
+        const double expected = corner.degrees / 360.0;
+        worst = std::max(worst, std::abs(g - expected));
+        EXPECT_NEAR(g, expected, 1e-14) << corner.degrees << " degrees, " << kernel << " h = " << h;
+        if (kernel == "gaussian" && h == 0.1)
+          std::printf("  corner %5.1f deg: Gamma(vertex) = %.16f, alpha/2pi = %.16f\n", corner.degrees, g, expected);
+      }
+  std::printf("  corners 30, 90, 270 deg x 3 kernels x h = 0.01, 0.1, 1: max |Gamma - alpha/2pi| = %.3g\n", worst);
 }
 
 // Claim 2: <f> = f/2 + O(h) on the surface, and O(h) when f = 0 there (eqs. 12, 13).

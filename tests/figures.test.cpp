@@ -1,7 +1,8 @@
 // The figures of the paper (lib/fsq/figures.hpp), regenerated in memory with the fast path and
 // compared with
 // 1. the independent reference reference_data/figNN_reference.csv (tests/reference, float128,
-//    nested tanh-sinh on Cartesian strips, no lib/ code): every curve, >= 201 points each (d = delta
+//    nested tanh-sinh on Cartesian strips, no lib/ code; Fig. 3's curved surfaces and corners:
+//    fig03_curved_reference.csv): every curve, >= 201 points each (d = delta
 //    among them), to 1e-12 of the curve's scale. Scale: the curve's largest |reference value| over |y| in
 //    [0, extent]; for a curve that is zero to that precision (the full divergence and div u of
 //    u = (x, -y), Fig. 10) the panel's largest |reference value|. The reference's own error
@@ -99,7 +100,15 @@ TEST_P(FigureIndependentReference, EveryCurveWithin1e12OfItsScale) {
   Figure fig = make_figure(n, 3.0);
   evaluate(fig);
   const std::string path = std::string(FSQ_SOURCE_DIR) + "/reference_data/" + fig.name + "_reference.csv";
-  const auto ref = read_reference(read_text(path));
+  auto ref = read_reference(read_text(path));
+  // Fig. 3's lower row (curved surfaces and corners) has its own reference file, from
+  // tests/reference/fsq_curved_reference --figure3: its curves follow those of the first.
+  const std::string curved_path =
+      std::string(FSQ_SOURCE_DIR) + "/reference_data/" + fig.name + "_curved_reference.csv";
+  if (std::ifstream(curved_path)) {
+    const auto more = read_reference(read_text(curved_path));
+    ref.insert(ref.end(), more.begin(), more.end());
+  }
   std::size_t curves = 0;
   for (const auto& panel : fig.panels) curves += panel.curves.size();
   ASSERT_EQ(ref.size(), curves) << path << ": one reference curve per fast-path curve";
@@ -120,6 +129,7 @@ TEST_P(FigureIndependentReference, EveryCurveWithin1e12OfItsScale) {
       EXPECT_EQ(r.meta.at("field"), c.field()) << what;
       EXPECT_EQ(r.meta.at("kernel").substr(0, r.meta.at("kernel").find(' ')), c.kernel) << what;
       EXPECT_EQ(std::stod(r.meta.at("h")), c.h) << what;
+      EXPECT_EQ(r.meta.count("surface") ? r.meta.at("surface") : "flat", c.geometry()) << what;
       if (c.kernel == "gaussian") {
         EXPECT_EQ(std::stod(r.meta.at("b")), c.b) << what;
       }
@@ -240,6 +250,16 @@ TEST(FigureDefinitions, MatchPaperNotes) {
   evaluate(f8, 201);
   EXPECT_DOUBLE_EQ(f8.panels[0].curves[1].abs_y.back(), 0.15);
   EXPECT_DOUBLE_EQ(f8.panels[1].curves[1].abs_y.back(), 0.06);
+  // Fig. 3: the flat row (three kernels), then the Gaussian near a drop and a cavity of radius
+  // 2 delta and along the bisector of 90 and 270 degree corners, each with the flat curve.
+  const Figure f3 = figure3();
+  ASSERT_EQ(f3.panels.size(), 4u);
+  EXPECT_EQ(f3.rows, 2);
+  EXPECT_EQ(f3.panels[2].curves[0].geometry(), "flat");
+  EXPECT_EQ(f3.panels[2].curves[1].geometry(), "disc centre (0, -6) R 6 fluid inside");
+  EXPECT_EQ(f3.panels[2].curves[2].geometry(), "disc centre (0, 6) R 6 fluid outside");
+  EXPECT_EQ(f3.panels[3].curves[1].geometry(), "polygon (0, 0) (-10, -10) (10, -10)");
+  EXPECT_EQ(f3.panels[3].curves[2].geometry(), "polygon (0, 0) (-10, 10) (-10, -10) (10, -10) (10, 10)");
 }
 
 }  // namespace

@@ -11,7 +11,9 @@
 
 #include "fsq/expression.hpp"
 #include "fsq/flat_oracle.hpp"
+#include "fsq/oracle.hpp"
 #include "fsq/scene.hpp"
+#include "fsq/surface.hpp"
 
 namespace fsq::figures {
 
@@ -130,33 +132,75 @@ std::string Curve::field() const {
   }
 }
 
+std::string Curve::geometry() const {
+  if (surface.empty()) return "flat";
+  const Surface sf = parse_surface(nlohmann::json::parse(surface));
+  auto pt = [](double x, double y) {
+    std::string t = "(";
+    t.append(fmt_h(x)).append(", ").append(fmt_h(y)).append(")");
+    return t;
+  };
+  if (const auto* d = std::get_if<DiscSurface>(&sf)) {
+    std::string t = "disc centre ";
+    t.append(pt(d->centre[0], d->centre[1])).append(" R ").append(fmt_h(d->radius));
+    return t.append(d->fluid_inside ? " fluid inside" : " fluid outside");
+  }
+  if (const auto* poly = std::get_if<PolygonSurface>(&sf)) {
+    std::string t = "polygon";
+    for (const Vec2& v : poly->vertices) t.append(" ").append(pt(v[0], v[1]));
+    return t;
+  }
+  return surface_name(sf);
+}
+
 std::vector<int> figure_numbers() { return {3, 6, 7, 8, 9, 10, 11}; }
+
+namespace {
+
+// Fig. 3, lower row: Gamma of the Gaussian near non-flat surfaces, each placed so that (0, 0) is
+// the surface point (or the corner vertex) and x = (0, -d) runs along the inward normal (or the
+// bisector) into the fluid. Radius 2 delta (a moderate curvature, kappa delta = 1/2); the
+// polygons' far sides lie beyond the support of every point (d <= 3h, delta = 3h: 10 > 2 x 3).
+std::string disc_json(double cy, double radius, bool inside) {
+  return nlohmann::json{{"type", "disc"}, {"center", {0.0, cy}}, {"radius", radius},
+                        {"fluid", inside ? "inside" : "outside"}}
+      .dump();
+}
+std::string gaussian_label_of(double b) { return "Gaussian (B1), b = " + fmt_h(b) + ", h = 1"; }
+std::string polygon_json(const std::vector<std::array<double, 2>>& vertices) {
+  return nlohmann::json{{"type", "polygon"}, {"vertices", vertices}}.dump();
+}
+
+}  // namespace
 
 Figure figure3(double b) {
   Figure f;
   f.number = 3;
   f.name = "fig03";
-  f.caption = "Γ(x) and its gradient against the distance from a flat free surface (h = 1)";
+  f.caption = "Γ(x) near a flat, a curved and a cornered free surface (h = 1; lower row: " + gaussian_label_of(b) +
+              ")";
   f.points = 241;  // |y|/h = 3 i / 240: the cubic spline's q = 1 (d = h) and d = 2h, 3h on the grid
+  f.rows = 2;
   const double extent = std::max(b, 2.0);  // the Gaussian support b h, at least the 2h of the others
   struct K {
     const char* type;
     std::string label;
     const char* style;
   };
-  const std::vector<K> kernels{{"gaussian", "Gaussian (B1), b = " + fmt_h(b) + ", h = 1", "solid"},
+  const std::string gaussian_label = gaussian_label_of(b);
+  const std::vector<K> kernels{{"gaussian", gaussian_label, "solid"},
                                {"wendland_c2", "Wendland C2, h = 1", "dashed"},
                                {"cubic_spline", "cubic B-spline, h = 1", "dotted"}};
   Panel left, right;
-  left.title = "Γ = ∫_{Ω*} W dV*";
+  left.title = "Γ = ∫_{Ω*} W dV*, flat surface y = 0";
   left.xlabel = "|y| / h";
   left.ylabel = "Γ";
-  right.title = "∂Γ/∂y = ∫_{Ω*} ∂W/∂y dV*";
+  right.title = "∂Γ/∂y = ∫_{Ω*} ∂W/∂y dV*, flat surface y = 0";
   right.xlabel = "|y| / h";
   right.ylabel = "∂Γ/∂y  (× h)";
   left.key_position = right.key_position = "bottom right";
+  Curve c;
   for (const auto& k : kernels) {
-    Curve c;
     c.label = k.label;
     c.kernel = k.type;
     c.h = 1.0;
@@ -168,7 +212,36 @@ Figure figure3(double b) {
     c.source = Source::grad_gamma_y;
     right.curves.push_back(c);
   }
-  f.panels = {left, right};
+  // Lower row: the Gaussian only, the flat curve first (the same as the upper left one).
+  Curve flat = left.curves.front();
+  flat.label = "flat y = 0";
+  const double radius = 2.0 * b;  // R = 2 delta (h = 1)
+  auto gaussian_on = [&](const std::string& label, const std::string& surface, const char* style) {
+    Curve g = flat;
+    g.label = label;
+    g.surface = surface;
+    g.style = style;
+    return g;
+  };
+  const double far = 10.0;
+  Panel curved, corner;
+  curved.title = "Γ inside a drop, outside a cavity (normal to the circle), R = 2δ = " + fmt_h(radius) + "h";
+  curved.xlabel = "distance d from the surface / h";
+  curved.ylabel = "Γ";
+  curved.curves = {flat,
+                   gaussian_on("drop, Γ(0) ≈ 1/2 − 0.141 h/R", disc_json(-radius, radius, true), "dashed"),
+                   gaussian_on("cavity, Γ(0) ≈ 1/2 + 0.141 h/R", disc_json(radius, radius, false),
+                               "dotted")};
+  corner.title = "Γ along the bisector of a corner";
+  corner.xlabel = "distance s from the vertex / h";
+  corner.ylabel = "Γ";
+  corner.curves = {flat,
+                   gaussian_on("90° corner, Γ(vertex) = 1/4", polygon_json({{0, 0}, {-far, -far}, {far, -far}}), "dashed"),
+                   gaussian_on("270° corner, Γ(vertex) = 3/4",
+                               polygon_json({{0, 0}, {-far, far}, {-far, -far}, {far, -far}, {far, far}}), "dotted")};
+  curved.key_position = corner.key_position = "bottom right";
+  corner.ytic_step = 0.25;  // the vertex values 1/4 and 3/4 on tics
+  f.panels = {left, right, curved, corner};
   return f;
 }
 
@@ -312,9 +385,10 @@ double support_of(const Curve& c) {
 double curve_extent(const Curve& c) { return c.y_extent > 0 ? c.y_extent : support_of(c); }
 
 // One oracle sweep: every curve with the same kernel, h, b, fields and extent.
-using GroupKey = std::tuple<std::string, double, double, std::string, std::string, std::string, double>;
+using GroupKey =
+    std::tuple<std::string, double, double, std::string, std::string, std::string, double, std::string>;
 GroupKey key_of(const Curve& c) {
-  return {c.kernel, c.h, c.b, c.p, c.u[0], c.u[1], curve_extent(c)};
+  return {c.kernel, c.h, c.b, c.p, c.u[0], c.u[1], curve_extent(c), c.surface};
 }
 
 }  // namespace
@@ -361,14 +435,21 @@ double evaluate(Figure& fig, int n) {
                                  {"u", {c0.u[0], c0.u[1]}},
                                  {"quantities", q}};
     if (c0.kernel == "gaussian") scene_json["kernel"]["b"] = c0.b;
+    if (!c0.surface.empty()) scene_json["surface"] = nlohmann::json::parse(c0.surface);
     const Scene scene = parse_scene(scene_json);
-    const FlatOracle oracle(scene);
     std::vector<PointResult> results(static_cast<std::size_t>(n));
-    // Each point is independent: the results do not depend on how the loop is scheduled.
+    // The flat surface has its own closed forms; every other one the cone decomposition.
+    auto sweep = [&](const auto& oracle) {
+      // Each point is independent: the results do not depend on how the loop is scheduled.
 #ifdef _OPENMP
 #pragma omp parallel for schedule(dynamic, 4)
 #endif
-    for (int i = 0; i < n; ++i) results[std::size_t(i)] = oracle.evaluate(scene.points[std::size_t(i)]);
+      for (int i = 0; i < n; ++i) results[std::size_t(i)] = oracle.evaluate(scene.points[std::size_t(i)]);
+    };
+    if (c0.surface.empty())
+      sweep(FlatOracle(scene));
+    else
+      sweep(Oracle(scene));
     for (Curve* c : curves) {
       c->abs_y = abs_y;
       c->value.assign(std::size_t(n), 0.0);
@@ -454,13 +535,21 @@ std::string to_csv(const Figure& fig, const std::string& command, double worst_r
   o << "# fsq " << fig.name << ": Colagrossi, Antuono & Le Touze, Phys. Rev. E 79, 056701 (2009), Fig. "
     << fig.number << "\n";
   o << "# " << fig.caption << "\n";
-  o << "# geometry: flat free surface y = 0, fluid y <= 0, points x = (0, y), abscissa |y|\n";
+  o << "# geometry: flat free surface y = 0, fluid y <= 0, points x = (0, y), abscissa |y|";
+  bool curved = false;
+  for (const auto& panel : fig.panels)
+    for (const auto& c : panel.curves) curved = curved || !c.surface.empty();
+  if (curved)
+    o << "; a curve with a surface= field: that surface (scene JSON), placed so that (0, 0) is its "
+         "surface point or corner vertex and x = (0, -|y|) runs along the inward normal or bisector";
+  o << "\n";
   o << "# command: " << command << "\n";
-  o << "# precision: fsq fast path (FlatOracle, scene tolerance 1e-13); worst error estimate "
-    << g17(worst_relative)
+  o << "# precision: fsq fast path (FlatOracle" << (curved ? "; Oracle, the cone decomposition, for a curve with a surface=" : "")
+    << ", scene tolerance 1e-13); worst error estimate " << g17(worst_relative)
     << " relative to each panel's largest |value|. The data the pictures plot, NOT an independent "
-       "reference: that is reference_data/" << fig.name << "_reference.csv (float128, tests/reference), "
-       "which tests/figures.test.cpp compares with these curves.\n";
+       "reference: that is reference_data/" << fig.name << "_reference.csv"
+    << (curved ? " and " + fig.name + "_curved_reference.csv" : "")
+    << " (float128, tests/reference), which tests/figures.test.cpp compares with these curves.\n";
   o << "# layout: one block per curve ('# curve k' then rows abs_y,value,error_estimate), blocks "
        "separated by two blank lines (gnuplot index k); arrow sketches follow as x,y,ux,uy,dx,dy\n";
   int k = 0;
@@ -470,7 +559,7 @@ std::string to_csv(const Figure& fig, const std::string& command, double worst_r
       o << "# curve " << k++ << ": panel " << p + 1 << " | quantity=" << c.quantity()
         << " | field=" << c.field() << " | kernel=" << kernel_text(c) << " | abs_y in [0, "
         << g17(c.abs_y.empty() ? 0.0 : c.abs_y.back()) << "] | points=" << c.abs_y.size()
-        << " | legend=" << c.label << "\n";
+        << " | legend=" << c.label << (c.surface.empty() ? "" : " | surface=" + c.surface) << "\n";
       o << "abs_y,value,error_estimate\n";
       for (std::size_t i = 0; i < c.abs_y.size(); ++i)
         o << g17(c.abs_y[i]) << ',' << g17(c.value[i]) << ',' << g17(c.error[i]) << '\n';
@@ -548,13 +637,17 @@ std::string to_gnuplot(const Figure& fig) {
   o << "data = datadir.'/" << fig.name << ".csv'\n";
   o << "set encoding utf8\n";
   o << "do for [fmt in \"png svg\"] {\n";
-  o << "  if (fmt eq \"png\") { set terminal pngcairo size 1500,600 enhanced font 'DejaVu Sans,14' }"
-       " else { set terminal svg size 1500,600 enhanced font 'DejaVu Sans,14' }\n";
+  const int rows = std::max(fig.rows, 1), cols = int(fig.panels.size() + std::size_t(rows) - 1) / rows;
+  const std::string size = "1500," + std::to_string(rows == 1 ? 600 : 560 * rows);
+  o << "  if (fmt eq \"png\") { set terminal pngcairo size " << size << " enhanced font 'DejaVu Sans,14' }"
+    << " else { set terminal svg size " << size << " enhanced font 'DejaVu Sans,14' }\n";
   o << "  set output outdir.'/" << fig.name << ".'.fmt\n";
-  o << "  set multiplot layout 1," << fig.panels.size() << " title "
+  o << "  set multiplot layout " << rows << "," << cols << " title "
     << quote("Fig. " + std::to_string(fig.number) + ": " + fig.caption) << " font ',15'\n";
   // Block indices: all curves first (in panel order), then the arrow sketches (as in to_csv).
   int curve_index = 0, arrow_index = 0;
+  bool any_ytic_step = false;
+  for (const auto& panel : fig.panels) any_ytic_step = any_ytic_step || panel.ytic_step > 0;
   for (const auto& panel : fig.panels) arrow_index += int(panel.curves.size());
   for (const auto& panel : fig.panels) {
     o << "  unset object; unset arrow; unset label; unset key; set size noratio\n";
@@ -562,6 +655,10 @@ std::string to_gnuplot(const Figure& fig) {
     o << "  set title " << quote(panel.title) << "\n";
     o << "  set xlabel " << quote(panel.xlabel) << "\n  set ylabel " << quote(panel.ylabel) << "\n";
     o << "  set grid lc rgb '#dddddd'\n  set border lw 1.2\n  set autoscale y\n";
+    if (any_ytic_step) {
+      if (panel.ytic_step > 0) o << "  set ytics " << g17(panel.ytic_step) << "\n";
+      else o << "  set ytics autofreq\n";
+    }
     if (!panel.is_arrow_plot) {
       double xmax = 0;
       for (const auto& c : panel.curves) xmax = std::max(xmax, c.abs_y.empty() ? 0.0 : c.abs_y.back());

@@ -1,8 +1,11 @@
 // The figures of Colagrossi, Antuono & Le Touzé (2009), Appendix B (Figs. 6-11) and Fig. 3, as
 // data: each figure is a list of panels, each panel a list of curves, and each curve says what
-// it is (quantity, form, component, field, kernel, h, b) and how to compute it. Evaluating a
-// figure fills the curves by sweeping the flat-surface oracle along x = (0, y), |y| in [0, delta]
-// (PAPER_NOTES §4); the CSV writer and the gnuplot-script writer only read the filled figure.
+// it is (quantity, form, component, field, kernel, h, b, surface) and how to compute it. Evaluating
+// a figure fills the curves by sweeping the oracle along x = (0, y), |y| in [0, delta]
+// (PAPER_NOTES §4): the flat-surface oracle under y = 0, the general one (oracle.hpp) for the
+// curved and cornered surfaces of Fig. 3's lower row, each placed so that (0, 0) is its surface
+// point (or corner vertex) and -y its inward normal (or bisector). The CSV writer and the
+// gnuplot-script writer only read the filled figure.
 //
 // Names follow the paper: the legend of a curve is the paper's notation (⟨∇p⟩, ⟨∇p⟩^B, ...),
 // written for gnuplot's enhanced-text mode.
@@ -38,11 +41,16 @@ struct Curve {
   std::array<std::string, 2> u{"x", "-y"};    ///< the velocity field (scene syntax)
   double y_extent = 0.0;  ///< |y| runs over [0, y_extent]; 0 means the kernel support delta
   std::string style = "solid";  ///< solid, dashed, dashdot, longdash, dotted
+  /// The scene's "surface" object (scene.hpp) as JSON text; empty: the flat surface y = 0.
+  std::string surface;
   // Filled by evaluate():
   std::vector<double> abs_y, value, error;
 
   std::string quantity() const;  ///< e.g. "gradp:C, y component" / "Gamma" / "divu:exact"
   std::string field() const;     ///< e.g. "p = -y" / "u = (x, -y)" / "-"
+  /// The surface in words, e.g. "flat", "disc centre (0, -6) R 6 fluid inside", "polygon (0, 0)
+  /// (-10, -10) (10, -10)" (numbers as %g): what the CSV headers and the reference name.
+  std::string geometry() const;
 };
 
 /// An arrow sketch of a velocity field (right panels of Figs. 10 and 11).
@@ -60,6 +68,7 @@ struct Panel {
   bool is_arrow_plot = false;
   ArrowField arrows;
   std::string key_position = "top right";  ///< gnuplot `set key` position
+  double ytic_step = 0.0;  ///< distance between y tics; 0: gnuplot's choice
 };
 
 /// Number of abscissae per curve (>= 201, PAPER_NOTES/issue 3).
@@ -73,6 +82,7 @@ struct Figure {
   int points = kPointsPerCurve;
   std::string name;     ///< "fig06"
   std::string caption;  ///< one line: what the paper shows
+  int rows = 1;         ///< panel rows of the picture (panels fill them left to right)
   std::vector<Panel> panels;
 };
 
@@ -80,7 +90,10 @@ struct Figure {
 std::vector<int> figure_numbers();
 
 // One small function per figure; b is the Gaussian support ratio delta/h (paper: b = O(1)).
-Figure figure3(double b = 3.0);   ///< Gamma and dGamma/dy against |y|/h for three kernels
+/// Gamma and dGamma/dy against |y|/h for three kernels (flat surface, upper row); Gamma of the
+/// Gaussian near a drop and a cavity of radius 2 delta and along the bisectors of 90 and 270
+/// degree corners, with the flat curve for comparison (lower row).
+Figure figure3(double b = 3.0);
 Figure figure6(double b = 3.0);   ///< p = -y: <grad p> for h = 0.05, 0.02; <grad p>^B vs std
 Figure figure7(double b = 3.0);   ///< p = -y(1 + x + y): std, B, S in y; std, S in x
 Figure figure8(double b = 3.0);   ///< linear p: B and C, h = 0.05 and 0.02

@@ -1114,6 +1114,130 @@ int write_json(const std::vector<Group>& groups) {
 }
 
 // ------------------------------------------------------------------------------------------
+// Fig. 3, lower row (issue 3): Gamma of the Gaussian (h = 1, b = 3) at x = (0, -d), d = 3 i/(n-1),
+// near a drop and a cavity of radius 2 delta = 6 (surface point (0, 0), inward normal -y) and
+// along the bisector (-y) of 90 and 270 degree corners with their vertex at (0, 0); the flat
+// curve as a square [-1000, 1000] x [-1000, 0] (its other sides are beyond every support, so
+// within the support it is the flat surface y = 0). Curves in fsq's order (lib/fsq/figures.cpp):
+// panel 3 flat, drop, cavity; panel 4 flat, 90, 270 degrees (the flat curve computed once).
+// ------------------------------------------------------------------------------------------
+struct Fig3Curve {
+  int panel;
+  std::string geometry;  // as fsq's Curve::geometry() words it
+  SurfaceDef surface;
+  int same_as = -1;  // an earlier curve with the same values
+};
+
+std::string geometry_words(const SurfaceDef& s) {
+  auto g = [](double v) {  // %g, as fsq writes it
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return std::string(buf);
+  };
+  // appends, not "literal" + std::string: GCC 12 warns falsely (-Wrestrict) there
+  auto pt = [&](double x, double y) { return std::string("(").append(g(x)).append(", ").append(g(y)).append(")"); };
+  if (s.type == SType::Disc)
+    return std::string("disc centre ")
+        .append(pt(s.cx, s.cy))
+        .append(" R ")
+        .append(g(s.radius))
+        .append(s.inside ? " fluid inside" : " fluid outside");
+  std::string t = "polygon";
+  for (const auto& v : s.vertices) t.append(" ").append(pt(v[0], v[1]));
+  return t;
+}
+
+std::vector<Fig3Curve> fig3_curves() {
+  const double R0 = 6, far = 10;  // R = 2 delta; far sides 10 > d + delta for every d <= 3
+  const SurfaceDef drop = disc(0, -R0, R0, true), cavity = disc(0, R0, R0, false);
+  const SurfaceDef c90 = polygon({{0, 0}, {-far, -far}, {far, -far}});
+  const SurfaceDef c270 = polygon({{0, 0}, {-far, far}, {-far, -far}, {far, -far}, {far, far}});
+  const SurfaceDef flat = rectangle(-1000, 1000, -1000, 0);
+  return {{3, "flat", flat},
+          {3, geometry_words(drop), drop},
+          {3, geometry_words(cavity), cavity},
+          {4, "flat", flat, 0},
+          {4, geometry_words(c90), c90},
+          {4, geometry_words(c270), c270}};
+}
+
+int run_fig3(int points, int threads) {
+  const double t0 = now_s();
+  const KernelDef k = gaussian(1.0, 3.0);
+  const double extent = 3.0;  // fsq: max(b, 2) h
+  const auto curves = fig3_curves();
+  std::vector<double> abs_y(static_cast<std::size_t>(points));
+  for (int i = 0; i < points; ++i) abs_y[std::size_t(i)] = extent * double(i) / double(points - 1);
+  struct Task {
+    int c, i;
+  };
+  std::vector<Task> tasks;
+  for (int c = 0; c < static_cast<int>(curves.size()); ++c)
+    if (curves[std::size_t(c)].same_as < 0)
+      for (int i = 0; i < points; ++i) tasks.push_back({c, i});
+  const int nt = static_cast<int>(tasks.size());
+  std::vector<Res> res(std::size_t(curves.size() * std::size_t(points)));
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (int t = 0; t < nt; ++t) {
+    const Task& T = tasks[std::size_t(t)];
+    const Setup S(k, curves[std::size_t(T.c)].surface, 0.0, -abs_y[std::size_t(T.i)]);
+    res[std::size_t(T.c * points + T.i)] =
+        S.volume([&](const R& xi, const R& eta, const R& s) { return S.W(xi, eta, s); });
+  }
+  for (std::size_t c = 0; c < curves.size(); ++c)
+    if (curves[c].same_as >= 0)
+      for (int i = 0; i < points; ++i)
+        res[c * std::size_t(points) + std::size_t(i)] = res[std::size_t(curves[c].same_as * points + i)];
+  R maxerr = 0;
+  for (const Res& r : res) maxerr = std::max(maxerr, r.err);
+  const double elapsed = now_s() - t0;
+  const std::string path = g_out_dir + "/fig03_curved_reference.csv";
+  std::FILE* fp = std::fopen(path.c_str(), "w");
+  if (!fp) {
+    std::fprintf(stderr, "cannot write %s\n", path.c_str());
+    return 1;
+  }
+  std::fprintf(fp,
+               "# what: independent high-precision reference for fsq's Fig. 3 curves (issue 3), lower row: Gamma near "
+               "a drop, a cavity and corners (Colagrossi, Antuono & Le Touze, Phys. Rev. E 79, 056701 (2009), Fig. 3); "
+               "the upper row is fig03_reference.csv\n");
+  std::fprintf(fp,
+               "# geometry: points x = (0, -|y|), |y| = %s * i / %d (i = 0..%d, in double, as fsq computes them; d = "
+               "delta = 3 is the last); drop and cavity: the disc R = 6 = 2 delta touching (0, 0), fluid inside / "
+               "outside, x runs along the inward normal; corners: vertex (0, 0), fluid below, x runs along the "
+               "bisector, the far sides beyond every support; flat: the square [-1000, 1000] x [-1000, 0] (the "
+               "flat surface y = 0 within every support), its values written for both panels\n",
+               shortest(extent).c_str(), points - 1, points - 1);
+  std::fprintf(fp,
+               "# how: tests/reference/fsq_curved_reference (no lib/ code, tests/reference/CURVED_SPEC.md): vertical "
+               "strips over the exact fluid intervals of each support chord, nested Boost tanh_sinh in "
+               "boost::multiprecision::float128, tolerances outer %s inner %s; run time %.0f s wall on %d threads "
+               "(values do not depend on the thread count)\n",
+               fmt(g_tol.outer, "%.0Qe").c_str(), fmt(g_tol.inner, "%.0Qe").c_str(), elapsed, threads);
+  std::fprintf(fp, "# command: nice -n 10 build/release/tests/reference/fsq_curved_reference --figure3 --points %d --threads %d%s\n",
+               points, threads, g_extra_args.c_str());
+  std::fprintf(fp, "# precision: largest error estimate %s absolute (Gamma <= 1: also relative to each curve's scale)\n",
+               fmt(maxerr, "%.1Qe").c_str());
+  std::fprintf(fp, "# layout: one '# curve k' line per curve, then rows curve,abs_y,value,error (all curves)\n");
+  for (std::size_t c = 0; c < curves.size(); ++c)
+    std::fprintf(fp,
+                 "# curve %zu: panel %d | quantity=Gamma | component=0 | field=- | kernel=gaussian (B1) | h=1 | b=3 | "
+                 "delta=3 | surface=%s | abs_y in [0, %s] | points=%d\n",
+                 c, curves[c].panel, curves[c].geometry.c_str(), shortest(extent).c_str(), points);
+  std::fprintf(fp, "curve,abs_y,value,error\n");
+  for (std::size_t c = 0; c < curves.size(); ++c)
+    for (int i = 0; i < points; ++i) {
+      const Res& r = res[c * std::size_t(points) + std::size_t(i)];
+      std::fprintf(fp, "%zu,%s,%s,%s\n", c, fmt17(abs_y[std::size_t(i)]).c_str(), fmt(r.val, "%.19Qe").c_str(),
+                   fmt(r.err, "%.1Qe").c_str());
+    }
+  std::fclose(fp);
+  std::fprintf(stderr, "wrote %s: %d points x %zu curves, %.1f s, max error estimate %s\n", path.c_str(), points,
+               curves.size(), elapsed, fmt(maxerr, "%.2Qe").c_str());
+  return 0;
+}
+
+// ------------------------------------------------------------------------------------------
 // Self-checks
 // ------------------------------------------------------------------------------------------
 struct Check {
@@ -1363,6 +1487,7 @@ void usage() {
                "       fsq_curved_reference --all [--threads N] [--out DIR]          every group + curved_cases.json\n"
                "       fsq_curved_reference --json [--out DIR]                        only DIR/curved_cases.json\n"
                "       fsq_curved_reference --list\n"
+               "       fsq_curved_reference --figure3 [--points N] [--threads N] [--out DIR]   DIR/fig03_curved_reference.csv\n"
                "       fsq_curved_reference --selfcheck [--quick] [--flat FILE] [--threads N]\n"
                "options: --tol-outer X --tol-inner X --max-levels N\n"
                "development: --only-point I, --probe CASE [--only-point I] (break points and sections),\n"
@@ -1375,7 +1500,8 @@ void usage() {
 int main(int argc, char** argv) {
   std::string group, flat_csv = "reference_data/flat_gaussian_h1_b3.csv", probe_case;
   int threads = 1;
-  bool all = false, list = false, check = false, json = false, quick = false;
+  bool all = false, list = false, check = false, json = false, quick = false, fig3 = false;
+  int fig3_points = 241;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -1391,6 +1517,8 @@ int main(int argc, char** argv) {
     else if (a == "--all") all = true;
     else if (a == "--json") json = true;
     else if (a == "--list") list = true;
+    else if (a == "--figure3") fig3 = true;
+    else if (a == "--points") fig3_points = std::atoi(next().c_str());
     else if (a == "--selfcheck") check = true;
     else if (a == "--quick") quick = true;
     else if (a == "--flat") flat_csv = next();
@@ -1420,6 +1548,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (check) return selfcheck(groups, threads, flat_csv, quick);
+  if (fig3) return run_fig3(std::max(fig3_points, 2), threads);
   if (!probe_case.empty()) return probe(groups, probe_case, std::max(g_only_point, 0));
   if (json) return write_json(groups);
   if (all) {
