@@ -159,7 +159,8 @@ TEST_P(FigureIndependentReference, EveryCurveWithin1e12OfItsScale) {
       EXPECT_LE(worst_ref_err, 1e-15) << what << ": reference not precise enough";
       std::printf("fig %2d curve %zu %-28s %-13s %-34s h=%-5g scale %-9.3g worst |fsq-ref|/(1e-12 scale) %.3g at |y| = %g\n",
                   n, k, (r.meta.at("quantity") + " " + r.meta.at("component")).c_str(),
-                  r.meta.at("kernel").substr(0, r.meta.at("kernel").find(' ')).c_str(), r.meta.at("field").c_str(),
+                  r.meta.at("kernel").substr(0, r.meta.at("kernel").find(' ')).c_str(),
+                  (c.surface.empty() ? r.meta.at("field") : c.geometry()).c_str(),
                   c.h, scale, worst, worst_at);
       worst_fig = std::max(worst_fig, worst);
       ++k;

@@ -223,7 +223,8 @@ Figure figure3(double b) {
     g.style = style;
     return g;
   };
-  const double far = 10.0;
+  // the corners' far sides: 10 h for b <= 3, (10/3) delta beyond (then always > d + delta)
+  const double far = std::max(10.0, 10.0 * b / 3.0);
   Panel curved, corner;
   curved.title = "Γ inside a drop, outside a cavity (normal to the circle), R = 2δ = " + fmt_h(radius) + "h";
   curved.xlabel = "distance d from the surface / h";
