@@ -114,6 +114,29 @@ TEST(PolygonInverseGamma, NearOneSideOfABigSquareIsTheFlatSurface) {
               worst);
 }
 
+// The other kernels take Gamma(x*) from the cone decomposition and have loci at their breakpoint
+// radius too (the cubic spline's r = h): the same comparison at one depth whose support crosses
+// the locus at distance h from the side (seconds: 20 us a Gamma).
+TEST(PolygonInverseGamma, CubicSplineNearASideIsTheFlatSurface) {
+  const fsq::AnyKernel spline = fsq::make_kernel("cubic_spline", 1.0);
+  const double depth = 2.6, support = 2.0;
+  const Vec2 x{0.3, -depth};
+  const auto m = fsq::support_moments(spline, kBigSquare, x, {0, 2, -1}, 1e-14);
+  const auto nu = fsq::polygon_inverse_gamma_moments(spline, kBigSquare, x, m.dW, 2, 1e-14);
+  EXPECT_TRUE(nu.converged);
+  const fsq::GammaTable table(spline);
+  const auto flat = fsq::flat_moments(spline, depth, {0, 2, -1}, 1e-14);
+  const auto ref = fsq::inverse_gamma_moments(spline, table, depth, flat.dW, 2, 1e-14);
+  const double mu00 = std::abs(m.dW.value(0, 0));
+  for (int i = 0; i <= 2; ++i)
+    for (int j = 0; i + j <= 2; ++j) {
+      const double scale = std::pow(support, i + j) * mu00;
+      EXPECT_LE(std::abs(nu.nu.value(i, j) - ref.nu.value(i, j)), nu.nu.error(i, j) + ref.nu.error(i, j) + 4e-16 * scale)
+          << "nu_" << i << j;
+      EXPECT_LE(nu.nu.error(i, j), 1e-13 * scale) << "nu_" << i << j;
+    }
+}
+
 // Independent J_ij, i + j <= 1: Cartesian x* = (X, Y), X outer and Y inner, each piece between
 // the loci where the integrand is not smooth (the support circle about x, the lines at distance
 // 0 and delta from the sides through the vertex at the origin, the circle of radius delta about

@@ -258,7 +258,7 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const PolygonSu
         f[nr] = std::abs(w) * complement_error / (gamma * gamma);
       };
       const double range[] = {0.0, kPi};
-      const VectorIntegral r = integrate_gauss_kronrod<21>(integrand, range, nr + 1, rel_tol, 400, radial_abs_tol);
+      const VectorIntegral r = integrate_gauss_kronrod<41>(integrand, range, nr + 1, rel_tol, 400, radial_abs_tol);
       out.evaluations += r.evaluations;
       out.converged = out.converged && r.converged;
       for (std::size_t n = 0; n < nr; ++n) {
@@ -289,7 +289,7 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const PolygonSu
       for (std::size_t n = 0; n <= nr; ++n) f[nc + n] = jac * radial[nr + n];
     };
     const double range[] = {0.0, kPi};
-    const VectorIntegral r = integrate_gauss_kronrod<21>(integrand, range, na, rel_tol, 400, abs_tol);
+    const VectorIntegral r = integrate_gauss_kronrod<41>(integrand, range, na, rel_tol, 400, abs_tol);
     out.converged = out.converged && r.converged;
     for (std::size_t q = 0; q < nc; ++q) {
       j_value[q] += r.value[q];
