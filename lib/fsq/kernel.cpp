@@ -57,6 +57,15 @@ void check_positive_finite(double v, const char* what) {
   }
 }
 
+/// g[n] = int_rho^inf r^{n+1} e^{-r^2/h^2} dr = h^{n+2}/2 Gamma((n+2)/2, z), z = rho^2/h^2.
+void upper_gaussian_moments(double z, double h, int n_max, double* g) {
+  double even[kMaxRadialOrder / 2 + 2], odd[kMaxRadialOrder / 2 + 2];
+  upper_gamma_ladder(z, 1.0, n_max / 2 + 1, even);
+  upper_gamma_ladder(z, 1.5, (n_max + 1) / 2, odd);
+  double hp = 0.5 * h * h;
+  for (int n = 0; n <= n_max; ++n, hp *= h) g[n] = hp * (n % 2 == 0 ? even[n / 2] : odd[n / 2]);
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -81,6 +90,8 @@ GaussianKernel::GaussianKernel(double h, double b) : h_(h), b_(b) {
   c_ = 1.0 / (pi * h * h * boost::math::gamma_p(2.0, bb));
   closed_form_moments(RadialWeight::value, 0.0, delta_, kMaxRadialOrder, full_value_.data());
   closed_form_moments(RadialWeight::gradient, 0.0, delta_, kMaxRadialOrder, full_gradient_.data());
+  gaussian_radial_moments(delta_, kMaxRadialOrder, full_gauss_.data());
+  upper_gaussian_moments(bb, h_, kMaxRadialOrder, beyond_gauss_.data());
 }
 
 void GaussianKernel::closed_form_moments(RadialWeight weight, double rho1, double rho2, int n_max,
@@ -125,24 +136,23 @@ void GaussianKernel::radial_tails(double gap, int n_value, int n_gradient, doubl
   if (!(gap > 0)) return;
   const double rho = delta_ - gap;
   if (gap > h_ || gap > 0.5 * delta_) {
-    // The tail is then a fair part of the full moment (>= 2% for b = 3, n = 0): the cached full
-    // moment minus one incomplete-gamma ladder loses at most that factor of relative accuracy.
-    double inner[kMaxRadialOrder + 1];
-    if (n_value >= 0) {
-      closed_form_moments(RadialWeight::value, 0.0, rho, n_value, inner);
-      for (int n = 0; n <= n_value; ++n) value[n] = full_value_[n] - inner[n];
-    }
-    if (n_gradient >= 0) {
-      closed_form_moments(RadialWeight::gradient, 0.0, rho, n_gradient, inner);
-      for (int n = 0; n <= n_gradient; ++n) gradient[n] = full_gradient_[n] - inner[n];
-    }
+    // Closed forms (gaussian_tails), then the truncation constant's part: for rho <= delta - h
+    // e^{-r^2/h^2} exceeds e^{-b^2} by e^{2b-1} at rho, so the difference loses little.
+    double g[kMaxRadialOrder + 1];
+    gaussian_tails(rho, std::max(n_value, n_gradient), g);
+    const double r2 = rho * rho, d2 = delta_ * delta_;
+    double p1 = r2, p2 = d2;  // rho^{n+2}, delta^{n+2}
+    for (int n = 0; n <= n_value; ++n, p1 *= rho, p2 *= delta_)
+      value[n] = c_ * (g[n] - tail_ * (p2 - p1) / (n + 2));
+    for (int n = 0; n <= n_gradient; ++n) gradient[n] = -2.0 * c_ / (h_ * h_) * g[n];
     return;
   }
   // Nodes placed by their distance g to the edge, so that W(r) ~ g keeps its relative accuracy;
   // W and W'/r share e^{-r^2/h^2} = e^{-b^2} (1 + E), E = expm1(g (delta + r)/h^2). The
   // integrand varies like e^{2 delta g / h^2}: an m-point Gauss rule errs by about
   // (m!)^4/((2m)!)^3 phase^{2m}, phase = 2 delta gap / h^2: below 1e-16 for m = 10 up to
-  // phase 4 and for m = 20 up to phase 20; beyond, panels of phase <= 20.
+  // phase 4 and for m = 20 up to phase 20; beyond, panels of phase <= 20. The factor r^{n+1}
+  // takes n + 1 of the rule's 2m degrees: m = 10 only for n <= 8.
   const double cw = c_ * tail_, cg = -2.0 * c_ * tail_ / (h_ * h_);
   auto add = [&](double g, double w) {
     const double r = delta_ - g;
@@ -152,7 +162,7 @@ void GaussianKernel::radial_tails(double gap, int n_value, int n_gradient, doubl
     for (int n = 0; n <= n_gradient; ++n, tg *= r) gradient[n] += tg;
   };
   const double phase = 2 * delta_ * gap / (h_ * h_);
-  if (phase <= 4) {
+  if (phase <= 4 && std::max(n_value, n_gradient) <= 8) {
     const double half = 0.5 * gap;
     const auto& x = Gauss10::abscissa();
     const auto& w = Gauss10::weights();
@@ -198,6 +208,23 @@ void GaussianKernel::radial_moments(RadialWeight weight, double rho1, double rho
     return;
   }
   closed_form_moments(weight, rho1, rho2, n_max, out);
+}
+
+void GaussianKernel::gaussian_tails(double rho, int n_max, double* g) const {
+  // int_rho^delta = int_0^delta - int_0^rho loses the factor int_0^delta / int_rho^delta, large
+  // for a small n and b >> 3 (e^{-(2b - 1)} for rho = delta - h); int_rho^inf - int_delta^inf
+  // loses int_rho^inf / int_rho^delta, large for a large n (the moments' weight r^{n+1} moves
+  // the mass out). Per order, the difference whose larger term is smaller: both losses are large
+  // only for an interval carrying little of the integrand's mass on either side, and its peak
+  // (at r = h sqrt((n+1)/2)) is ~h wide while [rho, delta] is at least h (or delta/2) long.
+  double upper[kMaxRadialOrder + 1];
+  upper_gaussian_moments(rho * rho / (h_ * h_), h_, n_max, upper);
+  bool need_lower = false;
+  for (int n = 0; n <= n_max; ++n) need_lower = need_lower || full_gauss_[n] < upper[n];
+  double lower[kMaxRadialOrder + 1];
+  if (need_lower) gaussian_radial_moments(rho, n_max, lower);
+  for (int n = 0; n <= n_max; ++n)
+    g[n] = full_gauss_[n] < upper[n] ? full_gauss_[n] - lower[n] : upper[n] - beyond_gauss_[n];
 }
 
 void GaussianKernel::gaussian_radial_moments(double rho, int n_max, double* g) const {

@@ -71,8 +71,13 @@ class GaussianKernel {
   void gaussian_radial_moments(double rho, int n_max, double* g) const;
   void closed_form_moments(RadialWeight weight, double rho1, double rho2, int n_max, double* out) const;
   double h_, b_, delta_, c_, tail_;  // tail_ = exp(-b^2)
+  /// int_rho^delta r^{n+1} e^{-r^2/h^2} dr (the kernel's Gaussian part, no truncation constant)
+  /// to full relative accuracy for rho <= delta - h or rho <= delta / 2 (gaussian_tails in .cpp).
+  void gaussian_tails(double rho, int n_max, double* g) const;
   /// int_0^delta r^{n+1} K dr for both weights, computed once (every point needs them)
   std::array<double, kMaxRadialOrder + 1> full_value_{}, full_gradient_{};
+  /// the Gaussian part's int_0^delta and int_delta^inf r^{n+1} e^{-r^2/h^2} dr
+  std::array<double, kMaxRadialOrder + 1> full_gauss_{}, beyond_gauss_{};
 };
 
 /// A kernel made of polynomial pieces in q = r/h: W = C w_k(q) for q in [q_k, q_{k+1}).
