@@ -10,6 +10,7 @@
 // The comparison with the independent float128 reference is in curved_reference.test.cpp.
 #include <gtest/gtest.h>
 
+#include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -53,6 +54,40 @@ double divergence_theorem_ratio(const SupportMoments& m, int n, double h) {
     }
   }
   return worst;
+}
+
+// The cone decomposition integrates the radial tails Rbar_n(rho) = int_rho^delta r^{n+1} K dr,
+// which for a large b are tiny next to the full moments (e^{-(2b-1)} at rho = delta - h): each
+// must keep its relative accuracy, (8 + 4 b^2) eps as support_moments assumes (the exponent's
+// rounding), against Boost's Gauss-Kronrod in long double (eps 1e-19) on e^{-r^2/h^2} - e^{-b^2}.
+TEST(SupportMoments, GaussianRadialTailsKeepTheirRelativeAccuracyForLargeB) {
+  for (double b : {2.0, 3.0, 8.0, 12.0}) {
+    const GaussianKernel k(0.1, b);
+    const long double h = k.h(), d = k.support(), tail = std::exp(-(d / h) * (d / h));
+    for (double gap_h : {0.01, 0.5, 1.0, 1.5, 3.0, 0.5 * b, 0.9 * b, b}) {
+      const double gap = std::min(gap_h * k.h(), k.support());
+      double value[kMaxRadialOrder + 1], gradient[kMaxRadialOrder + 1];
+      k.radial_tails(gap, kMaxRadialOrder, kMaxRadialOrder, value, gradient);
+      const long double rho = d - gap;
+      for (int n = 0; n <= kMaxRadialOrder; ++n) {
+        auto reference = [&](bool gradient_weight) {
+          auto f = [&](long double r) {
+            const long double e = std::exp(-(r / h) * (r / h));
+            return std::pow(r, n + 1) * (gradient_weight ? -2 * e / (h * h) : e - tail);
+          };
+          return k.normalisation() *
+                 boost::math::quadrature::gauss_kronrod<long double, 61>::integrate(f, rho, d, 8,
+                                                                                    1e-17L);
+        };
+        const double allowed = (8 + 4 * b * b) * kEps;
+        const long double rv = reference(false), rg = reference(true);
+        EXPECT_LE(std::abs(value[n] - rv), allowed * std::abs(rv))
+            << "b=" << b << " gap=" << gap_h << "h n=" << n << " W: " << value[n];
+        EXPECT_LE(std::abs(gradient[n] - rg), allowed * std::abs(rg))
+            << "b=" << b << " gap=" << gap_h << "h n=" << n << " W'/r: " << gradient[n];
+      }
+    }
+  }
 }
 
 TEST(SupportMoments, ConeDecompositionOnAFlatSurfaceAgreesWithTheFlatClosedForms) {
@@ -232,24 +267,30 @@ TEST(SupportMoments, CurvatureTermOfGammaOnADropAndACavity) {
   // tangent and the circle, kappa xi^2 / 2 thick: Gamma = 1/2 -/+ (kappa/2) int xi^2 W(|xi|) dxi,
   // which for the Gaussian is c(b) kappa h with
   //   c(b) = [sqrt(pi)/4 erf(b) - (b/2 + b^3/3) e^{-b^2}] / (pi [1 - (1 + b^2) e^{-b^2}]).
-  // The next term is O(h^2) relative (the data show 0.0087 (kappa h)^2): asserted below 0.01 h^2
-  // plus the 2e-11 that a 2e-16 error in Gamma leaves in (Gamma - 1/2)/h at h = 1e-5.
+  // The next term is O(h^2) relative (the data show 0.0087 (kappa h)^2): asserted below
+  // 0.01 (kappa h)^2 plus the 1e-10 that a 2e-16 error in Gamma leaves in (Gamma - 1/2)/(kappa h)
+  // at h = 1e-5. The point (3, 4) lies exactly on the circle of radius 5 (a point at a generic
+  // angle of a circle in doubles is off it by ~1e-17, which fsq resolves and, at h = 1e-5,
+  // moves Gamma by ~1e-12).
+  const double kappa = 0.2;
   for (bool inside : {true, false}) {
-    const DiscSurface disc{{0.1, -0.2}, 1.0, inside};
-    const Vec2 x{0.1 + std::cos(0.7), -0.2 + std::sin(0.7)};
+    const DiscSurface disc{{0.0, 0.0}, 1 / kappa, inside};
+    const Vec2 x{3.0, 4.0};
     std::vector<double> hs{1e-2, 1e-3, 1e-4, 1e-5}, dev;
     for (double h : hs) {
       const SupportMoments m =
           support_moments(make_kernel("gaussian", h, 3.0), disc, x, {0, 1, 0}, 1e-14);
       dev.push_back(m.W.value(0, 0) - 0.5);
       printf("%s h = %.0e: Gamma - 1/2 = %.6e, (Gamma - 1/2)/(kappa h) = %.10f\n",
-             inside ? "drop  " : "cavity", h, dev.back(), dev.back() / h);
+             inside ? "drop  " : "cavity", h, dev.back(), dev.back() / (kappa * h));
     }
     const double b = 3, e = std::exp(-b * b);
     const double c = (std::sqrt(kPi) / 4 * std::erf(b) - (b / 2 + b * b * b / 3) * e) /
                      (kPi * (1 - (1 + b * b) * e));
     for (std::size_t i = 0; i < hs.size(); ++i)
-      EXPECT_NEAR(dev[i] / hs[i], inside ? -c : c, 0.01 * hs[i] * hs[i] + 2e-11) << hs[i];
+      EXPECT_NEAR(dev[i] / (kappa * hs[i]), inside ? -c : c,
+                  0.01 * (kappa * hs[i]) * (kappa * hs[i]) + 1e-10)
+          << hs[i];
     for (std::size_t i = 0; i + 1 < hs.size(); ++i) {
       EXPECT_EQ(dev[i] < 0, inside);
       const double order = std::log(dev[i] / dev[i + 1]) / std::log(hs[i] / hs[i + 1]);

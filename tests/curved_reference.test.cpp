@@ -46,18 +46,11 @@ TEST(CurvedReference, TheFilesAreThere) {
 
 class CurvedReference : public ::testing::TestWithParam<std::string> {};
 
-/// Groups fsq does not yet meet (issue 4 stays open for them), skipped with the reason.
-const std::map<std::string, std::string> kKnownGaps = {
-    {"curved_drop_tiny_h.csv",
-     "h = 1e-6 R: errors up to 77x the tolerance; the support is 3e-6 wide at |x| ~ 1, and the "
-     "arc offsets and the point's distance still carry eps |x| (R - D is now formed in float128)"},
-    {"curved_wedge5.csv",
-     "5-degree corner: errors up to 8.7x the tolerance in the polynomial-field moments at and near "
-     "the vertex (thin-sector cancellation; the angular moments now use a Gauss rule)"},
-    {"curved_wedge355.csv",
-     "355-degree corner: values within tolerance (worst 0.32 of it), estimates up to 1.3x below the true error"},
-    {"curved_drop_b8.csv",
-     "b = 8: values within tolerance, but estimates up to 4x below the true error near d = delta"}};
+/// Groups fsq does not yet meet (issue 4 stays open for them), skipped with the reason. None at
+/// present: b = 8 (radial tails by the upper incomplete gamma), the 5 and 355 degree corners
+/// (sides anchored at their end nearer the centre, sector ends as the sides' unit vectors) and
+/// h = 1e-6 R (the disc's distance from the exact inputs) all meet the tolerance and the promise.
+const std::map<std::string, std::string> kKnownGaps = {};
 
 TEST_P(CurvedReference, EveryValueWithinToleranceAndEveryEstimateHonest) {
   if (const auto gap = kKnownGaps.find(GetParam()); gap != kKnownGaps.end()) GTEST_SKIP() << gap->second;

@@ -169,11 +169,16 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
 
   // A_ij: the angular integral of d Omega* around x
   const int n_max = std::max(nW, nd);
-  const bool on_surface = out.location.kind == Location::Kind::boundary;
+  // (a centre resolved just outside the fluid: winding number 0, no angular part)
+  const bool outside = out.location.resolved_outside;
+  const bool on_surface = out.location.kind == Location::Kind::boundary && !outside;
   MomentTable angular(std::max(n_max, 0));
-  if (on_surface) {
-    angular = sector_trig_moments(std::max(n_max, 0), out.location.sector_start,
-                                  out.location.sector_angle);
+  if (outside) {
+    for (int i = 0; i <= n_max; ++i)
+      for (int j = 0; i + j <= n_max; ++j) angular.set(i, j, 0.0, 0.0);
+  } else if (on_surface) {
+    angular = sector_trig_moments(std::max(n_max, 0), out.location.sector_from,
+                                  out.location.sector_to, out.location.sector_angle);
   } else {
     for (int i = 0; i <= n_max; ++i)
       for (int j = 0; i + j <= n_max; ++j) angular.set(i, j, full_circle_trig_moment(i, j), 0.0);
@@ -220,7 +225,8 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
         const double value = disc - sum[c];
         const double magnitude = std::abs(disc) + l1[c];
         table.set(i, j, value,
-                  err[c] + 4 * kEps * magnitude + (kernel_rounding + geometry_factor) * l1[c] +
+                  err[c] + 4 * kEps * magnitude + std::abs(full[i + j]) * angular.error(i, j) +
+                      (kernel_rounding + geometry_factor) * l1[c] +
                       snap * (i + j + 2 * b * b + 2) / delta * magnitude +
                       graze_bound(weight == RadialWeight::value ? W_graze : dW_graze, true) *
                           std::pow(delta, i + j));
@@ -248,28 +254,32 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
 
 }  // namespace
 
-MomentTable sector_trig_moments(int n, double theta0, double alpha) {
+MomentTable sector_trig_moments(int n, Vec2 from, Vec2 to, double alpha) {
   MomentTable t(n);
   if (alpha < 0.5) {
     // a thin sector (a sharp corner): the recurrences' endpoint differences would cancel; the
-    // 20-point Gauss rule errs by ~ (n alpha / 2)^40 / 40! < 1e-16 relative for n <= 24
+    // 20-point Gauss rule errs by ~ (n alpha / 2)^40 / 40! < 1e-16 relative for n <= 24. Its
+    // nodes are `from` turned by phi in [0, alpha], each direction correct to ~2 eps, so that a
+    // power i + j errs by (i + j + 2) eps relative, summed as |terms|.
     const auto& x = boost::math::quadrature::gauss<double, 20>::abscissa();
     const auto& w = boost::math::quadrature::gauss<double, 20>::weights();
-    const double half = 0.5 * alpha, mid = theta0 + half;
+    const double half = 0.5 * alpha;
     for (int i = 0; i <= n; ++i)
       for (int j = 0; i + j <= n; ++j) {
-        double sum = 0;
+        double sum = 0, size = 0;
         for (std::size_t k = 0; k < x.size(); ++k)
           for (double sign : {-1.0, 1.0}) {
-            const double th = mid + sign * half * x[k];
-            sum += w[k] * ipow(std::cos(th), i) * ipow(std::sin(th), j);
+            const double phi = half + sign * half * x[k], c = std::cos(phi), s = std::sin(phi);
+            const double term =
+                w[k] * ipow(c * from[0] - s * from[1], i) * ipow(s * from[0] + c * from[1], j);
+            sum += term;
+            size += std::abs(term);
           }
-        t.set(i, j, half * sum, 0.0);
+        t.set(i, j, half * sum, (i + j + 4) * kEps * half * size);
       }
     return t;
   }
-  const double a = theta0, bnd = theta0 + alpha;
-  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(bnd), sb = std::sin(bnd);
+  const double ca = from[0], sa = from[1], cb = to[0], sb = to[1];
   auto bracket = [&](int p, int q) {  // [cos^p sin^q]_a^b
     return ipow(cb, p) * ipow(sb, q) - ipow(ca, p) * ipow(sa, q);
   };
@@ -290,7 +300,11 @@ MomentTable sector_trig_moments(int n, double theta0, double alpha) {
         v = (-bracket(i + 1, j - 1) + (j - 1) * t.value(i, j - 2)) / total;
       else
         v = (bracket(i - 1, j + 1) + (i - 1) * t.value(i - 2, j)) / total;
-      t.set(i, j, v, 0.0);
+      // each bracket is a difference of two products of i + j unit-vector components, each
+      // correct to ~eps: (i + j + 2) eps apiece, divided by total, plus the carried error of
+      // the lower order times (total - 1) / total <= 1
+      const double carried = total < 2 ? 0.0 : j >= 2 ? t.error(i, j - 2) : i >= 2 ? t.error(i - 2, j) : 0.0;
+      t.set(i, j, v, total == 0 ? 2 * kEps * alpha : 2 * (total + 2) * kEps / total + carried);
     }
   }
   return t;

@@ -53,7 +53,9 @@ struct SupportMoments {
 SupportMoments support_moments(const AnyKernel& kernel, const Surface& surface, Vec2 x,
                                MomentOrders orders, double rel_tol = 1e-14);
 
-/// int_{theta0}^{theta0 + alpha} cos^i(t) sin^j(t) dt for all i + j <= n (exact recurrences).
-MomentTable sector_trig_moments(int n, double theta0, double alpha);
+/// int cos^i(t) sin^j(t) dt over the directions counter-clockwise from the unit vector `from`
+/// through the angle alpha to the unit vector `to`, for all i + j <= n (exact recurrences, or a
+/// Gauss rule for a thin sector), with a bound on each value's rounding error.
+MomentTable sector_trig_moments(int n, Vec2 from, Vec2 to, double alpha);
 
 }  // namespace fsq

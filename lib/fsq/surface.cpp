@@ -14,12 +14,26 @@ constexpr double kPi = std::numbers::pi;
 
 Vec2 sub(Vec2 a, Vec2 b) { return {a[0] - b[0], a[1] - b[1]}; }
 double norm(Vec2 a) { return std::hypot(a[0], a[1]); }
-double angle_of(Vec2 a) { return std::atan2(a[1], a[0]); }
+Vec2 unit(Vec2 a) {
+  const double n = norm(a);
+  return {a[0] / n, a[1] / n};
+}
 
 /// Distance below which a centre counts as on the surface: what double precision cannot
 /// resolve for coordinates of size |x| + L, and at least 1e-14 of the support.
 double snap_distance(Vec2 x, double scale, double delta) {
   return std::max(8 * kEps * (std::abs(x[0]) + std::abs(x[1]) + scale), 1e-14 * delta);
+}
+
+// ---- disc ----------------------------------------------------------------------------------
+
+/// R - D, D = |x - centre|, from R^2 - D^2 in 113-bit arithmetic (the differences and squares of
+/// doubles are exact there): a centre within a small support of a large drop (h = 1e-6 R) would
+/// otherwise see its distance to the surface with an error eps R, not eps |R - D|.
+double disc_gap(const DiscSurface& d, Vec2 x, double D) {
+  const __float128 dx = __float128(x[0]) - d.centre[0], dy = __float128(x[1]) - d.centre[1];
+  const __float128 R = d.radius;
+  return double((R * R - (dx * dx + dy * dy)) / (R + __float128(D)));
 }
 
 // ---- polygon -------------------------------------------------------------------------------
@@ -69,14 +83,16 @@ int winding(const PolygonSurface& p, Vec2 x) {
   return w;
 }
 
-/// Interior angle at vertex k: from the outgoing side, counter-clockwise to the incoming one.
-double interior_angle(const PolygonSurface& p, std::size_t k, double* start) {
+/// Interior angle at vertex k: from the outgoing side, counter-clockwise to the incoming one
+/// (their unit directions in *from and *to).
+double interior_angle(const PolygonSurface& p, std::size_t k, Vec2* from, Vec2* to) {
   const std::size_t n = p.vertices.size();
   const Vec2 v = p.vertices[k], prev = p.vertices[(k + n - 1) % n], next = p.vertices[(k + 1) % n];
   const Vec2 out = sub(next, v), back = sub(prev, v);
   double alpha = std::atan2(cross(out, back), dot(out, back));
   if (alpha <= 0) alpha += 2 * kPi;
-  *start = angle_of(out);
+  *from = unit(out);
+  *to = unit(back);
   return alpha;
 }
 
@@ -90,12 +106,16 @@ CurvePiece make_segment_piece(Vec2 a, Vec2 b, Vec2 x, bool on_line) {
   const double L = norm(d);
   const Vec2 e{d[0] / L, d[1] / L};
   CurvePiece piece;
-  double s0 = 0;
-  SegmentPiece seg = segment(e, a, x, &s0);
+  // the offsets from x taken to the side's nearer end: x - a is exact (or nearly) for a centre
+  // near a, where c = cross(e, x - a) is small; from the far end it would be a difference of
+  // two terms of size |b - a| |e_y| carrying eps |b - a| (1e-12 of c near a sharp corner)
+  const bool from_b = norm(sub(x, b)) < norm(sub(x, a));
+  double s_end = 0;
+  SegmentPiece seg = segment(e, from_b ? b : a, x, &s_end);
   if (on_line) seg.c = 0.0;
   piece.shape = seg;
-  piece.t0 = s0;
-  piece.t1 = s0 + L;
+  piece.t0 = from_b ? s_end - L : s_end;
+  piece.t1 = from_b ? s_end : s_end + L;
   piece.anchor_distance = std::abs(seg.c);
   if (piece.t0 < 0 && piece.t1 > 0) piece.nearest = {0.0};
   return piece;
@@ -191,11 +211,12 @@ Location locate(const Surface& s, Vec2 x, double delta) {
   // polygons: the scale of the nearest side's vertices (a far vertex does not blur a distance)
   const double snap =
       snap_distance(x, std::holds_alternative<PolygonSurface>(s) ? 0.0 : length_scale(s), delta);
-  auto finish = [&](bool inside, double distance, double tangent_angle) {
+  auto finish = [&](bool inside, double distance, Vec2 tangent, double snap_here) {
     loc.distance = distance;
-    if (distance <= snap) {
+    if (distance <= snap_here) {
       loc.kind = Location::Kind::boundary;
-      loc.sector_start = tangent_angle;  // fluid on the left of the oriented boundary
+      loc.sector_from = tangent;  // fluid on the left of the oriented boundary
+      loc.sector_to = {-tangent[0], -tangent[1]};
       loc.sector_angle = kPi;
     } else {
       loc.kind = inside ? Location::Kind::inside : Location::Kind::outside;
@@ -204,15 +225,24 @@ Location locate(const Surface& s, Vec2 x, double delta) {
   };
   if (std::holds_alternative<FlatSurface>(s)) {
     if (x[1] > 0) return loc = {Location::Kind::outside, x[1]}, loc;  // exactly: y > 0 is outside
-    return finish(x[1] < 0, -x[1], kPi);
+    return finish(x[1] < 0, -x[1], {-1.0, 0.0}, snap);
   }
   if (const auto* d = std::get_if<DiscSurface>(&s)) {
     const Vec2 r = sub(x, d->centre);
     const double D = norm(r);
-    const double psi = angle_of(r);
     // oriented tangent: counter-clockwise for a drop, clockwise for a cavity
-    return finish(d->fluid_inside ? D < d->radius : D > d->radius, std::abs(d->radius - D),
-                  d->fluid_inside ? psi + kPi / 2 : psi - kPi / 2);
+    const Vec2 t = D > 0 ? Vec2{-r[1] / D, r[0] / D} : Vec2{0.0, 1.0};
+    // the distance from the exact inputs (disc_gap) is resolved far below eps |x|: only a
+    // centre within 1e-14 delta of the circle is snapped onto it; one outside it by less than
+    // its coordinates' rounding is accepted as on the surface at its exact position
+    const double gap = disc_gap(*d, x, D);
+    const bool inside = d->fluid_inside ? gap > 0 : gap < 0;
+    finish(inside, std::abs(gap), d->fluid_inside ? t : Vec2{-t[0], -t[1]}, 1e-14 * delta);
+    if (loc.kind == Location::Kind::outside && loc.distance <= snap) {
+      loc = finish(false, loc.distance, d->fluid_inside ? t : Vec2{-t[0], -t[1]}, snap);
+      loc.resolved_outside = true;
+    }
+    return loc;
   }
   if (const auto* w = std::get_if<WaveSurface>(&s)) {
     const WaveLocal local = wave_local(*w, x, std::max(delta, 4 * std::abs(w->amplitude)));
@@ -220,7 +250,7 @@ Location locate(const Surface& s, Vec2 x, double delta) {
     const double slope =
         w->amplitude * w->wavenumber * std::cos(w->wavenumber * wp.X_anchor + w->phase);
     const double surface_y = w->amplitude * std::sin(w->wavenumber * x[0] + w->phase);
-    return finish(x[1] < surface_y, local.distance, angle_of({-1.0, -slope}));
+    return finish(x[1] < surface_y, local.distance, unit({-1.0, -slope}), snap);
   }
   const auto& p = std::get<PolygonSurface>(s);
   const std::size_t n = p.vertices.size();
@@ -244,12 +274,13 @@ Location locate(const Surface& s, Vec2 x, double delta) {
     if (norm(sub(x, p.vertices[k])) <= snap_side) {
       loc.vertex = int(k);
       loc.distance = norm(sub(x, p.vertices[k]));
-      loc.sector_angle = interior_angle(p, k, &loc.sector_start);
+      loc.sector_angle = interior_angle(p, k, &loc.sector_from, &loc.sector_to);
       return loc;
     }
   }
   loc.edge = int(best_edge);
-  loc.sector_start = angle_of(sub(p.vertices[(best_edge + 1) % n], p.vertices[best_edge]));
+  loc.sector_from = unit(sub(p.vertices[(best_edge + 1) % n], p.vertices[best_edge]));
+  loc.sector_to = {-loc.sector_from[0], -loc.sector_from[1]};
   loc.sector_angle = kPi;
   return loc;
 }
@@ -286,7 +317,7 @@ bool convex_fluid(const Surface& s) {
 }
 
 std::vector<CurvePiece> pieces_near(const Surface& s, Vec2 x, double delta, const Location& where) {
-  const bool on = where.kind == Location::Kind::boundary;
+  const bool on = where.kind == Location::Kind::boundary && !where.resolved_outside;
   std::vector<CurvePiece> out;
   if (std::holds_alternative<FlatSurface>(s)) {
     out.push_back(make_segment_piece({x[0] + delta, 0.0}, {x[0] - delta, 0.0}, x, on));
@@ -296,12 +327,7 @@ std::vector<CurvePiece> pieces_near(const Surface& s, Vec2 x, double delta, cons
   if (const auto* d = std::get_if<DiscSurface>(&s)) {
     const Vec2 r = sub(x, d->centre);
     const double D = norm(r);
-    // R - D from R^2 - D^2 in 113-bit arithmetic (the differences and squares of doubles are
-    // exact there): a centre within a small support of a large drop (h = 1e-6 R) would
-    // otherwise see its distance to the surface with an error eps R, not eps (R - D).
-    const __float128 dx = __float128(x[0]) - d->centre[0], dy = __float128(x[1]) - d->centre[1];
-    const __float128 R = d->radius;
-    const double gap = double((R * R - (dx * dx + dy * dy)) / (R + __float128(D)));
+    const double gap = disc_gap(*d, x, D);
     ArcPiece arc{d->radius, D, gap, D > 0 ? r[0] / D : 1.0, D > 0 ? r[1] / D : 0.0};
     if (on) arc.gap = 0.0, arc.D = d->radius;
     if (std::abs(arc.gap) >= delta) return out;

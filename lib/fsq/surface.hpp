@@ -48,15 +48,23 @@ std::string polygon_problem(const PolygonSurface& p);
 struct Location {
   enum class Kind { inside, boundary, outside } kind = Kind::inside;
   double distance = 0.0;  ///< to the free surface
-  /// On the boundary: the directions that point into the fluid, theta in
-  /// [sector_start, sector_start + sector_angle] (pi on a smooth piece, the interior angle at a
-  /// polygon corner).
-  double sector_start = 0.0, sector_angle = 0.0;
+  /// On the boundary: the directions that point into the fluid, counter-clockwise from the unit
+  /// vector sector_from to sector_to through the angle sector_angle (pi on a smooth piece, the
+  /// interior angle at a polygon corner). The ends are given as vectors (the sides' directions),
+  /// not as angles, whose sum theta0 + alpha would round them by eps |theta0 + alpha|.
+  Vec2 sector_from{1.0, 0.0}, sector_to{1.0, 0.0};
+  double sector_angle = 0.0;
   int vertex = -1;  ///< polygon corner the point sits on, or -1
   int edge = -1;    ///< polygon side the point sits on (not at a corner), or -1
+  /// A boundary point whose exact position is known (a disc: its distance from the exact
+  /// inputs) and lies OUTSIDE the fluid by more than 1e-14 delta but less than its coordinates'
+  /// rounding eps |x|: accepted as on the surface, its moments are those of that position
+  /// (winding number 0 around it), not of a point snapped onto the surface.
+  bool resolved_outside = false;
 };
 
-/// Where x lies relative to the fluid; delta sets the boundary snapping distance (1e-14 delta).
+/// Where x lies relative to the fluid; delta sets the boundary snapping distance (1e-14 delta,
+/// or the rounding of x's coordinates where the distance is not known more accurately).
 Location locate(const Surface& s, Vec2 x, double delta);
 
 /// Whether x is in the fluid or on its boundary, exactly as locate() decides, but at the cost of a
