@@ -189,12 +189,18 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
   // ~b^2 eps into exp, as in the flat closed forms ((8 + 4 b^2) eps); polynomial pieces ~8 eps
   const double kernel_rounding = (std::is_same_v<K, GaussianKernel> ? 8 + 4 * b * b : 8) * kEps;
   const double snap = on_surface ? out.location.distance : 0.0;
-  // The centre and the surface are known to double precision only: distances carry an error
-  // ~4 eps (|x| + L). Near d = delta a tail scales like (delta - d)^p, p <= 4, so that error
-  // moves it by up to 4 (error / (delta - d_min)) of its size (its L1 norm bounds the size).
+  // The geometry seen from x carries rounding: a polygon side's or a wave's offsets from x are
+  // differences of coordinates, ~4 eps (|x| + L); a disc's come from R - D formed from the exact
+  // inputs (surface.cpp) and R |x - centre| sin^2(phi/2) to a few eps relative, ~4 eps delta.
+  // Near d = delta a tail scales like (delta - d)^p, p <= 4, so that error moves it by up to
+  // 4 (error / (delta - d_min)) of its size (its L1 norm bounds the size).
   double d_min = delta;
   for (const auto& piece : pieces) d_min = std::min(d_min, piece.anchor_distance);
-  const double geometry = 4 * kEps * (std::abs(x[0]) + std::abs(x[1]) + length_scale(surface));
+  const double geometry =
+      4 * kEps *
+      (std::holds_alternative<DiscSurface>(surface)
+           ? delta
+           : std::abs(x[0]) + std::abs(x[1]) + length_scale(surface));
   const double geometry_factor = 4 * geometry / std::max(delta - d_min, geometry);
   // A support that only grazes the surface (its distance within `geometry` of delta, or none
   // of its pieces found inside): the part cut off, or not, lies in the annulus
