@@ -438,7 +438,7 @@ std::string to_markdown(const Table& t, const std::string& command) {
   }
   const WorstBound wb = worst_bound(t);
   md << "\nEvery error comes with the oracle's bound on it: the largest bound is "
-     << number(100 * wb.ratio, "%.2f") << " % of its error (" << wb.where
+     << number(100 * wb.ratio, "%.2g") << " % of its error (" << wb.where
      << "); rows marked exact have errors within 100x their bound.\n";
   md << "\nThe paper's Table I is about the surface (x on ∂Ω_F, h → 0); the layer columns are fsq's. "
         "\"(text)\": a form Table I leaves out, with the verdict of the paper's text.\n\n";
