@@ -187,6 +187,9 @@ int main(int argc, char** argv) {
   bench->add_flag("--json", bench_opt.json, "Print the measurements as JSON instead of the summary table");
   bench->add_option("--out-dir", bench_opt.out_dir, "Write work_precision.{json,csv,md,png,svg} and cost_growth.* here");
   bench->add_option("--reference", bench_opt.reference, "float128 reference CSV")->capture_default_str();
+  bench->add_option("--curved-reference", bench_opt.curved_reference,
+                    "float128 reference CSV of the drop and wave rows (default: next to --reference)");
+  bench->add_option("--geometries", bench_opt.geometries, "Only these of flat, drop, wave")->delimiter(',');
   bench->add_option("--methods", bench_opt.methods, "Only these methods (fsq and/or baseline names)")->delimiter(',');
   bench->add_flag("!--no-render", bench_opt.render, "Do not run gnuplot");
   fsq_app::Table1Options table1_opt;

@@ -40,6 +40,7 @@ using Clock = std::chrono::steady_clock;
 
 namespace study = fsq::bench::study;
 const std::vector<double> kQuickBaselineDepths = {1.0, 2.99};  // --quick: fsq at every depth
+const std::vector<double> kQuickCurvedDepths = {1.0};
 
 struct Timing {
   double min_time, budget;
@@ -92,10 +93,11 @@ const std::vector<double> kFsqTolerances = {1e-5, 1e-7, 1e-9, 1e-11, 1e-13, 1e-1
 // The study
 // ---------------------------------------------------------------------------------------------
 struct Runner {
-  Runner(const BenchOptions& o, Timing t, const std::string& reference) : opt(o), timing(t), ref(reference) {}
+  Runner(const BenchOptions& o, Timing t, const std::string& reference, const std::string& curved)
+      : opt(o), timing(t), ref(reference), curved_ref(curved.empty() ? reference : curved) {}
   const BenchOptions& opt;
   Timing timing;
-  fsq::bench::Reference ref;
+  fsq::bench::Reference ref, curved_ref;
   bench_report::Study results;
   std::unique_ptr<fsq::FlatGammaTable> table;
 
@@ -105,23 +107,29 @@ struct Runner {
   }
 
   void progress(const Row& r) const {
-    std::fprintf(stderr, "fsq bench: %-22s %-9s d/h %-4g %s %-8.3g error %.2e  %.3g s/eval\n", r.method.c_str(),
-                 r.quantity.c_str(), r.d_over_h, r.setting_name.c_str(), r.setting, r.error, r.seconds_per_eval);
+    std::fprintf(stderr, "fsq bench: %-4s %-22s %-9s d/h %-4g %s %-8.3g error %.2e  %.3g s/eval\n",
+                 r.geometry.c_str(), r.method.c_str(), r.quantity.c_str(), r.d_over_h, r.setting_name.c_str(), r.setting, r.error, r.seconds_per_eval);
   }
 
-  void run_fsq(double d_over_h, Quantity q) {
-    const auto x = study::point(d_over_h);
-    const auto reference = ref.at(x[1], q);
-    const fsq::bench::Problem problem = study::problem(q, d_over_h, *table);
+  const fsq::bench::Reference& reference_of(const std::string& g) const { return g == "flat" ? ref : curved_ref; }
+
+  fsq::bench::Problem problem(const std::string& g, Quantity q, double d_over_h) const {
+    return g == "flat" ? study::problem(q, d_over_h, *table) : study::curved_problem(q, g, d_over_h);
+  }
+
+  void run_fsq(const std::string& g, double d_over_h, Quantity q) {
+    const auto x = study::point(g, d_over_h);
+    const auto reference = reference_of(g).at(x, q);
+    const fsq::bench::Problem p = problem(g, q, d_over_h);
     const std::vector<double> tolerances = opt.quick ? std::vector<double>{1e-13} : kFsqTolerances;
     for (double tol : tolerances) {
-      const fsq::Scene scene = fsq::parse_scene(study::scene_json({x}, {study::scene_quantity(q)}, tol));
-      const fsq::FlatOracle oracle(scene);
+      const fsq::Scene scene = fsq::parse_scene(study::scene_json({x}, {study::scene_quantity(q)}, tol, g));
+      const fsq::Oracle oracle(scene);
       fsq::PointResult r;
       const double s = time_per_call([&] { r = oracle.evaluate(x); }, timing);
       Row row{"fsq", fsq::bench::quantity_name(q), "tolerance", fsq::bench::needs_gamma_star(q) ? "fsq_table" : "none",
-              d_over_h, tol};
-      row.error = fsq::bench::true_error(study::fsq_value(r, q, &row.error_estimate), reference, problem.components(), problem.scale());
+              g, d_over_h, tol};
+      row.error = fsq::bench::true_error(study::fsq_value(r, q, &row.error_estimate), reference, p.components(), p.scale());
       row.seconds_per_eval = s;
       row.evaluations = r.evaluations;
       row.converged = r.converged;
@@ -130,18 +138,18 @@ struct Runner {
     }
   }
 
-  void run_baseline(const fsq::bench::MethodInfo& m, double d_over_h, Quantity q) {
+  void run_baseline(const fsq::bench::MethodInfo& m, const std::string& g, double d_over_h, Quantity q) {
     const bool cform = fsq::bench::needs_gamma_star(q);
     if (m.c_forms_only && !cform) return;
-    const auto reference = ref.at(study::point(d_over_h)[1], q);
-    const fsq::bench::Problem problem = study::problem(q, d_over_h, *table);
+    const auto reference = reference_of(g).at(study::point(g, d_over_h), q);
+    const fsq::bench::Problem p = problem(g, q, d_over_h);
     for (double setting : opt.quick ? m.quick_settings : m.settings) {
-      if (m.prepare) m.prepare(problem, setting);
+      if (m.prepare) m.prepare(p, setting);
       fsq::bench::Estimate e;
-      const double s = time_per_call([&] { e = m.run(problem, setting); }, timing);
+      const double s = time_per_call([&] { e = m.run(p, setting); }, timing);
       Row row{m.name, fsq::bench::quantity_name(q), m.setting_name,
-              cform ? (m.own_gamma_star ? "own" : "fsq_table") : "none", d_over_h, setting};
-      row.error = fsq::bench::true_error(e.value, reference, problem.components(), problem.scale());
+              cform ? (m.own_gamma_star ? "own" : "fsq_table") : "none", g, d_over_h, setting};
+      row.error = fsq::bench::true_error(e.value, reference, p.components(), p.scale());
       row.seconds_per_eval = s;
       row.error_estimate = e.error_estimate;
       row.evaluations = e.evaluations;
@@ -162,14 +170,22 @@ struct Runner {
     for (const auto& m : baselines)
       if (wanted(m.name)) results.methods.push_back(m.name);
     results.depths = study::kDepths;
-    for (double d : study::kDepths)
-      for (Quantity q : fsq::bench::kQuantities) {
-        if (wanted("fsq")) run_fsq(d, q);
-        const bool baselines_here =
-            !opt.quick || std::find(kQuickBaselineDepths.begin(), kQuickBaselineDepths.end(), d) != kQuickBaselineDepths.end();
-        for (const auto& m : baselines)
-          if (wanted(m.name) && baselines_here) run_baseline(m, d, q);
-      }
+    for (const auto& g : study::kGeometries) {
+      if (!opt.geometries.empty() && std::find(opt.geometries.begin(), opt.geometries.end(), g) == opt.geometries.end())
+        continue;
+      results.geometries.push_back(g);
+      // --quick: fsq at every depth, the baselines at two depths (flat) or one (curved)
+      const std::vector<double>& quick_depths = g == "flat" ? kQuickBaselineDepths : kQuickCurvedDepths;
+      for (double d : study::kDepths)
+        for (Quantity q : fsq::bench::kQuantities) {
+          if (!study::has_quantity(g, q)) continue;
+          if (wanted("fsq")) run_fsq(g, d, q);
+          const bool baselines_here =
+              !opt.quick || std::find(quick_depths.begin(), quick_depths.end(), d) != quick_depths.end();
+          for (const auto& m : baselines)
+            if (wanted(m.name) && baselines_here) run_baseline(m, g, d, q);
+        }
+    }
   }
 
   /// Cost growth: sweeps through the layer |y| <= delta at x = x0, N points.
@@ -215,7 +231,13 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
 
 int run_bench(const BenchOptions& opt) {
   try {
-    Runner run{opt, opt.quick ? Timing{1e-3, 0.2, 1} : Timing{0.03, 3.0, 3}, opt.reference};
+    std::string curved = opt.curved_reference;
+    if (curved.empty())
+      curved = (std::filesystem::path(opt.reference).parent_path() / "bench_curved_gaussian_h0.1_b3.csv").string();
+    for (const auto& g : opt.geometries)
+      if (std::find(study::kGeometries.begin(), study::kGeometries.end(), g) == study::kGeometries.end())
+        throw std::invalid_argument("unknown geometry '" + g + "'");
+    Runner run{opt, opt.quick ? Timing{1e-3, 0.2, 1} : Timing{0.03, 3.0, 3}, opt.reference, curved};
     for (const auto& m : opt.methods) {
       bool known = m == "fsq";
       for (const auto& b : fsq::bench::all_baselines()) known = known || b.name == m;

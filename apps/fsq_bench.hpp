@@ -2,7 +2,8 @@
 // (against the float128 reference reference_data/bench_gaussian_h1_b3.csv) of fsq and of the
 // generic baselines of bench/baselines/, all in the same run, for Gamma, gradGamma, gradp B and
 // C, div u full and C at d/h in {0, 0.5, 1, 2, 2.99} (Gaussian h = 1, b = 3, x0 = 0.3 h,
-// quadratic fields); then the cost growth of sweeps (figure quantities, C/D sharing one
+// quadratic fields), the same without the C forms for a drop and a wave point (Gaussian h = 0.1,
+// b = 3; reference_data/bench_curved_gaussian_h0.1_b3.csv; bench/baselines/study.hpp); then the cost growth of sweeps (figure quantities, C/D sharing one
 // Gamma(x*) table, the set-up separately) with 1 and 2 OpenMP threads.
 //
 //   fsq bench --quick --json         CI smoke run (< 1 min): one setting per method
@@ -22,6 +23,9 @@ struct BenchOptions {
   bool render = true;  ///< run gnuplot when out_dir is given
   std::string out_dir;  ///< empty: write no files
   std::string reference = "reference_data/bench_gaussian_h1_b3.csv";
+  /// The drop and wave reference; empty: bench_curved_gaussian_h0.1_b3.csv in the folder of `reference`.
+  std::string curved_reference;
+  std::vector<std::string> geometries;  ///< empty: flat, drop and wave
   std::vector<std::string> methods;  ///< empty: fsq and every baseline
 };
 

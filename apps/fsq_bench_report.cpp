@@ -90,13 +90,19 @@ nlohmann::json to_json(const Study& s) {
   j["configuration"] = {{"kernel", "gaussian"}, {"h", 1.0}, {"b", 3.0}, {"x0", 0.3},
                         {"p", "-y*(1 + x + y)"}, {"u", {"x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"}},
                         {"surface", "flat"},
+                        {"curved", {{"h", 0.1}, {"geometries", {"drop: disc centre (0.1, -0.2), R = 1, fluid inside, points "
+                                                                "on the ray at angle 0.7 at radius R - d",
+                                                                "wave: y = 0.04 sin(10 x + 0.3), fluid below, points at x = 0.2 "
+                                                                "a vertical distance d below it"}},
+                                    {"reference", "reference_data/bench_curved_gaussian_h0.1_b3.csv (float128)"},
+                                    {"quantities", "no C forms (no curved reference for them)"}}},
                         {"error", "max_c |value_c - reference_c| / max(|reference|_inf, natural scale)"},
                         {"reference", "reference_data/bench_gaussian_h1_b3.csv (float128)"}};
   j["quick"] = s.quick;
   j["machine"] = s.machine;
   j["rows"] = json::array();
   for (const Row& r : s.rows)
-    j["rows"].push_back({{"method", r.method}, {"quantity", r.quantity}, {"d_over_h", r.d_over_h},
+    j["rows"].push_back({{"method", r.method}, {"quantity", r.quantity}, {"geometry", r.geometry}, {"d_over_h", r.d_over_h},
                          {"setting_name", r.setting_name}, {"setting", r.setting}, {"error", r.error},
                          {"seconds_per_eval", r.seconds_per_eval}, {"error_estimate", r.error_estimate},
                          {"evaluations", r.evaluations}, {"converged", r.converged},
@@ -113,24 +119,29 @@ nlohmann::json to_json(const Study& s) {
 std::string to_csv(const Study& s) {
   std::ostringstream o;
   o << "# fsq bench" << (s.quick ? " --quick" : "") << ": work-precision rows (" << s.machine << ")\n";
-  o << "method,quantity,d_over_h,setting_name,setting,error,seconds_per_eval,error_estimate,evaluations,converged,gamma_star\n";
+  o << "geometry,method,quantity,d_over_h,setting_name,setting,error,seconds_per_eval,error_estimate,evaluations,converged,gamma_star\n";
   for (const Row& r : s.rows)
-    o << r.method << ',' << r.quantity << ',' << num(r.d_over_h, "%.17g") << ',' << r.setting_name << ','
+    o << r.geometry << ',' << r.method << ',' << r.quantity << ',' << num(r.d_over_h, "%.17g") << ',' << r.setting_name << ','
       << num(r.setting, "%.17g") << ',' << num(r.error, "%.6e") << ',' << num(r.seconds_per_eval, "%.6e") << ','
       << num(r.error_estimate, "%.3e") << ',' << r.evaluations << ',' << (r.converged ? 1 : 0) << ','
       << r.gamma_star << '\n';
   return o.str();
 }
 
-std::string to_markdown(const Study& s) {
-  std::ostringstream o;
-  const auto agg = aggregate(s);
-  o << "Command: `fsq bench" << (s.quick ? " --quick" : "") << " --out-dir plots` (" << s.machine << "). "
-    << "Gaussian h = 1, b = 3, x0 = 0.3 h, quadratic fields, flat surface, d/h in {";
-  for (std::size_t i = 0; i < s.depths.size(); ++i) o << (i ? ", " : "") << num(s.depths[i], "%g");
-  o << "}. Error: the largest component error over max(|reference|, natural scale), worst over the depths; "
-       "time: per evaluation, best of the repeats, mean over the depths.\n\n";
+namespace {
+/// The rows of one geometry.
+Study only(const Study& all, const std::string& g) {
+  Study s = all;
+  s.rows.clear();
+  for (const Row& r : all.rows)
+    if (r.geometry == g) s.rows.push_back(r);
+  return s;
+}
+}  // namespace
 
+/// Sections 1-3 of the summary for the rows of one geometry (s already filtered).
+void geometry_sections(std::ostringstream& o, const Study& s) {
+  const auto agg = aggregate(s);
   // 1. where each method stalls
   o << "**Best error each method reached** (worst over the depths) and its time per evaluation; "
        "`*`: the method reported that it did not meet its target (stalled or hit its cap).\n\n";
@@ -213,6 +224,31 @@ std::string to_markdown(const Study& s) {
       << duration(mean / n) << " (" << duration(lo) << " - " << duration(hi) << ") |\n";
   }
 
+}  // geometry_sections
+
+std::string to_markdown(const Study& all) {
+  std::ostringstream o;
+  o << "Command: `fsq bench" << (all.quick ? " --quick" : "") << " --out-dir plots` (" << all.machine << "). "
+    << "Gaussian b = 3, quadratic fields, d/h in {";
+  for (std::size_t i = 0; i < all.depths.size(); ++i) o << (i ? ", " : "") << num(all.depths[i], "%g");
+  o << "}. Error: the largest component error over max(|reference|, natural scale), worst over the depths; "
+       "time: per evaluation (thread CPU time), best of the repeats, mean over the depths. Geometries: "
+       "**flat** (h = 1, x0 = 0.3 h, surface y = 0; reference reference_data/bench_gaussian_h1_b3.csv), "
+       "**drop** (h = 0.1, delta = 0.3; disc centre (0.1, -0.2), R = 1, fluid inside; the point on the ray at angle 0.7 "
+       "at radius R - d) and **wave** (h = 0.1; y = 0.04 sin(10 x + 0.3), fluid below; the point at x = 0.2, a vertical "
+       "distance d below the wave), both against reference_data/bench_curved_gaussian_h0.1_b3.csv (float128, "
+       "tests/reference/fsq_curved_reference --group bench). The curved rows have no C forms: the curved reference does "
+       "not compute them (fsq has C/D on discs with R >= delta, none on waves). On the curved geometries "
+       "hcubature_split is hcubature on the strip pieces of Omega* (each mapped to the unit square), the flat one's polar "
+       "sectors being specific to the flat surface; the drop is cut into horizontal strips, the wave into vertical ones.\n";
+  for (const auto& g : all.geometries) {
+    const Study s = only(all, g);
+    if (s.rows.empty()) continue;
+    o << "\n## " << g << (g == "flat" ? " surface" : "") << "\n\n";
+    geometry_sections(o, s);
+  }
+  const Study& s = all;
+
   // 4. cost growth
   if (!s.scaling.empty()) {
     o << "\n**Cost growth** (sweep at x = 0.3 h through |y| <= delta, tolerance 1e-13; `figure`: Gamma, gradGamma, "
@@ -234,24 +270,26 @@ std::string to_markdown(const Study& s) {
   return o.str();
 }
 
-std::string work_precision_data(const Study& s) {
-  // one gnuplot index block per (quantity, method): worst error, mean seconds, by setting
+std::string work_precision_data(const Study& all) {
+  // one gnuplot index block per (geometry, quantity, method): worst error, mean seconds, by setting
   std::ostringstream o;
-  const auto agg = aggregate(s);
-  o << "# fsq bench: work-precision points (worst error over the depths, mean time); index = quantity x method\n";
+  o << "# fsq bench: work-precision points (worst error over the depths, mean time); index = geometry x quantity x method\n";
   int block = 0;
-  for (const auto& q : kQuantityOrder)
-    for (const auto& m : s.methods) {
-      o << "# block " << block++ << ": " << q << " " << m << "\n";
-      const auto it = agg.find({m, q});
-      if (it != agg.end())
-        for (const Point& p : it->second)
-          o << num(std::max(p.worst_error, 1e-17), "%.6e") << ' ' << num(p.mean_seconds, "%.6e") << ' '
-            << num(p.setting, "%.6g") << '\n';
-      else
-        o << "NaN NaN NaN\n";  // keeps the block (gnuplot skips the point)
-      o << "\n\n";
-    }
+  for (const auto& g : all.geometries) {
+    const auto agg = aggregate(only(all, g));
+    for (const auto& q : kQuantityOrder)
+      for (const auto& m : all.methods) {
+        o << "# block " << block++ << ": " << g << " " << q << " " << m << "\n";
+        const auto it = agg.find({m, q});
+        if (it != agg.end())
+          for (const Point& p : it->second)
+            o << num(std::max(p.worst_error, 1e-17), "%.6e") << ' ' << num(p.mean_seconds, "%.6e") << ' '
+              << num(p.setting, "%.6g") << '\n';
+        else
+          o << "NaN NaN NaN\n";  // keeps the block (gnuplot skips the point)
+        o << "\n\n";
+      }
+  }
   return o.str();
 }
 
@@ -259,27 +297,29 @@ std::string work_precision_gnuplot(const Study& s) {
   std::ostringstream o;
   const std::vector<std::string> colours = {"#000000", "#1f77b4", "#2ca02c", "#17becf", "#ff7f0e",
                                             "#d62728", "#9467bd", "#8c564b", "#e377c2"};
-  o << "# fsq bench: work-precision plot (run in the folder of work_precision.dat)\n"
+  const std::size_t ng = std::max<std::size_t>(s.geometries.size(), 1), nq = kQuantityOrder.size();
+  o << "# fsq bench: work-precision plot (run in the folder of work_precision.dat); rows: geometries, columns: quantities\n"
        "reset\n"
        "do for [fmt in 'png svg'] {\n"
-       "  if (fmt eq 'png') { set terminal pngcairo size 1800,1000 enhanced font 'DejaVu Sans,12' }"
-       " else { set terminal svg size 1800,1000 enhanced font 'DejaVu Sans,12' }\n"
+       "  if (fmt eq 'png') { set terminal pngcairo size 2700," << 480 * ng + 60 << " enhanced font 'DejaVu Sans,12' }"
+       " else { set terminal svg size 2700," << 480 * ng + 60 << " enhanced font 'DejaVu Sans,12' }\n"
        "  set output 'work_precision.'.fmt\n"
-       "  set multiplot layout 2,3 title 'Time per evaluation against the true error (worst over d/h = 0, 0.5, 1, 2, 2.99; "
-       "Gaussian b = 3, flat surface; errors < 1e-17 drawn at 1e-17)'\n"
+       "  set multiplot layout " << ng << "," << nq << " title 'Time per evaluation against the true error (worst over d/h = 0, 0.5, 1, 2, 2.99; "
+       "Gaussian b = 3; rows: flat h = 1, drop and wave h = 0.1 (no C forms); errors < 1e-17 drawn at 1e-17)'\n"
        "  set logscale xy\n  set format x '10^{%L}'\n  set format y '10^{%L}'\n"
        "  set xlabel 'true error'\n  set ylabel 'seconds per evaluation'\n  set grid\n"
-       "  set xrange [1e-17:10]\n  set key top right font ',9'\n";
+       "  set xrange [1e-17:10]\n  set yrange [1e-7:100]\n  set key top right font ',8'\n";
   const std::size_t nm = s.methods.size();
-  for (std::size_t qi = 0; qi < kQuantityOrder.size(); ++qi) {
-    o << "  set title '" << kQuantityOrder[qi] << "' noenhanced\n  plot ";
-    for (std::size_t mi = 0; mi < nm; ++mi) {
-      o << (mi ? ", \\\n       " : "") << "'work_precision.dat' index " << qi * nm + mi
-        << " using 1:2 with linespoints lw 2 pt " << (mi % 13) + 1 << " lc rgb '" << colours[mi % colours.size()]
-        << "' title '" << s.methods[mi] << "' noenhanced";
+  for (std::size_t gi = 0; gi < s.geometries.size(); ++gi)
+    for (std::size_t qi = 0; qi < nq; ++qi) {
+      o << "  set title '" << s.geometries[gi] << ": " << kQuantityOrder[qi] << "' noenhanced\n  plot ";
+      for (std::size_t mi = 0; mi < nm; ++mi) {
+        o << (mi ? ", \\\n       " : "") << "'work_precision.dat' index " << (gi * nq + qi) * nm + mi
+          << " using 1:2 with linespoints lw 2 pt " << (mi % 13) + 1 << " lc rgb '" << colours[mi % colours.size()]
+          << "' title '" << s.methods[mi] << "' noenhanced";
+      }
+      o << "\n";
     }
-    o << "\n";
-  }
   o << "  unset multiplot\n  set output\n}\n";
   return o.str();
 }

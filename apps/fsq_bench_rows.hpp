@@ -11,6 +11,7 @@ namespace fsq_app::bench_report {
 /// One (method, setting, quantity, depth) measurement.
 struct Row {
   std::string method, quantity, setting_name, gamma_star;  ///< gamma_star: none / fsq_table / own
+  std::string geometry = "flat";                           ///< flat / drop / wave
   double d_over_h = 0, setting = 0;
   double error = 0;             ///< true error: max_c |v_c - ref_c| / max(|ref|_inf, natural scale)
   double seconds_per_eval = 0;  ///< best of the repeats (the machine is shared: noise is upwards)
@@ -39,6 +40,7 @@ struct Study {
   std::vector<SetupRow> setup;
   std::vector<std::string> methods;  ///< in plotting order
   std::vector<double> depths;        ///< d/h
+  std::vector<std::string> geometries;  ///< flat, drop, wave (those run)
   std::string machine;               ///< load average etc., for the record
 };
 

@@ -51,7 +51,7 @@ void run_fsq(benchmark::State& state, Quantity q, double tol) {
   double estimate = 0;
   const auto p = study::problem(q, s.d, s.table);
   state.counters["error"] =
-      fsq::bench::true_error(study::fsq_value(r, q, &estimate), s.reference.at(x[1], q), p.components(), p.scale());
+      fsq::bench::true_error(study::fsq_value(r, q, &estimate), s.reference.at(x, q), p.components(), p.scale());
   state.counters["evaluations"] = r.evaluations;
 }
 
@@ -64,7 +64,7 @@ void run_baseline(benchmark::State& state, const fsq::bench::MethodInfo& m, Quan
     e = m.run(p, setting);
     benchmark::DoNotOptimize(e);
   }
-  state.counters["error"] = fsq::bench::true_error(e.value, s.reference.at(study::point(s.d)[1], q), p.components(), p.scale());
+  state.counters["error"] = fsq::bench::true_error(e.value, s.reference.at(study::point(s.d), q), p.components(), p.scale());
   state.counters["evaluations"] = static_cast<double>(e.evaluations);
 }
 

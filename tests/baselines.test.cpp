@@ -2,7 +2,8 @@
 // any baseline: the polar sectors and the Cartesian strips of Omega* both have the area of the
 // disc minus the cap above the surface (closed form), with and without the Gamma(x*) kink
 // splits; the sectors map into Omega*; and two baselines agree with fsq's flat oracle (itself
-// checked against the float128 reference) on Gamma and div u full.
+// checked against the float128 reference) on Gamma and div u full; on the drop and the wave two
+// baselines reproduce the float128 curved reference.
 #include <gtest/gtest.h>
 
 #include <boost/math/quadrature/gauss.hpp>
@@ -11,6 +12,7 @@
 #include <numbers>
 
 #include "baselines.hpp"
+#include "reference.hpp"
 #include "study.hpp"
 #include "fsq/flat_oracle.hpp"
 #include "fsq/scene.hpp"
@@ -89,6 +91,24 @@ TEST(Baselines, AgreeWithFsqOnGammaAndDivuFull) {
     // the lattice converges to the same integral: at h/dx = 16, within 1e-3 of the scale
     EXPECT_NEAR(particle_lattice_method().run(gamma, 16).value[0], fsq_value(Quantity::Gamma, d), 1e-3) << d;
   }
+}
+
+TEST(BaselineGeometry, DropAndWaveStripsAndPiecesGiveTheCurvedReference) {
+  // The curved geometries (strip breaks, strip ends, the surface piece, the default strip
+  // patches) checked through two baselines against the float128 curved reference (group "bench"
+  // of tests/reference/fsq_curved_reference: vertical strips with its own exact intervals). Asked
+  // 1e-10, checked 1e-8 of the natural scale: tanh-sinh and hcubature meet their targets to ~10x.
+  const Reference ref(std::string(FSQ_SOURCE_DIR) + "/reference_data/bench_curved_gaussian_h0.1_b3.csv");
+  for (const std::string g : {"drop", "wave"})
+    for (double d : {0.0, 1.0})
+      for (Quantity q : {Quantity::Gamma, Quantity::gradGamma, Quantity::gradp_B, Quantity::divu_full}) {
+        const Problem p = study::curved_problem(q, g, d);
+        const auto r = ref.at(study::point(g, d), q);
+        const auto ts = boost_tanh_sinh_method().run(p, 1e-10);
+        EXPECT_LE(true_error(ts.value, r, p.components(), p.scale()), 1e-8) << g << " d/h " << d << " " << quantity_name(q);
+        const auto hc = hcubature_split_method().run(p, 1e-10);
+        EXPECT_LE(true_error(hc.value, r, p.components(), p.scale()), 1e-8) << g << " d/h " << d << " " << quantity_name(q);
+      }
 }
 
 }  // namespace

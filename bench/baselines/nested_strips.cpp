@@ -17,14 +17,18 @@ Estimate nested_strips(const Problem& problem, const OneDRule& rule, double tol,
   for (int c = 0; c < problem.components(); ++c) {
     double value = 0.0, error = 0.0;
     for (std::size_t k = 0; k + 1 < ys.size(); ++k) {
-      auto outer = [&](double y) {
-        const auto x = g.strip(y);
-        auto inner = [&](double xs) {
+      const int axis = g.strip_axis();
+      auto outer = [&](double t) {
+        const auto ends = g.strip(t);
+        auto inner = [&](double s) {
           ++e.evaluations;
-          problem.volume(xs, y, buf);
+          double xs[2];
+          xs[axis] = t;
+          xs[1 - axis] = s;
+          problem.volume(xs[0], xs[1], buf);
           return buf[c];
         };
-        return rule(inner, x[0], x[1], rel_inner, abs_inner).value;
+        return rule(inner, ends[0], ends[1], rel_inner, abs_inner).value;
       };
       const OneDResult r = rule(outer, ys[k], ys[k + 1], tol, abs_outer);
       e.converged = e.converged && r.ok;

@@ -1,5 +1,6 @@
 // Nested 1-D adaptive quadrature over the Cartesian strips of Omega* (the GSL and Boost
-// baselines): outer over y* between the geometry's strip breaks, inner over x* along the strip,
+// baselines): outer over the strip coordinate (y*, or x* for vertical strips) between the
+// geometry's strip breaks, inner across the strip,
 // each component of a vector integrand a separate nested integral (1-D codes are scalar), and the
 // free-surface piece of div u full with the same 1-D rule.
 //

@@ -133,6 +133,150 @@ std::optional<SurfacePiece> FlatGeometry::surface() const {
                       }};
 }
 
+std::vector<Patch> Geometry::patches(const std::vector<double>& kinks) const {
+  const auto t = strip_breaks(kinks);
+  std::vector<Patch> out;
+  const int axis = strip_axis();
+  for (std::size_t k = 0; k + 1 < t.size(); ++k) {
+    const double t0 = t[k], t1 = t[k + 1];
+    out.push_back({[this, t0, t1, axis](double u, double v, double* xs, double* jac) {
+      const double outer = t0 + u * (t1 - t0);
+      const auto range = strip(outer);
+      xs[axis] = outer;
+      xs[1 - axis] = range[0] + v * (range[1] - range[0]);
+      *jac = (t1 - t0) * (range[1] - range[0]);
+    }});
+  }
+  return out;
+}
+
+namespace {
+
+/// Sorted, unique, inside [lo, hi] (with lo and hi).
+std::vector<double> breaks_within(std::vector<double> t, double lo, double hi) {
+  std::vector<double> out{lo, hi};
+  for (double v : t)
+    if (v > lo && v < hi) out.push_back(v);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+/// The half chord sqrt(r^2 - e^2) of a circle of radius r at offset e (0 outside).
+double half_chord(double r, double e) { return std::sqrt(std::max((r - e) * (r + e), 0.0)); }
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// The drop
+// ---------------------------------------------------------------------------------------------
+bool DiscGeometry::fluid(double xs, double ys) const {
+  const double dx = xs - c_[0], dy = ys - c_[1];
+  return dx * dx + dy * dy <= R_ * R_;
+}
+
+Box DiscGeometry::box() const {
+  return {std::max(x_[0] - delta_, c_[0] - R_), std::min(x_[0] + delta_, c_[0] + R_),
+          std::max(x_[1] - delta_, c_[1] - R_), std::min(x_[1] + delta_, c_[1] + R_)};
+}
+
+std::vector<double> DiscGeometry::strip_breaks(const std::vector<double>&) const {
+  const Box b = box();
+  std::vector<double> t;
+  // the two circles cross at distance a from x along x -> c, half chord hc across it
+  const double ex = c_[0] - x_[0], ey = c_[1] - x_[1], D = std::hypot(ex, ey);
+  if (D > std::abs(R_ - delta_) && D < R_ + delta_) {
+    const double a = (delta_ * delta_ - R_ * R_ + D * D) / (2 * D), hc = half_chord(delta_, a);
+    t.push_back(x_[1] + (a * ey + hc * ex) / D);
+    t.push_back(x_[1] + (a * ey - hc * ex) / D);
+  }
+  return breaks_within(t, b.y0, b.y1);
+}
+
+std::array<double, 2> DiscGeometry::strip(double y) const {
+  const double a = half_chord(delta_, y - x_[1]), r = half_chord(R_, y - c_[1]);
+  const double lo = std::max(x_[0] - a, c_[0] - r), hi = std::min(x_[0] + a, c_[0] + r);
+  return {lo, std::max(lo, hi)};
+}
+
+std::optional<SurfacePiece> DiscGeometry::surface() const {
+  const double D = std::hypot(x_[0] - c_[0], x_[1] - c_[1]);
+  if (!(D + delta_ > R_)) return std::nullopt;  // the support inside the drop
+  const double theta_x = std::atan2(x_[1] - c_[1], x_[0] - c_[0]);
+  // half angle of the arc inside the support (law of cosines); the whole circle inside it: pi
+  const double cos_half = D > 0 ? (R_ * R_ + D * D - delta_ * delta_) / (2 * R_ * D) : -1.0;
+  const double half = std::acos(std::clamp(cos_half, -1.0, 1.0));
+  const auto c = c_;
+  const double R = R_;
+  return SurfacePiece{theta_x - half, theta_x + half, [c, R](double t, double* xs, double* n, double* speed) {
+                        n[0] = std::cos(t);
+                        n[1] = std::sin(t);
+                        xs[0] = c[0] + R * n[0];
+                        xs[1] = c[1] + R * n[1];
+                        *speed = R;
+                      }};
+}
+
+// ---------------------------------------------------------------------------------------------
+// The wave
+// ---------------------------------------------------------------------------------------------
+WaveGeometry::WaveGeometry(std::array<double, 2> x, double delta, double amplitude, double wavenumber, double phase)
+    : x_(x), delta_(delta), A_(amplitude), k_(wavenumber), phi_(phase) {
+  // g(x*) = |(x*, wave(x*)) - x|^2 - delta^2 on [x - delta, x + delta]: sign changes on a fine
+  // sampling, then bisection to the last bit
+  auto g = [this](double xs) {
+    const double dx = xs - x_[0], dy = wave(xs) - x_[1];
+    return dx * dx + dy * dy - delta_ * delta_;
+  };
+  constexpr int kSamples = 4096;
+  const double lo = x_[0] - delta_, step = 2 * delta_ / kSamples;
+  double a = lo, ga = g(a);
+  for (int i = 1; i <= kSamples; ++i) {
+    const double b = i == kSamples ? x_[0] + delta_ : lo + i * step, gb = g(b);
+    if ((ga < 0) != (gb < 0) && i < kSamples) {
+      double l = a, r = b;
+      const bool left_negative = ga < 0;
+      for (int it = 0; it < 200 && r - l > 0; ++it) {
+        const double m = 0.5 * (l + r);
+        if (m <= l || m >= r) break;
+        ((g(m) < 0) == left_negative ? l : r) = m;
+      }
+      crossings_.push_back(0.5 * (l + r));
+    }
+    a = b;
+    ga = gb;
+  }
+}
+
+double WaveGeometry::wave(double xs) const { return A_ * std::sin(k_ * xs + phi_); }
+
+Box WaveGeometry::box() const {
+  return {x_[0] - delta_, x_[0] + delta_, x_[1] - delta_, std::min(x_[1] + delta_, std::abs(A_))};
+}
+
+std::vector<double> WaveGeometry::strip_breaks(const std::vector<double>&) const {
+  return breaks_within(crossings_, x_[0] - delta_, x_[0] + delta_);
+}
+
+std::array<double, 2> WaveGeometry::strip(double xs) const {
+  const double Y = half_chord(delta_, xs - x_[0]);
+  const double lo = x_[1] - Y, hi = std::min(x_[1] + Y, wave(xs));
+  return {lo, std::max(lo, hi)};
+}
+
+std::optional<SurfacePiece> WaveGeometry::surface() const {
+  if (crossings_.size() < 2) return std::nullopt;  // the wave misses the support (or is tangent)
+  const double A = A_, k = k_, phi = phi_;
+  return SurfacePiece{crossings_.front(), crossings_.back(), [A, k, phi](double t, double* xs, double* n, double* speed) {
+                        const double slope = A * k * std::cos(k * t + phi);
+                        *speed = std::sqrt(1 + slope * slope);
+                        xs[0] = t;
+                        xs[1] = A * std::sin(k * t + phi);
+                        n[0] = -slope / *speed;  // outward: up, fluid below
+                        n[1] = 1 / *speed;
+                      }};
+}
+
 // ---------------------------------------------------------------------------------------------
 // Problems
 // ---------------------------------------------------------------------------------------------

@@ -6,9 +6,10 @@
 // indicator of Omega*, its bounding box, and two descriptions of Omega* they may exploit:
 //   strips   Omega* = {y in [y_0, y_n], x in [x_lo(y), x_hi(y)]}, smooth between the y breaks;
 //   patches  smooth maps of the unit square whose images tile Omega* (the best smooth split).
-// The geometry is an interface: the flat surface (FlatGeometry) is the only one today; a curved
-// surface (a drop, a wave) is added by implementing Geometry and a Gamma(x*) provider, with no
-// change to the baselines.
+// The geometry is an interface: the flat surface (FlatGeometry), a drop (DiscGeometry, fluid
+// inside a disc) and a wave (WaveGeometry, fluid below y = A sin(k x + phi)); the baselines see
+// only the interface. Strips run along either axis (Geometry::strip_axis): the wave is cut into
+// vertical strips, on which its fluid part is one interval.
 //
 // Quantities (tests/reference/SPEC.md, Colagrossi et al. 2009):
 //   Gamma      int W                                          (eq. 10)
@@ -65,12 +66,18 @@ class Geometry {
   virtual bool fluid(double xs, double ys) const = 0;
   bool inside(double xs, double ys) const;  ///< fluid and |x* - x| < delta
   virtual Box box() const = 0;
-  /// y breaks y_0 < ... < y_n of the strip description; `kinks`: extra curves where the
-  /// integrand is not smooth, given as levels y* = c (for the flat surface's Gamma(x*)).
+  /// The outer coordinate of the strips: 1 (y, horizontal strips) or 0 (x, vertical strips).
+  virtual int strip_axis() const { return 1; }
+  /// Breaks t_0 < ... < t_n of the outer coordinate of the strip description, between which
+  /// the strip ends are smooth; `kinks`: extra curves where the integrand is not smooth, given
+  /// as levels y* = c (for the flat surface's Gamma(x*); curved geometries take none).
   virtual std::vector<double> strip_breaks(const std::vector<double>& kinks) const = 0;
-  /// x range of Omega* at height y (y_0 <= y <= y_n).
-  virtual std::array<double, 2> strip(double y) const = 0;
-  virtual std::vector<Patch> patches(const std::vector<double>& kinks) const = 0;
+  /// Range of the inner coordinate of Omega* at outer coordinate t (t_0 <= t <= t_n); an empty
+  /// strip is returned as a zero-length range.
+  virtual std::array<double, 2> strip(double t) const = 0;
+  /// Smooth maps of the unit square tiling Omega* (for the C forms: split at the kinks). The
+  /// default: each strip piece [t_k, t_k+1] x [lo(t), hi(t)] mapped to the square.
+  virtual std::vector<Patch> patches(const std::vector<double>& kinks) const;
   virtual std::optional<SurfacePiece> surface() const = 0;
   /// The same geometry at another point (Gamma(x*) by a nested integral).
   virtual std::unique_ptr<Geometry> at(std::array<double, 2> x) const = 0;
@@ -105,6 +112,62 @@ class FlatGeometry final : public Geometry {
  private:
   std::array<double, 2> x_;
   double delta_;
+};
+
+/// Fluid inside the disc |x* - c| <= R (a drop); horizontal strips (Omega* is convex).
+class DiscGeometry final : public Geometry {
+ public:
+  DiscGeometry(std::array<double, 2> x, double delta, std::array<double, 2> centre, double radius)
+      : x_(x), delta_(delta), c_(centre), R_(radius) {}
+  std::array<double, 2> point() const override { return x_; }
+  double support() const override { return delta_; }
+  bool fluid(double xs, double ys) const override;
+  Box box() const override;
+  /// The support's and the disc's lowest and highest points and the heights where the circles cross.
+  std::vector<double> strip_breaks(const std::vector<double>& kinks) const override;
+  std::array<double, 2> strip(double y) const override;
+  /// The arc of the disc inside the support, t the polar angle about the centre.
+  std::optional<SurfacePiece> surface() const override;
+  std::unique_ptr<Geometry> at(std::array<double, 2> x) const override {
+    return std::make_unique<DiscGeometry>(x, delta_, c_, R_);
+  }
+  std::vector<double> gamma_star_kinks() const override { return {}; }
+  /// The lattice through x (x is a particle).
+  std::array<double, 2> lattice_origin(double) const override { return x_; }
+
+ private:
+  std::array<double, 2> x_;
+  double delta_;
+  std::array<double, 2> c_;
+  double R_;
+};
+
+/// Fluid below the wave y = A sin(k x + phi); vertical strips [x - delta, x + delta] in x, each
+/// [y - Y, min(y + Y, wave)] in y, broken where the wave crosses the support circle (roots found
+/// by sampling and bracketing; a tangency is not resolved, which the study's points avoid).
+class WaveGeometry final : public Geometry {
+ public:
+  WaveGeometry(std::array<double, 2> x, double delta, double amplitude, double wavenumber, double phase);
+  std::array<double, 2> point() const override { return x_; }
+  double support() const override { return delta_; }
+  bool fluid(double xs, double ys) const override { return ys <= wave(xs); }
+  Box box() const override;
+  int strip_axis() const override { return 0; }
+  std::vector<double> strip_breaks(const std::vector<double>& kinks) const override;
+  std::array<double, 2> strip(double x) const override;
+  /// The wave between its first and last crossing of the support circle, t = x*.
+  std::optional<SurfacePiece> surface() const override;
+  std::unique_ptr<Geometry> at(std::array<double, 2> x) const override {
+    return std::make_unique<WaveGeometry>(x, delta_, A_, k_, phi_);
+  }
+  std::vector<double> gamma_star_kinks() const override { return {}; }
+  std::array<double, 2> lattice_origin(double) const override { return x_; }
+  double wave(double xs) const;
+
+ private:
+  std::array<double, 2> x_;
+  double delta_, A_, k_, phi_;
+  std::vector<double> crossings_;  ///< x* where the wave crosses the support circle, ascending
 };
 
 /// Gamma at a node x*, for the C forms.

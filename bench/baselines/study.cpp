@@ -1,5 +1,8 @@
 #include "study.hpp"
 
+#include <cmath>
+#include <stdexcept>
+
 #include "fsq/expression.hpp"
 
 namespace fsq::bench::study {
@@ -10,11 +13,49 @@ Fields fields() { return {parse_polynomial(kP), parse_polynomial(kU), parse_poly
 
 AnyKernel kernel() { return GaussianKernel(kH, kB); }
 
+namespace {
+constexpr double kDropCx = 0.1, kDropCy = -0.2, kDropR = 1.0, kDropAngle = 0.7;
+constexpr double kWaveA = 0.04, kWaveK = 10.0, kWavePhi = 0.3, kWaveX = 0.2;
+
+nlohmann::json surface_json(const std::string& geometry) {
+  if (geometry == "drop")
+    return {{"type", "disc"}, {"center", {kDropCx, kDropCy}}, {"radius", kDropR}, {"fluid", "inside"}};
+  if (geometry == "wave") return {{"type", "wave"}, {"amplitude", kWaveA}, {"wavenumber", kWaveK}, {"phase", kWavePhi}};
+  if (geometry == "flat") return {{"type", "flat"}};
+  throw std::invalid_argument("unknown geometry '" + geometry + "'");
+}
+
+double h_of(const std::string& geometry) { return geometry == "flat" ? kH : kCurvedH; }
+}  // namespace
+
+std::array<double, 2> point(const std::string& geometry, double d_over_h) {
+  if (geometry == "flat") return point(d_over_h);
+  if (geometry == "drop") {  // as tests/reference/curved_reference.cpp, group "bench"
+    const double r = kDropR - d_over_h * kCurvedH;
+    return {kDropCx + r * std::cos(kDropAngle), kDropCy + r * std::sin(kDropAngle)};
+  }
+  if (geometry == "wave") return {kWaveX, kWaveA * std::sin(kWaveK * kWaveX + kWavePhi) - d_over_h * kCurvedH};
+  throw std::invalid_argument("unknown geometry '" + geometry + "'");
+}
+
+AnyKernel kernel(const std::string& geometry) { return GaussianKernel(h_of(geometry), kB); }
+
+std::shared_ptr<const Geometry> geometry(const std::string& geometry, std::array<double, 2> x) {
+  const double delta = kB * h_of(geometry);
+  if (geometry == "flat") return std::make_shared<FlatGeometry>(x, delta);
+  if (geometry == "drop") return std::make_shared<DiscGeometry>(x, delta, std::array{kDropCx, kDropCy}, kDropR);
+  if (geometry == "wave") return std::make_shared<WaveGeometry>(x, delta, kWaveA, kWaveK, kWavePhi);
+  throw std::invalid_argument("unknown geometry '" + geometry + "'");
+}
+
+bool has_quantity(const std::string& geometry, Quantity q) { return geometry == "flat" || !needs_gamma_star(q); }
+
 nlohmann::json scene_json(const std::vector<std::array<double, 2>>& points, const nlohmann::json& quantities,
-                          double tolerance) {
+                          double tolerance, const std::string& geometry) {
   nlohmann::json pts = nlohmann::json::array();
   for (const auto& p : points) pts.push_back({p[0], p[1]});
-  return {{"kernel", {{"type", "gaussian"}, {"h", kH}, {"b", kB}}},
+  return {{"kernel", {{"type", "gaussian"}, {"h", h_of(geometry)}, {"b", kB}}},
+          {"surface", surface_json(geometry)},
           {"points", pts},
           {"p", kP},
           {"u", {kU, kV}},
@@ -61,6 +102,11 @@ GammaStar table_gamma_star(const FlatGammaTable& table) {
 
 Problem problem(Quantity q, double d_over_h, const FlatGammaTable& table) {
   return {q, kernel(), fields(), std::make_shared<FlatGeometry>(point(d_over_h), kB * kH), table_gamma_star(table)};
+}
+
+Problem curved_problem(Quantity q, const std::string& g, double d_over_h) {
+  if (!has_quantity(g, q)) throw std::invalid_argument("no " + quantity_name(q) + " on the " + g);
+  return {q, kernel(g), fields(), geometry(g, point(g, d_over_h))};
 }
 
 }  // namespace fsq::bench::study

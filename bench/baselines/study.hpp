@@ -6,6 +6,7 @@
 #include <array>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "fsq/flat_oracle.hpp"
@@ -24,9 +25,25 @@ inline const std::vector<double> kDepths = {0.0, 0.5, 1.0, 2.0, 2.99};  // d/h
 std::array<double, 2> point(double d_over_h);
 Fields fields();
 AnyKernel kernel();
-/// A scene of the study's kernel and fields at these points, for these scene quantities.
+
+// The curved rows (issue 6, "a drop and a wave point"): Gaussian h = 0.1, b = 3 (delta = 0.3),
+// the same fields; the drop is the disc of tests/reference/CURVED_SPEC.md (centre (0.1, -0.2),
+// R = 1 >= delta, fluid inside), its points on the ray at angle 0.7 at radius R - d; the wave is
+// y = 0.04 sin(10 x + 0.3), fluid below, its points at x = 0.2, a vertical distance d below it.
+// Reference: reference_data/bench_curved_gaussian_h0.1_b3.csv (group "bench" of
+// tests/reference/fsq_curved_reference; no C forms there, so the curved rows have none).
+inline const std::vector<std::string> kGeometries = {"flat", "drop", "wave"};
+inline constexpr double kCurvedH = 0.1;
+/// The study's point of `geometry` at depth d/h (the same doubles as the reference's).
+std::array<double, 2> point(const std::string& geometry, double d_over_h);
+AnyKernel kernel(const std::string& geometry);
+/// The baselines' geometry at x.
+std::shared_ptr<const Geometry> geometry(const std::string& geometry, std::array<double, 2> x);
+/// Whether the study has quantity q on `geometry` (no C forms on the curved ones).
+bool has_quantity(const std::string& geometry, Quantity q);
+/// A scene of the study's kernel, surface and fields at these points, for these scene quantities.
 nlohmann::json scene_json(const std::vector<std::array<double, 2>>& points, const nlohmann::json& quantities,
-                          double tolerance);
+                          double tolerance, const std::string& geometry = "flat");
 /// The scene quantity that computes q ("Gamma", "gradGamma_volume", "gradp:B", ...).
 const char* scene_quantity(Quantity q);
 /// q's value in an oracle result; *estimate gets fsq's error estimate.
@@ -35,5 +52,7 @@ std::array<double, 2> fsq_value(const PointResult& r, Quantity q, double* estima
 GammaStar table_gamma_star(const FlatGammaTable& table);
 /// The problem of q at depth d/h with the table's Gamma(x*).
 Problem problem(Quantity q, double d_over_h, const FlatGammaTable& table);
+/// The problem of q (not a C form) on `geometry` at depth d/h.
+Problem curved_problem(Quantity q, const std::string& geometry, double d_over_h);
 
 }  // namespace fsq::bench::study

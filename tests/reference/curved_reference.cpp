@@ -949,6 +949,20 @@ std::vector<Group> all_groups() {
                  "crossings)",
                  cs});
   }
+  {
+    // The work-precision study's curved points (issue 6, bench/): gaussian h 0.1 b 3 at depths
+    // d/h in {0, 0.5, 1, 2, 2.99}: the drop along the angle 0.7 (radius R - d), the wave below
+    // x = 0.2 (vertical distance d). Written with --out to a scratch directory and kept as
+    // reference_data/bench_curved_gaussian_h0.1_b3.csv (bench/reference/README.md).
+    const double A = 0.04, k = 10, phi = 0.3, h = 0.1, a = 0.7, xw = 0.2;
+    CaseDef dc{"bench_drop", gaussian(h), drop, {}}, wc{"bench_wave", gaussian(h), wave(A, k, phi), {}};
+    for (double dh : {0.0, 0.5, 1.0, 2.0, 2.99}) {
+      const double r = 1 - dh * h;
+      dc.points.push_back({0.1 + r * std::cos(a), -0.2 + r * std::sin(a)});
+      wc.points.push_back({xw, A * std::sin(k * xw + phi) - dh * h});
+    }
+    G.push_back({"bench", "work-precision study (issue 6): drop and wave points at d/h 0, 0.5, 1, 2, 2.99", {dc, wc}});
+  }
   return G;
 }
 
