@@ -5,6 +5,7 @@ add_executable(fsq_tests
   expression.test.cpp
   flat_oracle.test.cpp
   flat_reference.test.cpp
+  flat_gamma_cap.test.cpp
   figures.test.cpp
   claims.test.cpp
   cli.test.cpp
