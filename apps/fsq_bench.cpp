@@ -161,7 +161,16 @@ struct Runner {
   }
 
   void run_work_precision() {
-    const double t0 = thread_cpu_seconds();
+    double t0 = thread_cpu_seconds();
+    {  // the first Gamma-only evaluation of a kernel builds its cap series (flat_moments.cpp)
+      const auto x = study::point(1.0);
+      const fsq::Oracle gamma_only(fsq::parse_scene(study::scene_json({x}, {"Gamma"}, 1e-13)));
+      (void)gamma_only.evaluate(x);
+      results.setup.push_back({"the Gamma-only cap series (Gaussian b = 3, h = 1; built by the first Gamma-only "
+                               "evaluation of a kernel, once per thread)",
+                               thread_cpu_seconds() - t0});
+    }
+    t0 = thread_cpu_seconds();
     table = std::make_unique<fsq::FlatGammaTable>(study::kernel());
     results.setup.push_back({"FlatGammaTable (Gaussian b = 3, h = 1): the Gamma(x*) table of the C/D forms",
                              thread_cpu_seconds() - t0});

@@ -65,6 +65,13 @@ const Row* fastest_within(const Study& s, const std::string& method, const std::
   return best;
 }
 
+/// Whether the method ran q at depth d (--quick runs the baselines at some depths only).
+bool ran(const Study& s, const std::string& method, const std::string& q, double d) {
+  for (const Row& r : s.rows)
+    if (r.method == method && r.quantity == q && r.d_over_h == d) return true;
+  return false;
+}
+
 double best_error(const Study& s, const std::string& method, const std::string& q, double d) {
   double e = 1e300;
   for (const Row& r : s.rows)
@@ -139,6 +146,104 @@ Study only(const Study& all, const std::string& g) {
 }
 }  // namespace
 
+/// The quantities of the study present in s.
+std::vector<std::string> quantities_in(const Study& s) {
+  std::vector<std::string> out;
+  for (const auto& q : kQuantityOrder)
+    for (const Row& r : s.rows)
+      if (r.quantity == q) {
+        out.push_back(q);
+        break;
+      }
+  return out;
+}
+
+/// The goals as measured ratios of this run, met or not (s filtered to one geometry).
+void goal_statements(std::ostringstream& o, const Study& s,
+                     const std::map<std::pair<std::string, std::string>, std::vector<Point>>& agg) {
+  const auto qs = quantities_in(s);
+  o << "\n**Goals, as measured in this run:**\n\n";
+  // (a) Gamma at full accuracy <= 1 us
+  double mean = 0, hi = 0, err = 0;
+  int n = 0;
+  for (const Row& r : s.rows)
+    if (r.method == "fsq" && r.quantity == "Gamma" && r.setting == 1e-13) {
+      mean += r.seconds_per_eval;
+      hi = std::max(hi, r.seconds_per_eval);
+      err = std::max(err, r.error);
+      ++n;
+    }
+  if (n > 0)
+    o << "- Gamma at full accuracy (tolerance 1e-13, worst error " << num(err, "%.1e") << ") <= 1 us: mean "
+      << duration(mean / n) << ", slowest depth " << duration(hi) << ": "
+      << (hi <= 1e-6 ? "met at every depth" : (mean / n <= 1e-6 ? "met on the mean, not at every depth" : "not met"))
+      << ".\n";
+  // (b) at equal accuracy 1e-10, fsq >= 1000x faster than hcubature on the same integral
+  for (const std::string hc : {"hcubature_box", "hcubature_split"}) {
+    if (std::find(s.methods.begin(), s.methods.end(), hc) == s.methods.end()) continue;
+    o << "- At equal accuracy 1e-10, fsq >= 1000x faster than " << hc << " (smallest ratio over the depths):";
+    std::vector<std::string> met, missed, unreached;
+    for (const auto& q : qs) {
+      double lo = 1e300, worst_best = 0;
+      bool reached = true;
+      for (double d : s.depths) {
+        const Row* f = fastest_within(s, "fsq", q, d, 1e-10);
+        const Row* b = fastest_within(s, hc, q, d, 1e-10);
+        if (!f || !ran(s, hc, q, d)) continue;
+        if (!b) {
+          reached = false;
+          worst_best = std::max(worst_best, best_error(s, hc, q, d));
+          continue;
+        }
+        lo = std::min(lo, b->seconds_per_eval / f->seconds_per_eval);
+      }
+      if (!reached) unreached.push_back(q + " (best " + num(worst_best, "%.0e") + ")");
+      else if (lo >= 1000) met.push_back(q + " " + num(lo, "%.3g") + "x");
+      else if (lo < 1e300) missed.push_back(q + " " + num(lo, "%.3g") + "x");
+    }
+    auto list = [&](const char* what, const std::vector<std::string>& v) {
+      if (v.empty()) return;
+      o << ' ' << what << ": ";
+      for (std::size_t i = 0; i < v.size(); ++i) o << (i ? ", " : "") << v[i];
+      o << ';';
+    };
+    list("met", met);
+    list("not met", missed);
+    list("not measurable, hcubature does not reach 1e-10 at some depth", unreached);
+    o << '\n';
+  }
+  // (c) fsq reaches <= 1e-13 where the baselines stall
+  o << "- fsq reaches <= 1e-13 on";
+  for (const auto& q : qs) {
+    double e = 1e300;
+    const auto it = agg.find({"fsq", q});
+    if (it != agg.end())
+      for (const Point& p : it->second) e = std::min(e, p.worst_error);
+    o << ' ' << q << " (" << num(e, "%.0e") << ")";
+  }
+  o << ". Where each baseline stalls: its best error over its settings (worst over the depths; a method stops at "
+       "its tightest setting, or when an evaluation takes more than the budget; `*`: it reported not meeting its "
+       "target there; `reaches`: it gets to 1e-13 too):\n";
+  for (const auto& m : s.methods) {
+    if (m == "fsq") continue;
+    bool any = false;
+    for (const auto& q : qs) any = any || agg.count({m, q});
+    if (!any) continue;
+    o << "  - " << m << ":";
+    for (const auto& q : qs) {
+      const auto it = agg.find({m, q});
+      if (it == agg.end()) continue;
+      const Point* best = &it->second.front();
+      for (const Point& p : it->second)
+        if (p.worst_error < best->worst_error) best = &p;
+      o << ' ' << q << ' ' << (best->worst_error <= 1e-13 ? "reaches (" : "stalls at ")
+        << num(best->worst_error, "%.0e") << (best->worst_error <= 1e-13 ? ")" : "") << (best->converged ? "" : "*")
+        << ';';
+    }
+    o << '\n';
+  }
+}
+
 /// Sections 1-3 of the summary for the rows of one geometry (s already filtered).
 void geometry_sections(std::ostringstream& o, const Study& s) {
   const auto agg = aggregate(s);
@@ -180,6 +285,7 @@ void geometry_sections(std::ostringstream& o, const Study& s) {
         double lo = 1e300, hi = 0, worst_best = 0;
         bool reached = true;
         for (double d : s.depths) {
+          if (!ran(s, m, q, d)) continue;
           const Row* f = fastest_within(s, "fsq", q, d, target);
           const Row* b = fastest_within(s, m, q, d, target);
           if (!b || !f) {
@@ -191,12 +297,14 @@ void geometry_sections(std::ostringstream& o, const Study& s) {
           lo = std::min(lo, ratio);
           hi = std::max(hi, ratio);
         }
-        if (reached) o << ' ' << num(lo, "%.3g") << " - " << num(hi, "%.3g") << " |";
+        if (reached && hi > 0) o << ' ' << num(lo, "%.3g") << " - " << num(hi, "%.3g") << " |";
         else o << " n/r (" << num(worst_best, "%.0e") << ") |";
       }
       o << '\n';
     }
   }
+
+  goal_statements(o, s, agg);
 
   // 3. fsq itself
   o << "\n**fsq at full accuracy** (its default tolerance 1e-13): worst true error over the depths, and time per "

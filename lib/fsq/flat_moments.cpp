@@ -227,21 +227,27 @@ FlatMoments flat_moments_for(const K& k, double d, FlatMomentOrders orders, doub
   if (orders.W >= 0) k.radial_moments(RadialWeight::value, 0.0, delta, orders.W, full_W);
   if (orders.dW >= 0) k.radial_moments(RadialWeight::gradient, 0.0, delta, orders.dW, full_dW);
 
+  if constexpr (std::is_same_v<K, GaussianKernel>) {
+    // Gamma only: the cap from its series (GaussianCapTable), without the general bookkeeping
+    if (orders.W == 0 && orders.dW < 0 && orders.chord < 0) {
+      const GaussianCapTable& table = gaussian_cap_table(k);
+      if (table.serves(rel_tol)) {
+        const double full = full_circle_trig_moment(0, 0) * full_W[0];
+        const double cap = d < delta ? table.at_depth(d) : 0.0;
+        const double e = (d < delta ? table.error() : 0.0) + 4 * kEps * (std::abs(full) + std::abs(cap));
+        out.W.set(0, 0, full - cap, e);
+        out.evaluations = 1;
+        return out;
+      }
+    }
+  }
   const auto comps = components(orders);
   std::vector<double> cap(comps.size(), 0.0), cap_err(comps.size(), 0.0);
   if (d < delta && !comps.empty()) {
     VectorIntegral r;
-    if constexpr (std::is_same_v<K, GaussianKernel>) {
-      const bool gamma_only = orders.W == 0 && orders.dW < 0;
-      const GaussianCapTable* table = gamma_only ? &gaussian_cap_table(k) : nullptr;
-      if (table && table->serves(rel_tol)) {
-        r.value = {table->at_depth(d)};
-        r.error = {table->error()};
-        r.evaluations = 1;
-      } else {
-        r = gaussian_cap(k, d, orders, comps, rel_tol);
-      }
-    } else
+    if constexpr (std::is_same_v<K, GaussianKernel>)
+      r = gaussian_cap(k, d, orders, comps, rel_tol);
+    else
       r = polar_cap(k, d, orders, comps, rel_tol);
     cap = r.value;
     cap_err = r.error;
