@@ -6,10 +6,12 @@
 // b = 3; reference_data/bench_curved_gaussian_h0.1_b3.csv; bench/baselines/study.hpp); then the cost growth of sweeps (figure quantities, C/D sharing one
 // Gamma(x*) table, the set-up separately) with 1 and 2 OpenMP threads.
 //
-//   fsq bench --quick --json         CI smoke run (< 1 min): one setting per method
+//   fsq bench --quick --json         CI smoke run (seconds): one setting per method, the baselines
+//                                    at d/h 1 and 2.99 (flat) and 1 (drop, wave)
 //   fsq bench --out-dir plots        the full study: plots/work_precision.{json,csv,md,gp,png,svg}
 //                                    and plots/cost_growth.{gp,png,svg}
 // Without --json a summary table (markdown) goes to standard output; progress to standard error.
+// Every row carries its "geometry" (flat, drop, wave); --geometries and --methods select.
 #pragma once
 
 #include <string>
