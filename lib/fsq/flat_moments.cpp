@@ -212,7 +212,7 @@ VectorIntegral polar_cap(const PiecewisePolynomialKernel& k, double d, FlatMomen
 }
 
 template <RadialKernel K>
-FlatMoments flat_moments_for(const K& k, double d, FlatMomentOrders orders, double rel_tol) {
+FlatMoments flat_moments_for(const K& k, double d, FlatMomentOrders orders, double rel_tol, bool use_series) {
   if (!(d >= 0.0) || !std::isfinite(d)) throw std::invalid_argument("depth must be >= 0 and finite");
   const double delta = k.support();
   FlatMoments out;
@@ -229,7 +229,7 @@ FlatMoments flat_moments_for(const K& k, double d, FlatMomentOrders orders, doub
 
   if constexpr (std::is_same_v<K, GaussianKernel>) {
     // Gamma only: the cap from its series (GaussianCapTable), without the general bookkeeping
-    if (orders.W == 0 && orders.dW < 0 && orders.chord < 0) {
+    if (orders.W == 0 && orders.dW < 0 && orders.chord < 0 && use_series) {
       const GaussianCapTable& table = gaussian_cap_table(k);
       if (table.serves(rel_tol)) {
         const double full = full_circle_trig_moment(0, 0) * full_W[0];
@@ -305,8 +305,12 @@ double gaussian_gamma_cap_integrand(const GaussianKernel& k, double depth, doubl
 
 FlatMoments flat_moments(const AnyKernel& kernel, double depth, FlatMomentOrders orders,
                          double rel_tol) {
-  return std::visit([&](const auto& k) { return flat_moments_for(k, depth, orders, rel_tol); },
+  return std::visit([&](const auto& k) { return flat_moments_for(k, depth, orders, rel_tol, true); },
                     kernel);
+}
+
+FlatMoments flat_moments(const AnyKernel& kernel, double depth, FlatMomentOrders orders) {
+  return std::visit([&](const auto& k) { return flat_moments_for(k, depth, orders, 1e-14, false); }, kernel);
 }
 
 }  // namespace fsq

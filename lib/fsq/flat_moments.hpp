@@ -64,9 +64,14 @@ struct FlatMoments {
 };
 
 /// Moments for a point at depth d >= 0 below the flat surface, to relative accuracy rel_tol of
-/// each moment's L1 norm.
-FlatMoments flat_moments(const AnyKernel& kernel, double depth, FlatMomentOrders orders,
-                         double rel_tol = 1e-14);
+/// each moment's L1 norm. A Gaussian request for mu^W_00 alone (orders {0, -1, -1}: Gamma) is
+/// answered from a Chebyshev series of the cap (flat_moments.cpp, GaussianCapTable), whose error
+/// estimate is absolute (~1e-14) rather than relative to the cap.
+FlatMoments flat_moments(const AnyKernel& kernel, double depth, FlatMomentOrders orders, double rel_tol);
+/// The same at rel_tol = 1e-14 by the adaptive rule only, never the series: what a table of
+/// Gamma(depth) samples (gamma_table.cpp), whose relative error near the support edge must stay
+/// relative to 1 - Gamma (a series' absolute bound would swamp it there).
+FlatMoments flat_moments(const AnyKernel& kernel, double depth, FlatMomentOrders orders);
 
 /// The Gaussian cap integrand of mu^W_00 in its quadrature variable u in [0, 1] (so that
 /// Gamma = 1 - int_0^1 of it): exposed for the convergence study of the rule.
