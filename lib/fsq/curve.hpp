@@ -23,7 +23,9 @@
 // so that no crossing is missed, however close two of them are (down to 1e-13 of the support).
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <variant>
 #include <vector>
 
@@ -33,6 +35,18 @@ using Vec2 = std::array<double, 2>;
 
 inline double dot(Vec2 a, Vec2 b) { return a[0] * b[0] + a[1] * b[1]; }
 inline double cross(Vec2 a, Vec2 b) { return a[0] * b[1] - a[1] * b[0]; }
+inline Vec2 sub(Vec2 a, Vec2 b) { return {a[0] - b[0], a[1] - b[1]}; }
+inline double norm(Vec2 a) { return std::hypot(a[0], a[1]); }
+
+/// The point of segment ab nearest x: its distance, and its position s in [0, 1] along ab.
+struct EdgeFoot {
+  double distance, s;
+};
+inline EdgeFoot edge_foot(Vec2 a, Vec2 b, Vec2 x) {
+  const Vec2 e = sub(b, a);
+  const double s = std::clamp(dot(sub(x, a), e) / dot(e, e), 0.0, 1.0);
+  return {norm({a[0] + s * e[0] - x[0], a[1] + s * e[1] - x[1]}), s};
+}
 
 /// Local geometry at one parameter value.
 struct CurvePoint {

@@ -162,14 +162,10 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
     };
 
     std::vector<double> m(nl);
-    // J is needed only to the accuracy of nu = mu + J, rel_tol delta^{i+j} |mu_00| (where phi is
-    // small, e.g. near the band's inner edge, the table's rounding is all the integrand's
-    // relative precision: chasing J's own L1 norm there bisects to the panel limit); shared by
-    // the pieces and by the rotation's coefficients (|P_ab| sum to at most 2^order)
-    std::vector<double> abs_tol(nl + 2, std::numeric_limits<double>::infinity());
-    for (std::size_t q = 0; q < nl; ++q)
-      abs_tol[q] = rel_tol * std::pow(delta, local[q].i + local[q].j) * std::abs(mu_dW.value(0, 0)) /
-                   (double(cuts.size()) * std::ldexp(1.0, order));
+    // J to the accuracy nu needs, shared by the pieces and by the rotation's coefficients (|P_ab|
+    // sum to at most 2^order); the two table weights are not chased
+    const std::vector<double> abs_tol = band_tolerances(local, rel_tol, delta, std::abs(mu_dW.value(0, 0)),
+                                                        double(cuts.size()) * std::ldexp(1.0, order), 2);
     for (std::size_t p = 0; p + 1 < cuts.size(); ++p) {
       const double alpha = cuts[p], beta = cuts[p + 1];
       if (!(beta > alpha)) continue;

@@ -45,12 +45,9 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel_any, const Gamma
   // int_band |W'/r| / Gamma*^2 and int_band |W'/r| phi (1 + phi): the table error e + rho (1 - Gamma)
   // moves phi by (e + rho (1 - Gamma)) / Gamma^2 <= e (1 + phi)^2 + rho phi (1 + phi)
   double table_weight = 0.0, table_relative_weight = 0.0;
-  // J is needed only to the accuracy of nu = mu + J, rel_tol delta^{i+j} |mu_00|, shared by the
-  // pieces (the weights' components are not chased: their estimates are added to them)
-  std::vector<double> abs_tol(comps.size() + 2, std::numeric_limits<double>::infinity());
-  for (std::size_t q = 0; q < comps.size(); ++q)
-    abs_tol[q] = rel_tol * std::pow(delta, comps[q].i + comps[q].j) * std::abs(mu_dW.value(0, 0)) /
-                 double(cuts.size());
+  // shared by the pieces; the two table weights are not chased
+  const std::vector<double> abs_tol =
+      band_tolerances(comps, rel_tol, delta, std::abs(mu_dW.value(0, 0)), double(cuts.size()), 2);
   for (std::size_t p = 0; p + 1 < cuts.size(); ++p) {
     const double alpha = cuts[p], beta = cuts[p + 1];
     if (!(beta > alpha)) continue;
@@ -97,6 +94,14 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel_any, const Gamma
 }
 
 }  // namespace
+
+std::vector<double> band_tolerances(std::span<const MomentIndex> comps, double rel_tol, double delta,
+                                    double mu00, double shares, std::size_t extra) {
+  std::vector<double> out(comps.size() + extra, std::numeric_limits<double>::infinity());
+  for (std::size_t q = 0; q < comps.size(); ++q)
+    out[q] = rel_tol * std::pow(delta, comps[q].i + comps[q].j) * mu00 / shares;
+  return out;
+}
 
 void assemble_inverse_gamma_moments(MomentTable& nu, const MomentTable& mu_dW,
                                     std::span<const MomentIndex> comps, std::span<const double> J,

@@ -21,6 +21,7 @@
 #include "fsq/gamma_table.hpp"
 
 #include <span>
+#include <vector>
 
 namespace fsq {
 
@@ -34,6 +35,14 @@ struct InverseGammaMoments {
 struct MomentIndex {
   int i, j;
 };
+
+/// The absolute tolerances of an adaptive rule for the band moments J: J is needed only to the
+/// accuracy of nu = mu + J, rel_tol delta^{i+j} |mu_00|, here split into `shares` equal parts
+/// (pieces, and whatever else the error passes through); `extra` further components (error
+/// weights, whose estimates are added to them) get no limit. Where phi is small its rounding is
+/// all the relative precision the integrand has: J's own L1 norm would be chased to the panel limit.
+std::vector<double> band_tolerances(std::span<const MomentIndex> comps, double rel_tol, double delta,
+                                    double mu00, double shares, std::size_t extra);
 
 /// Fills nu_ij = mu^dW_ij + J_ij for the listed (i, j) with the error: mu's, J's, Gamma(x*)'s
 /// through phi, delta^{i+j} gamma_error (a bound on int_band |W'/r| |d phi|: for a table with

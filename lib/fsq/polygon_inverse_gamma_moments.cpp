@@ -17,10 +17,8 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-Vec2 sub(Vec2 a, Vec2 b) { return {a[0] - b[0], a[1] - b[1]}; }
 Vec2 add(Vec2 a, Vec2 b) { return {a[0] + b[0], a[1] + b[1]}; }
 Vec2 scale(double s, Vec2 a) { return {s * a[0], s * a[1]}; }
-double norm(Vec2 a) { return std::hypot(a[0], a[1]); }
 
 struct Segment {
   Vec2 a, b;
@@ -30,11 +28,7 @@ struct Circle {
   double rho;
 };
 
-double distance_to_segment(Vec2 p, const Segment& s) {
-  const Vec2 d = sub(s.b, s.a), w = sub(p, s.a);
-  const double t = std::clamp(dot(w, d) / dot(d, d), 0.0, 1.0);
-  return norm(sub(w, scale(t, d)));
-}
+double distance_to_segment(Vec2 p, const Segment& s) { return edge_foot(s.a, s.b, p).distance; }
 
 void intersect(const Segment& s, const Segment& t, std::vector<Vec2>& out) {
   const Vec2 d = sub(s.b, s.a), e = sub(t.b, t.a), w = sub(t.a, s.a);
@@ -134,16 +128,16 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const PolygonSu
   // segments and vertex circles; only those within delta of x matter.
   std::vector<double> radii{delta};
   for (double r : k.breakpoints()) radii.push_back(r);
-  std::vector<Segment> sides, all_sides, segments;
+  // the sides within 2 delta of x: the only ones within delta of an x* in the support (Gamma(x*)
+  // and the band need no others)
+  std::vector<Segment> reach, segments;
   std::vector<Circle> circles;
   std::vector<Vec2> event_points;
   for (std::size_t v = 0; v < nv; ++v) {
     const Segment side{polygon.vertices[v], polygon.vertices[(v + 1) % nv]};
-    all_sides.push_back(side);
-    if (distance_to_segment(x, side) <= delta) {
-      sides.push_back(side);
-      segments.push_back(side);
-    }
+    const double distance = distance_to_segment(x, side);
+    if (distance <= 2 * delta) reach.push_back(side);
+    if (distance <= delta) segments.push_back(side);
     if (norm(sub(side.a, x)) <= delta) event_points.push_back(side.a);
     const Vec2 d = sub(side.b, side.a);
     const Vec2 n = scale(1 / norm(d), {-d[1], d[0]});  // inward (counter-clockwise polygon)
@@ -209,7 +203,7 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const PolygonSu
   // 1 - Gamma(x*): in closed form for the Gaussian, else by the cone decomposition
   auto gamma_complement = [&](Vec2 p) -> std::pair<double, double> {
     if constexpr (std::is_same_v<K, GaussianKernel>) {
-      return gaussian_polygon_complement(k, all_sides, p);
+      return gaussian_polygon_complement(k, reach, p);
     } else {
       const SupportMoments g = support_moments(kernel, surface, p, MomentOrders{0, -1, -1}, rel_tol);
       out.evaluations += g.evaluations;
@@ -218,7 +212,7 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const PolygonSu
     }
   };
   auto in_band = [&](Vec2 p) {
-    for (const Segment& s : all_sides)
+    for (const Segment& s : reach)
       if (distance_to_segment(p, s) < delta) return true;
     return false;
   };
@@ -273,9 +267,7 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const PolygonSu
   const std::size_t na = nc + 1 + nr;
   std::vector<double> j_value(nc, 0.0), j_error(nc, 0.0), radial_error(nr, 0.0);
   double gamma_error_weight = 0.0;
-  std::vector<double> abs_tol(na, std::numeric_limits<double>::infinity());
-  for (std::size_t q = 0; q < nc; ++q)
-    abs_tol[q] = rel_tol * std::pow(delta, comps[q].i + comps[q].j) * mu00 / double(events.size());
+  const std::vector<double> abs_tol = band_tolerances(comps, rel_tol, delta, mu00, double(events.size()), 1 + nr);
   for (std::size_t p = 0; p + 1 < events.size(); ++p) {
     const double alpha = events[p], beta = events[p + 1];
     if (!(beta > alpha)) continue;

@@ -12,8 +12,6 @@ namespace {
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kPi = std::numbers::pi;
 
-Vec2 sub(Vec2 a, Vec2 b) { return {a[0] - b[0], a[1] - b[1]}; }
-double norm(Vec2 a) { return std::hypot(a[0], a[1]); }
 Vec2 unit(Vec2 a) {
   const double n = norm(a);
   return {a[0] / n, a[1] / n};
@@ -37,17 +35,6 @@ double disc_gap(const DiscSurface& d, Vec2 x, double D) {
 }
 
 // ---- polygon -------------------------------------------------------------------------------
-
-struct EdgeFoot {
-  double distance, s;  ///< distance to the side, and the foot's position along it (clamped)
-};
-EdgeFoot edge_foot(Vec2 a, Vec2 b, Vec2 x) {
-  const Vec2 e = sub(b, a);
-  const double L2 = dot(e, e);
-  const double s = std::clamp(dot(sub(x, a), e) / L2, 0.0, 1.0);
-  const Vec2 f{a[0] + s * e[0] - x[0], a[1] + s * e[1] - x[1]};
-  return {norm(f), s};
-}
 
 bool segments_intersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   const double d1 = cross(sub(b, a), sub(c, a)), d2 = cross(sub(b, a), sub(d, a));
