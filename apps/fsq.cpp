@@ -200,6 +200,12 @@ int main(int argc, char** argv) {
   auto* table2 = app.add_subcommand("table2", "Table II of the paper measured: PVW and momentum residuals of the nine pairs");
   table2->add_flag("--json", table2_opt.json, "Print the JSON instead of the Markdown table");
   table2->add_option("--out-dir", table2_opt.out_dir, "Write table2.md and table2.json here")->capture_default_str();
+  table2->add_option("--kronrod", table2_opt.kronrod, "Points of the outer Kronrod rule per direction")
+      ->check(CLI::IsMember({21, 41, 61}))
+      ->capture_default_str();
+  table2->add_flag("--nested", table2_opt.nested,
+                   "C and D nested on the rectangle too, checked against the exchanged order "
+                   "(about 0.2 s of CPU a node near its corners: hours at --kronrod 61)");
   fsq_app::CrosscheckOptions cc_opt;
   auto* crosscheck = app.add_subcommand("crosscheck", "The oracle against particles: a snapshot (CSV) against its scene, or --study (issue 8)");
   crosscheck->add_option("snapshot", cc_opt.snapshot, "Particle snapshot (CSV; header in lib/fsq/snapshot.hpp)");

@@ -17,6 +17,8 @@ int run_table2(const Table2Options& opt) try {
   fsq::Table2Config config;
   config.table1_json = (fs::path(opt.out_dir) / "table1.json").string();
   config.threads = opt.threads;
+  config.kronrod = opt.kronrod;
+  config.nested_polygon = opt.nested;
   const auto t0 = std::chrono::steady_clock::now();
   const fsq::Table2 table = fsq::compute_table2(config);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -10,6 +10,8 @@ struct Table2Options {
   bool json = false;
   std::string out_dir = "reference_data";  ///< also where table1.json is read from, if it exists
   int threads = 0;                         ///< OpenMP threads, 0: its default
+  int kronrod = 61;                        ///< points of the outer Kronrod rule per direction
+  bool nested = false;                     ///< C and D nested on the rectangle too
 };
 
 /// 0 on success, 1 (with a message on stderr) when a file cannot be written.

@@ -20,6 +20,7 @@ add_library(fsq
   fsq/sweep.cpp
   fsq/table1.cpp
   fsq/domain_integral.cpp
+  fsq/exchanged_forms.cpp
   fsq/table2.cpp
 )
 target_include_directories(fsq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

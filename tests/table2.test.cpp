@@ -197,17 +197,20 @@ TEST(Table2, VerdictsMatchThePaperAndTheCommittedTable) {
   EXPECT_EQ(json::parse(fsq_test::read_text((dir / "table2.json").string())), now);
   EXPECT_NE(fsq_test::read_text((dir / "table2.md").string()).find("| B | B | disc |"), std::string::npos);
 
+  // the disc's C and D are nested (the oracle's forms at each node) where the oracle has them;
+  // the rectangle's by the exchanged order (exchanged_forms.hpp), which needs no Gamma(x*)
   const bool disc_cd = oracle_has_c_and_d({{"type", "disc"}, {"center", {0, 0}}, {"radius", 1.0}});
-  // the oracle has C and D on a polygon too, but too slow for the rectangle's nodes (table2.cpp)
-  EXPECT_TRUE(oracle_has_c_and_d({{"type", "polygon"}, {"vertices", {{0.0, 0.0}, {1.2, 0.0}, {1.2, 0.9}, {0.0, 0.9}}}}));
-  const bool polygon_cd = false;
   ASSERT_EQ(now["rows"].size(), 18u);
   for (const json& r : now["rows"]) {
     const std::string div = r["div"], grad = r["grad"], domain = r["domain"];
     const std::string where = div + "," + grad + " " + domain;
     const bool needs_cd = div == "C" || grad == "C" || grad == "D";
-    const bool supported = domain == "disc" ? disc_cd : polygon_cd;
+    const bool supported = domain == "disc" ? disc_cd : true;
     EXPECT_EQ(r["pending"].get<bool>(), needs_cd && !supported) << where;
+    const char* method = !needs_cd ? "pointwise" : domain == "disc" ? "nested" : "exchanged";
+    if (!r["pending"].get<bool>()) {
+      EXPECT_EQ(r["method"], method) << where;
+    }
     const json& paper = r["paper"];
     if (r["consistency_source"] == "paper Table I") {
       EXPECT_EQ(r["consistent"], paper["consistent"]) << where;
@@ -223,6 +226,18 @@ TEST(Table2, VerdictsMatchThePaperAndTheCommittedTable) {
     EXPECT_EQ(r["no_surface_terms"], paper["no_surface_terms"])
         << where << " surface terms " << r["surface_terms"];
     EXPECT_EQ(r["surface_integral_in_definition"].get<bool>(), div == "full" || div == "S" || grad == "full") << where;
+  }
+
+  // The exchanged order against the nested C/D integrals on the disc, where both are computed: an
+  // independent check of exchanged_forms.hpp (one integrand needs Gamma(x*) at 10^3 points a node,
+  // the other Gamma at the node only). They must agree within their summed estimates, and those
+  // estimates must be at quadrature level (1e-13 of each integrand's L1 norm).
+  for (const json& d : now["domains"]) {
+    if (d["cd_method"] != "nested" || !disc_cd) continue;
+    ASSERT_TRUE(d.contains("exchange_check")) << d["name"];
+    const json& c = d["exchange_check"];
+    EXPECT_LE(c["ratio"].get<double>(), 1.0) << d["name"] << ": worst " << c["worst"];
+    EXPECT_LE(c["relative"].get<double>(), 1e-13) << d["name"] << ": worst " << c["worst"];
   }
 
   const json ref = json::parse(fsq_test::read_text(std::string(FSQ_SOURCE_DIR) + "/reference_data/table2.json"));

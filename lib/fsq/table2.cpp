@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "fsq/domain_integral.hpp"
+#include "fsq/exchanged_forms.hpp"
 #include "fsq/oracle.hpp"
 
 namespace fsq {
@@ -52,6 +53,7 @@ struct DomainCase {
   Table2Domain info;
   json surface;
   std::array<double, 2> centre{};
+  std::array<double, 4> box{};  ///< x0, x1, y0, y1: a box holding the domain
   DomainRule rule;
 };
 
@@ -93,6 +95,7 @@ std::vector<DomainCase> domain_cases(const Table2Config& c) {
     d.info.p = "(" + r2;
     d.info.p.append(" - x^2 - y^2)*").append(asym);
     d.surface = {{"type", "disc"}, {"center", {0.0, 0.0}}, {"radius", c.radius}, {"fluid", "inside"}};
+    d.box = {-c.radius, c.radius, -c.radius, c.radius};
     d.rule = disc_rule({0.0, 0.0}, c.radius, delta, c.kronrod, c.angles);
     out.push_back(std::move(d));
   }
@@ -107,6 +110,7 @@ std::vector<DomainCase> domain_cases(const Table2Config& c) {
     d.surface = {{"type", "polygon"},
                  {"vertices", {{0.0, 0.0}, {c.length, 0.0}, {c.length, c.height}, {0.0, c.height}}}};
     d.centre = {c.length / 2, c.height / 2};
+    d.box = {0.0, c.length, 0.0, c.height};
     d.rule = rectangle_rule(c.length, c.height, delta, c.kronrod);
     out.push_back(std::move(d));
   }
@@ -167,6 +171,71 @@ void integrand(const Oracle& oracle, std::array<double, 2> centre, std::array<do
   e[kDivSurfaceShepard] = std::abs(p) * (ds->error + std::abs(ds->value) * r.gamma->error / gamma) / gamma;
 }
 
+constexpr std::size_t index_of(GradientForm f) {
+  for (std::size_t i = 0; i < kGrad.size(); ++i)
+    if (kGrad[i] == f) return i;
+  return kGrad.size();
+}
+constexpr std::size_t kGradC = index_of(GradientForm::C), kGradD = index_of(GradientForm::D);
+constexpr std::size_t kDivC = 3;
+static_assert(kDiv[kDivC] == DivergenceForm::C);
+
+// An upper bound of |grad p| on the box {x0, x1, y0, y1}: the largest value on a 200 x 200 grid,
+// plus a bound of the Hessian's norm (Frobenius; each second derivative bounded by abs_bound about
+// the box's centre) times the farthest a point of the box lies from a node.
+double gradient_bound(const Polynomial2& p, const std::array<double, 4>& box) {
+  const auto [x0, x1, y0, y1] = box;
+  const Polynomial2 px = p.dx(), py = p.dy();
+  constexpr int n = 200;
+  double largest = 0.0;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) {
+      const double x = x0 + (x1 - x0) * i / n, y = y0 + (y1 - y0) * j / n;
+      largest = std::max(largest, std::hypot(px(x, y), py(x, y)));
+    }
+  const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1), radius = 0.5 * std::hypot(x1 - x0, y1 - y0);
+  auto bound = [&](const Polynomial2& f) { return f.shifted(cx, cy).abs_bound(radius); };
+  const double hxx = bound(px.dx()), hxy = bound(px.dy()), hyy = bound(py.dy());
+  const double hessian = std::sqrt(hxx * hxx + 2 * hxy * hxy + hyy * hyy);
+  const double reach = 0.5 * std::hypot((x1 - x0) / n, (y1 - y0) / n);
+  return (largest + hessian * reach) * (1 + 1e-12);
+}
+
+// The weights of the Table II integrals of a gradient form, in the slot order above: dw, (1, 0),
+// (0, 1), (x - xc) x . = (-(y - yc), x - xc); and for the two norms, which are not linear in the
+// form, the weights of lower bounds: |G| >= G . grad p / M and |x - xc| |G| >= |x - xc|^2 G .
+// grad p / (M rho), M >= max |grad p| and rho >= max |x - xc| over the domain.
+std::vector<VectorWeight> table2_weights(const Scene& s, const DomainCase& d) {
+  const Polynomial2 X = Polynomial2::x() - Polynomial2::constant(d.centre[0]);
+  const Polynomial2 Y = Polynomial2::y() - Polynomial2::constant(d.centre[1]);
+  const auto [x0, x1, y0, y1] = d.box;
+  double rho = 0.0;
+  for (double x : {x0, x1})
+    for (double y : {y0, y1}) rho = std::max(rho, std::hypot(x - d.centre[0], y - d.centre[1]));
+  const double M = gradient_bound(s.p, d.box);
+  const Polynomial2 px = s.p.dx() * (1.0 / M), py = s.p.dy() * (1.0 / M), r2 = (X * X + Y * Y) * (1.0 / rho);
+  return {{s.u, s.v},
+          {Polynomial2::constant(1.0), Polynomial2{}},
+          {Polynomial2{}, Polynomial2::constant(1.0)},
+          {-Y, X},
+          {px, py},
+          {r2 * px, r2 * py}};
+}
+
+// The C and D slots of the integrand at x, by the exchanged order (exchanged_forms.hpp).
+void exchanged_integrand(const ExchangedForms& forms, std::array<double, 2> x, std::span<double> v,
+                         std::span<double> e) {
+  const ExchangedValues r = forms(x);
+  for (std::size_t k = 0; k < kPerGrad; ++k) {
+    v[grad_slot(kGradC, k)] = r.grad_C[k].value;
+    e[grad_slot(kGradC, k)] = r.grad_C[k].error;
+    v[grad_slot(kGradD, k)] = r.grad_D[k].value;
+    e[grad_slot(kGradD, k)] = r.grad_D[k].error;
+  }
+  v[div_slot(kDivC)] = r.div_C.value;
+  e[div_slot(kDivC)] = r.div_C.error;
+}
+
 // Table I's verdict for a form, from table1.json ({"rows": [{"form": "gradp:C", "geometry":
 // "flat", "surface": {"consistent": true}, ...}]}) when it has the form, else the paper's.
 struct Consistency {
@@ -197,7 +266,7 @@ Measured ratio(double numerator, double numerator_error, double denominator, dou
 }
 
 Table2Row measure_row(const Table2Pair& pair, const DomainCase& d, const DomainIntegral& I,
-                      const std::string& refusal, const json& table1) {
+                      const std::string& refusal, const json& table1, bool exchanged) {
   Table2Row row;
   row.div = pair.div;
   row.grad = pair.grad;
@@ -215,11 +284,14 @@ Table2Row measure_row(const Table2Pair& pair, const DomainCase& d, const DomainI
   const auto needs_gamma_star = [](std::size_t i, bool grad) {
     return grad ? (kGrad[i] == GradientForm::C || kGrad[i] == GradientForm::D) : kDiv[i] == DivergenceForm::C;
   };
-  if ((needs_gamma_star(f, false) || needs_gamma_star(g, true)) && !refusal.empty()) {
+  const bool gamma_star = needs_gamma_star(f, false) || needs_gamma_star(g, true);
+  if (gamma_star && !refusal.empty()) {
     row.pending = true;
     row.pending_reason = refusal;
     return row;
   }
+  row.method = !gamma_star ? "pointwise" : exchanged ? "exchanged" : "nested";
+  row.momentum_scale_lower_bound = exchanged && needs_gamma_star(g, true);
   const auto& val = I.value;
   const auto& err = I.error;
   row.pvw_div_term = {val[div_slot(f)], err[div_slot(f)]};
@@ -272,34 +344,73 @@ std::optional<bool> verdict(const Measured& m) {
   return std::nullopt;
 }
 
+namespace {
+
+// The nested and the exchanged C/D integrals on one domain (the linear slots: not the norms,
+// whose exchanged slots are lower bounds): the largest difference over their summed estimates,
+// and over the component's L1 norm.
+ExchangeCheck compare_exchanged(const DomainIntegral& nested, const DomainIntegral& exchanged) {
+  ExchangeCheck c;
+  auto compare = [&](std::size_t slot, const std::string& name) {
+    const double difference = std::abs(nested.value[slot] - exchanged.value[slot]);
+    const double ratio = difference / (nested.error[slot] + exchanged.error[slot]);
+    c.relative = std::max(c.relative, difference / nested.l1[slot]);
+    if (ratio >= c.ratio) {
+      c.ratio = ratio;
+      c.worst = name;
+    }
+  };
+  const char* slot_names[] = {"dw.G", "G_x", "G_y", "(x - xc) x G"};
+  for (std::size_t k = 0; k < 4; ++k) {
+    compare(grad_slot(kGradC, k), std::string("gradp:C ") + slot_names[k]);
+    compare(grad_slot(kGradD, k), std::string("gradp:D ") + slot_names[k]);
+  }
+  compare(div_slot(kDivC), "p divu:C");
+  return c;
+}
+
+}  // namespace
+
 Table2 compute_table2(const Table2Config& config) {
   Table2 out;
   out.config = config;
   const json table1 = load_table1(config.table1_json);
   for (const DomainCase& d : domain_cases(config)) {
-    out.domains.push_back(d.info);
-    // every form at once when the oracle has C and D on this surface; else all but those
+    Table2Domain info = d.info;
+    const Scene base = make_scene(config, d, kQuantitiesBase);
+    const ExchangedForms forms(base.kernel, base.surface, base.p, base.u, base.v, table2_weights(base, d), base.p);
+    auto exchanged_only = [&](std::array<double, 2> x, std::span<double> v, std::span<double> e) {
+      exchanged_integrand(forms, x, v, e);
+    };
+    // The C and D rows: nested (the oracle's forms at each node) where that is fast (the disc),
+    // else by the exchanged order. A polygon's nested C/D (polygon_inverse_gamma_moments.hpp) take
+    // about 0.2 s a point near the corners: hours for the rectangle's 63 257 nodes.
+    const bool polygon = std::holds_alternative<PolygonSurface>(base.surface);
+    info.cd_method = polygon && !config.nested_polygon ? "exchanged" : "nested";
     std::optional<Oracle> oracle;
     std::string refusal;
-    // The oracle has a polygon's C and D forms (polygon_inverse_gamma_moments.hpp), but near the
-    // rectangle's corners at about 0.4 s a point (10^4-10^5 Gamma(x*) a point): over its 63 257
-    // nodes that is hours, so those rows stay pending until that path is fast.
-    const bool polygon = std::holds_alternative<PolygonSurface>(make_scene(config, d, kQuantitiesBase).surface);
-    try {
-      if (polygon)
-        throw SceneError("C and D on a polygon are in the oracle, but at about 0.4 s a point near the corners: "
-                         "hours for this table's nodes");
-      oracle.emplace(make_scene(config, d, kQuantitiesAll));
-    } catch (const SceneError& e) {
-      refusal = e.what();
-      oracle.emplace(make_scene(config, d, kQuantitiesBase));
+    if (info.cd_method == "nested") {
+      try {
+        oracle.emplace(make_scene(config, d, kQuantitiesAll));
+      } catch (const SceneError& e) {
+        refusal = e.what();
+      }
     }
+    if (!oracle) oracle.emplace(base);
     const Oracle& o = *oracle;
+    const bool exchanged = info.cd_method == "exchanged";
     const DomainIntegral I = integrate_domain(
         d.rule, kComponents,
-        [&](std::array<double, 2> x, std::span<double> v, std::span<double> e) { integrand(o, d.centre, x, v, e); },
+        [&](std::array<double, 2> x, std::span<double> v, std::span<double> e) {
+          integrand(o, d.centre, x, v, e);
+          if (exchanged) exchanged_only(x, v, e);
+        },
         config.threads);
-    for (const Table2Pair& pair : table2_pairs()) out.rows.push_back(measure_row(pair, d, I, refusal, table1));
+    if (!exchanged && refusal.empty())
+      info.exchange_check = compare_exchanged(I, integrate_domain(d.rule, kComponents, exchanged_only, config.threads));
+    out.domains.push_back(info);
+    for (const Table2Pair& pair : table2_pairs())
+      out.rows.push_back(measure_row(pair, d, I, refusal, table1, exchanged));
   }
   return out;
 }
@@ -319,6 +430,7 @@ json to_json(const Table2& t) {
            {"consistent", r.consistent},
            {"consistency_source", r.consistency_source},
            {"pending", r.pending},
+           {"method", r.method},
            {"surface_integral_in_definition", r.surface_integral_in_definition},
            {"paper",
             {{"consistent", r.paper.consistent},
@@ -340,6 +452,8 @@ json to_json(const Table2& t) {
       j["momentum_linear_error"] = r.momentum_linear.error;
       j["momentum_angular"] = r.momentum_angular.value;
       j["momentum_angular_error"] = r.momentum_angular.error;
+      j["momentum_scale"] = r.momentum_scale_lower_bound ? "lower bound: int <grad p>.grad p dV / max |grad p|"
+                                                         : "int |<grad p>| dV";
       j["momenta"] = optional_bool(r.momenta);
       j["surface_terms"] = r.surface_terms.value;
       j["surface_terms_error"] = r.surface_terms.error;
@@ -348,8 +462,13 @@ json to_json(const Table2& t) {
     rows.push_back(j);
   }
   json domains = json::array();
-  for (const auto& d : t.domains)
-    domains.push_back({{"name", d.name}, {"description", d.description}, {"p", d.p}, {"nodes", d.nodes}});
+  for (const auto& d : t.domains) {
+    json j{{"name", d.name}, {"description", d.description}, {"p", d.p}, {"nodes", d.nodes}, {"cd_method", d.cd_method}};
+    if (d.exchange_check)
+      j["exchange_check"] = {
+          {"ratio", d.exchange_check->ratio}, {"relative", d.exchange_check->relative}, {"worst", d.exchange_check->worst}};
+    domains.push_back(j);
+  }
   const Table2Config& c = t.config;
   return {{"rows", rows},
           {"domains", domains},
@@ -386,7 +505,8 @@ std::string to_markdown(const Table2& t) {
     << "Gaussian kernel, h = " << c.h << ", b = " << c.b << " (delta = " << c.b * c.h << "). "
     << "dw = (" << c.dw[0] << ", " << c.dw[1] << ").\n\n";
   for (const auto& d : t.domains)
-    o << "- " << d.name << ": " << d.description << "; p = " << d.p << "; " << d.nodes << " quadrature nodes\n";
+    o << "- " << d.name << ": " << d.description << "; p = " << d.p << "; " << d.nodes << " quadrature nodes; C and D "
+      << (d.cd_method == "nested" ? "nested (the oracle's forms at every node)" : "by the exchanged order (*)") << "\n";
   o << "\nPVW residual: |int p <div dw> + int dw.<grad p>| / (|int p <div dw>| + |int dw.<grad p>|) (eq. 28); "
        "momenta: |int <grad p>| / int |<grad p>| and |int (x - xc) x <grad p>| / int |x - xc| |<grad p>|; "
        "surface: the share of the pair's surface integrals in the PVW terms. Verdict Yes when value + "
@@ -395,8 +515,8 @@ std::string to_markdown(const Table2& t) {
        "momenta | surface terms | no surface terms |\n"
     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Table2Row& r : t.rows) {
-    o << "| " << r.div << " | " << r.grad << " | " << r.domain << " | " << measured_cell(r.consistent, r.paper.consistent)
-      << " | ";
+    o << "| " << r.div << " | " << r.grad << " | " << r.domain << (r.method == "exchanged" ? " (*)" : "") << " | "
+      << measured_cell(r.consistent, r.paper.consistent) << " | ";
     if (r.pending) {
       o << "pending | pending (paper: " << yes_no(r.paper.pvw) << ") | pending | pending | pending (paper: "
         << yes_no(r.paper.momenta) << ") | pending | pending (paper: " << yes_no(r.paper.no_surface_terms) << ") |\n";
@@ -409,6 +529,23 @@ std::string to_markdown(const Table2& t) {
   }
   o << "\nConsistency: " << (t.rows.empty() ? std::string("-") : t.rows.front().consistency_source)
     << " (a pair is consistent when both its forms are).\n";
+  for (const auto& d : t.domains)
+    if (d.exchange_check)
+      o << "\nThe exchanged order against the nested C/D integrals on the " << d.name << ": largest difference "
+        << sci(d.exchange_check->ratio) << " of their summed estimates (" << d.exchange_check->worst << "), "
+        << sci(d.exchange_check->relative) << " of the integrand's L1 norm.\n";
+  for (const auto& d : t.domains)
+    if (d.cd_method == "exchanged") {
+      o << "\n(*) On the " << d.name
+        << ", C and D by exchanging the order of integration (exchanged_forms.hpp): int g(x) . int f(x*) "
+           "grad W(x - x*) / Gamma(x*) dV* dV = - int f(x*) / Gamma(x*) <div g>^std(x*) dV*, which needs Gamma at "
+           "one point a node (the nested form needs 10^4-10^5 near a corner). That exchange is also the paper's "
+           "proof of the identities: the PVW residuals of (C, C), (D, D) and the momenta of C and D cancel node by "
+           "node here, so they show round-off by construction; measured are the violated identities and the "
+           "sizes. The momenta's denominators are lower bounds (int <grad p>.grad p dV / max |grad p|), so their "
+           "ratios are upper bounds.\n";
+      break;
+    }
   std::string last_domain;
   for (const Table2Row& r : t.rows)
     if (r.pending && r.domain != last_domain) {

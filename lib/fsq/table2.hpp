@@ -39,6 +39,9 @@ struct Table2Config {
   int angles = 64;                     ///< trapezoid points in the disc's angle
   std::string table1_json;             ///< Table I's measured verdicts, if this file exists
   int threads = 0;                     ///< OpenMP threads (0: its default); results do not depend on it
+  /// C and D nested (the oracle's forms at every node) on the polygon too, and checked there
+  /// against the exchanged order: about 0.2 s of CPU a node near the corners (hours at kronrod 61)
+  bool nested_polygon = false;
 };
 
 /// The paper's Table II verdicts of one pair.
@@ -62,12 +65,27 @@ struct Table2Row {
   std::optional<bool> pvw, momenta;     ///< empty when pending or undecided
   bool surface_integral_in_definition = false;  ///< eq. 15 (grad full), 23 (div full), 38 (div S)
   std::optional<bool> no_surface_terms; ///< measured: the pair's surface integrals vanish (<= 1e-10)
+  /// "pointwise" (no Gamma(x*)), "nested" (the oracle's C/D at each node) or "exchanged" (the C/D
+  /// integrals with the order of integration exchanged: exchanged_forms.hpp)
+  std::string method;
+  /// the momenta's denominators are lower bounds of int |<grad p>| (exchanged C/D: the norm is
+  /// not linear in the form), so the ratios printed are upper bounds
+  bool momentum_scale_lower_bound = false;
   Table2Paper paper;
+};
+
+/// The nested C/D integrals against the exchanged ones on a domain where both are computed.
+struct ExchangeCheck {
+  double ratio = 0.0;     ///< the largest |nested - exchanged| / (their summed estimates)
+  double relative = 0.0;  ///< the largest |nested - exchanged| / (the integrand's L1 norm)
+  std::string worst;      ///< the integral where the ratio is largest
 };
 
 struct Table2Domain {
   std::string name, description, p;
   std::size_t nodes = 0;
+  std::string cd_method;                       ///< "nested" or "exchanged" (Table2Row::method)
+  std::optional<ExchangeCheck> exchange_check;  ///< where both are computed (nested domains)
 };
 
 struct Table2 {
