@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "fsq/domain_integral.hpp"
+#include "fsq/exchanged_forms.hpp"
 #include "fsq/oracle.hpp"
 #include "fsq/table2.hpp"
 #include "subprocess.hpp"
@@ -154,6 +155,53 @@ TEST(DomainIntegral, RefusesDomainsTooSmallForTheSplit) {
   EXPECT_THROW(fsq::disc_rule({0, 0}, 0.2, kDelta), std::invalid_argument);
   EXPECT_THROW(fsq::rectangle_rule(0.5, 1.0, kDelta), std::invalid_argument);
   EXPECT_THROW(fsq::rectangle_rule(1.0, 1.0, kDelta, 31), std::invalid_argument);
+}
+
+// exchanged_forms.hpp against the nested integrals on a drop (R = 0.8, off the origin) with
+// weights, p and u other than Table II's: int g.<grad p>^{C,D} dV and int q <div u>^C dV, the
+// nested ones from the oracle's C/D forms at every node (Gamma(x*) at ~10^3 points a node), the
+// exchanged from Gamma and the moments at the node alone. The same rule (K41, 32 angles)
+// for both; tolerance: their summed estimates (each includes the rule's |K21 - G10|).
+TEST(ExchangedForms, EqualTheNestedIntegralsOnADrop) {
+  const double R = 0.8;
+  const Vec2 c{0.2, -0.1};
+  const json scene{{"kernel", {{"type", "gaussian"}, {"h", 0.1}, {"b", 3}}},
+                   {"surface", {{"type", "disc"}, {"center", {c[0], c[1]}}, {"radius", R}}},
+                   {"points", {{c[0], c[1]}}},
+                   {"p", "(0.64 - (x - 0.2)^2 - (y + 0.1)^2)*(2 + x^2 - x*y)"},
+                   {"u", {"1 + y^2 - x", "x*y + 0.5"}},
+                   {"quantities", {"gradp:C,D", "divu:C"}},
+                   {"tolerance", 1e-13}};
+  const fsq::Scene s = fsq::parse_scene(scene);
+  const fsq::Oracle oracle(s);
+  using fsq::Polynomial2;
+  const Polynomial2 X = Polynomial2::x(), Y = Polynomial2::y();
+  const fsq::VectorWeight g{X * X + Polynomial2::constant(0.5), X * Y - Y};
+  const Polynomial2 q = Polynomial2::constant(1.0) + X - Y * Y * Y;
+  const fsq::ExchangedForms forms(s.kernel, s.surface, s.p, s.u, s.v, {g}, q);
+  const auto rule = fsq::disc_rule(c, R, kDelta, 41, 32);
+  const auto nested = fsq::integrate_domain(rule, 3, [&](Vec2 x, std::span<double> v, std::span<double> e) {
+    const fsq::PointResult r = oracle.evaluate(x);
+    const double gx = g.x(x[0], x[1]), gy = g.y(x[0], x[1]), qx = q(x[0], x[1]);
+    for (const auto& [form, G] : r.gradp) {
+      const std::size_t k = form == fsq::GradientForm::C ? 0 : 1;
+      v[k] = gx * G.value[0] + gy * G.value[1];
+      e[k] = (std::abs(gx) + std::abs(gy)) * G.error;
+    }
+    v[2] = qx * r.divu.front().second.value;
+    e[2] = std::abs(qx) * r.divu.front().second.error;
+  });
+  const auto exchanged = fsq::integrate_domain(rule, 3, [&](Vec2 x, std::span<double> v, std::span<double> e) {
+    const fsq::ExchangedValues r = forms(x);
+    v[0] = r.grad_C[0].value, e[0] = r.grad_C[0].error;
+    v[1] = r.grad_D[0].value, e[1] = r.grad_D[0].error;
+    v[2] = r.div_C.value, e[2] = r.div_C.error;
+  });
+  const char* names[] = {"g.<grad p>^C", "g.<grad p>^D", "q <div u>^C"};
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_NEAR(exchanged.value[k], nested.value[k], nested.error[k] + exchanged.error[k]) << names[k];
+    EXPECT_GT(std::abs(nested.value[k]), 1e3 * (nested.error[k] + exchanged.error[k])) << names[k] << ": too small to tell";
+  }
 }
 
 // Whether the oracle gives C and D on this surface (else those rows must be pending).
