@@ -1,34 +1,11 @@
 #include "fsq/exchanged_forms.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 #include <utility>
 
 #include "fsq/support_moments.hpp"
 
 namespace fsq {
-namespace {
-
-constexpr double kEps = std::numeric_limits<double>::epsilon();
-
-/// sum of terms c * a with their propagated errors |c| e and magnitudes |c a|.
-struct Combination {
-  double value = 0.0, error = 0.0, magnitude = 0.0;
-  void add(double c, double a, double e) {
-    value += c * a;
-    error += std::abs(c) * e;
-    magnitude += std::abs(c * a);
-  }
-  // the combination over Gamma: first-order error, and 4 eps of the magnitudes for the rounding
-  ScalarEstimate over(const ScalarEstimate& gamma) const {
-    const double v = value / gamma.value;
-    return {v, (error + 4 * kEps * magnitude) / gamma.value + std::abs(v) * gamma.error / gamma.value};
-  }
-};
-
-}  // namespace
-
 ExchangedForms::ExchangedForms(const AnyKernel& kernel, const Surface& surface, const Polynomial2& p,
                                const Polynomial2& u, const Polynomial2& v, std::vector<VectorWeight> weights,
                                const Polynomial2& q, double rel_tol)
@@ -48,7 +25,7 @@ ExchangedValues ExchangedForms::operator()(Vec2 y) const {
   const ScalarEstimate gamma = gamma_value(m);
   // <grad f>^std(y) and <div g>^std(y) for global polynomials
   auto grad = [&](const Polynomial2& f) { return gradient_volume(m, f.shifted(y[0], y[1])); };
-  auto div = [&](const VectorWeight& g, Combination& into, double c) {
+  auto div = [&](const VectorWeight& g, Accumulator& into, double c) {
     const VectorEstimate gx = grad(g.x), gy = grad(g.y);
     into.add(c, gx.value[0], gx.error);
     into.add(c, gy.value[1], gy.error);
@@ -58,23 +35,23 @@ ExchangedValues ExchangedForms::operator()(Vec2 y) const {
   ExchangedValues out;
   for (std::size_t k = 0; k < weights_.size(); ++k) {
     const double gx = weights_[k].x(y[0], y[1]), gy = weights_[k].y(y[0], y[1]);
-    Combination c;  // g . <grad p>^std - <div (p g)>^std
+    Accumulator c;  // g . <grad p>^std - <div (p g)>^std
     c.add(gx, grad_p.value[0], grad_p.error);
     c.add(gy, grad_p.value[1], grad_p.error);
     div(p_weights_[k], c, -1.0);
-    out.grad_C.push_back(c.over(gamma));
-    Combination d;  // p g . gradGamma - p <div g>^std
+    out.grad_C.push_back(quotient(c.estimate(), gamma));
+    Accumulator d;  // p g . gradGamma - p <div g>^std
     d.add(p * gx, grad_gamma.value[0], grad_gamma.error);
     d.add(p * gy, grad_gamma.value[1], grad_gamma.error);
     div(weights_[k], d, -p);
-    out.grad_D.push_back(d.over(gamma));
+    out.grad_D.push_back(quotient(d.estimate(), gamma));
   }
-  Combination c;  // <div (q u)>^std - u . <grad q>^std
+  Accumulator c;  // <div (q u)>^std - u . <grad q>^std
   div({qu_, qv_}, c, 1.0);
   const VectorEstimate grad_q = grad(q_);
   c.add(-u_(y[0], y[1]), grad_q.value[0], grad_q.error);
   c.add(-v_(y[0], y[1]), grad_q.value[1], grad_q.error);
-  out.div_C = c.over(gamma);
+  out.div_C = quotient(c.estimate(), gamma);
   return out;
 }
 

@@ -9,17 +9,6 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-/// sum c_k m_k with its propagated error.
-struct Accumulator {
-  double value = 0.0, error = 0.0, magnitude = 0.0;
-  void add(double c, double m, double e) {
-    value += c * m;
-    error += std::abs(c) * e;
-    magnitude += std::abs(c * m);
-  }
-  double total_error() const { return error + 4 * kEps * magnitude; }
-};
-
 const MomentTable& table(const MomentTable* t, const char* what) {
   if (t == nullptr) throw std::logic_error(std::string(what) + " moments were not computed");
   return *t;
@@ -33,10 +22,6 @@ void require_order(const MomentTable& t, int order, const char* what) {
   if (t.order() < order) throw std::logic_error(std::string(what) + " moments of too low an order");
 }
 
-ScalarEstimate quotient(const ScalarEstimate& a, const ScalarEstimate& g) {
-  const double v = a.value / g.value;
-  return {v, a.error / g.value + std::abs(v) * g.error / g.value + 2 * kEps * std::abs(v)};
-}
 VectorEstimate quotient(const VectorEstimate& a, const ScalarEstimate& g) {
   VectorEstimate r;
   r.value = {a.value[0] / g.value, a.value[1] / g.value};
@@ -63,6 +48,11 @@ Polynomial2 without_constant(Polynomial2 f) {
 }
 
 }  // namespace
+
+ScalarEstimate quotient(const ScalarEstimate& a, const ScalarEstimate& g) {
+  const double v = a.value / g.value;
+  return {v, a.error / g.value + std::abs(v) * g.error / g.value + 2 * kEps * std::abs(v)};
+}
 
 ScalarEstimate gamma_value(const PointMoments& m) {
   const MomentTable& w = table(m.W, "W");

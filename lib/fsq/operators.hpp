@@ -20,6 +20,8 @@
 #pragma once
 
 #include <array>
+#include <cmath>
+#include <limits>
 #include <optional>
 
 #include "fsq/flat_moments.hpp"
@@ -34,6 +36,21 @@ struct VectorEstimate {
   std::array<double, 2> value{0.0, 0.0};
   double error = 0.0;  ///< bound on the larger component error
 };
+
+/// sum c_k m_k with its propagated error sum |c_k| e_k, plus 4 eps sum |c_k m_k| for the rounding.
+struct Accumulator {
+  double value = 0.0, error = 0.0, magnitude = 0.0;
+  void add(double c, double m, double e) {
+    value += c * m;
+    error += std::abs(c) * e;
+    magnitude += std::abs(c * m);
+  }
+  double total_error() const { return error + 4 * std::numeric_limits<double>::epsilon() * magnitude; }
+  ScalarEstimate estimate() const { return {value, total_error()}; }
+};
+
+/// a / g with the first-order error bound (and 2 eps of the quotient).
+ScalarEstimate quotient(const ScalarEstimate& a, const ScalarEstimate& g);
 
 /// The moments of one point (flat_moments.hpp or support_moments.hpp); tables a requested
 /// quantity does not need may be null.
