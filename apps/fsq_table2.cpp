@@ -7,6 +7,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <unistd.h>
 
 #include "fsq/table2.hpp"
 
@@ -19,6 +20,11 @@ int run_table2(const Table2Options& opt) try {
   config.threads = opt.threads;
   config.kronrod = opt.kronrod;
   config.nested_polygon = opt.nested;
+  // progress on stderr when it is a terminal (the --nested run takes hours)
+  if (isatty(fileno(stderr)) != 0)
+    config.progress = [](const std::string& integral, std::size_t done, std::size_t total) {
+      std::fprintf(stderr, "\rfsq table2: %s: %zu / %zu nodes%s", integral.c_str(), done, total, done == total ? "\n" : "");
+    };
   const auto t0 = std::chrono::steady_clock::now();
   const fsq::Table2 table = fsq::compute_table2(config);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

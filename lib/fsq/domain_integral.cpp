@@ -2,6 +2,8 @@
 
 #include <omp.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -165,12 +167,15 @@ DomainRule rectangle_rule(double length, double height, double delta, int kronro
   return out;
 }
 
-DomainIntegral integrate_domain(const DomainRule& rule, std::size_t m, const DomainIntegrand& f, int threads) {
+DomainIntegral integrate_domain(const DomainRule& rule, std::size_t m, const DomainIntegrand& f, int threads,
+                                const DomainProgress& progress) {
   const std::size_t n = rule.size();
   std::vector<double> values(n * m, 0.0), errors(n * m, 0.0);
   const int n_threads = threads > 0 ? threads : omp_get_max_threads();
   std::exception_ptr failure;
   std::mutex failure_mutex;
+  std::atomic<std::size_t> done{0};
+  auto last_report = std::chrono::steady_clock::now();
 #pragma omp parallel for schedule(dynamic, 8) num_threads(n_threads)
   for (long i = 0; i < static_cast<long>(n); ++i) {
     const auto k = static_cast<std::size_t>(i);
@@ -180,7 +185,16 @@ DomainIntegral integrate_domain(const DomainRule& rule, std::size_t m, const Dom
       const std::lock_guard<std::mutex> lock(failure_mutex);
       if (!failure) failure = std::current_exception();
     }
+    const std::size_t finished = ++done;
+    if (progress && omp_get_thread_num() == 0) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_report >= std::chrono::seconds(1)) {
+        last_report = now;
+        progress(finished, n);
+      }
+    }
   }
+  if (progress) progress(n, n);
   if (failure) std::rethrow_exception(failure);
   // summed in node order (the same for any number of threads), compensated: 10^5 terms summed
   // plainly lose ~ sqrt(n) eps, more than the rules' error

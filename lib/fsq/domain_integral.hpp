@@ -56,9 +56,13 @@ struct DomainIntegral {
 /// f(x, value, error) writes the m components of the integrand at x and a bound on their errors.
 using DomainIntegrand = std::function<void(std::array<double, 2> x, std::span<double> value, std::span<double> error)>;
 
+/// Told (from one thread, at most once a second, and at the end) how many nodes are done.
+using DomainProgress = std::function<void(std::size_t done, std::size_t total)>;
+
 /// The m-component integral of f by the rule. The nodes are evaluated in parallel (OpenMP,
 /// threads <= 0: its default) and summed in node order, so the result does not depend on the
 /// number of threads. An exception thrown by f is rethrown after the loop.
-DomainIntegral integrate_domain(const DomainRule& rule, std::size_t m, const DomainIntegrand& f, int threads = 0);
+DomainIntegral integrate_domain(const DomainRule& rule, std::size_t m, const DomainIntegrand& f, int threads = 0,
+                                const DomainProgress& progress = {});
 
 }  // namespace fsq

@@ -399,15 +399,20 @@ Table2 compute_table2(const Table2Config& config) {
     if (!oracle) oracle.emplace(base);
     const Oracle& o = *oracle;
     const bool exchanged = info.cd_method == "exchanged";
+    auto progress = [&](const std::string& what) -> DomainProgress {
+      if (!config.progress) return {};
+      return [&config, what](std::size_t done, std::size_t total) { config.progress(what, done, total); };
+    };
     const DomainIntegral I = integrate_domain(
         d.rule, kComponents,
         [&](std::array<double, 2> x, std::span<double> v, std::span<double> e) {
           integrand(o, d.centre, x, v, e);
           if (exchanged) exchanged_only(x, v, e);
         },
-        config.threads);
+        config.threads, progress(d.info.name));
     if (!exchanged && refusal.empty())
-      info.exchange_check = compare_exchanged(I, integrate_domain(d.rule, kComponents, exchanged_only, config.threads));
+      info.exchange_check = compare_exchanged(
+          I, integrate_domain(d.rule, kComponents, exchanged_only, config.threads, progress(d.info.name + ", exchanged")));
     out.domains.push_back(info);
     for (const Table2Pair& pair : table2_pairs())
       out.rows.push_back(measure_row(pair, d, I, refusal, table1, exchanged));

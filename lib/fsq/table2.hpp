@@ -18,6 +18,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
@@ -42,6 +43,8 @@ struct Table2Config {
   /// C and D nested (the oracle's forms at every node) on the polygon too, and checked there
   /// against the exchanged order: about 0.2 s of CPU a node near the corners (hours at kronrod 61)
   bool nested_polygon = false;
+  /// told the nodes done of each integral over a domain (domain_integral.hpp), if set
+  std::function<void(const std::string& integral, std::size_t done, std::size_t total)> progress;
 };
 
 /// The paper's Table II verdicts of one pair.
