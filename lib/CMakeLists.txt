@@ -2,6 +2,9 @@
 add_library(fsq
   fsq/kernel.cpp
   fsq/flat_moments.cpp
+  fsq/chebyshev_series.cpp
+  fsq/curved_gamma.cpp
+  fsq/gaussian_tail_table.cpp
   fsq/chord_moments.cpp
   fsq/polynomial.cpp
   fsq/expression.cpp

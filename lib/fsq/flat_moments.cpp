@@ -8,6 +8,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "fsq/chebyshev_series.hpp"
 #include "fsq/chord_moments.hpp"
 #include "fsq/gauss_kronrod.hpp"
 
@@ -63,28 +64,21 @@ VectorIntegral gaussian_cap(const GaussianKernel& k, double d, FlatMomentOrders 
 }
 
 /// Gamma's cap for the Gaussian (mu^W_00 of {eta > d}) as a Chebyshev series in
-/// s = sqrt((delta - d)/delta) on [0, 1], built once per (h, b) from gaussian_cap: the Gamma-only
-/// request (orders W = 0, no dW, the figure and Table-I workhorse) then costs one Clenshaw sum
-/// instead of an adaptive Gauss-Kronrod pass over erf and exp. The cap is odd and analytic in s
-/// (eta = delta (1 - sigma^2) turns its integrand into an even entire function of sigma), so the
-/// series converges geometrically; (delta - d)^{5/2} at d -> delta is just s^5.
-///
-/// Error bound (returned as the estimate of every value), as GammaTable's: the series against
-/// gaussian_cap at 4 N check points between the nodes, twice the largest deviation (the series
-/// and the samples are smooth at that density: the coefficients decay geometrically), plus the
-/// samples' own largest estimate (gaussian_cap at 1e-16: quadrature and the chord moments'
-/// rounding), plus twice the sum of the top quarter of the coefficients (truncation), plus
-/// 8 eps sum |c_k| (Clenshaw rounding). N = 32, 64, ... until the top quarter of the
-/// coefficients is below 1e-15 (the samples' rounding noise is ~2e-16); a kernel whose series
-/// has not converged by N = 512 gets no table, and a request tighter than the table serves
-/// (GaussianCapTable::serves) keeps the adaptive path. (b = 3: N = 64, bound 1.06e-14, dominated
-/// by the samples' own pessimistic rounding estimate 6.2e-15; the deviations seen are < 8e-16.)
+/// s = sqrt((delta - d)/delta) on [0, 1] (chebyshev_series.hpp), built once per (h, b) from
+/// gaussian_cap at 1e-16: the Gamma-only request (orders W = 0, no dW, the figure and Table-I
+/// workhorse) then costs one Clenshaw sum instead of an adaptive Gauss-Kronrod pass over erf and
+/// exp. The cap is odd and analytic in s (eta = delta (1 - sigma^2) turns its integrand into an
+/// even entire function of sigma), so the series converges geometrically; (delta - d)^{5/2} at
+/// d -> delta is just s^5. The series' bound is returned as the estimate of every value; a
+/// request tighter than the table serves (GaussianCapTable::serves) keeps the adaptive path.
+/// (b = 3: N = 64, bound 1.06e-14, dominated by the samples' own pessimistic rounding estimate
+/// 6.2e-15; the deviations seen are < 8e-16.)
 class GaussianCapTable {
  public:
   explicit GaussianCapTable(const GaussianKernel& k) : h_(k.h()), b_(k.b()), delta_(k.support()) {
     FlatMomentOrders orders{0, -1, -1};
     const std::vector<Component> comps{{false, 0, 0}};
-    auto cap = [&](double s, double* err) {
+    series_ = ChebyshevSeries([&](double s, double* err) {
       const double d = delta_ * (1 - s * s);
       if (!(d < delta_)) {
         *err = 0.0;
@@ -93,75 +87,25 @@ class GaussianCapTable {
       const auto r = gaussian_cap(k, d, orders, comps, 1e-16);
       *err = r.error[0];
       return r.value[0];
-    };
-    for (int n = 32; n <= 512; n *= 2) {
-      const auto un = static_cast<std::size_t>(n);
-      std::vector<double> f(un), theta(un);
-      double sample_error = 0.0;
-      for (int j = 0; j < n; ++j) {
-        theta[std::size_t(j)] = std::numbers::pi * (j + 0.5) / n;
-        double e = 0.0;
-        f[std::size_t(j)] = cap(0.5 * (1 + std::cos(theta[std::size_t(j)])), &e);
-        sample_error = std::max(sample_error, e);
-      }
-      c_.assign(std::size_t(n), 0.0);
-      for (int m = 0; m < n; ++m) {
-        double sum = 0.0;
-        for (int j = 0; j < n; ++j) sum += f[std::size_t(j)] * std::cos(m * theta[std::size_t(j)]);
-        c_[std::size_t(m)] = (m == 0 ? 1.0 : 2.0) * sum / n;
-      }
-      double tail = 0.0, top = 0.0, total = 0.0;
-      for (int m = 0; m < n; ++m) {
-        total += std::abs(c_[std::size_t(m)]);
-        if (m >= 3 * n / 4) {
-          tail += std::abs(c_[std::size_t(m)]);
-          top = std::max(top, std::abs(c_[std::size_t(m)]));
-        }
-      }
-      // converged when the top quarter is down at the samples' rounding noise (~2e-16 here)
-      if (top > 1e-15) continue;
-      // drop the negligible top coefficients (they only cost time; kept in the bound)
-      while (c_.size() > 2 && std::abs(c_.back()) < 1e-20) c_.pop_back();
-      double worst = 0.0;
-      for (int j = 0; j < 4 * n; ++j) {
-        const double sj = (j + 0.37) / (4 * n);
-        double e = 0.0;
-        worst = std::max(worst, std::abs(evaluate(sj) - cap(sj, &e)));
-        sample_error = std::max(sample_error, e);
-      }
-      error_ = 2 * worst + sample_error + 2 * tail + 8 * kEps * total;
-      sample_error_ = sample_error;
-      cap_max_ = evaluate(1.0);  // d = 0: the largest cap (the integrand is positive: value = L1)
-      ok_ = true;
-      return;
-    }
-    c_.clear();
+    });
+    // d = 0: the largest cap (the integrand is positive: value = L1)
+    if (series_.ok()) cap_max_ = series_(1.0);
   }
-  bool ok() const { return ok_; }
+  bool ok() const { return series_.ok(); }
   bool matches(const GaussianKernel& k) const { return k.h() == h_ && k.b() == b_ && k.support() == delta_; }
-  double error() const { return error_; }
+  double error() const { return series_.error(); }
   /// Whether the series is as good as gaussian_cap at this tolerance would promise at its worst
   /// (rel_tol x the largest L1 norm + the samples' rounding estimate, which gaussian_cap adds too).
-  bool serves(double rel_tol) const { return ok_ && error_ <= rel_tol * cap_max_ + sample_error_; }
+  bool serves(double rel_tol) const {
+    return series_.ok() && series_.error() <= rel_tol * cap_max_ + series_.sample_error();
+  }
   /// The cap at depth d in [0, delta).
-  double at_depth(double d) const { return evaluate(std::sqrt((delta_ - d) / delta_)); }
+  double at_depth(double d) const { return series_(std::sqrt((delta_ - d) / delta_)); }
 
  private:
-  /// Clenshaw's recurrence for sum c_m T_m(2 s - 1).
-  double evaluate(double s) const {
-    const double x = 2 * s - 1;
-    double b1 = 0.0, b2 = 0.0;
-    for (std::size_t m = c_.size() - 1; m >= 1; --m) {
-      const double b0 = 2 * x * b1 - b2 + c_[m];
-      b2 = b1;
-      b1 = b0;
-    }
-    return x * b1 - b2 + c_[0];
-  }
   double h_, b_, delta_;
-  std::vector<double> c_;
-  double error_ = 0.0, sample_error_ = 0.0, cap_max_ = 0.0;
-  bool ok_ = false;
+  ChebyshevSeries series_;
+  double cap_max_ = 0.0;
 };
 
 /// The table of this kernel (built on first use; one cache per thread, so that no lock is taken

@@ -7,7 +7,9 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "fsq/curved_gamma.hpp"
 #include "fsq/gauss_kronrod.hpp"
+#include "fsq/gaussian_tail_table.hpp"
 #include <boost/math/quadrature/gauss.hpp>
 
 namespace fsq {
@@ -31,6 +33,7 @@ struct PieceIntegrand {
   const CurvePiece& piece;
   MomentOrders orders;
   double delta;
+  const GaussianTailTable* table;  ///< the Gaussian's tails by series, or nullptr
   void operator()(double t, double* out) const {
     const CurvePoint p = piece.at(t);
     const double da = piece.anchor_distance;
@@ -43,7 +46,13 @@ struct PieceIntegrand {
     const double c = rho > 0 ? p.v[0] / rho : 0.0, s = rho > 0 ? p.v[1] / rho : 0.0;
     const double theta_prime = rho > 0 ? piece.orientation * p.det / rho2 : 0.0;
     double tail_W[kMaxRadialOrder + 1], tail_dW[kMaxRadialOrder + 1];
-    kernel.radial_tails(gap, nW, nd, tail_W, tail_dW);
+    // the series near the support edge only: towards the centre (gap -> delta) the tails must
+    // meet the kernel's full-disc moments exactly, which radial_tails' closed forms do (a point
+    // in a thin wedge subtracts tails of nearly the full size from them)
+    if (table != nullptr && gap < 0.5 * delta)
+      table->tails(gap, tail_W, tail_dW);
+    else
+      kernel.radial_tails(gap, nW, nd, tail_W, tail_dW);
     double* o = out;
     auto emit_tail = [&](const double* tail, int n) {
       if (n < 0) return;
@@ -133,6 +142,16 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
   out.location = locate(surface, x, delta);
   if (out.location.kind == Location::Kind::outside)
     throw std::domain_error("the point is outside the fluid");
+  if constexpr (std::is_same_v<K, GaussianKernel>) {
+    if (orders.W == 0 && orders.dW < 0 && orders.surface < 0) {  // Gamma alone: a fast path?
+      if (const auto gamma = curved_gamma(kernel, surface, x, out.location, rel_tol)) {
+        out.W = MomentTable(0);
+        out.W.set(0, 0, gamma->first, gamma->second);
+        out.evaluations = 1;
+        return out;
+      }
+    }
+  }
   const auto pieces = pieces_near(surface, x, delta, out.location);
 
   const int nW = orders.W, nd = orders.dW, ns = orders.surface;
@@ -140,11 +159,20 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
                     size_s = triangle_size(ns);
   const std::size_t m = size_W + size_d + 2 * size_s;
   std::vector<double> sum(m, 0.0), err(m, 0.0), l1(m, 0.0);
+  // the Gaussian's radial tails from their series when it is built (gaussian_tail_table.hpp)
+  const GaussianTailTable* tail_table = nullptr;
+  if constexpr (std::is_same_v<K, GaussianKernel>) {
+    if (!pieces.empty() && std::max(nW, nd) >= 0) {
+      const GaussianTailTable& t = GaussianTailTable::of(kernel, nW, nd);
+      if (t.ok()) tail_table = &t;
+    }
+  }
+  const double table_error = tail_table != nullptr ? tail_table->relative_error() : 0.0;
   for (const auto& piece : pieces) {
     std::vector<double> cuts{piece.t0};
     for (double t : crossings(piece, delta)) cuts.push_back(t);
     cuts.push_back(piece.t1);
-    const PieceIntegrand<K> integrand{kernel, piece, orders, delta};
+    const PieceIntegrand<K> integrand{kernel, piece, orders, delta, tail_table};
     for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
       const double a = cuts[k], b = cuts[k + 1];
       if (!(b > a) || piece.rho(0.5 * (a + b)) >= delta) continue;  // outside the support
@@ -232,7 +260,7 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
         const double magnitude = std::abs(disc) + l1[c];
         table.set(i, j, value,
                   err[c] + 4 * kEps * magnitude + std::abs(full[i + j]) * angular.error(i, j) +
-                      (kernel_rounding + geometry_factor) * l1[c] +
+                      (kernel_rounding + table_error + geometry_factor) * l1[c] +
                       snap * (i + j + 2 * b * b + 2) / delta * magnitude +
                       graze_bound(weight == RadialWeight::value ? W_graze : dW_graze, true) *
                           std::pow(delta, i + j));

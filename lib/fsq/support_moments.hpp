@@ -24,6 +24,9 @@
 // turns theta's peak of width w into a smooth bump), and integrated by the vector adaptive
 // Gauss-Kronrod rule (gauss_kronrod.hpp).
 //
+// Gamma alone (orders {0, -1, -1}) for the Gaussian inside a disc or a polygon: the series or
+// closed form of curved_gamma.hpp instead of the quadrature.
+//
 // A centre closer to the surface than double precision resolves (surface.hpp, locate) is taken
 // on the surface; its distance times a bound on the moments' gradient is added to the estimates.
 #pragma once
