@@ -4,6 +4,8 @@
 //  - the 1/Gamma(x*)-weighted band moments J_ij (polar about the centre, Gamma from the table)
 //    against polar coordinates about x with Boost's rules and Gamma(x*) by its radial integral
 //    (no table; checked against the cone decomposition in the first test);
+//  - discs smaller than the support (R < delta: the extra loci where x*'s support holds the
+//    whole disc), a drop held whole by the support of x, a cavity;
 //  - the Oracle's C and D forms on a drop: requested accuracy reached, and the same as the
 //    moments give.
 #include <gtest/gtest.h>
@@ -27,12 +29,7 @@ using fsq::DiscSurface;
 const fsq::AnyKernel kKernel = fsq::make_kernel("gaussian", 0.05, 3.0);
 constexpr double kDelta = 0.15;
 
-fsq::GammaTable disc_table(const DiscSurface& disc) {
-  return fsq::GammaTable(kKernel, [&](double depth) {
-    const auto [c, e] = fsq::disc_gamma_complement(kKernel, disc, depth);
-    return std::pair{1.0 - c, e};
-  });
-}
+fsq::GammaTable disc_table(const DiscSurface& disc) { return fsq::disc_gamma_table(kKernel, disc); }
 
 double direct_gamma(const DiscSurface& disc, fsq::Vec2 x, double* error = nullptr) {
   const auto m = fsq::support_moments(kKernel, disc, x, {0, -1, -1}, 1e-15);
@@ -41,11 +38,17 @@ double direct_gamma(const DiscSurface& disc, fsq::Vec2 x, double* error = nullpt
 }
 
 TEST(DiscGamma, RadialIntegralAndTableAgreeWithTheConeDecomposition) {
-  for (const DiscSurface disc : {DiscSurface{{0.0, -1.0}, 1.0, true}, DiscSurface{{0.3, 0.2}, 0.4, false}}) {
+  // R < delta: a drop whose support circle holds it all below depth 2R - delta = 0.05, a drop
+  // smaller than half the support (always), a cavity whose support passes it all beyond depth
+  // delta - 2R = 0.07
+  for (const DiscSurface disc : {DiscSurface{{0.0, -1.0}, 1.0, true}, DiscSurface{{0.3, 0.2}, 0.4, false},
+                                 DiscSurface{{0.1, -0.2}, 0.1, true}, DiscSurface{{0.0, 0.0}, 0.06, true},
+                                 DiscSurface{{0.2, 0.1}, 0.04, false}}) {
     const fsq::GammaTable table = disc_table(disc);
+    const double depth_end = disc.fluid_inside ? std::min(disc.radius, kDelta) : kDelta;
     double worst = 0.0;
     for (int k = 0; k <= 40; ++k) {
-      const double depth = kDelta * (k + 0.37) / 41;  // off the Chebyshev nodes
+      const double depth = depth_end * (k + 0.37) / 41;  // off the Chebyshev nodes
       const double sign = disc.fluid_inside ? -1.0 : 1.0;
       const fsq::Vec2 x{disc.centre[0] + (disc.radius + sign * depth) * 0.6,
                         disc.centre[1] + (disc.radius + sign * depth) * 0.8};
@@ -68,10 +71,15 @@ TEST(DiscGamma, RadialIntegralAndTableAgreeWithTheConeDecomposition) {
 // cosine map (phi ~ (s - lo)^{5/2} at their ends), r by Boost's adaptive Gauss-Kronrod after the
 // same map on each piece between the radii where an arc appears or closes, and
 // phi(x*) = 1/Gamma - 1 from the radial integral disc_gamma_complement (no table).
+// For R < delta phi(s) is also not smooth at the radii s_c of disc_gamma_breakpoints(): the
+// direction intervals are split where x* crosses them, and r where those circles' arcs appear or close.
 double polar_J(const DiscSurface& disc, fsq::Vec2 x, int i, int j, double* error) {
   using boost::math::quadrature::gauss;
   using boost::math::quadrature::gauss_kronrod;
-  const double R = disc.radius, lo = disc.fluid_inside ? R - kDelta : R, hi = disc.fluid_inside ? R : R + kDelta;
+  const double R = disc.radius, lo = disc.fluid_inside ? std::max(R - kDelta, 0.0) : R;
+  const double hi = disc.fluid_inside ? R : R + kDelta;
+  std::vector<double> s_cuts;
+  for (double d : fsq::disc_gamma_breakpoints(kKernel, disc)) s_cuts.push_back(disc.fluid_inside ? R - d : R + d);
   const fsq::GaussianKernel& k = std::get<fsq::GaussianKernel>(kKernel);
   const double ox = x[0] - disc.centre[0], oy = x[1] - disc.centre[1];
   const double D = std::hypot(ox, oy), beta = std::atan2(oy, ox);
@@ -86,23 +94,34 @@ double polar_J(const DiscSurface& disc, fsq::Vec2 x, int i, int j, double* error
     const double c_lo = std::clamp((lo * lo - D * D - r * r) / (2 * D * r), -1.0, 1.0);
     const double c_hi = std::clamp((hi * hi - D * D - r * r) / (2 * D * r), -1.0, 1.0);
     if (!(c_hi > c_lo)) return 0.0;
-    const double t1 = std::acos(c_hi), t2 = std::acos(c_lo);  // |theta - beta| in [t1, t2]
+    std::vector<double> ts{std::acos(c_hi), std::acos(c_lo)};  // |theta - beta| in [t1, t2]
+    for (double sc : s_cuts) {
+      const double cc = (sc * sc - D * D - r * r) / (2 * D * r);
+      if (cc > c_lo && cc < c_hi) ts.push_back(std::acos(cc));
+    }
+    std::sort(ts.begin(), ts.end());
     double sum = 0.0;
-    for (double sign : {1.0, -1.0}) {
-      auto f = [&](double u) {
-        const double t = t1 + (t2 - t1) * 0.5 * (1 - std::cos(u));
-        const double theta = beta + sign * t;
-        const double xi = r * std::cos(theta), eta = r * std::sin(theta);
-        const double s = std::hypot(ox + xi, oy + eta);
-        return 0.5 * (t2 - t1) * std::sin(u) * std::pow(xi, i) * std::pow(eta, j) * phi_at(s);
-      };
-      sum += gauss<double, 40>::integrate(f, 0.0, std::numbers::pi);
+    for (std::size_t q = 0; q + 1 < ts.size(); ++q) {
+      const double t1 = ts[q], t2 = ts[q + 1];
+      for (double sign : {1.0, -1.0}) {
+        auto f = [&](double u) {
+          const double t = t1 + (t2 - t1) * 0.5 * (1 - std::cos(u));
+          const double theta = beta + sign * t;
+          const double xi = r * std::cos(theta), eta = r * std::sin(theta);
+          const double s = std::hypot(ox + xi, oy + eta);
+          return 0.5 * (t2 - t1) * std::sin(u) * std::pow(xi, i) * std::pow(eta, j) * phi_at(s);
+        };
+        sum += gauss<double, 40>::integrate(f, 0.0, std::numbers::pi);
+      }
     }
     return r * k.dW_over_r(r) * sum;
   };
   std::vector<double> cuts{0.0, kDelta};
-  for (double c : {std::abs(D - lo), D + lo, std::abs(D - hi), D + hi})
-    if (c > 0 && c < kDelta) cuts.push_back(c);
+  std::vector<double> radii{lo, hi};
+  radii.insert(radii.end(), s_cuts.begin(), s_cuts.end());
+  for (double s : radii)
+    for (double c : {std::abs(D - s), D + s})
+      if (c > 0 && c < kDelta) cuts.push_back(c);
   std::sort(cuts.begin(), cuts.end());
   double total = 0.0;
   *error = 0.0;
@@ -119,18 +138,18 @@ double polar_J(const DiscSurface& disc, fsq::Vec2 x, int i, int j, double* error
   return total;
 }
 
-TEST(DiscInverseGamma, BandMomentsAgreeWithPolarCoordinatesAboutTheCentreX) {
-  const DiscSurface drop{{0.0, -1.0}, 1.0, true};
+void check_band_moments(const DiscSurface& drop, std::initializer_list<fsq::Vec2> points) {
   const fsq::GammaTable table = disc_table(drop);
   const fsq::MomentTable zero(3);  // nu - mu^dW = J
   double worst = 0.0;
-  for (const fsq::Vec2 x : {fsq::Vec2{0.0, 0.0}, fsq::Vec2{0.0, -0.06}, fsq::Vec2{0.31, -0.11}}) {
+  for (const fsq::Vec2 x : points) {
     std::printf("x = (%g, %g)\n", x[0], x[1]);
     std::fflush(stdout);
     const auto fast = fsq::disc_inverse_gamma_moments(kKernel, table, drop, x, zero, 3);
     const double scale = std::abs(fast.nu.value(0, 0));
     for (auto [i, j] : {std::pair{0, 0}, std::pair{0, 1}, std::pair{1, 0}, std::pair{2, 1}}) {
-      if (i == 1 && x[0] == 0) continue;  // zero by symmetry: the reference would chase round-off
+      // zero by symmetry: the reference would chase round-off
+      if ((i == 1 && x[0] == drop.centre[0]) || (j == 1 && x[1] == drop.centre[1])) continue;
       double ref_error = 0.0;
       const double ref = polar_J(drop, x, i, j, &ref_error);
       const double diff = std::abs(fast.nu.value(i, j) - ref);
@@ -146,6 +165,23 @@ TEST(DiscInverseGamma, BandMomentsAgreeWithPolarCoordinatesAboutTheCentreX) {
     }
   }
   std::printf("band moments J_ij vs polar about x with Gamma(x*) from its radial integral: worst |diff| / (delta^(i+j) |J_00|) = %.2g\n", worst);
+}
+
+TEST(DiscInverseGamma, BandMomentsAgreeWithPolarCoordinatesAboutTheCentreX) {
+  check_band_moments({{0.0, -1.0}, 1.0, true}, {fsq::Vec2{0.0, 0.0}, fsq::Vec2{0.0, -0.06}, fsq::Vec2{0.31, -0.11}});
+}
+
+// R < delta: phi on the whole drop, Gamma with the depth 2R - delta = 0.05 where x*'s support holds
+// the drop; at (0.12, -0.21) the support of x holds the whole drop too (|x - c| + R <= delta).
+TEST(DiscInverseGamma, BandMomentsOnADropSmallerThanTheSupport) {
+  check_band_moments({{0.1, -0.2}, 0.1, true},
+                     {fsq::Vec2{0.17, -0.23}, fsq::Vec2{0.12, -0.21}});
+}
+
+// a cavity of R = 0.04: x*'s support passes the whole cavity beyond depth delta - 2R = 0.07
+TEST(DiscInverseGamma, BandMomentsNearACavitySmallerThanTheSupport) {
+  check_band_moments({{0.2, 0.1}, 0.04, false},
+                     {fsq::Vec2{0.31, 0.13}});
 }
 
 TEST(DiscInverseGamma, OracleGivesCAndDOnADropToTheRequestedAccuracy) {
@@ -164,11 +200,27 @@ TEST(DiscInverseGamma, OracleGivesCAndDOnADropToTheRequestedAccuracy) {
     ASSERT_EQ(r.gradp.size(), 2u);
     ASSERT_EQ(r.divu.size(), 1u);
   }
-  // a disc smaller than the support is refused with the reason
-  EXPECT_THROW(fsq::Oracle(fsq::parse_scene_text(R"json({
-    "kernel": {"type": "gaussian", "h": 0.05, "b": 3},
-    "surface": {"type": "disc", "center": [0, 0], "radius": 0.1, "fluid": "inside"},
-    "points": [[0, 0]], "quantities": ["gradp:C"]})json")), fsq::SceneError);
+}
+
+// discs smaller than the support (a drop the support holds whole at its centre, a cavity), and a
+// polynomial kernel with a breakpoint (cubic spline: loci also at rho = h)
+TEST(DiscInverseGamma, OracleGivesCAndDOnDiscsSmallerThanTheSupport) {
+  for (const char* surface_and_kernel :
+       {R"("kernel": {"type": "gaussian", "h": 0.05, "b": 3}, "surface": {"type": "disc", "center": [0, 0], "radius": 0.1, "fluid": "inside"})",
+        R"("kernel": {"type": "cubic_spline", "h": 0.05}, "surface": {"type": "disc", "center": [0, 0], "radius": 0.07, "fluid": "inside"})",
+        R"("kernel": {"type": "gaussian", "h": 0.05, "b": 3}, "surface": {"type": "disc", "center": [0, 0], "radius": 0.04, "fluid": "outside"})"}) {
+    std::string text = "{";
+    text.append(surface_and_kernel);
+    text.append(R"(, "points": [[0, 0.05], [0.03, -0.05], [0.06, 0.03]], "p": "1 + x + x*y", "u": ["x^2 + y", "x*y"],
+      "tolerance": 1e-11, "quantities": ["gradp:C,D", "divu:C"]})");
+    const fsq::Scene scene = fsq::parse_scene_text(text);
+    const fsq::Oracle oracle(scene);
+    for (const auto& x : scene.points) {
+      const auto r = oracle.evaluate(x);
+      EXPECT_TRUE(r.converged) << surface_and_kernel;
+      EXPECT_LE(r.worst_relative, 1e-11) << surface_and_kernel << " at " << x[0] << ", " << x[1];
+    }
+  }
 }
 
 }  // namespace

@@ -208,25 +208,47 @@ template <RadialKernel K>
 std::pair<double, double> complement(const K& k, const DiscSurface& disc, double D) {
   const double delta = k.support(), R = disc.radius;
   if (!(D < delta)) return {0.0, 0.0};
-  D = std::max(D, 0.0);
+  D = std::clamp(D, 0.0, disc.fluid_inside ? R : delta);
   const double s = disc.fluid_inside ? R - D : R + D;
-  std::vector<double> cuts{0.0, kPi};
-  for (double r : k.breakpoints())
-    if (r > D && r < delta) cuts.push_back(std::acos(1 - 2 * (r - D) / (delta - D)));
-  std::sort(cuts.begin(), cuts.end());
-  auto integrand = [&](double u, double* f) {
-    const double r = D + (delta - D) * 0.5 * (1 - std::cos(u));
-    const double gap = (delta - D) * 0.5 * (1 + std::cos(u));  // delta - r, accurate near delta
-    const double jac = 0.5 * (delta - D) * std::sin(u);
-    const double w = disc.fluid_inside ? (r - D) * (r - D + 2 * R) / (2 * s * r)
-                                       : (r - D) * (2 * R + D - r) / (2 * s * r);
-    const double omega = 4 * std::asin(std::sqrt(std::clamp(0.5 * w, 0.0, 1.0)));
-    f[0] = jac * r * k.W_gap(r, gap) * omega;
+  // Beyond r_full the circle of radius r about x holds the whole drop (omega = 2 pi: all of it
+  // outside the fluid) or passes the whole cavity (omega = 0); below it omega has a square root
+  // there. Only for R < delta (r_full >= 2 R - D).
+  const double r_full = disc.fluid_inside ? R + s : D + 2 * R;
+  double sum = 0.0, error = 0.0, l1 = 0.0;
+  // int_a^b r W omega dr with r = a + (b - a)(1 - cos u)/2 (square roots at both ends analytic),
+  // split at the kernel's breakpoints; full: omega = 2 pi (a drop) or 0 (a cavity) throughout
+  auto piece = [&](double a, double b, bool full) {
+    if (!(b > a) || (full && !disc.fluid_inside)) return;
+    std::vector<double> cuts{0.0, kPi};
+    for (double r : k.breakpoints())
+      if (r > a && r < b) cuts.push_back(std::acos(1 - 2 * (r - a) / (b - a)));
+    std::sort(cuts.begin(), cuts.end());
+    auto integrand = [&](double u, double* f) {
+      const double r = a + (b - a) * 0.5 * (1 - std::cos(u));
+      const double gap = (delta - b) + (b - a) * 0.5 * (1 + std::cos(u));  // delta - r, accurate near delta
+      const double jac = 0.5 * (b - a) * std::sin(u);
+      double omega = 2 * kPi;
+      if (!full) {
+        const double w = disc.fluid_inside ? (r - D) * (r - D + 2 * R) / (2 * s * r)
+                                           : (r - D) * (2 * R + D - r) / (2 * s * r);
+        omega = 4 * std::asin(std::sqrt(std::clamp(0.5 * w, 0.0, 1.0)));
+      }
+      f[0] = jac * r * k.W_gap(r, gap) * omega;
+    };
+    const VectorIntegral v = integrate_gauss_kronrod<21>(integrand, cuts, 1, 1e-15);
+    sum += v.value[0];
+    error += v.error[0];
+    l1 += v.l1[0];
   };
-  const VectorIntegral v = integrate_gauss_kronrod<21>(integrand, cuts, 1, 1e-15);
+  if (r_full < delta) {
+    piece(D, r_full, false);
+    piece(r_full, delta, true);
+  } else {
+    piece(D, delta, false);
+  }
   const double b = delta / k.h();
   const double rounding = (std::is_same_v<K, GaussianKernel> ? 8 + 4 * b * b : 8) * kEps;
-  return {v.value[0], v.error[0] + rounding * v.l1[0]};
+  return {sum, error + rounding * l1};
 }
 
 }  // namespace
@@ -234,6 +256,33 @@ std::pair<double, double> complement(const K& k, const DiscSurface& disc, double
 std::pair<double, double> disc_gamma_complement(const AnyKernel& kernel, const DiscSurface& disc,
                                                 double depth) {
   return std::visit([&](const auto& k) { return complement(k, disc, depth); }, kernel);
+}
+
+std::vector<double> disc_gamma_breakpoints(const AnyKernel& kernel, const DiscSurface& disc) {
+  const double delta = std::visit([](const auto& k) { return k.support(); }, kernel), R = disc.radius;
+  std::vector<double> radii{delta}, out;
+  std::visit(
+      [&](const auto& k) {
+        for (double r : k.breakpoints()) radii.push_back(r);
+      },
+      kernel);
+  for (double rho : radii) {
+    // the circle of radius rho about x* holds the whole drop (rho = s + R = 2R - D) or the whole
+    // cavity (rho = s + R = 2R + D); below the surface by rho (D = rho) is the flat table's own
+    const double d = disc.fluid_inside ? 2 * R - rho : rho - 2 * R;
+    if (d > 0 && d < (disc.fluid_inside ? R : delta)) out.push_back(d);
+  }
+  return out;
+}
+
+GammaTable disc_gamma_table(const AnyKernel& kernel, const DiscSurface& disc) {
+  const double delta = std::visit([](const auto& k) { return k.support(); }, kernel);
+  auto sampler = [&kernel, disc](double depth) {
+    const auto [complement, error] = disc_gamma_complement(kernel, disc, depth);
+    return std::pair{1.0 - complement, error};
+  };
+  if (disc.radius >= delta) return GammaTable(kernel, sampler);
+  return GammaTable(kernel, sampler, disc_gamma_breakpoints(kernel, disc), disc.fluid_inside ? disc.radius : delta);
 }
 
 InverseGammaMoments disc_inverse_gamma_moments(const AnyKernel& kernel, const GammaTable& table,

@@ -32,8 +32,14 @@
 // e (1 + phi)^2 + rho phi (1 + phi), whose integrals against |W'/r| over the band are two more
 // components of the outer integral, times delta^{i+j}; plus 4 eps of the magnitudes.
 //
-// Needs R >= delta (checked by the caller, the Oracle): then the support never holds the whole
-// drop or the whole cavity, and Gamma(depth) has the flat table's breakpoints only.
+// A disc smaller than the support (R < delta): phi is nonzero on the whole drop (0 <= s < R) or on
+// R < s < R + delta, and Gamma(depth) has further non-smooth depths, where the circle of radius
+// rho about x* (rho = delta or a kernel breakpoint) holds the whole drop (rho = 2R - D) or the whole
+// cavity (rho = 2R + D): disc_gamma_breakpoints(). There omega(r) of disc_gamma_complement() becomes
+// 2 pi (drop) or 0 (cavity) beyond r = 2R - D (D + 2R), split there; the table (disc_gamma_table())
+// takes those depths as extra breakpoints with the cosine map at both panel ends (gamma_table.hpp),
+// and the outer integral below is split at them as at the flat ones. The support may then hold the
+// whole drop (|x - c| + R <= delta): the circles s about c lie wholly in it (theta_m = pi).
 #pragma once
 
 #include "fsq/gamma_table.hpp"
@@ -42,7 +48,7 @@
 
 namespace fsq {
 
-/// 1 - Gamma at depth D in [0, delta] below a disc's surface (R >= delta), by the radial integral
+/// 1 - Gamma at depth D in [0, delta] below a disc's surface (D <= R for a drop), by the radial integral
 ///   1 - Gamma = int_D^delta r W(r) omega(r) dr,
 /// omega(r) the angle of the circle of radius r about x that lies outside the fluid:
 /// 4 asin sqrt(w/2), w = (r - D)(r - D + 2R)/(2 s r) for a drop (s = R - D), w = (r - D)(2R + D - r)/
@@ -52,6 +58,15 @@ namespace fsq {
 /// the value. This is the sampler of the disc's GammaTable: accurate relative to 1 - Gamma itself.
 std::pair<double, double> disc_gamma_complement(const AnyKernel& kernel, const DiscSurface& disc,
                                                 double depth);
+
+/// The depths in (0, depth_end) where Gamma(depth) is not smooth besides the kernel's breakpoints:
+/// empty for R >= delta; for R < delta those where x*'s circle of radius rho holds the whole disc.
+std::vector<double> disc_gamma_breakpoints(const AnyKernel& kernel, const DiscSurface& disc);
+
+/// The disc's Gamma(depth) table, sampled by disc_gamma_complement: for R >= delta the flat
+/// breakpoints over [0, delta]; for R < delta also disc_gamma_breakpoints(), over [0, R] (drop) or
+/// [0, delta] (cavity).
+GammaTable disc_gamma_table(const AnyKernel& kernel, const DiscSurface& disc);
 
 /// nu_ij, i + j <= order, for a centre x in the fluid of the disc, given mu^dW at x to that order
 /// (from support_moments) and the disc's Gamma(depth) table.

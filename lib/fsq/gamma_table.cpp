@@ -12,7 +12,9 @@
 namespace fsq {
 
 struct GammaTable::Panel {
-  double d_right, t_max;  // D = d_right - t^2, t in [0, t_max]
+  double d_right, t_max;  // D = d_right - t^2, t in [0, t_max]; or, cosine-mapped:
+  double d_left;          // D = d_left + (d_right - d_left)(1 - cos t)/2, t in [0, pi]
+  bool cosine;
   gsl_cheb_series* series;
   std::size_t used_order;  // coefficients beyond it are below 1e-18 of the largest: not evaluated
 };
@@ -21,14 +23,16 @@ namespace {
 
 struct Sampler {
   const GammaTable::DepthGamma* gamma;
-  double d_right;
+  double d_right, d_left;
+  bool cosine;
   std::vector<std::pair<double, double>> samples;  // 1 - Gamma and its error estimate
   int evaluations = 0;
 };
 
 double sample_complement(double t, void* params) {
   auto* s = static_cast<Sampler*>(params);
-  const double depth = std::max(s->d_right - t * t, 0.0);
+  const double depth = s->cosine ? s->d_left + (s->d_right - s->d_left) * 0.5 * (1 - std::cos(t))
+                                 : std::max(s->d_right - t * t, 0.0);
   const auto [gamma, error] = (*s->gamma)(depth);
   const double complement = 1.0 - gamma;
   s->samples.emplace_back(complement, error);
@@ -48,31 +52,47 @@ GammaTable::GammaTable(const AnyKernel& kernel, int order)
           order) {}
 
 GammaTable::GammaTable(const AnyKernel& kernel, DepthGamma gamma_at_depth, int order) {
+  depth_end_ = std::visit([](const auto& k) { return k.support(); }, kernel);
+  build(kernel, gamma_at_depth, {}, false, order);
+}
+
+GammaTable::GammaTable(const AnyKernel& kernel, DepthGamma gamma_at_depth, const std::vector<double>& extra_breaks,
+                       double depth_end, int order) {
+  depth_end_ = depth_end;
+  build(kernel, gamma_at_depth, extra_breaks, true, order);
+}
+
+void GammaTable::build(const AnyKernel& kernel, const DepthGamma& gamma_at_depth,
+                       const std::vector<double>& extra_breaks, bool cosine_map, int order) {
   std::vector<double> ends{0.0};
   std::visit(
       [&](const auto& k) {
         delta_ = k.support();
-        for (double r : k.breakpoints()) {
-          ends.push_back(r);
-          inner_breaks_.push_back(r);
-        }
+        if (!(depth_end_ > 0 && depth_end_ <= delta_))
+          throw std::invalid_argument("GammaTable: depth_end outside (0, delta]");
+        for (double r : k.breakpoints()) inner_breaks_.push_back(r);
       },
       kernel);
+  for (double r : extra_breaks) inner_breaks_.push_back(r);
+  std::erase_if(inner_breaks_, [&](double r) { return !(r > 0 && r < depth_end_); });
+  std::sort(inner_breaks_.begin(), inner_breaks_.end());
+  inner_breaks_.erase(std::unique(inner_breaks_.begin(), inner_breaks_.end()), inner_breaks_.end());
+  ends.insert(ends.end(), inner_breaks_.begin(), inner_breaks_.end());
   // Polynomial kernels: Gamma has a D^5 log D term at D = 0 (odd powers of r in W), which a
   // Chebyshev series resolves only algebraically; panels graded towards D = 0 shrink it.
   if (!std::holds_alternative<GaussianKernel>(kernel)) {
-    const double first_right = inner_breaks_.empty() ? delta_ : inner_breaks_.front();
+    const double first_right = inner_breaks_.empty() ? depth_end_ : inner_breaks_.front();
     for (double f : {1.0 / 64, 1.0 / 16, 1.0 / 4}) ends.push_back(f * first_right);
   }
-  ends.push_back(delta_);
+  ends.push_back(depth_end_);
   std::sort(ends.begin(), ends.end());
   ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
   std::vector<std::pair<double, double>> all_samples;
   for (std::size_t p = 0; p + 1 < ends.size(); ++p) {
-    Panel panel{ends[p + 1], std::sqrt(ends[p + 1] - ends[p]), gsl_cheb_alloc(std::size_t(order)),
-                std::size_t(order)};
+    Panel panel{ends[p + 1], cosine_map ? M_PI : std::sqrt(ends[p + 1] - ends[p]), ends[p], cosine_map,
+                gsl_cheb_alloc(std::size_t(order)), std::size_t(order)};
     if (panel.series == nullptr) throw std::bad_alloc();
-    Sampler sampler{&gamma_at_depth, panel.d_right, {}, 0};
+    Sampler sampler{&gamma_at_depth, panel.d_right, panel.d_left, cosine_map, {}, 0};
     gsl_function f{&sample_complement, &sampler};
     gsl_cheb_init(panel.series, &f, 0.0, panel.t_max);
     const double* coeffs = gsl_cheb_coeffs(panel.series);
@@ -116,6 +136,7 @@ GammaTable::GammaTable(GammaTable&& o) noexcept
     : panels_(std::move(o.panels_)),
       inner_breaks_(std::move(o.inner_breaks_)),
       delta_(o.delta_),
+      depth_end_(o.depth_end_),
       error_(o.error_),
       relative_error_(o.relative_error_),
       samples_(o.samples_) {
@@ -125,6 +146,7 @@ GammaTable& GammaTable::operator=(GammaTable&& o) noexcept {
   std::swap(panels_, o.panels_);
   std::swap(inner_breaks_, o.inner_breaks_);
   std::swap(delta_, o.delta_);
+  std::swap(depth_end_, o.depth_end_);
   std::swap(error_, o.error_);
   std::swap(relative_error_, o.relative_error_);
   std::swap(samples_, o.samples_);
@@ -133,9 +155,16 @@ GammaTable& GammaTable::operator=(GammaTable&& o) noexcept {
 
 double GammaTable::complement(double depth) const {
   if (depth >= delta_) return 0.0;
-  depth = std::max(depth, 0.0);
+  depth = std::clamp(depth, 0.0, depth_end_);
   for (const auto& p : panels_) {
     if (depth <= p.d_right) {
+      if (p.cosine) {
+        // u = 2 asin sqrt((D - a)/(b - a)), from the nearer end (accurate there)
+        const double width = p.d_right - p.d_left, below = std::max(depth - p.d_left, 0.0);
+        const double u = below <= 0.5 * width ? 2 * std::asin(std::sqrt(below / width))
+                                              : M_PI - 2 * std::asin(std::sqrt((p.d_right - depth) / width));
+        return gsl_cheb_eval_n(p.series, p.used_order, std::clamp(u, 0.0, M_PI));
+      }
       const double t = std::sqrt(std::max(p.d_right - depth, 0.0));
       return gsl_cheb_eval_n(p.series, p.used_order, std::min(t, p.t_max));
     }

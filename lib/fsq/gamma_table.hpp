@@ -10,6 +10,12 @@
 // Chebyshev series (GSL gsl_cheb) of 1 - Gamma in t on each panel between the kernel's
 // breakpoints (the cubic spline's q = 1 makes Gamma non-smooth at D = h).
 //
+// A disc smaller than the support (radius R < delta) has more such depths: where the support
+// circle (or a breakpoint's circle) of x* contains the whole drop or cavity. There 1 - Gamma has
+// its half-integer power on the deeper side, so the table built with extra breakpoints maps every
+// panel [a, b] by D = a + (b - a)(1 - cos u)/2 (a Chebyshev series in u), which makes such powers
+// analytic at both ends; its depths end at depth_end (R for a drop: its centre).
+//
 // error() bounds |interpolant - samples| over [0, delta]: twice the largest deviation from direct
 // evaluation at 2 x order check points between the nodes, plus 4 eps; relative_error() is the
 // samples' own largest error estimate relative to 1 - Gamma. (The direct Gamma values
@@ -33,11 +39,15 @@ class GammaTable {
   explicit GammaTable(const AnyKernel& kernel, int order = 48);
   /// A surface where Gamma depends on the depth only; gamma_at_depth is sampled at the nodes.
   GammaTable(const AnyKernel& kernel, DepthGamma gamma_at_depth, int order = 48);
+  /// The same with extra depths where Gamma is not smooth, over [0, depth_end] (depth_end <= delta;
+  /// complement() clamps deeper depths to it): every panel by the cosine map (see above).
+  GammaTable(const AnyKernel& kernel, DepthGamma gamma_at_depth, const std::vector<double>& extra_breaks,
+             double depth_end, int order = 48);
   ~GammaTable();
   GammaTable(GammaTable&&) noexcept;
   GammaTable& operator=(GammaTable&&) noexcept;
 
-  /// 1 - Gamma at depth D >= 0 (0 for D >= delta).
+  /// 1 - Gamma at depth D >= 0 (0 for D >= delta; D clamped to [0, depth_end]).
   double complement(double depth) const;
   double gamma(double depth) const { return 1.0 - complement(depth); }
   /// |interpolant - Gamma| <= error() + relative_error() (1 - Gamma): the interpolation's bound
@@ -53,7 +63,9 @@ class GammaTable {
   struct Panel;
   std::vector<Panel> panels_;
   std::vector<double> inner_breaks_;
-  double delta_ = 0.0, error_ = 0.0, relative_error_ = 0.0;
+  void build(const AnyKernel& kernel, const DepthGamma& gamma_at_depth, const std::vector<double>& extra_breaks,
+             bool cosine_map, int order);
+  double delta_ = 0.0, depth_end_ = 0.0, error_ = 0.0, relative_error_ = 0.0;
   int samples_ = 0;
 };
 
