@@ -9,6 +9,7 @@ add_library(fsq
   fsq/inverse_gamma_moments.cpp
   fsq/disc_inverse_gamma_moments.cpp
   fsq/polygon_inverse_gamma_moments.cpp
+  fsq/wave_inverse_gamma_moments.cpp
   fsq/operators.cpp
   fsq/scene.cpp
   fsq/oracle.cpp

@@ -13,6 +13,7 @@ add_executable(fsq_tests
   curved_reference.test.cpp
   disc_inverse_gamma.test.cpp
   polygon_inverse_gamma.test.cpp
+  wave_inverse_gamma.test.cpp
   sweep.test.cpp
   bench.test.cpp
   baselines.test.cpp

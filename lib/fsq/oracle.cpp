@@ -7,6 +7,7 @@
 #include "fsq/disc_inverse_gamma_moments.hpp"
 #include "fsq/inverse_gamma_moments.hpp"
 #include "fsq/polygon_inverse_gamma_moments.hpp"
+#include "fsq/wave_inverse_gamma_moments.hpp"
 
 namespace fsq {
 
@@ -29,24 +30,20 @@ Oracle::Oracle(const Scene& scene) : scene_(scene), flat_(std::holds_alternative
       oc = std::max(oc, std::max(du, 0));
   orders_.chord = oc;
   support_orders_ = {orders_.W, orders_.dW, oc};
-  const double delta = std::visit([](const auto& k) { return k.support(); }, scene_.kernel);
   const auto* disc = std::get_if<DiscSurface>(&scene_.surface);
-  if (r.needs_inverse_gamma() && std::holds_alternative<WaveSurface>(scene_.surface))
-    throw SceneError("scene: quantities: the C and D forms need Gamma(x*) over the support, so far "
-                     "computed for the flat surface, a disc and a polygon; ask for other forms on a " +
-                     surface_name(scene_.surface) + " surface");
-  if (r.needs_inverse_gamma() && disc != nullptr && !(disc->radius >= delta))
-    throw SceneError("scene: quantities: the C and D forms on a disc need its radius at least the "
-                     "support delta = " + std::to_string(delta) +
-                     " (then Gamma(x*) depends on the depth alone with the flat table's breakpoints)");
-  if (r.needs_inverse_gamma() && flat_) table_ = std::make_unique<GammaTable>(scene_.kernel);
-  if (r.needs_inverse_gamma() && disc != nullptr) {
-    // Gamma(depth) by the disc's radial integral (accurate relative to 1 - Gamma)
-    table_ = std::make_unique<GammaTable>(scene_.kernel, [&](double depth) {
-      const auto [complement, error] = disc_gamma_complement(scene_.kernel, *disc, depth);
-      return std::pair{1.0 - complement, error};
-    });
+  if (const auto* wave = std::get_if<WaveSurface>(&scene_.surface); r.needs_inverse_gamma() && wave != nullptr) {
+    const double delta = std::visit([](const auto& k) { return k.support(); }, scene_.kernel);
+    const double steepness = std::abs(wave->amplitude) * wave->wavenumber;
+    if (!(steepness * wave->wavenumber * delta <= 1))
+      throw SceneError("scene: quantities: the C and D forms under a wave need delta A k^2 <= 1 (here " +
+                       std::to_string(steepness * wave->wavenumber * delta) +
+                       "): the support no wider than the crests' curvature radius, so far (below a sharper "
+                       "crest Gamma(x*) has swallowtails where its cone decomposition takes minutes)");
   }
+  if (r.needs_inverse_gamma() && flat_) table_ = std::make_unique<GammaTable>(scene_.kernel);
+  // Gamma(depth) by the disc's radial integral (accurate relative to 1 - Gamma)
+  if (r.needs_inverse_gamma() && disc != nullptr)
+    table_ = std::make_unique<GammaTable>(disc_gamma_table(scene_.kernel, *disc));
   if (r.needs_inverse_gamma()) {
     for (auto f : r.gradp) {
       if (f == GradientForm::C) inverse_gamma_order_ = std::max(inverse_gamma_order_, 1);
@@ -100,6 +97,9 @@ PointResult Oracle::evaluate(std::array<double, 2> x) const {
     } else if (const auto* polygon = std::get_if<PolygonSurface>(&scene_.surface);
                polygon != nullptr && inverse_gamma_order_ >= 0) {
       nu = polygon_inverse_gamma_moments(scene_.kernel, *polygon, x, general->dW, inverse_gamma_order_, rel_tol_);
+    } else if (const auto* wave = std::get_if<WaveSurface>(&scene_.surface);
+               wave != nullptr && inverse_gamma_order_ >= 0) {
+      nu = wave_inverse_gamma_moments(scene_.kernel, *wave, x, general->dW, inverse_gamma_order_, rel_tol_);
     }
     if (nu) {
       out.evaluations += nu->evaluations;

@@ -1,0 +1,335 @@
+#include "fsq/wave_inverse_gamma_moments.hpp"
+
+#include <algorithm>
+#include <boost/math/tools/toms748_solve.hpp>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <vector>
+
+#include "fsq/gauss_kronrod.hpp"
+#include "fsq/support_moments.hpp"
+
+namespace fsq {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+// The sine and its derivatives at X, and the lower offset c_rho(X) = y - rho n (n = (-y', 1)/w).
+struct WaveAt {
+  double y, y1, y2, y3, w;
+};
+
+struct Wave {
+  double A, k, phase;
+  double p;  // |A| k: the steepness, |y'| <= p, |y''| <= p k, |y'''| <= p k^2
+  WaveAt at(double X) const {
+    const double s = std::sin(k * X + phase), c = std::cos(k * X + phase);
+    const double y1 = A * k * c;
+    return {A * s, y1, -A * k * k * s, -A * k * k * k * c, std::sqrt(1 + y1 * y1)};
+  }
+  Vec2 offset(double X, double rho) const {
+    const WaveAt a = at(X);
+    return {X + rho * a.y1 / a.w, a.y - rho / a.w};
+  }
+  // c' = (1, y') q
+  double q(double X, double rho) const {
+    const WaveAt a = at(X);
+    return 1 + rho * a.y2 / (a.w * a.w * a.w);
+  }
+  double dq(double X, double rho) const {
+    const WaveAt a = at(X);
+    const double w3 = a.w * a.w * a.w;
+    return rho * (a.y3 / w3 - 3 * a.y1 * a.y2 * a.y2 / (w3 * a.w * a.w));
+  }
+  // bounds: |q| <= 1 + rho p k, |q'| <= rho k^2 (p + 3 p^3), |q''| <= rho k^3 (p + 12 p^3 + 15 p^5)
+  double q_bound(double rho) const { return 1 + rho * p * k; }
+  double dq_bound(double rho) const { return rho * k * k * (p + 3 * p * p * p); }
+  double ddq_bound(double rho) const { return rho * k * k * k * (p + 12 * p * p * p + 15 * std::pow(p, 5)); }
+};
+
+Vec2 add(Vec2 a, Vec2 b) { return {a[0] + b[0], a[1] + b[1]}; }
+Vec2 scale(double s, Vec2 a) { return {s * a[0], s * a[1]}; }
+
+template <RadialKernel K>
+InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const WaveSurface& wave_surface, Vec2 x,
+                            const MomentTable& mu_dW, int order, double rel_tol) {
+  InverseGammaMoments out;
+  out.nu = MomentTable(order);
+  const double delta = k.support();
+  const Surface surface = wave_surface;
+  const Wave wave{wave_surface.amplitude, wave_surface.wavenumber, wave_surface.phase,
+                  std::abs(wave_surface.amplitude) * wave_surface.wavenumber};
+  const double p = wave.p, kw = wave.k, Aabs = std::abs(wave.A);
+  if (!(p < 1)) throw std::invalid_argument("wave_inverse_gamma_moments: needs steepness |A| k < 1");
+  const double x0 = x[0], x1 = x[1];
+  std::vector<double> radii{delta};
+  for (double r : k.breakpoints()) radii.push_back(r);
+  std::vector<double> circle_radii = radii;  // the circles about x: r = delta and r = r_k
+
+  // ---- angular events ----------------------------------------------------------------------
+  std::vector<Vec2> event_points;
+  std::vector<double> events;
+  const double near = 1e-14 * delta;
+  auto tangent_directions = [&](double slope) {
+    events.push_back(std::atan2(slope, 1.0));
+    events.push_back(std::atan2(-slope, -1.0));
+  };
+  // the surface, over the X within delta of x0
+  {
+    const double a = x0 - delta, b = x0 + delta, reach = delta;
+    // tangency of a ray from x: F = (X - x0) y' - (y - x1), F' = (X - x0) y''
+    auto F = [&](double X) {
+      const WaveAt w = wave.at(X);
+      return (X - x0) * w.y1 - (w.y - x1);
+    };
+    auto dF = [&](double X) { return (X - x0) * wave.at(X).y2; };
+    // (A = 0: a straight surface, tangent to no ray but its own line's through x)
+    if (p == 0 && std::abs(x1) <= near) tangent_directions(0.0);
+    for (double X : p == 0 ? std::vector<double>{} : lipschitz_roots(F, dF, p * kw + reach * p * kw * kw, a, b)) {
+      const Vec2 P{X, wave.at(X).y};
+      if (norm(sub(P, x)) <= near) tangent_directions(wave.at(X).y1);  // x on the surface
+      event_points.push_back(P);
+    }
+    // intersections with the circles about x: H = (X - x0)^2 + (y - x1)^2 - r^2
+    const double yr = std::abs(x1) + Aabs;
+    for (double r : circle_radii) {
+      auto H = [&](double X) {
+        const WaveAt w = wave.at(X);
+        return (X - x0 - r) * (X - x0 + r) + (w.y - x1) * (w.y - x1);
+      };
+      auto dH = [&](double X) {
+        const WaveAt w = wave.at(X);
+        return 2 * ((X - x0) + (w.y - x1) * w.y1);
+      };
+      for (double X : lipschitz_roots(H, dH, 2 * (1 + p * p + yr * p * kw), a, b))
+        event_points.push_back({X, wave.at(X).y});
+    }
+  }
+  // the offsets, over the X whose offset point can be within delta of x (|c_x - X| <= rho)
+  for (double rho : radii) {
+    const double a = x0 - delta - rho, b = x0 + delta + rho;
+    const double cx_reach = delta + 2 * rho, cy_reach = std::abs(x1) + Aabs + rho;
+    const double qb = wave.q_bound(rho), dqb = wave.dq_bound(rho);
+    // tangency of a ray from x: F = (c_x - x0) y' - (c_y - x1), F' = (c_x - x0) y''
+    auto F = [&](double X) {
+      const Vec2 c = wave.offset(X, rho);
+      return (c[0] - x0) * wave.at(X).y1 - (c[1] - x1);
+    };
+    auto dF = [&](double X) { return (wave.offset(X, rho)[0] - x0) * wave.at(X).y2; };
+    if (p == 0 && std::abs(x1 + rho) <= near) tangent_directions(0.0);
+    for (double X : p == 0 ? std::vector<double>{} : lipschitz_roots(F, dF, qb * p * kw + cx_reach * p * kw * kw, a, b)) {
+      const Vec2 c = wave.offset(X, rho);
+      if (norm(sub(c, x)) <= near) tangent_directions(wave.at(X).y1);  // x on the offset
+      event_points.push_back(c);
+    }
+    // intersections with the circles about x: H = |c - x|^2 - r^2, H' = 2 q ((c_x - x0) + (c_y - x1) y')
+    for (double r : circle_radii) {
+      auto H = [&](double X) {
+        const Vec2 c = wave.offset(X, rho);
+        return (c[0] - x0 - r) * (c[0] - x0 + r) + (c[1] - x1) * (c[1] - x1);
+      };
+      auto dH = [&](double X) {
+        const Vec2 c = wave.offset(X, rho);
+        return 2 * wave.q(X, rho) * ((c[0] - x0) + (c[1] - x1) * wave.at(X).y1);
+      };
+      const double M = 2 * dqb * (cx_reach + cy_reach * p) + 2 * qb * (qb * (1 + p * p) + cy_reach * p * kw);
+      for (double X : lipschitz_roots(H, dH, M, a, b)) event_points.push_back(wave.offset(X, rho));
+    }
+    if (!(rho * p * kw > 1)) continue;  // q > 0: no cusps, no swallowtails
+    // cusps: q = 0
+    auto q = [&](double X) { return wave.q(X, rho); };
+    auto dq = [&](double X) { return wave.dq(X, rho); };
+    for (double X : lipschitz_roots(q, dq, wave.ddq_bound(rho), a, b)) event_points.push_back(wave.offset(X, rho));
+    // the swallowtails' crossings, on the crests' verticals X_c (y = |A|): c_x(X) = X_c, X != X_c
+    const double period = 2 * kPi / kw;
+    const double crest_phase = wave.A > 0 ? kPi / 2 : -kPi / 2;
+    const double first = std::ceil(((a - rho) * kw + wave.phase - crest_phase) / (2 * kPi));
+    for (double m = first;; ++m) {
+      const double Xc = (2 * kPi * m + crest_phase - wave.phase) / kw;
+      if (Xc > b + rho) break;
+      auto G = [&](double X) { return wave.offset(X, rho)[0] - Xc; };
+      for (double X : lipschitz_roots(G, q, dqb, Xc - std::min(rho, period / 2), Xc + std::min(rho, period / 2)))
+        event_points.push_back(wave.offset(X, rho));
+    }
+  }
+  for (Vec2 P : event_points) {
+    const Vec2 v = sub(P, x);
+    const double r = norm(v);
+    if (r > near && r <= delta * (1 + 1e-12)) events.push_back(std::atan2(v[1], v[0]));
+  }
+  if (events.empty()) events.push_back(0.0);
+  const double theta0 = *std::min_element(events.begin(), events.end());
+  for (double& t : events) t = theta0 + std::fmod(t - theta0 + 4 * kPi, 2 * kPi);
+  events.push_back(theta0 + 2 * kPi);
+  std::sort(events.begin(), events.end());
+  // events closer than 1e-7 are one: a double root (a circle about x touching an offset) is a
+  // function flat to rounding over some 1e-8 of the window, which lists a cluster of roots there,
+  // and each piece costs 41 rays; a split moved by that much leaves a kink 1e-7 inside a piece,
+  // which the adaptive rule resolves (and its estimate covers)
+  {
+    std::vector<double> merged{events.front()};
+    for (double t : events)
+      if (t - merged.back() > 1e-7) merged.push_back(t);
+    if (merged.size() == 1) merged.push_back(theta0 + 2 * kPi);
+    merged.back() = theta0 + 2 * kPi;
+    events = merged;
+  }
+
+  // ---- the integrals (as polygon_inverse_gamma_moments.cpp) ---------------------------------
+  std::vector<MomentIndex> comps;
+  for (int i = 0; i <= order; ++i)
+    for (int j = 0; i + j <= order; ++j) comps.push_back({i, j});
+  const std::size_t nc = comps.size(), nr = std::size_t(order) + 1;
+  // Gamma(x*) to 1e-10 of its L1 norm at most: where x*'s support barely reaches the surface (a
+  // cap of 1e-8 of the support below a crest) a tighter tolerance, relative to the cap's own
+  // components, is chased to the panel limit (164 000 nodes, not converged) although the value
+  // does not change and stays within its estimate (1e-15); that estimate, propagated through phi,
+  // is what J's error carries.
+  const double gamma_tol = std::max(rel_tol, 1e-10);
+  auto gamma_complement = [&](Vec2 P) -> std::pair<double, double> {
+    const SupportMoments g = support_moments(kernel, surface, P, MomentOrders{0, -1, -1}, gamma_tol);
+    out.evaluations += g.evaluations;
+    out.converged = out.converged && g.converged;
+    return {1 - g.W.value(0, 0), g.W.error(0, 0)};
+  };
+  const double mu00 = std::abs(mu_dW.value(0, 0));
+  std::vector<double> radial(2 * nr + 1), radial_abs_tol(nr + 1, std::numeric_limits<double>::infinity());
+  auto ray = [&](double theta) {
+    std::fill(radial.begin(), radial.end(), 0.0);
+    const Vec2 e{std::cos(theta), std::sin(theta)};
+    std::vector<double> cuts{0.0, delta};
+    // the surface: f(t) = y(x0 + t e0) - x1 - t e1, f' = y' e0 - e1, |f''| <= p k e0^2
+    {
+      auto f = [&](double t) { return wave.at(x0 + t * e[0]).y - x1 - t * e[1]; };
+      auto df = [&](double t) { return wave.at(x0 + t * e[0]).y1 * e[0] - e[1]; };
+      for (double t : lipschitz_roots(f, df, p * kw * e[0] * e[0], 0.0, delta)) cuts.push_back(t);
+    }
+    // the offsets: G(X) = cross(c - x, e), G' = q (e1 - y' e0)
+    for (double rho : radii) {
+      auto G = [&](double X) { return cross(sub(wave.offset(X, rho), x), e); };
+      auto dG = [&](double X) { return wave.q(X, rho) * (e[1] - wave.at(X).y1 * e[0]); };
+      const double M = wave.dq_bound(rho) * (1 + p) + wave.q_bound(rho) * p * kw;
+      for (double X : lipschitz_roots(G, dG, M, x0 - delta - rho, x0 + delta + rho)) {
+        const double t = dot(sub(wave.offset(X, rho), x), e);
+        if (t > 0 && t < delta) cuts.push_back(t);
+      }
+    }
+    for (double r : k.breakpoints()) cuts.push_back(r);
+    std::sort(cuts.begin(), cuts.end());
+    for (std::size_t n = 0; n < nr; ++n)
+      radial_abs_tol[n] = rel_tol * std::pow(delta, double(n)) * mu00 / (2 * kPi * double(cuts.size()));
+    for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
+      const double alpha = cuts[c], beta = cuts[c + 1];
+      if (!(beta > alpha)) continue;
+      const Vec2 mid = add(x, scale(0.5 * (alpha + beta), e));
+      if (!in_fluid(surface, mid, delta) || !(locate(surface, mid, delta).distance < delta)) continue;
+      auto integrand = [&](double u, double* fv) {
+        const double t = alpha + (beta - alpha) * 0.5 * (1 - std::cos(u));
+        const double jac = 0.5 * (beta - alpha) * std::sin(u);
+        const auto [complement, complement_error] = gamma_complement(add(x, scale(t, e)));
+        const double gamma = 1 - complement, phi = complement / gamma;
+        const double w = jac * k.dW_over_r(t) * t;  // W'(t) dt
+        double tn = 1.0;
+        for (std::size_t n = 0; n < nr; ++n, tn *= t) fv[n] = w * tn * phi;
+        fv[nr] = std::abs(w) * complement_error / (gamma * gamma);
+      };
+      const double range[] = {0.0, kPi};
+      const VectorIntegral r = integrate_gauss_kronrod<41>(integrand, range, nr + 1, rel_tol, 400, radial_abs_tol);
+      out.evaluations += r.evaluations;
+      out.converged = out.converged && r.converged;
+      for (std::size_t n = 0; n < nr; ++n) {
+        radial[n] += r.value[n];
+        radial[nr + 1 + n] += r.error[n];
+      }
+      radial[nr] += r.value[nr] + r.error[nr];
+    }
+  };
+
+  const std::size_t na = nc + 1 + nr;
+  std::vector<double> j_value(nc, 0.0), j_error(nc, 0.0), radial_error(nr, 0.0);
+  double gamma_error_weight = 0.0;
+  const std::vector<double> abs_tol = band_tolerances(comps, rel_tol, delta, mu00, double(events.size()), 1 + nr);
+  for (std::size_t e = 0; e + 1 < events.size(); ++e) {
+    const double alpha = events[e], beta = events[e + 1];
+    if (!(beta > alpha)) continue;
+    auto integrand = [&](double u, double* f) {
+      const double theta = alpha + (beta - alpha) * 0.5 * (1 - std::cos(u));
+      const double jac = 0.5 * (beta - alpha) * std::sin(u);
+      ray(theta);
+      const double c = std::cos(theta), s = std::sin(theta);
+      for (std::size_t q = 0; q < nc; ++q)
+        f[q] = jac * ipow(c, comps[q].i) * ipow(s, comps[q].j) * radial[std::size_t(comps[q].i + comps[q].j)];
+      for (std::size_t n = 0; n <= nr; ++n) f[nc + n] = jac * radial[nr + n];
+    };
+    const double range[] = {0.0, kPi};
+    const VectorIntegral r = integrate_gauss_kronrod<41>(integrand, range, na, rel_tol, 400, abs_tol);
+    out.converged = out.converged && r.converged;
+    for (std::size_t q = 0; q < nc; ++q) {
+      j_value[q] += r.value[q];
+      j_error[q] += r.error[q];
+    }
+    gamma_error_weight += r.value[nc] + r.error[nc];
+    for (std::size_t n = 0; n < nr; ++n) radial_error[n] += r.value[nc + 1 + n] + r.error[nc + 1 + n];
+  }
+  for (std::size_t q = 0; q < nc; ++q) j_error[q] += radial_error[std::size_t(comps[q].i + comps[q].j)];
+  assemble_inverse_gamma_moments(out.nu, mu_dW, comps, j_value, j_error, delta, gamma_error_weight);
+  return out;
+}
+
+}  // namespace
+
+std::vector<double> lipschitz_roots(const std::function<double(double)>& F, const std::function<double(double)>& dF,
+                                    double M, double a, double b) {
+  std::vector<double> out;
+  if (!(b > a)) return out;
+  const double floor_width = 1e-13 * (b - a);
+  struct Item {
+    double a, b, fa, fb, da, db;
+  };
+  std::vector<Item> stack{{a, b, F(a), F(b), dF(a), dF(b)}};
+  // an F that vanishes identically (a line through x on a flat surface, A = 0) would be bisected
+  // to the floor everywhere: the callers treat those cases, this only stops the work
+  for (int items = 0; !stack.empty() && items < 1000000; ++items) {
+    const Item it = stack.back();
+    stack.pop_back();
+    const double width = it.b - it.a;
+    if (it.fa == 0.0) out.push_back(it.a);
+    if (std::abs(it.da) + std::abs(it.db) > M * width) {  // F' keeps its sign: F monotone
+      if ((it.fa < 0) != (it.fb < 0) && it.fb != 0.0 && it.fa != 0.0) {
+        std::uintmax_t iterations = 200;
+        const auto tol = [](double lo, double hi) {
+          return std::abs(hi - lo) <= 2 * kEps * std::max(std::abs(lo), std::abs(hi));
+        };
+        const auto [lo, hi] = boost::math::tools::toms748_solve(F, it.a, it.b, it.fa, it.fb, tol, iterations);
+        out.push_back(0.5 * (lo + hi));
+      }
+      continue;
+    }
+    const double lipschitz = 0.5 * (std::abs(it.da) + std::abs(it.db) + M * width);
+    if (std::abs(it.fa) + std::abs(it.fb) > lipschitz * width) continue;  // no root
+    if (width < floor_width) {
+      out.push_back(0.5 * (it.a + it.b));  // a (near-)touching root, or a sign change
+      continue;
+    }
+    const double m = 0.5 * (it.a + it.b), fm = F(m), dm = dF(m);
+    stack.push_back({m, it.b, fm, it.fb, dm, it.db});  // left half popped first: roots in order
+    stack.push_back({it.a, m, it.fa, fm, it.da, dm});
+  }
+  if (F(b) == 0.0) out.push_back(b);
+  std::sort(out.begin(), out.end());
+  // the floor's adjacent intervals around one root give one point
+  std::vector<double> merged;
+  for (double t : out)
+    if (merged.empty() || t - merged.back() > 4 * floor_width) merged.push_back(t);
+  return merged;
+}
+
+InverseGammaMoments wave_inverse_gamma_moments(const AnyKernel& kernel, const WaveSurface& wave, Vec2 x,
+                                               const MomentTable& mu_dW, int order, double rel_tol) {
+  return std::visit([&](const auto& k) { return compute(k, kernel, wave, x, mu_dW, order, rel_tol); }, kernel);
+}
+
+}  // namespace fsq
