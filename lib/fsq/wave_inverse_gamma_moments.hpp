@@ -33,7 +33,10 @@
 // angle, and the Gamma evaluations' estimates propagated through phi (|d phi| <= e / Gamma^2)
 // integrated against |W'|, times delta^{i+j}; J to the accuracy nu = mu + J needs.
 //
-// Cost: some 10^4-10^5 radial nodes, each one adaptive Gamma(x*): of the order of a second a point.
+// Cost: some 10^4 radial nodes, each one adaptive Gamma(x*) (60-250 us): 1-2 s a point. Below a
+// crest sharper than the support (delta A k^2 > 1) the swallowtails are split as above, but the
+// cone decomposition of the x* whose support barely reaches the crest does not converge (164 000
+// nodes each) and a point takes minutes: the Oracle refuses that case so far.
 #pragma once
 
 #include "fsq/inverse_gamma_moments.hpp"
