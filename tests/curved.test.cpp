@@ -322,10 +322,10 @@ TEST(Oracle, CurvedScenesGiveEveryNonNestedQuantityWithIdentities) {
                   f[GradientForm::std].value[c] + p0 * r.grad_gamma->value[c], 1e-12);
     }
   }
-  // C and D need Gamma(x*) over the support: so far the flat surface, a disc and a polygon
-  // (disc_ and polygon_inverse_gamma.test.cpp); on a wave said clearly, not computed wrongly
+  // C and D need Gamma(x*) over the support: the flat surface, a disc, a polygon and a wave with
+  // delta A k^2 <= 1 (*_inverse_gamma.test.cpp); below sharper crests said clearly, not computed wrongly
   EXPECT_THROW(Oracle(parse_scene_text(R"({"kernel": {"type": "gaussian", "h": 0.1},
-      "surface": {"type": "wave", "amplitude": 0.01, "wavenumber": 1}, "points": [[0, -0.5]],
+      "surface": {"type": "wave", "amplitude": 0.04, "wavenumber": 10}, "points": [[0, -0.5]],
       "quantities": ["gradp:C"]})")),
                SceneError);
 }
