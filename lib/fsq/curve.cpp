@@ -27,11 +27,7 @@ double bracketed_root(F f, double a, double b, double fa, double fb) {
 /// Parameter intervals of the wave window on which g = rho^2 - r^2 is provably monotone, and the
 /// small intervals around the critical points of g (where g' may vanish), in order.
 struct Partition {
-  struct Interval {
-    double a, b;
-    bool monotone;
-  };
-  std::vector<Interval> intervals;
+  std::vector<WaveInterval> intervals;
 };
 
 /// g'(X) = 2 v . gamma' for the wave.
@@ -125,7 +121,11 @@ std::vector<double> crossings(const CurvePiece& piece, double r) {
     const double r2 = (r - d) * (r + d);
     auto g = [&](double X) { return w.at(X).q - r2; };  // rho^2 - r^2
     const double L1 = 2 * v_bound * w.speed_bound();    // |g'| <= 2 |v| |gamma'|
-    const Partition part = wave_partition(w, a, b, v_bound, 1e-9 * (b - a));
+    // the partition found with the nearest points when the piece carries it (rho^2 - r^2 is
+    // monotone where rho^2 is, whatever r)
+    const Partition part = piece.partition.empty()
+                               ? wave_partition(w, a, b, v_bound, 1e-9 * (b - a))
+                               : Partition{piece.partition};
     for (const auto& iv : part.intervals) {
       const double ga = g(iv.a), gb = g(iv.b);
       if (iv.monotone) {
@@ -156,11 +156,13 @@ std::vector<double> crossings(const CurvePiece& piece, double r) {
   return out;
 }
 
-std::vector<double> wave_nearest_points(const WavePiece& w, double a, double b) {
+std::vector<double> wave_nearest_points(const WavePiece& w, double a, double b,
+                                        std::vector<WaveInterval>* partition) {
   const CurvePoint pa = w.at(a), pb = w.at(b);
   const double v_bound = std::max(std::hypot(pa.v[0], pa.v[1]), std::hypot(pb.v[0], pb.v[1])) +
                          w.speed_bound() * (b - a);
   const Partition part = wave_partition(w, a, b, v_bound, 1e-9 * (b - a));
+  if (partition != nullptr) *partition = part.intervals;
   std::vector<double> out;
   auto gp = [&](double X) { return wave_g_prime(w, X); };
   for (const auto& iv : part.intervals) {

@@ -85,6 +85,13 @@ struct WavePiece {
   double acceleration_bound() const;
 };
 
+/// A parameter interval of a wave on which rho^2 is provably monotone (monotone), or a small one
+/// around a critical point of rho^2 (not monotone): curve.cpp's partition, found once per point.
+struct WaveInterval {
+  double a, b;
+  bool monotone;
+};
+
 struct CurvePiece {
   std::variant<SegmentPiece, ArcPiece, WavePiece> shape;
   double t0 = 0.0, t1 = 0.0;
@@ -93,6 +100,9 @@ struct CurvePiece {
   double anchor_distance = 0.0;
   /// Parameters of the local minima of rho inside (t0, t1) (the points of the piece nearest x).
   std::vector<double> nearest;
+  /// A wave's partition of [t0, t1] (wave_nearest_points found it; crossings() reuses it), or
+  /// empty (crossings() then finds it).
+  std::vector<WaveInterval> partition;
 
   CurvePoint at(double t) const {
     return std::visit([t](const auto& s) { return s.at(t); }, shape);
@@ -105,7 +115,9 @@ struct CurvePiece {
 std::vector<double> crossings(const CurvePiece& piece, double r);
 
 /// The local minima of rho on the wave over parameters [a, b] (the critical points of rho^2 where
-/// its derivative goes from - to +), isolated with the same derivative bounds.
-std::vector<double> wave_nearest_points(const WavePiece& w, double a, double b);
+/// its derivative goes from - to +), isolated with the same derivative bounds; the partition of
+/// [a, b] they come from into *partition when given.
+std::vector<double> wave_nearest_points(const WavePiece& w, double a, double b,
+                                        std::vector<WaveInterval>* partition = nullptr);
 
 }  // namespace fsq

@@ -121,7 +121,8 @@ WaveLocal wave_local(const WaveSurface& s, Vec2 x, double reach) {
   WavePiece w{s.amplitude, s.wavenumber, s.phase, x[0], {0.0, 0.0}};
   w.anchor = {0.0, s.amplitude * std::sin(s.wavenumber * x[0] + s.phase) - x[1]};
   const double a = -reach, b = reach;  // offsets from x0
-  std::vector<double> minima = wave_nearest_points(w, a, b);
+  std::vector<WaveInterval> partition;
+  std::vector<double> minima = wave_nearest_points(w, a, b, &partition);
   double best = std::hypot(w.anchor[0], w.anchor[1]), best_t = 0.0;
   for (double t : minima) {
     const CurvePoint p = w.at(t);
@@ -138,7 +139,29 @@ WaveLocal wave_local(const WaveSurface& s, Vec2 x, double reach) {
   piece.orientation = -1.0;  // fluid below: traversed in -X
   piece.anchor_distance = std::hypot(w.anchor[0], w.anchor[1]);
   for (double t : minima) piece.nearest.push_back(t == best_t ? 0.0 : t - best_t);
+  for (const WaveInterval& iv : partition)
+    piece.partition.push_back({iv.a - best_t, iv.b - best_t, iv.monotone});
   return {piece, piece.anchor_distance};
+}
+
+/// The piece of a wider window cut to the offsets |X - x0| <= reach: the same anchor (the point
+/// nearest x over the wider window; where it lies outside this one, every point of this one is
+/// farther from x than reach, and the piece is dropped as out of the support), its nearest points
+/// and partition restricted.
+CurvePiece wave_window(const CurvePiece& wide, Vec2 x, double reach) {
+  const double best_t = std::get<WavePiece>(wide.shape).X_anchor - x[0];
+  CurvePiece piece = wide;
+  piece.t0 = -reach - best_t;
+  piece.t1 = reach - best_t;
+  piece.nearest.clear();
+  for (double t : wide.nearest)
+    if (t > piece.t0 && t < piece.t1) piece.nearest.push_back(t);
+  piece.partition.clear();
+  for (const WaveInterval& iv : wide.partition) {
+    const double a = std::max(iv.a, piece.t0), b = std::min(iv.b, piece.t1);
+    if (b > a) piece.partition.push_back({a, b, iv.monotone});
+  }
+  return piece;
 }
 
 }  // namespace
@@ -232,7 +255,10 @@ Location locate(const Surface& s, Vec2 x, double delta) {
     return loc;
   }
   if (const auto* w = std::get_if<WaveSurface>(&s)) {
-    const WaveLocal local = wave_local(*w, x, std::max(delta, 4 * std::abs(w->amplitude)));
+    const double reach = std::max(delta, 4 * std::abs(w->amplitude));
+    const WaveLocal local = wave_local(*w, x, reach);
+    // kept for pieces_near (the same point's geometry, not found again)
+    loc.wave = std::make_shared<const WaveGeometry>(WaveGeometry{local.piece, x, reach});
     const auto& wp = std::get<WavePiece>(local.piece.shape);
     const double slope =
         w->amplitude * w->wavenumber * std::cos(w->wavenumber * wp.X_anchor + w->phase);
@@ -329,7 +355,9 @@ std::vector<CurvePiece> pieces_near(const Surface& s, Vec2 x, double delta, cons
     return out;
   }
   if (const auto* w = std::get_if<WaveSurface>(&s)) {
-    WaveLocal local = wave_local(*w, x, delta);
+    const bool known = where.wave && where.wave->x == x && where.wave->reach >= delta;
+    WaveLocal local = known ? WaveLocal{wave_window(where.wave->piece, x, delta), 0.0}
+                            : wave_local(*w, x, delta);
     if (on) {
       auto& wp = std::get<WavePiece>(local.piece.shape);
       wp.anchor = {0.0, 0.0};

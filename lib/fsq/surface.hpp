@@ -16,6 +16,7 @@
 // from the centre (curve.hpp).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -45,6 +46,13 @@ std::string surface_name(const Surface& s);
 /// vertices, zero-length or collinear-degenerate sides, self-intersection, clockwise order).
 std::string polygon_problem(const PolygonSurface& p);
 
+/// A wave's geometry seen from x over the window |X - x0| <= reach (surface.cpp, locate).
+struct WaveGeometry {
+  CurvePiece piece;
+  Vec2 x;
+  double reach;
+};
+
 struct Location {
   enum class Kind { inside, boundary, outside } kind = Kind::inside;
   double distance = 0.0;  ///< to the free surface
@@ -61,6 +69,8 @@ struct Location {
   /// rounding eps |x|: accepted as on the surface, its moments are those of that position
   /// (winding number 0 around it), not of a point snapped onto the surface.
   bool resolved_outside = false;
+  /// On a wave: the geometry locate() found, for pieces_near() at the same point.
+  std::shared_ptr<const WaveGeometry> wave{};
 };
 
 /// Where x lies relative to the fluid; delta sets the boundary snapping distance (1e-14 delta,
