@@ -95,10 +95,22 @@ double speed(const CurvePiece& piece, double t) {
 /// distance w from the surface the angle swept, theta'(t) ~ w / (w^2 + (t - t_min)^2), has a
 /// peak of width w; in u it becomes ~ 1/cosh(u), analytic in a strip, and the whole interval
 /// spans only ~2 ln(2 L / w) in u: Gauss-Kronrod converges exponentially without grading.
+///
+/// A straight side whose foot (at distance c) is not that close (w = c >= (b - a) / 8) is
+/// integrated in its angle instead, t = t_min + c tan(u): then rho = c / cos(u) and theta' = 1,
+/// and the integrand, trigonometric powers times Rbar_n(c / cos u), is analytic up to
+/// u = +-pi/2, far beyond the support's crossings at |u| = acos(c / delta); in t its branch
+/// points at t_min +- i c would sit beside the foot, which therefore had to be a break.
 struct IntervalPlan {
   std::vector<double> breaks;  ///< in t, or in u when w > 0
   double t_min = 0.0, w = 0.0;
-  double t_of(double u) const { return t_min + w * std::sinh(u); }
+  bool angle = false;  ///< u is the side's angle (tan), not the sinh variable
+  double t_of(double u) const { return t_min + w * (angle ? std::tan(u) : std::sinh(u)); }
+  double dt_du(double u) const {
+    if (!angle) return w * std::cosh(u);
+    const double c = std::cos(u);
+    return w / (c * c);
+  }
 };
 
 IntervalPlan plan_interval(const CurvePiece& piece, double a, double b,
@@ -129,6 +141,19 @@ IntervalPlan plan_interval(const CurvePiece& piece, double a, double b,
     for (double& t : br) t = std::asinh((t - t_min) / width);
     br.front() = std::asinh((a - t_min) / width);  // ends exactly where the interval ends
     br.back() = std::asinh((b - t_min) / width);
+  } else if (r_min > 0 && std::holds_alternative<SegmentPiece>(piece.shape)) {
+    // in the angle when the ends stay clear of +-pi/2: at 1.7 half-lengths from the centre
+    // (Bernstein ellipse rho > 3, so that G20 on one panel reaches ~rho^-40 < 1e-19)
+    const double ua = std::atan((a - t_min) / width), ub = std::atan((b - t_min) / width);
+    const double centre = 0.5 * (ua + ub), half = 0.5 * (ub - ua);
+    if (std::numbers::pi / 2 - std::abs(centre) > 1.7 * half) {
+      plan.w = width;
+      plan.angle = true;
+      if (t_min > a && t_min < b) br.erase(std::find(br.begin(), br.end(), t_min));
+      for (double& t : br) t = std::atan((t - t_min) / width);
+      br.front() = ua;
+      br.back() = ub;
+    }
   }
   plan.breaks = std::move(br);
   return plan;
@@ -179,7 +204,7 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
       const IntervalPlan plan = plan_interval(piece, a, b, kernel.breakpoints());
       auto in_u = [&](double u, double* o) {  // the integrand after t = t_min + w sinh(u)
         integrand(plan.t_of(u), o);
-        const double dt = plan.w * std::cosh(u);
+        const double dt = plan.dt_du(u);
         for (std::size_t c = 0; c < m; ++c) o[c] *= dt;
       };
       const VectorIntegral r =
