@@ -21,7 +21,8 @@
 // integrated correction to the full-disc value (the cancellation of PAPER_NOTES §6 avoided).
 // Each piece is split at its crossings of the support circle and of the kernel's break radii,
 // at its points nearest x (where, for a centre close to the surface, t - t_min = w sinh(u)
-// turns theta's peak of width w into a smooth bump), and integrated by the vector adaptive
+// turns theta's peak of width w into a smooth bump; a straight side whose foot is farther is
+// integrated in its angle, t - t_min = c tan(u), unsplit), and integrated by the vector adaptive
 // Gauss-Kronrod rule (gauss_kronrod.hpp).
 //
 // Gamma alone (orders {0, -1, -1}) for the Gaussian inside a disc or a polygon: the series or
