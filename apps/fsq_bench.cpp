@@ -100,6 +100,7 @@ struct Runner {
   fsq::bench::Reference ref, curved_ref;
   bench_report::Study results;
   std::unique_ptr<fsq::FlatGammaTable> table;
+  std::unique_ptr<fsq::GammaTable> drop_table;  ///< the drop's C-form baselines' Gamma(x*)
 
   bool wanted(const std::string& method) const {
     if (opt.methods.empty()) return true;
@@ -114,7 +115,7 @@ struct Runner {
   const fsq::bench::Reference& reference_of(const std::string& g) const { return g == "flat" ? ref : curved_ref; }
 
   fsq::bench::Problem problem(const std::string& g, Quantity q, double d_over_h) const {
-    return g == "flat" ? study::problem(q, d_over_h, *table) : study::curved_problem(q, g, d_over_h);
+    return g == "flat" ? study::problem(q, d_over_h, *table) : study::curved_problem(q, g, d_over_h, drop_table.get());
   }
 
   void run_fsq(const std::string& g, double d_over_h, Quantity q) {
@@ -173,6 +174,11 @@ struct Runner {
     t0 = thread_cpu_seconds();
     table = std::make_unique<fsq::FlatGammaTable>(study::kernel());
     results.setup.push_back({"FlatGammaTable (Gaussian b = 3, h = 1): the Gamma(x*) table of the C/D forms",
+                             thread_cpu_seconds() - t0});
+    t0 = thread_cpu_seconds();
+    drop_table = study::drop_gamma_table();
+    results.setup.push_back({"the drop's GammaTable (Gaussian b = 3, h = 0.1, R = 1; sampled by the disc's radial "
+                             "integral, as fsq's Oracle builds it): Gamma(x*) of the drop's C-form baselines",
                              thread_cpu_seconds() - t0});
     const auto baselines = fsq::bench::all_baselines();
     if (wanted("fsq")) results.methods.push_back("fsq");

@@ -2,7 +2,7 @@
 // (against the float128 reference reference_data/bench_gaussian_h1_b3.csv) of fsq and of the
 // generic baselines of bench/baselines/, all in the same run, for Gamma, gradGamma, gradp B and
 // C, div u full and C at d/h in {0, 0.5, 1, 2, 2.99} (Gaussian h = 1, b = 3, x0 = 0.3 h,
-// quadratic fields), the same without the C forms for a drop and a wave point (Gaussian h = 0.1,
+// quadratic fields), the same for a drop and (without the C forms) a wave point (Gaussian h = 0.1,
 // b = 3; reference_data/bench_curved_gaussian_h0.1_b3.csv; bench/baselines/study.hpp); then the cost growth of sweeps (figure quantities, C/D sharing one
 // Gamma(x*) table, the set-up separately) with 1 and 2 OpenMP threads.
 //

@@ -3,6 +3,9 @@
 // same 64 points across the layer as flat_bench.cpp, relative to each surface: under a drop of
 // radius 1, a cavity, a block's side and corner, and a steep wave (A k = 0.4). Times are
 // reported, never asserted; compare the rows of one run (or count instructions with callgrind).
+// Quantities: Gamma, gradGamma, gradp B, std+B+S, everything but C/D, and gradp C (its Gamma(x*)
+// table built outside the timed loop; no wave case: fsq has no C/D on waves; the polygon's C is
+// its slow path, ~0.2 s a point).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -73,8 +76,24 @@ const double wave_y = 0.04 * std::sin(0.3);
 
 FSQ_SURFACE_BENCHMARKS(Gamma, json({"Gamma"}))
 FSQ_SURFACE_BENCHMARKS(GradGamma, json({"gradGamma_volume"}))
+FSQ_SURFACE_BENCHMARKS(GradpB, json({"gradp:B"}))
 FSQ_SURFACE_BENCHMARKS(GradpStdBS, json({"gradp:std,B,S"}))
 FSQ_SURFACE_BENCHMARKS(Everything, kAll)
+
+// gradp C (eq. 39) where fsq has it: every surface but the wave
+const json kGradpC = json({"gradp:C"});
+void BM_GradpC_Flat(benchmark::State& st) { run(st, scene(flat, {0.01, 0}, {0, -1}, kGradpC)); }
+void BM_GradpC_Drop(benchmark::State& st) { run(st, scene(drop, {c, s}, {-c, -s}, kGradpC)); }
+void BM_GradpC_Cavity(benchmark::State& st) { run(st, scene(cavity, {c, s}, {c, s}, kGradpC)); }
+void BM_GradpC_BlockSide(benchmark::State& st) { run(st, scene(block, {0.01, 0}, {0, -1}, kGradpC)); }
+void BM_GradpC_BlockCorner(benchmark::State& st) {
+  run(st, scene(block, {1, 0}, {-M_SQRT1_2, -M_SQRT1_2}, kGradpC));
+}
+BENCHMARK(BM_GradpC_Flat);
+BENCHMARK(BM_GradpC_Drop);
+BENCHMARK(BM_GradpC_Cavity);
+BENCHMARK(BM_GradpC_BlockSide)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GradpC_BlockCorner)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

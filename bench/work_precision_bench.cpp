@@ -1,13 +1,16 @@
 // Google Benchmark of the work-precision study (issue 6): fsq and every baseline of
-// bench/baselines/ on the same integrals (Gaussian h = 1, b = 3, x0 = 0.3 h, quadratic fields,
-// flat surface), each over its range of settings, at one depth d/h (default 1; FSQ_BENCH_DEPTH
-// to change it: 0, 0.5, 1, 2, 2.99). Counters: `error` (the true error against the float128
-// reference reference_data/bench_gaussian_h1_b3.csv, as in `fsq bench`) and `evaluations`.
+// bench/baselines/ on the same integrals (Gaussian b = 3, quadratic fields; bench/baselines/study.hpp),
+// each over its range of settings, at one depth d/h (default 1; FSQ_BENCH_DEPTH to change it: 0,
+// 0.5, 1, 2, 2.99) on one geometry (FSQ_BENCH_GEOMETRY: flat (default; h = 1, x0 = 0.3 h), drop or
+// wave (h = 0.1); no C forms on the wave). Counters: `error` (the true error against the float128
+// reference, reference_data/bench_gaussian_h1_b3.csv or, curved, bench_curved_gaussian_h0.1_b3.csv,
+// as in `fsq bench`) and `evaluations`.
 // Names: <method>/<quantity>/<setting>; filter with --benchmark_filter. Times are reported,
 // never asserted. `fsq bench` is the same study with all depths, the plot and the table.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <memory>
 #include <string>
 
 #include "baselines.hpp"
@@ -23,10 +26,23 @@ using fsq::bench::Quantity;
 
 namespace study = fsq::bench::study;
 
+std::string geometry_name() {
+  const char* g = std::getenv("FSQ_BENCH_GEOMETRY");
+  return g != nullptr ? g : "flat";
+}
+
 struct Setup {
   double d = 1.0;
+  std::string geometry = geometry_name();
   fsq::FlatGammaTable table{study::kernel()};
-  fsq::bench::Reference reference{std::string(FSQ_SOURCE_DIR) + "/reference_data/bench_gaussian_h1_b3.csv"};
+  std::unique_ptr<fsq::GammaTable> drop_table = geometry == "drop" ? study::drop_gamma_table() : nullptr;
+  fsq::bench::Reference reference{std::string(FSQ_SOURCE_DIR) + (geometry == "flat"
+                                                                     ? "/reference_data/bench_gaussian_h1_b3.csv"
+                                                                     : "/reference_data/bench_curved_gaussian_h0.1_b3.csv")};
+  std::array<double, 2> point() const { return study::point(geometry, d); }
+  fsq::bench::Problem problem(Quantity q) const {
+    return geometry == "flat" ? study::problem(q, d, table) : study::curved_problem(q, geometry, d, drop_table.get());
+  }
 };
 
 const Setup& setup() {
@@ -40,8 +56,8 @@ const Setup& setup() {
 
 void run_fsq(benchmark::State& state, Quantity q, double tol) {
   const Setup& s = setup();
-  const auto x = study::point(s.d);
-  const fsq::Scene scene = fsq::parse_scene(study::scene_json({x}, {study::scene_quantity(q)}, tol));
+  const auto x = s.point();
+  const fsq::Scene scene = fsq::parse_scene(study::scene_json({x}, {study::scene_quantity(q)}, tol, s.geometry));
   const fsq::FlatOracle oracle(scene);
   fsq::PointResult r;
   for (auto _ : state) {
@@ -49,7 +65,7 @@ void run_fsq(benchmark::State& state, Quantity q, double tol) {
     benchmark::DoNotOptimize(r);
   }
   double estimate = 0;
-  const auto p = study::problem(q, s.d, s.table);
+  const auto p = s.problem(q);
   state.counters["error"] =
       fsq::bench::true_error(study::fsq_value(r, q, &estimate), s.reference.at(x, q), p.components(), p.scale());
   state.counters["evaluations"] = r.evaluations;
@@ -57,14 +73,14 @@ void run_fsq(benchmark::State& state, Quantity q, double tol) {
 
 void run_baseline(benchmark::State& state, const fsq::bench::MethodInfo& m, Quantity q, double setting) {
   const Setup& s = setup();
-  const auto p = study::problem(q, s.d, s.table);
+  const auto p = s.problem(q);
   if (m.prepare) m.prepare(p, setting);  // untimed, as in `fsq bench`
   fsq::bench::Estimate e;
   for (auto _ : state) {
     e = m.run(p, setting);
     benchmark::DoNotOptimize(e);
   }
-  state.counters["error"] = fsq::bench::true_error(e.value, s.reference.at(study::point(s.d), q), p.components(), p.scale());
+  state.counters["error"] = fsq::bench::true_error(e.value, s.reference.at(s.point(), q), p.components(), p.scale());
   state.counters["evaluations"] = static_cast<double>(e.evaluations);
 }
 
@@ -76,6 +92,7 @@ std::string setting_text(double v) {
 
 void register_all() {
   for (Quantity q : fsq::bench::kQuantities) {
+    if (!study::has_quantity(setup().geometry, q)) continue;
     const std::string qn = fsq::bench::quantity_name(q);
     for (double tol : {1e-5, 1e-9, 1e-13})
       benchmark::RegisterBenchmark(("fsq/" + qn + "/" + setting_text(tol)).c_str(),

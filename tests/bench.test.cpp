@@ -31,7 +31,7 @@ TEST(BenchCli, QuickJsonHasTheDocumentedShapeAndFsqIsWithin1e13) {
   ASSERT_TRUE(j["rows"].is_array());
   std::set<std::string> methods, fsq_cells;
   const std::set<std::string> quantities = {"Gamma", "gradGamma", "gradp_B", "gradp_C", "divu_full", "divu_C"};
-  const std::set<std::string> c_forms = {"gradp_C", "divu_C"};  // flat only (no curved reference for them)
+  const std::set<std::string> c_forms = {"gradp_C", "divu_C"};  // flat and drop (fsq has none on waves)
   const std::set<std::string> geometries = {"flat", "drop", "wave"};
   const std::set<double> depths = {0.0, 0.5, 1.0, 2.0, 2.99};
   for (const auto& r : j["rows"]) {
@@ -41,7 +41,7 @@ TEST(BenchCli, QuickJsonHasTheDocumentedShapeAndFsqIsWithin1e13) {
     const double d = r["d_over_h"], error = r["error"], secs = r["seconds_per_eval"];
     methods.insert(m);
     EXPECT_TRUE(geometries.count(g)) << g;
-    EXPECT_TRUE(g == "flat" || !c_forms.count(q)) << r.dump();
+    EXPECT_TRUE(g != "wave" || !c_forms.count(q)) << r.dump();
     EXPECT_TRUE(quantities.count(q)) << q;
     EXPECT_TRUE(depths.count(d)) << d;
     EXPECT_TRUE(std::isfinite(error) && error >= 0) << r.dump();
@@ -53,8 +53,8 @@ TEST(BenchCli, QuickJsonHasTheDocumentedShapeAndFsqIsWithin1e13) {
       fsq_cells.insert(g + ":" + q + "@" + std::to_string(d));
     }
   }
-  const std::size_t curved_quantities = quantities.size() - c_forms.size();
-  EXPECT_EQ(fsq_cells.size(), (quantities.size() + 2 * curved_quantities) * depths.size())
+  const std::size_t wave_quantities = quantities.size() - c_forms.size();
+  EXPECT_EQ(fsq_cells.size(), (2 * quantities.size() + wave_quantities) * depths.size())
       << "fsq at every geometry, quantity and depth";
   for (const char* m : {"fsq", "hcubature_box", "hcubature_split", "hcubature_split_nested", "gsl_cquad",
                         "boost_gauss_kronrod", "boost_tanh_sinh", "gsl_vegas", "particle_lattice"})

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "fsq/disc_inverse_gamma_moments.hpp"
 #include "fsq/expression.hpp"
 
 namespace fsq::bench::study {
@@ -48,7 +49,7 @@ std::shared_ptr<const Geometry> geometry(const std::string& geometry, std::array
   throw std::invalid_argument("unknown geometry '" + geometry + "'");
 }
 
-bool has_quantity(const std::string& geometry, Quantity q) { return geometry == "flat" || !needs_gamma_star(q); }
+bool has_quantity(const std::string& geometry, Quantity q) { return geometry != "wave" || !needs_gamma_star(q); }
 
 nlohmann::json scene_json(const std::vector<std::array<double, 2>>& points, const nlohmann::json& quantities,
                           double tolerance, const std::string& geometry) {
@@ -104,9 +105,28 @@ Problem problem(Quantity q, double d_over_h, const FlatGammaTable& table) {
   return {q, kernel(), fields(), std::make_shared<FlatGeometry>(point(d_over_h), kB * kH), table_gamma_star(table)};
 }
 
-Problem curved_problem(Quantity q, const std::string& g, double d_over_h) {
+std::unique_ptr<GammaTable> drop_gamma_table() {
+  const AnyKernel k = kernel("drop");
+  const DiscSurface disc{{kDropCx, kDropCy}, kDropR, true};
+  return std::make_unique<GammaTable>(k, [k, disc](double depth) {
+    const auto [complement, error] = disc_gamma_complement(k, disc, depth);
+    return std::pair{1.0 - complement, error};
+  });
+}
+
+GammaStar drop_gamma_star(const GammaTable& table) {
+  const GammaTable* t = &table;
+  return [t](double xs, double ys) {
+    const double depth = kDropR - std::hypot(xs - kDropCx, ys - kDropCy);
+    return t->gamma(std::max(depth, 0.0));
+  };
+}
+
+Problem curved_problem(Quantity q, const std::string& g, double d_over_h, const GammaTable* drop_table) {
   if (!has_quantity(g, q)) throw std::invalid_argument("no " + quantity_name(q) + " on the " + g);
-  return {q, kernel(g), fields(), geometry(g, point(g, d_over_h))};
+  if (!needs_gamma_star(q)) return {q, kernel(g), fields(), geometry(g, point(g, d_over_h))};
+  if (drop_table == nullptr) throw std::invalid_argument("the drop's " + quantity_name(q) + " needs its Gamma table");
+  return {q, kernel(g), fields(), geometry(g, point(g, d_over_h)), drop_gamma_star(*drop_table)};
 }
 
 }  // namespace fsq::bench::study

@@ -31,7 +31,8 @@ AnyKernel kernel();
 // R = 1 >= delta, fluid inside), its points on the ray at angle 0.7 at radius R - d; the wave is
 // y = 0.04 sin(10 x + 0.3), fluid below, its points at x = 0.2, a vertical distance d below it.
 // Reference: reference_data/bench_curved_gaussian_h0.1_b3.csv (group "bench" of
-// tests/reference/fsq_curved_reference; no C forms there, so the curved rows have none).
+// tests/reference/fsq_curved_reference; C forms on the drop only: neither that reference nor fsq
+// has them on the wave). The drop's C forms take Gamma(x*) from fsq's disc table (drop_gamma_table).
 inline const std::vector<std::string> kGeometries = {"flat", "drop", "wave"};
 inline constexpr double kCurvedH = 0.1;
 /// The study's point of `geometry` at depth d/h (the same doubles as the reference's).
@@ -39,7 +40,7 @@ std::array<double, 2> point(const std::string& geometry, double d_over_h);
 AnyKernel kernel(const std::string& geometry);
 /// The baselines' geometry at x.
 std::shared_ptr<const Geometry> geometry(const std::string& geometry, std::array<double, 2> x);
-/// Whether the study has quantity q on `geometry` (no C forms on the curved ones).
+/// Whether the study has quantity q on `geometry` (no C forms on the wave).
 bool has_quantity(const std::string& geometry, Quantity q);
 /// A scene of the study's kernel, surface and fields at these points, for these scene quantities.
 nlohmann::json scene_json(const std::vector<std::array<double, 2>>& points, const nlohmann::json& quantities,
@@ -52,7 +53,13 @@ std::array<double, 2> fsq_value(const PointResult& r, Quantity q, double* estima
 GammaStar table_gamma_star(const FlatGammaTable& table);
 /// The problem of q at depth d/h with the table's Gamma(x*).
 Problem problem(Quantity q, double d_over_h, const FlatGammaTable& table);
-/// The problem of q (not a C form) on `geometry` at depth d/h.
-Problem curved_problem(Quantity q, const std::string& geometry, double d_over_h);
+/// Gamma(depth) of the drop, tabulated as fsq's Oracle does for its C/D forms (GammaTable sampled
+/// by disc_gamma_complement): the C-form baselines' Gamma(x*) provider on the drop.
+std::unique_ptr<GammaTable> drop_gamma_table();
+/// Gamma(x*) of the drop from that table (depth R - |x* - c|, clamped at 0).
+GammaStar drop_gamma_star(const GammaTable& table);
+/// The problem of q on `geometry` at depth d/h; a C form on the drop needs drop_table.
+Problem curved_problem(Quantity q, const std::string& geometry, double d_over_h,
+                       const GammaTable* drop_table = nullptr);
 
 }  // namespace fsq::bench::study

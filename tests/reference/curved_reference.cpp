@@ -27,6 +27,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -211,6 +212,7 @@ struct CaseDef {
   KernelDef kernel;
   SurfaceDef surface;
   std::vector<std::array<double, 2>> points;
+  bool c_forms = false;  // also gradp_C, gradp_D, divu_C (a drop with R >= delta only; see DiscGammaStar)
 };
 struct Group {
   std::string name, what;
@@ -402,9 +404,11 @@ struct Geometry {
   // Disc: half-angle theta_rho of the arc of the disc circle inside |x* - x| < rho (around
   // theta_x): sin^2(theta_rho/2) = (rho^2 - (R - D)^2) / (4 R D), without cancellation.
   // Returns -1: no intersection, circle outside (or enclosing) the rho-disc; 4 (> pi): circle inside.
-  R disc_half_angle(const R& rho) const {
-    if (D == 0) return rad < rho ? R(4) : R(-1);
-    const R val = (rho - rad + D) * (rho + rad - D) / (4 * rad * D);
+  // `radius` other than the disc's: the same for a concentric circle (the C forms' Gamma(x*) kink).
+  R disc_half_angle(const R& rho) const { return disc_half_angle(rho, rad); }
+  R disc_half_angle(const R& rho, const R& radius) const {
+    if (D == 0) return radius < rho ? R(4) : R(-1);
+    const R val = (rho - radius + D) * (rho + radius - D) / (4 * radius * D);
     if (val <= 0) return R(-1);
     if (val >= 1) return R(4);
     return 2 * asin(sqrt(val));
@@ -618,8 +622,30 @@ struct Setup {
     pieces = G.pieces(K);
   }
 
+  // A circle concentric with the disc, radius rk, where the integrand is not smooth (the C forms:
+  // Gamma(x*) reaches 1 at depth delta, |x* - c| = R - delta): outer splits at its extreme
+  // abscissae and its crossings with the support circle, inner splits where it crosses the chord.
+  R kink = -1;
+  void add_kink_circle(const R& rk) {
+    kink = rk;
+    std::vector<R> pts(outer.begin(), outer.end());
+    pts.push_back(G.cx - rk);
+    pts.push_back(G.cx + rk);
+    const R t = G.disc_half_angle(K.delta, rk);
+    if (t >= 0 && t <= kPi) {
+      pts.push_back(G.cx + rk * cos(G.theta_x - t));
+      pts.push_back(G.cx + rk * cos(G.theta_x + t));
+    }
+    outer = sorted_inside(pts, -K.delta, K.delta);
+  }
+
   std::vector<R> inner_splits(const R& xi) const {
     std::vector<R> s;
+    if (kink > 0 && abs(xi - G.cx) < kink) {
+      const R u = xi - G.cx, c = sqrt((kink - u) * (kink + u));
+      s.push_back(G.cy - c);
+      s.push_back(G.cy + c);
+    }
     if (K.odd_powers()) s.push_back(R(0));
     if (K.inner_circle() && abs(xi) < K.h) {
       const R c = sqrt((K.h - xi) * (K.h + xi));
@@ -706,6 +732,98 @@ struct Setup {
 };
 
 // ------------------------------------------------------------------------------------------
+// Gamma(x*) of a drop (fluid inside a disc of radius R >= delta), for the C forms
+// ------------------------------------------------------------------------------------------
+// By rotational symmetry Gamma(x*) depends on the depth D = R - |x* - c| only; it is 1 for
+// D >= delta (the support lies inside the drop). Below, by the radial integral over the circles of
+// radius r about x*:
+//   1 - Gamma(D) = ∫_D^delta r W(r) omega(r) dr,
+// omega(r) the angle of that circle outside the drop: with rho = |x* - c| = R - D, the circle
+// point at angle theta from the outward direction lies outside iff cos theta > (R^2 - rho^2 - r^2)/
+// (2 rho r) = 1 - w, w = (r - D)(r + rho + R)/(2 rho r) (factored: no cancellation as r -> D), so
+// omega = 2 acos(1 - w) = 4 asin(sqrt(w/2)); a 1-D tanh-sinh in float128 (r - D and delta - r from
+// the endpoint complements). The nested C-form integrals need it at ~10^6 nodes, so it is
+// interpolated: 1 - Gamma = t^5 x (analytic in t^2) in t = sqrt(delta - D) (the support circle
+// tangent to the drop's at D = delta; nothing happens at D = 0, where Gamma is the convolution of
+// an analytic kernel with a smooth domain), a Chebyshev series of n_terms terms in t on
+// [0, sqrt(delta)], its nearest singularity t^2 = 2 delta (tangency from outside). Checked when
+// built: against the direct integral at n_check other depths (the table's error bound is twice the
+// largest difference plus the direct estimates), and, when the group is written, against the 2-D
+// strip Gamma (Setup::volume, an independent algorithm) at every point of a c_forms case (the
+// header's "gamma_star check").
+struct DiscGammaStar {
+  static constexpr int n_terms = 96, n_check = 41;
+  const Kernel& K;
+  R cx, cy, rad, tmax;  // the centre relative to the point x, the radius, sqrt(delta)
+  std::vector<R> coef;
+  R max_err = 0, check_diff = 0, min_gamma = 1;  // the table's bound, its check, Gamma at D = 0
+
+  DiscGammaStar(const Kernel& k, const Geometry& g) : K(k), cx(g.cx), cy(g.cy), rad(g.rad), tmax(sqrt(k.delta)) {
+    tanh_sinh<R> quad(g_tol.max_levels, g_tol.min_complement);
+    std::vector<R> f(n_terms);
+    R direct_err = 0;
+    for (int i = 0; i < n_terms; ++i) {  // Chebyshev nodes of the first kind in t
+      const R t = tmax * (1 + cos(kPi * (i + R(0.5)) / n_terms)) / 2;
+      const auto [v, e] = complement(quad, K.delta - t * t);
+      f[std::size_t(i)] = v;
+      direct_err = std::max(direct_err, e);
+    }
+    coef.assign(n_terms, R(0));
+    for (int j = 0; j < n_terms; ++j) {
+      R sum = 0;
+      for (int i = 0; i < n_terms; ++i) sum += f[std::size_t(i)] * cos(kPi * j * (i + R(0.5)) / n_terms);
+      coef[std::size_t(j)] = 2 * sum / n_terms;
+    }
+    for (int i = 0; i < n_check; ++i) {  // other depths: the midpoints of an equispaced t grid
+      const R t = tmax * (i + R(0.5)) / n_check;
+      const auto [v, e] = complement(quad, K.delta - t * t);
+      check_diff = std::max(check_diff, R(abs(series(t) - v)));
+      direct_err = std::max(direct_err, e);
+    }
+    max_err = 2 * check_diff + direct_err;
+    min_gamma = 1 - series(tmax);
+  }
+
+  // {1 - Gamma, error estimate} at depth D in [0, delta) by the radial integral
+  std::pair<R, R> complement(tanh_sinh<R>& quad, const R& D) const {
+    const R delta = K.delta, rho = rad - D;
+    auto f = [&](const R& r, const R& c) -> R {
+      const R rmD = c < 0 ? R(-c) : R((delta - D) - c);  // r - D
+      const R dmr = c > 0 ? c : R((delta - D) + c);       // delta - r
+      const R w = rmD * (r + rho + rad) / (2 * rho * r);
+      const R half = w / 2 < 1 ? R(w / 2) : R(1);
+      return r * K.W(r * r, dmr * (delta + r)) * 4 * asin(sqrt(half));
+    };
+    R err = 0, l1 = 0;
+    const R v = ts_integrate(quad, f, D, delta, g_tol.inner, &err, &l1);
+    return {v, err + 4 * std::numeric_limits<R>::epsilon() * abs(v)};
+  }
+  // the Chebyshev series at t (Clenshaw)
+  R series(const R& t) const {
+    const R x = 2 * t / tmax - 1;
+    R b1 = 0, b2 = 0;
+    for (int j = n_terms - 1; j >= 1; --j) {
+      const R b0 = 2 * x * b1 - b2 + coef[std::size_t(j)];
+      b2 = b1;
+      b1 = b0;
+    }
+    return x * b1 - b2 + coef[0] / 2;
+  }
+  // the depth of x* = x + (xi, eta) (< 0: outside the drop)
+  R depth(const R& xi, const R& eta) const {
+    const R u = xi - cx, v = eta - cy;
+    return rad - sqrt(u * u + v * v);
+  }
+  // Gamma at x* = x + (xi, eta) in the drop (a node; depth < 0 only by rounding)
+  R at(const R& xi, const R& eta) const {
+    const R D = depth(xi, eta);
+    if (D >= K.delta) return R(1);
+    const R t = D > 0 ? R(sqrt(K.delta - D)) : tmax;
+    return 1 - series(t);
+  }
+};
+
+// ------------------------------------------------------------------------------------------
 // Quantities
 // ------------------------------------------------------------------------------------------
 struct Row {
@@ -728,6 +846,52 @@ std::vector<Row> compute_geo(const Setup& S) {
   return {{"none", "Gamma", "0", gam},           {"none", "gradGamma", "x", ggx},
           {"none", "gradGamma", "y", ggy},       {"none", "gradGamma_surface", "x", gsx},
           {"none", "gradGamma_surface", "y", gsy}};
+}
+
+// The C forms and gradp_D (eqs. 39, 43, 44), each its own integral with Gamma(x*) from gs at
+// every node, on a Setup whose kink circle is |x* - c| = R - delta (add_kink_circle); Gamma(x) is
+// the strip integral at x (as rounded to double, x may lie just outside the drop: d/h = 0 of group
+// bench is 7.6e-18 outside). Error: the quadrature's, plus the Gamma(x*) table bound propagated
+// (L1 x bound / smallest Gamma), plus Gamma(x)'s estimate propagated likewise.
+std::vector<Row> compute_c_forms(const Setup& S, const DiscGammaStar& gs, FType f) {
+  const std::string fn = field_name(f);
+  const R x0 = S.x0, y0 = S.y0;
+  const R p0 = field_p(f, x0, y0);
+  R u0x, u0y;
+  field_u(f, x0, y0, u0x, u0y);
+  const Res gam = S.volume([&](const R& xi, const R& eta, const R& s) { return S.W(xi, eta, s); });
+  const R gx = gam.val;  // Gamma(x)
+  using V = const R&;
+  auto P = [&](V xi, V eta) { return field_p(f, x0 + xi, y0 + eta); };
+  auto Gs = [&](V xi, V eta) { return gs.at(xi, eta); };
+  auto along = [](int c, V xi, V eta) { return c == 0 ? xi : eta; };
+  auto with_gamma_error = [&](Res r) {
+    r.err += r.l1 * (gs.max_err + gam.err) / gs.min_gamma;  // |d(1/G)| <= (1/G) e/G at every node
+    return r;
+  };
+  std::vector<Row> out;
+  for (int c = 0; c < 2; ++c) {
+    const Res C = S.volume([&](V xi, V eta, V s) {
+      return -(P(xi, eta) / gx + p0 / Gs(xi, eta)) * S.G_(xi, eta, s) * along(c, xi, eta);
+    });
+    out.push_back({fn, "gradp_C", c == 0 ? "x" : "y", with_gamma_error(C)});
+  }
+  for (int c = 0; c < 2; ++c) {
+    const Res Dd = S.volume([&](V xi, V eta, V s) {
+      return -(P(xi, eta) / Gs(xi, eta) + p0 / gx) * S.G_(xi, eta, s) * along(c, xi, eta);
+    });
+    out.push_back({fn, "gradp_D", c == 0 ? "x" : "y", with_gamma_error(Dd)});
+  }
+  const Res dc = S.volume([&](V xi, V eta, V s) {
+    R ux, uy;
+    field_u(f, x0 + xi, y0 + eta, ux, uy);
+    return -S.G_(xi, eta, s) * ((ux - u0x) * xi + (uy - u0y) * eta) / Gs(xi, eta);
+  });
+  out.push_back({fn, "divu_C", "0", with_gamma_error(dc)});
+  if (g_debug)
+    std::fprintf(stderr, "  C forms (%s): Gamma(x*) table bound %s (check %s), Gamma at the surface %s\n", fn.c_str(),
+                 fmt(gs.max_err, "%.1Qe").c_str(), fmt(gs.check_diff, "%.1Qe").c_str(), fmt(gs.min_gamma, "%.6Qf").c_str());
+  return out;
 }
 
 // Field quantities; the ones divided by Gamma(x) (S, D forms) are formed in finish_rows().
@@ -785,7 +949,8 @@ std::vector<Row> compute_fields(const Setup& S, FType f) {
           {fn, "divu_full", "0", divB + dsurf}};
 }
 
-// Append the forms divided by Gamma(x) (eqs. 37, 38, 44) and put the rows in the flat files' order.
+// Append the forms divided by Gamma(x) (eqs. 37, 38, 44) and put the rows in the flat files' order
+// (the C forms and gradp_D where computed: compute_c_forms).
 std::vector<Row> finish_rows(const std::vector<Row>& rows, const Res& gam) {
   auto quot = [&](const Res& a) {  // a / Gamma(x), error propagated
     Res r;
@@ -811,8 +976,15 @@ std::vector<Row> finish_rows(const std::vector<Row>& rows, const Res& gam) {
     }
     out.push_back({fn, "gradp_S", "x", quot(find(fn, "gradp_std", "x"))});
     out.push_back({fn, "gradp_S", "y", quot(find(fn, "gradp_std", "y"))});
+    const bool c_forms = std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.quantity == "divu_C"; });
+    if (c_forms)
+      for (const char* q : {"gradp_C", "gradp_D"}) {
+        put(q, "x");
+        put(q, "y");
+      }
     for (const char* q : {"divu_raw", "divu_surface", "divu_B", "divu_full"}) put(q, "0");
     out.push_back({fn, "divu_S", "0", quot(find(fn, "divu_full", "0"))});
+    if (c_forms) put("divu_C", "0");
     out.push_back({fn, "divu_D", "0", quot(find(fn, "divu_B", "0"))});
   }
   return out;
@@ -955,7 +1127,7 @@ std::vector<Group> all_groups() {
     // x = 0.2 (vertical distance d). Written with --out to a scratch directory and kept as
     // reference_data/bench_curved_gaussian_h0.1_b3.csv (bench/reference/README.md).
     const double A = 0.04, k = 10, phi = 0.3, h = 0.1, a = 0.7, xw = 0.2;
-    CaseDef dc{"bench_drop", gaussian(h), drop, {}}, wc{"bench_wave", gaussian(h), wave(A, k, phi), {}};
+    CaseDef dc{"bench_drop", gaussian(h), drop, {}, true}, wc{"bench_wave", gaussian(h), wave(A, k, phi), {}};
     for (double dh : {0.0, 0.5, 1.0, 2.0, 2.99}) {
       const double r = 1 - dh * h;
       dc.points.push_back({0.1 + r * std::cos(a), -0.2 + r * std::sin(a)});
@@ -1040,6 +1212,7 @@ int run_group(const Group& grp, int threads) {
   const int nt = static_cast<int>(tasks.size());
   std::vector<std::vector<Row>> res(nt);
   std::vector<double> secs(nt);
+  std::vector<R> gamma_star_check(nt, R(0)), table_check(nt, R(0));  // c_forms: table - strips at x, table - direct
   std::fprintf(stderr, "[%s] %d tasks on %d threads\n", grp.name.c_str(), nt, threads);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int t = 0; t < nt; ++t) {
@@ -1048,6 +1221,20 @@ int run_group(const Group& grp, int threads) {
     const CaseDef& c = grp.cases[T.ci];
     const Setup S(c.kernel, c.surface, c.points[T.pi][0], c.points[T.pi][1]);
     res[t] = T.kind == 0 ? compute_geo(S) : compute_fields(S, T.kind == 1 ? FType::Linear : FType::Quadratic);
+    if (c.c_forms) {
+      if (c.surface.type != SType::Disc || !c.surface.inside || c.surface.radius < S.K.delta)
+        throw std::logic_error("c_forms needs a drop with R >= delta");
+      Setup SC = S;
+      SC.add_kink_circle(SC.G.rad - SC.K.delta);
+      const DiscGammaStar gs(SC.K, SC.G);
+      table_check[t] = gs.check_diff;
+      if (T.kind == 0) {  // the points inside the drop (the table's domain)
+        if (gs.depth(R(0), R(0)) >= 0) gamma_star_check[t] = gs.at(R(0), R(0)) - res[t][0].r.val;
+      } else {
+        const auto cf = compute_c_forms(SC, gs, T.kind == 1 ? FType::Linear : FType::Quadratic);
+        res[t].insert(res[t].end(), cf.begin(), cf.end());
+      }
+    }
     secs[t] = now_s() - ts;
     std::fprintf(stderr, "[%s]   %s point %d %s done in %.1f s (%.1f s)\n", grp.name.c_str(), c.name.c_str(), T.pi,
                  T.kind == 0 ? "geometry" : (T.kind == 1 ? "linear" : "quadratic"), secs[t], now_s() - t0);
@@ -1061,7 +1248,10 @@ int run_group(const Group& grp, int threads) {
     Row row;
   };
   std::vector<Out> out;
-  R maxerr = 0, max_eq16 = 0;
+  R maxerr = 0, max_eq16 = 0, max_gamma_star = 0, max_table = 0;
+  for (const R& g : gamma_star_check) max_gamma_star = std::max(max_gamma_star, R(abs(g)));
+  for (const R& g : table_check) max_table = std::max(max_table, g);
+  const bool any_c = std::any_of(grp.cases.begin(), grp.cases.end(), [](const CaseDef& c) { return c.c_forms; });
   for (int t = 0; t < nt; t += 3) {
     std::vector<Row> all = res[t];
     all.insert(all.end(), res[t + 1].begin(), res[t + 1].end());
@@ -1099,6 +1289,15 @@ int run_group(const Group& grp, int threads) {
                "+ piece length x largest inner estimate, summed over pieces; pessimistic: |I_k - I_{k-1}|); largest "
                "|gradGamma - gradGamma_surface| (eq. 16, two independent integrals) %s\n",
                fmt(maxerr, "%.2Qe").c_str(), fmt(max_eq16, "%.2Qe").c_str());
+  if (any_c)
+    std::fprintf(fp,
+                 "# gamma_star check: the C forms (gradp_C, gradp_D, divu_C; cases with them only) take Gamma(x*) "
+                 "from a %d-term Chebyshev series in sqrt(delta - depth) of the 1-D radial integral of 1 - Gamma "
+                 "(DiscGammaStar, CURVED_SPEC.md); against that integral at %d other depths it differs by at most "
+                 "%s; at every point of those cases inside the drop (as rounded to double) it differs from the 2-D strip "
+                 "Gamma(x) above by at most %s\n",
+                 DiscGammaStar::n_terms, DiscGammaStar::n_check, fmt(max_table, "%.2Qe").c_str(),
+                 fmt(max_gamma_star, "%.2Qe").c_str());
   std::fprintf(fp, "# run time: %.0f s wall on %d threads (2-core shared machine, Release, GCC 12)\n", elapsed, threads);
   std::fprintf(fp, "case,kernel,h,b,fields,x,y,quantity,component,value,error\n");
   for (const Out& o : out) {
