@@ -111,5 +111,22 @@ TEST(BaselineGeometry, DropAndWaveStripsAndPiecesGiveTheCurvedReference) {
       }
 }
 
+TEST(BaselineGeometry, DropCFormsWithTheDiscTableGiveTheCurvedReference) {
+  // The drop's C forms (the study's Gamma(x*) provider drop_gamma_star: fsq's disc table at depth
+  // R - |x* - c|) through Gauss-Kronrod on strips against the float128 reference's own Gamma(x*)
+  // (a Chebyshev table of the radial integral, CURVED_SPEC.md). The strips are not split at the
+  // kink circle |x* - c| = R - delta (Gamma(x*) ~ (delta - depth)^2.5 there): asked 1e-8, they
+  // reach ~1e-11; checked 1e-9 of the natural scale. A wrong provider is off by 1e-3 or more.
+  const Reference ref(std::string(FSQ_SOURCE_DIR) + "/reference_data/bench_curved_gaussian_h0.1_b3.csv");
+  const auto table = study::drop_gamma_table();
+  for (double d : {0.0, 1.0, 2.99})
+    for (Quantity q : {Quantity::gradp_C, Quantity::divu_C}) {
+      const Problem p = study::curved_problem(q, "drop", d, table.get());
+      const auto gk = boost_gauss_kronrod_method().run(p, 1e-8);
+      EXPECT_LE(true_error(gk.value, ref.at(study::point("drop", d), q), p.components(), p.scale()), 1e-9)
+          << "d/h " << d << " " << quantity_name(q);
+    }
+}
+
 }  // namespace
 }  // namespace fsq::bench
