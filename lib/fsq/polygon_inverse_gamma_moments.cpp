@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "fsq/gauss_kronrod.hpp"
+#include "fsq/polar_band_moments.hpp"
 #include "fsq/support_moments.hpp"
 
 namespace fsq {
@@ -195,13 +195,20 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const PolygonSu
   events.push_back(theta0 + 2 * kPi);
   std::sort(events.begin(), events.end());
 
-  // The components (i, j) and the radial moments R_n = int r^n W'(r) phi dr, n = i + j.
-  std::vector<MomentIndex> comps;
-  for (int i = 0; i <= order; ++i)
-    for (int j = 0; i + j <= order; ++j) comps.push_back({i, j});
-  const std::size_t nc = comps.size(), nr = std::size_t(order) + 1;
-  // 1 - Gamma(x*): in closed form for the Gaussian, else by the cone decomposition
-  auto gamma_complement = [&](Vec2 p) -> std::pair<double, double> {
+  // The band integral (polar_band_moments.hpp) with this polygon's crossings, band and Gamma:
+  // 1 - Gamma(x*) in closed form for the Gaussian, else by the cone decomposition
+  PolarBand band;
+  band.crossings = [&](Vec2 e, std::vector<double>& cuts) {
+    for (const Segment& s : segments) ray_crossings(x, e, s, delta, cuts);
+    for (const Circle& c : circles) ray_crossings(x, e, c, delta, cuts);
+  };
+  band.in_band = [&](Vec2 p) {
+    if (!in_fluid(surface, p, delta)) return false;
+    for (const Segment& s : reach)
+      if (distance_to_segment(p, s) < delta) return true;
+    return false;
+  };
+  band.gamma_complement = [&](Vec2 p) -> std::pair<double, double> {
     if constexpr (std::is_same_v<K, GaussianKernel>) {
       return gaussian_polygon_complement(k, reach, p);
     } else {
@@ -211,88 +218,7 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const PolygonSu
       return {1 - g.W.value(0, 0), g.W.error(0, 0)};
     }
   };
-  auto in_band = [&](Vec2 p) {
-    for (const Segment& s : reach)
-      if (distance_to_segment(p, s) < delta) return true;
-    return false;
-  };
-
-  // J is needed only to the accuracy of nu = mu + J, rel_tol delta^{i+j} |mu_00| (phi comes from
-  // 1 - Gamma, whose rounding is all the relative precision phi has where it is small: chasing
-  // each integral's own L1 norm there would bisect to the panel limit). The angular rule shares it
-  // between its pieces; a ray's radial integrals, which the angle integrates over 2 pi, between
-  // 2 pi and the ray's pieces.
-  const double mu00 = std::abs(mu_dW.value(0, 0));
-  std::vector<double> radial(2 * nr + 1), radial_abs_tol(nr + 1, std::numeric_limits<double>::infinity());
-  // radial moments along direction theta: radial[0..nr) the values, [nr] the Gamma errors'
-  // weight, [nr + 1 ..) the radial rules' error estimates
-  auto ray = [&](double theta) {
-    std::fill(radial.begin(), radial.end(), 0.0);
-    const Vec2 e{std::cos(theta), std::sin(theta)};
-    std::vector<double> cuts{0.0, delta};
-    for (const Segment& s : segments) ray_crossings(x, e, s, delta, cuts);
-    for (const Circle& c : circles) ray_crossings(x, e, c, delta, cuts);
-    for (double r : k.breakpoints()) cuts.push_back(r);
-    std::sort(cuts.begin(), cuts.end());
-    for (std::size_t n = 0; n < nr; ++n)
-      radial_abs_tol[n] = rel_tol * std::pow(delta, double(n)) * mu00 / (2 * kPi * double(cuts.size()));
-    for (std::size_t p = 0; p + 1 < cuts.size(); ++p) {
-      const double alpha = cuts[p], beta = cuts[p + 1];
-      if (!(beta > alpha)) continue;
-      const Vec2 mid = add(x, scale(0.5 * (alpha + beta), e));
-      if (!in_fluid(surface, mid, delta) || !in_band(mid)) continue;
-      auto integrand = [&](double u, double* f) {
-        const double t = alpha + (beta - alpha) * 0.5 * (1 - std::cos(u));
-        const double jac = 0.5 * (beta - alpha) * std::sin(u);
-        const auto [complement, complement_error] = gamma_complement(add(x, scale(t, e)));
-        const double gamma = 1 - complement, phi = complement / gamma;
-        const double w = jac * k.dW_over_r(t) * t;  // W'(t) dt
-        double tn = 1.0;
-        for (std::size_t n = 0; n < nr; ++n, tn *= t) f[n] = w * tn * phi;
-        f[nr] = std::abs(w) * complement_error / (gamma * gamma);
-      };
-      const double range[] = {0.0, kPi};
-      const VectorIntegral r = integrate_gauss_kronrod<41>(integrand, range, nr + 1, rel_tol, 400, radial_abs_tol);
-      out.evaluations += r.evaluations;
-      out.converged = out.converged && r.converged;
-      for (std::size_t n = 0; n < nr; ++n) {
-        radial[n] += r.value[n];
-        radial[nr + 1 + n] += r.error[n];
-      }
-      radial[nr] += r.value[nr] + r.error[nr];
-    }
-  };
-
-  // angular components: the nc moments, the Gamma errors' weight, the nr radial errors
-  const std::size_t na = nc + 1 + nr;
-  std::vector<double> j_value(nc, 0.0), j_error(nc, 0.0), radial_error(nr, 0.0);
-  double gamma_error_weight = 0.0;
-  const std::vector<double> abs_tol = band_tolerances(comps, rel_tol, delta, mu00, double(events.size()), 1 + nr);
-  for (std::size_t p = 0; p + 1 < events.size(); ++p) {
-    const double alpha = events[p], beta = events[p + 1];
-    if (!(beta > alpha)) continue;
-    auto integrand = [&](double u, double* f) {
-      const double theta = alpha + (beta - alpha) * 0.5 * (1 - std::cos(u));
-      const double jac = 0.5 * (beta - alpha) * std::sin(u);
-      ray(theta);
-      const double c = std::cos(theta), s = std::sin(theta);
-      for (std::size_t q = 0; q < nc; ++q)
-        f[q] = jac * ipow(c, comps[q].i) * ipow(s, comps[q].j) * radial[std::size_t(comps[q].i + comps[q].j)];
-      for (std::size_t n = 0; n <= nr; ++n) f[nc + n] = jac * radial[nr + n];
-    };
-    const double range[] = {0.0, kPi};
-    const VectorIntegral r = integrate_gauss_kronrod<41>(integrand, range, na, rel_tol, 400, abs_tol);
-    out.converged = out.converged && r.converged;
-    for (std::size_t q = 0; q < nc; ++q) {
-      j_value[q] += r.value[q];
-      j_error[q] += r.error[q];
-    }
-    gamma_error_weight += r.value[nc] + r.error[nc];
-    for (std::size_t n = 0; n < nr; ++n) radial_error[n] += r.value[nc + 1 + n] + r.error[nc + 1 + n];
-  }
-  // the radial rules' errors, integrated over the angle (|cos^i sin^j| <= 1)
-  for (std::size_t q = 0; q < nc; ++q) j_error[q] += radial_error[std::size_t(comps[q].i + comps[q].j)];
-  assemble_inverse_gamma_moments(out.nu, mu_dW, comps, j_value, j_error, delta, gamma_error_weight);
+  polar_band_moments(k, x, events, band, mu_dW, order, rel_tol, out);
   return out;
 }
 

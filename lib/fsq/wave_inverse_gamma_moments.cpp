@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "fsq/gauss_kronrod.hpp"
+#include "fsq/polar_band_moments.hpp"
 #include "fsq/support_moments.hpp"
 
 namespace fsq {
@@ -49,9 +49,6 @@ struct Wave {
   double dq_bound(double rho) const { return rho * k * k * (p + 3 * p * p * p); }
   double ddq_bound(double rho) const { return rho * k * k * k * (p + 12 * p * p * p + 15 * std::pow(p, 5)); }
 };
-
-Vec2 add(Vec2 a, Vec2 b) { return {a[0] + b[0], a[1] + b[1]}; }
-Vec2 scale(double s, Vec2 a) { return {s * a[0], s * a[1]}; }
 
 template <RadialKernel K>
 InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const WaveSurface& wave_surface, Vec2 x,
@@ -178,29 +175,21 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const WaveSurfa
     events = merged;
   }
 
-  // ---- the integrals (as polygon_inverse_gamma_moments.cpp) ---------------------------------
-  std::vector<MomentIndex> comps;
-  for (int i = 0; i <= order; ++i)
-    for (int j = 0; i + j <= order; ++j) comps.push_back({i, j});
-  const std::size_t nc = comps.size(), nr = std::size_t(order) + 1;
+  // ---- the band integral (polar_band_moments.hpp) with this wave's crossings, band and Gamma --
   // Gamma(x*) to 1e-10 of its L1 norm at most: where x*'s support barely reaches the surface (a
   // cap of 1e-8 of the support below a crest) a tighter tolerance, relative to the cap's own
   // components, is chased to the panel limit (164 000 nodes, not converged) although the value
   // does not change and stays within its estimate (1e-15); that estimate, propagated through phi,
   // is what J's error carries.
   const double gamma_tol = std::max(rel_tol, 1e-10);
-  auto gamma_complement = [&](Vec2 P) -> std::pair<double, double> {
+  PolarBand band;
+  band.gamma_complement = [&](Vec2 P) -> std::pair<double, double> {
     const SupportMoments g = support_moments(kernel, surface, P, MomentOrders{0, -1, -1}, gamma_tol);
     out.evaluations += g.evaluations;
     out.converged = out.converged && g.converged;
     return {1 - g.W.value(0, 0), g.W.error(0, 0)};
   };
-  const double mu00 = std::abs(mu_dW.value(0, 0));
-  std::vector<double> radial(2 * nr + 1), radial_abs_tol(nr + 1, std::numeric_limits<double>::infinity());
-  auto ray = [&](double theta) {
-    std::fill(radial.begin(), radial.end(), 0.0);
-    const Vec2 e{std::cos(theta), std::sin(theta)};
-    std::vector<double> cuts{0.0, delta};
+  band.crossings = [&](Vec2 e, std::vector<double>& cuts) {
     // the surface: f(t) = y(x0 + t e0) - x1 - t e1, f' = y' e0 - e1, |f''| <= p k e0^2
     {
       auto f = [&](double t) { return wave.at(x0 + t * e[0]).y - x1 - t * e[1]; };
@@ -217,65 +206,9 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const WaveSurfa
         if (t > 0 && t < delta) cuts.push_back(t);
       }
     }
-    for (double r : k.breakpoints()) cuts.push_back(r);
-    std::sort(cuts.begin(), cuts.end());
-    for (std::size_t n = 0; n < nr; ++n)
-      radial_abs_tol[n] = rel_tol * std::pow(delta, double(n)) * mu00 / (2 * kPi * double(cuts.size()));
-    for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
-      const double alpha = cuts[c], beta = cuts[c + 1];
-      if (!(beta > alpha)) continue;
-      const Vec2 mid = add(x, scale(0.5 * (alpha + beta), e));
-      if (!in_fluid(surface, mid, delta) || !(locate(surface, mid, delta).distance < delta)) continue;
-      auto integrand = [&](double u, double* fv) {
-        const double t = alpha + (beta - alpha) * 0.5 * (1 - std::cos(u));
-        const double jac = 0.5 * (beta - alpha) * std::sin(u);
-        const auto [complement, complement_error] = gamma_complement(add(x, scale(t, e)));
-        const double gamma = 1 - complement, phi = complement / gamma;
-        const double w = jac * k.dW_over_r(t) * t;  // W'(t) dt
-        double tn = 1.0;
-        for (std::size_t n = 0; n < nr; ++n, tn *= t) fv[n] = w * tn * phi;
-        fv[nr] = std::abs(w) * complement_error / (gamma * gamma);
-      };
-      const double range[] = {0.0, kPi};
-      const VectorIntegral r = integrate_gauss_kronrod<41>(integrand, range, nr + 1, rel_tol, 400, radial_abs_tol);
-      out.evaluations += r.evaluations;
-      out.converged = out.converged && r.converged;
-      for (std::size_t n = 0; n < nr; ++n) {
-        radial[n] += r.value[n];
-        radial[nr + 1 + n] += r.error[n];
-      }
-      radial[nr] += r.value[nr] + r.error[nr];
-    }
   };
-
-  const std::size_t na = nc + 1 + nr;
-  std::vector<double> j_value(nc, 0.0), j_error(nc, 0.0), radial_error(nr, 0.0);
-  double gamma_error_weight = 0.0;
-  const std::vector<double> abs_tol = band_tolerances(comps, rel_tol, delta, mu00, double(events.size()), 1 + nr);
-  for (std::size_t e = 0; e + 1 < events.size(); ++e) {
-    const double alpha = events[e], beta = events[e + 1];
-    if (!(beta > alpha)) continue;
-    auto integrand = [&](double u, double* f) {
-      const double theta = alpha + (beta - alpha) * 0.5 * (1 - std::cos(u));
-      const double jac = 0.5 * (beta - alpha) * std::sin(u);
-      ray(theta);
-      const double c = std::cos(theta), s = std::sin(theta);
-      for (std::size_t q = 0; q < nc; ++q)
-        f[q] = jac * ipow(c, comps[q].i) * ipow(s, comps[q].j) * radial[std::size_t(comps[q].i + comps[q].j)];
-      for (std::size_t n = 0; n <= nr; ++n) f[nc + n] = jac * radial[nr + n];
-    };
-    const double range[] = {0.0, kPi};
-    const VectorIntegral r = integrate_gauss_kronrod<41>(integrand, range, na, rel_tol, 400, abs_tol);
-    out.converged = out.converged && r.converged;
-    for (std::size_t q = 0; q < nc; ++q) {
-      j_value[q] += r.value[q];
-      j_error[q] += r.error[q];
-    }
-    gamma_error_weight += r.value[nc] + r.error[nc];
-    for (std::size_t n = 0; n < nr; ++n) radial_error[n] += r.value[nc + 1 + n] + r.error[nc + 1 + n];
-  }
-  for (std::size_t q = 0; q < nc; ++q) j_error[q] += radial_error[std::size_t(comps[q].i + comps[q].j)];
-  assemble_inverse_gamma_moments(out.nu, mu_dW, comps, j_value, j_error, delta, gamma_error_weight);
+  band.in_band = [&](Vec2 mid) { return in_fluid(surface, mid, delta) && locate(surface, mid, delta).distance < delta; };
+  polar_band_moments(k, x, events, band, mu_dW, order, rel_tol, out);
   return out;
 }
 
