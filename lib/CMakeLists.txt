@@ -13,6 +13,7 @@ add_library(fsq
   fsq/disc_inverse_gamma_moments.cpp
   fsq/polygon_inverse_gamma_moments.cpp
   fsq/wave_inverse_gamma_moments.cpp
+  fsq/lipschitz_roots.cpp
   fsq/operators.cpp
   fsq/scene.cpp
   fsq/oracle.cpp

@@ -322,12 +322,8 @@ TEST(Oracle, CurvedScenesGiveEveryNonNestedQuantityWithIdentities) {
                   f[GradientForm::std].value[c] + p0 * r.grad_gamma->value[c], 1e-12);
     }
   }
-  // C and D need Gamma(x*) over the support: the flat surface, a disc, a polygon and a wave with
-  // delta A k^2 <= 1 (*_inverse_gamma.test.cpp); below sharper crests said clearly, not computed wrongly
-  EXPECT_THROW(Oracle(parse_scene_text(R"({"kernel": {"type": "gaussian", "h": 0.1},
-      "surface": {"type": "wave", "amplitude": 0.04, "wavenumber": 10}, "points": [[0, -0.5]],
-      "quantities": ["gradp:C"]})")),
-               SceneError);
+  // C and D need Gamma(x*) over the support: every geometry has them (*_inverse_gamma.test.cpp,
+  // against independent rules), sharp-crested waves included
 }
 
 TEST(Scene, SurfacesAreReadAndCheckedWithMessagesNamingTheField) {

@@ -2,13 +2,14 @@
 //  - lipschitz_roots against functions with known, close and touching roots;
 //  - A = 0 (a flat surface given as a wave): the band moments J_ij against the flat path
 //    (inverse_gamma_moments: the chord moments and the Gamma(depth) table, another algorithm);
-//  - A k = 0.1 (k = 10) and A k = 0.4 (k = 5, wave_cd.json's wave; delta A k^2 = 0.3 and 0.6, no
-//    swallowtails, which the Oracle refuses so far): J_ij against Cartesian coordinates, vertical lines X = x0 + xi (the surface meets each
+//  - A k = 0.1 (k = 10), A k = 0.4 (k = 5, wave_cd.json's wave; delta A k^2 = 0.3 and 0.6, no
+//    swallowtails) and A k = 0.4 (k = 10, wave.json's wave; delta A k^2 = 1.2, a point whose support
+//    holds the swallowtail below a crest): J_ij against Cartesian coordinates, vertical lines X = x0 + xi (the surface meets each
 //    once, at the graph, the offsets where c_x = X), split exactly in eta at those crossings and in
 //    xi at the cusps, the crests' verticals (the swallowtails' crossings), the intersections with the
 //    circle r = delta and xi = +-delta; Boost's adaptive Gauss-Kronrod in xi, a 30-point Gauss rule
 //    in eta, both after the cosine map, and Gamma(x*) from support_moments;
-//  - the Oracle's C and D forms on a wave: requested accuracy reached; a sharper wave refused.
+//  - the Oracle's C and D forms on a wave, gentle and sharp-crested: requested accuracy reached.
 #include <gtest/gtest.h>
 
 #include <boost/math/quadrature/gauss.hpp>
@@ -172,29 +173,32 @@ double cartesian_J(const fsq::WaveSurface& s, fsq::Vec2 x, int i, int j, double*
 
 TEST(WaveInverseGamma, BandMomentsAgreeWithVerticalLines) {
   double worst = 0.0;
-  for (const fsq::WaveSurface s : {fsq::WaveSurface{0.01, 10.0, 0.3}, fsq::WaveSurface{0.08, 5.0, 0.3}}) {
-    for (const fsq::Vec2 x : {fsq::Vec2{0.2, -0.06}, fsq::Vec2{0.05, -0.2}}) {
-      const auto mu = fsq::support_moments(kKernel, s, x, {0, 2, -1}, 1e-14);
-      const auto t0 = std::chrono::steady_clock::now();
-      const auto fast = fsq::wave_inverse_gamma_moments(kKernel, s, x, mu.dW, 2, 1e-13);
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      EXPECT_TRUE(fast.converged);
-      const double scale = std::abs(fast.nu.value(0, 0));  // |nu_00|: J's accuracy is relative to it
-      std::printf("A k = %g, x = (%g, %g): %.2f s, %d evaluations\n", s.amplitude * s.wavenumber, x[0], x[1],
-                  seconds, fast.evaluations);
-      for (auto [i, j] : {std::pair{0, 0}, std::pair{1, 0}, std::pair{0, 1}, std::pair{1, 1}}) {
-        double ref_error = 0.0;
-        const double ref = cartesian_J(s, x, i, j, &ref_error);
-        const double J = fast.nu.value(i, j) - mu.dW.value(i, j);
-        const double diff = std::abs(J - ref);
-        std::printf("  J_%d%d: fsq %.16g +- %.2g, reference %.16g +- %.2g\n", i, j, J, fast.nu.error(i, j), ref,
-                    ref_error);
-        std::fflush(stdout);
-        EXPECT_GE(fast.nu.error(i, j) + ref_error, diff) << "J_" << i << j;
-        // 1e-11 of the moment's size (delta^{i+j} |nu_00|): the requested 1e-13 and the reference's rules
-        EXPECT_LE(diff, 1e-11 * scale * std::pow(kDelta, i + j)) << "J_" << i << j;
-        worst = std::max(worst, diff / (scale * std::pow(kDelta, i + j)));
-      }
+  const fsq::WaveSurface gentle{0.01, 10.0, 0.3}, steep{0.08, 5.0, 0.3}, sharp{0.04, 10.0, 0.3};
+  // sharp: the crest at X = (pi/2 - 0.3)/10 = 0.127, its swallowtail about y = A - delta = -0.26
+  const std::pair<fsq::WaveSurface, fsq::Vec2> cases[] = {
+      {gentle, {0.2, -0.06}}, {gentle, {0.05, -0.2}}, {steep, {0.2, -0.06}},
+      {steep, {0.05, -0.2}},  {sharp, {0.13, -0.1}}};
+  for (const auto& [s, x] : cases) {
+    const auto mu = fsq::support_moments(kKernel, s, x, {0, 2, -1}, 1e-14);
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto fast = fsq::wave_inverse_gamma_moments(kKernel, s, x, mu.dW, 2, 1e-13);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_TRUE(fast.converged);
+    const double scale = std::abs(fast.nu.value(0, 0));  // |nu_00|: J's accuracy is relative to it
+    std::printf("A k = %g, delta A k^2 = %g, x = (%g, %g): %.2f s, %d evaluations\n", s.amplitude * s.wavenumber,
+                kDelta * s.amplitude * s.wavenumber * s.wavenumber, x[0], x[1], seconds, fast.evaluations);
+    for (auto [i, j] : {std::pair{0, 0}, std::pair{1, 0}, std::pair{0, 1}, std::pair{1, 1}}) {
+      double ref_error = 0.0;
+      const double ref = cartesian_J(s, x, i, j, &ref_error);
+      const double J = fast.nu.value(i, j) - mu.dW.value(i, j);
+      const double diff = std::abs(J - ref);
+      std::printf("  J_%d%d: fsq %.16g +- %.2g, reference %.16g +- %.2g\n", i, j, J, fast.nu.error(i, j), ref,
+                  ref_error);
+      std::fflush(stdout);
+      EXPECT_GE(fast.nu.error(i, j) + ref_error, diff) << "J_" << i << j;
+      // 1e-11 of the moment's size (delta^{i+j} |nu_00|): the requested 1e-13 and the reference's rules
+      EXPECT_LE(diff, 1e-11 * scale * std::pow(kDelta, i + j)) << "J_" << i << j;
+      worst = std::max(worst, diff / (scale * std::pow(kDelta, i + j)));
     }
   }
   std::printf("wave band moments vs vertical lines: worst |diff| / (delta^(i+j) |nu_00|) = %.2g\n", worst);
@@ -210,11 +214,17 @@ TEST(WaveInverseGamma, OracleGivesCAndDUnderAWave) {
   const auto r = oracle.evaluate(scene.points[0]);
   EXPECT_TRUE(r.converged);
   EXPECT_LE(r.worst_relative, 1e-10);
-  // wave.json's wave: delta A k^2 = 1.2, swallowtails below the crests: refused with the reason
-  EXPECT_THROW(fsq::Oracle(fsq::parse_scene_text(R"json({
+  // wave.json's wave: delta A k^2 = 1.2, swallowtails below the crests, at the default tolerance
+  // 1e-13 (a support that barely reaches a crest once took 164 000 nodes for its Gamma, and the
+  // Oracle refused this case)
+  const fsq::Scene sharp = fsq::parse_scene_text(R"json({
     "kernel": {"type": "gaussian", "h": 0.1, "b": 3},
     "surface": {"type": "wave", "amplitude": 0.04, "wavenumber": 10, "phase": 0.3},
-    "points": [[0.2, -0.1]], "quantities": ["gradp:C"]})json")), fsq::SceneError);
+    "points": [[0.2, -0.1]], "p": "1 - y + x*y", "u": ["x + y^2", "x*y"],
+    "quantities": ["gradp:C,D", "divu:C"]})json");
+  const auto rs = fsq::Oracle(sharp).evaluate(sharp.points[0]);
+  EXPECT_TRUE(rs.converged);
+  EXPECT_LE(rs.worst_relative, 1e-13);
 }
 
 }  // namespace

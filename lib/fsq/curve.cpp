@@ -1,5 +1,7 @@
 #include "fsq/curve.hpp"
 
+#include "fsq/lipschitz_roots.hpp"
+
 #include <algorithm>
 #include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
@@ -24,40 +26,37 @@ double bracketed_root(F f, double a, double b, double fa, double fb) {
   return 0.5 * (lo + hi);
 }
 
-/// Parameter intervals of the wave window on which g = rho^2 - r^2 is provably monotone, and the
-/// small intervals around the critical points of g (where g' may vanish), in order.
-struct Partition {
-  std::vector<WaveInterval> intervals;
-};
-
-/// g'(X) = 2 v . gamma' for the wave.
-double wave_g_prime(const WavePiece& w, double X) {
-  const CurvePoint p = w.at(X);
+/// g'(X) = 2 v . gamma' and g''(X) = 2 (|gamma'|^2 + v . gamma'') for the wave, g = rho^2
+/// (gamma'' = (0, y''), y'' = -A k^2 sin(k X + phase)).
+double wave_g_prime(const WavePiece& w, double t) {
+  const CurvePoint p = w.at(t);
   return 2 * dot(p.v, p.tangent);
 }
+double wave_g_second(const WavePiece& w, double t) {
+  const CurvePoint p = w.at(t);
+  const double y2 = -w.A * w.k * w.k * std::sin(w.k * (w.X_anchor + t) + w.phase);
+  return 2 * (dot(p.tangent, p.tangent) + p.v[1] * y2);
+}
 
-Partition wave_partition(const WavePiece& w, double a, double b, double v_bound, double min_width) {
-  // |g''| = 2 |gamma'|^2 + 2 v . gamma'' <= 2 (S^2 + V Acc): an interval with
-  // |g'(a)| + |g'(b)| > L2 (b - a) holds no zero of g', so g is monotone on it.
-  const double L2 = 2 * (w.speed_bound() * w.speed_bound() + v_bound * w.acceleration_bound());
-  Partition out;
-  struct Item {
-    double a, b, ga, gb;
-  };
-  std::vector<Item> stack{{a, b, wave_g_prime(w, a), wave_g_prime(w, b)}};
-  while (!stack.empty()) {
-    const Item it = stack.back();
-    stack.pop_back();
-    if (std::abs(it.ga) + std::abs(it.gb) > L2 * (it.b - it.a)) {
-      out.intervals.push_back({it.a, it.b, true});
-    } else if (it.b - it.a < min_width) {
-      out.intervals.push_back({it.a, it.b, false});
-    } else {
-      const double m = 0.5 * (it.a + it.b), gm = wave_g_prime(w, m);
-      stack.push_back({m, it.b, gm, it.gb});  // left half popped first: intervals come in order
-      stack.push_back({it.a, m, it.ga, gm});
-    }
+/// The wave window [a, b] cut at the critical points of rho^2 (the roots of g', every one
+/// isolated by lipschitz_roots with |g'''| = |6 gamma'.gamma'' + 2 v.gamma'''| <= 6 S Acc +
+/// 2 V |A| k^3): intervals on which rho^2, and so rho^2 - r^2 for every r, is monotone.
+/// (A bound on g'' alone, an interval being monotone once |g'(a)| + |g'(b)| > L2 (b - a),
+/// bisected to a floor over the whole stretch where g' stays below L2 times the floor: 62 000
+/// intervals below a crest whose evolute passes near x, where g' has a near-double zero.)
+std::vector<WaveInterval> wave_partition(const WavePiece& w, double a, double b, double v_bound) {
+  const double S = w.speed_bound(), acc = w.acceleration_bound();
+  const double M3 = 6 * S * acc + 2 * v_bound * acc * w.k;
+  const std::vector<double> critical = lipschitz_roots([&](double t) { return wave_g_prime(w, t); },
+                                                       [&](double t) { return wave_g_second(w, t); },
+                                                       M3, a, b);
+  std::vector<WaveInterval> out;
+  double from = a;
+  for (double t : critical) {
+    if (t > from && t < b) out.push_back({from, t});
+    from = std::max(from, t);
   }
+  out.push_back({from, b});
   return out;
 }
 
@@ -120,35 +119,13 @@ std::vector<double> crossings(const CurvePiece& piece, double r) {
                            w.speed_bound() * (b - a);
     const double r2 = (r - d) * (r + d);
     auto g = [&](double X) { return w.at(X).q - r2; };  // rho^2 - r^2
-    const double L1 = 2 * v_bound * w.speed_bound();    // |g'| <= 2 |v| |gamma'|
     // the partition found with the nearest points when the piece carries it (rho^2 - r^2 is
     // monotone where rho^2 is, whatever r)
-    const Partition part = piece.partition.empty()
-                               ? wave_partition(w, a, b, v_bound, 1e-9 * (b - a))
-                               : Partition{piece.partition};
-    for (const auto& iv : part.intervals) {
+    const std::vector<WaveInterval> part =
+        piece.partition.empty() ? wave_partition(w, a, b, v_bound) : piece.partition;
+    for (const auto& iv : part) {
       const double ga = g(iv.a), gb = g(iv.b);
-      if (iv.monotone) {
-        if ((ga < 0) != (gb < 0)) keep(bracketed_root(g, iv.a, iv.b, ga, gb));
-        continue;
-      }
-      // Around a critical point: Lipschitz isolation on g itself, to 1e-13 of the window.
-      struct Item {
-        double a, b, ga, gb;
-      };
-      std::vector<Item> stack{{iv.a, iv.b, ga, gb}};
-      while (!stack.empty()) {
-        const Item it = stack.back();
-        stack.pop_back();
-        if (std::abs(it.ga) + std::abs(it.gb) > L1 * (it.b - it.a)) continue;  // no root
-        if (it.b - it.a < 1e-13 * (b - a)) {
-          if ((it.ga < 0) != (it.gb < 0)) keep(bracketed_root(g, it.a, it.b, it.ga, it.gb));
-          continue;
-        }
-        const double m = 0.5 * (it.a + it.b), gm = g(m);
-        stack.push_back({m, it.b, gm, it.gb});
-        stack.push_back({it.a, m, it.ga, gm});
-      }
+      if ((ga < 0) != (gb < 0)) keep(bracketed_root(g, iv.a, iv.b, ga, gb));
     }
   }
   std::sort(out.begin(), out.end());
@@ -161,21 +138,16 @@ std::vector<double> wave_nearest_points(const WavePiece& w, double a, double b,
   const CurvePoint pa = w.at(a), pb = w.at(b);
   const double v_bound = std::max(std::hypot(pa.v[0], pa.v[1]), std::hypot(pb.v[0], pb.v[1])) +
                          w.speed_bound() * (b - a);
-  const Partition part = wave_partition(w, a, b, v_bound, 1e-9 * (b - a));
-  if (partition != nullptr) *partition = part.intervals;
+  const std::vector<WaveInterval> part = wave_partition(w, a, b, v_bound);
+  // a minimum of rho where rho^2 goes from decreasing to increasing (a touching critical point,
+  // rho^2 monotone across it, is none)
   std::vector<double> out;
-  auto gp = [&](double X) { return wave_g_prime(w, X); };
-  for (const auto& iv : part.intervals) {
-    if (iv.monotone) continue;
-    const double ga = gp(iv.a), gb = gp(iv.b);
-    if (ga < 0 && gb >= 0)
-      out.push_back(bracketed_root(gp, iv.a, iv.b, ga, gb));  // a minimum of rho
-  }
-  // adjacent ambiguous intervals around one critical point give one minimum each side: dedupe
-  std::vector<double> merged;
-  for (double t : out)
-    if (merged.empty() || t - merged.back() > 2e-9 * (b - a)) merged.push_back(t);
-  return merged;
+  for (std::size_t i = 0; i + 1 < part.size(); ++i)
+    if (wave_g_prime(w, 0.5 * (part[i].a + part[i].b)) < 0 &&
+        wave_g_prime(w, 0.5 * (part[i + 1].a + part[i + 1].b)) > 0)
+      out.push_back(part[i].b);
+  if (partition != nullptr) *partition = part;
+  return out;
 }
 
 }  // namespace fsq

@@ -85,11 +85,10 @@ struct WavePiece {
   double acceleration_bound() const;
 };
 
-/// A parameter interval of a wave on which rho^2 is provably monotone (monotone), or a small one
-/// around a critical point of rho^2 (not monotone): curve.cpp's partition, found once per point.
+/// A parameter interval of a wave on which rho^2 is provably monotone, between two of its
+/// critical points: curve.cpp's partition, found once per point.
 struct WaveInterval {
   double a, b;
-  bool monotone;
 };
 
 struct CurvePiece {

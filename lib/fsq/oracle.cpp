@@ -31,15 +31,6 @@ Oracle::Oracle(const Scene& scene) : scene_(scene), flat_(std::holds_alternative
   orders_.chord = oc;
   support_orders_ = {orders_.W, orders_.dW, oc};
   const auto* disc = std::get_if<DiscSurface>(&scene_.surface);
-  if (const auto* wave = std::get_if<WaveSurface>(&scene_.surface); r.needs_inverse_gamma() && wave != nullptr) {
-    const double delta = std::visit([](const auto& k) { return k.support(); }, scene_.kernel);
-    const double steepness = std::abs(wave->amplitude) * wave->wavenumber;
-    if (!(steepness * wave->wavenumber * delta <= 1))
-      throw SceneError("scene: quantities: the C and D forms under a wave need delta A k^2 <= 1 (here " +
-                       std::to_string(steepness * wave->wavenumber * delta) +
-                       "): the support no wider than the crests' curvature radius, so far (below a sharper "
-                       "crest Gamma(x*) has swallowtails where its cone decomposition takes minutes)");
-  }
   if (r.needs_inverse_gamma() && flat_) table_ = std::make_unique<GammaTable>(scene_.kernel);
   // Gamma(depth) by the disc's radial integral (accurate relative to 1 - Gamma)
   if (r.needs_inverse_gamma() && disc != nullptr)

@@ -159,6 +159,35 @@ IntervalPlan plan_interval(const CurvePiece& piece, double a, double b,
   return plan;
 }
 
+/// What each inside interval's tails may err by, absolutely, beside rel_tol of their own L1 norm:
+/// rel_tol times a lower bound on the moment's L1 norm, shared among the intervals. The disc of
+/// radius d (the distance to the surface) about x lies in Omega*, so
+///   int_{Omega*} |xi^i eta^j K| dA >= int_0^d r^{n+1} |K| dr * int_0^{2 pi} |cos^i sin^j| dtheta,
+/// the angular factor 2 B((i + 1)/2, (j + 1)/2); every kernel here has W >= 0 and W' <= 0, so
+/// |int r^{n+1} K dr| is that radial factor. Without it, a support that barely reaches the surface
+/// (a cap of depth 1e-10 delta below a crest) had its tails chased to 1e-14 of their own size,
+/// below the rounding of the gap delta - rho that they depend on: 164 000 nodes, not converged,
+/// for a change far below the moment's accuracy. The surface moments keep their own tolerance.
+template <RadialKernel K>
+std::vector<double> tail_allowance(const K& kernel, const Location& where, MomentOrders orders,
+                                   double rel_tol, std::size_t intervals, std::size_t m) {
+  std::vector<double> allowance(m, 0.0);
+  const double d = std::min(where.distance, kernel.support());
+  if (where.kind != Location::Kind::inside || !(d > 0) || intervals == 0) return allowance;
+  std::size_t c = 0;
+  for (const auto& [weight, n] : {std::pair{RadialWeight::value, orders.W},
+                                  std::pair{RadialWeight::gradient, orders.dW}}) {
+    if (n < 0) continue;
+    double radial[kMaxRadialOrder + 1];
+    kernel.radial_moments(weight, 0.0, d, n, radial);
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; i + j <= n; ++j)
+        allowance[c++] = rel_tol * std::abs(radial[i + j]) * 2 * std::beta(0.5 * (i + 1), 0.5 * (j + 1)) /
+                         double(intervals);
+  }
+  return allowance;
+}
+
 template <RadialKernel K>
 SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOrders orders,
                        double rel_tol) {
@@ -193,30 +222,41 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
     }
   }
   const double table_error = tail_table != nullptr ? tail_table->relative_error() : 0.0;
+  // the inside intervals of every piece, between its crossings of the support circle
+  struct Interval {
+    const CurvePiece* piece;
+    double a, b;
+  };
+  std::vector<Interval> intervals;
   for (const auto& piece : pieces) {
     std::vector<double> cuts{piece.t0};
     for (double t : crossings(piece, delta)) cuts.push_back(t);
     cuts.push_back(piece.t1);
-    const PieceIntegrand<K> integrand{kernel, piece, orders, delta, tail_table};
     for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
       const double a = cuts[k], b = cuts[k + 1];
-      if (!(b > a) || piece.rho(0.5 * (a + b)) >= delta) continue;  // outside the support
-      const IntervalPlan plan = plan_interval(piece, a, b, kernel.breakpoints());
-      auto in_u = [&](double u, double* o) {  // the integrand after t = t_min + w sinh(u)
-        integrand(plan.t_of(u), o);
-        const double dt = plan.dt_du(u);
-        for (std::size_t c = 0; c < m; ++c) o[c] *= dt;
-      };
-      const VectorIntegral r =
-          plan.w > 0 ? integrate_gauss_kronrod<41>(in_u, plan.breaks, m, rel_tol, 2000)
-                     : integrate_gauss_kronrod<41>(integrand, plan.breaks, m, rel_tol, 2000);
-      out.evaluations += r.evaluations;
-      out.converged = out.converged && r.converged;
-      for (std::size_t c = 0; c < m; ++c) {
-        sum[c] += r.value[c];
-        err[c] += r.error[c];
-        l1[c] += r.l1[c];
-      }
+      if (b > a && piece.rho(0.5 * (a + b)) < delta) intervals.push_back({&piece, a, b});
+    }
+  }
+  const std::vector<double> allowance =
+      tail_allowance(kernel, out.location, orders, rel_tol, intervals.size(), m);
+  for (const auto& [piece_ptr, a, b] : intervals) {
+    const CurvePiece& piece = *piece_ptr;
+    const PieceIntegrand<K> integrand{kernel, piece, orders, delta, tail_table};
+    const IntervalPlan plan = plan_interval(piece, a, b, kernel.breakpoints());
+    auto in_u = [&](double u, double* o) {  // the integrand after t = t_min + w sinh(u)
+      integrand(plan.t_of(u), o);
+      const double dt = plan.dt_du(u);
+      for (std::size_t c = 0; c < m; ++c) o[c] *= dt;
+    };
+    const VectorIntegral r =
+        plan.w > 0 ? integrate_gauss_kronrod<41>(in_u, plan.breaks, m, rel_tol, 2000, allowance)
+                   : integrate_gauss_kronrod<41>(integrand, plan.breaks, m, rel_tol, 2000, allowance);
+    out.evaluations += r.evaluations;
+    out.converged = out.converged && r.converged;
+    for (std::size_t c = 0; c < m; ++c) {
+      sum[c] += r.value[c];
+      err[c] += r.error[c];
+      l1[c] += r.l1[c];
     }
   }
 

@@ -140,7 +140,7 @@ WaveLocal wave_local(const WaveSurface& s, Vec2 x, double reach) {
   piece.anchor_distance = std::hypot(w.anchor[0], w.anchor[1]);
   for (double t : minima) piece.nearest.push_back(t == best_t ? 0.0 : t - best_t);
   for (const WaveInterval& iv : partition)
-    piece.partition.push_back({iv.a - best_t, iv.b - best_t, iv.monotone});
+    piece.partition.push_back({iv.a - best_t, iv.b - best_t});
   return {piece, piece.anchor_distance};
 }
 
@@ -159,7 +159,7 @@ CurvePiece wave_window(const CurvePiece& wide, Vec2 x, double reach) {
   piece.partition.clear();
   for (const WaveInterval& iv : wide.partition) {
     const double a = std::max(iv.a, piece.t0), b = std::min(iv.b, piece.t1);
-    if (b > a) piece.partition.push_back({a, b, iv.monotone});
+    if (b > a) piece.partition.push_back({a, b});
   }
   return piece;
 }

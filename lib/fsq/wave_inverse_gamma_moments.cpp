@@ -1,7 +1,6 @@
 #include "fsq/wave_inverse_gamma_moments.hpp"
 
 #include <algorithm>
-#include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -15,7 +14,6 @@ namespace fsq {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 // The sine and its derivatives at X, and the lower offset c_rho(X) = y - rho n (n = (-y', 1)/w).
 struct WaveAt {
@@ -176,15 +174,10 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const WaveSurfa
   }
 
   // ---- the band integral (polar_band_moments.hpp) with this wave's crossings, band and Gamma --
-  // Gamma(x*) to 1e-10 of its L1 norm at most: where x*'s support barely reaches the surface (a
-  // cap of 1e-8 of the support below a crest) a tighter tolerance, relative to the cap's own
-  // components, is chased to the panel limit (164 000 nodes, not converged) although the value
-  // does not change and stays within its estimate (1e-15); that estimate, propagated through phi,
-  // is what J's error carries.
-  const double gamma_tol = std::max(rel_tol, 1e-10);
+  // Gamma(x*) to rel_tol; its estimate, propagated through phi, is what J's error carries
   PolarBand band;
   band.gamma_complement = [&](Vec2 P) -> std::pair<double, double> {
-    const SupportMoments g = support_moments(kernel, surface, P, MomentOrders{0, -1, -1}, gamma_tol);
+    const SupportMoments g = support_moments(kernel, surface, P, MomentOrders{0, -1, -1}, rel_tol);
     out.evaluations += g.evaluations;
     out.converged = out.converged && g.converged;
     return {1 - g.W.value(0, 0), g.W.error(0, 0)};
@@ -213,52 +206,6 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const WaveSurfa
 }
 
 }  // namespace
-
-std::vector<double> lipschitz_roots(const std::function<double(double)>& F, const std::function<double(double)>& dF,
-                                    double M, double a, double b) {
-  std::vector<double> out;
-  if (!(b > a)) return out;
-  const double floor_width = 1e-13 * (b - a);
-  struct Item {
-    double a, b, fa, fb, da, db;
-  };
-  std::vector<Item> stack{{a, b, F(a), F(b), dF(a), dF(b)}};
-  // an F that vanishes identically (a line through x on a flat surface, A = 0) would be bisected
-  // to the floor everywhere: the callers treat those cases, this only stops the work
-  for (int items = 0; !stack.empty() && items < 1000000; ++items) {
-    const Item it = stack.back();
-    stack.pop_back();
-    const double width = it.b - it.a;
-    if (it.fa == 0.0) out.push_back(it.a);
-    if (std::abs(it.da) + std::abs(it.db) > M * width) {  // F' keeps its sign: F monotone
-      if ((it.fa < 0) != (it.fb < 0) && it.fb != 0.0 && it.fa != 0.0) {
-        std::uintmax_t iterations = 200;
-        const auto tol = [](double lo, double hi) {
-          return std::abs(hi - lo) <= 2 * kEps * std::max(std::abs(lo), std::abs(hi));
-        };
-        const auto [lo, hi] = boost::math::tools::toms748_solve(F, it.a, it.b, it.fa, it.fb, tol, iterations);
-        out.push_back(0.5 * (lo + hi));
-      }
-      continue;
-    }
-    const double lipschitz = 0.5 * (std::abs(it.da) + std::abs(it.db) + M * width);
-    if (std::abs(it.fa) + std::abs(it.fb) > lipschitz * width) continue;  // no root
-    if (width < floor_width) {
-      out.push_back(0.5 * (it.a + it.b));  // a (near-)touching root, or a sign change
-      continue;
-    }
-    const double m = 0.5 * (it.a + it.b), fm = F(m), dm = dF(m);
-    stack.push_back({m, it.b, fm, it.fb, dm, it.db});  // left half popped first: roots in order
-    stack.push_back({it.a, m, it.fa, fm, it.da, dm});
-  }
-  if (F(b) == 0.0) out.push_back(b);
-  std::sort(out.begin(), out.end());
-  // the floor's adjacent intervals around one root give one point
-  std::vector<double> merged;
-  for (double t : out)
-    if (merged.empty() || t - merged.back() > 4 * floor_width) merged.push_back(t);
-  return merged;
-}
 
 InverseGammaMoments wave_inverse_gamma_moments(const AnyKernel& kernel, const WaveSurface& wave, Vec2 x,
                                                const MomentTable& mu_dW, int order, double rel_tol) {

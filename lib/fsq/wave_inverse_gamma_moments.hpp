@@ -33,29 +33,21 @@
 // angle, and the Gamma evaluations' estimates propagated through phi (|d phi| <= e / Gamma^2)
 // integrated against |W'|, times delta^{i+j}; J to the accuracy nu = mu + J needs.
 //
-// Cost: some 10^4 radial nodes, each one adaptive Gamma(x*) (60-250 us): 1-2 s a point. Below a
-// crest sharper than the support (delta A k^2 > 1) the swallowtails are split as above, but the
-// cone decomposition of the x* whose support barely reaches the crest does not converge (164 000
-// nodes each) and a point takes minutes: the Oracle refuses that case so far.
+// Cost: some 10^4 radial nodes, each one adaptive Gamma(x*) (30-250 us): 1-2 s a point, sharp
+// crests (delta A k^2 > 1, swallowtails below them) included. Those took minutes until two
+// fixes in the cone decomposition of Gamma(x*): the wave's partition at the critical points of
+// rho^2 isolates them with a bound on the third derivative (curve.cpp; it bisected 62 000
+// intervals where the evolute passes near x*), and the tails of a support that barely reaches a
+// crest are integrated to the moment's accuracy, not their own (support_moments.cpp).
 #pragma once
 
 #include "fsq/inverse_gamma_moments.hpp"
 #include "fsq/kernel.hpp"
 #include "fsq/surface.hpp"
 
-#include <functional>
-#include <vector>
+#include "fsq/lipschitz_roots.hpp"
 
 namespace fsq {
-
-/// Every root of F on [a, b], given its derivative dF and M >= |F''| on [a, b]: an interval where
-/// |dF(a)| + |dF(b)| > M (b - a) has F monotone (a sign change there is solved by TOMS 748); one
-/// where |F(a)| + |F(b)| exceeds the local Lipschitz bound (|dF(a)| + |dF(b)| + M (b - a))/2 times
-/// its length holds no root; the others are bisected down to 1e-13 (b - a), where a possible
-/// touching root (F reaching 0 without changing sign) is listed at the interval's middle. No
-/// root is missed, however close two of them are. In increasing order.
-std::vector<double> lipschitz_roots(const std::function<double(double)>& F, const std::function<double(double)>& dF,
-                                    double M, double a, double b);
 
 /// nu_ij, i + j <= order, for a centre x in the fluid under the wave (or on it), given mu^dW at x
 /// to that order (from support_moments). Needs steepness |A| k < 1.
