@@ -2,9 +2,10 @@
 //  - lipschitz_roots against functions with known, close and touching roots;
 //  - A = 0 (a flat surface given as a wave): the band moments J_ij against the flat path
 //    (inverse_gamma_moments: the chord moments and the Gamma(depth) table, another algorithm);
-//  - A k = 0.1 (k = 10), A k = 0.4 (k = 5, wave_cd.json's wave; delta A k^2 = 0.3 and 0.6, no
-//    swallowtails) and A k = 0.4 (k = 10, wave.json's wave; delta A k^2 = 1.2, a point whose support
-//    holds the swallowtail below a crest): J_ij against Cartesian coordinates, vertical lines X = x0 + xi (the surface meets each
+//  - A k = 0.1 (k = 10) and A k = 0.4 (k = 5): delta A k^2 = 0.3 and 0.6, no swallowtails; and
+//    A k = 0.4 (k = 10, wave.json's and wave_cd.json's wave): delta A k^2 = 1.2, a point whose
+//    support holds the swallowtail below a crest. J_ij against Cartesian coordinates, vertical
+//    lines X = x0 + xi (the surface meets each
 //    once, at the graph, the offsets where c_x = X), split exactly in eta at those crossings and in
 //    xi at the cusps, the crests' verticals (the swallowtails' crossings), the intersections with the
 //    circle r = delta and xi = +-delta; Boost's adaptive Gauss-Kronrod in xi, a 30-point Gauss rule
