@@ -408,8 +408,9 @@ Scene parse_scene(const json& j) {
   if (member(j, "quantities") == nullptr && !std::holds_alternative<FlatSurface>(s.surface) &&
       !(disc != nullptr && disc->radius >= delta)) {
     // gradp C and D and divu C need Gamma(x*) over the support: the flat surface's and a disc's
-    // of radius >= delta are fast, a polygon's costs 0.1-1 s a point (asked for by name only),
-    // a wave's is not computed (oracle.cpp); divu D = B / Gamma(x) does not
+    // of radius >= delta are fast; a polygon's costs 0.05-0.5 s a point and a wave's 1-2 s (asked
+    // for by name only); a smaller disc's estimates stay near 1e-12, above the default
+    // tolerance; divu D = B / Gamma(x) needs none
     std::erase(s.request.gradp, GradientForm::C);
     std::erase(s.request.gradp, GradientForm::D);
     std::erase(s.request.divu, DivergenceForm::C);
