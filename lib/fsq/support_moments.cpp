@@ -96,7 +96,7 @@ double speed(const CurvePiece& piece, double t) {
 /// peak of width w; in u it becomes ~ 1/cosh(u), analytic in a strip, and the whole interval
 /// spans only ~2 ln(2 L / w) in u: Gauss-Kronrod converges exponentially without grading.
 ///
-/// A straight side whose foot (at distance c) is not that close (w = c >= (b - a) / 8) is
+/// A straight side whose foot (at distance c) is not that close (w = c >= (b - a) / 3) is
 /// integrated in its angle instead, t = t_min + c tan(u): then rho = c / cos(u) and theta' = 1,
 /// and the integrand, trigonometric powers times Rbar_n(c / cos u), is analytic up to
 /// u = +-pi/2, far beyond the support's crossings at |u| = acos(c / delta); in t its branch
@@ -112,6 +112,24 @@ struct IntervalPlan {
     return w / (c * c);
   }
 };
+
+/// The longest first panel in the sinh variable: a close centre's interval spans ~2 ln(2 L / w)
+/// in u, and G20-K41 on a panel much longer than ~2.5 fails and is bisected (its 41 nodes
+/// wasted). Measured over the 64 points of bench/curved_bench.cpp: 2.5 takes the fewest nodes
+/// (3 and 2 take ~8% more, no split ~15% more).
+constexpr double kMaxSinhPanel = 2.5;
+
+/// Splits every interval of the sorted breaks br longer than `longest` into equal parts.
+void split_long_panels(std::vector<double>& br, double longest) {
+  std::vector<double> out{br.front()};
+  for (std::size_t k = 0; k + 1 < br.size(); ++k) {
+    const double a = br[k], b = br[k + 1];
+    const int n = int(std::ceil((b - a) / longest));
+    for (int i = 1; i < n; ++i) out.push_back(a + (b - a) * i / n);
+    out.push_back(b);
+  }
+  br = std::move(out);
+}
 
 IntervalPlan plan_interval(const CurvePiece& piece, double a, double b,
                            std::span<const double> radii) {
@@ -136,11 +154,12 @@ IntervalPlan plan_interval(const CurvePiece& piece, double a, double b,
   // (x on the piece: rho -> 0 at t_min, where the integrand is only piecewise smooth; the
   // breakpoint suffices)
   const double width = r_min / std::max(speed(piece, t_min), 1e-300);
-  if (r_min > 0 && width < (b - a) / 8) {
+  if (r_min > 0 && width < (b - a) / 3) {  // (a third: measured, as kMaxSinhPanel)
     plan.w = width;
     for (double& t : br) t = std::asinh((t - t_min) / width);
     br.front() = std::asinh((a - t_min) / width);  // ends exactly where the interval ends
     br.back() = std::asinh((b - t_min) / width);
+    split_long_panels(br, kMaxSinhPanel);
   } else if (r_min > 0 && std::holds_alternative<SegmentPiece>(piece.shape)) {
     // in the angle when the ends stay clear of +-pi/2: at 1.7 half-lengths from the centre
     // (Bernstein ellipse rho > 3, so that G20 on one panel reaches ~rho^-40 < 1e-19)
