@@ -34,7 +34,10 @@ struct PieceIntegrand {
   MomentOrders orders;
   double delta;
   const GaussianTailTable* table;  ///< the Gaussian's tails by series, or nullptr
-  void operator()(double t, double* out) const {
+  void operator()(double t, double* out) const { eval(t, 1.0, out); }
+  /// The integrand at t times dt/du = jacobian (a substitution's factor, folded into the two
+  /// scalars that every component carries).
+  void eval(double t, double jacobian, double* out) const {
     const CurvePoint p = piece.at(t);
     const double da = piece.anchor_distance;
     const double rho2 = da * da + p.q, rho = std::sqrt(rho2);
@@ -44,7 +47,7 @@ struct PieceIntegrand {
     const int nW = orders.W, nd = orders.dW, ns = orders.surface;
     // at rho = 0 (x on the piece, at this very point) det = 0: the tails vanish
     const double c = rho > 0 ? p.v[0] / rho : 0.0, s = rho > 0 ? p.v[1] / rho : 0.0;
-    const double theta_prime = rho > 0 ? piece.orientation * p.det / rho2 : 0.0;
+    const double theta_prime = rho > 0 ? jacobian * piece.orientation * p.det / rho2 : 0.0;
     double tail_W[kMaxRadialOrder + 1], tail_dW[kMaxRadialOrder + 1];
     // the series near the support edge only: towards the centre (gap -> delta) the tails must
     // meet the kernel's full-disc moments exactly, which radial_tails' closed forms do (a point
@@ -56,17 +59,18 @@ struct PieceIntegrand {
     double* o = out;
     auto emit_tail = [&](const double* tail, int n) {
       if (n < 0) return;
+      double scaled[kMaxRadialOrder + 1];  // (theta' = 0 at rho = 0, where the tails are finite)
+      for (int k = 0; k <= n; ++k) scaled[k] = tail[k] * theta_prime;
       double ci = 1.0;
       for (int i = 0; i <= n; ++i, ci *= c) {
-        double sj = 1.0;
-        for (int j = 0; i + j <= n; ++j, sj *= s)
-          *o++ = rho > 0 ? ci * sj * tail[i + j] * theta_prime : 0.0;
+        double sj = ci;
+        for (int j = 0; i + j <= n; ++j, sj *= s) *o++ = sj * scaled[i + j];
       }
     };
     emit_tail(tail_W, nW);
     emit_tail(tail_dW, nd);
     if (ns >= 0) {
-      const double w = kernel.W_gap(rho, gap) * piece.orientation;
+      const double w = kernel.W_gap(rho, gap) * piece.orientation * jacobian;
       const double nx = w * p.tangent[1],
                    ny = -w * p.tangent[0];  // n dS = (gamma'_y, -gamma'_x) dt
       double* ox = o;
@@ -105,11 +109,17 @@ struct IntervalPlan {
   std::vector<double> breaks;  ///< in t, or in u when w > 0
   double t_min = 0.0, w = 0.0;
   bool angle = false;  ///< u is the side's angle (tan), not the sinh variable
-  double t_of(double u) const { return t_min + w * (angle ? std::tan(u) : std::sinh(u)); }
-  double dt_du(double u) const {
-    if (!angle) return w * std::cosh(u);
-    const double c = std::cos(u);
-    return w / (c * c);
+  /// t(u) and dt/du, from one transcendental: sin and cos of the angle (tan = sin / cos), or
+  /// E = expm1(|u|) for sinh |u| = (E + E / (1 + E)) / 2 and cosh u = (1 + E + 1 / (1 + E)) / 2,
+  /// each to a few ulp (|u| keeps 1 + E = e^|u| >= 1 exact to an ulp).
+  std::pair<double, double> map(double u) const {
+    if (angle) {
+      const double sn = std::sin(u), c = std::cos(u);
+      return {t_min + w * (sn / c), w / (c * c)};
+    }
+    const double E = std::expm1(std::abs(u)), e = 1.0 + E;
+    const double sh = 0.5 * (E + E / e), ch = 0.5 * (e + 1.0 / e);
+    return {t_min + w * std::copysign(sh, u), w * ch};
   }
 };
 
@@ -263,9 +273,8 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
     const PieceIntegrand<K> integrand{kernel, piece, orders, delta, tail_table};
     const IntervalPlan plan = plan_interval(piece, a, b, kernel.breakpoints());
     auto in_u = [&](double u, double* o) {  // the integrand after t = t_min + w sinh(u)
-      integrand(plan.t_of(u), o);
-      const double dt = plan.dt_du(u);
-      for (std::size_t c = 0; c < m; ++c) o[c] *= dt;
+      const auto [t, dt] = plan.map(u);
+      integrand.eval(t, dt, o);
     };
     const VectorIntegral r =
         plan.w > 0 ? integrate_gauss_kronrod<41>(in_u, plan.breaks, m, rel_tol, 2000, allowance)
