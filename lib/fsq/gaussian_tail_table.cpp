@@ -12,7 +12,8 @@ namespace fsq {
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
-constexpr int kMaxFunctions = 2 * (kMaxRadialOrder + 1);
+constexpr int kMaxFunctions = 2 * (kMaxRadialOrder + 1) + 1;
+constexpr int kMaxDegree = 40;  // (the largest D tried)
 
 }  // namespace
 
@@ -53,13 +54,17 @@ std::vector<long double> GaussianTailTable::exact(const GaussianKernel& k, std::
       const std::size_t q = std::size_t(n_value_ + 1 + n);
       out[i * F + q] = acc[q] / g;
     }
+    if (weight_) {  // W itself at this gap, as W_gap forms it
+      const long double r = delta - g;
+      out[i * F + F - 1] = cw * std::expm1((g * (delta + r)) / h2) / g;
+    }
   }
   return out;
 }
 
-GaussianTailTable::GaussianTailTable(const GaussianKernel& k, int n_value, int n_gradient)
+GaussianTailTable::GaussianTailTable(const GaussianKernel& k, int n_value, int n_gradient, bool weight)
     : h_(k.h()), b_(k.b()), delta_(k.support()), n_value_(n_value), n_gradient_(n_gradient),
-      functions_(std::max(n_value, -1) + 1 + std::max(n_gradient, -1) + 1) {
+      weight_(weight), functions_(std::max(n_value, -1) + 1 + std::max(n_gradient, -1) + 1 + int(weight)) {
   if (functions_ == 0 || n_value > kMaxRadialOrder || n_gradient > kMaxRadialOrder) return;
   // the exponent (delta^2 - r^2)/h^2 moves by at most 2 b^2 / P across a panel
   panels_ = std::max(4, int(std::ceil(2 * b_ * b_ / 1.5)));
@@ -95,25 +100,28 @@ GaussianTailTable::GaussianTailTable(const GaussianKernel& k, int n_value, int n
       std::vector<double> smallest(F, HUGE_VAL), deviation(F, 0.0);
       for (std::size_t j = 0; j < per_panel; ++j) {
         const double g = gs[base + j];
-        double v[kMaxRadialOrder + 1], d[kMaxRadialOrder + 1];
-        tails(g, v, d);
+        double v[kMaxRadialOrder + 1], d[kMaxRadialOrder + 1], w = 0.0;
+        tails(g, v, d, &w);
         for (std::size_t q = 0; q < F; ++q) {
           const double exact_q = double(f[(base + j) * F + q]);
           const int n = int(q) - (n_value_ + 1);
-          const double approx = n < 0 ? v[q] / (g * g) : d[n] / g;
+          const double approx = weight_ && q + 1 == F ? w / g : n < 0 ? v[q] / (g * g) : d[n] / g;
           smallest[q] = std::min(smallest[q], std::abs(exact_q));
           if (j >= uD) deviation[q] = std::max(deviation[q], std::abs(approx - exact_q) / std::abs(exact_q));
         }
       }
       for (std::size_t q = 0; q < F; ++q) {
-        double tail = 0.0, total = 0.0;
+        // rounding: the sum's 8 eps of sum |c_m|, and T_m's own: doubling multiplies an error by
+        // at most 4 per step, so T_m errs by <= ~m^2 eps (as the three-term recurrence would)
+        double tail = 0.0, total = 0.0, powers = 0.0;
         for (int m = 0; m < D; ++m) {
           const double a = std::abs(c[std::size_t(m) * F + q]);
           total += a;
+          powers += double(m) * m * a;
           if (m >= 3 * D / 4) tail += a;
         }
         worst_deviation = std::max(worst_deviation, deviation[q]);
-        bound = std::max(bound, 2 * deviation[q] + (2 * tail + 8 * kEps * total) / smallest[q]);
+        bound = std::max(bound, 2 * deviation[q] + (2 * tail + kEps * (8 * total + powers)) / smallest[q]);
       }
     }
     relative_error_ = bound;
@@ -125,40 +133,55 @@ GaussianTailTable::GaussianTailTable(const GaussianKernel& k, int n_value, int n
   ok_ = relative_error_ <= 1e-15;
 }
 
-void GaussianTailTable::tails(double gap, double* value, double* gradient) const {
+void GaussianTailTable::tails(double gap, double* value, double* gradient, double* weight) const {
   gap = std::min(gap, delta_);
   if (!(gap > 0)) {
     for (int n = 0; n <= n_value_; ++n) value[n] = 0.0;
     for (int n = 0; n <= n_gradient_; ++n) gradient[n] = 0.0;
+    if (weight_ && weight != nullptr) *weight = 0.0;
     return;
   }
   const int p = std::min(int(gap * inv_width_), panels_ - 1);
-  const double t = 2 * (gap - p * width_) * inv_width_ - 1, t2 = 2 * t;
+  const double t = 2 * (gap - p * width_) * inv_width_ - 1;
   const int F = functions_;
   const double* c = &coef_[std::size_t(p) * std::size_t(degree_) * std::size_t(F)];
-  double b1[kMaxFunctions] = {}, b2[kMaxFunctions] = {};
-  for (int m = degree_ - 1; m >= 1; --m) {
-    const double* cm = c + m * F;
+  // T_m(t) by doubling (T_2k = 2 T_k^2 - 1, T_2k+1 = 2 T_k T_k+1 - t): a dependency chain of
+  // log2(D) steps, not Clenshaw's D (whose latency made this the integrand's dearest part);
+  // then sum_m c_m T_m for all functions at once, even and odd m in separate accumulators
+  double T[kMaxDegree];
+  T[0] = 1.0;
+  T[1] = t;
+  for (int m = 2; m < degree_; ++m)
+    T[m] = m % 2 == 0 ? 2 * T[m / 2] * T[m / 2] - 1 : 2 * T[m / 2] * T[m / 2 + 1] - t;
+  double even[kMaxFunctions], odd[kMaxFunctions];
+  for (int q = 0; q < F; ++q) {
+    even[q] = c[q];
+    odd[q] = t * c[F + q];
+  }
+  for (int m = 2; m + 1 < degree_; m += 2) {
+    const double *ce = c + m * F, *co = ce + F;
     for (int q = 0; q < F; ++q) {
-      const double b0 = t2 * b1[q] - b2[q] + cm[q];
-      b2[q] = b1[q];
-      b1[q] = b0;
+      even[q] += T[m] * ce[q];
+      odd[q] += T[m + 1] * co[q];
     }
   }
+  // (D even: the loop took every term)
   const double g2 = gap * gap;
-  for (int n = 0; n <= n_value_; ++n) value[n] = g2 * (t * b1[n] - b2[n] + c[n]);
+  for (int n = 0; n <= n_value_; ++n) value[n] = g2 * (even[n] + odd[n]);
   for (int n = 0; n <= n_gradient_; ++n) {
     const int q = n_value_ + 1 + n;
-    gradient[n] = gap * (t * b1[q] - b2[q] + c[q]);
+    gradient[n] = gap * (even[q] + odd[q]);
   }
+  if (weight_ && weight != nullptr) *weight = gap * (even[F - 1] + odd[F - 1]);
 }
 
-const GaussianTailTable& GaussianTailTable::of(const GaussianKernel& k, int n_value, int n_gradient) {
+const GaussianTailTable& GaussianTailTable::of(const GaussianKernel& k, int n_value, int n_gradient,
+                                              bool weight) {
   static thread_local std::vector<std::unique_ptr<GaussianTailTable>> cache;
   for (const auto& t : cache)
-    if (t->matches(k, n_value, n_gradient)) return *t;
+    if (t->matches(k, n_value, n_gradient, weight)) return *t;
   if (cache.size() >= 8) cache.erase(cache.begin());
-  cache.push_back(std::make_unique<GaussianTailTable>(k, n_value, n_gradient));
+  cache.push_back(std::make_unique<GaussianTailTable>(k, n_value, n_gradient, weight));
   return *cache.back();
 }
 

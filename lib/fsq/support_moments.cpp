@@ -51,9 +51,12 @@ struct PieceIntegrand {
     double tail_W[kMaxRadialOrder + 1], tail_dW[kMaxRadialOrder + 1];
     // the series near the support edge only: towards the centre (gap -> delta) the tails must
     // meet the kernel's full-disc moments exactly, which radial_tails' closed forms do (a point
-    // in a thin wedge subtracts tails of nearly the full size from them)
-    if (table != nullptr && gap < 0.5 * delta)
-      table->tails(gap, tail_W, tail_dW);
+    // in a thin wedge subtracts tails of nearly the full size from them: the series over the
+    // whole gap missed curved_wedge5.csv's gradp S by 5x its tolerance)
+    double W = 0.0;  // at the node, for the surface moments (the table's, or W_gap below)
+    const bool from_table = table != nullptr && gap < 0.5 * delta;
+    if (from_table)
+      table->tails(gap, tail_W, tail_dW, &W);
     else
       kernel.radial_tails(gap, nW, nd, tail_W, tail_dW);
     double* o = out;
@@ -70,7 +73,8 @@ struct PieceIntegrand {
     emit_tail(tail_W, nW);
     emit_tail(tail_dW, nd);
     if (ns >= 0) {
-      const double w = kernel.W_gap(rho, gap) * piece.orientation * jacobian;
+      if (!(from_table && table->has_weight())) W = kernel.W_gap(rho, gap);
+      const double w = W * piece.orientation * jacobian;
       const double nx = w * p.tangent[1],
                    ny = -w * p.tangent[0];  // n dS = (gamma'_y, -gamma'_x) dt
       double* ox = o;
@@ -246,7 +250,7 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
   const GaussianTailTable* tail_table = nullptr;
   if constexpr (std::is_same_v<K, GaussianKernel>) {
     if (!pieces.empty() && std::max(nW, nd) >= 0) {
-      const GaussianTailTable& t = GaussianTailTable::of(kernel, nW, nd);
+      const GaussianTailTable& t = GaussianTailTable::of(kernel, nW, nd, ns >= 0);
       if (t.ok()) tail_table = &t;
     }
   }
@@ -369,7 +373,8 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
     for (int i = 0; i <= ns; ++i) {
       for (int j = 0; i + j <= ns; ++j) {
         const std::size_t cx = size_W + size_d + std::size_t(idx(i, j)), cy = cx + size_s;
-        const double fx = snap * (i + j + 2 * b * b + 2) / delta + kernel_rounding + geometry_factor;
+        const double fx =
+            snap * (i + j + 2 * b * b + 2) / delta + kernel_rounding + table_error + geometry_factor;
         const double missed = graze_bound(W_graze, false) * std::pow(delta, i + j);
         out.surface_x.set(i, j, sum[cx], err[cx] + fx * l1[cx] + missed);
         out.surface_y.set(i, j, sum[cy], err[cy] + fx * l1[cy] + missed);
