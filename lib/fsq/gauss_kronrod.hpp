@@ -95,12 +95,14 @@ VectorIntegral integrate_gauss_kronrod(F&& f, std::span<const double> breaks, st
     for (int i = 1; i < half_nodes; ++i) {
       f(mid - half * rule.x[i], fm.data());
       f(mid + half * rule.x[i], fp.data());
+      const double wk = rule.wk[i], wg = rule.wg[i];
       for (std::size_t c = 0; c < m; ++c) {
         const double s = fm[c] + fp[c];
-        p.value[c] += rule.wk[i] * s;
-        gauss[c] += rule.wg[i] * s;
-        p.l1[c] += rule.wk[i] * (std::abs(fm[c]) + std::abs(fp[c]));
+        p.value[c] += wk * s;
+        p.l1[c] += wk * (std::abs(fm[c]) + std::abs(fp[c]));
       }
+      if (i % 2 == 1)  // (the Gauss nodes: x[1], x[3], ...; wg = 0 at the others)
+        for (std::size_t c = 0; c < m; ++c) gauss[c] += wg * (fm[c] + fp[c]);
     }
     total.evaluations += N;
     const double scale = std::abs(half);
