@@ -34,7 +34,10 @@ struct PieceIntegrand {
   MomentOrders orders;
   double delta;
   const GaussianTailTable* table;  ///< the Gaussian's tails by series, or nullptr
-  void operator()(double t, double* out) const {
+  void operator()(double t, double* out) const { eval(t, 1.0, out); }
+  /// The integrand at t times dt/du = jacobian (a substitution's factor, folded into the two
+  /// scalars that every component carries).
+  void eval(double t, double jacobian, double* out) const {
     const CurvePoint p = piece.at(t);
     const double da = piece.anchor_distance;
     const double rho2 = da * da + p.q, rho = std::sqrt(rho2);
@@ -44,29 +47,34 @@ struct PieceIntegrand {
     const int nW = orders.W, nd = orders.dW, ns = orders.surface;
     // at rho = 0 (x on the piece, at this very point) det = 0: the tails vanish
     const double c = rho > 0 ? p.v[0] / rho : 0.0, s = rho > 0 ? p.v[1] / rho : 0.0;
-    const double theta_prime = rho > 0 ? piece.orientation * p.det / rho2 : 0.0;
+    const double theta_prime = rho > 0 ? jacobian * piece.orientation * p.det / rho2 : 0.0;
     double tail_W[kMaxRadialOrder + 1], tail_dW[kMaxRadialOrder + 1];
     // the series near the support edge only: towards the centre (gap -> delta) the tails must
     // meet the kernel's full-disc moments exactly, which radial_tails' closed forms do (a point
-    // in a thin wedge subtracts tails of nearly the full size from them)
-    if (table != nullptr && gap < 0.5 * delta)
-      table->tails(gap, tail_W, tail_dW);
+    // in a thin wedge subtracts tails of nearly the full size from them: the series over the
+    // whole gap missed curved_wedge5.csv's gradp S by 5x its tolerance)
+    double W = 0.0;  // at the node, for the surface moments (the table's, or W_gap below)
+    const bool from_table = table != nullptr && gap < 0.5 * delta;
+    if (from_table)
+      table->tails(gap, tail_W, tail_dW, &W);
     else
       kernel.radial_tails(gap, nW, nd, tail_W, tail_dW);
     double* o = out;
     auto emit_tail = [&](const double* tail, int n) {
       if (n < 0) return;
+      double scaled[kMaxRadialOrder + 1];  // (theta' = 0 at rho = 0, where the tails are finite)
+      for (int k = 0; k <= n; ++k) scaled[k] = tail[k] * theta_prime;
       double ci = 1.0;
       for (int i = 0; i <= n; ++i, ci *= c) {
-        double sj = 1.0;
-        for (int j = 0; i + j <= n; ++j, sj *= s)
-          *o++ = rho > 0 ? ci * sj * tail[i + j] * theta_prime : 0.0;
+        double sj = ci;
+        for (int j = 0; i + j <= n; ++j, sj *= s) *o++ = sj * scaled[i + j];
       }
     };
     emit_tail(tail_W, nW);
     emit_tail(tail_dW, nd);
     if (ns >= 0) {
-      const double w = kernel.W_gap(rho, gap) * piece.orientation;
+      if (!(from_table && table->has_weight())) W = kernel.W_gap(rho, gap);
+      const double w = W * piece.orientation * jacobian;
       const double nx = w * p.tangent[1],
                    ny = -w * p.tangent[0];  // n dS = (gamma'_y, -gamma'_x) dt
       double* ox = o;
@@ -96,7 +104,7 @@ double speed(const CurvePiece& piece, double t) {
 /// peak of width w; in u it becomes ~ 1/cosh(u), analytic in a strip, and the whole interval
 /// spans only ~2 ln(2 L / w) in u: Gauss-Kronrod converges exponentially without grading.
 ///
-/// A straight side whose foot (at distance c) is not that close (w = c >= (b - a) / 8) is
+/// A straight side whose foot (at distance c) is not that close (w = c >= (b - a) / 3) is
 /// integrated in its angle instead, t = t_min + c tan(u): then rho = c / cos(u) and theta' = 1,
 /// and the integrand, trigonometric powers times Rbar_n(c / cos u), is analytic up to
 /// u = +-pi/2, far beyond the support's crossings at |u| = acos(c / delta); in t its branch
@@ -105,13 +113,37 @@ struct IntervalPlan {
   std::vector<double> breaks;  ///< in t, or in u when w > 0
   double t_min = 0.0, w = 0.0;
   bool angle = false;  ///< u is the side's angle (tan), not the sinh variable
-  double t_of(double u) const { return t_min + w * (angle ? std::tan(u) : std::sinh(u)); }
-  double dt_du(double u) const {
-    if (!angle) return w * std::cosh(u);
-    const double c = std::cos(u);
-    return w / (c * c);
+  /// t(u) and dt/du, from one transcendental: sin and cos of the angle (tan = sin / cos), or
+  /// E = expm1(|u|) for sinh |u| = (E + E / (1 + E)) / 2 and cosh u = (1 + E + 1 / (1 + E)) / 2,
+  /// each to a few ulp (|u| keeps 1 + E = e^|u| >= 1 exact to an ulp).
+  std::pair<double, double> map(double u) const {
+    if (angle) {
+      const double sn = std::sin(u), c = std::cos(u);
+      return {t_min + w * (sn / c), w / (c * c)};
+    }
+    const double E = std::expm1(std::abs(u)), e = 1.0 + E;
+    const double sh = 0.5 * (E + E / e), ch = 0.5 * (e + 1.0 / e);
+    return {t_min + w * std::copysign(sh, u), w * ch};
   }
 };
+
+/// The longest first panel in the sinh variable: a close centre's interval spans ~2 ln(2 L / w)
+/// in u, and G20-K41 on a panel much longer than ~2.5 fails and is bisected (its 41 nodes
+/// wasted). Measured over the 64 points of bench/curved_bench.cpp: 2.5 takes the fewest nodes
+/// (3 and 2 take ~8% more, no split ~15% more).
+constexpr double kMaxSinhPanel = 2.5;
+
+/// Splits every interval of the sorted breaks br longer than `longest` into equal parts.
+void split_long_panels(std::vector<double>& br, double longest) {
+  std::vector<double> out{br.front()};
+  for (std::size_t k = 0; k + 1 < br.size(); ++k) {
+    const double a = br[k], b = br[k + 1];
+    const int n = int(std::ceil((b - a) / longest));
+    for (int i = 1; i < n; ++i) out.push_back(a + (b - a) * i / n);
+    out.push_back(b);
+  }
+  br = std::move(out);
+}
 
 IntervalPlan plan_interval(const CurvePiece& piece, double a, double b,
                            std::span<const double> radii) {
@@ -136,11 +168,12 @@ IntervalPlan plan_interval(const CurvePiece& piece, double a, double b,
   // (x on the piece: rho -> 0 at t_min, where the integrand is only piecewise smooth; the
   // breakpoint suffices)
   const double width = r_min / std::max(speed(piece, t_min), 1e-300);
-  if (r_min > 0 && width < (b - a) / 8) {
+  if (r_min > 0 && width < (b - a) / 3) {  // (a third: measured, as kMaxSinhPanel)
     plan.w = width;
     for (double& t : br) t = std::asinh((t - t_min) / width);
     br.front() = std::asinh((a - t_min) / width);  // ends exactly where the interval ends
     br.back() = std::asinh((b - t_min) / width);
+    split_long_panels(br, kMaxSinhPanel);
   } else if (r_min > 0 && std::holds_alternative<SegmentPiece>(piece.shape)) {
     // in the angle when the ends stay clear of +-pi/2: at 1.7 half-lengths from the centre
     // (Bernstein ellipse rho > 3, so that G20 on one panel reaches ~rho^-40 < 1e-19)
@@ -217,7 +250,7 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
   const GaussianTailTable* tail_table = nullptr;
   if constexpr (std::is_same_v<K, GaussianKernel>) {
     if (!pieces.empty() && std::max(nW, nd) >= 0) {
-      const GaussianTailTable& t = GaussianTailTable::of(kernel, nW, nd);
+      const GaussianTailTable& t = GaussianTailTable::of(kernel, nW, nd, ns >= 0);
       if (t.ok()) tail_table = &t;
     }
   }
@@ -244,9 +277,8 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
     const PieceIntegrand<K> integrand{kernel, piece, orders, delta, tail_table};
     const IntervalPlan plan = plan_interval(piece, a, b, kernel.breakpoints());
     auto in_u = [&](double u, double* o) {  // the integrand after t = t_min + w sinh(u)
-      integrand(plan.t_of(u), o);
-      const double dt = plan.dt_du(u);
-      for (std::size_t c = 0; c < m; ++c) o[c] *= dt;
+      const auto [t, dt] = plan.map(u);
+      integrand.eval(t, dt, o);
     };
     const VectorIntegral r =
         plan.w > 0 ? integrate_gauss_kronrod<41>(in_u, plan.breaks, m, rel_tol, 2000, allowance)
@@ -341,7 +373,8 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
     for (int i = 0; i <= ns; ++i) {
       for (int j = 0; i + j <= ns; ++j) {
         const std::size_t cx = size_W + size_d + std::size_t(idx(i, j)), cy = cx + size_s;
-        const double fx = snap * (i + j + 2 * b * b + 2) / delta + kernel_rounding + geometry_factor;
+        const double fx =
+            snap * (i + j + 2 * b * b + 2) / delta + kernel_rounding + table_error + geometry_factor;
         const double missed = graze_bound(W_graze, false) * std::pow(delta, i + j);
         out.surface_x.set(i, j, sum[cx], err[cx] + fx * l1[cx] + missed);
         out.surface_y.set(i, j, sum[cy], err[cy] + fx * l1[cy] + missed);
