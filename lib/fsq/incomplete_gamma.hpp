@@ -16,26 +16,33 @@
 
 namespace fsq {
 
-/// out[k] = gamma(a0 + k, z) for k = 0..count-1; a0 > 0, z >= 0.
+/// The longest ladder lower_gamma_ladder takes.
+inline constexpr int kMaxLadder = 64;
+
+/// out[k] = gamma(a0 + k, z) for k = 0..count-1 (count <= kMaxLadder); a0 > 0, z >= 0.
 inline void lower_gamma_ladder(double z, double a0, int count, double* out) {
   if (count <= 0) return;
   if (z == 0.0) {
     for (int k = 0; k < count; ++k) out[k] = 0.0;
     return;
   }
-  const double ez = std::exp(-z);
+  // z^a e^{-z} for a = a0, a0 + 1, ... upward by products (no pow; a top power that underflows
+  // belongs to a gamma value that underflows with it), each step within 1/2 ulp
+  double za[kMaxLadder];
+  za[0] = (a0 == 1.0 ? z : a0 == 1.5 ? z * std::sqrt(z) : std::pow(z, a0)) * std::exp(-z);
+  for (int k = 1; k < count; ++k) za[k] = za[k - 1] * z;
   double a = a0 + (count - 1);
   double term = 1.0 / a, sum = term;
   for (int k = 1; k < 100000 && term > 1e-17 * sum; ++k) {
     term *= z / (a + k);
     sum += term;
   }
-  double gam = std::pow(z, a) * ez * sum;
+  double gam = za[count - 1] * sum;
   for (int k = count - 1; k >= 0; --k) {
     out[k] = gam;
     if (k == 0) break;
     a -= 1.0;
-    gam = (gam + std::pow(z, a) * ez) / a;  // pow each step: z^a alone may underflow
+    gam = (gam + za[k - 1]) / a;
   }
 }
 
