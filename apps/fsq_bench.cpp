@@ -144,7 +144,7 @@ struct Runner {
     if (m.c_forms_only && !cform) return;
     const auto reference = reference_of(g).at(study::point(g, d_over_h), q);
     const fsq::bench::Problem p = problem(g, q, d_over_h);
-    for (double setting : opt.quick ? m.quick_settings : m.settings) {
+    for (double setting : study::settings(m, g, q, opt.quick)) {
       if (m.prepare) m.prepare(p, setting);
       fsq::bench::Estimate e;
       const double s = time_per_call([&] { e = m.run(p, setting); }, timing);
@@ -189,14 +189,16 @@ struct Runner {
       if (!opt.geometries.empty() && std::find(opt.geometries.begin(), opt.geometries.end(), g) == opt.geometries.end())
         continue;
       results.geometries.push_back(g);
-      // --quick: fsq at every depth, the baselines at two depths (flat) or one (curved)
+      // --quick: fsq at every depth (but the wave's C forms), the baselines at two depths (flat) or one (curved)
       const std::vector<double>& quick_depths = g == "flat" ? kQuickBaselineDepths : kQuickCurvedDepths;
       for (double d : study::kDepths)
         for (Quantity q : fsq::bench::kQuantities) {
           if (!study::has_quantity(g, q)) continue;
-          if (wanted("fsq")) run_fsq(g, d, q);
           const bool baselines_here =
               !opt.quick || std::find(quick_depths.begin(), quick_depths.end(), d) != quick_depths.end();
+          // --quick: the wave's C forms (fsq's slow band integral, ~2 s a point) at the baselines' depth only
+          const bool slow_fsq = g == "wave" && fsq::bench::needs_gamma_star(q);
+          if (wanted("fsq") && (baselines_here || !slow_fsq)) run_fsq(g, d, q);
           for (const auto& m : baselines)
             if (wanted(m.name) && baselines_here) run_baseline(m, g, d, q);
         }

@@ -2,12 +2,12 @@
 // (against the float128 reference reference_data/bench_gaussian_h1_b3.csv) of fsq and of the
 // generic baselines of bench/baselines/, all in the same run, for Gamma, gradGamma, gradp B and
 // C, div u full and C at d/h in {0, 0.5, 1, 2, 2.99} (Gaussian h = 1, b = 3, x0 = 0.3 h,
-// quadratic fields), the same for a drop and (without the C forms) a wave point (Gaussian h = 0.1,
+// quadratic fields), the same for a drop and a wave point (Gaussian h = 0.1,
 // b = 3; reference_data/bench_curved_gaussian_h0.1_b3.csv; bench/baselines/study.hpp); then the cost growth of sweeps (figure quantities, C/D sharing one
 // Gamma(x*) table, the set-up separately) with 1 and 2 OpenMP threads.
 //
 //   fsq bench --quick --json         CI smoke run (seconds): one setting per method, the baselines
-//                                    at d/h 1 and 2.99 (flat) and 1 (drop, wave)
+//                                    at d/h 1 and 2.99 (flat) and 1 (drop, wave; fsq's wave C too)
 //   fsq bench --out-dir plots        the full study: plots/work_precision.{json,csv,md,gp,png,svg}
 //                                    and plots/cost_growth.{gp,png,svg}
 // Without --json a summary table (markdown) goes to standard output; progress to standard error.

@@ -102,7 +102,7 @@ nlohmann::json to_json(const Study& s) {
                                                                 "wave: y = 0.04 sin(10 x + 0.3), fluid below, points at x = 0.2 "
                                                                 "a vertical distance d below it"}},
                                     {"reference", "reference_data/bench_curved_gaussian_h0.1_b3.csv (float128)"},
-                                    {"quantities", "C forms on the drop (their baselines take Gamma(x*) from fsq's disc table), none on the wave"}}},
+                                    {"quantities", "C forms on both (their baselines take Gamma(x*) from fsq: the disc table on the drop, support_moments on the wave, where they are capped: bench/baselines/study.hpp)"}}},
                         {"error", "max_c |value_c - reference_c| / max(|reference|_inf, natural scale)"},
                         {"reference", "reference_data/bench_gaussian_h1_b3.csv (float128)"}};
   j["quick"] = s.quick;
@@ -347,8 +347,10 @@ std::string to_markdown(const Study& all) {
        "distance d below the wave), both against reference_data/bench_curved_gaussian_h0.1_b3.csv (float128, "
        "tests/reference/fsq_curved_reference --group bench). The drop has C forms (the reference's Gamma(x*) a float128 "
        "radial integral at every node; the baselines' Gamma(x*) fsq's disc table, not split at its kink circle "
-       "|x* - c| = R - delta: the generic codes know no circles), the wave none (neither fsq nor the reference has "
-       "them there). On the curved geometries "
+       "|x* - c| = R - delta: the generic codes know no circles), and so has the wave (the reference's Gamma(x*) float128 "
+       "vertical lines at every node, split on the offset curve where it is not smooth; the baselines' Gamma(x*) fsq's "
+       "support_moments at ~30-250 us a node, so their settings there are capped and hcubature_box and "
+       "hcubature_split_nested skipped). On the curved geometries "
        "hcubature_split is hcubature on the strip pieces of Omega* (each mapped to the unit square), the flat one's polar "
        "sectors being specific to the flat surface; the drop is cut into horizontal strips, the wave into vertical ones.\n";
   for (const auto& g : all.geometries) {
@@ -415,7 +417,7 @@ std::string work_precision_gnuplot(const Study& s) {
        " else { set terminal svg size 2700," << 480 * ng + 60 << " enhanced font 'DejaVu Sans,12' }\n"
        "  set output 'work_precision.'.fmt\n"
        "  set multiplot layout " << ng << "," << nq << " title 'Time per evaluation against the true error (worst over d/h = 0, 0.5, 1, 2, 2.99; "
-       "Gaussian b = 3; rows: flat h = 1, drop and wave h = 0.1 (no C forms on the wave); errors < 1e-17 drawn at 1e-17)'\n"
+       "Gaussian b = 3; rows: flat h = 1, drop and wave h = 0.1; errors < 1e-17 drawn at 1e-17)'\n"
        "  set logscale xy\n  set format x '10^{%L}'\n  set format y '10^{%L}'\n"
        "  set xlabel 'true error'\n  set ylabel 'seconds per evaluation'\n  set grid\n"
        "  set xrange [1e-17:10]\n  set yrange [1e-7:100]\n  set key top right font ',8'\n";

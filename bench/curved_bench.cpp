@@ -4,8 +4,9 @@
 // radius 1, a cavity, a block's side and corner, and a steep wave (A k = 0.4). Times are
 // reported, never asserted; compare the rows of one run (or count instructions with callgrind).
 // Quantities: Gamma, gradGamma, gradp B, std+B+S, everything but C/D, and gradp C (its Gamma(x*)
-// table built outside the timed loop; no wave case: fsq has no C/D on waves; the polygon's C is
-// its slow path, ~0.2 s a point).
+// table built outside the timed loop; the polygon's C is its slow path, ~0.2 s a point, and the
+// wave's the band integral with an adaptive Gamma(x*) a node, ~1 s a point: here delta A k^2 =
+// 0.6, the sharp-crested bench wave (1.2) being in fsq_work_precision_bench, FSQ_BENCH_GEOMETRY=wave).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -80,7 +81,7 @@ FSQ_SURFACE_BENCHMARKS(GradpB, json({"gradp:B"}))
 FSQ_SURFACE_BENCHMARKS(GradpStdBS, json({"gradp:std,B,S"}))
 FSQ_SURFACE_BENCHMARKS(Everything, kAll)
 
-// gradp C (eq. 39) where fsq has it: every surface but the wave
+// gradp C (eq. 39) on every surface
 const json kGradpC = json({"gradp:C"});
 void BM_GradpC_Flat(benchmark::State& st) { run(st, scene(flat, {0.01, 0}, {0, -1}, kGradpC)); }
 void BM_GradpC_Drop(benchmark::State& st) { run(st, scene(drop, {c, s}, {-c, -s}, kGradpC)); }
@@ -94,6 +95,8 @@ BENCHMARK(BM_GradpC_Drop);
 BENCHMARK(BM_GradpC_Cavity);
 BENCHMARK(BM_GradpC_BlockSide)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GradpC_BlockCorner)->Unit(benchmark::kMillisecond);
+void BM_GradpC_Wave(benchmark::State& st) { run(st, scene(wave, {0, wave_y}, {0, -1}, kGradpC)); }
+BENCHMARK(BM_GradpC_Wave)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

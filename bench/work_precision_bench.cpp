@@ -2,7 +2,7 @@
 // bench/baselines/ on the same integrals (Gaussian b = 3, quadratic fields; bench/baselines/study.hpp),
 // each over its range of settings, at one depth d/h (default 1; FSQ_BENCH_DEPTH to change it: 0,
 // 0.5, 1, 2, 2.99) on one geometry (FSQ_BENCH_GEOMETRY: flat (default; h = 1, x0 = 0.3 h), drop or
-// wave (h = 0.1); no C forms on the wave). Counters: `error` (the true error against the float128
+// wave (h = 0.1); the wave's C-form baselines capped: study::settings). Counters: `error` (the true error against the float128
 // reference, reference_data/bench_gaussian_h1_b3.csv or, curved, bench_curved_gaussian_h0.1_b3.csv,
 // as in `fsq bench`) and `evaluations`.
 // Names: <method>/<quantity>/<setting>; filter with --benchmark_filter. Times are reported,
@@ -99,7 +99,7 @@ void register_all() {
                                    [q, tol](benchmark::State& st) { run_fsq(st, q, tol); });
     for (const auto& m : fsq::bench::all_baselines()) {
       if (m.c_forms_only && !fsq::bench::needs_gamma_star(q)) continue;
-      for (double setting : m.settings)
+      for (double setting : study::settings(m, setup().geometry, q, false))
         benchmark::RegisterBenchmark((m.name + "/" + qn + "/" + setting_text(setting)).c_str(),
                                      [m, q, setting](benchmark::State& st) { run_baseline(st, m, q, setting); })
             ->Unit(benchmark::kMicrosecond);

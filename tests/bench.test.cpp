@@ -3,10 +3,12 @@
 // for the drop and wave rows, bench_curved_gaussian_h0.1_b3.csv) at most 1e-13 for every
 // geometry, quantity and depth d/h in {0, 0.5, 1, 2, 2.99}. The error is
 // max |value - ref| / max(|ref|, natural scale): 1e-13 is the study's goal for fsq (and the
-// flat oracle's tolerance in tests/flat_reference.test.cpp). No time is checked, only that the
-// times are positive numbers.
+// flat oracle's tolerance in tests/flat_reference.test.cpp); --quick has fsq's wave C forms at
+// d/h 1 only (~2 s a point), all five depths being checked by BenchWaveCForms below. No time is
+// checked, only that the times are positive numbers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +16,12 @@
 #include <set>
 #include <string>
 #include <sys/wait.h>
+
+#include "baselines.hpp"
+#include "fsq/oracle.hpp"
+#include "fsq/scene.hpp"
+#include "reference.hpp"
+#include "study.hpp"
 
 namespace {
 
@@ -31,7 +39,7 @@ TEST(BenchCli, QuickJsonHasTheDocumentedShapeAndFsqIsWithin1e13) {
   ASSERT_TRUE(j["rows"].is_array());
   std::set<std::string> methods, fsq_cells;
   const std::set<std::string> quantities = {"Gamma", "gradGamma", "gradp_B", "gradp_C", "divu_full", "divu_C"};
-  const std::set<std::string> c_forms = {"gradp_C", "divu_C"};  // flat and drop (fsq has none on waves)
+  const std::set<std::string> c_forms = {"gradp_C", "divu_C"};  // --quick: on the wave at d/h 1 only
   const std::set<std::string> geometries = {"flat", "drop", "wave"};
   const std::set<double> depths = {0.0, 0.5, 1.0, 2.0, 2.99};
   for (const auto& r : j["rows"]) {
@@ -41,7 +49,7 @@ TEST(BenchCli, QuickJsonHasTheDocumentedShapeAndFsqIsWithin1e13) {
     const double d = r["d_over_h"], error = r["error"], secs = r["seconds_per_eval"];
     methods.insert(m);
     EXPECT_TRUE(geometries.count(g)) << g;
-    EXPECT_TRUE(g != "wave" || !c_forms.count(q)) << r.dump();
+    EXPECT_TRUE(g != "wave" || !c_forms.count(q) || m != "fsq" || d == 1.0) << r.dump();
     EXPECT_TRUE(quantities.count(q)) << q;
     EXPECT_TRUE(depths.count(d)) << d;
     EXPECT_TRUE(std::isfinite(error) && error >= 0) << r.dump();
@@ -53,8 +61,8 @@ TEST(BenchCli, QuickJsonHasTheDocumentedShapeAndFsqIsWithin1e13) {
       fsq_cells.insert(g + ":" + q + "@" + std::to_string(d));
     }
   }
-  const std::size_t wave_quantities = quantities.size() - c_forms.size();
-  EXPECT_EQ(fsq_cells.size(), (2 * quantities.size() + wave_quantities) * depths.size())
+  const std::size_t wave_quantities = quantities.size() - c_forms.size();  // at every depth, the C forms at one
+  EXPECT_EQ(fsq_cells.size(), (2 * quantities.size() + wave_quantities) * depths.size() + c_forms.size())
       << "fsq at every geometry, quantity and depth";
   for (const char* m : {"fsq", "hcubature_box", "hcubature_split", "hcubature_split_nested", "gsl_cquad",
                         "boost_gauss_kronrod", "boost_tanh_sinh", "gsl_vegas", "particle_lattice"})
@@ -72,6 +80,57 @@ TEST(BenchCli, AnUnknownMethodIsBadInput) {
                           "/reference_data/bench_gaussian_h1_b3.csv 2>/dev/null >/dev/null";
   const int status = std::system(cmd.c_str());
   EXPECT_EQ(WEXITSTATUS(status), 1);
+}
+
+// The wave's C forms (issue 6's last rows): fsq's Oracle (wave_inverse_gamma_moments.hpp, the
+// band integral with an adaptive Gamma(x*) a node) at tolerance 1e-13 against the float128
+// reference's (tests/reference/fsq_curved_reference, group bench: nested tanh-sinh, Gamma(x*) by
+// erf vertical lines at every node, split on the offset curve) at all five depths under the
+// sharp-crested bench wave (delta A k^2 = 1.2). Each component within fsq's own estimate (plus the
+// reference's) and within 1e-13 of max(|reference|, the natural scale), the study's error measure.
+TEST(BenchWaveCForms, FsqAgreesWithTheFloat128ReferenceWithinItsEstimate) {
+  namespace study = fsq::bench::study;
+  using fsq::bench::Quantity;
+  const fsq::bench::Reference ref(std::string(FSQ_SOURCE_DIR) + "/reference_data/bench_curved_gaussian_h0.1_b3.csv");
+  double worst = 0;
+  for (double d : study::kDepths) {
+    const auto x = study::point("wave", d);
+    const fsq::Scene scene = fsq::parse_scene(study::scene_json({x}, {"gradp:C", "divu:C"}, 1e-13, "wave"));
+    const fsq::PointResult r = fsq::Oracle(scene).evaluate(x);
+    for (Quantity q : {Quantity::gradp_C, Quantity::divu_C}) {
+      double estimate = 0;
+      const auto v = study::fsq_value(r, q, &estimate);
+      const auto reference = ref.at(x, q);
+      const fsq::bench::Problem p = study::curved_problem(q, "wave", d);
+      const double scale = std::max(p.scale(), std::max(std::abs(reference[0]), std::abs(reference[1])));
+      for (int c = 0; c < p.components(); ++c) {
+        const double err = std::abs(v[std::size_t(c)] - reference[std::size_t(c)]);
+        EXPECT_LE(err, estimate + 1e-20) << "d/h " << d << " " << fsq::bench::quantity_name(q) << " component " << c;
+        EXPECT_LE(err, 1e-13 * scale) << "d/h " << d << " " << fsq::bench::quantity_name(q) << " component " << c;
+        worst = std::max(worst, err / scale);
+      }
+    }
+  }
+  std::printf("wave C forms: worst |fsq - reference| / scale = %.3g\n", worst);
+}
+
+// The wave's C-form baselines (their Gamma(x*) fsq's support_moments, study::wave_gamma_star)
+// against the float128 reference, through Gauss-Kronrod and tanh-sinh on vertical strips: their
+// strips are not split on the offset curve, where Gamma(x*) is not smooth, so asked 1e-8 they
+// reach ~1e-10 (measured); checked at 1e-8 of the natural scale. A wrong provider (Gamma(x*) = 1,
+// or Gamma at the wrong point) is off by 1e-2 or more.
+TEST(BenchWaveCForms, BaselinesWithFsqGammaStarGiveTheFloat128Reference) {
+  namespace study = fsq::bench::study;
+  using fsq::bench::Quantity;
+  const fsq::bench::Reference ref(std::string(FSQ_SOURCE_DIR) + "/reference_data/bench_curved_gaussian_h0.1_b3.csv");
+  for (double d : {1.0})
+    for (Quantity q : {Quantity::gradp_C, Quantity::divu_C}) {
+      const fsq::bench::Problem p = study::curved_problem(q, "wave", d);
+      const auto reference = ref.at(study::point("wave", d), q);
+      const auto gk = fsq::bench::boost_gauss_kronrod_method().run(p, 1e-8);
+      EXPECT_LE(fsq::bench::true_error(gk.value, reference, p.components(), p.scale()), 1e-8)
+          << "d/h " << d << " " << fsq::bench::quantity_name(q);
+    }
 }
 
 }  // namespace

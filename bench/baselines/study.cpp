@@ -1,10 +1,13 @@
 #include "study.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 #include "fsq/disc_inverse_gamma_moments.hpp"
 #include "fsq/expression.hpp"
+#include "fsq/support_moments.hpp"
 
 namespace fsq::bench::study {
 
@@ -49,7 +52,9 @@ std::shared_ptr<const Geometry> geometry(const std::string& geometry, std::array
   throw std::invalid_argument("unknown geometry '" + geometry + "'");
 }
 
-bool has_quantity(const std::string& geometry, Quantity q) { return geometry != "wave" || !needs_gamma_star(q); }
+bool has_quantity(const std::string& geometry, Quantity) {
+  return std::find(kGeometries.begin(), kGeometries.end(), geometry) != kGeometries.end();
+}
 
 nlohmann::json scene_json(const std::vector<std::array<double, 2>>& points, const nlohmann::json& quantities,
                           double tolerance, const std::string& geometry) {
@@ -122,9 +127,41 @@ GammaStar drop_gamma_star(const GammaTable& table) {
   };
 }
 
+GammaStar wave_gamma_star() {
+  const AnyKernel k = kernel("wave");
+  const Surface wave = WaveSurface{kWaveA, kWaveK, kWavePhi};
+  return [k, wave](double xs, double ys) {
+    const Vec2 p{xs, std::min(ys, kWaveA * std::sin(kWaveK * xs + kWavePhi))};
+    return support_moments(k, wave, p, MomentOrders{0, -1, -1}, 1e-14).W.value(0, 0);
+  };
+}
+
+namespace {
+// The wave's C forms: settings per baseline (loosest first; the budget stops each method at the
+// first setting above it, as everywhere). Absent: skipped there (hcubature_box,
+// hcubature_split_nested).
+const std::map<std::string, std::vector<double>> kWaveCSettings = {
+    {"hcubature_split", {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9}},
+    {"gsl_cquad", {1e-4, 1e-6, 1e-8}},
+    {"boost_gauss_kronrod", {1e-4, 1e-6, 1e-8}},
+    {"boost_tanh_sinh", {1e-4, 1e-6, 1e-8, 1e-10}},
+    {"gsl_vegas", {1e3, 1e4}},
+    {"particle_lattice", {1.33, 2, 4, 8, 16, 32}},
+};
+}  // namespace
+
+std::vector<double> settings(const MethodInfo& m, const std::string& geometry, Quantity q, bool quick) {
+  if (geometry != "wave" || !needs_gamma_star(q)) return quick ? m.quick_settings : m.settings;
+  const auto it = kWaveCSettings.find(m.name);
+  if (it == kWaveCSettings.end()) return {};
+  if (quick) return m.name == "particle_lattice" ? m.quick_settings : std::vector<double>{it->second.front()};
+  return it->second;
+}
+
 Problem curved_problem(Quantity q, const std::string& g, double d_over_h, const GammaTable* drop_table) {
   if (!has_quantity(g, q)) throw std::invalid_argument("no " + quantity_name(q) + " on the " + g);
   if (!needs_gamma_star(q)) return {q, kernel(g), fields(), geometry(g, point(g, d_over_h))};
+  if (g == "wave") return {q, kernel(g), fields(), geometry(g, point(g, d_over_h)), wave_gamma_star()};
   if (drop_table == nullptr) throw std::invalid_argument("the drop's " + quantity_name(q) + " needs its Gamma table");
   return {q, kernel(g), fields(), geometry(g, point(g, d_over_h)), drop_gamma_star(*drop_table)};
 }

@@ -31,8 +31,8 @@ AnyKernel kernel();
 // R = 1 >= delta, fluid inside), its points on the ray at angle 0.7 at radius R - d; the wave is
 // y = 0.04 sin(10 x + 0.3), fluid below, its points at x = 0.2, a vertical distance d below it.
 // Reference: reference_data/bench_curved_gaussian_h0.1_b3.csv (group "bench" of
-// tests/reference/fsq_curved_reference; C forms on the drop only: neither that reference nor fsq
-// has them on the wave). The drop's C forms take Gamma(x*) from fsq's disc table (drop_gamma_table).
+// tests/reference/fsq_curved_reference, C forms included). The drop's C forms take Gamma(x*) from
+// fsq's disc table (drop_gamma_table), the wave's from fsq's support_moments (wave_gamma_star).
 inline const std::vector<std::string> kGeometries = {"flat", "drop", "wave"};
 inline constexpr double kCurvedH = 0.1;
 /// The study's point of `geometry` at depth d/h (the same doubles as the reference's).
@@ -40,7 +40,8 @@ std::array<double, 2> point(const std::string& geometry, double d_over_h);
 AnyKernel kernel(const std::string& geometry);
 /// The baselines' geometry at x.
 std::shared_ptr<const Geometry> geometry(const std::string& geometry, std::array<double, 2> x);
-/// Whether the study has quantity q on `geometry` (no C forms on the wave).
+/// Whether the study has quantity q on `geometry` (every quantity on each of kGeometries, since
+/// the wave's C forms were added; kept for the callers' loops).
 bool has_quantity(const std::string& geometry, Quantity q);
 /// A scene of the study's kernel, surface and fields at these points, for these scene quantities.
 nlohmann::json scene_json(const std::vector<std::array<double, 2>>& points, const nlohmann::json& quantities,
@@ -58,6 +59,16 @@ Problem problem(Quantity q, double d_over_h, const FlatGammaTable& table);
 std::unique_ptr<GammaTable> drop_gamma_table();
 /// Gamma(x*) of the drop from that table (depth R - |x* - c|, clamped at 0).
 GammaStar drop_gamma_star(const GammaTable& table);
+/// Gamma(x*) under the wave from fsq's cone decomposition (support_moments, Gamma alone, relative
+/// tolerance 1e-14, as the Oracle's wave C/D path takes it; a node above the surface by rounding
+/// is moved onto it): the wave's C-form baselines' provider, 30-250 us a call.
+GammaStar wave_gamma_star();
+/// The settings of baseline m for q on `geometry` (quick: its quick settings). The wave's C forms
+/// cost one support_moments call per integrand node, so there the baselines are capped (study.cpp,
+/// kWaveCSettings): the nested strips to 1e-8 or 1e-10, hcubature_split to 1e-9, VEGAS at 10^3-10^4
+/// calls, the lattice unchanged; none for hcubature_box and hcubature_split_nested (10^6 nodes, or
+/// a nested Gamma(x*) a node: minutes an evaluation).
+std::vector<double> settings(const MethodInfo& m, const std::string& geometry, Quantity q, bool quick);
 /// The problem of q on `geometry` at depth d/h; a C form on the drop needs drop_table.
 Problem curved_problem(Quantity q, const std::string& geometry, double d_over_h,
                        const GammaTable* drop_table = nullptr);

@@ -25,14 +25,17 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 extern "C" {
@@ -212,7 +215,7 @@ struct CaseDef {
   KernelDef kernel;
   SurfaceDef surface;
   std::vector<std::array<double, 2>> points;
-  bool c_forms = false;  // also gradp_C, gradp_D, divu_C (a drop with R >= delta only; see DiscGammaStar)
+  bool c_forms = false;  // also gradp_C, gradp_D, divu_C (a drop with R >= delta, DiscGammaStar; a Gaussian under a wave, WaveGammaStar)
 };
 struct Group {
   std::string name, what;
@@ -233,6 +236,13 @@ struct Tol {
   R min_complement = R("1e-40");
 };
 Tol g_tol;
+// The wave's C forms (WaveGammaStar: Gamma(x*) a 1-D tanh-sinh at each of ~10^5 nodes): looser
+// than g_tol, their cost being ~10^3 that of the other rows; bench/reference/README.md.
+struct WaveCTol {
+  R outer = R("1e-15"), inner = R("1e-16"), gamma = R("1e-20");  // gamma: the float128 spot checks
+  long double gamma_ld = 1e-17L;
+};
+WaveCTol g_wave_c_tol;
 const bool g_debug = std::getenv("FSQ_REF_DEBUG") != nullptr;  // development aid: trace the outer pieces
 
 struct Quads {
@@ -303,6 +313,52 @@ Res integrate_pieces(tanh_sinh<R>& q, F&& f, const R& lo, const R& hi, const std
     r = r + ts_piece(q, [&](const R& x, const R& c) { return f(x, c, a, b); }, a, b, tol, tiny);
   }
   return r;
+}
+
+// The roots of a smooth g in [lo, hi] given g' and a bound M >= |g''| there, and the points where
+// a root cannot be separated at 1e-30 scale (tangencies).  Cannot miss a root: on a piece
+// [m - w, m + w] the bound proves either monotonicity (|g'(m)| > M w: at most one root, found by
+// bracketing) or the absence of roots (|g(m)| > |g'(m)| w + M w^2/2); otherwise the piece is halved.
+// Starts from 32 pieces (the bound is global, so this only saves levels).
+// T: the number type (R; long double for WaveGammaStar), `bits` its bracketing accuracy, `sep`
+// the relative separation below which a root pair counts as a tangency.
+template <class T, class G, class GP>
+std::vector<T> bound_roots_t(G&& g, GP&& gp, const T& M, const T& lo, const T& hi, const T& scale, int bits,
+                             const T& sep) {
+  using std::abs;
+  std::vector<T> roots;
+  std::function<void(const T&, const T&)> rec = [&](const T& a, const T& b) {
+    const T m = (a + b) / 2, w = (b - a) / 2;
+    const T gm = g(m), gpm = gp(m);
+    if (abs(gpm) > M * w) {
+      const T ga = g(a), gb = g(b);
+      if (ga == 0) roots.push_back(a);
+      if (gb == 0) roots.push_back(b);
+      if ((ga < 0 && gb > 0) || (ga > 0 && gb < 0)) {
+        boost::uintmax_t it = 400;
+        const auto br =
+            boost::math::tools::toms748_solve(g, a, b, ga, gb, boost::math::tools::eps_tolerance<T>(bits), it);
+        roots.push_back((br.first + br.second) / 2);
+      }
+      return;
+    }
+    if (abs(gm) > abs(gpm) * w + M * w * w / 2) return;
+    if (w < sep * scale) {
+      roots.push_back(m);  // tangency (or a root pair closer than sep scale)
+      return;
+    }
+    rec(a, m);
+    rec(m, b);
+  };
+  const int n0 = 32;
+  for (int i = 0; i < n0; ++i) rec(lo + (hi - lo) * i / n0, lo + (hi - lo) * (i + 1) / n0);
+  std::sort(roots.begin(), roots.end());
+  roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
+  return roots;
+}
+template <class G, class GP>
+std::vector<R> bound_roots(G&& g, GP&& gp, const R& M, const R& lo, const R& hi, const R& scale) {
+  return bound_roots_t<R>(g, gp, M, lo, hi, scale, 112, R("1e-30"));
 }
 
 // ------------------------------------------------------------------------------------------
@@ -416,9 +472,7 @@ struct Geometry {
 
   // Wave: the roots of g(xi) = eta_s(xi)^2 + xi^2 - rho^2 in [-rho, rho] (the crossings of the
   // surface with the circle of radius rho about x), and the points where a root cannot be
-  // separated at 1e-30 rho (tangencies).  Cannot miss a root: on a piece [m - w, m + w] a bound
-  // M >= |g''| proves either monotonicity (|g'(m)| > M w: at most one root, found by bracketing)
-  // or the absence of roots (|g(m)| > |g'(m)| w + M w^2/2); otherwise the piece is halved.
+  // separated at 1e-30 rho (tangencies): bound_roots with M >= |g''|.
   std::vector<R> wave_roots(const R& rho) const {
     auto g = [&](const R& t) {
       const R e = wave_eta(t);
@@ -427,36 +481,7 @@ struct Geometry {
     auto gp = [&](const R& t) { return 2 * wave_eta(t) * wave_slope(t) + 2 * t; };
     const R emax = abs(A) + abs(y0);
     const R M = 2 * (A * A * k * k + emax * abs(A) * k * k + 1);
-    std::vector<R> roots;
-    std::function<void(const R&, const R&)> rec = [&](const R& a, const R& b) {
-      const R m = (a + b) / 2, w = (b - a) / 2;
-      const R gm = g(m), gpm = gp(m);
-      if (abs(gpm) > M * w) {
-        const R ga = g(a), gb = g(b);
-        if (ga == 0) roots.push_back(a);
-        if (gb == 0) roots.push_back(b);
-        if ((ga < 0 && gb > 0) || (ga > 0 && gb < 0)) {
-          boost::uintmax_t it = 400;
-          const auto br = boost::math::tools::toms748_solve(g, a, b, ga, gb,
-                                                           boost::math::tools::eps_tolerance<R>(112), it);
-          roots.push_back((br.first + br.second) / 2);
-        }
-        return;
-      }
-      if (abs(gm) > abs(gpm) * w + M * w * w / 2) return;
-      if (w < R("1e-30") * rho) {
-        roots.push_back(m);  // tangency (or a root pair closer than 1e-30 rho)
-        return;
-      }
-      rec(a, m);
-      rec(m, b);
-    };
-    // start from pieces of width rho/16 (the bound M is global, so this only saves levels)
-    const int n0 = 32;
-    for (int i = 0; i < n0; ++i) rec(-rho + 2 * rho * i / n0, -rho + 2 * rho * (i + 1) / n0);
-    std::sort(roots.begin(), roots.end());
-    roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
-    return roots;
+    return bound_roots(g, gp, M, -rho, rho, rho);
   }
 
   // xi-coordinates of the points where ∂Omega meets the circle |x* - x| = rho
@@ -599,6 +624,103 @@ struct Geometry {
   }
 };
 
+// The wave's lower offset curve c_delta(t) = s(t) - delta n(t) (s(t) = (t, eta_s(t)) the surface
+// point, n = (-y', 1)/w its upward normal, w = sqrt(1 + y'^2)), relative to x: the points x* whose
+// support circle is tangent to the surface, where Gamma(x*) is not smooth (the C forms).
+//   X(t) = t + delta y'/w,  Y(t) = eta_s(t) - delta/w,  X' = 1 + delta y''/w^3,  Y' = y' X'.
+// Below sharp crests (delta A k^2 > 1) X' changes sign: two cusps (X' = 0) and a swallowtail
+// crossing itself on the crest's vertical (the sine is even about it). Roots by bound_roots, with
+// rigorous bounds from a_n = |A| k^n >= |y^(n)|:
+//   cusps, f = w^3 + delta y'' (the sign of X'): |f''| <= 3 a1^2 a2^2 + 3 wmax (a2^2 + a1 a3) + delta a4;
+//   X(t) = xi: |X''| = delta |y'''/w^3 - 3 y' y''^2/w^5| <= delta (a3 + 3 a1 a2^2);
+//   X^2 + Y^2 = delta^2: |g''| = 2 |X'^2 + X X'' + Y'^2 + Y Y''|, Y'' = y'' X' + y' X''.
+// Offset points with |X| <= delta come from |t| <= delta (1 + a1) (|X - t| <= delta a1).
+struct WaveOffset {
+  Geometry G;
+  R delta, a1, a2, a3, a4, T;
+  WaveOffset(const Geometry& g, const R& d) : G(g), delta(d) {
+    a1 = abs(G.A) * G.k;
+    a2 = a1 * G.k;
+    a3 = a2 * G.k;
+    a4 = a3 * G.k;
+    T = delta * (1 + a1) * R(1.01);
+  }
+  R y2(const R& t) const { return -G.A * G.k * G.k * sin(G.k * (G.x0 + t) + G.phi); }
+  R y3(const R& t) const { return -G.A * G.k * G.k * G.k * cos(G.k * (G.x0 + t) + G.phi); }
+  void at(const R& t, R& X, R& Y, R& Xp) const {
+    const R y1 = G.wave_slope(t), w = sqrt(1 + y1 * y1);
+    X = t + delta * y1 / w;
+    Y = G.wave_eta(t) - delta / w;
+    Xp = 1 + delta * y2(t) / (w * w * w);
+  }
+  R X(const R& t) const {
+    R x, y, xp;
+    at(t, x, y, xp);
+    return x;
+  }
+  // xi of the cusps (X' = 0)
+  std::vector<R> cusps() const {
+    const R wmax = sqrt(1 + a1 * a1);
+    const R M = 3 * a1 * a1 * a2 * a2 + 3 * wmax * (a2 * a2 + a1 * a3) + delta * a4;
+    auto f = [&](const R& t) {
+      const R y1 = G.wave_slope(t), w = sqrt(1 + y1 * y1);
+      return w * w * w + delta * y2(t);
+    };
+    auto fp = [&](const R& t) {
+      const R y1 = G.wave_slope(t), w = sqrt(1 + y1 * y1);
+      return 3 * w * y1 * y2(t) + delta * y3(t);
+    };
+    std::vector<R> out;
+    for (const R& t : bound_roots(f, fp, M, -T, T, delta)) out.push_back(X(t));
+    return out;
+  }
+  // xi of the crests' verticals (k (x0 + xi) + phi = pi/2 + 2 pi n) in (-delta, delta)
+  std::vector<R> crests() const {
+    std::vector<R> out;
+    const R base = (kPi / 2 - G.phi) / G.k - G.x0, period = 2 * kPi / G.k;
+    const long n0 = static_cast<long>(floor((-delta - base) / period));
+    for (long n = n0; base + n * period < delta; ++n) {
+      const R xi = base + n * period;
+      if (xi > -delta) out.push_back(xi);
+    }
+    return out;
+  }
+  // xi where the offset curve crosses the support circle of x
+  std::vector<R> circle_crossings() const {
+    const R b1 = 1 + delta * a2, b2 = delta * (a3 + 3 * a1 * a2 * a2);
+    const R Xmax = T + delta * a1, Ymax = abs(G.A) + abs(G.y0) + delta;
+    const R M = 2 * (b1 * b1 + Xmax * b2 + a1 * a1 * b1 * b1 + Ymax * (a2 * b1 + a1 * b2));
+    auto g = [&](const R& t) {
+      R x, y, xp;
+      at(t, x, y, xp);
+      return x * x + y * y - delta * delta;
+    };
+    auto gp = [&](const R& t) {
+      R x, y, xp;
+      at(t, x, y, xp);
+      return 2 * xp * (x + y * G.wave_slope(t));
+    };
+    std::vector<R> out;
+    for (const R& t : bound_roots(g, gp, M, -T, T, delta)) out.push_back(X(t));
+    return out;
+  }
+  // eta of the offset curve's points on the vertical line xi (one, or three under a swallowtail)
+  void etas(const R& xi, std::vector<R>& out) const {
+    const R M = delta * (a3 + 3 * a1 * a2 * a2);
+    auto g = [&](const R& t) { return X(t) - xi; };
+    auto gp = [&](const R& t) {
+      R x, y, xp;
+      at(t, x, y, xp);
+      return xp;
+    };
+    for (const R& t : bound_roots(g, gp, M, -T, T, delta)) {
+      R x, y, xp;
+      at(t, x, y, xp);
+      out.push_back(y);
+    }
+  }
+};
+
 // Everything the integrals at one point need.
 struct Setup {
   Kernel K;
@@ -606,6 +728,7 @@ struct Setup {
   R x0, y0;
   std::vector<R> outer;  // outer (xi) break points, from -delta to delta
   std::vector<Piece> pieces;
+  R tol_outer = g_tol.outer, tol_inner = g_tol.inner;  // volume()'s tanh-sinh tolerances
 
   Setup(const KernelDef& kd, const SurfaceDef& sd, double px, double py)
       : K(Kernel::make(kd.type, kd.h, kd.b)), G(sd, px, py), x0(px), y0(py) {
@@ -639,8 +762,21 @@ struct Setup {
     outer = sorted_inside(pts, -K.delta, K.delta);
   }
 
+  // The wave's offset curve (the C forms: Gamma(x*) is not smooth there; WaveOffset): outer
+  // splits at its cusps, at the crests' verticals (the swallowtail's self-crossing) and where it
+  // crosses the support circle; inner splits at its points on the chord.
+  std::shared_ptr<const WaveOffset> offset;
+  void add_wave_offset() {
+    offset = std::make_shared<const WaveOffset>(G, K.delta);
+    std::vector<R> pts(outer.begin(), outer.end());
+    for (const auto& more : {offset->cusps(), offset->crests(), offset->circle_crossings()})
+      pts.insert(pts.end(), more.begin(), more.end());
+    outer = sorted_inside(pts, -K.delta, K.delta);
+  }
+
   std::vector<R> inner_splits(const R& xi) const {
     std::vector<R> s;
+    if (offset) offset->etas(xi, s);
     if (kink > 0 && abs(xi - G.cx) < kink) {
       const R u = xi - G.cx, c = sqrt((kink - u) * (kink + u));
       s.push_back(G.cy - c);
@@ -687,7 +823,7 @@ struct Setup {
             const R yp = ce > 0 ? R((Y + b) - ce) : R((Y + a) - ce);  // Y + eta
             return f(xi, eta, ym * yp);
           };
-          const Res in = integrate_pieces(q.inner, g, iv.lo, iv.hi, splits, g_tol.inner, tiny);
+          const Res in = integrate_pieces(q.inner, g, iv.lo, iv.hi, splits, tol_inner, tiny);
           sum += in.val;
           err += in.err;
         }
@@ -697,7 +833,7 @@ struct Setup {
       long n = 0;
       const double t0 = g_debug ? now_s() : 0;
       const Res piece = ts_piece(q.outer, [&](const R& xi, const R& c) { ++n; return F_xi(xi, c); }, a_o, b_o,
-                                 g_tol.outer, tiny);
+                                 tol_outer, tiny);
       if (g_debug)
         std::fprintf(stderr, "  outer [%s, %s]: %ld nodes, err %s, l1 %s, max inner err %s, %.2f s\n",
                      fmt(a_o, "%.8Qg").c_str(), fmt(b_o, "%.8Qg").c_str(), n, fmt(piece.err, "%.2Qe").c_str(),
@@ -824,6 +960,139 @@ struct DiscGammaStar {
 };
 
 // ------------------------------------------------------------------------------------------
+// Gamma(x*) under a wave, for the C forms: vertical lines with the Gaussian's erf
+// ------------------------------------------------------------------------------------------
+// Gamma(x*) = 1 - ∫ dt ∫_{lo(t)}^{Y(t)} W dη over the dry part [lo, Y] = [max(eta_s(t), -Y), Y] of
+// the chord t of x*'s support disc (coordinates about x*; the kernel's integral over the disc is 1
+// by its normalisation), the inner integral in closed form for the Gaussian,
+//   C [ e^{-t^2/h^2} (sqrt(pi) h/2) (erf(Y/h) - erf(lo/h)) - e^{-b^2} (Y - lo) ],
+// erfq in float128; the outer one by tanh-sinh at tolerance `tol` between the crossings of the
+// surface with x*'s support circle (Geometry::wave_roots: cannot miss one), where the chord's
+// structure changes; exactly 1 when there is none and the circle's top lies below the surface.
+// Each value is memoised by its node (the C forms' five integrals share their
+// nodes). Error: the largest tanh-sinh estimate over the nodes plus 4 eps (max_err); min_gamma is
+// the smallest value met (the error propagation of compute_c_forms). Checked, when the group is
+// written, against the 2-D strip Gamma(x) (Setup::volume) at every point of a wave c_forms case.
+struct WaveGammaStar {
+  const Kernel& K;
+  Geometry G;
+  R tol;
+  long double tol_ld;
+  mutable R max_err = 0, min_gamma = 1, spot_diff = 0;
+  mutable long spots = 0;
+  R check_diff = 0;  // (the drop's table check; none here)
+  struct Key {
+    R xi, eta;
+    bool operator==(const Key& o) const { return xi == o.xi && eta == o.eta; }
+  };
+  struct Hash {
+    std::size_t operator()(const Key& k) const {
+      unsigned long long w[4];
+      std::memcpy(w, &k.xi.backend().value(), 16);
+      std::memcpy(w + 2, &k.eta.backend().value(), 16);
+      return std::hash<unsigned long long>()(w[0] ^ (w[1] * 0x9E3779B97F4A7C15ull) ^ (w[2] * 0xC2B2AE3D27D4EB4Full) ^
+                                             (w[3] * 0x165667B19E3779F9ull));
+    }
+  };
+  mutable std::unordered_map<Key, R, Hash> memo;
+
+  WaveGammaStar(const Kernel& k, const Geometry& g, const R& t, long double t_ld) : K(k), G(g), tol(t), tol_ld(t_ld) {}
+
+  // Gamma at x* = x + (xi, eta): long double, every 256th new node also in float128 (spot check)
+  R at(const R& xi, const R& eta) const {
+    const auto it = memo.find({xi, eta});
+    if (it != memo.end()) return it->second;
+    const auto [g, e] = at_ld((G.x0 + xi).convert_to<long double>(), (G.y0 + eta).convert_to<long double>());
+    max_err = std::max(max_err, R(e));
+    min_gamma = std::min(min_gamma, R(g));
+    if (memo.size() % 256 == 0) {
+      const R g128 = at_f128(xi, eta);
+      spot_diff = std::max(spot_diff, R(abs(g128 - R(g))));
+      ++spots;
+    }
+    memo.emplace(Key{xi, eta}, R(g));
+    return R(g);
+  }
+
+  // {Gamma, estimate} at the absolute point (X, Y) in long double (the float128 algorithm of
+  // at_f128 with the same steps; tolerance tol_ld, eps 1.1e-19)
+  std::pair<long double, long double> at_ld(long double X, long double Y) const {
+    using L = long double;
+    static thread_local tanh_sinh<L> quad(10, 1e-18L);
+    const L A = G.A.convert_to<L>(), k = G.k.convert_to<L>(), phi = G.phi.convert_to<L>();
+    const L delta = K.delta.convert_to<L>(), h = K.h.convert_to<L>(), h2 = h * h;
+    const L C = K.C.convert_to<L>(), eb2 = K.eb2.convert_to<L>();
+    const L half_root_pi_h = std::sqrt(std::numbers::pi_v<L>) * h / 2;
+    auto eta_s = [&](L t) { return A * std::sin(k * (X + t) + phi) - Y; };
+    auto slope = [&](L t) { return A * k * std::cos(k * (X + t) + phi); };
+    auto g = [&](L t) {
+      const L e = eta_s(t);
+      return e * e + (t - delta) * (t + delta);
+    };
+    auto gp = [&](L t) { return 2 * eta_s(t) * slope(t) + 2 * t; };
+    const L M = 2 * (A * A * k * k + (std::abs(A) + std::abs(Y)) * std::abs(A) * k * k + 1);  // as wave_roots
+    const auto roots = bound_roots_t<L>(g, gp, M, -delta, delta, delta, 62, 1e-15L);
+    if (roots.empty() && eta_s(0) > delta) return {1.0L, 0.0L};
+    std::vector<L> cuts{-delta};
+    for (L r : roots)
+      if (r > cuts.back() && r < delta) cuts.push_back(r);
+    cuts.push_back(delta);
+    L above = 0, err = 0;
+    for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+      const L a = cuts[i], b = cuts[i + 1], m = (a + b) / 2;
+      if (!(eta_s(m) < std::sqrt((delta - m) * (delta + m)))) continue;
+      auto column = [&](L t, L c) -> L {
+        const L dm = c > 0 ? (delta - b) + c : (delta - a) + c;
+        const L dp = c > 0 ? (delta + b) - c : (delta + a) - c;
+        const L Y2 = dm * dp;
+        if (!(Y2 > 0)) return 0;
+        const L Yc = std::sqrt(Y2), e = eta_s(t);
+        const L lo = e > -Yc ? e : -Yc;
+        if (!(Yc > lo)) return 0;
+        return C * (std::exp(-t * t / h2) * half_root_pi_h * (std::erf(Yc / h) - std::erf(lo / h)) - eb2 * (Yc - lo));
+      };
+      L e = 0, l1 = 0;
+      above += quad.integrate(column, a, b, tol_ld, &e, &l1);
+      err += e * (b - a) / 2;  // Boost 1.74 does not scale the estimate (ts_integrate)
+    }
+    return {1 - above, err + 8 * std::numeric_limits<L>::epsilon()};
+  }
+
+  // Gamma at x* = x + (xi, eta) in float128
+  R at_f128(const R& xi, const R& eta) const {
+    static thread_local tanh_sinh<R> quad(g_tol.max_levels, g_tol.min_complement);
+    Geometry gs = G;  // the geometry seen from x*
+    gs.x0 = G.x0 + xi;
+    gs.y0 = G.y0 + eta;
+    const R delta = K.delta, h = K.h, half_root_pi_h = sqrt(kPi) * h / 2;
+    auto erf_ = [](const R& v) { return R(erfq(v.backend().value())); };
+    const auto roots = gs.wave_roots(delta);
+    if (roots.empty() && gs.wave_eta(R(0)) > delta) return R(1);  // the support circle lies in the fluid
+    const auto cuts = sorted_inside(roots, -delta, delta);
+    R above = 0, err = 0;  // the integral over the support above the surface: Gamma = 1 - above
+    for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+      const R a = cuts[i], b = cuts[i + 1];
+      const R m = (a + b) / 2;
+      if (!(gs.wave_eta(m) < sqrt((delta - m) * (delta + m)))) continue;  // the chords here hold no dry part
+      auto column = [&](const R& t, const R& c) -> R {
+        const R dm = c > 0 ? R((delta - b) + c) : R((delta - a) + c);  // delta - t (as in Setup::volume)
+        const R dp = c > 0 ? R((delta + b) - c) : R((delta + a) - c);  // delta + t
+        const R Y2 = dm * dp;
+        if (!(Y2 > 0)) return R(0);
+        const R Y = sqrt(Y2), e = gs.wave_eta(t);
+        const R lo = e > -Y ? e : R(-Y);  // the dry part [max(eta_s, -Y), Y] of the chord
+        if (!(Y > lo)) return R(0);
+        return K.C * (exp(-t * t / K.h2) * half_root_pi_h * (erf_(Y / h) - erf_(lo / h)) - K.eb2 * (Y - lo));
+      };
+      R e = 0, l1 = 0;
+      above += ts_integrate(quad, column, a, b, tol, &e, &l1);
+      err += e;
+    }
+    return 1 - above;
+  }
+};
+
+// ------------------------------------------------------------------------------------------
 // Quantities
 // ------------------------------------------------------------------------------------------
 struct Row {
@@ -853,7 +1122,8 @@ std::vector<Row> compute_geo(const Setup& S) {
 // the strip integral at x (as rounded to double, x may lie just outside the drop: d/h = 0 of group
 // bench is 7.6e-18 outside). Error: the quadrature's, plus the Gamma(x*) table bound propagated
 // (L1 x bound / smallest Gamma), plus Gamma(x)'s estimate propagated likewise.
-std::vector<Row> compute_c_forms(const Setup& S, const DiscGammaStar& gs, FType f) {
+template <class GammaStar>
+std::vector<Row> compute_c_forms(const Setup& S, const GammaStar& gs, FType f) {
   const std::string fn = field_name(f);
   const R x0 = S.x0, y0 = S.y0;
   const R p0 = field_p(f, x0, y0);
@@ -1127,7 +1397,7 @@ std::vector<Group> all_groups() {
     // x = 0.2 (vertical distance d). Written with --out to a scratch directory and kept as
     // reference_data/bench_curved_gaussian_h0.1_b3.csv (bench/reference/README.md).
     const double A = 0.04, k = 10, phi = 0.3, h = 0.1, a = 0.7, xw = 0.2;
-    CaseDef dc{"bench_drop", gaussian(h), drop, {}, true}, wc{"bench_wave", gaussian(h), wave(A, k, phi), {}};
+    CaseDef dc{"bench_drop", gaussian(h), drop, {}, true}, wc{"bench_wave", gaussian(h), wave(A, k, phi), {}, true};
     for (double dh : {0.0, 0.5, 1.0, 2.0, 2.99}) {
       const double r = 1 - dh * h;
       dc.points.push_back({0.1 + r * std::cos(a), -0.2 + r * std::sin(a)});
@@ -1193,6 +1463,7 @@ std::string cases_json(const std::vector<Group>& groups) {
 std::string g_extra_args;  // non-default options, echoed in the "# command:" header line
 std::string g_out_dir = "reference_data";
 int g_only_point = -1;  // development aid
+std::string g_only_case;  // development aid
 
 struct PointResult {
   std::vector<Row> rows;
@@ -1207,12 +1478,15 @@ int run_group(const Group& grp, int threads) {
   std::vector<Task> tasks;
   for (int ci = 0; ci < static_cast<int>(grp.cases.size()); ++ci)
     for (int pi = 0; pi < static_cast<int>(grp.cases[ci].points.size()); ++pi)
-      if (g_only_point < 0 || pi == g_only_point)
+      if ((g_only_point < 0 || pi == g_only_point) && (g_only_case.empty() || grp.cases[ci].name == g_only_case))
         for (int kind = 0; kind < 3; ++kind) tasks.push_back({ci, pi, kind});
   const int nt = static_cast<int>(tasks.size());
   std::vector<std::vector<Row>> res(nt);
   std::vector<double> secs(nt);
   std::vector<R> gamma_star_check(nt, R(0)), table_check(nt, R(0));  // c_forms: table - strips at x, table - direct
+  std::vector<R> wave_check(nt, R(0)), wave_gamma_err(nt, R(0));  // wave c_forms: vertical lines - strips at x, estimate
+  std::vector<long> wave_nodes(nt, 0), wave_spots(nt, 0);
+  std::vector<R> wave_spot(nt, R(0));  // the largest |long double - float128| Gamma(x*) of the spot checks
   std::fprintf(stderr, "[%s] %d tasks on %d threads\n", grp.name.c_str(), nt, threads);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int t = 0; t < nt; ++t) {
@@ -1221,7 +1495,30 @@ int run_group(const Group& grp, int threads) {
     const CaseDef& c = grp.cases[T.ci];
     const Setup S(c.kernel, c.surface, c.points[T.pi][0], c.points[T.pi][1]);
     res[t] = T.kind == 0 ? compute_geo(S) : compute_fields(S, T.kind == 1 ? FType::Linear : FType::Quadratic);
-    if (c.c_forms) {
+    if (c.c_forms && c.surface.type == SType::Wave) {
+      if (S.K.type != KType::Gaussian) throw std::logic_error("the wave's c_forms need the Gaussian (erf columns)");
+      Setup SC = S;
+      SC.add_wave_offset();
+      SC.tol_outer = g_wave_c_tol.outer;
+      SC.tol_inner = g_wave_c_tol.inner;
+      const WaveGammaStar gs(SC.K, SC.G, g_wave_c_tol.gamma, g_wave_c_tol.gamma_ld);
+      if (T.kind == 0) {
+        wave_check[t] = gs.at(R(0), R(0)) - res[t][0].r.val;
+      } else if (T.kind == 1) {  // both fields here, sharing the memoised Gamma(x*)
+        for (FType f : {FType::Linear, FType::Quadratic}) {
+          const auto cf = compute_c_forms(SC, gs, f);
+          res[t].insert(res[t].end(), cf.begin(), cf.end());
+        }
+        wave_gamma_err[t] = gs.max_err;
+        wave_spot[t] = gs.spot_diff;
+        wave_spots[t] = gs.spots;
+        wave_nodes[t] = static_cast<long>(gs.memo.size());
+        if (g_debug)
+          std::fprintf(stderr, "  wave C forms: %zu Gamma(x*) nodes, largest estimate %s, smallest Gamma %s, %ld spot checks within %s\n",
+                       gs.memo.size(), fmt(gs.max_err, "%.1Qe").c_str(), fmt(gs.min_gamma, "%.6Qf").c_str(), gs.spots,
+                       fmt(gs.spot_diff, "%.1Qe").c_str());
+      }
+    } else if (c.c_forms) {
       if (c.surface.type != SType::Disc || !c.surface.inside || c.surface.radius < S.K.delta)
         throw std::logic_error("c_forms needs a drop with R >= delta");
       Setup SC = S;
@@ -1298,6 +1595,30 @@ int run_group(const Group& grp, int threads) {
                  "Gamma(x) above by at most %s\n",
                  DiscGammaStar::n_terms, DiscGammaStar::n_check, fmt(max_table, "%.2Qe").c_str(),
                  fmt(max_gamma_star, "%.2Qe").c_str());
+  const bool any_wave_c = std::any_of(grp.cases.begin(), grp.cases.end(),
+                                      [](const CaseDef& c) { return c.c_forms && c.surface.type == SType::Wave; });
+  if (any_wave_c) {
+    R wc = 0, we = 0, ws = 0;
+    long nodes = 0, spots = 0;
+    for (int t = 0; t < nt; ++t) {
+      wc = std::max(wc, R(abs(wave_check[t])));
+      we = std::max(we, wave_gamma_err[t]);
+      ws = std::max(ws, wave_spot[t]);
+      nodes += wave_nodes[t];
+      spots += wave_spots[t];
+    }
+    std::fprintf(fp,
+                 "# wave gamma_star check: the wave's C forms take Gamma(x*) at every node from a 1-D tanh-sinh "
+                 "in long double (tolerance %.0Le; float128 cost 30x more) of closed-form erf columns over the dry "
+                 "part of x*'s support (WaveGammaStar, CURVED_SPEC.md), %ld distinct nodes; their nested integrals in "
+                 "float128 at tolerances outer %s inner %s, split on the lower offset curve (its cusps, the crests' "
+                 "verticals, its crossings with the support circle); largest Gamma(x*) estimate %s; at %ld nodes "
+                 "(every 256th) the same algorithm in float128 (tolerance %s) differs by at most %s; at every point of "
+                 "those cases Gamma(x*) differs from the 2-D strip Gamma(x) above by at most %s\n",
+                 g_wave_c_tol.gamma_ld, nodes, fmt(g_wave_c_tol.outer, "%.0Qe").c_str(),
+                 fmt(g_wave_c_tol.inner, "%.0Qe").c_str(), fmt(we, "%.1Qe").c_str(), spots,
+                 fmt(g_wave_c_tol.gamma, "%.0Qe").c_str(), fmt(ws, "%.1Qe").c_str(), fmt(wc, "%.2Qe").c_str());
+  }
   std::fprintf(fp, "# run time: %.0f s wall on %d threads (2-core shared machine, Release, GCC 12)\n", elapsed, threads);
   std::fprintf(fp, "case,kernel,h,b,fields,x,y,quantity,component,value,error\n");
   for (const Out& o : out) {
@@ -1703,7 +2024,7 @@ void usage() {
                "       fsq_curved_reference --figure3 [--points N] [--threads N] [--out DIR]   DIR/fig03_curved_reference.csv\n"
                "       fsq_curved_reference --selfcheck [--quick] [--flat FILE] [--threads N]\n"
                "options: --tol-outer X --tol-inner X --max-levels N\n"
-               "development: --only-point I, --probe CASE [--only-point I] (break points and sections),\n"
+               "development: --only-point I, --only-case NAME, --probe CASE [--only-point I] (break points and sections),\n"
                "             FSQ_REF_DEBUG=1 (trace of the outer pieces)\n"
                "DIR defaults to reference_data (run from the repository root)\n");
 }
@@ -1741,6 +2062,7 @@ int main(int argc, char** argv) {
     else if (a == "--tol-inner") g_tol.inner = R(next());
     else if (a == "--max-levels") g_tol.max_levels = std::strtoul(next().c_str(), nullptr, 10);
     else if (a == "--only-point") g_only_point = std::atoi(next().c_str());
+    else if (a == "--only-case") g_only_case = next();
     else if (a == "--probe") probe_case = next();
     else if (a == "-h" || a == "--help") {
       usage();
