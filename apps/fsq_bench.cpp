@@ -107,6 +107,11 @@ struct Runner {
     return std::find(opt.methods.begin(), opt.methods.end(), method) != opt.methods.end();
   }
 
+  bool wanted_quantity(Quantity q) const {
+    const auto& qs = opt.quantities;
+    return qs.empty() || std::find(qs.begin(), qs.end(), fsq::bench::quantity_name(q)) != qs.end();
+  }
+
   void progress(const Row& r) const {
     std::fprintf(stderr, "fsq bench: %-4s %-22s %-9s d/h %-4g %s %-8.3g error %.2e  %.3g s/eval\n",
                  r.geometry.c_str(), r.method.c_str(), r.quantity.c_str(), r.d_over_h, r.setting_name.c_str(), r.setting, r.error, r.seconds_per_eval);
@@ -193,7 +198,7 @@ struct Runner {
       const std::vector<double>& quick_depths = g == "flat" ? kQuickBaselineDepths : kQuickCurvedDepths;
       for (double d : study::kDepths)
         for (Quantity q : fsq::bench::kQuantities) {
-          if (!study::has_quantity(g, q)) continue;
+          if (!study::has_quantity(g, q) || !wanted_quantity(q)) continue;
           const bool baselines_here =
               !opt.quick || std::find(quick_depths.begin(), quick_depths.end(), d) != quick_depths.end();
           // --quick: the wave's C forms (fsq's slow band integral, ~2 s a point) at the baselines' depth only
@@ -255,6 +260,11 @@ int run_bench(const BenchOptions& opt) {
       if (std::find(study::kGeometries.begin(), study::kGeometries.end(), g) == study::kGeometries.end())
         throw std::invalid_argument("unknown geometry '" + g + "'");
     Runner run{opt, opt.quick ? Timing{1e-3, 0.2, 1} : Timing{0.03, 3.0, 3}, opt.reference, curved};
+    for (const auto& q : opt.quantities) {
+      bool known = false;
+      for (Quantity k : fsq::bench::kQuantities) known = known || fsq::bench::quantity_name(k) == q;
+      if (!known) throw std::invalid_argument("unknown quantity '" + q + "'");
+    }
     for (const auto& m : opt.methods) {
       bool known = m == "fsq";
       for (const auto& b : fsq::bench::all_baselines()) known = known || b.name == m;
@@ -264,7 +274,7 @@ int run_bench(const BenchOptions& opt) {
     run.results.machine = "before: " + machine_note();
     const auto t0 = Clock::now();
     run.run_work_precision();
-    run.run_scaling();
+    if (opt.quantities.empty()) run.run_scaling();
     run.results.machine.append("; after: ").append(machine_note());
     std::fprintf(stderr, "fsq bench: %zu measurements in %.1f s\n", run.results.rows.size(), seconds_since(t0));
     const bench_report::Study& s = run.results;

@@ -11,7 +11,8 @@
 //   fsq bench --out-dir plots        the full study: plots/work_precision.{json,csv,md,gp,png,svg}
 //                                    and plots/cost_growth.{gp,png,svg}
 // Without --json a summary table (markdown) goes to standard output; progress to standard error.
-// Every row carries its "geometry" (flat, drop, wave); --geometries and --methods select.
+// Every row carries its "geometry" (flat, drop, wave); --geometries, --methods and --quantities
+// select (--quantities also skips the cost growth).
 #pragma once
 
 #include <string>
@@ -29,6 +30,7 @@ struct BenchOptions {
   std::string curved_reference;
   std::vector<std::string> geometries;  ///< empty: flat, drop and wave
   std::vector<std::string> methods;  ///< empty: fsq and every baseline
+  std::vector<std::string> quantities;  ///< empty: all six; otherwise only these, and no cost growth
 };
 
 /// 0 on success, 1 on bad input (missing reference, unknown method), 3 when gnuplot failed.

@@ -49,7 +49,8 @@ TEST(BenchCli, QuickJsonHasTheDocumentedShapeAndFsqIsWithin1e13) {
     const double d = r["d_over_h"], error = r["error"], secs = r["seconds_per_eval"];
     methods.insert(m);
     EXPECT_TRUE(geometries.count(g)) << g;
-    EXPECT_TRUE(g != "wave" || !c_forms.count(q) || m != "fsq" || d == 1.0) << r.dump();
+    EXPECT_TRUE(g != "wave" || !c_forms.count(q) || (fsq::bench::study::kWaveCForms && (m != "fsq" || d == 1.0)))
+        << r.dump();
     EXPECT_TRUE(quantities.count(q)) << q;
     EXPECT_TRUE(depths.count(d)) << d;
     EXPECT_TRUE(std::isfinite(error) && error >= 0) << r.dump();
@@ -62,7 +63,8 @@ TEST(BenchCli, QuickJsonHasTheDocumentedShapeAndFsqIsWithin1e13) {
     }
   }
   const std::size_t wave_quantities = quantities.size() - c_forms.size();  // at every depth, the C forms at one
-  EXPECT_EQ(fsq_cells.size(), (2 * quantities.size() + wave_quantities) * depths.size() + c_forms.size())
+  EXPECT_EQ(fsq_cells.size(), (2 * quantities.size() + wave_quantities) * depths.size() +
+                                 (fsq::bench::study::kWaveCForms ? c_forms.size() : 0))
       << "fsq at every geometry, quantity and depth";
   for (const char* m : {"fsq", "hcubature_box", "hcubature_split", "hcubature_split_nested", "gsl_cquad",
                         "boost_gauss_kronrod", "boost_tanh_sinh", "gsl_vegas", "particle_lattice"})
@@ -90,6 +92,7 @@ TEST(BenchCli, AnUnknownMethodIsBadInput) {
 // reference's) and within 1e-13 of max(|reference|, the natural scale), the study's error measure.
 TEST(BenchWaveCForms, FsqAgreesWithTheFloat128ReferenceWithinItsEstimate) {
   namespace study = fsq::bench::study;
+  if (!study::kWaveCForms) GTEST_SKIP() << "the wave's C rows are not yet in bench_curved_gaussian_h0.1_b3.csv";
   using fsq::bench::Quantity;
   const fsq::bench::Reference ref(std::string(FSQ_SOURCE_DIR) + "/reference_data/bench_curved_gaussian_h0.1_b3.csv");
   double worst = 0;
@@ -115,20 +118,21 @@ TEST(BenchWaveCForms, FsqAgreesWithTheFloat128ReferenceWithinItsEstimate) {
 }
 
 // The wave's C-form baselines (their Gamma(x*) fsq's support_moments, study::wave_gamma_star)
-// against the float128 reference, through Gauss-Kronrod and tanh-sinh on vertical strips: their
-// strips are not split on the offset curve, where Gamma(x*) is not smooth, so asked 1e-8 they
-// reach ~1e-10 (measured); checked at 1e-8 of the natural scale. A wrong provider (Gamma(x*) = 1,
-// or Gamma at the wrong point) is off by 1e-2 or more.
+// against the float128 reference, through Gauss-Kronrod on vertical strips: their
+// strips are not split on the offset curve, where Gamma(x*) is not smooth: asked 1e-6, Gauss-Kronrod
+// stops 3e-11 from the reference at d/h 1 (measured, 0.2 s); checked at 1e-9 of the natural scale.
+// A wrong provider (Gamma(x*) = 1 or at the wrong point) is off by 1e-2 or more.
 TEST(BenchWaveCForms, BaselinesWithFsqGammaStarGiveTheFloat128Reference) {
   namespace study = fsq::bench::study;
+  if (!study::kWaveCForms) GTEST_SKIP() << "the wave's C rows are not yet in bench_curved_gaussian_h0.1_b3.csv";
   using fsq::bench::Quantity;
   const fsq::bench::Reference ref(std::string(FSQ_SOURCE_DIR) + "/reference_data/bench_curved_gaussian_h0.1_b3.csv");
   for (double d : {1.0})
     for (Quantity q : {Quantity::gradp_C, Quantity::divu_C}) {
       const fsq::bench::Problem p = study::curved_problem(q, "wave", d);
       const auto reference = ref.at(study::point("wave", d), q);
-      const auto gk = fsq::bench::boost_gauss_kronrod_method().run(p, 1e-8);
-      EXPECT_LE(fsq::bench::true_error(gk.value, reference, p.components(), p.scale()), 1e-8)
+      const auto gk = fsq::bench::boost_gauss_kronrod_method().run(p, 1e-6);
+      EXPECT_LE(fsq::bench::true_error(gk.value, reference, p.components(), p.scale()), 1e-9)
           << "d/h " << d << " " << fsq::bench::quantity_name(q);
     }
 }

@@ -40,8 +40,12 @@ std::array<double, 2> point(const std::string& geometry, double d_over_h);
 AnyKernel kernel(const std::string& geometry);
 /// The baselines' geometry at x.
 std::shared_ptr<const Geometry> geometry(const std::string& geometry, std::array<double, 2> x);
-/// Whether the study has quantity q on `geometry` (every quantity on each of kGeometries, since
-/// the wave's C forms were added; kept for the callers' loops).
+/// The wave's C rows are in the study once reference_data/bench_curved_gaussian_h0.1_b3.csv holds
+/// them (tests/reference/fsq_curved_reference --group bench computes them; see
+/// bench/reference/README.md). Off until that file is regenerated.
+inline constexpr bool kWaveCForms = false;
+/// Whether the study has quantity q on `geometry` (every quantity on each of kGeometries; the
+/// wave's C forms when kWaveCForms).
 bool has_quantity(const std::string& geometry, Quantity q);
 /// A scene of the study's kernel, surface and fields at these points, for these scene quantities.
 nlohmann::json scene_json(const std::vector<std::array<double, 2>>& points, const nlohmann::json& quantities,
@@ -65,7 +69,7 @@ GammaStar drop_gamma_star(const GammaTable& table);
 GammaStar wave_gamma_star();
 /// The settings of baseline m for q on `geometry` (quick: its quick settings). The wave's C forms
 /// cost one support_moments call per integrand node, so there the baselines are capped (study.cpp,
-/// kWaveCSettings): the nested strips to 1e-8 or 1e-10, hcubature_split to 1e-9, VEGAS at 10^3-10^4
+/// kWaveCSettings): the nested strips to 1e-6 or 1e-8, hcubature_split to 1e-9, VEGAS at 10^3-10^4
 /// calls, the lattice unchanged; none for hcubature_box and hcubature_split_nested (10^6 nodes, or
 /// a nested Gamma(x*) a node: minutes an evaluation).
 std::vector<double> settings(const MethodInfo& m, const std::string& geometry, Quantity q, bool quick);

@@ -8,6 +8,17 @@
 // from the geometry, and the outer integral is split wherever that structure or the integrand is
 // not smooth.  Surface integrals run along a parametrisation of ∂Omega ∩ B_delta(x).
 //
+// The C forms (gradp_C, gradp_D, divu_C; cases marked c_forms) need Gamma(x*) at every node: on a
+// drop from a float128 Chebyshev table of its radial integral (DiscGammaStar), under a wave by
+// closed-form erf columns over the dry part of x*'s support integrated along vertical lines
+// (WaveGammaStar; long double for cost, every 256th node also in float128, the largest difference
+// written to the header), with the nested integrals split on the wave's lower offset curve where
+// Gamma(x*) is not smooth (WaveOffset: cusps, the swallowtail's crossing on the crest's vertical,
+// its crossings with the support circle, its points on every chord). The header of each group's
+// CSV states the checks: eq. 16 (two independent integrals), the Gamma(x*) checks against the
+// 2-D strip Gamma(x), and the largest error estimate (the wave's C rows: looser tolerances, ~1e-15
+// relative estimates, pessimistic: |I_k - I_{k-1}|).
+//
 // Deliberately no fsq header and no fsq code: own kernels, own fields, own geometry, own algorithm,
 // own precision.  (The kernel and field formulas repeat those of flat_reference.cpp on purpose:
 // both files are stand-alone.)
