@@ -90,6 +90,12 @@ void quantity_header(std::ostringstream& o) {
 
 }  // namespace
 
+static bool has_wave_c(const Study& s) {
+  return std::any_of(s.rows.begin(), s.rows.end(), [](const Row& r) {
+    return r.geometry == "wave" && (r.quantity == "gradp_C" || r.quantity == "divu_C");
+  });
+}
+
 nlohmann::json to_json(const Study& s) {
   using nlohmann::json;
   json j;
@@ -102,7 +108,8 @@ nlohmann::json to_json(const Study& s) {
                                                                 "wave: y = 0.04 sin(10 x + 0.3), fluid below, points at x = 0.2 "
                                                                 "a vertical distance d below it"}},
                                     {"reference", "reference_data/bench_curved_gaussian_h0.1_b3.csv (float128)"},
-                                    {"quantities", "C forms on both (their baselines take Gamma(x*) from fsq: the disc table on the drop, support_moments on the wave, where they are capped: bench/baselines/study.hpp)"}}},
+                                    {"quantities", has_wave_c(s) ? "C forms on both (their baselines take Gamma(x*) from fsq: the disc table on the drop, support_moments on the wave, where they are capped: bench/baselines/study.hpp)"
+                                                                  : "C forms on the drop (their baselines take Gamma(x*) from fsq's disc table), none on the wave (study::kWaveCForms off)"}}},
                         {"error", "max_c |value_c - reference_c| / max(|reference|_inf, natural scale)"},
                         {"reference", "reference_data/bench_gaussian_h1_b3.csv (float128)"}};
   j["quick"] = s.quick;
@@ -347,10 +354,13 @@ std::string to_markdown(const Study& all) {
        "distance d below the wave), both against reference_data/bench_curved_gaussian_h0.1_b3.csv (float128, "
        "tests/reference/fsq_curved_reference --group bench). The drop has C forms (the reference's Gamma(x*) a float128 "
        "radial integral at every node; the baselines' Gamma(x*) fsq's disc table, not split at its kink circle "
-       "|x* - c| = R - delta: the generic codes know no circles), and so has the wave (the reference's Gamma(x*) float128 "
-       "vertical lines at every node, split on the offset curve where it is not smooth; the baselines' Gamma(x*) fsq's "
-       "support_moments at ~30-250 us a node, so their settings there are capped and hcubature_box and "
-       "hcubature_split_nested skipped). On the curved geometries "
+       "|x* - c| = R - delta: the generic codes know no circles)"
+    << (has_wave_c(all) ? ", and so has the wave (the reference's Gamma(x*) by erf vertical lines at every node, split on "
+                          "the offset curve where it is not smooth; the baselines' Gamma(x*) fsq's support_moments at "
+                          "~20-250 us a node, so their settings there are capped and hcubature_box and "
+                          "hcubature_split_nested skipped)"
+                        : ", the wave none in this run (study::kWaveCForms off)")
+    << ". On the curved geometries "
        "hcubature_split is hcubature on the strip pieces of Omega* (each mapped to the unit square), the flat one's polar "
        "sectors being specific to the flat surface; the drop is cut into horizontal strips, the wave into vertical ones.\n";
   for (const auto& g : all.geometries) {
