@@ -2035,7 +2035,7 @@ void usage() {
                "       fsq_curved_reference --figure3 [--points N] [--threads N] [--out DIR]   DIR/fig03_curved_reference.csv\n"
                "       fsq_curved_reference --selfcheck [--quick] [--flat FILE] [--threads N]\n"
                "options: --tol-outer X --tol-inner X --max-levels N\n"
-               "development: --only-point I, --only-case NAME, --probe CASE [--only-point I] (break points and sections),\n"
+               "development: --only-point I, --only-case NAME, --wave-c-tol OUTER INNER GAMMA, --probe CASE [--only-point I] (break points and sections),\n"
                "             FSQ_REF_DEBUG=1 (trace of the outer pieces)\n"
                "DIR defaults to reference_data (run from the repository root)\n");
 }
@@ -2058,6 +2058,8 @@ int main(int argc, char** argv) {
     };
     if (a.rfind("--tol-", 0) == 0 || a == "--max-levels")
       g_extra_args.append(" ").append(a).append(" ").append(i + 1 < argc ? argv[i + 1] : "");
+    if (a == "--wave-c-tol")
+      for (int j = 0; j < 4 && i + j < argc; ++j) g_extra_args.append(" ").append(argv[i + j]);
     if (a == "--group") group = next();
     else if (a == "--all") all = true;
     else if (a == "--json") json = true;
@@ -2074,6 +2076,11 @@ int main(int argc, char** argv) {
     else if (a == "--max-levels") g_tol.max_levels = std::strtoul(next().c_str(), nullptr, 10);
     else if (a == "--only-point") g_only_point = std::atoi(next().c_str());
     else if (a == "--only-case") g_only_case = next();
+    else if (a == "--wave-c-tol") {  // development: outer, inner and Gamma(x*) tolerances of the wave's C forms
+      g_wave_c_tol.outer = R(next());
+      g_wave_c_tol.inner = R(next());
+      g_wave_c_tol.gamma_ld = std::strtold(next().c_str(), nullptr);
+    }
     else if (a == "--probe") probe_case = next();
     else if (a == "-h" || a == "--help") {
       usage();
