@@ -5,9 +5,8 @@
 //  - A k = 0.1 (k = 10) and A k = 0.4 (k = 5): delta A k^2 = 0.3 and 0.6, no swallowtails; and
 //    A k = 0.4 (k = 10, wave.json's and wave_cd.json's wave): delta A k^2 = 1.2, a point whose
 //    support holds the swallowtail below a crest. J_ij against Cartesian coordinates, vertical
-//    lines X = x0 + xi (the surface meets each
-//    once, at the graph, the offsets where c_x = X), split exactly in eta at those crossings and in
-//    xi at the cusps, the crests' verticals (the swallowtails' crossings), the intersections with the
+//    lines X = x0 + xi (the surface meets each once, at the graph, the offsets where c_x = X),
+//    split exactly in eta at those crossings and in xi at the cusps, the crests' verticals (the swallowtails' crossings), the intersections with the
 //    circle r = delta and xi = +-delta; Boost's adaptive Gauss-Kronrod in xi, a 30-point Gauss rule
 //    in eta, both after the cosine map, and Gamma(x*) from support_moments;
 //  - the Oracle's C and D forms on a wave, gentle and sharp-crested: requested accuracy reached.

@@ -1,12 +1,12 @@
 #include "fsq/curve.hpp"
 
-#include "fsq/lipschitz_roots.hpp"
-
 #include <algorithm>
 #include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
 #include <limits>
 #include <numbers>
+
+#include "fsq/lipschitz_roots.hpp"
 
 namespace fsq {
 namespace {
