@@ -101,12 +101,16 @@ PointResult Oracle::evaluate(std::array<double, 2> x) const {
   const Request& req = scene_.request;
   const double h = scene_.h;
   const double delta = std::visit([](const auto& k) { return k.support(); }, scene_.kernel);
-  const Polynomial2 p = scene_.p.shifted(x[0], x[1]);
-  const Polynomial2 u = scene_.u.shifted(x[0], x[1]), v = scene_.v.shifted(x[0], x[1]);
+  // The fields in the local coordinates r = x' - x, shifted only when a requested form reads them
+  // (Gamma and grad Gamma alone skip this: it was a third of a flat Gamma evaluation).
+  const bool wants_p = req.p_mean || !req.gradp.empty(), wants_u = !req.divu.empty();
+  const Polynomial2 p = wants_p ? scene_.p.shifted(x[0], x[1]) : Polynomial2();
+  const Polynomial2 u = wants_u ? scene_.u.shifted(x[0], x[1]) : Polynomial2();
+  const Polynomial2 v = wants_u ? scene_.v.shifted(x[0], x[1]) : Polynomial2();
   // Natural scales of each kind of value: a value counts as reached when its error is within
   // tolerance of max(|value|, scale) (so that values that vanish are judged absolutely).
-  const double p_scale = std::max(p.abs_bound(delta), 1e-300);
-  const double u_scale = std::max(std::max(u.abs_bound(delta), v.abs_bound(delta)), 1e-300);
+  const double p_scale = wants_p ? std::max(p.abs_bound(delta), 1e-300) : 1.0;
+  const double u_scale = wants_u ? std::max(std::max(u.abs_bound(delta), v.abs_bound(delta)), 1e-300) : 1.0;
   auto judge = [&](double value, double error, double scale) {
     // A value, estimate or scale that is not finite (an overflow) counts as not reached: a NaN
     // would be dropped by std::max and an infinite value would pass with a relative error 0.
@@ -135,12 +139,12 @@ PointResult Oracle::evaluate(std::array<double, 2> x) const {
     out.p_mean = smoothed_value(m, p);
     judge(out.p_mean->value, out.p_mean->error, p_scale);
   }
-  out.gradp_exact = {p.coeff(1, 0), p.coeff(0, 1)};
+  if (wants_p) out.gradp_exact = {p.coeff(1, 0), p.coeff(0, 1)};
   for (auto f : req.gradp) {
     out.gradp.emplace_back(f, pressure_gradient(f, m, p));
     judge_vec(out.gradp.back().second, p_scale / h);
   }
-  out.divu_exact = u.coeff(1, 0) + v.coeff(0, 1);
+  if (wants_u) out.divu_exact = u.coeff(1, 0) + v.coeff(0, 1);
   for (auto f : req.divu) {
     out.divu.emplace_back(f, velocity_divergence(f, m, u, v));
     judge(out.divu.back().second.value, out.divu.back().second.error, u_scale / h);
