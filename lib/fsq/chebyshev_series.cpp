@@ -4,11 +4,13 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 namespace fsq {
 
 ChebyshevSeries::ChebyshevSeries(const Sampler& f, double converged_below, int max_n) {
   constexpr double kEps = std::numeric_limits<double>::epsilon();
+  if (max_n > kMaxTerms) throw std::invalid_argument("ChebyshevSeries: max_n above kMaxTerms");
   for (int n = 32; n <= max_n; n *= 2) {
     const auto un = static_cast<std::size_t>(n);
     std::vector<double> fs(un), theta(un);
@@ -25,9 +27,10 @@ ChebyshevSeries::ChebyshevSeries(const Sampler& f, double converged_below, int m
       for (std::size_t j = 0; j < un; ++j) sum += fs[j] * std::cos(m * theta[j]);
       c_[std::size_t(m)] = (m == 0 ? 1.0 : 2.0) * sum / n;
     }
-    double tail = 0.0, top = 0.0, total = 0.0;
+    double tail = 0.0, top = 0.0, total = 0.0, powers = 0.0;
     for (int m = 0; m < n; ++m) {
       total += std::abs(c_[std::size_t(m)]);
+      powers += double(m) * m * std::abs(c_[std::size_t(m)]);
       if (m >= 3 * n / 4) {
         tail += std::abs(c_[std::size_t(m)]);
         top = std::max(top, std::abs(c_[std::size_t(m)]));
@@ -43,7 +46,7 @@ ChebyshevSeries::ChebyshevSeries(const Sampler& f, double converged_below, int m
       worst = std::max(worst, std::abs((*this)(sj) - f(sj, &e)));
       sample_error = std::max(sample_error, e);
     }
-    error_ = 2 * worst + sample_error + 2 * tail + 8 * kEps * total;
+    error_ = 2 * worst + sample_error + 2 * tail + kEps * (8 * total + powers);
     sample_error_ = sample_error;
     ok_ = true;
     return;

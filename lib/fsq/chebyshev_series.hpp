@@ -11,9 +11,12 @@
 // Error bound (error()): the series against the sampler at 4 n check points between the nodes,
 // twice the largest deviation (the series and the samples are smooth at that density: the
 // coefficients decay geometrically), plus the samples' own largest estimate, plus twice the sum
-// of the top quarter of the coefficients (truncation), plus 8 eps sum |c_m| (Clenshaw rounding).
+// of the top quarter of the coefficients (truncation), plus 8 eps sum |c_m| (the sum's rounding)
+// and eps sum m^2 |c_m| (T_m's own by doubling: each step multiplies an error by at most 4, so
+// T_m errs by at most ~m^2 eps, as the three-term recurrence would).
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <vector>
 
@@ -29,17 +32,25 @@ class ChebyshevSeries {
   double error() const { return error_; }                ///< bound on |series - f| on [0, 1]
   double sample_error() const { return sample_error_; }  ///< the samples' largest estimate
   int terms() const { return int(c_.size()); }
-  /// Clenshaw's recurrence for sum c_m T_m(2 s - 1).
+  /// sum c_m T_m(2 s - 1), T_m by doubling (T_2k = 2 T_k^2 - 1, T_2k+1 = 2 T_k T_k+1 - x): a
+  /// dependency chain of log2(n) steps where Clenshaw's recurrence has n (it was latency-bound:
+  /// two thirds of a flat Gamma), then the sum in four independent accumulators.
   double operator()(double s) const {
     const double x = 2 * s - 1;
-    double b1 = 0.0, b2 = 0.0;
-    for (std::size_t m = c_.size() - 1; m >= 1; --m) {
-      const double b0 = 2 * x * b1 - b2 + c_[m];
-      b2 = b1;
-      b1 = b0;
-    }
-    return x * b1 - b2 + c_[0];
+    const std::size_t n = c_.size();
+    double T[kMaxTerms];
+    T[0] = 1.0;
+    T[1] = x;
+    for (std::size_t m = 2; m < n; ++m)
+      T[m] = m % 2 == 0 ? 2 * T[m / 2] * T[m / 2] - 1 : 2 * T[m / 2] * T[m / 2 + 1] - x;
+    double acc[4] = {0.0, 0.0, 0.0, 0.0};
+    std::size_t m = 0;
+    for (; m + 4 <= n; m += 4)
+      for (std::size_t k = 0; k < 4; ++k) acc[k] += c_[m + k] * T[m + k];
+    for (; m < n; ++m) acc[0] += c_[m] * T[m];
+    return (acc[0] + acc[1]) + (acc[2] + acc[3]);
   }
+  static constexpr int kMaxTerms = 512;  ///< the largest max_n the constructor accepts
 
  private:
   std::vector<double> c_;

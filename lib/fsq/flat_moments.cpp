@@ -90,7 +90,13 @@ class GaussianCapTable {
     });
     // d = 0: the largest cap (the integrand is positive: value = L1)
     if (series_.ok()) cap_max_ = series_(1.0);
+    double full_W0 = 0.0;
+    k.radial_moments(RadialWeight::value, 0.0, delta_, 0, &full_W0);
+    full_ = full_circle_trig_moment(0, 0) * full_W0;
   }
+  /// The whole disc's Gamma, int_{B_delta} W (a constant of the kernel; the same product that
+  /// the general path forms at every call).
+  double full() const { return full_; }
   bool ok() const { return series_.ok(); }
   bool matches(const GaussianKernel& k) const { return k.h() == h_ && k.b() == b_ && k.support() == delta_; }
   double error() const { return series_.error(); }
@@ -105,7 +111,7 @@ class GaussianCapTable {
  private:
   double h_, b_, delta_;
   ChebyshevSeries series_;
-  double cap_max_ = 0.0;
+  double cap_max_ = 0.0, full_ = 0.0;
 };
 
 /// The table of this kernel (built on first use; one cache per thread, so that no lock is taken
@@ -166,17 +172,12 @@ FlatMoments flat_moments_for(const K& k, double d, FlatMomentOrders orders, doub
   if (std::max(orders.W, orders.dW) > std::min(kMaxRadialOrder, kMaxChordOrder))
     throw std::invalid_argument("moment order too high");
 
-  // Full-disc moments: angular beta integral times the radial moment over (0, delta).
-  double full_W[kMaxRadialOrder + 1] = {}, full_dW[kMaxRadialOrder + 1] = {};
-  if (orders.W >= 0) k.radial_moments(RadialWeight::value, 0.0, delta, orders.W, full_W);
-  if (orders.dW >= 0) k.radial_moments(RadialWeight::gradient, 0.0, delta, orders.dW, full_dW);
-
   if constexpr (std::is_same_v<K, GaussianKernel>) {
     // Gamma only: the cap from its series (GaussianCapTable), without the general bookkeeping
     if (orders.W == 0 && orders.dW < 0 && orders.chord < 0 && use_series) {
       const GaussianCapTable& table = gaussian_cap_table(k);
       if (table.serves(rel_tol)) {
-        const double full = full_circle_trig_moment(0, 0) * full_W[0];
+        const double full = table.full();
         const double cap = d < delta ? table.at_depth(d) : 0.0;
         const double e = (d < delta ? table.error() : 0.0) + 4 * kEps * (std::abs(full) + std::abs(cap));
         out.W.set(0, 0, full - cap, e);
@@ -185,6 +186,11 @@ FlatMoments flat_moments_for(const K& k, double d, FlatMomentOrders orders, doub
       }
     }
   }
+  // Full-disc moments: angular beta integral times the radial moment over (0, delta).
+  double full_W[kMaxRadialOrder + 1] = {}, full_dW[kMaxRadialOrder + 1] = {};
+  if (orders.W >= 0) k.radial_moments(RadialWeight::value, 0.0, delta, orders.W, full_W);
+  if (orders.dW >= 0) k.radial_moments(RadialWeight::gradient, 0.0, delta, orders.dW, full_dW);
+
   const auto comps = components(orders);
   std::vector<double> cap(comps.size(), 0.0), cap_err(comps.size(), 0.0);
   if (d < delta && !comps.empty()) {
