@@ -58,7 +58,7 @@ TEST(PolygonGammaComplement, AgreesWithTheConeDecompositionNearCorners) {
         if (!fsq::in_fluid(*p, x, kDelta)) continue;
         double e_cone = 0.0;
         const double gamma = cone_gamma(*p, x, &e_cone);
-        const auto [complement, e_closed] = fsq::polygon_gamma_complement(gaussian(), *p, x);
+        const auto [complement, e_closed, magnitude] = fsq::polygon_gamma_complement(gaussian(), *p, x);
         const double diff = std::abs((1 - complement) - gamma);
         EXPECT_LE(diff, e_cone + e_closed + 4e-16) << "x = (" << px << ", " << py << ")";
         worst = std::max(worst, diff);
@@ -187,7 +187,7 @@ std::array<double, 3> reference_J(const PolygonSurface& p, Vec2 x) {
         const double Y0 = std::max(ys[b], x[1] - half), Y1 = std::min(ys[b + 1], x[1] + half);
         if (!(Y1 > Y0) || !fsq::in_fluid(p, {X, 0.5 * (Y0 + Y1)}, kDelta)) continue;
         rule(Y0, Y1, [&](double Y, double wy) {
-          const double g = 1 - fsq::polygon_gamma_complement(k, p, {X, Y}).first;
+          const double g = 1 - fsq::polygon_gamma_complement(k, p, {X, Y}).value;
           const double xi = X - x[0], eta = Y - x[1];
           const double f = wx * wy * k.dW_over_r(std::hypot(xi, eta)) * (1 - g) / g;
           J[0] += f;

@@ -87,13 +87,12 @@ std::optional<std::pair<double, double>> curved_gamma(const GaussianKernel& kern
                                                   2 * kEps * d * slope};
   }
   if (const auto* polygon = std::get_if<PolygonSurface>(&surface)) {
-    const auto [complement, error] = polygon_gamma_complement(*k, *polygon, x);
-    // error = 16 eps times the sum of the sides' terms' magnitudes: that sum bounds each term.
+    const auto [complement, error, magnitude] = polygon_gamma_complement(*k, *polygon, x);
+    // magnitude: the sum of the sides' terms' magnitudes, which bounds each term.
     // The sides' offsets from x carry ~4 eps (|x| + L) (coordinate differences); a side's term
     // scales near its tangency like (delta - c)^{5/2}, so that this moves it by up to
     // 4 (rounding / (delta - d)) of its size: the cone decomposition's geometry term
     // (support_moments.cpp) with the terms' magnitudes for its L1 norm.
-    const double magnitude = error / (16 * kEps);
     const double geometry = 4 * kEps * (std::abs(x[0]) + std::abs(x[1]) + length_scale(surface));
     const double geometry_factor = 4 * geometry / std::max(delta - where.distance, geometry);
     return std::pair{disc_value - complement,

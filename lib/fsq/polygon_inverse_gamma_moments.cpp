@@ -86,12 +86,19 @@ void ray_crossings(Vec2 x, Vec2 e, const Circle& c, double t_max, std::vector<do
 //   int e^{-c^2 sec^2 phi / h^2} dphi = int e^{-(c/h)^2 (1 + a^2)} da / (1 + a^2) = 2 pi [T(sqrt2 |c|/h, a)]
 // (Owen's T function, Boost) between a = s1/|c| and s2/|c|, and int sec^2 phi dphi = (s2 - s1)/|c|:
 //   side = sign(c) A [pi h^2 dT - E/2 ((h^2 + delta^2) dphi - |c| (s2 - s1))].
-// Returns {1 - Gamma, error}: the error a rounding bound, 16 eps times the terms' magnitudes.
-std::pair<double, double> gaussian_polygon_complement(const GaussianKernel& k, const std::vector<Segment>& sides,
-                                                      Vec2 p) {
+// Owen's T runs in double (Boost's default promotes a double argument to long double: 5x the
+// time, four fifths of a polygon Gamma). Its error is then absolute: at most 7.2e-17 (0.33 eps) over
+// 2e5 random (h, a), |a| from 1e-6 to 50 and h up to 3 sqrt2 (against float128 Owen's T; the
+// promoted one 1.4e-17), so the bound allows 2 eps absolute a T value.
+// The error: a rounding bound, 16 eps times the terms' magnitudes plus the two T values' 2 eps
+// each, times A pi h^2.
+PolygonGammaComplement gaussian_polygon_complement(const GaussianKernel& k, const std::vector<Segment>& sides,
+                                                   Vec2 p) {
+  using OwensPolicy = boost::math::policies::policy<boost::math::policies::promote_double<false>>;
+  constexpr double kEps = std::numeric_limits<double>::epsilon(), kOwensTAbs = 2 * kEps;
   const double h = k.h(), delta = k.support(), E = k.tail(), A = k.normalisation();
   const double hT = std::sqrt(2.0) / h;
-  double sum = 0.0, magnitude = 0.0;
+  double sum = 0.0, magnitude = 0.0, owens = 0.0;
   for (const Segment& side : sides) {
     const Vec2 d = sub(side.b, side.a);
     const double L = norm(d);
@@ -105,13 +112,14 @@ std::pair<double, double> gaussian_polygon_complement(const GaussianKernel& k, c
     const double s1 = std::max(-foot, -half), s2 = std::min(L - foot, half);
     if (!(s2 > s1)) continue;
     const double a1 = s1 / ac, a2 = s2 / ac;
-    const double dT = boost::math::owens_t(hT * ac, a2) - boost::math::owens_t(hT * ac, a1);
+    const double dT = boost::math::owens_t(hT * ac, a2, OwensPolicy()) - boost::math::owens_t(hT * ac, a1, OwensPolicy());
     const double dphi = std::atan(a2) - std::atan(a1);
     const double t1 = kPi * h * h * dT, t2 = 0.5 * E * (h * h + delta * delta) * dphi, t3 = 0.5 * E * ac * (s2 - s1);
     sum += std::copysign(A * (t1 - t2 + t3), c);
     magnitude += A * (std::abs(t1) + std::abs(t2) + std::abs(t3));
+    owens += A * kPi * h * h * 2 * kOwensTAbs;
   }
-  return {sum, 16 * std::numeric_limits<double>::epsilon() * magnitude};
+  return {sum, 16 * kEps * magnitude + owens, magnitude};
 }
 
 template <RadialKernel K>
@@ -210,7 +218,8 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const PolygonSu
   };
   band.gamma_complement = [&](Vec2 p) -> std::pair<double, double> {
     if constexpr (std::is_same_v<K, GaussianKernel>) {
-      return gaussian_polygon_complement(k, reach, p);
+      const PolygonGammaComplement g = gaussian_polygon_complement(k, reach, p);
+      return {g.value, g.error};
     } else {
       const SupportMoments g = support_moments(kernel, surface, p, MomentOrders{0, -1, -1}, rel_tol);
       out.evaluations += g.evaluations;
@@ -224,8 +233,7 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const PolygonSu
 
 }  // namespace
 
-std::pair<double, double> polygon_gamma_complement(const GaussianKernel& kernel, const PolygonSurface& polygon,
-                                                   Vec2 x) {
+PolygonGammaComplement polygon_gamma_complement(const GaussianKernel& kernel, const PolygonSurface& polygon, Vec2 x) {
   std::vector<Segment> sides;
   for (std::size_t v = 0; v < polygon.vertices.size(); ++v)
     sides.push_back({polygon.vertices[v], polygon.vertices[(v + 1) % polygon.vertices.size()]});

@@ -46,11 +46,15 @@
 
 namespace fsq {
 
-/// 1 - Gamma(x) and a bound on its rounding error, for the Gaussian (B1) and x inside the polygon,
-/// in closed form (Owen's T function per side within delta; see the .cpp). The C and D forms take
-/// Gamma(x*) from here (other kernels: from support_moments).
-std::pair<double, double> polygon_gamma_complement(const GaussianKernel& kernel, const PolygonSurface& polygon,
-                                                   Vec2 x);
+/// 1 - Gamma(x) for the Gaussian (B1) and x inside the polygon, in closed form (Owen's T function
+/// per side within delta; see the .cpp): its value, a bound on its rounding error, and the sum of
+/// the magnitudes of the sides' terms (which bounds each term: curved_gamma.cpp scales it by the
+/// geometry's rounding). The C and D forms take Gamma(x*) from here (other kernels: from
+/// support_moments).
+struct PolygonGammaComplement {
+  double value = 0.0, error = 0.0, magnitude = 0.0;
+};
+PolygonGammaComplement polygon_gamma_complement(const GaussianKernel& kernel, const PolygonSurface& polygon, Vec2 x);
 
 /// nu_ij, i + j <= order, for a centre x in the polygon's fluid (or on its boundary), given
 /// mu^dW at x to that order (from support_moments).
