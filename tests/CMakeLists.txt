@@ -23,7 +23,8 @@ add_executable(fsq_tests
   table1.test.cpp
   table2.test.cpp
 )
-target_link_libraries(fsq_tests PRIVATE fsq fsq_baselines fsq_warnings GTest::gtest_main)
+target_link_libraries(fsq_tests PRIVATE fsq fsq_baselines fsq_warnings GTest::gtest_main
+                      quadmath)  # float128 Owen's T (polygon_inverse_gamma.test.cpp)
 target_compile_definitions(fsq_tests PRIVATE FSQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                             FSQ_BINARY="$<TARGET_FILE:fsq-cli>")
 add_dependencies(fsq_tests fsq-cli)

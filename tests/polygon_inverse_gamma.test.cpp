@@ -12,10 +12,14 @@
 #include <algorithm>
 #include <array>
 #include <boost/math/quadrature/gauss.hpp>
+#include <boost/math/special_functions/owens_t.hpp>
+#include <boost/multiprecision/float128.hpp>
 #include <nlohmann/json.hpp>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include "fsq/flat_moments.hpp"
@@ -45,6 +49,27 @@ double cone_gamma(const PolygonSurface& p, Vec2 x, double* error = nullptr) {
   const auto m = fsq::support_moments(kKernel, p, x, {0, -1, -1}, 1e-15);
   if (error) *error = m.W.error(0, 0);
   return m.W.value(0, 0);
+}
+
+// The closed form's Owen's T runs in double, without Boost's promotion to long double; its bound
+// (polygon_inverse_gamma_moments.cpp) allows 2 eps absolute a T value. Checked here against
+// float128 Owen's T over the arguments a side can give: h = sqrt2 |c|/h_kernel in [0, 3 sqrt2]
+// (|c| < delta = 3 h), |a| = |s|/|c| log-uniform over [1e-8, 1e4], both signs.
+TEST(PolygonGammaComplement, DoubleOwensTWithinTwoEpsAbsolute) {
+  using boost::multiprecision::float128;
+  using Policy = boost::math::policies::policy<boost::math::policies::promote_double<false>>;
+  constexpr double kEps = std::numeric_limits<double>::epsilon();
+  std::mt19937_64 rng(20261215);
+  std::uniform_real_distribution<double> uh(0.0, 3 * std::numbers::sqrt2), ulog(-8.0, 4.0);
+  double worst = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    const double h = uh(rng), a = (i % 2 == 0 ? 1 : -1) * std::pow(10.0, ulog(rng));
+    const double fast = boost::math::owens_t(h, a, Policy());
+    const float128 exact = boost::math::owens_t(float128(h), float128(a));
+    worst = std::max(worst, std::abs(double(float128(fast) - exact)));
+  }
+  std::printf("double Owen's T: worst absolute error %.3g (%.2f eps)\n", worst, worst / kEps);
+  EXPECT_LE(worst, 2 * kEps);
 }
 
 // Closed form against the cone decomposition, |difference| within the two bounds (+ 2 eps).
