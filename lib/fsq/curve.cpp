@@ -72,12 +72,28 @@ CurvePoint ArcPiece::at(double phi) const {
   return {v, tangent, 4 * R * D * sh * sh, R * (gap * c + 2 * R * sh * sh)};
 }
 
+void WavePiece::set_anchor(double X, Vec2 x) {
+  X_anchor = X;
+  const double phi = k * X + phase;
+  cos_anchor = std::cos(phi);
+  sin_anchor = std::sin(phi);
+  anchor = {X - x[0], A * sin_anchor - x[1]};
+}
+
+// With alpha = k X_anchor + phase and beta = k t / 2: y(X_anchor + t) - y(X_anchor) =
+// 2 A cos(alpha + beta) sin(beta) (no cancellation for small t) and y' = A k cos(alpha + 2 beta),
+// both by the angle-addition formulas from one sin and cos of beta (the piece keeps alpha's):
+// three transcendentals a point were two fifths of a wave's Gamma. Each is accurate to a few eps
+// absolute, as the direct cosines of a rounded argument were.
 CurvePoint WavePiece::at(double t) const {
-  const double X = X_anchor + t;
-  const double dy = 2 * A * std::cos(k * (X_anchor + 0.5 * t) + phase) * std::sin(0.5 * k * t);
+  const double beta = 0.5 * k * t;
+  const double sb = std::sin(beta), cb = std::cos(beta);
+  const double cos_mid = cos_anchor * cb - sin_anchor * sb;             // cos(alpha + beta)
+  const double cos_end = cos_mid * cb - (sin_anchor * cb + cos_anchor * sb) * sb;  // cos(alpha + 2 beta)
+  const double dy = 2 * A * cos_mid * sb;
   const Vec2 v{anchor[0] + t, anchor[1] + dy};
   const double q = 2 * (anchor[0] * t + anchor[1] * dy) + t * t + dy * dy;
-  const Vec2 tangent{1.0, A * k * std::cos(k * X + phase)};
+  const Vec2 tangent{1.0, A * k * cos_end};
   return {v, tangent, q, cross(v, tangent)};
 }
 

@@ -77,8 +77,11 @@ struct ArcPiece {
 /// anchor (the point nearest x), so that near it offsets are exact (X itself would round them).
 struct WavePiece {
   double A, k, phase;
-  double X_anchor;
-  Vec2 anchor;  ///< gamma(X_anchor) - x
+  double X_anchor = 0.0;
+  Vec2 anchor{};  ///< gamma(X_anchor) - x
+  double cos_anchor = 1.0, sin_anchor = 0.0;  ///< cos, sin of the anchor's phase k X_anchor + phase
+  /// Anchors the piece at gamma(X) (X_anchor, anchor and the phase's cos and sin), for centre x.
+  void set_anchor(double X, Vec2 x);
   CurvePoint at(double t) const;
   /// Bounds for |gamma'| and |gamma''| (any X).
   double speed_bound() const;

@@ -118,8 +118,8 @@ struct WaveLocal {
 /// The wave over the window |X - x0| <= reach, anchored at its point nearest x (the piece's
 /// parameter is the offset from there).
 WaveLocal wave_local(const WaveSurface& s, Vec2 x, double reach) {
-  WavePiece w{s.amplitude, s.wavenumber, s.phase, x[0], {0.0, 0.0}};
-  w.anchor = {0.0, s.amplitude * std::sin(s.wavenumber * x[0] + s.phase) - x[1]};
+  WavePiece w{s.amplitude, s.wavenumber, s.phase};
+  w.set_anchor(x[0], x);
   const double a = -reach, b = reach;  // offsets from x0
   std::vector<WaveInterval> partition;
   std::vector<double> minima = wave_nearest_points(w, a, b, &partition);
@@ -130,8 +130,7 @@ WaveLocal wave_local(const WaveSurface& s, Vec2 x, double reach) {
     if (r < best) best = r, best_t = t;
   }
   // re-anchor at the nearest point: offsets stay exact there, where a close centre needs them
-  w.X_anchor = x[0] + best_t;
-  w.anchor = {w.X_anchor - x[0], s.amplitude * std::sin(s.wavenumber * w.X_anchor + s.phase) - x[1]};
+  w.set_anchor(x[0] + best_t, x);
   CurvePiece piece;
   piece.shape = w;
   piece.t0 = a - best_t;
