@@ -61,7 +61,7 @@ void BM_GammaMomentsOnly(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     const double depth = 0.15 * static_cast<double>(i++ % 64) / 63.0;
-    auto m = fsq::flat_moments(k, depth, {0, -1, -1}, 1e-14, 2.5e-14);  // as the oracle asks at 1e-13
+    auto m = fsq::flat_moments(k, depth, {0, -1, -1}, 1e-14);
     benchmark::DoNotOptimize(m);
   }
 }

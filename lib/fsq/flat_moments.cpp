@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <memory>
 #include <numbers>
 #include <stdexcept>
@@ -64,123 +63,66 @@ VectorIntegral gaussian_cap(const GaussianKernel& k, double d, FlatMomentOrders 
   return r;
 }
 
-/// The Gaussian's caps (mu^W_ij and mu^dW_ij of {eta > d}, every component of the orders) as
-/// Chebyshev series in s = sqrt((delta - d)/delta) on [0, 1] (chebyshev_series.hpp), built once
-/// per (b, orders) for the unit kernel h = 1 from gaussian_cap at 1e-15 and scaled to any h:
-/// W(r; h) = W(r/h; 1)/h^2, so mu^W_ij(d; h) = h^{i+j} mu^W_ij(d/h; 1) and mu^dW_ij(d; h) =
-/// h^{i+j-2} mu^dW_ij(d/h; 1). A request then costs one series sum per component instead of an
-/// adaptive Gauss-Kronrod pass over erf and exp (the figures', Table I's and the study's
-/// workhorse; Gamma alone was the first such table). Each cap is analytic in s: with
-/// eta = delta (1 - s^2 u^2) the strip integrand is s^{i+3} times an entire function of s^2 and u
-/// (for Gamma, (delta - d)^{5/2} at d -> delta is just s^5), so the series converge geometrically.
-///
-/// Scale: each series is of the cap over L_q, the moment's L1 norm over the lower half-disc (in
-/// Omega* at every depth d >= 0, so L_q bounds the moment's L1 norm from below), so that all
-/// are O(1) and meet the same noise floor. serves(rel_tol): every component's bound within
-/// rel_tol L_q plus its samples' rounding estimate (what gaussian_cap at rel_tol would promise at
-/// its worst, which adds that rounding too); a tighter request keeps the adaptive path. The
-/// estimate of each value: the series' bound, the rounding of full - cap, of the scaling, and of
-/// d/h (times a bound on the cap's slope in the depth, |d^j sigma_i| <= b^{i+j} 2 b max|K|).
-/// Samples at 1e-15, not 1e-16: the same series (against the adaptive path at 1000 depths, orders
-/// up to (6, 6), b = 2, 3, 4: within 5.3e-15 of the moment's scale, and within the two estimates)
-/// and a table built in 1-20 ms instead of 0.1-2 s (at 1e-16 the dW caps bisect to the rule's floor).
-/// A component whose series does not converge (b = 2 from orders 4) leaves its table unused.
+/// Gamma's cap for the Gaussian (mu^W_00 of {eta > d}) as a Chebyshev series in
+/// s = sqrt((delta - d)/delta) on [0, 1] (chebyshev_series.hpp), built once per (h, b) from
+/// gaussian_cap at 1e-16: the Gamma-only request (orders W = 0, no dW, the figure and Table-I
+/// workhorse) then costs one Clenshaw sum instead of an adaptive Gauss-Kronrod pass over erf and
+/// exp. The cap is odd and analytic in s (eta = delta (1 - sigma^2) turns its integrand into an
+/// even entire function of sigma), so the series converges geometrically; (delta - d)^{5/2} at
+/// d -> delta is just s^5. The series' bound is returned as the estimate of every value; a
+/// request tighter than the table serves (GaussianCapTable::serves) keeps the adaptive path.
+/// (b = 3: N = 64, bound 1.06e-14, dominated by the samples' own pessimistic rounding estimate
+/// 6.2e-15; the deviations seen are < 8e-16.)
 class GaussianCapTable {
  public:
-  GaussianCapTable(double b, FlatMomentOrders orders)
-      : b_(b), orders_{orders.W, orders.dW, -1}, comps_(components(orders_)) {
-    const GaussianKernel unit(1.0, b);
-    const FlatMomentOrders cap_orders{orders.W, orders.dW, -1};
-    double full_W[kMaxRadialOrder + 1] = {}, full_dW[kMaxRadialOrder + 1] = {};
-    if (orders.W >= 0) unit.radial_moments(RadialWeight::value, 0.0, b, orders.W, full_W);
-    if (orders.dW >= 0) unit.radial_moments(RadialWeight::gradient, 0.0, b, orders.dW, full_dW);
-    // every component's caps from one gaussian_cap call a sample point (the series of all
-    // components sample the same points while they converge alike)
-    std::map<double, VectorIntegral> samples;
-    auto sample = [&](double s) -> const VectorIntegral& {
-      auto it = samples.find(s);
-      if (it == samples.end()) {
-        const double d = b * (1 - s * s);
-        VectorIntegral r;
-        if (d < b) {
-          r = gaussian_cap(unit, d, cap_orders, comps_, 1e-15);
-        } else {
-          r.value.assign(comps_.size(), 0.0);
-          r.error.assign(comps_.size(), 0.0);
-        }
-        it = samples.emplace(s, std::move(r)).first;
+  explicit GaussianCapTable(const GaussianKernel& k) : h_(k.h()), b_(k.b()), delta_(k.support()) {
+    FlatMomentOrders orders{0, -1, -1};
+    const std::vector<Component> comps{{false, 0, 0}};
+    series_ = ChebyshevSeries([&](double s, double* err) {
+      const double d = delta_ * (1 - s * s);
+      if (!(d < delta_)) {
+        *err = 0.0;
+        return 0.0;
       }
-      return it->second;
-    };
-    ok_ = !comps_.empty();
-    for (std::size_t q = 0; q < comps_.size() && ok_; ++q) {
-      const Component& cp = comps_[q];
-      const double* radial = cp.gradient ? full_dW : full_W;
-      // |K|'s radial moment is |K's| (W > 0, W'/r < 0 on [0, delta)); |cos^i sin^j| over the
-      // circle is 2 B((i+1)/2, (j+1)/2) for every i, j; half of it for the lower half-disc
-      const double L = 0.5 * 2.0 * boost::math::beta((cp.i + 1) / 2.0, (cp.j + 1) / 2.0) *
-                       std::abs(radial[cp.i + cp.j]);
-      const double k_max = cp.gradient ? std::abs(unit.dW_over_r(0.0)) : unit.W(0.0);
-      Series e;
-      e.scale = L;
-      e.full = full_circle_trig_moment(cp.i, cp.j) * radial[cp.i + cp.j];
-      e.slope = std::pow(b, cp.i + cp.j) * 2 * b * k_max;
-      e.series = ChebyshevSeries([&](double s, double* err) {
-        const VectorIntegral& r = sample(s);
-        *err = r.error[q] / L;
-        return r.value[q] / L;
-      });
-      ok_ = e.series.ok();
-      min_tol_ = std::max(min_tol_, e.series.error() - e.series.sample_error());
-      series_.push_back(std::move(e));
-    }
+      const auto r = gaussian_cap(k, d, orders, comps, 1e-16);
+      *err = r.error[0];
+      return r.value[0];
+    });
+    // d = 0: the largest cap (the integrand is positive: value = L1)
+    if (series_.ok()) cap_max_ = series_(1.0);
+    double full_W0 = 0.0;
+    k.radial_moments(RadialWeight::value, 0.0, delta_, 0, &full_W0);
+    full_ = full_circle_trig_moment(0, 0) * full_W0;
   }
-  bool matches(double b, FlatMomentOrders o) const { return b == b_ && o.W == orders_.W && o.dW == orders_.dW; }
-  bool serves(double rel_tol) const { return ok_ && min_tol_ <= rel_tol; }
-  /// The moments at depth d >= 0 for the kernel k (of this table's b) into W and dW.
-  void fill(const GaussianKernel& k, double d, MomentTable& W, MomentTable& dW) const {
-    const double h = k.h(), t = d / h;
-    const double s = t < b_ ? std::sqrt((b_ - t) / b_) : 0.0;
-    for (std::size_t q = 0; q < comps_.size(); ++q) {
-      const Component& cp = comps_[q];
-      const Series& e = series_[q];
-      const double cap = t < b_ ? e.scale * e.series(s) : 0.0;
-      const double cap_error = t < b_ ? e.scale * e.series.error() + kEps * t * e.slope : 0.0;
-      const double v = e.full - cap;
-      const double factor = ipow(h, cp.i + cp.j) / (cp.gradient ? h * h : 1.0);
-      const double value = v * factor;
-      const double error = (cap_error + 4 * kEps * (std::abs(e.full) + std::abs(cap))) * factor +
-                           (cp.i + cp.j + 3) * kEps * std::abs(value);
-      (cp.gradient ? dW : W).set(cp.i, cp.j, value, error);
-    }
+  /// The whole disc's Gamma, int_{B_delta} W (a constant of the kernel; the same product that
+  /// the general path forms at every call).
+  double full() const { return full_; }
+  bool ok() const { return series_.ok(); }
+  bool matches(const GaussianKernel& k) const { return k.h() == h_ && k.b() == b_ && k.support() == delta_; }
+  double error() const { return series_.error(); }
+  /// Whether the series is as good as gaussian_cap at this tolerance would promise at its worst
+  /// (rel_tol x the largest L1 norm + the samples' rounding estimate, which gaussian_cap adds too).
+  bool serves(double rel_tol) const {
+    return series_.ok() && series_.error() <= rel_tol * cap_max_ + series_.sample_error();
   }
+  /// The cap at depth d in [0, delta).
+  double at_depth(double d) const { return series_(std::sqrt((delta_ - d) / delta_)); }
 
  private:
-  struct Series {
-    ChebyshevSeries series;  ///< cap / scale in s
-    double scale = 1.0, full = 0.0, slope = 0.0;
-  };
-  double b_;
-  FlatMomentOrders orders_;
-  std::vector<Component> comps_;
-  std::vector<Series> series_;
-  bool ok_ = false;
-  double min_tol_ = 0.0;  ///< the smallest rel_tol served
+  double h_, b_, delta_;
+  ChebyshevSeries series_;
+  double cap_max_ = 0.0, full_ = 0.0;
 };
 
-/// The highest orders tabulated (a larger request keeps the adaptive path: its table would take
-/// longer to build than most scenes take to evaluate).
-constexpr int kMaxTableOrder = 6;
-
-/// The table of this b and orders (built on first use; one cache per thread, so that no lock is
-/// taken and every thread builds the same table from the same samples: results do not depend on
-/// the thread count).
-const GaussianCapTable& gaussian_cap_table(double b, FlatMomentOrders orders) {
+/// The table of this kernel (built on first use; one cache per thread, so that no lock is taken
+/// and every thread builds the same table from the same samples: results do not depend on the
+/// thread count).
+const GaussianCapTable& gaussian_cap_table(const GaussianKernel& k) {
   static thread_local std::vector<std::unique_ptr<GaussianCapTable>> cache;
   for (const auto& t : cache)
-    if (t->matches(b, orders)) return *t;
+    if (t->matches(k)) return *t;
   if (cache.size() >= 8) cache.erase(cache.begin());
-  cache.push_back(std::make_unique<GaussianCapTable>(b, orders));
+  cache.push_back(std::make_unique<GaussianCapTable>(k));
   return *cache.back();
 }
 
@@ -220,7 +162,7 @@ VectorIntegral polar_cap(const PiecewisePolynomialKernel& k, double d, FlatMomen
 }
 
 template <RadialKernel K>
-FlatMoments flat_moments_for(const K& k, double d, FlatMomentOrders orders, double rel_tol, double table_tol) {
+FlatMoments flat_moments_for(const K& k, double d, FlatMomentOrders orders, double rel_tol, bool use_series) {
   if (!(d >= 0.0) || !std::isfinite(d)) throw std::invalid_argument("depth must be >= 0 and finite");
   const double delta = k.support();
   FlatMoments out;
@@ -230,46 +172,45 @@ FlatMoments flat_moments_for(const K& k, double d, FlatMomentOrders orders, doub
   if (std::max(orders.W, orders.dW) > std::min(kMaxRadialOrder, kMaxChordOrder))
     throw std::invalid_argument("moment order too high");
 
-  bool tabulated = false;
   if constexpr (std::is_same_v<K, GaussianKernel>) {
-    // the caps from their series (GaussianCapTable), when the table is as good as asked
-    if (table_tol > 0 && std::max(orders.W, orders.dW) >= 0 && orders.W <= kMaxTableOrder &&
-        orders.dW <= kMaxTableOrder) {
-      const GaussianCapTable& table = gaussian_cap_table(k.b(), orders);
-      if (table.serves(table_tol)) {
-        table.fill(k, d, out.W, out.dW);
+    // Gamma only: the cap from its series (GaussianCapTable), without the general bookkeeping
+    if (orders.W == 0 && orders.dW < 0 && orders.chord < 0 && use_series) {
+      const GaussianCapTable& table = gaussian_cap_table(k);
+      if (table.serves(rel_tol)) {
+        const double full = table.full();
+        const double cap = d < delta ? table.at_depth(d) : 0.0;
+        const double e = (d < delta ? table.error() : 0.0) + 4 * kEps * (std::abs(full) + std::abs(cap));
+        out.W.set(0, 0, full - cap, e);
         out.evaluations = 1;
-        out.tabulated = tabulated = true;
+        return out;
       }
     }
   }
-  if (!tabulated) {
-    // Full-disc moments: angular beta integral times the radial moment over (0, delta).
-    double full_W[kMaxRadialOrder + 1] = {}, full_dW[kMaxRadialOrder + 1] = {};
-    if (orders.W >= 0) k.radial_moments(RadialWeight::value, 0.0, delta, orders.W, full_W);
-    if (orders.dW >= 0) k.radial_moments(RadialWeight::gradient, 0.0, delta, orders.dW, full_dW);
+  // Full-disc moments: angular beta integral times the radial moment over (0, delta).
+  double full_W[kMaxRadialOrder + 1] = {}, full_dW[kMaxRadialOrder + 1] = {};
+  if (orders.W >= 0) k.radial_moments(RadialWeight::value, 0.0, delta, orders.W, full_W);
+  if (orders.dW >= 0) k.radial_moments(RadialWeight::gradient, 0.0, delta, orders.dW, full_dW);
 
-    const auto comps = components(orders);
-    std::vector<double> cap(comps.size(), 0.0), cap_err(comps.size(), 0.0);
-    if (d < delta && !comps.empty()) {
-      VectorIntegral r;
-      if constexpr (std::is_same_v<K, GaussianKernel>)
-        r = gaussian_cap(k, d, orders, comps, rel_tol);
-      else
-        r = polar_cap(k, d, orders, comps, rel_tol);
-      cap = r.value;
-      cap_err = r.error;
-      out.evaluations += r.evaluations;
-      out.converged = out.converged && r.converged;
-    }
-    for (std::size_t q = 0; q < comps.size(); ++q) {
-      const auto& cp = comps[q];
-      const double full =
-          full_circle_trig_moment(cp.i, cp.j) * (cp.gradient ? full_dW : full_W)[cp.i + cp.j];
-      const double v = full - cap[q];
-      const double e = cap_err[q] + 4 * kEps * (std::abs(full) + std::abs(cap[q]));
-      (cp.gradient ? out.dW : out.W).set(cp.i, cp.j, v, e);
-    }
+  const auto comps = components(orders);
+  std::vector<double> cap(comps.size(), 0.0), cap_err(comps.size(), 0.0);
+  if (d < delta && !comps.empty()) {
+    VectorIntegral r;
+    if constexpr (std::is_same_v<K, GaussianKernel>)
+      r = gaussian_cap(k, d, orders, comps, rel_tol);
+    else
+      r = polar_cap(k, d, orders, comps, rel_tol);
+    cap = r.value;
+    cap_err = r.error;
+    out.evaluations += r.evaluations;
+    out.converged = out.converged && r.converged;
+  }
+  for (std::size_t q = 0; q < comps.size(); ++q) {
+    const auto& cp = comps[q];
+    const double full =
+        full_circle_trig_moment(cp.i, cp.j) * (cp.gradient ? full_dW : full_W)[cp.i + cp.j];
+    const double v = full - cap[q];
+    const double e = cap_err[q] + 4 * kEps * (std::abs(full) + std::abs(cap[q]));
+    (cp.gradient ? out.dW : out.W).set(cp.i, cp.j, v, e);
   }
 
   // The free-surface piece: the chord at eta = d.
@@ -314,17 +255,12 @@ double gaussian_gamma_cap_integrand(const GaussianKernel& k, double depth, doubl
 
 FlatMoments flat_moments(const AnyKernel& kernel, double depth, FlatMomentOrders orders,
                          double rel_tol) {
-  return flat_moments(kernel, depth, orders, rel_tol, rel_tol);
-}
-
-FlatMoments flat_moments(const AnyKernel& kernel, double depth, FlatMomentOrders orders, double rel_tol,
-                         double table_tol) {
-  return std::visit([&](const auto& k) { return flat_moments_for(k, depth, orders, rel_tol, table_tol); },
+  return std::visit([&](const auto& k) { return flat_moments_for(k, depth, orders, rel_tol, true); },
                     kernel);
 }
 
 FlatMoments flat_moments(const AnyKernel& kernel, double depth, FlatMomentOrders orders) {
-  return std::visit([&](const auto& k) { return flat_moments_for(k, depth, orders, 1e-14, 0.0); }, kernel);
+  return std::visit([&](const auto& k) { return flat_moments_for(k, depth, orders, 1e-14, false); }, kernel);
 }
 
 }  // namespace fsq

@@ -13,8 +13,7 @@
 // complement keeps the result accurate when the support barely touches the surface (d -> delta),
 // where the cap is the small part. The cap is a 1-D integral of closed forms:
 // - Gaussian (separable in xi, eta): Cartesian strips, cap_ij = int_d^delta eta^j I_i(eta),
-//   with closed-form chord moments I_i (chord_moments.hpp); tabulated once per (b, orders) as
-//   Chebyshev series in sqrt((delta - d)/delta) for h = 1, scaled to h (flat_moments.cpp);
+//   with closed-form chord moments I_i (chord_moments.hpp);
 // - polynomial kernels (exact radial moments): the cone decomposition from the kernel centre
 //   (PAPER_NOTES §6), theta in (theta0, pi - theta0), sin(theta0) = d/delta, r in (d/sin, delta):
 //   cap_ij = int cos^i sin^j R_{i+j}(d/sin(theta), delta) d(theta), R_n = int r^{n+1} K dr,
@@ -62,22 +61,14 @@ struct FlatMoments {
   std::vector<double> chord, chord_error;  ///< sigma_i and its estimate
   int evaluations = 0;  ///< integrand evaluations used (radial-moment sets)
   bool converged = true;
-  bool tabulated = false;  ///< the caps came from the series (GaussianCapTable)
 };
 
 /// Moments for a point at depth d >= 0 below the flat surface, to relative accuracy rel_tol of
-/// each moment's L1 norm. A Gaussian request (orders up to 6) takes its caps from Chebyshev series
-/// in the depth, one per moment, built once per (b, orders) (flat_moments.cpp, GaussianCapTable)
-/// when their bound serves rel_tol (1e-13 does; 1e-14 does not); their error estimates are then
-/// absolute (~1e-14 of each moment's scale) rather than relative to the cap.
+/// each moment's L1 norm. A Gaussian request for mu^W_00 alone (orders {0, -1, -1}: Gamma) is
+/// answered from a Chebyshev series of the cap (flat_moments.cpp, GaussianCapTable), whose error
+/// estimate is absolute (~1e-14) rather than relative to the cap.
 FlatMoments flat_moments(const AnyKernel& kernel, double depth, FlatMomentOrders orders, double rel_tol);
-/// The same with the series taken when their bound is within table_tol of each moment's scale
-/// (0: never), the adaptive rule otherwise at rel_tol. The series' bound (1-2.5e-14 at b = 3) is
-/// set by the samples' rounding noise, not by a tolerance: the oracle takes them at a quarter of
-/// its tolerance and, should a point then miss it, evaluates it again without them (oracle.cpp).
-FlatMoments flat_moments(const AnyKernel& kernel, double depth, FlatMomentOrders orders, double rel_tol,
-                         double table_tol);
-/// The same at rel_tol = 1e-14 by the adaptive rule only, never a series: what a table of
+/// The same at rel_tol = 1e-14 by the adaptive rule only, never the series: what a table of
 /// Gamma(depth) samples (gamma_table.cpp), whose relative error near the support edge must stay
 /// relative to 1 - Gamma (a series' absolute bound would swamp it there).
 FlatMoments flat_moments(const AnyKernel& kernel, double depth, FlatMomentOrders orders);

@@ -45,19 +45,9 @@ Oracle::Oracle(const Scene& scene) : scene_(scene), flat_(std::holds_alternative
   }
   // The adaptive rules aim a decade below the requested tolerance (relative to L1 norms).
   rel_tol_ = std::clamp(scene_.tolerance / 10, 1e-14, 1e-6);
-  // The flat surface's tabulated moments are taken at a quarter of the tolerance: their bound
-  // (~1-2.5e-14 of each moment's scale) is the samples' rounding noise, just above a decade below
-  // the default 1e-13. A point that then misses the tolerance is evaluated again without them.
-  table_tol_ = scene_.tolerance / 4;
 }
 
 PointResult Oracle::evaluate(std::array<double, 2> x) const {
-  PointResult r = evaluate(x, true);
-  if (r.worst_relative > scene_.tolerance && r.tabulated) return evaluate(x, false);
-  return r;
-}
-
-PointResult Oracle::evaluate(std::array<double, 2> x, bool tables) const {
   PointResult out;
   out.x = x;
   // the moments, by the flat closed forms or the cone decomposition
@@ -68,8 +58,7 @@ PointResult Oracle::evaluate(std::array<double, 2> x, bool tables) const {
   PointMoments m;
   if (flat_) {
     const double depth = -x[1];
-    flat = flat_moments(scene_.kernel, depth, orders_, rel_tol_, tables ? table_tol_ : 0.0);
-    out.tabulated = flat->tabulated;
+    flat = flat_moments(scene_.kernel, depth, orders_, rel_tol_);
     out.evaluations += flat->evaluations;
     out.converged = flat->converged;
     if (table_) {

@@ -31,7 +31,6 @@ struct PointResult {
   bool converged = true;          ///< every adaptive quadrature met its tolerance
   double worst_relative = 0.0;    ///< max over values of error / max(|value|, natural scale)
   int evaluations = 0;
-  bool tabulated = false;         ///< the flat surface's moments came from their series
 };
 
 class Oracle {
@@ -43,15 +42,13 @@ class Oracle {
   const Scene& scene() const { return scene_; }
 
  private:
-  /// tables: whether the flat surface's moments may come from their series (flat_moments.hpp)
-  PointResult evaluate(std::array<double, 2> x, bool tables) const;
   Scene scene_;
   std::unique_ptr<GammaTable> table_;
   FlatMomentOrders orders_;
   MomentOrders support_orders_;
   bool flat_ = true;
   int inverse_gamma_order_ = -1;
-  double rel_tol_, table_tol_;
+  double rel_tol_;
 };
 
 nlohmann::json to_json(const PointResult& r);
