@@ -1,6 +1,7 @@
 #include "fsq/disc_inverse_gamma_moments.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -128,18 +129,23 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
         if (one_minus_c <= 0) return;
         if (one_minus_c < 2) theta_m = 2 * std::asin(std::sqrt(0.5 * one_minus_c));
       }
-      std::vector<double> breaks{0.0, theta_m};
+      // 0, theta_m and the breakpoints' angles (a kernel has at most kMaxPieces - 1 breakpoints):
+      // on the stack, as this runs at every outer node
+      std::array<double, PiecewisePolynomialKernel::kMaxPieces + 1> breaks{0.0, theta_m};
+      std::size_t n_breaks = 2;
       for (double r : radii) {
         if (s * D <= 0) break;
         const double omc = (r - sigma) * (r + sigma) / (2 * s * D);
         if (omc > 0 && omc < 2) {
           const double t = 2 * std::asin(std::sqrt(0.5 * omc));
-          if (t > 0 && t < theta_m) breaks.push_back(t);
+          if (t > 0 && t < theta_m) breaks[n_breaks++] = t;
         }
       }
-      std::sort(breaks.begin(), breaks.end());
+      std::sort(breaks.begin(), breaks.begin() + std::ptrdiff_t(n_breaks));
       auto arc = [&](double theta, double* f) {
-        const double st = std::sin(theta), half = std::sin(0.5 * theta);
+        // sin theta = 2 sin(theta/2) cos(theta/2): one sincos a node
+        const double half = std::sin(0.5 * theta), half_cos = std::cos(0.5 * theta);
+        const double st = 2 * half * half_cos;
         const double r = std::sqrt(sigma * sigma + 4 * s * D * half * half);
         const double w = k.dW_over_r(r);
         // x* - x in the local frame: xi' = s cos theta - D without cancellation, eta' = s sin theta;
@@ -148,7 +154,8 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
         for (std::size_t q = 0; q < nl; ++q) f[q] = 2 * w * ipow(xr, local[q].i) * ipow(yr, local[q].j);
       };
       // G20-K41: one panel resolves the arc (the Gaussian in theta spans at most b widths)
-      const VectorIntegral r = integrate_gauss_kronrod<41>(arc, breaks, nl, rel_tol);
+      const VectorIntegral r =
+          integrate_gauss_kronrod<41>(arc, std::span<const double>(breaks.data(), n_breaks), nl, rel_tol);
       out.evaluations += r.evaluations;
       out.converged = out.converged && r.converged;
       // W'/r <= 0 for every fsq kernel: |xi^i eta^j W'/r| <= delta^{i+j} |W'/r|, so each
