@@ -66,7 +66,7 @@ VectorIntegral gaussian_cap(const GaussianKernel& k, double d, FlatMomentOrders 
 /// Gamma's cap for the Gaussian (mu^W_00 of {eta > d}) as a Chebyshev series in
 /// s = sqrt((delta - d)/delta) on [0, 1] (chebyshev_series.hpp), built once per (h, b) from
 /// gaussian_cap at 1e-16: the Gamma-only request (orders W = 0, no dW, the figure and Table-I
-/// workhorse) then costs one series sum (chebyshev_series.hpp) instead of an adaptive Gauss-Kronrod pass over erf and
+/// workhorse) then costs one series sum instead of an adaptive Gauss-Kronrod pass over erf and
 /// exp. The cap is odd and analytic in s (eta = delta (1 - sigma^2) turns its integrand into an
 /// even entire function of sigma), so the series converges geometrically; (delta - d)^{5/2} at
 /// d -> delta is just s^5. The series' bound is returned as the estimate of every value; a
