@@ -193,6 +193,9 @@ int main(int argc, char** argv) {
   bench->add_option("--methods", bench_opt.methods, "Only these methods (fsq and/or baseline names)")->delimiter(',');
   bench->add_option("--quantities", bench_opt.quantities, "Only these (Gamma, gradGamma, gradp_B, gradp_C, divu_full, "
                     "divu_C); skips the cost growth")->delimiter(',');
+  bench->add_option("--merge", bench_opt.merge,
+                    "Keep the rows of an earlier run in this folder (work_precision.csv, cost_growth.dat) for the "
+                    "cells this run does not measure");
   bench->add_flag("!--no-render", bench_opt.render, "Do not run gnuplot");
   fsq_app::Table1Options table1_opt;
   auto* table1 = app.add_subcommand("table1", "Table I of the paper, measured: consistency of the 12 forms (issue 5)");

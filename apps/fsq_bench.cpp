@@ -19,8 +19,10 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "baselines.hpp"
 #include "fsq/flat_oracle.hpp"
@@ -249,6 +251,68 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
   out << text;
 }
 
+/// The command line of this run, for the record (the options that change what is measured).
+std::string command_of(const BenchOptions& opt) {
+  std::string c = "fsq bench";
+  if (opt.quick) c += " --quick";
+  auto list = [&](const char* name, const std::vector<std::string>& v) {
+    if (v.empty()) return;
+    c.append(" ").append(name).append(" ");
+    for (std::size_t i = 0; i < v.size(); ++i) c.append(i ? "," : "").append(v[i]);
+  };
+  list("--geometries", opt.geometries);
+  list("--methods", opt.methods);
+  list("--quantities", opt.quantities);
+  if (!opt.merge.empty()) c.append(" --merge ").append(opt.merge);
+  c.append(" --out-dir ").append(opt.out_dir.empty() ? "plots" : opt.out_dir);
+  return c;
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument("cannot read '" + path.string() + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// --merge: an earlier run's rows for the (geometry, method, quantity) cells this run did not
+/// measure, and its sweeps if this run has none; methods and geometries then in the study's order.
+void merge_earlier_run(bench_report::Study& s, const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::string machine;
+  const auto earlier = bench_report::rows_from_csv(read_text(fs::path(dir) / "work_precision.csv"), &machine);
+  std::set<std::tuple<std::string, std::string, std::string>> measured;
+  for (const Row& r : s.rows) measured.insert({r.geometry, r.method, r.quantity});
+  std::size_t kept = 0;
+  for (const Row& r : earlier)
+    if (!measured.count({r.geometry, r.method, r.quantity})) {
+      s.rows.push_back(r);
+      ++kept;
+    }
+  auto geometry_index = [](const std::string& g) {
+    return std::find(study::kGeometries.begin(), study::kGeometries.end(), g) - study::kGeometries.begin();
+  };
+  std::stable_sort(s.rows.begin(), s.rows.end(),
+                   [&](const Row& a, const Row& b) { return geometry_index(a.geometry) < geometry_index(b.geometry); });
+  std::vector<std::string> order{"fsq"};
+  for (const auto& m : fsq::bench::all_baselines()) order.push_back(m.name);
+  auto has = [&](auto field, const std::string& v) {
+    return std::any_of(s.rows.begin(), s.rows.end(), [&](const Row& r) { return r.*field == v; });
+  };
+  s.methods.clear();
+  for (const auto& m : order)
+    if (has(&Row::method, m)) s.methods.push_back(m);
+  s.geometries.clear();
+  for (const auto& g : study::kGeometries)
+    if (has(&Row::geometry, g)) s.geometries.push_back(g);
+  const fs::path sweeps = fs::path(dir) / "cost_growth.dat";
+  if (s.scaling.empty() && fs::exists(sweeps)) s.scaling = bench_report::scaling_from_data(read_text(sweeps));
+  s.machine.append("; with ").append(std::to_string(kept)).append(" rows of the earlier run in ").append(dir);
+  s.machine.append(" (").append(machine).append(")");
+  std::fprintf(stderr, "fsq bench: kept %zu rows of %s for the cells not measured here\n", kept, dir.c_str());
+}
+
 }  // namespace
 
 int run_bench(const BenchOptions& opt) {
@@ -276,7 +340,9 @@ int run_bench(const BenchOptions& opt) {
     run.run_work_precision();
     if (opt.quantities.empty()) run.run_scaling();
     run.results.machine.append("; after: ").append(machine_note());
+    run.results.command = command_of(opt);
     std::fprintf(stderr, "fsq bench: %zu measurements in %.1f s\n", run.results.rows.size(), seconds_since(t0));
+    if (!opt.merge.empty()) merge_earlier_run(run.results, opt.merge);
     const bench_report::Study& s = run.results;
     if (opt.json) std::printf("%s\n", bench_report::to_json(s).dump(1).c_str());
     else std::printf("%s", bench_report::to_markdown(s).c_str());

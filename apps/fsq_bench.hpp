@@ -12,7 +12,8 @@
 //                                    and plots/cost_growth.{gp,png,svg}
 // Without --json a summary table (markdown) goes to standard output; progress to standard error.
 // Every row carries its "geometry" (flat, drop, wave); --geometries, --methods and --quantities
-// select (--quantities also skips the cost growth).
+// select (--quantities also skips the cost growth); --merge DIR keeps an earlier run's other cells:
+//   fsq bench --geometries wave --quantities gradp_C,divu_C --merge plots --out-dir plots
 #pragma once
 
 #include <string>
@@ -31,6 +32,10 @@ struct BenchOptions {
   std::vector<std::string> geometries;  ///< empty: flat, drop and wave
   std::vector<std::string> methods;  ///< empty: fsq and every baseline
   std::vector<std::string> quantities;  ///< empty: all six; otherwise only these, and no cost growth
+  /// A folder of an earlier full run (its work_precision.csv and cost_growth.dat): its rows for the
+  /// (geometry, method, quantity) cells this run does not measure are kept, and its sweeps when
+  /// this run has none, so that a part of the study can be re-measured (empty: no merge).
+  std::string merge;
 };
 
 /// 0 on success, 1 on bad input (missing reference, unknown method), 3 when gnuplot failed.

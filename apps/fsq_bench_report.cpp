@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "fsq_bench_rows.hpp"
 
@@ -140,6 +141,71 @@ std::string to_csv(const Study& s) {
       << num(r.error_estimate, "%.3e") << ',' << r.evaluations << ',' << (r.converged ? 1 : 0) << ','
       << r.gamma_star << '\n';
   return o.str();
+}
+
+std::vector<Row> rows_from_csv(const std::string& text, std::string* machine) {
+  std::vector<Row> rows;
+  std::istringstream in(text);
+  std::string line;
+  const std::string header_prefix = "# fsq bench";
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (line[0] == '#') {
+      const auto open = line.find('('), close = line.rfind(')');
+      if (machine && line.rfind(header_prefix, 0) == 0 && open != std::string::npos && close > open)
+        *machine = line.substr(open + 1, close - open - 1);
+      continue;
+    }
+    if (line.rfind("geometry,", 0) == 0) continue;  // the column names
+    std::vector<std::string> f;
+    std::istringstream fields(line);
+    for (std::string item; std::getline(fields, item, ',');) f.push_back(item);
+    if (f.size() != 12) throw std::runtime_error("work-precision CSV: 12 fields expected in '" + line + "'");
+    try {
+      Row r;
+      r.geometry = f[0];
+      r.method = f[1];
+      r.quantity = f[2];
+      r.d_over_h = std::stod(f[3]);
+      r.setting_name = f[4];
+      r.setting = std::stod(f[5]);
+      r.error = std::stod(f[6]);
+      r.seconds_per_eval = std::stod(f[7]);
+      r.error_estimate = std::stod(f[8]);
+      r.evaluations = std::stol(f[9]);
+      r.converged = f[10] == "1";
+      r.gamma_star = f[11];
+      rows.push_back(r);
+    } catch (const std::logic_error&) {
+      throw std::runtime_error("work-precision CSV: a number expected in '" + line + "'");
+    }
+  }
+  return rows;
+}
+
+std::vector<ScalingRow> scaling_from_data(const std::string& text) {
+  std::vector<ScalingRow> rows;
+  std::istringstream in(text);
+  std::string line, kind;
+  int threads = 0;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (line[0] == '#') {  // "# figure 1 thread(s)" opens a block
+      std::istringstream h(line.substr(1));
+      std::string k;
+      int t = 0;
+      if ((h >> k >> t) && (k == "figure" || k == "CD")) kind = k, threads = t;
+      continue;
+    }
+    std::istringstream v(line);
+    ScalingRow r;
+    if (kind.empty() || !(v >> r.points >> r.sweep_seconds >> r.setup_seconds))
+      throw std::runtime_error("cost-growth data: malformed line '" + line + "'");
+    r.kind = kind;
+    r.threads = threads;
+    rows.push_back(r);
+  }
+  return rows;
 }
 
 namespace {
@@ -343,7 +409,7 @@ void geometry_sections(std::ostringstream& o, const Study& s) {
 
 std::string to_markdown(const Study& all) {
   std::ostringstream o;
-  o << "Command: `fsq bench" << (all.quick ? " --quick" : "") << " --out-dir plots` (" << all.machine << "). "
+  o << "Command: `" << all.command << "` (" << all.machine << "). "
     << "Gaussian b = 3, quadratic fields, d/h in {";
   for (std::size_t i = 0; i < all.depths.size(); ++i) o << (i ? ", " : "") << num(all.depths[i], "%g");
   o << "}. Error: the largest component error over max(|reference|, natural scale), worst over the depths; "

@@ -42,10 +42,16 @@ struct Study {
   std::vector<double> depths;        ///< d/h
   std::vector<std::string> geometries;  ///< flat, drop, wave (those run)
   std::string machine;               ///< load average etc., for the record
+  std::string command = "fsq bench --out-dir plots";  ///< how it was made, for the record
 };
 
 nlohmann::json to_json(const Study& s);
 std::string to_csv(const Study& s);
+/// The inverses, for `fsq bench --merge`: the rows of a to_csv() text (its header line's
+/// machine note into *machine), and the sweeps of a cost_growth_data() text. Throw
+/// std::runtime_error on a malformed line.
+std::vector<Row> rows_from_csv(const std::string& text, std::string* machine);
+std::vector<ScalingRow> scaling_from_data(const std::string& text);
 /// The summary: where each method stalls, the goal ratios, the cost growth.
 std::string to_markdown(const Study& s);
 /// gnuplot script drawing work_precision.{png,svg} from work_precision.dat (written alongside).

@@ -12,10 +12,15 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "baselines.hpp"
 #include "fsq/oracle.hpp"
@@ -82,6 +87,50 @@ TEST(BenchCli, AnUnknownMethodIsBadInput) {
                           "/reference_data/bench_gaussian_h1_b3.csv 2>/dev/null >/dev/null";
   const int status = std::system(cmd.c_str());
   EXPECT_EQ(WEXITSTATUS(status), 1);
+}
+
+// --merge: a part of the study re-measured, the earlier run's other cells kept. An earlier run of
+// two rows in to_csv()'s format (a flat fsq Gamma row with a made-up time, which the new run replaces, and a drop
+// hcubature_box row, which it keeps as it is) and one sweep; the new run measures fsq's flat Gamma.
+TEST(BenchCli, MergeKeepsTheEarlierRunsOtherCells) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("fsq_bench_merge_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "earlier");
+  const std::string kept = "drop,hcubature_box,Gamma,1,tolerance,9.9999999999999995e-07,1.234500e-05,6.789000e-03,1.000e-06,17,1,none";
+  {
+    std::ofstream csv(dir / "earlier" / "work_precision.csv");
+    csv << "# fsq bench: work-precision rows (load average 1 2 3)\n"
+           "geometry,method,quantity,d_over_h,setting_name,setting,error,seconds_per_eval,error_estimate,evaluations,converged,gamma_star\n"
+           "flat,fsq,Gamma,0,tolerance,1e-13,9.000000e-01,4.200000e+01,1.000e-14,1,1,none\n"
+        << kept << "\n";
+    std::ofstream dat(dir / "earlier" / "cost_growth.dat");
+    dat << "# figure 1 thread(s)\n10 1.000000e-04 5.000000e-06\n";
+  }
+  const std::string cmd = std::string(FSQ_BINARY) + " bench --geometries flat --methods fsq --quantities Gamma --merge " +
+                          (dir / "earlier").string() + " --out-dir " + (dir / "new").string() +
+                          " --no-render --reference " + FSQ_SOURCE_DIR + "/reference_data/bench_gaussian_h1_b3.csv 2>/dev/null >/dev/null";
+  ASSERT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0);
+  std::ifstream in(dir / "new" / "work_precision.csv");
+  ASSERT_TRUE(in);
+  int fsq_gamma = 0, kept_rows = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line == kept) ++kept_rows;
+    if (line.rfind("flat,fsq,Gamma,", 0) == 0) {
+      ++fsq_gamma;
+      EXPECT_EQ(line.find("4.200000e+01"), std::string::npos) << "the earlier fsq row is replaced: " << line;
+    }
+  }
+  EXPECT_EQ(kept_rows, 1);
+  EXPECT_EQ(fsq_gamma, 5 * 6) << "five depths, six tolerances";
+  std::ifstream dat(dir / "new" / "cost_growth.dat");
+  std::stringstream sweeps;
+  sweeps << dat.rdbuf();
+  EXPECT_NE(sweeps.str().find("10 1.000000e-04 5.000000e-06"), std::string::npos) << "the earlier sweep kept";
+  std::ifstream md(dir / "new" / "work_precision.md");
+  std::stringstream summary;
+  summary << md.rdbuf();
+  EXPECT_NE(summary.str().find("--merge"), std::string::npos) << "the command is on record";
+  fs::remove_all(dir);
 }
 
 // The wave's C forms (issue 6's last rows): fsq's Oracle (wave_inverse_gamma_moments.hpp, the
