@@ -40,10 +40,10 @@ std::array<double, 2> point(const std::string& geometry, double d_over_h);
 AnyKernel kernel(const std::string& geometry);
 /// The baselines' geometry at x.
 std::shared_ptr<const Geometry> geometry(const std::string& geometry, std::array<double, 2> x);
-/// The wave's C rows are in the study once reference_data/bench_curved_gaussian_h0.1_b3.csv holds
-/// them (tests/reference/fsq_curved_reference --group bench computes them; see
-/// bench/reference/README.md). Off until that file is regenerated.
-inline constexpr bool kWaveCForms = false;
+/// The wave's C rows are in the study: reference_data/bench_curved_gaussian_h0.1_b3.csv holds them
+/// (tests/reference/fsq_curved_reference --group bench, 4791 s on 2 threads; see
+/// bench/reference/README.md).
+inline constexpr bool kWaveCForms = true;
 /// Whether the study has quantity q on `geometry` (every quantity on each of kGeometries; the
 /// wave's C forms when kWaveCForms).
 bool has_quantity(const std::string& geometry, Quantity q);
