@@ -255,10 +255,10 @@ void goal_statements(std::ostringstream& o, const Study& s,
   for (const std::string hc : {"hcubature_box", "hcubature_split"}) {
     if (std::find(s.methods.begin(), s.methods.end(), hc) == s.methods.end()) continue;
     o << "- At equal accuracy 1e-10, fsq >= 1000x faster than " << hc << " (smallest ratio over the depths):";
-    std::vector<std::string> met, missed, unreached;
+    std::vector<std::string> met, missed, unreached, not_run;
     for (const auto& q : qs) {
       double lo = 1e300, worst_best = 0;
-      bool reached = true;
+      bool reached = true, compared = false;
       for (double d : s.depths) {
         const Row* f = fastest_within(s, "fsq", q, d, 1e-10);
         const Row* b = fastest_within(s, hc, q, d, 1e-10);
@@ -269,10 +269,13 @@ void goal_statements(std::ostringstream& o, const Study& s,
           continue;
         }
         lo = std::min(lo, b->seconds_per_eval / f->seconds_per_eval);
+        compared = true;
       }
+      // a quantity the baseline never ran on (hcubature_box skips the wave's C forms) is no ratio
       if (!reached) unreached.push_back(q + " (best " + num(worst_best, "%.0e") + ")");
+      else if (!compared) not_run.push_back(q);
       else if (lo >= 1000) met.push_back(q + " " + num(lo, "%.3g") + "x");
-      else if (lo < 1e300) missed.push_back(q + " " + num(lo, "%.3g") + "x");
+      else missed.push_back(q + " " + num(lo, "%.3g") + "x");
     }
     auto list = [&](const char* what, const std::vector<std::string>& v) {
       if (v.empty()) return;
@@ -283,6 +286,7 @@ void goal_statements(std::ostringstream& o, const Study& s,
     list("met", met);
     list("not met", missed);
     list("not measurable, hcubature does not reach 1e-10 at some depth", unreached);
+    list("not run", not_run);
     o << '\n';
   }
   // (c) fsq reaches <= 1e-13 where the baselines stall
