@@ -3,7 +3,7 @@ reset
 do for [fmt in 'png svg'] {
   if (fmt eq 'png') { set terminal pngcairo size 2700,1500 enhanced font 'DejaVu Sans,12' } else { set terminal svg size 2700,1500 enhanced font 'DejaVu Sans,12' }
   set output 'work_precision.'.fmt
-  set multiplot layout 3,6 title 'Time per evaluation against the true error (worst over d/h = 0, 0.5, 1, 2, 2.99; Gaussian b = 3; rows: flat h = 1, drop and wave h = 0.1 (no C forms on the wave); errors < 1e-17 drawn at 1e-17)'
+  set multiplot layout 3,6 title 'Time per evaluation against the true error (worst over d/h = 0, 0.5, 1, 2, 2.99; Gaussian b = 3; rows: flat h = 1, drop and wave h = 0.1; errors < 1e-17 drawn at 1e-17)'
   set logscale xy
   set format x '10^{%L}'
   set format y '10^{%L}'
