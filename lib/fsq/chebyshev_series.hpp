@@ -22,6 +22,18 @@
 
 namespace fsq {
 
+/// T_0(x) .. T_{n-1}(x) into T[0..n) by doubling (T_2k = 2 T_k^2 - 1, T_2k+1 = 2 T_k T_k+1 - x):
+/// a dependency chain of log2(n) steps where Clenshaw's recurrence has n. Doubling multiplies an
+/// error by at most 4 a step, so T_m errs by at most ~m^2 eps (as the three-term recurrence
+/// would): a series summed with these adds eps sum m^2 |c_m| to its rounding bound.
+inline void chebyshev_by_doubling(double x, std::size_t n, double* T) {
+  if (n == 0) return;
+  T[0] = 1.0;
+  if (n > 1) T[1] = x;
+  for (std::size_t m = 2; m < n; ++m)
+    T[m] = m % 2 == 0 ? 2 * T[m / 2] * T[m / 2] - 1 : 2 * T[m / 2] * T[m / 2 + 1] - x;
+}
+
 class ChebyshevSeries {
  public:
   /// f(s, &error): the function at s in [0, 1] and a bound on that sample's error.
@@ -32,17 +44,12 @@ class ChebyshevSeries {
   double error() const { return error_; }                ///< bound on |series - f| on [0, 1]
   double sample_error() const { return sample_error_; }  ///< the samples' largest estimate
   int terms() const { return int(c_.size()); }
-  /// sum c_m T_m(2 s - 1), T_m by doubling (T_2k = 2 T_k^2 - 1, T_2k+1 = 2 T_k T_k+1 - x): a
-  /// dependency chain of log2(n) steps where Clenshaw's recurrence has n (it was latency-bound:
+  /// sum c_m T_m(2 s - 1), T_m by doubling (chebyshev_by_doubling; Clenshaw's latency chain was
   /// two thirds of a flat Gamma), then the sum in four independent accumulators.
   double operator()(double s) const {
-    const double x = 2 * s - 1;
     const std::size_t n = c_.size();
     double T[kMaxTerms];
-    T[0] = 1.0;
-    T[1] = x;
-    for (std::size_t m = 2; m < n; ++m)
-      T[m] = m % 2 == 0 ? 2 * T[m / 2] * T[m / 2] - 1 : 2 * T[m / 2] * T[m / 2 + 1] - x;
+    chebyshev_by_doubling(2 * s - 1, n, T);
     double acc[4] = {0.0, 0.0, 0.0, 0.0};
     std::size_t m = 0;
     for (; m + 4 <= n; m += 4)

@@ -8,6 +8,8 @@
 
 #include <boost/math/quadrature/gauss.hpp>
 
+#include "fsq/chebyshev_series.hpp"
+
 namespace fsq {
 namespace {
 
@@ -111,8 +113,8 @@ GaussianTailTable::GaussianTailTable(const GaussianKernel& k, int n_value, int n
         }
       }
       for (std::size_t q = 0; q < F; ++q) {
-        // rounding: the sum's 8 eps of sum |c_m|, and T_m's own: doubling multiplies an error by
-        // at most 4 per step, so T_m errs by <= ~m^2 eps (as the three-term recurrence would)
+        // rounding: the sum's 8 eps of sum |c_m|, and T_m's own, eps sum m^2 |c_m|
+        // (chebyshev_by_doubling)
         double tail = 0.0, total = 0.0, powers = 0.0;
         for (int m = 0; m < D; ++m) {
           const double a = std::abs(c[std::size_t(m) * F + q]);
@@ -145,14 +147,11 @@ void GaussianTailTable::tails(double gap, double* value, double* gradient, doubl
   const double t = 2 * (gap - p * width_) * inv_width_ - 1;
   const int F = functions_;
   const double* c = &coef_[std::size_t(p) * std::size_t(degree_) * std::size_t(F)];
-  // T_m(t) by doubling (T_2k = 2 T_k^2 - 1, T_2k+1 = 2 T_k T_k+1 - t): a dependency chain of
-  // log2(D) steps, not Clenshaw's D (whose latency made this the integrand's dearest part);
-  // then sum_m c_m T_m for all functions at once, even and odd m in separate accumulators
+  // T_m(t) by doubling (chebyshev_series.hpp; Clenshaw's latency made this the integrand's
+  // dearest part), then sum_m c_m T_m for all functions at once, even and odd m in separate
+  // accumulators
   double T[kMaxDegree];
-  T[0] = 1.0;
-  T[1] = t;
-  for (int m = 2; m < degree_; ++m)
-    T[m] = m % 2 == 0 ? 2 * T[m / 2] * T[m / 2] - 1 : 2 * T[m / 2] * T[m / 2 + 1] - t;
+  chebyshev_by_doubling(t, std::size_t(degree_), T);
   double even[kMaxFunctions], odd[kMaxFunctions];
   for (int q = 0; q < F; ++q) {
     even[q] = c[q];

@@ -259,8 +259,7 @@ Location locate(const Surface& s, Vec2 x, double delta) {
     // kept for pieces_near (the same point's geometry, not found again)
     loc.wave = std::make_shared<const WaveGeometry>(WaveGeometry{local.piece, x, reach});
     const auto& wp = std::get<WavePiece>(local.piece.shape);
-    const double slope =
-        w->amplitude * w->wavenumber * std::cos(w->wavenumber * wp.X_anchor + w->phase);
+    const double slope = wp.A * wp.k * wp.cos_anchor;  // y' at the nearest point
     const double surface_y = w->amplitude * std::sin(w->wavenumber * x[0] + w->phase);
     return finish(x[1] < surface_y, local.distance, unit({-1.0, -slope}), snap);
   }
