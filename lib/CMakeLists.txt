@@ -18,6 +18,7 @@ add_library(fsq
   fsq/scene.cpp
   fsq/oracle.cpp
   fsq/curve.cpp
+  fsq/polygon_frame.cpp
   fsq/surface.cpp
   fsq/support_moments.cpp
   fsq/maps.cpp

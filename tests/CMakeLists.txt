@@ -22,6 +22,8 @@ add_executable(fsq_tests
   long_runs.test.cpp
   table1.test.cpp
   table2.test.cpp
+  invariance.test.cpp
+  radial_rounding.test.cpp
 )
 target_link_libraries(fsq_tests PRIVATE fsq fsq_baselines fsq_warnings GTest::gtest_main
                       quadmath)  # float128 Owen's T (polygon_inverse_gamma.test.cpp)

@@ -45,7 +45,9 @@ TEST(CurvedGamma, EveryGammaRowAloneWithinToleranceAndEstimateHonest) {
   }
   std::printf("%d Gamma rows, %d by a fast path\n", rows, fast);
   EXPECT_GE(rows, 80);
-  EXPECT_GE(fast, 35);  // the Gaussian drops, cavities and polygons of the files (40 of 87)
+  // the Gaussian drops, cavities and polygons of the files (35 of 87; the points inside the 5
+  // degree wedge, Gamma < 0.2, take the cone decomposition's direct form instead)
+  EXPECT_GE(fast, 35);
 }
 
 TEST(CurvedGamma, AgreesWithTheConeDecompositionBelowEachSurface) {

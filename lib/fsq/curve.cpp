@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "fsq/exact_offsets.hpp"
 #include "fsq/lipschitz_roots.hpp"
 
 namespace fsq {
@@ -27,14 +28,15 @@ double bracketed_root(F f, double a, double b, double fa, double fb) {
 }
 
 /// g'(X) = 2 v . gamma' and g''(X) = 2 (|gamma'|^2 + v . gamma'') for the wave, g = rho^2
-/// (gamma'' = (0, y''), y'' = -A k^2 sin(k X + phase)).
+/// (gamma'' = (0, y''), y'' = -A k^2 sin(alpha + k t), alpha the anchor's phase).
 double wave_g_prime(const WavePiece& w, double t) {
   const CurvePoint p = w.at(t);
   return 2 * dot(p.v, p.tangent);
 }
 double wave_g_second(const WavePiece& w, double t) {
   const CurvePoint p = w.at(t);
-  const double y2 = -w.A * w.k * w.k * std::sin(w.k * (w.X_anchor + t) + w.phase);
+  const double kt = w.k * t;
+  const double y2 = -w.A * w.k * w.k * (w.sin_anchor * std::cos(kt) + w.cos_anchor * std::sin(kt));
   return 2 * (dot(p.tangent, p.tangent) + p.v[1] * y2);
 }
 
@@ -74,10 +76,10 @@ CurvePoint ArcPiece::at(double phi) const {
 
 void WavePiece::set_anchor(double X, Vec2 x) {
   X_anchor = X;
-  const double phi = k * X + phase;
-  cos_anchor = std::cos(phi);
-  sin_anchor = std::sin(phi);
-  anchor = {X - x[0], A * sin_anchor - x[1]};
+  const SinCos phi = sin_cos(reduced_phase(k, X, phase));
+  cos_anchor = phi.cos;
+  sin_anchor = phi.sin;
+  anchor = {X - x[0], (level - x[1]) + A * sin_anchor};
 }
 
 // With alpha = k X_anchor + phase and beta = k t / 2: y(X_anchor + t) - y(X_anchor) =

@@ -73,10 +73,11 @@ struct ArcPiece {
   CurvePoint at(double phi) const;
 };
 
-/// gamma = (X, A sin(k X + phase)) at X = X_anchor + t: the parameter is the offset t from the
-/// anchor (the point nearest x), so that near it offsets are exact (X itself would round them).
+/// gamma = (X, level + A sin(k X + phase)) at X = X_anchor + t: the parameter is the offset t
+/// from the anchor (the point nearest x), so that near it offsets are exact (X itself would round
+/// them), and the anchor's phase is reduced from the exact k X_anchor + phase (exact_offsets.hpp).
 struct WavePiece {
-  double A, k, phase;
+  double A, k, phase, level = 0.0;
   double X_anchor = 0.0;
   Vec2 anchor{};  ///< gamma(X_anchor) - x
   double cos_anchor = 1.0, sin_anchor = 0.0;  ///< cos, sin of the anchor's phase k X_anchor + phase

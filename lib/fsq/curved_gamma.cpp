@@ -66,8 +66,9 @@ const DiscGammaSeries& disc_gamma_series(const GaussianKernel& k, const DiscSurf
 
 }  // namespace
 
-std::optional<std::pair<double, double>> curved_gamma(const GaussianKernel& kernel, const Surface& surface, Vec2 x,
-                                                      const Location& where, double rel_tol) {
+std::optional<std::pair<double, double>> curved_gamma(const GaussianKernel& kernel,
+                                                      const Surface& surface, const Location& where,
+                                                      double rel_tol) {
   const GaussianKernel* k = &kernel;
   if (where.kind != Location::Kind::inside) return std::nullopt;
   const double delta = k->support();
@@ -86,14 +87,17 @@ std::optional<std::pair<double, double>> curved_gamma(const GaussianKernel& kern
                                                   4 * kEps * (disc_value + std::abs(complement)) +
                                                   2 * kEps * d * slope};
   }
-  if (const auto* polygon = std::get_if<PolygonSurface>(&surface)) {
-    const auto [complement, error, magnitude] = polygon_gamma_complement(*k, *polygon, x);
-    // magnitude: the sum of the sides' terms' magnitudes, which bounds each term.
-    // The sides' offsets from x carry ~4 eps (|x| + L) (coordinate differences); a side's term
-    // scales near its tangency like (delta - c)^{5/2}, so that this moves it by up to
-    // 4 (rounding / (delta - d)) of its size: the cone decomposition's geometry term
-    // (support_moments.cpp) with the terms' magnitudes for its L1 norm.
-    const double geometry = 4 * kEps * (std::abs(x[0]) + std::abs(x[1]) + length_scale(surface));
+  if (std::holds_alternative<PolygonSurface>(surface) && where.polygon) {
+    const auto [complement, error, magnitude] =
+        polygon_gamma_complement(*k, *where.polygon, {0.0, 0.0});
+    // a point in a thin wedge or slab, where 1 - Gamma nearly cancels the full disc (Gamma < 0.2:
+    // more than two bits lost): the cone decomposition's direct form keeps Gamma's own accuracy
+    if (complement > 0.8 * disc_value) return std::nullopt;
+    // magnitude: the sum of the sides' terms' magnitudes, which bounds each term. The frame's
+    // offsets carry a few eps of the support (polygon_frame.hpp); a side's term scales near its
+    // tangency like (delta - c)^{5/2}, so that this moves it by up to 4 (rounding / (delta - d))
+    // of its size: the cone decomposition's geometry term (support_moments.cpp).
+    const double geometry = 4 * kEps * delta;
     const double geometry_factor = 4 * geometry / std::max(delta - where.distance, geometry);
     return std::pair{disc_value - complement,
                      error + 4 * kEps * (disc_value + std::abs(complement)) + geometry_factor * magnitude};

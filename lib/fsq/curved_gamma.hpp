@@ -13,8 +13,8 @@
 // closed form's rounding bound), plus 4 eps of the full-disc value and of the complement, plus
 // the geometry's rounding: a disc's distance from the exact inputs (~eps d) times
 // |dGamma/dd| <= 2 delta W(0) (moving x by dd moves the cut-off region's edge, a chord shorter
-// than 2 delta, under W <= W(0)); a polygon side's offsets from coordinate differences,
-// 4 eps (|x| + L), as the cone decomposition's geometry term (support_moments.cpp).
+// than 2 delta, under W <= W(0)); a polygon's sides from its frame at x (polygon_frame.hpp),
+// a few eps of delta, as the cone decomposition's geometry term (support_moments.cpp).
 #pragma once
 
 #include <optional>
@@ -25,9 +25,10 @@
 
 namespace fsq {
 
-/// {Gamma, error estimate} at x (located as `where`) when a fast path applies and is at least as
-/// accurate as rel_tol asks; nothing otherwise (the caller integrates).
-std::optional<std::pair<double, double>> curved_gamma(const GaussianKernel& kernel, const Surface& surface, Vec2 x,
-                                                      const Location& where, double rel_tol);
+/// {Gamma, error estimate} at a centre located as `where` when a fast path applies and is at
+/// least as accurate as rel_tol asks; nothing otherwise (the caller integrates).
+std::optional<std::pair<double, double>> curved_gamma(const GaussianKernel& kernel,
+                                                      const Surface& surface, const Location& where,
+                                                      double rel_tol);
 
 }  // namespace fsq

@@ -75,7 +75,8 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
   // Everything in the offset sigma = s - D from x's own radius: near a large disc (h << R)
   // s - D and the depth R - s would lose all but |s - D| / R of their digits. g, x's depth, from
   // R^2 - D^2 in 113-bit arithmetic (as locate() does).
-  const __float128 qx = ax, qy = ay, qR = R;
+  const __float128 qx = __float128(x[0]) - disc.centre[0], qy = __float128(x[1]) - disc.centre[1],
+                   qR = R;
   const double g_drop = double((qR * qR - (qx * qx + qy * qy)) / (qR + __float128(D)));
   const double g = disc.fluid_inside ? g_drop : -g_drop;  // >= 0 in the fluid
   auto depth_of = [&](double sigma) { return disc.fluid_inside ? g - sigma : g + sigma; };
@@ -221,9 +222,11 @@ std::pair<double, double> complement(const K& k, const DiscSurface& disc, double
   // outside the fluid) or passes the whole cavity (omega = 0); below it omega has a square root
   // there. Only for R < delta (r_full >= 2 R - D).
   const double r_full = disc.fluid_inside ? R + s : D + 2 * R;
-  double sum = 0.0, error = 0.0, l1 = 0.0;
+  double sum = 0.0, error = 0.0, l1 = 0.0, l1_exponent = 0.0;
   // int_a^b r W omega dr with r = a + (b - a)(1 - cos u)/2 (square roots at both ends analytic),
-  // split at the kernel's breakpoints; full: omega = 2 pi (a drop) or 0 (a cavity) throughout
+  // split at the kernel's breakpoints; full: omega = 2 pi (a drop) or 0 (a cavity) throughout.
+  // A second component weighs the integrand by the Gaussian's exponent r^2/h^2 (its rounding,
+  // below).
   auto piece = [&](double a, double b, bool full) {
     if (!(b > a) || (full && !disc.fluid_inside)) return;
     std::vector<double> cuts{0.0, kPi};
@@ -236,16 +239,31 @@ std::pair<double, double> complement(const K& k, const DiscSurface& disc, double
       const double jac = 0.5 * (b - a) * std::sin(u);
       double omega = 2 * kPi;
       if (!full) {
-        const double w = disc.fluid_inside ? (r - D) * (r - D + 2 * R) / (2 * s * r)
-                                           : (r - D) * (2 * R + D - r) / (2 * s * r);
-        omega = 4 * std::asin(std::sqrt(std::clamp(0.5 * w, 0.0, 1.0)));
+        // omega = 4 asin sqrt(w/2); where w/2 nears 1 (the circle about x* nearly all outside
+        // the drop, or inside the cavity) asin loses digits, and omega = 2 pi - 4 asin sqrt(1 -
+        // w/2) with 1 - w/2 formed from its own factors: (r_full - r)(r + D) / (4 s r) for a drop,
+        // (r + D)(r + 2 R + D) / (4 s r) for a cavity
+        const double u_minus = (b - a) * 0.5 * (1 + std::cos(u));  // b - r
+        const double half_w = disc.fluid_inside ? (r - D) * (r - D + 2 * R) / (4 * s * r)
+                                                : (r - D) * (2 * R + D - r) / (4 * s * r);
+        if (half_w <= 0.5) {
+          omega = 4 * std::asin(std::sqrt(std::clamp(half_w, 0.0, 1.0)));
+        } else {
+          const double rest = disc.fluid_inside ? ((r_full - b) + u_minus) * (r + D) / (4 * s * r)
+                                                : (r + D) * (r + 2 * R + D) / (4 * s * r);
+          omega = 2 * kPi - 4 * std::asin(std::sqrt(std::clamp(rest, 0.0, 1.0)));
+        }
       }
       f[0] = jac * r * k.W_gap(r, gap) * omega;
+      f[1] = std::abs(f[0]) * (r / k.h()) * (r / k.h());
     };
-    const VectorIntegral v = integrate_gauss_kronrod<21>(integrand, cuts, 1, 1e-15);
+    const double not_chased[] = {0.0, std::numeric_limits<double>::infinity()};
+    const VectorIntegral v =
+        integrate_gauss_kronrod<21>(integrand, cuts, 2, 1e-15, 400, not_chased);
     sum += v.value[0];
     error += v.error[0];
     l1 += v.l1[0];
+    l1_exponent += v.value[1] + v.error[1];
   };
   if (r_full < delta) {
     piece(D, r_full, false);
@@ -253,9 +271,12 @@ std::pair<double, double> complement(const K& k, const DiscSurface& disc, double
   } else {
     piece(D, delta, false);
   }
-  const double b = delta / k.h();
-  const double rounding = (std::is_same_v<K, GaussianKernel> ? 8 + 4 * b * b : 8) * kEps;
-  return {sum, error + rounding * l1};
+  // Each node errs by a few eps (W, omega's asin and sqrt, the products: 12 eps) and, for the
+  // Gaussian, by the rounding of its exponent z = r^2/h^2 carried into e^{-z}: 2 z eps (W_gap
+  // keeps the truncated difference accurate near the edge). Weighted by the integrand, z
+  // averages to about 1 where the outer nodes, z ~ b^2, carry e^{-b^2}-small weights.
+  const double gaussian = std::is_same_v<K, GaussianKernel> ? 1.0 : 0.0;
+  return {sum, error + 12 * kEps * l1 + 2 * kEps * gaussian * l1_exponent};
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "fsq/flat_moments.hpp"
 
@@ -20,6 +21,20 @@ struct GammaTable::Panel {
 };
 
 namespace {
+
+/// The series at t by Clenshaw's recurrence in long double: in double its rounding grows with
+/// the order (48 terms: some 3e-15 of a complement of size 0.5, the table's largest error for a
+/// drop smaller than the support), in 64 bits it stays below the samples' own rounding.
+double evaluate(const gsl_cheb_series* cs, std::size_t order, double t) {
+  const long double y = (2.0L * t - cs->a - cs->b) / (cs->b - cs->a), y2 = 2 * y;
+  long double d = 0, dd = 0;
+  for (std::size_t j = order; j >= 1; --j) {
+    const long double temp = d;
+    d = y2 * d - dd + cs->c[j];
+    dd = temp;
+  }
+  return double(y * d - dd + 0.5L * cs->c[0]);
+}
 
 struct Sampler {
   const GammaTable::DepthGamma* gamma;
@@ -38,6 +53,26 @@ double sample_complement(double t, void* params) {
   s->samples.emplace_back(complement, error);
   ++s->evaluations;
   return complement;
+}
+
+/// The Chebyshev coefficients of the samples on [0, t_max] at GSL's nodes (as gsl_cheb_init:
+/// c_j = 2/n sum_k f(x_k) cos(pi j (k + 1/2) / n)), summed in long double: in double each
+/// coefficient carries ~2 eps of the samples' mean size, and the series sums the n of them.
+void interpolate(gsl_cheb_series* cs, Sampler& sampler, double t_max) {
+  const std::size_t n = cs->order + 1;
+  cs->a = 0.0;
+  cs->b = t_max;
+  std::vector<long double> f(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const long double y = std::cos(M_PI * (double(k) + 0.5) / double(n));
+    f[k] = sample_complement(double(0.5L * t_max * (1 + y)), &sampler);
+  }
+  for (std::size_t j = 0; j < n; ++j) {
+    long double sum = 0;
+    for (std::size_t k = 0; k < n; ++k)
+      sum += f[k] * cosl(3.14159265358979323846264338327950288L * j * (k + 0.5L) / n);
+    cs->c[j] = double(2 * sum / n);
+  }
 }
 
 }  // namespace
@@ -93,8 +128,7 @@ void GammaTable::build(const AnyKernel& kernel, const DepthGamma& gamma_at_depth
                 gsl_cheb_alloc(std::size_t(order)), std::size_t(order)};
     if (panel.series == nullptr) throw std::bad_alloc();
     Sampler sampler{&gamma_at_depth, panel.d_right, panel.d_left, cosine_map, {}, 0};
-    gsl_function f{&sample_complement, &sampler};
-    gsl_cheb_init(panel.series, &f, 0.0, panel.t_max);
+    interpolate(panel.series, sampler, panel.t_max);
     const double* coeffs = gsl_cheb_coeffs(panel.series);
     double largest = 0.0;
     for (int q = 0; q <= order; ++q) largest = std::max(largest, std::abs(coeffs[q]));
@@ -105,7 +139,7 @@ void GammaTable::build(const AnyKernel& kernel, const DepthGamma& gamma_at_depth
     const int checks = 2 * order;
     for (int q = 0; q < checks; ++q) {
       const double t = panel.t_max * (q + 0.5) / checks;
-      max_diff = std::max(max_diff, std::abs(gsl_cheb_eval_n(panel.series, panel.used_order, t) -
+      max_diff = std::max(max_diff, std::abs(evaluate(panel.series, panel.used_order, t) -
                                              sample_complement(t, &sampler)));
     }
     samples_ += sampler.evaluations;
@@ -163,10 +197,10 @@ double GammaTable::complement(double depth) const {
         const double width = p.d_right - p.d_left, below = std::max(depth - p.d_left, 0.0);
         const double u = below <= 0.5 * width ? 2 * std::asin(std::sqrt(below / width))
                                               : M_PI - 2 * std::asin(std::sqrt((p.d_right - depth) / width));
-        return gsl_cheb_eval_n(p.series, p.used_order, std::clamp(u, 0.0, M_PI));
+        return evaluate(p.series, p.used_order, std::clamp(u, 0.0, M_PI));
       }
       const double t = std::sqrt(std::max(p.d_right - depth, 0.0));
-      return gsl_cheb_eval_n(p.series, p.used_order, std::min(t, p.t_max));
+      return evaluate(p.series, p.used_order, std::min(t, p.t_max));
     }
   }
   return 0.0;

@@ -1,13 +1,14 @@
 #include "fsq/kernel.hpp"
 
-#include "fsq/incomplete_gamma.hpp"
-
+#include <algorithm>
 #include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/special_functions/gamma.hpp>
-#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
+
+#include "fsq/incomplete_gamma.hpp"
 
 namespace fsq {
 namespace {
@@ -180,6 +181,13 @@ void GaussianKernel::radial_tails(double gap, int n_value, int n_gradient, doubl
 double GaussianKernel::dW_over_r(double r) const {
   if (!(r < delta_)) return 0.0;
   return -2.0 * c_ / (h_ * h_) * std::exp(-r * r / (h_ * h_));
+}
+
+double GaussianKernel::tail_rounding() const {
+  return (8 + 1.5 * b_ * b_) * std::numeric_limits<double>::epsilon();
+}
+double GaussianKernel::inner_rounding() const {
+  return (8 + 20 / (b_ * b_) + 0.15 * b_ * b_) * std::numeric_limits<double>::epsilon();
 }
 
 void GaussianKernel::radial_moments(RadialWeight weight, double rho1, double rho2, int n_max,
@@ -358,6 +366,10 @@ double PiecewisePolynomialKernel::dW_over_r(double r) const {
   if (!(r < delta_)) return 0.0;
   const double q = r / h_;
   return c_ * w_prime_over_q(piece(q), q) / (h_ * h_);
+}
+
+double PiecewisePolynomialKernel::tail_rounding() const {
+  return 8 * std::numeric_limits<double>::epsilon();
 }
 
 void PiecewisePolynomialKernel::radial_moments(RadialWeight weight, double rho1, double rho2,

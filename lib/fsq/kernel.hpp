@@ -65,6 +65,16 @@ class GaussianKernel {
   /// Both weights at once (n_value or n_gradient < 0: that one is not wanted): the nodes near
   /// the edge share one exponential.
   void radial_tails(double gap, int n_value, int n_gradient, double* value, double* gradient) const;
+  /// Bounds on the relative error of radial_tails() (any gap) and of radial_moments() from 0
+  /// (the direct form's R_n(rho)), n <= 6, both weights: the exponent r^2/h^2 carries a few eps
+  /// into e^{-r^2/h^2}, which the tails near the edge (where their integrand is e^{-b^2}-small
+  /// against its value at rho) see b^2-fold; the inner moments of a small b cancel the constant
+  /// e^{-b^2} against the exponential. Measured against float128 incomplete gamma functions at
+  /// 8000 gaps and b from 1 to 10 (worst: tails 1.3 b^2 eps; inner moments 26 eps at b = 1,
+  /// 6.6 eps at b = 3, 18 eps at b = 10), bounded here by (8 + 1.5 b^2) eps and
+  /// (8 + 20 / b^2 + 0.15 b^2) eps, and checked by tests/kernel.test.cpp.
+  double tail_rounding() const;
+  double inner_rounding() const;
   std::string name() const { return "gaussian"; }
 
  private:
@@ -94,6 +104,10 @@ class PiecewisePolynomialKernel {
   double dW(double r) const;
   double dW_over_r(double r) const;
   double W_gap(double r, double gap) const;  ///< as GaussianKernel::W_gap
+  /// As GaussianKernel's: the Gauss rules' sums over polynomial pieces (at most 5.5 eps measured
+  /// against float128, tests/kernel.test.cpp).
+  double tail_rounding() const;
+  double inner_rounding() const { return tail_rounding(); }
   double dW_over_r_gap(double r, double gap) const;
   std::span<const double> breakpoints() const { return {breaks_.data() + 1, size_t(pieces_ - 1)}; }
   void radial_moments(RadialWeight weight, double rho1, double rho2, int n_max, double* out) const;
@@ -168,6 +182,8 @@ concept RadialKernel = requires(const K& k, double r, double* out) {
   k.radial_moments(RadialWeight::value, r, r, 0, out);
   k.radial_moments_to_edge(RadialWeight::value, r, 0, out);
   { k.W_gap(r, r) } -> std::convertible_to<double>;
+  { k.tail_rounding() } -> std::convertible_to<double>;
+  { k.inner_rounding() } -> std::convertible_to<double>;
 };
 
 }  // namespace fsq

@@ -33,6 +33,18 @@
 
 namespace fsq {
 
+/// Gamma(x*) and 1 - Gamma(x*), each accurate relative to itself where it is the smaller (one
+/// from the other where it is the larger), and a bound on their error: phi = (1 - Gamma)/Gamma
+/// needs Gamma's own digits where x* sits in a thin wedge, and the complement's near the band's
+/// deep edge.
+struct GammaStar {
+  double gamma = 1.0, complement = 0.0, error = 0.0;
+  static GammaStar from_complement(double complement, double error) {
+    return {1 - complement, complement, error};
+  }
+  static GammaStar from_gamma(double gamma, double error) { return {gamma, 1 - gamma, error}; }
+};
+
 /// What the polar band integral needs of a geometry.
 struct PolarBand {
   /// the ray x + t e's crossings with the loci and the surface, t in (0, delta) (others ignored)
@@ -40,8 +52,8 @@ struct PolarBand {
   /// whether a radial piece (given by its midpoint) lies in the band: in the fluid, within delta
   /// of the surface
   std::function<bool(Vec2 mid)> in_band;
-  /// 1 - Gamma(x*) and its error estimate
-  std::function<std::pair<double, double>(Vec2 x_star)> gamma_complement;
+  /// Gamma(x*), its complement and their error estimate
+  std::function<GammaStar(Vec2 x_star)> gamma_star;
 };
 
 /// Adds J's evaluations to out and assembles out.nu = mu^dW + J (order `order`) from the sorted
@@ -76,8 +88,8 @@ void polar_band_moments(const K& k, Vec2 x, const std::vector<double>& events, c
       auto integrand = [&](double u, double* f) {
         const double t = alpha + (beta - alpha) * 0.5 * (1 - std::cos(u));
         const double jac = 0.5 * (beta - alpha) * std::sin(u);
-        const auto [complement, complement_error] = band.gamma_complement({x[0] + t * e[0], x[1] + t * e[1]});
-        const double gamma = 1 - complement, phi = complement / gamma;
+        const GammaStar g = band.gamma_star({x[0] + t * e[0], x[1] + t * e[1]});
+        const double gamma = g.gamma, phi = g.complement / gamma, complement_error = g.error;
         const double w = jac * k.dW_over_r(t) * t;  // W'(t) dt
         double tn = 1.0;
         for (std::size_t n = 0; n < nr; ++n, tn *= t) f[n] = w * tn * phi;

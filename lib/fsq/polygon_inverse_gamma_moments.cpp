@@ -92,24 +92,21 @@ void ray_crossings(Vec2 x, Vec2 e, const Circle& c, double t_max, std::vector<do
 // promoted one 1.4e-17), so the bound allows 2 eps absolute a T value.
 // The error: a rounding bound, 16 eps times the terms' magnitudes plus the two T values' 2 eps
 // each, times A pi h^2.
-PolygonGammaComplement gaussian_polygon_complement(const GaussianKernel& k, const std::vector<Segment>& sides,
-                                                   Vec2 p) {
+PolygonGammaComplement gaussian_polygon_complement(const GaussianKernel& k,
+                                                   const std::vector<FrameSide>& sides, Vec2 p) {
   using OwensPolicy = boost::math::policies::policy<boost::math::policies::promote_double<false>>;
   constexpr double kEps = std::numeric_limits<double>::epsilon(), kOwensTAbs = 2 * kEps;
   const double h = k.h(), delta = k.support(), E = k.tail(), A = k.normalisation();
   const double hT = std::sqrt(2.0) / h;
   double sum = 0.0, magnitude = 0.0, owens = 0.0;
-  for (const Segment& side : sides) {
-    const Vec2 d = sub(side.b, side.a);
-    const double L = norm(d);
-    const Vec2 e = scale(1 / L, d);
-    const Vec2 w = sub(p, side.a);
-    const double c = cross(e, w);  // > 0: p on the left (the fluid side of a counter-clockwise side)
+  for (const FrameSide& side : sides) {
+    const double c =
+        side.c_at(p);  // > 0: p on the left (the fluid side of a counter-clockwise side)
     const double ac = std::abs(c);
     if (!(ac < delta) || ac == 0.0) continue;
     const double half = std::sqrt((delta - ac) * (delta + ac));  // the chord's half length
-    const double foot = dot(w, e);                                // the foot of p, from side.a
-    const double s1 = std::max(-foot, -half), s2 = std::min(L - foot, half);
+    const double foot = side.s_at(p);                            // p's foot along the side
+    const double s1 = std::max(side.s0 - foot, -half), s2 = std::min(side.s1 - foot, half);
     if (!(s2 > s1)) continue;
     const double a1 = s1 / ac, a2 = s2 / ac;
     const double dT = boost::math::owens_t(hT * ac, a2, OwensPolicy()) - boost::math::owens_t(hT * ac, a1, OwensPolicy());
@@ -122,52 +119,59 @@ PolygonGammaComplement gaussian_polygon_complement(const GaussianKernel& k, cons
   return {sum, 16 * kEps * magnitude + owens, magnitude};
 }
 
-template <RadialKernel K>
-InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const PolygonSurface& polygon, Vec2 x,
-                            const MomentTable& mu_dW, int order, double rel_tol) {
-  InverseGammaMoments out;
-  out.nu = MomentTable(order);
-  const double delta = k.support();
-  const Surface surface = polygon;
-  const std::size_t nv = polygon.vertices.size();
-  const bool convex = convex_fluid(surface);
-
-  // The curves: the sides, and for every radius rho (delta, the kernel's breakpoints) the offset
-  // segments and vertex circles; only those within delta of x matter.
-  std::vector<double> radii{delta};
-  for (double r : k.breakpoints()) radii.push_back(r);
-  // the sides within 2 delta of x: the only ones within delta of an x* in the support (Gamma(x*)
-  // and the band need no others)
-  std::vector<Segment> reach, segments;
-  std::vector<Circle> circles;
+/// The loci where Gamma(x*) is not smooth, and the sides, near x: everything in x's frame.
+struct Loci {
+  std::vector<FrameSide> reach;   ///< the sides within 2 delta of x (Gamma(x*) needs no others)
+  std::vector<Segment> segments;  ///< the sides and the offset segments within delta of x
+  std::vector<Circle> circles;    ///< the circles about the vertices near x
   std::vector<Vec2> event_points;
-  for (std::size_t v = 0; v < nv; ++v) {
-    const Segment side{polygon.vertices[v], polygon.vertices[(v + 1) % nv]};
-    const double distance = distance_to_segment(x, side);
-    if (distance <= 2 * delta) reach.push_back(side);
-    if (distance <= delta) segments.push_back(side);
-    if (norm(sub(side.a, x)) <= delta) event_points.push_back(side.a);
-    const Vec2 d = sub(side.b, side.a);
-    const Vec2 n = scale(1 / norm(d), {-d[1], d[0]});  // inward (counter-clockwise polygon)
+};
+
+/// The sides, and for every radius rho (delta, the kernel's breakpoints) the offset segments and
+/// the circles about the vertices, from the frame at x (polygon_frame.hpp): only those within
+/// delta of x matter. A side is cut to the frame's reach: its parts beyond lie outside every
+/// support met here, and its local ends stay offsets of the support's size.
+Loci polygon_loci(const PolygonFrame& frame, const std::vector<double>& radii, double delta,
+                  bool convex) {
+  Loci out;
+  const Vec2 x{0.0, 0.0};
+  const double lim = frame.reach();
+  for (const FrameSide& side : frame.sides()) {
+    const double s0 = std::max(side.s0, -lim), s1 = std::min(side.s1, lim);
+    if (!(s1 > s0)) continue;
+    const Segment local{side.point(s0), side.point(s1)};
+    const bool vertex = side.s0 >= -lim;  // the side's start is its vertex, not a cut
+    const double distance = distance_to_segment(x, local);
+    if (distance <= 2 * delta) out.reach.push_back(side);
+    if (distance <= delta) out.segments.push_back(local);
+    if (vertex && norm(local.a) <= delta) out.event_points.push_back(local.a);
+    const Vec2 n{-side.line.e[1], side.line.e[0]};  // inward (counter-clockwise polygon)
     for (double rho : radii) {
       // inward; outward too for a concave polygon, whose fluid also lies behind some sides
       for (double sign : {1.0, -1.0}) {
         if (sign < 0 && convex) continue;
-        const Segment offset{add(side.a, scale(sign * rho, n)), add(side.b, scale(sign * rho, n))};
+        const Segment offset{add(local.a, scale(sign * rho, n)),
+                             add(local.b, scale(sign * rho, n))};
         if (distance_to_segment(x, offset) > delta) continue;
-        segments.push_back(offset);
+        out.segments.push_back(offset);
         for (Vec2 end : {offset.a, offset.b})
-          if (norm(sub(end, x)) <= delta) event_points.push_back(end);
+          if (norm(end) <= delta) out.event_points.push_back(end);
       }
-      const Circle corner{side.a, rho};
-      if (std::abs(norm(sub(x, corner.c)) - rho) <= delta) circles.push_back(corner);
+      const Circle corner{local.a, rho};
+      if (vertex && std::abs(norm(corner.c) - rho) <= delta) out.circles.push_back(corner);
     }
   }
-  std::vector<Circle> all_circles = circles;
-  for (double r : radii) all_circles.push_back({x, r});
+  return out;
+}
 
-  // Angular events: directions from x to the event points, to every intersection of two curves,
-  // of the tangents to the locus circles, and of the lines through x.
+/// Angular events about x: directions to the event points, to every intersection of two curves,
+/// of the tangents to the locus circles, and of the lines through x; sorted, spanning 2 pi.
+std::vector<double> angular_events(Loci& loci, const std::vector<double>& radii, double delta) {
+  const Vec2 x{0.0, 0.0};
+  std::vector<Circle> all_circles = loci.circles;
+  for (double r : radii) all_circles.push_back({x, r});
+  const auto& segments = loci.segments;
+  auto& event_points = loci.event_points;
   for (std::size_t a = 0; a < segments.size(); ++a) {
     for (std::size_t b = a + 1; b < segments.size(); ++b) intersect(segments[a], segments[b], event_points);
     for (const Circle& c : all_circles) intersect(segments[a], c, event_points);
@@ -177,15 +181,13 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const PolygonSu
   std::vector<double> events;
   const double near = 1e-14 * delta;
   for (Vec2 p : event_points) {
-    const Vec2 v = sub(p, x);
-    const double r = norm(v);
-    if (r > near && r <= delta * (1 + 1e-12)) events.push_back(std::atan2(v[1], v[0]));
+    const double r = norm(p);
+    if (r > near && r <= delta * (1 + 1e-12)) events.push_back(std::atan2(p[1], p[0]));
   }
-  for (const Circle& c : circles) {
-    const Vec2 v = sub(c.c, x);
-    const double D = norm(v);
+  for (const Circle& c : loci.circles) {
+    const double D = norm(c.c);
     if (D > c.rho && std::sqrt((D - c.rho) * (D + c.rho)) <= delta) {
-      const double towards = std::atan2(v[1], v[0]), half = std::asin(c.rho / D);
+      const double towards = std::atan2(c.c[1], c.c[0]), half = std::asin(c.rho / D);
       events.push_back(towards - half);
       events.push_back(towards + half);
     }
@@ -202,42 +204,68 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const PolygonSu
   for (double& t : events) t = theta0 + std::fmod(t - theta0 + 4 * kPi, 2 * kPi);
   events.push_back(theta0 + 2 * kPi);
   std::sort(events.begin(), events.end());
+  return events;
+}
+
+/// Above this 1 - Gamma (Gamma below 0.2) the closed form loses more than two bits of Gamma.
+constexpr double kClosedFormComplement = 0.8;
+
+template <RadialKernel K>
+InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const PolygonSurface& polygon,
+                            Vec2 x, const MomentTable& mu_dW, int order, double rel_tol) {
+  InverseGammaMoments out;
+  out.nu = MomentTable(order);
+  const double delta = k.support();
+  // everything in x's frame: x* = x + p enters as the offset p
+  const std::shared_ptr<const PolygonFrame> frame = locate(polygon, x, delta).polygon;
+  std::vector<double> radii{delta};
+  for (double r : k.breakpoints()) radii.push_back(r);
+  Loci loci = polygon_loci(*frame, radii, delta, convex_fluid(polygon));
+  const std::vector<double> events = angular_events(loci, radii, delta);
 
   // The band integral (polar_band_moments.hpp) with this polygon's crossings, band and Gamma:
   // 1 - Gamma(x*) in closed form for the Gaussian, else by the cone decomposition
+  const Vec2 origin{0.0, 0.0};
   PolarBand band;
   band.crossings = [&](Vec2 e, std::vector<double>& cuts) {
-    for (const Segment& s : segments) ray_crossings(x, e, s, delta, cuts);
-    for (const Circle& c : circles) ray_crossings(x, e, c, delta, cuts);
+    for (const Segment& s : loci.segments) ray_crossings(origin, e, s, delta, cuts);
+    for (const Circle& c : loci.circles) ray_crossings(origin, e, c, delta, cuts);
   };
   band.in_band = [&](Vec2 p) {
-    if (!in_fluid(surface, p, delta)) return false;
-    for (const Segment& s : reach)
-      if (distance_to_segment(p, s) < delta) return true;
-    return false;
+    const FrameNearest near = frame->nearest(p);
+    return near.side != nullptr && near.distance < delta && frame->inside(p);
   };
-  band.gamma_complement = [&](Vec2 p) -> std::pair<double, double> {
+  auto cone_decomposition = [&](Vec2 p) {
+    const SupportMoments g = support_moments(kernel, frame, p, MomentOrders{0, -1, -1}, rel_tol);
+    out.evaluations += g.evaluations;
+    out.converged = out.converged && g.converged;
+    return GammaStar::from_gamma(g.W.value(0, 0), g.W.error(0, 0));
+  };
+  band.gamma_star = [&](Vec2 p) {
     if constexpr (std::is_same_v<K, GaussianKernel>) {
-      const PolygonGammaComplement g = gaussian_polygon_complement(k, reach, p);
-      return {g.value, g.error};
+      const PolygonGammaComplement g = gaussian_polygon_complement(k, loci.reach, p);
+      // in a thin wedge or slab the closed form's 1 - Gamma nearly cancels the full disc: Gamma
+      // from the cone decomposition's direct form keeps its own digits (phi ~ 1/Gamma)
+      if (g.value > kClosedFormComplement) return cone_decomposition(p);
+      return GammaStar::from_complement(g.value, g.error);
     } else {
-      const SupportMoments g = support_moments(kernel, surface, p, MomentOrders{0, -1, -1}, rel_tol);
-      out.evaluations += g.evaluations;
-      out.converged = out.converged && g.converged;
-      return {1 - g.W.value(0, 0), g.W.error(0, 0)};
+      return cone_decomposition(p);
     }
   };
-  polar_band_moments(k, x, events, band, mu_dW, order, rel_tol, out);
+  polar_band_moments(k, origin, events, band, mu_dW, order, rel_tol, out);
   return out;
 }
 
 }  // namespace
 
+PolygonGammaComplement polygon_gamma_complement(const GaussianKernel& kernel,
+                                                const PolygonFrame& frame, Vec2 p) {
+  return gaussian_polygon_complement(kernel, frame.sides(), p);
+}
+
 PolygonGammaComplement polygon_gamma_complement(const GaussianKernel& kernel, const PolygonSurface& polygon, Vec2 x) {
-  std::vector<Segment> sides;
-  for (std::size_t v = 0; v < polygon.vertices.size(); ++v)
-    sides.push_back({polygon.vertices[v], polygon.vertices[(v + 1) % polygon.vertices.size()]});
-  return gaussian_polygon_complement(kernel, sides, x);
+  return gaussian_polygon_complement(
+      kernel, PolygonFrame(polygon.vertices, x, 2 * kernel.support()).sides(), {0.0, 0.0});
 }
 
 InverseGammaMoments polygon_inverse_gamma_moments(const AnyKernel& kernel, const PolygonSurface& polygon,

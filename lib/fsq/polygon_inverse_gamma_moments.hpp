@@ -55,6 +55,10 @@ struct PolygonGammaComplement {
   double value = 0.0, error = 0.0, magnitude = 0.0;
 };
 PolygonGammaComplement polygon_gamma_complement(const GaussianKernel& kernel, const PolygonSurface& polygon, Vec2 x);
+/// The same at p, an offset from the frame's centre (polygon_frame.hpp; its sides within delta of
+/// p must lie within its reach).
+PolygonGammaComplement polygon_gamma_complement(const GaussianKernel& kernel,
+                                                const PolygonFrame& frame, Vec2 p);
 
 /// nu_ij, i + j <= order, for a centre x in the polygon's fluid (or on its boundary), given
 /// mu^dW at x to that order (from support_moments).

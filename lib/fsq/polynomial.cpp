@@ -7,6 +7,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "fsq/exact_offsets.hpp"
+
 namespace fsq {
 namespace {
 
@@ -18,15 +20,6 @@ std::size_t index(int i, int j) {
 }
 
 std::size_t storage_size(int degree) { return degree < 0 ? 0 : index(0, degree) + 1; }
-
-// Replaces the coefficients of a(u) = sum a_k u^k by those of a(t + u).
-// Repeated synthetic division by (u - t); only + and * are used.
-void taylor_shift(std::vector<double>& a, double t) {
-  const std::size_t n = a.size();
-  for (std::size_t k = 1; k < n; ++k) {
-    for (std::size_t m = n - 1; m >= k; --m) a[m - 1] += t * a[m];
-  }
-}
 
 std::string format_number(double value) {
   char buffer[32];  // the shortest round-trip form of a double has at most 24 characters
@@ -135,23 +128,34 @@ Polynomial2 Polynomial2::dy() const {
   return r;
 }
 
+// In double-double (exact_offsets.hpp), rounded once at the end: a field given far from the
+// origin (a tank's p = rho g (H - y) with H = 1e3) has local coefficients that are small
+// differences of large terms, which a double shift would leave with the rounding of the terms.
 Polynomial2 Polynomial2::shifted(double x0, double y0) const {
   Polynomial2 q = *this;
-  std::vector<double> line;
+  std::vector<DoubleDouble> c(coeffs_.size());
+  for (std::size_t k = 0; k < c.size(); ++k) c[k] = {coeffs_[k], 0.0};
+  // repeated synthetic division by (u - t) of the line of coefficients at the given indices
+  std::vector<std::size_t> line;
+  auto shift = [&](double t) {
+    const std::size_t n = line.size();
+    for (std::size_t k = 1; k < n; ++k)
+      for (std::size_t m = n - 1; m >= k; --m) {
+        const DoubleDouble& a = c[line[m]];
+        c[line[m - 1]] = c[line[m - 1]] + (two_product(a.hi, t) + DoubleDouble{a.lo * t, 0.0});
+      }
+  };
   for (int j = 0; j <= degree_; ++j) {  // p(x0 + xi, y): shift the polynomial in x at each y^j
     line.clear();
-    for (int i = 0; i + j <= degree_; ++i) line.push_back(q.coeffs_[index(i, j)]);
-    taylor_shift(line, x0);
-    for (int i = 0; i + j <= degree_; ++i)
-      q.coeffs_[index(i, j)] = line[static_cast<std::size_t>(i)];
+    for (int i = 0; i + j <= degree_; ++i) line.push_back(index(i, j));
+    shift(x0);
   }
   for (int i = 0; i <= degree_; ++i) {  // then y -> y0 + eta at each xi^i
     line.clear();
-    for (int j = 0; i + j <= degree_; ++j) line.push_back(q.coeffs_[index(i, j)]);
-    taylor_shift(line, y0);
-    for (int j = 0; i + j <= degree_; ++j)
-      q.coeffs_[index(i, j)] = line[static_cast<std::size_t>(j)];
+    for (int j = 0; i + j <= degree_; ++j) line.push_back(index(i, j));
+    shift(y0);
   }
+  for (std::size_t k = 0; k < c.size(); ++k) q.coeffs_[k] = c[k].value();
   q.trim();
   return q;
 }

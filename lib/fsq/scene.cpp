@@ -249,12 +249,13 @@ Surface parse_surface(const json& surf) {
     return p;
   }
   if (type == "wave") {
-    check_keys(surf, "surface", {"type", "amplitude", "wavenumber", "phase"});
+    check_keys(surf, "surface", {"type", "amplitude", "wavenumber", "phase", "level"});
     WaveSurface w;
     w.amplitude = number(required("amplitude"), "surface.amplitude");
     w.wavenumber = number(required("wavenumber"), "surface.wavenumber");
     if (!(w.wavenumber > 0)) fail("surface.wavenumber", "must be positive");
     if (const json* ph = member(surf, "phase")) w.phase = number(*ph, "surface.phase");
+    if (const json* level = member(surf, "level")) w.level = number(*level, "surface.level");
     return w;
   }
   fail("surface.type", "unknown surface '" + shown(type) + "' (expected flat, disc, polygon or wave)");

@@ -1,16 +1,17 @@
 #include "fsq/support_moments.hpp"
 
-#include <numbers>
 #include <algorithm>
+#include <boost/math/quadrature/gauss.hpp>
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <type_traits>
 
 #include "fsq/curved_gamma.hpp"
 #include "fsq/gauss_kronrod.hpp"
 #include "fsq/gaussian_tail_table.hpp"
-#include <boost/math/quadrature/gauss.hpp>
 
 namespace fsq {
 namespace {
@@ -34,6 +35,10 @@ struct PieceIntegrand {
   MomentOrders orders;
   double delta;
   const GaussianTailTable* table;  ///< the Gaussian's tails by series, or nullptr
+  /// The direct form (R_n(rho) at the nodes, not the tails): the full disc's R_n(delta) of each
+  /// weight; nullptr for the complement form.
+  const double* full_W = nullptr;
+  const double* full_dW = nullptr;
   void operator()(double t, double* out) const { eval(t, 1.0, out); }
   /// The integrand at t times dt/du = jacobian (a substitution's factor, folded into the two
   /// scalars that every component carries).
@@ -55,10 +60,21 @@ struct PieceIntegrand {
     // whole gap missed curved_wedge5.csv's gradp S by 5x its tolerance)
     double W = 0.0;  // at the node, for the surface moments (the table's, or W_gap below)
     const bool from_table = table != nullptr && gap < 0.5 * delta;
-    if (from_table)
+    if (full_W != nullptr && gap >= 0.5 * delta) {
+      // the direct form towards the centre: R_n(rho) from its own closed forms, accurate where
+      // it is small (R_n(delta) - Rbar_n(rho) would carry eps R_n(delta))
+      if (nW >= 0) kernel.radial_moments(RadialWeight::value, 0.0, rho, nW, tail_W);
+      if (nd >= 0) kernel.radial_moments(RadialWeight::gradient, 0.0, rho, nd, tail_dW);
+    } else if (from_table) {
       table->tails(gap, tail_W, tail_dW, &W);
-    else
+    } else {
       kernel.radial_tails(gap, nW, nd, tail_W, tail_dW);
+    }
+    if (full_W != nullptr && gap < 0.5 * delta) {
+      // near the edge R_n(rho) = R_n(delta) - Rbar_n(rho), at least R_n(delta / 2): no cancellation
+      for (int k = 0; k <= nW; ++k) tail_W[k] = full_W[k] - tail_W[k];
+      for (int k = 0; k <= nd; ++k) tail_dW[k] = full_dW[k] - tail_dW[k];
+    }
     double* o = out;
     auto emit_tail = [&](const double* tail, int n) {
       if (n < 0) return;
@@ -221,26 +237,135 @@ std::vector<double> tail_allowance(const K& kernel, const Location& where, Momen
   return allowance;
 }
 
-template <RadialKernel K>
-SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOrders orders,
-                       double rel_tol) {
-  const double delta = kernel.support();
-  SupportMoments out;
-  out.location = locate(surface, x, delta);
-  if (out.location.kind == Location::Kind::outside)
-    throw std::domain_error("the point is outside the fluid");
-  if constexpr (std::is_same_v<K, GaussianKernel>) {
-    if (orders.W == 0 && orders.dW < 0 && orders.surface < 0) {  // Gamma alone: a fast path?
-      if (const auto gamma = curved_gamma(kernel, surface, x, out.location, rel_tol)) {
-        out.W = MomentTable(0);
-        out.W.set(0, 0, gamma->first, gamma->second);
-        out.evaluations = 1;
-        return out;
-      }
+/// An inside interval [a, b] of a piece (between its crossings of the support circle), and
+/// whether each end lies on the circle.
+struct Interval {
+  const CurvePiece* piece;
+  double a, b;
+  bool a_on_circle, b_on_circle;
+};
+
+std::vector<Interval> inside_intervals(const std::vector<CurvePiece>& pieces, double delta) {
+  std::vector<Interval> out;
+  for (const auto& piece : pieces) {
+    const std::vector<double> crossing = crossings(piece, delta);
+    std::vector<double> cuts{piece.t0};
+    cuts.insert(cuts.end(), crossing.begin(), crossing.end());
+    cuts.push_back(piece.t1);
+    // a piece's own end on the circle (a vertex on it, a wave's window edge) counts as a crossing
+    auto on_circle = [&](std::size_t k) {
+      return (k > 0 && k + 1 < cuts.size()) || !(piece.rho(cuts[k]) < delta * (1 - 1e-12));
+    };
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+      const double a = cuts[k], b = cuts[k + 1];
+      if (b > a && piece.rho(0.5 * (a + b)) < delta)
+        out.push_back({&piece, a, b, on_circle(k), on_circle(k + 1)});
     }
   }
-  const auto pieces = pieces_near(surface, x, delta, out.location);
+  return out;
+}
 
+/// The arcs of the support circle on the boundary of Omega*, as the angular integrals
+/// int cos^i sin^j dtheta over them, i + j <= n: each runs counter-clockwise from a point where
+/// the surface leaves the disc to the next where it enters (the fluid lies on the left of the
+/// surface and inside the circle). Nothing when the crossings do not alternate (a tangency the
+/// rounding has split): the complement form does without arcs. `closed_inside`: with no
+/// crossing, whether the circle lies in the fluid (a cavity within the support).
+std::optional<MomentTable> support_arcs(const std::vector<Interval>& intervals, int n,
+                                        bool closed_inside) {
+  struct End {
+    Vec2 direction;
+    double angle;
+    bool entry;
+  };
+  std::vector<End> ends;
+  for (const Interval& iv : intervals) {
+    const bool forward = iv.piece->orientation > 0;  // traversed with t, or against it
+    auto add = [&](double t, bool entry) {
+      const Vec2 v = iv.piece->at(t).v;
+      const double r = norm(v);
+      ends.push_back({{v[0] / r, v[1] / r}, std::atan2(v[1], v[0]), entry});
+    };
+    if (iv.a_on_circle) add(iv.a, forward);
+    if (iv.b_on_circle) add(iv.b, !forward);
+  }
+  MomentTable arcs(n);
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; i + j <= n; ++j)
+      arcs.set(i, j, closed_inside && ends.empty() ? full_circle_trig_moment(i, j) : 0.0, 0.0);
+  if (ends.empty()) return arcs;
+  // (at one angle an exit first: the surface touching the circle from inside leaves no arc)
+  std::sort(ends.begin(), ends.end(), [](const End& p, const End& q) {
+    return p.angle < q.angle || (p.angle == q.angle && !p.entry && q.entry);
+  });
+  const std::size_t count = ends.size();
+  for (std::size_t k = 0; k < count; ++k) {
+    const End& from = ends[k];
+    if (from.entry) continue;
+    const End& to = ends[(k + 1) % count];
+    if (!to.entry) return std::nullopt;
+    double alpha = to.angle - from.angle;
+    if (alpha < 0) alpha += 2 * std::numbers::pi;
+    if (!(alpha > 0)) continue;
+    const MomentTable arc = sector_trig_moments(n, from.direction, to.direction, alpha);
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; i + j <= n; ++j)
+        arcs.set(i, j, arcs.value(i, j) + arc.value(i, j), arcs.error(i, j) + arc.error(i, j));
+  }
+  return arcs;
+}
+
+/// A_ij, the angular integral of the whole boundary of Omega* around x: the full circle inside
+/// the fluid, the sector into it on the surface, nothing just outside it (winding number 0).
+MomentTable angular_part(const Location& where, int n) {
+  MomentTable angular(n);
+  const bool outside = where.resolved_outside;
+  if (where.kind == Location::Kind::boundary && !outside)
+    return sector_trig_moments(n, where.sector_from, where.sector_to, where.sector_angle);
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; i + j <= n; ++j)
+      angular.set(i, j, outside ? 0.0 : full_circle_trig_moment(i, j), 0.0);
+  return angular;
+}
+
+/// The two forms of the cone decomposition (*). The complement form subtracts the tails from
+/// the full disc's moments; where Omega* is a small part of the disc (x in a thin wedge or slab,
+/// a drop inside the support) the tails nearly cancel the disc, and the direct form adds the
+/// pieces' own radial moments R_n(rho) to the arcs' R_n(delta) times their angular integrals:
+///   mu_ij = R_n(delta) arcs_ij + sum_pieces orientation int cos^i sin^j R_n(rho(t)) theta'(t) dt.
+/// It needs the arcs; it is taken when they cover less than kDirectArcs of the directions into
+/// the fluid (the complement form then loses about log2 of the inverse) and the geometry's
+/// rounding is relative to the distance from x (segments and circles). A 90 degree corner keeps
+/// the complement form (two bits), a 30 degree one takes the direct form.
+constexpr double kDirectArcs = 0.2;
+struct Form {
+  bool direct = false;
+  MomentTable angular;  ///< A_ij (complement) or the arcs (direct)
+};
+
+Form choose_form(const Location& where, const std::vector<CurvePiece>& pieces,
+                 const std::vector<Interval>& intervals, int n) {
+  Form form{false, angular_part(where, n)};
+  if (pieces.empty() || where.resolved_outside) return form;
+  bool closed_cavity = false;
+  for (const CurvePiece& p : pieces) {
+    if (std::holds_alternative<WavePiece>(p.shape)) return form;
+    closed_cavity =
+        closed_cavity || (std::holds_alternative<ArcPiece>(p.shape) && p.orientation < 0);
+  }
+  const std::optional<MomentTable> arcs = support_arcs(intervals, n, closed_cavity);
+  if (arcs && arcs->value(0, 0) < kDirectArcs * form.angular.value(0, 0)) form = {true, *arcs};
+  return form;
+}
+
+/// The moments at a located centre from the boundary pieces near it; `geometry` bounds the
+/// rounding of the pieces' offsets from the centre.
+template <RadialKernel K>
+SupportMoments integrate(const K& kernel, Location where, const std::vector<CurvePiece>& pieces,
+                         MomentOrders orders, double rel_tol, double geometry) {
+  const double delta = kernel.support();
+  SupportMoments out;
+  out.location = std::move(where);
   const int nW = orders.W, nd = orders.dW, ns = orders.surface;
   const std::size_t size_W = triangle_size(nW), size_d = triangle_size(nd),
                     size_s = triangle_size(ns);
@@ -255,27 +380,24 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
     }
   }
   const double table_error = tail_table != nullptr ? tail_table->relative_error() : 0.0;
-  // the inside intervals of every piece, between its crossings of the support circle
-  struct Interval {
-    const CurvePiece* piece;
-    double a, b;
-  };
-  std::vector<Interval> intervals;
-  for (const auto& piece : pieces) {
-    std::vector<double> cuts{piece.t0};
-    for (double t : crossings(piece, delta)) cuts.push_back(t);
-    cuts.push_back(piece.t1);
-    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
-      const double a = cuts[k], b = cuts[k + 1];
-      if (b > a && piece.rho(0.5 * (a + b)) < delta) intervals.push_back({&piece, a, b});
-    }
-  }
+  const std::vector<Interval> intervals = inside_intervals(pieces, delta);
+  const int n_max = std::max(nW, nd);
+  const Form form = choose_form(out.location, pieces, intervals, std::max(n_max, 0));
+  double full_W[kMaxRadialOrder + 1], full_dW[kMaxRadialOrder + 1];
+  if (nW >= 0) kernel.radial_moments(RadialWeight::value, 0.0, delta, nW, full_W);
+  if (nd >= 0) kernel.radial_moments(RadialWeight::gradient, 0.0, delta, nd, full_dW);
   const std::vector<double> allowance =
       tail_allowance(kernel, out.location, orders, rel_tol, intervals.size(), m);
-  for (const auto& [piece_ptr, a, b] : intervals) {
-    const CurvePiece& piece = *piece_ptr;
-    const PieceIntegrand<K> integrand{kernel, piece, orders, delta, tail_table};
-    const IntervalPlan plan = plan_interval(piece, a, b, kernel.breakpoints());
+  for (const auto& iv : intervals) {
+    const CurvePiece& piece = *iv.piece;
+    const PieceIntegrand<K> integrand{kernel,
+                                      piece,
+                                      orders,
+                                      delta,
+                                      tail_table,
+                                      form.direct ? full_W : nullptr,
+                                      form.direct ? full_dW : nullptr};
+    const IntervalPlan plan = plan_interval(piece, iv.a, iv.b, kernel.breakpoints());
     auto in_u = [&](double u, double* o) {  // the integrand after t = t_min + w sinh(u)
       const auto [t, dt] = plan.map(u);
       integrand.eval(t, dt, o);
@@ -292,41 +414,37 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
     }
   }
 
-  // A_ij: the angular integral of d Omega* around x
-  const int n_max = std::max(nW, nd);
-  // (a centre resolved just outside the fluid: winding number 0, no angular part)
-  const bool outside = out.location.resolved_outside;
-  const bool on_surface = out.location.kind == Location::Kind::boundary && !outside;
-  MomentTable angular(std::max(n_max, 0));
-  if (outside) {
-    for (int i = 0; i <= n_max; ++i)
-      for (int j = 0; i + j <= n_max; ++j) angular.set(i, j, 0.0, 0.0);
-  } else if (on_surface) {
-    angular = sector_trig_moments(std::max(n_max, 0), out.location.sector_from,
-                                  out.location.sector_to, out.location.sector_angle);
-  } else {
-    for (int i = 0; i <= n_max; ++i)
-      for (int j = 0; i + j <= n_max; ++j) angular.set(i, j, full_circle_trig_moment(i, j), 0.0);
-  }
+  const bool on_surface =
+      out.location.kind == Location::Kind::boundary && !out.location.resolved_outside;
   // a centre snapped onto the surface: its distance times a bound on the moments' gradient
   const double h = kernel.h(), b = delta / h;
-  // the kernel's own rounding: the Gaussian's exponent r^2/h^2 <= b^2 carries a relative error
-  // ~b^2 eps into exp, as in the flat closed forms ((8 + 4 b^2) eps); polynomial pieces ~8 eps
-  const double kernel_rounding = (std::is_same_v<K, GaussianKernel> ? 8 + 4 * b * b : 8) * kEps;
+  // the nodes' own rounding: each radial value from its closed form (kernel.hpp's bounds) or
+  // from the tail table (its a posteriori bound), whichever it came from; in the direct form the
+  // nodes near the edge take R_n(delta) - Rbar_n(rho): the tail's error relative to
+  // R_n(rho) >= R_n(delta / 2) is at most (g - 1) times its own, g = R_n(delta) / R_n(delta / 2),
+  // and the difference rounds by eps g
+  double kernel_rounding = std::max(kernel.tail_rounding(), table_error);
+  if (form.direct) {
+    double half_W[kMaxRadialOrder + 1], half_dW[kMaxRadialOrder + 1], growth = 1.0;
+    if (nW >= 0) kernel.radial_moments(RadialWeight::value, 0.0, 0.5 * delta, nW, half_W);
+    if (nd >= 0) kernel.radial_moments(RadialWeight::gradient, 0.0, 0.5 * delta, nd, half_dW);
+    for (int k = 0; k <= nW; ++k) growth = std::max(growth, std::abs(full_W[k] / half_W[k]));
+    for (int k = 0; k <= nd; ++k) growth = std::max(growth, std::abs(full_dW[k] / half_dW[k]));
+    kernel_rounding =
+        std::max(kernel.inner_rounding(), kernel_rounding * (growth - 1) + kEps * growth);
+  }
   const double snap = on_surface ? out.location.distance : 0.0;
-  // The geometry seen from x carries rounding: a polygon side's or a wave's offsets from x are
-  // differences of coordinates, ~4 eps (|x| + L); a disc's come from R - D formed from the exact
-  // inputs (surface.cpp) and R |x - centre| sin^2(phi/2) to a few eps relative, ~4 eps delta.
-  // Near d = delta a tail scales like (delta - d)^p, p <= 4, so that error moves it by up to
-  // 4 (error / (delta - d_min)) of its size (its L1 norm bounds the size).
+  // Near d = delta a tail scales like (delta - d)^p, p <= 4, so that an error in the geometry
+  // moves it by up to 4 (error / (delta - d_min)) of its size (its L1 norm bounds the size). In
+  // the direct form a point's offset errs by a few eps of its distance rho from x (geometry is
+  // 4 eps delta for segments and circles), which moves R_n(rho) by at most (n + 2) times that
+  // relative error (|K| decreasing: rho^{n+2} |K(rho)| <= (n + 2) |R_n(rho)|).
   double d_min = delta;
   for (const auto& piece : pieces) d_min = std::min(d_min, piece.anchor_distance);
-  const double geometry =
-      4 * kEps *
-      (std::holds_alternative<DiscSurface>(surface)
-           ? delta
-           : std::abs(x[0]) + std::abs(x[1]) + length_scale(surface));
   const double geometry_factor = 4 * geometry / std::max(delta - d_min, geometry);
+  auto geometry_of = [&](int n) {
+    return form.direct ? (n + 2) * geometry / delta : geometry_factor;
+  };
   // A support that only grazes the surface (its distance within `geometry` of delta, or none
   // of its pieces found inside): the part cut off, or not, lies in the annulus
   // delta - g < r < delta, g = delta + geometry - distance, of area <= 2 pi delta g; the
@@ -346,18 +464,17 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
   auto fill = [&](MomentTable& table, RadialWeight weight, int n, std::size_t offset) {
     if (n < 0) return;
     table = MomentTable(n);
-    double full[kMaxRadialOrder + 1];
-    kernel.radial_moments(weight, 0.0, delta, n, full);
+    const double* full = weight == RadialWeight::value ? full_W : full_dW;
     const TriangleIndex idx{n};
     for (int i = 0; i <= n; ++i) {
       for (int j = 0; i + j <= n; ++j) {
         const std::size_t c = offset + std::size_t(idx(i, j));
-        const double disc = full[i + j] * angular.value(i, j);
-        const double value = disc - sum[c];
+        const double disc = full[i + j] * form.angular.value(i, j);
+        const double value = form.direct ? disc + sum[c] : disc - sum[c];
         const double magnitude = std::abs(disc) + l1[c];
         table.set(i, j, value,
-                  err[c] + 4 * kEps * magnitude + std::abs(full[i + j]) * angular.error(i, j) +
-                      (kernel_rounding + table_error + geometry_factor) * l1[c] +
+                  err[c] + 4 * kEps * magnitude + std::abs(full[i + j]) * form.angular.error(i, j) +
+                      (kernel_rounding + geometry_of(i + j)) * l1[c] +
                       snap * (i + j + 2 * b * b + 2) / delta * magnitude +
                       graze_bound(weight == RadialWeight::value ? W_graze : dW_graze, true) *
                           std::pow(delta, i + j));
@@ -374,7 +491,7 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
       for (int j = 0; i + j <= ns; ++j) {
         const std::size_t cx = size_W + size_d + std::size_t(idx(i, j)), cy = cx + size_s;
         const double fx =
-            snap * (i + j + 2 * b * b + 2) / delta + kernel_rounding + table_error + geometry_factor;
+            snap * (i + j + 2 * b * b + 2) / delta + kernel_rounding + geometry_factor;
         const double missed = graze_bound(W_graze, false) * std::pow(delta, i + j);
         out.surface_x.set(i, j, sum[cx], err[cx] + fx * l1[cx] + missed);
         out.surface_y.set(i, j, sum[cy], err[cy] + fx * l1[cy] + missed);
@@ -382,6 +499,40 @@ SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOr
     }
   }
   return out;
+}
+
+/// The rounding of the geometry seen from a centre, a few eps of the support: a disc's offsets
+/// come from R - D formed from the exact inputs (surface.cpp) and R |x - centre| sin^2(phi/2), a
+/// polygon's from its frame (every side's distance from x from the exact inputs:
+/// polygon_frame.hpp), a wave's from its anchor (the phase reduced from the exact k X + phase,
+/// the height to a few eps of |A| + delta).
+double geometry_rounding(const Surface& surface, double delta) {
+  const auto* wave = std::get_if<WaveSurface>(&surface);
+  return 4 * kEps * (delta + (wave != nullptr ? 2 * std::abs(wave->amplitude) : 0.0));
+}
+
+template <RadialKernel K>
+SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOrders orders,
+                       double rel_tol) {
+  const double delta = kernel.support();
+  Location where = locate(surface, x, delta);
+  if (where.kind == Location::Kind::outside)
+    throw std::domain_error("the point is outside the fluid");
+  if constexpr (std::is_same_v<K, GaussianKernel>) {
+    if (orders.W == 0 && orders.dW < 0 && orders.surface < 0) {  // Gamma alone: a fast path?
+      if (const auto gamma = curved_gamma(kernel, surface, where, rel_tol)) {
+        SupportMoments out;
+        out.location = std::move(where);
+        out.W = MomentTable(0);
+        out.W.set(0, 0, gamma->first, gamma->second);
+        out.evaluations = 1;
+        return out;
+      }
+    }
+  }
+  const auto pieces = pieces_near(surface, x, delta, where);
+  return integrate(kernel, std::move(where), pieces, orders, rel_tol,
+                   geometry_rounding(surface, delta));
 }
 
 }  // namespace
@@ -447,6 +598,24 @@ SupportMoments support_moments(const AnyKernel& kernel, const Surface& surface, 
   if (std::max({orders.W, orders.dW, orders.surface}) > kMaxRadialOrder)
     throw std::invalid_argument("moment order above kMaxRadialOrder");
   return std::visit([&](const auto& k) { return compute(k, surface, x, orders, rel_tol); }, kernel);
+}
+
+SupportMoments support_moments(const AnyKernel& kernel,
+                               const std::shared_ptr<const PolygonFrame>& frame, Vec2 p,
+                               MomentOrders orders, double rel_tol) {
+  if (std::max({orders.W, orders.dW, orders.surface}) > kMaxRadialOrder)
+    throw std::invalid_argument("moment order above kMaxRadialOrder");
+  return std::visit(
+      [&](const auto& k) {
+        const double delta = k.support();
+        Location where = locate_in_frame(frame, p, delta);
+        if (where.kind == Location::Kind::outside)
+          throw std::domain_error("the point is outside the fluid");
+        const auto pieces = pieces_in_frame(*frame, p, delta, where);
+        return integrate(k, std::move(where), pieces, orders, rel_tol,
+                         4 * kEps * (delta + norm(p)));
+      },
+      kernel);
 }
 
 }  // namespace fsq

@@ -32,6 +32,8 @@
 // on the surface; its distance times a bound on the moments' gradient is added to the estimates.
 #pragma once
 
+#include <memory>
+
 #include "fsq/flat_moments.hpp"
 #include "fsq/kernel.hpp"
 #include "fsq/surface.hpp"
@@ -55,6 +57,12 @@ struct SupportMoments {
 /// Moments at centre x (inside the fluid or on its surface), each to relative accuracy rel_tol
 /// of its L1 norm. Throws std::domain_error when x is outside the fluid.
 SupportMoments support_moments(const AnyKernel& kernel, const Surface& surface, Vec2 x,
+                               MomentOrders orders, double rel_tol = 1e-14);
+
+/// The same at p, an offset from the centre of a polygon's frame (polygon_frame.hpp): Gamma(x*)
+/// of the C and D forms at x* = x + p, from the frame of x.
+SupportMoments support_moments(const AnyKernel& kernel,
+                               const std::shared_ptr<const PolygonFrame>& frame, Vec2 p,
                                MomentOrders orders, double rel_tol = 1e-14);
 
 /// int cos^i(t) sin^j(t) dt over the directions counter-clockwise from the unit vector `from`

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <optional>
 
+#include "fsq/exact_offsets.hpp"
+
 namespace fsq {
 namespace {
 
@@ -36,51 +38,32 @@ double disc_gap(const DiscSurface& d, Vec2 x, double D) {
 
 // ---- polygon -------------------------------------------------------------------------------
 
+/// The sign of (b - a) x (c - a), exact (exact_offsets.hpp): a polygon far from the origin
+/// or with long sides is judged as the same polygon at the origin.
+int orientation(Vec2 a, Vec2 b, Vec2 c) {
+  const double o = cross(exact_offset(b, a), exact_offset(c, a)).hi;
+  return (o > 0) - (o < 0);
+}
+
 bool segments_intersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-  const double d1 = cross(sub(b, a), sub(c, a)), d2 = cross(sub(b, a), sub(d, a));
-  const double d3 = cross(sub(d, c), sub(a, c)), d4 = cross(sub(d, c), sub(b, c));
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
-    return true;
-  auto on = [](Vec2 p, Vec2 q, Vec2 r, double o) {  // r on segment pq, given collinear (o = 0)
+  const int d1 = orientation(a, b, c), d2 = orientation(a, b, d);
+  const int d3 = orientation(c, d, a), d4 = orientation(c, d, b);
+  if (d1 * d2 < 0 && d3 * d4 < 0) return true;
+  auto on = [](Vec2 p, Vec2 q, Vec2 r, int o) {  // r on segment pq, given collinear (o = 0)
     return o == 0 && std::min(p[0], q[0]) <= r[0] && r[0] <= std::max(p[0], q[0]) &&
            std::min(p[1], q[1]) <= r[1] && r[1] <= std::max(p[1], q[1]);
   };
   return on(a, b, c, d1) || on(a, b, d, d2) || on(c, d, a, d3) || on(c, d, b, d4);
 }
 
+/// Twice the signed area, from the exact offsets of the vertices from the first one.
 double signed_area(const PolygonSurface& p) {
-  double a = 0;
+  DoubleDouble a;
   const std::size_t n = p.vertices.size();
-  for (std::size_t i = 0; i < n; ++i) a += cross(p.vertices[i], p.vertices[(i + 1) % n]);
-  return 0.5 * a;
-}
-
-/// Winding number of the polygon around x (x not on it).
-int winding(const PolygonSurface& p, Vec2 x) {
-  int w = 0;
-  const std::size_t n = p.vertices.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 a = p.vertices[i], b = p.vertices[(i + 1) % n];
-    if (a[1] <= x[1]) {
-      if (b[1] > x[1] && cross(sub(b, a), sub(x, a)) > 0) ++w;
-    } else if (b[1] <= x[1] && cross(sub(b, a), sub(x, a)) < 0) {
-      --w;
-    }
-  }
-  return w;
-}
-
-/// Interior angle at vertex k: from the outgoing side, counter-clockwise to the incoming one
-/// (their unit directions in *from and *to).
-double interior_angle(const PolygonSurface& p, std::size_t k, Vec2* from, Vec2* to) {
-  const std::size_t n = p.vertices.size();
-  const Vec2 v = p.vertices[k], prev = p.vertices[(k + n - 1) % n], next = p.vertices[(k + 1) % n];
-  const Vec2 out = sub(next, v), back = sub(prev, v);
-  double alpha = std::atan2(cross(out, back), dot(out, back));
-  if (alpha <= 0) alpha += 2 * kPi;
-  *from = unit(out);
-  *to = unit(back);
-  return alpha;
+  const Vec2 o = p.vertices[0];
+  for (std::size_t i = 1; i + 1 < n; ++i)
+    a = a + cross(exact_offset(p.vertices[i], o), exact_offset(p.vertices[i + 1], o));
+  return a.value();
 }
 
 SegmentPiece segment(Vec2 e, Vec2 a, Vec2 x, double* s0) {
@@ -108,6 +91,72 @@ CurvePiece make_segment_piece(Vec2 a, Vec2 b, Vec2 x, bool on_line) {
   return piece;
 }
 
+/// The interior angle at the vertex where side `in` ends and side `out` starts: from out's
+/// direction counter-clockwise to in's reversed (their unit vectors in *from and *to).
+double frame_corner(const FrameSide& in, const FrameSide& out, Vec2* from, Vec2* to) {
+  *from = out.line.e;
+  *to = {-in.line.e[0], -in.line.e[1]};
+  double alpha = std::atan2(cross(*from, *to), dot(*from, *to));
+  if (alpha <= 0) alpha += 2 * kPi;
+  return alpha;
+}
+
+/// locate() at p in a polygon's frame: every distance from the exact inputs, so that only a
+/// point within 1e-14 delta of the boundary is snapped onto it; one outside by at most
+/// `rounding` (its coordinates' rounding) is on the surface at its exact position.
+Location frame_location(std::shared_ptr<const PolygonFrame> frame, Vec2 p, double delta,
+                        double rounding) {
+  Location loc;
+  loc.polygon = frame;
+  const FrameNearest near = frame->nearest(p);
+  if (near.side == nullptr || !(near.distance < frame->reach() - norm(p))) {
+    loc.distance = near.side == nullptr ? frame->far_distance() : near.distance;
+    loc.kind = frame->inside(p) ? Location::Kind::inside : Location::Kind::outside;
+    return loc;
+  }
+  loc.distance = near.distance;
+  const double snap = 1e-14 * delta;
+  if (near.distance > snap) {
+    if (frame->inside(p)) return loc;
+    // (a point meant to be on a slanted side; the moments are those of its exact position,
+    // winding number 0 around it)
+    loc.kind = near.distance <= rounding ? Location::Kind::boundary : Location::Kind::outside;
+    loc.resolved_outside = near.distance <= rounding;
+    return loc;
+  }
+  loc.kind = Location::Kind::boundary;
+  const int n = int(frame->vertex_count());
+  for (const FrameSide& out : frame->sides()) {
+    const double to_start = std::hypot(out.s0 - out.s_at(p), out.c_at(p));
+    const FrameSide* in = frame->side((out.index + n - 1) % n);
+    if (to_start <= snap && in != nullptr) {
+      loc.vertex = out.index;
+      loc.distance = to_start;
+      loc.sector_angle = frame_corner(*in, out, &loc.sector_from, &loc.sector_to);
+      return loc;
+    }
+  }
+  loc.edge = near.side->index;
+  loc.sector_from = near.side->line.e;
+  loc.sector_to = {-loc.sector_from[0], -loc.sector_from[1]};
+  loc.sector_angle = kPi;
+  return loc;
+}
+
+Location locate_polygon(const PolygonSurface& p, Vec2 x, double delta) {
+  auto frame = std::make_shared<const PolygonFrame>(p.vertices, x, kPolygonFrameReach * delta);
+  // the rounding of x's and the nearest side's coordinates: what a point meant to be on it misses
+  // by
+  const FrameNearest near = frame->nearest({0.0, 0.0});
+  double scale = 0.0;
+  if (near.side != nullptr) {
+    const std::size_t n = p.vertices.size(), i = std::size_t(near.side->index);
+    const Vec2 a = p.vertices[i], b = p.vertices[(i + 1) % n];
+    scale = std::max({std::abs(a[0]), std::abs(a[1]), std::abs(b[0]), std::abs(b[1])});
+  }
+  return frame_location(std::move(frame), {0.0, 0.0}, delta, snap_distance(x, scale, delta));
+}
+
 // ---- wave ----------------------------------------------------------------------------------
 
 struct WaveLocal {
@@ -118,7 +167,7 @@ struct WaveLocal {
 /// The wave over the window |X - x0| <= reach, anchored at its point nearest x (the piece's
 /// parameter is the offset from there).
 WaveLocal wave_local(const WaveSurface& s, Vec2 x, double reach) {
-  WavePiece w{s.amplitude, s.wavenumber, s.phase};
+  WavePiece w{s.amplitude, s.wavenumber, s.phase, s.level};
   w.set_anchor(x[0], x);
   const double a = -reach, b = reach;  // offsets from x0
   std::vector<WaveInterval> partition;
@@ -165,6 +214,39 @@ CurvePiece wave_window(const CurvePiece& wide, Vec2 x, double reach) {
 
 }  // namespace
 
+std::vector<CurvePiece> pieces_in_frame(const PolygonFrame& frame, Vec2 p, double delta,
+                                        const Location& where) {
+  const bool on = where.kind == Location::Kind::boundary && !where.resolved_outside;
+  const bool at_vertex = where.vertex >= 0;
+  const Vec2 centre = at_vertex ? frame.vertex(where.vertex) : p;
+  const int n = int(frame.vertex_count());
+  std::vector<CurvePiece> out;
+  for (const FrameSide& side : frame.sides()) {
+    const int i = side.index, j = (i + 1) % n;
+    const double c = side.c_at(centre), s = side.s_at(centre);
+    const double t0 = side.s0 - s, t1 = side.s1 - s;
+    const double distance = t0 > 0 ? std::hypot(t0, c) : t1 < 0 ? std::hypot(t1, c) : std::abs(c);
+    if (distance >= delta) continue;
+    const bool touches = i == where.edge || i == where.vertex || j == where.vertex;
+    CurvePiece piece;
+    piece.shape = SegmentPiece{side.line.e, on && touches ? 0.0 : c};
+    piece.t0 = on && i == where.vertex ? 0.0 : t0;  // a corner's sides start exactly at it
+    piece.t1 = on && j == where.vertex ? 0.0 : t1;
+    piece.anchor_distance = std::abs(std::get<SegmentPiece>(piece.shape).c);
+    if (piece.t0 < 0 && piece.t1 > 0 && !(on && touches && at_vertex)) piece.nearest = {0.0};
+    out.push_back(piece);
+  }
+  return out;
+}
+
+Location locate_in_frame(std::shared_ptr<const PolygonFrame> frame, Vec2 p, double delta) {
+  return frame_location(std::move(frame), p, delta, 8 * kEps * (norm(p) + delta));
+}
+
+double wave_height(const WaveSurface& w, double X) {
+  return w.level + w.amplitude * sin_cos(reduced_phase(w.wavenumber, X, w.phase)).sin;
+}
+
 std::string surface_name(const Surface& s) {
   static const char* names[] = {"flat", "disc", "polygon", "wave"};
   return names[s.index()];
@@ -188,7 +270,7 @@ std::string polygon_problem(const PolygonSurface& p) {
         const Vec2 v = p.vertices[k], prev = p.vertices[(k + n - 1) % n],
                    next = p.vertices[(k + 1) % n];
         const Vec2 a = sub(prev, v), b = sub(next, v);
-        if (cross(a, b) == 0 && dot(a, b) > 0)
+        if (orientation(v, prev, next) == 0 && dot(a, b) > 0)
           return "sides meeting at vertex " + std::to_string(k) + " fold back on each other";
         continue;
       }
@@ -211,7 +293,8 @@ double length_scale(const Surface& s) {
     for (const auto& v : p->vertices) m = std::max(m, std::abs(v[0]) + std::abs(v[1]));
     return m;
   }
-  if (const auto* w = std::get_if<WaveSurface>(&s)) return std::abs(w->amplitude);
+  if (const auto* w = std::get_if<WaveSurface>(&s))
+    return std::abs(w->amplitude) + std::abs(w->level);
   return 0.0;
 }
 
@@ -260,40 +343,9 @@ Location locate(const Surface& s, Vec2 x, double delta) {
     loc.wave = std::make_shared<const WaveGeometry>(WaveGeometry{local.piece, x, reach});
     const auto& wp = std::get<WavePiece>(local.piece.shape);
     const double slope = wp.A * wp.k * wp.cos_anchor;  // y' at the nearest point
-    const double surface_y = w->amplitude * std::sin(w->wavenumber * x[0] + w->phase);
-    return finish(x[1] < surface_y, local.distance, unit({-1.0, -slope}), snap);
+    return finish(x[1] < wave_height(*w, x[0]), local.distance, unit({-1.0, -slope}), snap);
   }
-  const auto& p = std::get<PolygonSurface>(s);
-  const std::size_t n = p.vertices.size();
-  double best = std::numeric_limits<double>::infinity();
-  std::size_t best_edge = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const EdgeFoot f = edge_foot(p.vertices[i], p.vertices[(i + 1) % n], x);
-    if (f.distance < best) best = f.distance, best_edge = i;
-  }
-  loc.distance = best;
-  const Vec2 a = p.vertices[best_edge], b = p.vertices[(best_edge + 1) % n];
-  const double side_scale =
-      std::max({std::abs(a[0]), std::abs(a[1]), std::abs(b[0]), std::abs(b[1])});
-  const double snap_side = std::max(snap, snap_distance(x, side_scale, delta));
-  if (best > snap_side) {
-    loc.kind = winding(p, x) != 0 ? Location::Kind::inside : Location::Kind::outside;
-    return loc;
-  }
-  loc.kind = Location::Kind::boundary;
-  for (std::size_t k = 0; k < n; ++k) {
-    if (norm(sub(x, p.vertices[k])) <= snap_side) {
-      loc.vertex = int(k);
-      loc.distance = norm(sub(x, p.vertices[k]));
-      loc.sector_angle = interior_angle(p, k, &loc.sector_from, &loc.sector_to);
-      return loc;
-    }
-  }
-  loc.edge = int(best_edge);
-  loc.sector_from = unit(sub(p.vertices[(best_edge + 1) % n], p.vertices[best_edge]));
-  loc.sector_to = {-loc.sector_from[0], -loc.sector_from[1]};
-  loc.sector_angle = kPi;
-  return loc;
+  return locate_polygon(std::get<PolygonSurface>(s), x, delta);
 }
 
 bool in_fluid(const Surface& s, Vec2 x, double delta) {
@@ -302,7 +354,7 @@ bool in_fluid(const Surface& s, Vec2 x, double delta) {
   if (std::holds_alternative<FlatSurface>(s)) return x[1] <= 0 || locate(s, x, delta).kind != Location::Kind::outside;
   if (const auto* w = std::get_if<WaveSurface>(&s)) {
     // the vertical gap bounds the distance from above and, over sqrt(1 + (A k)^2), from below
-    const double gap = x[1] - w->amplitude * std::sin(w->wavenumber * x[0] + w->phase);
+    const double gap = x[1] - wave_height(*w, x[0]);
     const double slope = std::hypot(1.0, w->amplitude * w->wavenumber);
     if (gap <= -band * slope) return true;
     if (gap >= band * slope) return false;
@@ -320,7 +372,7 @@ bool convex_fluid(const Surface& s) {
     const std::size_t n = p->vertices.size();
     for (std::size_t i = 0; i < n; ++i) {
       const Vec2 a = p->vertices[i], b = p->vertices[(i + 1) % n], c = p->vertices[(i + 2) % n];
-      if ((b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]) < 0) return false;
+      if (orientation(a, b, c) < 0) return false;
     }
     return true;
   }
@@ -365,21 +417,9 @@ std::vector<CurvePiece> pieces_near(const Surface& s, Vec2 x, double delta, cons
     return out;
   }
   const auto& p = std::get<PolygonSurface>(s);
-  const std::size_t n = p.vertices.size();
-  const Vec2 centre = where.vertex >= 0 ? p.vertices[std::size_t(where.vertex)] : x;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t j = (i + 1) % n;
-    if (edge_foot(p.vertices[i], p.vertices[j], centre).distance >= delta) continue;
-    const bool touches = int(i) == where.edge || int(i) == where.vertex || int(j) == where.vertex;
-    CurvePiece piece = make_segment_piece(p.vertices[i], p.vertices[j], centre, on && touches);
-    if (on && int(i) == where.vertex)
-      piece.t0 = 0.0, piece.t1 = norm(sub(p.vertices[j], p.vertices[i]));
-    if (on && int(j) == where.vertex)
-      piece.t0 = -norm(sub(p.vertices[j], p.vertices[i])), piece.t1 = 0.0;
-    if (on && touches && where.vertex >= 0) piece.nearest.clear();
-    out.push_back(piece);
-  }
-  return out;
+  if (where.polygon) return pieces_in_frame(*where.polygon, {0.0, 0.0}, delta, where);
+  return pieces_in_frame(PolygonFrame(p.vertices, x, kPolygonFrameReach * delta), {0.0, 0.0}, delta,
+                         where);
 }
 
 }  // namespace fsq

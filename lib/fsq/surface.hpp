@@ -6,8 +6,9 @@
 //   polygon  counter-clockwise vertices, fluid inside  {"type": "polygon", "vertices": [[x, y],
 //   ...]}
 //            (convex or not; corners of any angle, blocks, thin slabs)
-//   wave     y = A sin(k x + phase), fluid below       {"type": "wave", "amplitude": A,
-//                                                        "wavenumber": k, "phase": phase}
+//   wave     y = level + A sin(k x + phase),           {"type": "wave", "amplitude": A,
+//            fluid below                                "wavenumber": k, "phase": phase,
+//                                                        "level": level}
 //
 // locate() says where a kernel centre lies: inside the fluid, on its boundary (within a
 // distance that double precision cannot resolve, or 1e-14 of the support: it is then treated as
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "fsq/curve.hpp"
+#include "fsq/polygon_frame.hpp"
 
 namespace fsq {
 
@@ -35,8 +37,15 @@ struct PolygonSurface {
   std::vector<Vec2> vertices;  ///< counter-clockwise
 };
 struct WaveSurface {
-  double amplitude = 0.0, wavenumber = 1.0, phase = 0.0;
+  double amplitude = 0.0, wavenumber = 1.0, phase = 0.0, level = 0.0;
 };
+
+/// The wave's height level + A sin(k X + phase), its phase reduced from the exact k X + phase.
+double wave_height(const WaveSurface& w, double X);
+
+/// How far from a kernel centre a polygon's frame reaches, in supports: the sides within
+/// delta of any x* in the support of x, and room for the pieces' ends beyond it.
+inline constexpr double kPolygonFrameReach = 3.0;
 
 using Surface = std::variant<FlatSurface, DiscSurface, PolygonSurface, WaveSurface>;
 
@@ -64,13 +73,16 @@ struct Location {
   double sector_angle = 0.0;
   int vertex = -1;  ///< polygon corner the point sits on, or -1
   int edge = -1;    ///< polygon side the point sits on (not at a corner), or -1
-  /// A boundary point whose exact position is known (a disc: its distance from the exact
-  /// inputs) and lies OUTSIDE the fluid by more than 1e-14 delta but less than its coordinates'
-  /// rounding eps |x|: accepted as on the surface, its moments are those of that position
-  /// (winding number 0 around it), not of a point snapped onto the surface.
+  /// A boundary point whose exact position is known (a disc, a polygon: its distance from the
+  /// exact inputs) and lies OUTSIDE the fluid by more than 1e-14 delta but less than its
+  /// coordinates' rounding eps |x|: accepted as on the surface, its moments are those of that
+  /// position (winding number 0 around it), not of a point snapped onto the surface.
   bool resolved_outside = false;
   /// On a wave: the geometry locate() found, for pieces_near() at the same point.
   std::shared_ptr<const WaveGeometry> wave{};
+  /// In a polygon: its sides near the point, in the point's frame (reach kPolygonFrameReach
+  /// delta), for pieces_near() and the C and D forms at the same point.
+  std::shared_ptr<const PolygonFrame> polygon{};
 };
 
 /// Where x lies relative to the fluid; delta sets the boundary snapping distance (1e-14 delta,
@@ -87,6 +99,12 @@ bool convex_fluid(const Surface& s);
 
 /// The boundary pieces within distance delta of x, in the local form of curve.hpp.
 std::vector<CurvePiece> pieces_near(const Surface& s, Vec2 x, double delta, const Location& where);
+
+/// locate() and pieces_near() at p, an offset from the centre of a polygon's frame (the C and D
+/// forms' x* near x): a point outside by its coordinates' rounding counts as on the surface.
+Location locate_in_frame(std::shared_ptr<const PolygonFrame> frame, Vec2 p, double delta);
+std::vector<CurvePiece> pieces_in_frame(const PolygonFrame& frame, Vec2 p, double delta,
+                                        const Location& where);
 
 /// A length scale of the geometry (radius, polygon size, 1/k, or 0 for the flat surface).
 double length_scale(const Surface& s);

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "fsq/exact_offsets.hpp"
 #include "fsq/polar_band_moments.hpp"
 #include "fsq/support_moments.hpp"
 
@@ -21,12 +22,12 @@ struct WaveAt {
 };
 
 struct Wave {
-  double A, k, phase;
+  double A, k, phase, level;
   double p;  // |A| k: the steepness, |y'| <= p, |y''| <= p k, |y'''| <= p k^2
   WaveAt at(double X) const {
     const double s = std::sin(k * X + phase), c = std::cos(k * X + phase);
     const double y1 = A * k * c;
-    return {A * s, y1, -A * k * k * s, -A * k * k * k * c, std::sqrt(1 + y1 * y1)};
+    return {level + A * s, y1, -A * k * k * s, -A * k * k * k * c, std::sqrt(1 + y1 * y1)};
   }
   Vec2 offset(double X, double rho) const {
     const WaveAt a = at(X);
@@ -49,14 +50,20 @@ struct Wave {
 };
 
 template <RadialKernel K>
-InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const WaveSurface& wave_surface, Vec2 x,
-                            const MomentTable& mu_dW, int order, double rel_tol) {
+InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const WaveSurface& global,
+                            Vec2 x_global, const MomentTable& mu_dW, int order, double rel_tol) {
   InverseGammaMoments out;
   out.nu = MomentTable(order);
   const double delta = k.support();
+  // Everything in x's frame, x* = x + P entering as the offset P: the same wave seen from x, its
+  // phase at x reduced from the exact k x + phase (exact_offsets.hpp), its level less x's height.
+  const WaveSurface wave_surface{global.amplitude, global.wavenumber,
+                                 reduced_phase(global.wavenumber, x_global[0], global.phase).hi,
+                                 global.level - x_global[1]};
+  const Vec2 x{0.0, 0.0};
   const Surface surface = wave_surface;
   const Wave wave{wave_surface.amplitude, wave_surface.wavenumber, wave_surface.phase,
-                  std::abs(wave_surface.amplitude) * wave_surface.wavenumber};
+                  wave_surface.level, std::abs(wave_surface.amplitude) * wave_surface.wavenumber};
   const double p = wave.p, kw = wave.k, Aabs = std::abs(wave.A);
   if (!(p < 1)) throw std::invalid_argument("wave_inverse_gamma_moments: needs steepness |A| k < 1");
   const double x0 = x[0], x1 = x[1];
@@ -82,14 +89,14 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const WaveSurfa
     };
     auto dF = [&](double X) { return (X - x0) * wave.at(X).y2; };
     // (A = 0: a straight surface, tangent to no ray but its own line's through x)
-    if (p == 0 && std::abs(x1) <= near) tangent_directions(0.0);
+    if (p == 0 && std::abs(x1 - wave.level) <= near) tangent_directions(0.0);
     for (double X : p == 0 ? std::vector<double>{} : lipschitz_roots(F, dF, p * kw + reach * p * kw * kw, a, b)) {
       const Vec2 P{X, wave.at(X).y};
       if (norm(sub(P, x)) <= near) tangent_directions(wave.at(X).y1);  // x on the surface
       event_points.push_back(P);
     }
     // intersections with the circles about x: H = (X - x0)^2 + (y - x1)^2 - r^2
-    const double yr = std::abs(x1) + Aabs;
+    const double yr = std::abs(x1 - wave.level) + Aabs;
     for (double r : circle_radii) {
       auto H = [&](double X) {
         const WaveAt w = wave.at(X);
@@ -106,7 +113,7 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const WaveSurfa
   // the offsets, over the X whose offset point can be within delta of x (|c_x - X| <= rho)
   for (double rho : radii) {
     const double a = x0 - delta - rho, b = x0 + delta + rho;
-    const double cx_reach = delta + 2 * rho, cy_reach = std::abs(x1) + Aabs + rho;
+    const double cx_reach = delta + 2 * rho, cy_reach = std::abs(x1 - wave.level) + Aabs + rho;
     const double qb = wave.q_bound(rho), dqb = wave.dq_bound(rho);
     // tangency of a ray from x: F = (c_x - x0) y' - (c_y - x1), F' = (c_x - x0) y''
     auto F = [&](double X) {
@@ -114,7 +121,7 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const WaveSurfa
       return (c[0] - x0) * wave.at(X).y1 - (c[1] - x1);
     };
     auto dF = [&](double X) { return (wave.offset(X, rho)[0] - x0) * wave.at(X).y2; };
-    if (p == 0 && std::abs(x1 + rho) <= near) tangent_directions(0.0);
+    if (p == 0 && std::abs(x1 - wave.level + rho) <= near) tangent_directions(0.0);
     for (double X : p == 0 ? std::vector<double>{} : lipschitz_roots(F, dF, qb * p * kw + cx_reach * p * kw * kw, a, b)) {
       const Vec2 c = wave.offset(X, rho);
       if (norm(sub(c, x)) <= near) tangent_directions(wave.at(X).y1);  // x on the offset
@@ -176,11 +183,11 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const WaveSurfa
   // ---- the band integral (polar_band_moments.hpp) with this wave's crossings, band and Gamma --
   // Gamma(x*) to rel_tol; its estimate, propagated through phi, is what J's error carries
   PolarBand band;
-  band.gamma_complement = [&](Vec2 P) -> std::pair<double, double> {
+  band.gamma_star = [&](Vec2 P) {
     const SupportMoments g = support_moments(kernel, surface, P, MomentOrders{0, -1, -1}, rel_tol);
     out.evaluations += g.evaluations;
     out.converged = out.converged && g.converged;
-    return {1 - g.W.value(0, 0), g.W.error(0, 0)};
+    return GammaStar::from_gamma(g.W.value(0, 0), g.W.error(0, 0));
   };
   band.crossings = [&](Vec2 e, std::vector<double>& cuts) {
     // the surface: f(t) = y(x0 + t e0) - x1 - t e1, f' = y' e0 - e1, |f''| <= p k e0^2
