@@ -7,14 +7,22 @@
 // log|quantity| = a + s log h by least squares; the asserted slope window says what "O(h)",
 // "O(1/h)" or "does not decrease" means for each.
 //
-// Tolerances: identities (claims 1, 3, 4, 5, 9, 10c, 12a) hold to round-off; the oracle's
-// estimates are ~1e-14 relative (flat_oracle.test.cpp), so they are asserted to 1e-12 relative
-// to the natural scale of the value (1 for Gamma, 1/h for gradients of Gamma, |grad p| for
-// pressure gradients). Comparisons between forms (8, 10, 11, 13) assert the ordering the
-// numbers show with a margin that the printed ratio exceeds by far.
+// Tolerances: identities and closed forms (claims 1, 3, 4, 5, 9, 10c, 12a) hold to round-off;
+// the oracle's estimates are ~1e-14 relative (flat_oracle.test.cpp), so they are asserted to
+// 1e-12 relative to the natural scale of the value (1 for Gamma, 1/h for gradients of Gamma,
+// |grad p| for pressure gradients). Comparisons between forms (8, 10, 11, 13) assert the
+// ordering the numbers show with a margin that the printed ratio exceeds by far.
+//
+// What is evidence of fsq's accuracy here: the values against closed forms (claims 1, 9, 12a,
+// and for the Gaussian claims 3, 4 and 5 against gradGamma_y = -I(d/h)/h and Gamma(d) = 1 -
+// int_{d/h}^b I(s) ds, I the chord integral below). The relations between fsq's own outputs
+// (claim 3's volume = surface, claim 4's std = f0 gradGamma, which holds by construction since both
+// are the same moment, claim 6's sum, 10c) are identities; the slopes and orderings (2, 6-8,
+// 10-13) measure the paper's claims with fsq as the instrument.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <cmath>
 #include <cstdio>
 #include <Eigen/Dense>
@@ -117,6 +125,25 @@ void print_series(const char* what, const std::vector<double>& v) {
   std::printf("  %-44s", what);
   for (double x : v) std::printf(" %12.5e", x);
   std::printf("   slope %.3f\n", slope(kHs, v));
+}
+
+// The truncated Gaussian (B1) integrated along the chord at depth d = s h, times h (written out
+// here, not lib/'s): I(s) = h int W dxi = [sqrt(pi) e^{-s^2} erf(c) - 2 c e^{-b^2}] / (pi N),
+// c = sqrt(b^2 - s^2), N = 1 - (1 + b^2) e^{-b^2}. On the flat surface dGamma/dd = I(d/h)/h
+// (y = -d: gradGamma_y = -I(d/h)/h) and Gamma(d) = 1 - int_{d/h}^b I(s) ds.
+double chord_integral(double s, double b) {
+  const double c = std::sqrt(std::max(0.0, (b - s) * (b + s))), eb = std::exp(-b * b);
+  return (std::sqrt(std::numbers::pi) * std::exp(-s * s) * std::erf(c) - 2 * c * eb) /
+         (std::numbers::pi * (1 - (1 + b * b) * eb));
+}
+// Gamma at depth d, by Boost's Gauss-Kronrod in t = sqrt(b - s) (the chord's square root at
+// s = b becomes smooth): to ~1e-16, far below the 1e-12 asserted.
+double gamma_closed_form(double d, double h, double b) {
+  const double t_max = std::sqrt(std::max(0.0, b - d / h));
+  if (t_max == 0.0) return 1.0;
+  const double cap = boost::math::quadrature::gauss_kronrod<double, 61>::integrate(
+      [&](double t) { return 2 * t * chord_integral(b - t * t, b); }, 0.0, t_max, 10, 1e-16);
+  return 1 - cap;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -269,57 +296,88 @@ TEST(PaperClaims, Claim02_SmoothedValueIsHalfPlusOh) {
 }
 
 // Claim 3: grad Gamma as a volume integral = minus the surface integral of W n (eq. 16).
-// Two independent computations (dW-moments vs chord moments); tolerance 1e-12 / h.
+// Two computations from different integrands (the W'/r cap against the chord of W at the
+// surface): an identity between fsq's outputs, tolerance 1e-12 / h. For the Gaussian both are
+// also held to the closed form gradGamma = (0, -I(d/h)/h) (accuracy evidence), 1e-12 / h.
 TEST(PaperClaims, Claim03_GradGammaVolumeEqualsSurface) {
-  double worst = 0, biggest = 0;
+  double worst = 0, biggest = 0, worst_closed = 0;
   for (const std::string kernel : {"gaussian", "wendland_c2", "cubic_spline"}) {
     const double h = 0.05, delta = kernel == "gaussian" ? 3 * h : 2 * h;
     const Sweep s = run(layer(delta, 101), h, "-y", {"x", "-y"}, {"gradGamma"}, kernel);
-    for (const auto& r : s.r) {
+    for (std::size_t i = 0; i < s.r.size(); ++i) {
+      const auto& r = s.r[i];
       for (int c : {0, 1}) {
         const double d = std::abs(r.grad_gamma->value[std::size_t(c)] - r.grad_gamma_surface->value[std::size_t(c)]);
         worst = std::max(worst, d * h);
         EXPECT_LT(d * h, 1e-12);
       }
+      if (kernel == "gaussian") {
+        const double closed = -chord_integral(s.abs_y[i] / h, 3.0) / h;
+        for (const auto* g : {&r.grad_gamma->value, &r.grad_gamma_surface->value}) {
+          EXPECT_LT(std::abs((*g)[0]) * h, 1e-12) << "|y| = " << s.abs_y[i];
+          EXPECT_LT(std::abs((*g)[1] - closed) * h, 1e-12) << "|y| = " << s.abs_y[i];
+          worst_closed = std::max(worst_closed, std::abs((*g)[1] - closed) * h);
+        }
+      }
       biggest = std::max(biggest, std::abs(r.grad_gamma->value[1]) * h);
     }
   }
-  std::printf("claim 3: max h |gradGamma_vol - gradGamma_surf| = %.3g over the layer (max h |gradGamma| = %.3f)\n",
-              worst, biggest);
+  std::printf(
+      "claim 3: max h |gradGamma_vol - gradGamma_surf| = %.3g over the layer "
+      "(max h |gradGamma| = %.3f); Gaussian against the closed form: max h |gradGamma - closed| "
+      "= %.3g\n",
+      worst, biggest, worst_closed);
 }
 
 // Claim 4: [std] of a constant f0 equals f0 grad Gamma (eq. 18), nonzero near the surface.
-// Reference: f0 times the oracle's volume grad Gamma; tolerance 1e-12 f0 / h.
+// Against f0 times the oracle's volume grad Gamma this is an identity by construction (both are
+// f0 mu^dW, the same moments: 0 exactly); the evidence is std against the closed form
+// f0 (0, -I(d/h)/h) over the layer. Tolerance 1e-12 f0 / h.
 TEST(PaperClaims, Claim04_StdOfConstantIsF0GradGamma) {
   const double h = 0.05, f0 = 2.5;
   const Sweep s = run_layer(h, "2.5", {"x", "-y"}, {"gradGamma_volume", "gradp:std"});
-  double worst = 0, at_surface = 0;
-  for (const auto& r : s.r) {
+  double worst = 0, worst_closed = 0, at_surface = 0;
+  for (std::size_t i = 0; i < s.r.size(); ++i) {
+    const auto& r = s.r[i];
     const auto g = gradp(r, GradientForm::std);
     for (int c : {0, 1})
       worst = std::max(worst, std::abs(g[std::size_t(c)] - f0 * r.grad_gamma->value[std::size_t(c)]) * h / f0);
+    const double closed = -f0 * chord_integral(s.abs_y[i] / h, 3.0) / h;
+    worst_closed =
+        std::max({worst_closed, std::abs(g[0]) * h / f0, std::abs(g[1] - closed) * h / f0});
   }
   at_surface = gradp(s.r[0], GradientForm::std)[1];
-  std::printf("claim 4: f0 = 2.5, h = 0.05: max h|std - f0 gradGamma|/f0 = %.3g; std_y at the surface = %.6f (not 0)\n",
-              worst, at_surface);
+  std::printf(
+      "claim 4: f0 = 2.5, h = 0.05: max h|std - f0 gradGamma|/f0 = %.3g; "
+      "max h|std - closed form|/f0 = %.3g; std_y at the surface = %.6f (not 0; closed form %.6f)\n",
+      worst, worst_closed, at_surface, -f0 * chord_integral(0.0, 3.0) / h);
   EXPECT_LT(worst, 1e-12);
+  EXPECT_LT(worst_closed, 1e-12);
   EXPECT_GT(std::abs(at_surface) * h / f0, 0.1);
 }
 
 // Claim 5: for linear p (zero on the surface), [std] = grad p Gamma (eq. 20): half the exact
-// value on the surface. p = -1.7 y; tolerance 1e-12 |grad p|.
+// value on the surface. p = -1.7 y; tolerance 1e-12 |grad p|, against the oracle's Gamma (an
+// identity between fsq's outputs: the W'/r table against the W table) and against the closed
+// form Gamma(d) above (accuracy evidence); on the surface 1/2 to 1e-14 (round-off on size 1).
 TEST(PaperClaims, Claim05_StdOfLinearIsGradPTimesGamma) {
   const double h = 0.05;
   const Sweep s = run_layer(h, "-1.7*y", {"x", "-y"}, {"Gamma", "gradp:std"});
-  double worst = 0;
-  for (const auto& r : s.r) {
+  double worst = 0, worst_closed = 0;
+  for (std::size_t i = 0; i < s.r.size(); ++i) {
+    const auto& r = s.r[i];
     const auto g = gradp(r, GradientForm::std);
     worst = std::max({worst, std::abs(g[1] - (-1.7) * r.gamma->value) / 1.7, std::abs(g[0]) / 1.7});
+    worst_closed = std::max(worst_closed,
+                            std::abs(g[1] - (-1.7) * gamma_closed_form(s.abs_y[i], h, 3.0)) / 1.7);
   }
   const double ratio = gradp(s.r[0], GradientForm::std)[1] / -1.7;
-  std::printf("claim 5: p = -1.7y: max |std - gradp Gamma|/|gradp| = %.3g; std/exact at the surface = %.15f\n",
-              worst, ratio);
+  std::printf(
+      "claim 5: p = -1.7y: max |std - gradp Gamma|/|gradp| = %.3g (closed-form Gamma: %.3g); "
+      "std/exact at the surface = %.15f\n",
+      worst, worst_closed, ratio);
   EXPECT_LT(worst, 1e-12);
+  EXPECT_LT(worst_closed, 1e-12);
   EXPECT_NEAR(ratio, 0.5, 1e-14);
 }
 

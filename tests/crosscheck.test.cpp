@@ -250,7 +250,10 @@ fsq::Snapshot lattice_snapshot(double dx) {
   return s;
 }
 
-TEST(Crosscheck, OracleColumnIsOracleEvaluateAndTheSplitAddsUp) {
+// An identity check, not accuracy evidence: the crosscheck's columns against the same calls it
+// makes (Oracle::evaluate, the particle sums) and the split particle - exact = smoothing +
+// discretisation, which holds by construction; it checks the plumbing of fsq crosscheck.
+TEST(Crosscheck, OracleColumnIsOracleEvaluateAndTheSplitAddsUpIdentity) {
   const std::string scene_text = R"J({"kernel": {"type": "gaussian", "h": 0.05, "b": 3},
     "surface": {"type": "flat"}, "p": "-y*(1 + x + y)", "u": ["x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"],
     "quantities": ["Gamma", "gradGamma", "p", "gradp:std,B,S,C,D,full", "divu:full,B,S,C,D,raw"]})J";

@@ -5,7 +5,8 @@
 //   a drop inside the support seen from its centre (the kernel's radial moments);
 // - the divergence theorem applied to every moment: the volume tables (from the tails of the
 //   radial moments) and the surface tables (direct integrals of W n) come from different
-//   integrands, so eq. (16) and its higher-order relatives test them against each other;
+//   integrands, so eq. (16) and its higher-order relatives test them against each other (an
+//   identity between fsq's own tables, on the same geometry and nodes: consistency, not accuracy);
 // - the curvature term of Gamma on a drop and a cavity, Gamma -> 1/2 -/+ c kappa h.
 // The comparison with the independent float128 reference is in curved_reference.test.cpp.
 #include <gtest/gtest.h>
@@ -37,7 +38,8 @@ double support(const AnyKernel& k) {
 /// xi^i eta^j W e_x and e_y (d/dxi (xi^i eta^j W) = i xi^(i-1) eta^j W + xi^(i+1) eta^j W'/r):
 ///   i mu^W_{i-1,j} + mu^dW_{i+1,j} = s^x_ij,   j mu^W_{i,j-1} + mu^dW_{i,j+1} = s^y_ij,
 /// each side judged against its own estimate.
-double divergence_theorem_ratio(const SupportMoments& m, int n, double h) {
+double divergence_theorem_ratio(const SupportMoments& m, int n, double h,
+                                double* worst_estimate = nullptr) {
   double worst = 0;
   for (int i = 0; i <= n; ++i) {
     for (int j = 0; i + j <= n; ++j) {
@@ -51,6 +53,10 @@ double divergence_theorem_ratio(const SupportMoments& m, int n, double h) {
       const double floor = 16 * kEps * std::pow(3 * h, i + j) / h;
       worst = std::max(worst, std::abs(lx - m.surface_x.value(i, j)) / (ex + floor));
       worst = std::max(worst, std::abs(ly - m.surface_y.value(i, j)) / (ey + floor));
+      // the estimates relative to the natural size delta^{i+j} / h (delta = 3 h)
+      if (worst_estimate)
+        *worst_estimate =
+            std::max(*worst_estimate, std::max(ex, ey) / (std::pow(3 * h, i + j) / h));
     }
   }
   return worst;
@@ -92,7 +98,8 @@ TEST(SupportMoments, GaussianRadialTailsKeepTheirRelativeAccuracyForLargeB) {
 
 TEST(SupportMoments, ConeDecompositionOnAFlatSurfaceAgreesWithTheFlatClosedForms) {
   // Two algorithms (disc - cap by strips or polar caps; tails of radial moments along the
-  // surface line): agreement within their estimates plus 8 eps of the moment's scale.
+  // surface line): agreement within their estimates plus 8 eps of the moment's scale, and,
+  // whatever the estimates say, within 1e-13 of the scale delta^{i+j} (both are asked 1e-14).
   for (const char* name : {"gaussian", "wendland_c2", "cubic_spline"}) {
     const AnyKernel k = make_kernel(name, 1.0, 3.0);
     const double delta = support(k);
@@ -103,9 +110,11 @@ TEST(SupportMoments, ConeDecompositionOnAFlatSurfaceAgreesWithTheFlatClosedForms
       auto check = [&](const MomentTable& a, const MomentTable& b, const char* what) {
         for (int i = 0; i <= a.order(); ++i)
           for (int j = 0; i + j <= a.order(); ++j) {
-            const double scale = std::pow(delta, i + j) * (std::string(what) == "dW" ? 1.0 : 1.0);
-            EXPECT_LE(std::abs(a.value(i, j) - b.value(i, j)),
-                      a.error(i, j) + b.error(i, j) + 8 * kEps * scale)
+            const double scale = std::pow(delta, i + j);  // h = 1: W and W'/r alike
+            const double diff = std::abs(a.value(i, j) - b.value(i, j));
+            EXPECT_LE(diff, a.error(i, j) + b.error(i, j) + 8 * kEps * scale)
+                << name << " d/delta = " << s << " " << what << " " << i << "," << j;
+            EXPECT_LE(diff, 1e-13 * scale)
                 << name << " d/delta = " << s << " " << what << " " << i << "," << j;
           }
       };
@@ -114,10 +123,11 @@ TEST(SupportMoments, ConeDecompositionOnAFlatSurfaceAgreesWithTheFlatClosedForms
       for (int i = 0; i <= 3; ++i) {
         double dj = 1;
         for (int j = 0; i + j <= 3; ++j, dj *= d) {
-          EXPECT_LE(
-              std::abs(dj * f.chord[i] - g.surface_y.value(i, j)),
-              dj * f.chord_error[i] + g.surface_y.error(i, j) + 8 * kEps * std::pow(delta, i + j))
+          const double diff = std::abs(dj * f.chord[i] - g.surface_y.value(i, j));
+          EXPECT_LE(diff, dj * f.chord_error[i] + g.surface_y.error(i, j) +
+                              8 * kEps * std::pow(delta, i + j))
               << name << " surface " << i << "," << j;
+          EXPECT_LE(diff, 1e-13 * std::pow(delta, i + j)) << name << " surface " << i << "," << j;
           EXPECT_EQ(g.surface_x.value(i, j), 0.0);
         }
       }
@@ -228,15 +238,22 @@ std::vector<Geometry> hard_geometries() {
   };
 }
 
-TEST(SupportMoments, DivergenceTheoremRelatesVolumeAndSurfaceTablesEverywhere) {
+// An identity between fsq's own tables (see the top): it finds an error in one of them, not one
+// they share (the geometry, the nodes). Each side within its estimates (ratio <= 1), and the
+// estimates themselves held to 1e-12 of the moment's natural size delta^{i+j} / h (the tables
+// are asked 1e-14), so that a large estimate cannot pass anything.
+TEST(SupportMoments, DivergenceTheoremRelatesVolumeAndSurfaceTablesEverywhereIdentity) {
   for (const char* name : {"gaussian", "wendland_c2", "cubic_spline"}) {
     const AnyKernel k = make_kernel(name, 0.1, 3.0);
     for (const auto& g : hard_geometries()) {
       for (const auto& x : g.points) {
         const SupportMoments m = support_moments(k, g.surface, x, {3, 4, 3}, 1e-14);
         EXPECT_TRUE(m.converged) << g.name;
-        const double ratio = divergence_theorem_ratio(m, 3, 0.1);
+        double worst_estimate = 0;
+        const double ratio = divergence_theorem_ratio(m, 3, 0.1, &worst_estimate);
         EXPECT_LE(ratio, 1.0) << name << " " << g.name << " at (" << x[0] << ", " << x[1] << ")";
+        EXPECT_LE(worst_estimate, 1e-12)
+            << name << " " << g.name << " at (" << x[0] << ", " << x[1] << ")";
       }
     }
   }
@@ -299,9 +316,12 @@ TEST(SupportMoments, CurvatureTermOfGammaOnADropAndACavity) {
   }
 }
 
-TEST(Oracle, CurvedScenesGiveEveryNonNestedQuantityWithIdentities) {
-  // On a drop, for linear p: full = int grad* p W dV* (eq. 14 = 15) = grad p Gamma exactly, and
-  // std = full - surface, B = std + p(x) gradGamma.
+TEST(Oracle, CurvedScenesGiveEveryNonNestedQuantityIdentity) {
+  // Relations between fsq's own outputs, not accuracy evidence (the float128 comparison of these
+  // forms is CurvedReference): on a drop, for linear p, full = int grad* p W dV* (eq. 14 = 15) =
+  // grad p Gamma (volume and surface tables against the W table: the divergence theorem), within
+  // the estimates and within 1e-13 of |grad p| = 3.6; std + surface = full and B = std + p(x)
+  // gradGamma hold by construction (operators.cpp forms them so): 1e-13 and 1e-12 are rounding.
   Scene s = parse_scene_text(R"({"kernel": {"type": "gaussian", "h": 0.1},
       "surface": {"type": "disc", "center": [0, 0], "radius": 1, "fluid": "inside"},
       "points": [[0.3, 0.8], [0.5, 0.5], [0.0, 0.999]], "p": "2*x - 3*y + 1",
@@ -316,6 +336,7 @@ TEST(Oracle, CurvedScenesGiveEveryNonNestedQuantityWithIdentities) {
     for (int c = 0; c < 2; ++c) {
       EXPECT_NEAR(f[GradientForm::full].value[c], (c == 0 ? 2 : -3) * g,
                   f[GradientForm::full].error + 3 * r.gamma->error);
+      EXPECT_NEAR(f[GradientForm::full].value[c], (c == 0 ? 2 : -3) * g, 1e-13);
       EXPECT_NEAR(f[GradientForm::std].value[c] + f[GradientForm::surface].value[c],
                   f[GradientForm::full].value[c], 1e-13);
       EXPECT_NEAR(f[GradientForm::B].value[c],
@@ -396,10 +417,12 @@ TEST(Scene, SurfacesAreReadAndCheckedWithMessagesNamingTheField) {
 namespace fsq {
 namespace {
 
-TEST(Maps, CornerAndDropMapsKeepTheirSymmetriesAndTheCornerValue) {
+TEST(Maps, CornerAndDropMapsKeepTheirSymmetriesIdentity) {
   // The engine does not know the symmetries (the corner's pieces and the drop's arc are cut
   // where the support circle crosses them, differently for mirrored points): a mirrored grid
-  // point must give the same value to within the estimates (here 1e-14).
+  // point must give the same value to within the estimates (here 1e-14). A relation between
+  // fsq's own values (consistency, not accuracy); the corner value 1/4 at the vertex below is a
+  // closed form.
   for (auto spec : maps::standard_maps(3.0, 15)) {
     const auto g = maps::evaluate(spec);
     const int n = spec.n;
@@ -436,10 +459,13 @@ TEST(Maps, CornerAndDropMapsKeepTheirSymmetriesAndTheCornerValue) {
 namespace fsq {
 namespace {
 
-TEST(Scenes, EveryExampleSceneEvaluatesToItsTolerance) {
+TEST(Scenes, EveryExampleSceneMeetsItsToleranceByItsOwnEstimateConsistency) {
   // The scenes the README points to (scenes/*.json, not the particle solver's scenes/sph/):
-  // every point converges and every estimate is within the scene's tolerance.
-  int scenes = 0;
+  // every point converges and every estimate is within the scene's tolerance. The truth here is
+  // fsq's own estimate: a smoke test that every example runs and claims its tolerance, not
+  // accuracy evidence (the estimates are held to independent references elsewhere). Sweep
+  // scenes count too (their points are made on the fly: point(i), not points).
+  int scenes = 0, points = 0;
   for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(FSQ_SOURCE_DIR) / "scenes")) {
     if (e.path().extension() != ".json") continue;
     std::ifstream in(e.path());
@@ -447,13 +473,18 @@ TEST(Scenes, EveryExampleSceneEvaluatesToItsTolerance) {
     text << in.rdbuf();
     const Scene s = parse_scene_text(text.str());
     const Oracle oracle(s);
-    for (const auto& x : s.points) {
+    EXPECT_GT(s.point_count(), 0u) << e.path().filename();
+    for (std::size_t i = 0; i < s.point_count(); ++i) {
+      const Vec2 x = s.point(i);
       const PointResult r = oracle.evaluate(x);
       EXPECT_TRUE(r.converged) << e.path().filename();
-      EXPECT_LE(r.worst_relative, s.tolerance) << e.path().filename() << " at (" << x[0] << ", " << x[1] << ")";
+      EXPECT_LE(r.worst_relative, s.tolerance)
+          << e.path().filename() << " at (" << x[0] << ", " << x[1] << ")";
+      ++points;
     }
     ++scenes;
   }
+  std::printf("%d scenes, %d points\n", scenes, points);
   EXPECT_GE(scenes, 7);
 }
 

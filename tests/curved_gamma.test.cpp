@@ -75,9 +75,13 @@ TEST(CurvedGamma, AgreesWithTheConeDecompositionBelowEachSurface) {
     for (std::size_t i = 0; i < alone.point_count(); ++i) {
       const PointResult a = fast.evaluate(alone.point(i)), b = general.evaluate(with.point(i));
       EXPECT_EQ(a.evaluations, 1) << cs.surface.dump() << " point " << i;  // the fast path
-      // both estimates bound their errors: the difference is within their sum
-      EXPECT_LE(std::abs(a.gamma->value - b.gamma->value), a.gamma->error + b.gamma->error)
-          << cs.surface.dump() << " point " << i;
+      // two algorithms (a series of the disc's radial integral or Owen's T per side, against the
+      // cone decomposition): both estimates bound their errors, so the difference is within
+      // their sum; and, whatever the estimates, within 1e-13 (the scenes' default tolerance,
+      // Gamma being of size 1)
+      const double diff = std::abs(a.gamma->value - b.gamma->value);
+      EXPECT_LE(diff, a.gamma->error + b.gamma->error) << cs.surface.dump() << " point " << i;
+      EXPECT_LE(diff, 1e-13) << cs.surface.dump() << " point " << i;
       EXPECT_LE(a.gamma->error, 1e-13);
     }
   }

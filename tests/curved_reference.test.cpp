@@ -81,6 +81,22 @@ TEST_P(ConeDecompositionOnFlatReference, EveryValueWithinToleranceAndEveryEstima
   });
 }
 
+// Group bench of the same generator (reference_data/bench_curved_gaussian_h0.1_b3.csv: the
+// work-precision study's drop and sharp-crested wave at d/h in {0, 0.5, 1, 2, 2.99}, linear and
+// quadratic fields, surfaces in reference_compare.hpp): every value but the band-integral forms
+// (grad p C and D, div u C: disc_inverse_gamma.test.cpp and wave_inverse_gamma.test.cpp), the
+// same tolerance and promise. The bench itself checks only six of these quantities.
+TEST(BenchCurvedReference, EveryNonNestedValueWithinToleranceAndEveryEstimateHonest) {
+  for (const std::string case_name : {"bench_drop", "bench_wave"}) {
+    const auto rows = reference::bench_curved_rows(
+        case_name, [](const std::string& q) { return !reference::nested_form(q); });
+    ASSERT_GT(rows.size(), 150u) << case_name;
+    reference::expect_rows_match(rows, case_name, [](const Row& r) {
+      return reference::scene_json(r, reference::bench_curved_surface(r.case_name), nullptr);
+    });
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllKernels, ConeDecompositionOnFlatReference,
                          ::testing::ValuesIn(reference::flat_reference_files()),
                          [](const auto& test_info) {

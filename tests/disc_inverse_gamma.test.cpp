@@ -6,8 +6,9 @@
 //    (no table; checked against the cone decomposition in the first test);
 //  - discs smaller than the support (R < delta: the extra loci where x*'s support holds the
 //    whole disc), a drop held whole by the support of x, a cavity;
-//  - the Oracle's C and D forms on a drop: requested accuracy reached, and the same as the
-//    moments give.
+//  - the Oracle's C and D forms on a drop against the float128 reference of group bench
+//    (reference_compare.hpp), and, on discs smaller than the support where no reference has
+//    them, the requested accuracy reached by fsq's own estimate (a consistency check).
 #include <gtest/gtest.h>
 
 #include <boost/math/quadrature/gauss.hpp>
@@ -21,6 +22,7 @@
 #include "fsq/oracle.hpp"
 #include "fsq/scene.hpp"
 #include "fsq/support_moments.hpp"
+#include "reference_compare.hpp"
 
 namespace {
 
@@ -31,8 +33,13 @@ constexpr double kDelta = 0.15;
 
 fsq::GammaTable disc_table(const DiscSurface& disc) { return fsq::disc_gamma_table(kKernel, disc); }
 
+// Gamma by the cone decomposition. Gamma alone ({0, -1, -1}) may take the disc's fast path, a
+// series of the very radial integral tested against this: the surface table asked too
+// ({0, -1, 0}) keeps the cone decomposition, and the count of its nodes shows it.
 double direct_gamma(const DiscSurface& disc, fsq::Vec2 x, double* error = nullptr) {
-  const auto m = fsq::support_moments(kKernel, disc, x, {0, -1, -1}, 1e-15);
+  const auto m = fsq::support_moments(kKernel, disc, x, {0, -1, 0}, 1e-15);
+  // (every depth here is below delta: a piece of the circle is in the support)
+  EXPECT_GT(m.evaluations, 1) << "the cone decomposition, not the disc's series";
   if (error) *error = m.W.error(0, 0);
   return m.W.value(0, 0);
 }
@@ -46,7 +53,7 @@ TEST(DiscGamma, RadialIntegralAndTableAgreeWithTheConeDecomposition) {
                                  DiscSurface{{0.2, 0.1}, 0.04, false}}) {
     const fsq::GammaTable table = disc_table(disc);
     const double depth_end = disc.fluid_inside ? std::min(disc.radius, kDelta) : kDelta;
-    double worst = 0.0;
+    double worst = 0.0, worst_radial = 0.0;
     for (int k = 0; k <= 40; ++k) {
       const double depth = depth_end * (k + 0.37) / 41;  // off the Chebyshev nodes
       const double sign = disc.fluid_inside ? -1.0 : 1.0;
@@ -58,10 +65,19 @@ TEST(DiscGamma, RadialIntegralAndTableAgreeWithTheConeDecomposition) {
       EXPECT_LE(std::abs((1 - c) - g), e + e_direct) << "depth " << depth;
       const double allowed = table.error() + table.relative_error() * c + e_direct;
       EXPECT_LE(std::abs(table.gamma(depth) - g), allowed) << "depth " << depth;
+      // and, whatever the estimates say: the radial integral within 1e-14 (Gamma is of size 1,
+      // both are asked 1e-15), the table within 5e-14 (the budget of the C and D forms for a
+      // Gamma(x*) table, which FlatOracle holds the flat table's bound to as well)
+      EXPECT_LE(std::abs((1 - c) - g), 1e-14) << "depth " << depth;
+      EXPECT_LE(std::abs(table.gamma(depth) - g), 5e-14) << "depth " << depth;
       worst = std::max(worst, std::abs(table.gamma(depth) - g));
+      worst_radial = std::max(worst_radial, std::abs((1 - c) - g));
     }
-    std::printf("disc R = %g (%s): table vs cone decomposition worst %.2g, table bound %.2g + %.2g (1 - Gamma)\n",
-                disc.radius, disc.fluid_inside ? "drop" : "cavity", worst, table.error(), table.relative_error());
+    std::printf(
+        "disc R = %g (%s): radial integral vs cone decomposition worst %.2g; "
+        "table vs cone decomposition worst %.2g, table bound %.2g + %.2g (1 - Gamma)\n",
+        disc.radius, disc.fluid_inside ? "drop" : "cavity", worst_radial, worst, table.error(),
+        table.relative_error());
   }
 }
 
@@ -184,7 +200,28 @@ TEST(DiscInverseGamma, BandMomentsNearACavitySmallerThanTheSupport) {
                      {fsq::Vec2{0.31, 0.13}});
 }
 
-TEST(DiscInverseGamma, OracleGivesCAndDOnADropToTheRequestedAccuracy) {
+// The Oracle's C and D forms on a drop (disc_inverse_gamma_moments.hpp through the Oracle)
+// against the float128 reference (reference_data/bench_curved_gaussian_h0.1_b3.csv, case
+// bench_drop: tests/reference/fsq_curved_reference, group bench; nested tanh-sinh with Gamma(x*)
+// at every node from the generator's own float128 table of the disc's radial integral, no lib/
+// code): grad p C and D, div u C and D, linear and quadratic fields, d/h in {0, 0.5, 1, 2, 2.99}.
+// Tolerance and promise of reference_compare.hpp: |fsq - ref| <= 1e-13 |ref| + 1e-14 scale, and
+// every estimate at least the true error.
+TEST(DiscInverseGamma, OracleCAndDOnADropMatchTheFloat128Reference) {
+  const auto rows = fsq::reference::bench_curved_rows("bench_drop", [](const std::string& q) {
+    return fsq::reference::nested_form(q) || q == "divu_D";
+  });
+  ASSERT_EQ(rows.size(), 2u * 5u * (2 + 2 + 1 + 1)) << "two field sets, five depths, 6 components";
+  fsq::reference::expect_rows_match(rows, "bench_drop C and D", [](const fsq::reference::Row& r) {
+    return fsq::reference::scene_json(r, fsq::reference::bench_curved_surface(r.case_name),
+                                      {"gradp:C,D", "divu:C,D"});
+  });
+}
+
+// Another drop with a cubic p, at points on the surface and in the layer (no reference there):
+// the Oracle converges and its estimate is within the requested 1e-12. A consistency check (the
+// truth is fsq's own estimate); the test above holds such estimates to the reference.
+TEST(DiscInverseGamma, OracleGivesCAndDOnADropToTheRequestedToleranceConsistency) {
   const fsq::Scene scene = fsq::parse_scene_text(R"json({
     "kernel": {"type": "gaussian", "h": 0.05, "b": 3},
     "surface": {"type": "disc", "center": [0, -1], "radius": 1, "fluid": "inside"},
@@ -203,8 +240,10 @@ TEST(DiscInverseGamma, OracleGivesCAndDOnADropToTheRequestedAccuracy) {
 }
 
 // discs smaller than the support (a drop the support holds whole at its centre, a cavity), and a
-// polynomial kernel with a breakpoint (cubic spline: loci also at rho = h)
-TEST(DiscInverseGamma, OracleGivesCAndDOnDiscsSmallerThanTheSupport) {
+// polynomial kernel with a breakpoint (cubic spline: loci also at rho = h). No reference has C
+// and D there: the truth is fsq's own estimate (converged, within the requested 1e-11), a
+// consistency check; the band moments of such discs are held to an independent rule above.
+TEST(DiscInverseGamma, OracleGivesCAndDOnDiscsSmallerThanTheSupportConsistency) {
   for (const char* surface_and_kernel :
        {R"("kernel": {"type": "gaussian", "h": 0.05, "b": 3}, "surface": {"type": "disc", "center": [0, 0], "radius": 0.1, "fluid": "inside"})",
         R"("kernel": {"type": "cubic_spline", "h": 0.05}, "surface": {"type": "disc", "center": [0, 0], "radius": 0.07, "fluid": "inside"})",
@@ -219,6 +258,8 @@ TEST(DiscInverseGamma, OracleGivesCAndDOnDiscsSmallerThanTheSupport) {
       const auto r = oracle.evaluate(x);
       EXPECT_TRUE(r.converged) << surface_and_kernel;
       EXPECT_LE(r.worst_relative, 1e-11) << surface_and_kernel << " at " << x[0] << ", " << x[1];
+      ASSERT_EQ(r.gradp.size(), 2u) << surface_and_kernel;
+      ASSERT_EQ(r.divu.size(), 1u) << surface_and_kernel;
     }
   }
 }

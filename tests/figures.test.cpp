@@ -172,9 +172,10 @@ TEST_P(FigureIndependentReference, EveryCurveWithin1e12OfItsScale) {
 INSTANTIATE_TEST_SUITE_P(Paper, FigureIndependentReference, ::testing::ValuesIn(figure_numbers()),
                          [](const ::testing::TestParamInfo<int>& p) { return "Fig" + std::to_string(p.param); });
 
-class FigurePlotData : public ::testing::TestWithParam<int> {};
+// A regression check (see the top): the committed plots/data/figNN.csv were written by fsq.
+class FigurePlotDataRegression : public ::testing::TestWithParam<int> {};
 
-TEST_P(FigurePlotData, CurvesMatchCommittedCsv) {
+TEST_P(FigurePlotDataRegression, CurvesMatchCommittedCsv) {
   const int n = GetParam();
   Figure fig = make_figure(n, 3.0);
   const double worst = evaluate(fig);
@@ -212,8 +213,10 @@ TEST_P(FigurePlotData, CurvesMatchCommittedCsv) {
               worst_seen);
 }
 
-INSTANTIATE_TEST_SUITE_P(Paper, FigurePlotData, ::testing::ValuesIn(figure_numbers()),
-                         [](const ::testing::TestParamInfo<int>& p) { return "Fig" + std::to_string(p.param); });
+INSTANTIATE_TEST_SUITE_P(Paper, FigurePlotDataRegression, ::testing::ValuesIn(figure_numbers()),
+                         [](const ::testing::TestParamInfo<int>& p) {
+                           return "Fig" + std::to_string(p.param);
+                         });
 
 // The gnuplot script plots every block of the CSV once, with the paper's legends.
 TEST(FigureScripts, EveryBlockPlottedWithLegend) {

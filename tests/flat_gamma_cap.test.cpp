@@ -3,7 +3,7 @@
 //  - against the adaptive path (the same cap by Gauss-Kronrod, asked together with mu^dW so that
 //    the series is not used) at 2000 depths off the series' nodes, for b = 2, 3, 4 and h = 0.05,
 //    1: the difference within the sum of both estimates, and below 2e-15 (the samples' rounding
-//    noise is ~2e-16, the bound ~1e-14);
+//    noise is ~2e-16, the bound ~1e-14); a consistency check, the series being made from that path;
 //  - the oracle's Gamma-only scene against the float128 references (tests/reference/
 //    fsq_flat_reference: reference_data/flat_gaussian_h*_b*.csv, and bench/reference's file):
 //    every value within its estimate and within 4e-15 (fsq's goal is 1e-13; the largest error
@@ -23,15 +23,23 @@
 
 namespace {
 
-TEST(FlatGammaCap, SeriesAgreesWithTheAdaptivePath) {
+// A consistency check, not accuracy evidence: the series is built from samples of the very
+// adaptive path it is compared with (the next test holds the series to the float128 references).
+TEST(FlatGammaCap, SeriesAgreesWithTheAdaptivePathConsistency) {
   for (const auto& [h, b] : {std::pair{1.0, 3.0}, {0.05, 3.0}, {1.0, 2.0}, {1.0, 4.0}}) {
     const fsq::AnyKernel k = fsq::GaussianKernel(h, b);
     const double delta = b * h;
     double worst = 0.0;
     for (int i = 0; i < 2000; ++i) {
       const double d = delta * (i + 0.123) / 2000;
-      const auto fast = fsq::flat_moments(k, d, {0, -1, -1}, 1e-14);
+      // Gamma alone at the scenes' default 1e-13 takes the series for all four kernels (asked
+      // 1e-14, b = 2's series does not serve and the "fast" leg would be the adaptive path again);
+      // Gamma with mu^dW takes the adaptive path at 1e-14
+      const auto fast = fsq::flat_moments(k, d, {0, -1, -1}, 1e-13);
       const auto slow = fsq::flat_moments(k, d, {0, 0, -1}, 1e-14);
+      // each took its own path: one series sum, and the Gauss-Kronrod panels
+      ASSERT_EQ(fast.evaluations, 1) << "h " << h << " b " << b << " d " << d;
+      ASSERT_GT(slow.evaluations, 1) << "h " << h << " b " << b << " d " << d;
       const double diff = std::abs(fast.W.value(0, 0) - slow.W.value(0, 0));
       EXPECT_LE(diff, fast.W.error(0, 0) + slow.W.error(0, 0)) << "h " << h << " b " << b << " d " << d;
       EXPECT_LE(diff, 2e-15) << "h " << h << " b " << b << " d " << d;

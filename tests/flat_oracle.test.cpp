@@ -13,6 +13,7 @@
 #include "fsq/flat_oracle.hpp"
 #include "fsq/gamma_table.hpp"
 #include "fsq/scene.hpp"
+#include "reference_compare.hpp"
 
 namespace fsq {
 namespace {
@@ -48,7 +49,11 @@ const ScalarEstimate& divu(const PointResult& r, DivergenceForm f) {
 }
 
 TEST(FlatOracle, CheckValuesOfPaperNotes) {
-  // PAPER_NOTES §6: Gaussian b = 3, h = 1, depth d (17 significant digits given).
+  // PAPER_NOTES §6: Gaussian b = 3, h = 1, depth d (17 significant digits given). They are the
+  // closed form Gamma(d) = 1 - int_d^delta I(eta) d eta with the chord integral
+  // I(eta) = N [sqrt(pi) e^{-eta^2} erf(c) - 2 c e^{-b^2}], c = sqrt(delta^2 - eta^2),
+  // N = 1 / (pi (1 - (1 + b^2) e^{-b^2})), and dGamma/dd = I(d); evaluated at 40 digits (mpmath)
+  // they agree with every digit below. Tolerance 2 eps (4 eps for the derivative): rounding.
   const AnyKernel k = GaussianKernel(1.0, 3.0);
   const std::pair<double, double> values[] = {{0.0, 0.5},
                                               {0.5, 0.76044779901991386},
@@ -59,9 +64,10 @@ TEST(FlatOracle, CheckValuesOfPaperNotes) {
     EXPECT_NEAR(m.W.value(0, 0), g, 2 * kEps) << "d=" << d;
     EXPECT_LE(std::abs(m.W.value(0, 0) - g), m.W.error(0, 0)) << "estimate must cover the error";
   }
-  // dGamma/dd at d = 1 is 0.20757455336962107; y = -d, so gradGamma_y = -dGamma/dd.
+  // dGamma/dd at d = 1 is 0.20757455336962107; y = -d, so gradGamma_y = -dGamma/dd, and
+  // gradGamma_y = -mu^dW_01 (operators.cpp): mu^dW_01 = dGamma/dd.
   const auto m = flat_moments(k, 1.0, {0, 1, 0});
-  EXPECT_NEAR(-m.dW.value(0, 1) * -1.0, -0.20757455336962107 * -1.0, 4 * kEps);
+  EXPECT_NEAR(m.dW.value(0, 1), 0.20757455336962107, 4 * kEps);
 }
 
 TEST(FlatOracle, GammaIsExactlyOneHalfOnTheSurfaceForEveryKernelAndH) {
@@ -105,19 +111,53 @@ TEST(FlatOracle, DeeperThanTheSupportEverythingIsTheInteriorValue) {
   }
 }
 
-TEST(FlatOracle, LayerIdentitiesAtEveryDepth) {
-  // Over 0 <= |y| <= delta, at the hard depths of issue 2 and between:
-  //  - Shepard is exact for linear p (claim 9, eq. 37); std = Gamma grad p (eq. 20, p = 0 on y = 0)
-  //  - full div of u = (x, -y) is 0 (claim 12, eq. 23)
-  //  - gradGamma volume = - surface integral of W n* (eq. 16, claim 3)
-  //  - std of a constant = constant * gradGamma (eq. 18, claim 4)
+/// The hard depths of issue 2 and between, over 0 <= |y| <= delta, at x = 0.1 h.
+std::vector<std::array<double, 2>> layer_points(double h, double delta) {
+  std::vector<std::array<double, 2>> points;
+  for (double f : {0.0, 1e-12, 1e-6, 0.01, 0.2, 0.5, 0.77, 0.99, 1 - 1e-9, 1.0})
+    points.push_back({0.1 * h, -f * delta});
+  return points;
+}
+
+TEST(FlatOracle, LayerClosedFormsAtEveryDepth) {
+  // Closed forms, independent of fsq's other outputs, over the layer:
+  //  - Shepard is exact for linear p vanishing on the surface (claim 9, eq. 37): S = (0, -2);
+  //  - full div of u = (x, -y) is div u = 0 (claim 12, eq. 23).
+  // Tolerance 64 eps of the natural scale P/h (P = 2 delta, the bound of p over the support):
+  // both are ratios or sums of moments of size P/h, each good to a few eps.
   for (const auto& [kernel, b] : kernel_configs()) {
     for (double h : {1.0, 0.05}) {
       Scene s = make_scene(kernel, b, h, {{0.0, 0.0}}, "-2*y");
       const double delta = support(s);
-      s.points.clear();
-      for (double f : {0.0, 1e-12, 1e-6, 0.01, 0.2, 0.5, 0.77, 0.99, 1 - 1e-9, 1.0})
-        s.points.push_back({0.1 * h, -f * delta});
+      s.points = layer_points(h, delta);
+      const FlatOracle oracle(s);
+      for (const auto& x : s.points) {
+        const auto r = oracle.evaluate(x);
+        const double tol = 64 * kEps * 2 * delta / h;  // P/h with P = 2 delta
+        const auto& shepard = gradp(r, GradientForm::S);
+        EXPECT_NEAR(shepard.value[0], 0.0, tol) << kernel << " y=" << x[1];
+        EXPECT_NEAR(shepard.value[1], -2.0, tol) << kernel << " y=" << x[1];
+        EXPECT_NEAR(divu(r, DivergenceForm::full).value, 0.0, tol) << kernel << " y=" << x[1];
+      }
+    }
+  }
+}
+
+TEST(FlatOracle, LayerRelationsAtEveryDepthIdentity) {
+  // Relations between fsq's own outputs over the layer; not accuracy evidence (an error common
+  // to both sides passes):
+  //  - std = Gamma grad p (eq. 20, p = 0 on y = 0): the W'/r cap against the W cap, related by
+  //    the divergence theorem;
+  //  - gradGamma volume = - surface integral of W n* (eq. 16, claim 3): the W'/r cap against the
+  //    chord of W at the surface;
+  //  - std of a constant = constant * gradGamma (eq. 18, claim 4): both sides are mu^dW_01, so
+  //    this one holds by construction (a check of the combination code only).
+  // Tolerances 64 eps of the natural scale (P/h, 1/h, 7/h): a few roundings of moments that size.
+  for (const auto& [kernel, b] : kernel_configs()) {
+    for (double h : {1.0, 0.05}) {
+      Scene s = make_scene(kernel, b, h, {{0.0, 0.0}}, "-2*y");
+      const double delta = support(s);
+      s.points = layer_points(h, delta);
       const FlatOracle oracle(s);
       Scene c = make_scene(kernel, b, h, s.points, "7");
       c.request.gradp = {GradientForm::std};
@@ -125,26 +165,34 @@ TEST(FlatOracle, LayerIdentitiesAtEveryDepth) {
       for (const auto& x : s.points) {
         const auto r = oracle.evaluate(x);
         const double tol = 64 * kEps * 2 * delta / h;  // P/h with P = 2 delta
-        const auto& shepard = gradp(r, GradientForm::S);
-        EXPECT_NEAR(shepard.value[0], 0.0, tol) << kernel << " y=" << x[1];
-        EXPECT_NEAR(shepard.value[1], -2.0, tol) << kernel << " y=" << x[1];
         EXPECT_NEAR(gradp(r, GradientForm::std).value[1], -2.0 * r.gamma->value, tol);
-        EXPECT_NEAR(divu(r, DivergenceForm::full).value, 0.0, tol) << kernel << " y=" << x[1];
         EXPECT_NEAR(r.grad_gamma->value[1], r.grad_gamma_surface->value[1], 64 * kEps / h)
             << kernel << " y=" << x[1];
         const auto rc = constant.evaluate(x);
-        EXPECT_NEAR(gradp(rc, GradientForm::std).value[1], 7.0 * r.grad_gamma->value[1], 7 * 64 * kEps / h);
+        EXPECT_NEAR(gradp(rc, GradientForm::std).value[1], 7.0 * r.grad_gamma->value[1],
+                    7 * 64 * kEps / h);
       }
     }
   }
 }
 
 TEST(FlatOracle, SpectralConvergenceOfTheCapRule) {
-  // Gauss-Legendre with N nodes on the Gaussian cap integrand (its quadrature variable u): the
-  // error against the converged value falls exponentially and below 1e-13 by N = 30.
+  // Gauss-Legendre with N nodes on fsq's Gaussian cap integrand (its quadrature variable u)
+  // against the float128 reference (reference_data/flat_gaussian_h1_b3.csv: cap = 1 - Gamma at
+  // the file's depths 0, 0.25, 0.5, 0.9 and 0.99 delta): the error falls exponentially and is
+  // below 1e-13 by N = 30 (absolute, on a cap of at most 1/2; the reference is good to 1e-22,
+  // its 1 - Gamma read as a double to ~6e-17, the floor seen at 0.9 and 0.99 delta).
   const GaussianKernel k(1.0, 3.0);
-  for (double d : {0.0, 0.5, 1.5, 2.9}) {
-    const double exact = 1.0 - flat_moments(AnyKernel(k), d, {0, -1, -1}).W.value(0, 0);
+  const auto path =
+      std::filesystem::path(FSQ_SOURCE_DIR) / "reference_data" / "flat_gaussian_h1_b3.csv";
+  std::map<double, double> cap_at;  // depth -> 1 - Gamma
+  for (const auto& r : reference::read_rows(path))
+    if (r.quantity == "Gamma" && r.kernel == "gaussian" && r.h == 1 && r.b == 3)
+      cap_at[-r.y] = 1 - r.value;
+  int checked = 0;
+  for (double d : {0.0, 0.75, 1.5, 2.7, 2.97}) {
+    ASSERT_TRUE(cap_at.count(d)) << "reference row at depth " << d;
+    const double exact = cap_at.at(d);
     auto rule = [&](auto tag) {
       using G = decltype(tag);
       return G::integrate([&](double u) { return gaussian_gamma_cap_integrand(k, d, u); }, 0.0, 1.0);
@@ -155,11 +203,17 @@ TEST(FlatOracle, SpectralConvergenceOfTheCapRule) {
     std::printf("d=%.2f: N=10 %.2e  N=20 %.2e  N=30 %.2e\n", d, e10, e20, e30);
     EXPECT_LT(e30, 1e-13) << "d=" << d;
     EXPECT_TRUE(e20 < 1e-3 * e10 || e20 < 1e-14) << "exponential decay expected, d=" << d;
+    ++checked;
   }
+  EXPECT_EQ(checked, 5);
 }
 
-TEST(FlatOracle, GammaTableAgreesWithDirectEvaluationWithinItsBound) {
-  // The C/D table against direct flat Gamma at 200 random depths in [0, delta].
+TEST(FlatOracle, GammaTableAgreesWithTheDirectPathItSamplesConsistency) {
+  // The C/D table against direct flat Gamma at 200 random depths in [0, delta]. The table is
+  // built from that direct path and its bound error() is measured against it, so this checks
+  // the interpolation against its own samples, not accuracy: GammaTableMatchesTheFloat128References
+  // below holds the table to the independent reference. It can fail: the bound itself is held
+  // to 5e-14 absolute (what the C and D forms' error budget assumes).
   for (const auto& [kernel, b] : kernel_configs()) {
     const AnyKernel k = make_kernel(kernel, 0.37, b == 0 ? 3.0 : b);
     const FlatGammaTable table(k);
@@ -173,6 +227,31 @@ TEST(FlatOracle, GammaTableAgreesWithDirectEvaluationWithinItsBound) {
       EXPECT_NEAR(table.gamma(d), direct, table.error()) << kernel << " d=" << d;
     }
   }
+}
+
+TEST(FlatOracle, GammaTableMatchesTheFloat128References) {
+  // The C/D table (built once per kernel) against every Gamma row of the flat float128 reference
+  // files (tests/reference, no lib/ code) at depths inside the support: within the table's
+  // bound (error() + relative_error() (1 - Gamma), plus the reference's own estimate) and within
+  // 5e-14 absolute, the bound the Consistency test above holds it to.
+  int checked = 0;
+  for (const std::string& file : reference::flat_reference_files()) {
+    const auto rows =
+        reference::read_rows(std::filesystem::path(FSQ_SOURCE_DIR) / "reference_data" / file);
+    ASSERT_FALSE(rows.empty()) << file;
+    const AnyKernel k = make_kernel(rows.front().kernel, rows.front().h, rows.front().b);
+    const FlatGammaTable table(k);
+    for (const auto& r : rows) {
+      const double d = -r.y;
+      if (r.quantity != "Gamma" || !(d < table.support())) continue;
+      const double diff = std::abs(table.gamma(d) - r.value);
+      EXPECT_LE(diff, table.error() + table.relative_error() * (1 - r.value) + r.error)
+          << file << " d=" << d;
+      EXPECT_LE(diff, 5e-14) << file << " d=" << d;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 6 * 10) << "Gamma rows inside the support";
 }
 
 }  // namespace

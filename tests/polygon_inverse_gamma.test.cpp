@@ -45,9 +45,16 @@ const PolygonSurface kBigSquare{{{-50, -100}, {50, -100}, {50, 0}, {-50, 0}}};
 const PolygonSurface kSquare{{{-10, -10}, {0, -10}, {0, 0}, {-10, 0}}};
 const PolygonSurface kL{{{-10, -10}, {10, -10}, {10, 0}, {0, 0}, {0, 10}, {-10, 10}}};
 
-double cone_gamma(const PolygonSurface& p, Vec2 x, double* error = nullptr) {
-  const auto m = fsq::support_moments(kKernel, p, x, {0, -1, -1}, 1e-15);
+// Gamma by the cone decomposition. Gamma alone ({0, -1, -1}) would take the Gaussian polygon's
+// fast path, which is the very Owen's T closed form tested against this: the surface table asked
+// too ({0, -1, 0}) keeps the cone decomposition, and the count of its nodes shows it (the fast
+// path counts one; a point whose support meets no side, none).
+double cone_gamma(const PolygonSurface& p, Vec2 x, double* error = nullptr,
+                  int* evaluations = nullptr) {
+  const auto m = fsq::support_moments(kKernel, p, x, {0, -1, 0}, 1e-15);
+  EXPECT_NE(m.evaluations, 1) << "the cone decomposition, not the closed form";
   if (error) *error = m.W.error(0, 0);
+  if (evaluations) *evaluations = m.evaluations;
   return m.W.value(0, 0);
 }
 
@@ -75,23 +82,31 @@ TEST(PolygonGammaComplement, DoubleOwensTWithinTwoEpsAbsolute) {
 // Closed form against the cone decomposition, |difference| within the two bounds (+ 2 eps).
 TEST(PolygonGammaComplement, AgreesWithTheConeDecompositionNearCorners) {
   double worst = 0.0;
-  int n = 0;
+  int n = 0, near_a_side = 0;
   for (const PolygonSurface* p : {&kSquare, &kL})
     for (double px = -4.0; px <= 4.0; px += 0.37)
       for (double py = -4.0; py <= 4.0; py += 0.41) {
         const Vec2 x{px, py};
         if (!fsq::in_fluid(*p, x, kDelta)) continue;
         double e_cone = 0.0;
-        const double gamma = cone_gamma(*p, x, &e_cone);
+        int evaluations = 0;
+        const double gamma = cone_gamma(*p, x, &e_cone, &evaluations);
+        near_a_side += evaluations > 1;
         const auto [complement, e_closed, magnitude] = fsq::polygon_gamma_complement(gaussian(), *p, x);
         const double diff = std::abs((1 - complement) - gamma);
         EXPECT_LE(diff, e_cone + e_closed + 4e-16) << "x = (" << px << ", " << py << ")";
+        // and, whatever the bounds say, within 1e-14 (Gamma is of size 1; the cone
+        // decomposition is asked 1e-15, the closed form errs by a few eps a side)
+        EXPECT_LE(diff, 1e-14) << "x = (" << px << ", " << py << ")";
         worst = std::max(worst, diff);
         ++n;
       }
-  std::printf("1 - Gamma in closed form vs the cone decomposition, %d points near a convex and a reflex "
-              "corner: worst |difference| %.2g\n", n, worst);
+  std::printf(
+      "1 - Gamma in closed form vs the cone decomposition, %d points near a convex and a reflex "
+      "corner (%d with a side in the support): worst |difference| %.2g\n",
+      n, near_a_side, worst);
   EXPECT_GT(n, 300);
+  EXPECT_GT(near_a_side, 200);
 }
 
 // nu_ij - mu_ij = J_ij for order 3 at x from fsq's polygon path.
@@ -130,8 +145,9 @@ TEST(PolygonInverseGamma, NearOneSideOfABigSquareIsTheFlatSurface) {
         const double scale = std::pow(kDelta, i + j) * mu00;
         // the two estimates bound the difference (plus the subtraction of mu: 4 eps mu00 delta^{i+j})
         EXPECT_LE(diff, err[q] + nu.nu.error(i, j) + 4e-16 * scale) << "depth " << depth << " J_" << i << j;
-        // and the accuracy asked of nu: 1e-13 of delta^{i+j} |mu_00|
+        // and the accuracy asked of nu, 1e-13 of delta^{i+j} |mu_00|, by both estimates
         EXPECT_LE(err[q], 1e-13 * scale) << "depth " << depth << " J_" << i << j;
+        EXPECT_LE(nu.nu.error(i, j), 1e-13 * scale) << "depth " << depth << " J_" << i << j;
         worst = std::max(worst, diff / scale);
       }
   }
@@ -158,7 +174,9 @@ TEST(PolygonInverseGamma, CubicSplineNearASideIsTheFlatSurface) {
       const double scale = std::pow(support, i + j) * mu00;
       EXPECT_LE(std::abs(nu.nu.value(i, j) - ref.nu.value(i, j)), nu.nu.error(i, j) + ref.nu.error(i, j) + 4e-16 * scale)
           << "nu_" << i << j;
+      // both estimates within the accuracy asked, 1e-13 of delta^{i+j} |mu_00|
       EXPECT_LE(nu.nu.error(i, j), 1e-13 * scale) << "nu_" << i << j;
+      EXPECT_LE(ref.nu.error(i, j), 1e-13 * scale) << "nu_" << i << j;
     }
 }
 
@@ -246,13 +264,18 @@ TEST(PolygonInverseGamma, NearAConvexAndAReflexCornerAgainstCartesianGaussLegend
       // its estimate plus the reference's difference (and rounding)
       EXPECT_LE(ref_error, 1e-13 * scale) << c.name << " component " << q;
       EXPECT_LE(diff, err[q] + ref_error + 1e-15 * scale) << c.name << " component " << q;
+      // fsq's estimate within the accuracy asked (1e-14 of the scale, with room: 1e-13)
+      EXPECT_LE(err[q], 1e-13 * scale) << c.name << " component " << q;
       worst = std::max(worst, diff / scale);
     }
   }
   std::printf("J_ij near corners vs Cartesian Gauss-Legendre: worst |diff| / (delta^(i+j) |mu_00|) = %.2g\n", worst);
 }
 
-// The Oracle's C and D forms in the big square equal the flat surface's (eqs. 40, 44).
+// The Oracle's C and D forms in the big square equal the flat surface's (eqs. 40, 44): two
+// algorithms (polar band with Owen's T per side; chord moments with the flat Gamma table),
+// within their estimates and, whatever those say, within 1e-13 of the natural scale P/h of the
+// quadratic fields (P = the largest of their bounds over the support; h = 1).
 TEST(PolygonInverseGamma, OracleFormsInASquareAreTheFlatOnes) {
   const nlohmann::json base = {{"kernel", {{"type", "gaussian"}, {"h", kH}, {"b", kB}}},
                                {"points", {{0.3, 0.0}, {0.3, -0.8}, {0.3, -3.2}}},
@@ -265,13 +288,28 @@ TEST(PolygonInverseGamma, OracleFormsInASquareAreTheFlatOnes) {
   for (const auto& x : fsq::parse_scene(base).points) {
     const auto a = poly.evaluate(x), b = flat.evaluate(x);
     EXPECT_TRUE(a.converged);
-    for (std::size_t f = 0; f < a.gradp.size(); ++f)
-      for (int c = 0; c < 2; ++c)
-        EXPECT_LE(std::abs(a.gradp[f].second.value[c] - b.gradp[f].second.value[c]),
-                  a.gradp[f].second.error + b.gradp[f].second.error);
-    for (std::size_t f = 0; f < a.divu.size(); ++f)
-      EXPECT_LE(std::abs(a.divu[f].second.value - b.divu[f].second.value),
-                a.divu[f].second.error + b.divu[f].second.error);
+    ASSERT_EQ(a.gradp.size(), 2u);
+    ASSERT_EQ(b.gradp.size(), 2u);
+    ASSERT_EQ(a.divu.size(), 1u);
+    ASSERT_EQ(b.divu.size(), 1u);
+    const fsq::Scene s = fsq::parse_scene(base);
+    const double bound = std::max({s.p.shifted(x[0], x[1]).abs_bound(kDelta),
+                                   s.u.shifted(x[0], x[1]).abs_bound(kDelta),
+                                   s.v.shifted(x[0], x[1]).abs_bound(kDelta)});
+    const double scale = bound / kH;
+    for (std::size_t f = 0; f < a.gradp.size(); ++f) {
+      ASSERT_EQ(a.gradp[f].first, b.gradp[f].first);
+      for (int c = 0; c < 2; ++c) {
+        const double diff = std::abs(a.gradp[f].second.value[c] - b.gradp[f].second.value[c]);
+        EXPECT_LE(diff, a.gradp[f].second.error + b.gradp[f].second.error);
+        EXPECT_LE(diff, 1e-13 * scale);
+      }
+    }
+    for (std::size_t f = 0; f < a.divu.size(); ++f) {
+      const double diff = std::abs(a.divu[f].second.value - b.divu[f].second.value);
+      EXPECT_LE(diff, a.divu[f].second.error + b.divu[f].second.error);
+      EXPECT_LE(diff, 1e-13 * scale);
+    }
   }
 }
 

@@ -151,6 +151,33 @@ inline void expect_rows_match(const std::vector<Row>& rows, const std::string& l
               label.c_str(), checked, worst_ratio, worst_under);
 }
 
+/// The surfaces of group bench of the curved reference (tests/reference/CURVED_SPEC.md, the
+/// work-precision study's drop and wave), whose rows are in bench_curved_gaussian_h0.1_b3.csv
+/// but not in curved_cases.json: the disc of centre (0.1, -0.2) and radius 1 (fluid inside) and
+/// the wave y = 0.04 sin(10 x + 0.3) (fluid below).
+inline nlohmann::json bench_curved_surface(const std::string& case_name) {
+  if (case_name == "bench_drop")
+    return {{"type", "disc"}, {"center", {0.1, -0.2}}, {"radius", 1.0}, {"fluid", "inside"}};
+  if (case_name == "bench_wave")
+    return {{"type", "wave"}, {"amplitude", 0.04}, {"wavenumber", 10.0}, {"phase", 0.3}};
+  throw std::runtime_error("case '" + case_name + "' is not of group bench");
+}
+
+/// The rows of bench_curved_gaussian_h0.1_b3.csv of one case whose quantity passes keep.
+inline std::vector<Row> bench_curved_rows(const std::string& case_name,
+                                          const std::function<bool(const std::string&)>& keep) {
+  auto rows = read_rows(std::filesystem::path(FSQ_SOURCE_DIR) / "reference_data" /
+                        "bench_curved_gaussian_h0.1_b3.csv");
+  std::erase_if(rows, [&](const Row& r) { return r.case_name != case_name || !keep(r.quantity); });
+  return rows;
+}
+
+/// Whether a quantity is one of the forms with 1/Gamma(x*) inside the integral (the band
+/// integral: grad p C and D, div u C).
+inline bool nested_form(const std::string& quantity) {
+  return quantity == "gradp_C" || quantity == "gradp_D" || quantity == "divu_C";
+}
+
 /// The flat-surface reference files (tests/reference/SPEC.md), and a test name for a file.
 inline std::vector<std::string> flat_reference_files() {
   return {"flat_gaussian_h1_b2.csv",    "flat_gaussian_h1_b3.csv", "flat_gaussian_h1_b4.csv",

@@ -32,7 +32,8 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
-TEST(Sweep, BitForBitTheSameWithOneAndTwoThreadsAndAsASerialLoop) {
+// Bit-identity of one computation run three ways (a determinism check, not accuracy evidence).
+TEST(Sweep, OneAndTwoThreadsAndASerialLoopBitIdentity) {
   // every quantity (C and D included: they read the shared Gamma(x*) table), 203 points through
   // the layer and below it, and off the axis
   const Scene scene = parse_scene(nlohmann::json{

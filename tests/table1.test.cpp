@@ -243,8 +243,19 @@ double norm_grad(const std::string& p, std::array<double, 2> x) {
   return std::hypot(q.dx()(x[0], x[1]), q.dy()(x[0], x[1]));
 }
 
-TEST(Table1, VerdictsOrdersLimitsAndTheCommittedTable) {
-  const t1::Table t = t1::measure();
+// The measured table, once per process (the two tests below share it).
+const t1::Table& measured() {
+  static const t1::Table t = t1::measure();
+  return t;
+}
+
+// Every verdict against the analysis (theory()) and the paper, every consistent order within
+// 0.1 of the theory's, the limits against closed forms (|grad p|/2, div B's chord term); C = S
+// on the surface and full = std (identities: p(x0) = 0 and p = 0 on the surface make the extra
+// terms vanish); D's and div C's limits the same across fields (a relation between fsq's
+// numbers). A measurement of the paper's Table I with fsq as the instrument.
+TEST(Table1, VerdictsOrdersAndLimits) {
+  const t1::Table& t = measured();
   ASSERT_EQ(t.rows.size(), 24u);
   int measured = 0;
   for (const t1::Row& r : t.rows) {
@@ -339,8 +350,13 @@ TEST(Table1, VerdictsOrdersLimitsAndTheCommittedTable) {
   ASSERT_GE(c_ratio.size(), 2u);
   for (double x : d_ratio) EXPECT_NEAR(x, d_ratio[0], 1e-5 * d_ratio[0]);
   for (double x : c_ratio) EXPECT_NEAR(x, c_ratio[0], 1e-5 * c_ratio[0]);
+}
 
-  // The committed reference_data/table1.json: the same verdicts (and orders to 0.01).
+// The committed reference_data/table1.json (written by `fsq table1`): the same rows and
+// verdicts, and the orders to 0.01. A regression check against fsq's own earlier output, not
+// accuracy evidence: it says the committed table is what the code measures now.
+TEST(Table1, CommittedTableRegression) {
+  const t1::Table& t = measured();
   const json mine = t1::to_json(t);
   ASSERT_EQ(reference()["rows"].size(), mine["rows"].size());
   for (std::size_t i = 0; i < mine["rows"].size(); ++i) {

@@ -161,7 +161,9 @@ TEST(DomainIntegral, RefusesDomainsTooSmallForTheSplit) {
 // weights, p and u other than Table II's: int g.<grad p>^{C,D} dV and int q <div u>^C dV, the
 // nested ones from the oracle's C/D forms at every node (Gamma(x*) at ~10^3 points a node), the
 // exchanged from Gamma and the moments at the node alone. The same rule (K41, 32 angles)
-// for both; tolerance: their summed estimates (each includes the rule's |K21 - G10|).
+// for both; tolerance: their summed estimates (each includes the rule's |K21 - G10|), and 1e-13
+// of the value. Two algorithms sharing the moments and Gamma (support_moments, held to the
+// float128 references elsewhere); what differs is the band integral with Gamma(x*).
 TEST(ExchangedForms, EqualTheNestedIntegralsOnADrop) {
   const double R = 0.8;
   const Vec2 c{0.2, -0.1};
@@ -199,8 +201,17 @@ TEST(ExchangedForms, EqualTheNestedIntegralsOnADrop) {
   });
   const char* names[] = {"g.<grad p>^C", "g.<grad p>^D", "q <div u>^C"};
   for (std::size_t k = 0; k < 3; ++k) {
-    EXPECT_NEAR(exchanged.value[k], nested.value[k], nested.error[k] + exchanged.error[k]) << names[k];
-    EXPECT_GT(std::abs(nested.value[k]), 1e3 * (nested.error[k] + exchanged.error[k])) << names[k] << ": too small to tell";
+    const double diff = std::abs(exchanged.value[k] - nested.value[k]);
+    const double estimates = nested.error[k] + exchanged.error[k];
+    std::printf(
+        "%s: nested %.16g, exchanged %.16g, |difference| %.2g, estimates %.2g (relative %.2g)\n",
+        names[k], nested.value[k], exchanged.value[k], diff, estimates,
+        estimates / std::abs(nested.value[k]));
+    EXPECT_LE(diff, estimates) << names[k];
+    EXPECT_GT(std::abs(nested.value[k]), 1e3 * estimates) << names[k] << ": too small to tell";
+    // and, whatever the estimates (pessimistic here, ~1e-11 relative), within 1e-13 of the value:
+    // the accuracy asked of every node (measured: 3e-16)
+    EXPECT_LE(diff, 1e-13 * std::abs(nested.value[k])) << names[k];
   }
 }
 
@@ -228,22 +239,37 @@ void expect_same_measure(const json& now, const json& ref, const char* key, cons
                          << ": reference_data/table2.json is stale? regenerate it with `fsq table2` (README)";
 }
 
+// One run of `fsq table2 --json --out-dir DIR` per process (the two tests below share it): the
+// printed JSON, and the files written (the same JSON; the Markdown table).
+const json& table2_run() {
+  static const json now = [] {
+    namespace fs = std::filesystem;
+    const fs::path dir = fsq_test::temp_path("table2");
+    fs::create_directories(dir);
+    const fs::path table1 = fs::path(FSQ_SOURCE_DIR) / "reference_data" / "table1.json";
+    if (fs::exists(table1))
+      fs::copy_file(table1, dir / "table1.json", fs::copy_options::overwrite_existing);
+    const auto run =
+        fsq_test::run_fsq_args({"table2", "--json", "--out-dir", dir.string()}, "table2");
+    EXPECT_TRUE(run.exit.exited && run.exit.code == 0) << run.err;
+    if (!(run.exit.exited && run.exit.code == 0)) return json();
+    json j = json::parse(run.out);
+    EXPECT_EQ(json::parse(fsq_test::read_text((dir / "table2.json").string())), j);
+    EXPECT_NE(fsq_test::read_text((dir / "table2.md").string()).find("| B | B | disc |"),
+              std::string::npos);
+    return j;
+  }();
+  return now;
+}
+
 // `fsq table2 --json`: every row that is not pending has every verdict decided and equal to the
 // paper's (satisfied: residual + estimate <= 1e-10; violated: residual - estimate >= 1e-4); the
-// rows are pending exactly where the oracle refuses C and D; the files are written; and the
-// result matches the committed reference_data/table2.json (rows, verdicts, numbers within their
-// estimates).
-TEST(Table2, VerdictsMatchThePaperAndTheCommittedTable) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fsq_test::temp_path("table2");
-  fs::create_directories(dir);
-  const fs::path table1 = fs::path(FSQ_SOURCE_DIR) / "reference_data" / "table1.json";
-  if (fs::exists(table1)) fs::copy_file(table1, dir / "table1.json", fs::copy_options::overwrite_existing);
-  const auto run = fsq_test::run_fsq_args({"table2", "--json", "--out-dir", dir.string()}, "table2");
-  ASSERT_TRUE(run.exit.exited && run.exit.code == 0) << run.err;
-  const json now = json::parse(run.out);
-  EXPECT_EQ(json::parse(fsq_test::read_text((dir / "table2.json").string())), now);
-  EXPECT_NE(fsq_test::read_text((dir / "table2.md").string()).find("| B | B | disc |"), std::string::npos);
+// rows are pending exactly where the oracle refuses C and D; the files are written. A
+// measurement of the paper's Table II with fsq as the instrument; the exchange check inside is
+// a consistency check of two ways to the same integrals.
+TEST(Table2, VerdictsMatchThePaper) {
+  const json& now = table2_run();
+  ASSERT_TRUE(now.is_object()) << "fsq table2 failed";
 
   // the disc's C and D are nested (the oracle's forms at each node) where the oracle has them;
   // the rectangle's by the exchanged order (exchanged_forms.hpp), which needs no Gamma(x*)
@@ -280,14 +306,24 @@ TEST(Table2, VerdictsMatchThePaperAndTheCommittedTable) {
   // independent check of exchanged_forms.hpp (one integrand needs Gamma(x*) at 10^3 points a node,
   // the other Gamma at the node only). They must agree within their summed estimates, and those
   // estimates must be at quadrature level (1e-13 of each integrand's L1 norm).
+  int exchange_checks = 0;
   for (const json& d : now["domains"]) {
     if (d["cd_method"] != "nested" || !disc_cd) continue;
     ASSERT_TRUE(d.contains("exchange_check")) << d["name"];
     const json& c = d["exchange_check"];
     EXPECT_LE(c["ratio"].get<double>(), 1.0) << d["name"] << ": worst " << c["worst"];
     EXPECT_LE(c["relative"].get<double>(), 1e-13) << d["name"] << ": worst " << c["worst"];
+    ++exchange_checks;
   }
+  EXPECT_EQ(exchange_checks, disc_cd ? 1 : 0) << "the disc, where both orders are computed";
+}
 
+// The committed reference_data/table2.json (written by `fsq table2`): the same rows and verdicts,
+// and the numbers within twice their summed estimates. A regression check against fsq's own
+// earlier output, not accuracy evidence.
+TEST(Table2, CommittedTableRegression) {
+  const json& now = table2_run();
+  ASSERT_TRUE(now.is_object()) << "fsq table2 failed";
   const json ref = json::parse(fsq_test::read_text(std::string(FSQ_SOURCE_DIR) + "/reference_data/table2.json"));
   ASSERT_EQ(ref["rows"].size(), now["rows"].size());
   for (std::size_t i = 0; i < ref["rows"].size(); ++i) {

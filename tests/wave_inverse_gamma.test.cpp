@@ -9,7 +9,9 @@
 //    split exactly in eta at those crossings and in xi at the cusps, the crests' verticals (the swallowtails' crossings), the intersections with the
 //    circle r = delta and xi = +-delta; Boost's adaptive Gauss-Kronrod in xi, a 30-point Gauss rule
 //    in eta, both after the cosine map, and Gamma(x*) from support_moments;
-//  - the Oracle's C and D forms on a wave, gentle and sharp-crested: requested accuracy reached.
+//  - the Oracle's C and D forms under the sharp-crested wave against the float128 reference of
+//    group bench (reference_compare.hpp), and at two more points (a steep wave, the sharp one)
+//    the requested accuracy reached by fsq's own estimate (a consistency check).
 #include <gtest/gtest.h>
 
 #include <boost/math/quadrature/gauss.hpp>
@@ -27,6 +29,7 @@
 #include "fsq/scene.hpp"
 #include "fsq/support_moments.hpp"
 #include "fsq/wave_inverse_gamma_moments.hpp"
+#include "reference_compare.hpp"
 
 namespace {
 
@@ -204,7 +207,29 @@ TEST(WaveInverseGamma, BandMomentsAgreeWithVerticalLines) {
   std::printf("wave band moments vs vertical lines: worst |diff| / (delta^(i+j) |nu_00|) = %.2g\n", worst);
 }
 
-TEST(WaveInverseGamma, OracleGivesCAndDUnderAWave) {
+// The Oracle's C and D forms under the sharp-crested wave (delta A k^2 = 1.2, wave.json's)
+// against the float128 reference (reference_data/bench_curved_gaussian_h0.1_b3.csv, case
+// bench_wave: tests/reference/fsq_curved_reference, group bench; nested tanh-sinh split on the
+// offset curve, Gamma(x*) by erf vertical lines at every node, no lib/ code): grad p C and D,
+// div u C and D, linear and quadratic fields, d/h in {0, 0.5, 1, 2, 2.99} (ten Oracle points of
+// ~2 s). Tolerance and promise of reference_compare.hpp: |fsq - ref| <= 1e-13 |ref| + 1e-14
+// scale, and every estimate at least the true error.
+TEST(WaveInverseGamma, OracleCAndDUnderASharpWaveMatchTheFloat128Reference) {
+  const auto rows = fsq::reference::bench_curved_rows("bench_wave", [](const std::string& q) {
+    return fsq::reference::nested_form(q) || q == "divu_D";
+  });
+  ASSERT_EQ(rows.size(), 2u * 5u * (2 + 2 + 1 + 1)) << "two field sets, five depths, 6 components";
+  fsq::reference::expect_rows_match(rows, "bench_wave C and D", [](const fsq::reference::Row& r) {
+    return fsq::reference::scene_json(r, fsq::reference::bench_curved_surface(r.case_name),
+                                      {"gradp:C,D", "divu:C,D"});
+  });
+}
+
+// A steep wave (A k = 0.4, k = 5) at tolerance 1e-10 and the sharp one at the default 1e-13, at
+// points of no reference: the Oracle converges and its estimate is within the tolerance. A
+// consistency check (the truth is fsq's own estimate); the test above holds such estimates to
+// the reference.
+TEST(WaveInverseGamma, OracleGivesCAndDUnderAWaveToTheRequestedToleranceConsistency) {
   const fsq::Scene scene = fsq::parse_scene_text(R"json({
     "kernel": {"type": "gaussian", "h": 0.1, "b": 3},
     "surface": {"type": "wave", "amplitude": 0.08, "wavenumber": 5, "phase": 0.3},
@@ -214,6 +239,8 @@ TEST(WaveInverseGamma, OracleGivesCAndDUnderAWave) {
   const auto r = oracle.evaluate(scene.points[0]);
   EXPECT_TRUE(r.converged);
   EXPECT_LE(r.worst_relative, 1e-10);
+  ASSERT_EQ(r.gradp.size(), 2u);
+  ASSERT_EQ(r.divu.size(), 1u);
   // wave.json's wave: delta A k^2 = 1.2, swallowtails below the crests, at the default tolerance
   // 1e-13 (a support that barely reaches a crest once took 164 000 nodes for its Gamma, and the
   // Oracle refused this case)
@@ -225,6 +252,8 @@ TEST(WaveInverseGamma, OracleGivesCAndDUnderAWave) {
   const auto rs = fsq::Oracle(sharp).evaluate(sharp.points[0]);
   EXPECT_TRUE(rs.converged);
   EXPECT_LE(rs.worst_relative, 1e-13);
+  ASSERT_EQ(rs.gradp.size(), 2u);
+  ASSERT_EQ(rs.divu.size(), 1u);
 }
 
 }  // namespace

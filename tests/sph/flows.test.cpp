@@ -82,14 +82,13 @@ std::map<std::string, std::pair<std::string, std::string>> committed_table2_verd
 // Table II on the jittered drop (dx = 0.1, alpha = 0, t = 0.0076 s), every runnable row at cfl
 // 0.5 and 0.25: what the drifts show (drift_verdict: linear momentum to round-off and angular
 // momentum to an RK4 error that falls with dt; energy to an error that falls with dt) must be
-// Table II's "momenta" and "PVW" columns, and the verdicts of the committed file
-// reference_data/sph/table2_drift.csv (same setup, written by fsq-sph-validate table2).
+// Table II's "momenta" and "PVW" columns. (The committed file's verdicts are checked against the
+// same columns by CommittedDriftVerdictsRegression below: equal to Table II here and there, the
+// run and the file agree.)
 // Measured: linear momentum <= 8e-16 for B, C, D gradients, 0.18-0.52 for std and S (which blow
 // up before the end); energy of the PVW pairs -1.4e-6..-7.3e-6, falling 31x at dt/2, of (B,D)
 // -1.5e-4 and of (B,C) +3.3e-2, not falling.
 TEST(TableII, DriftsOnTheEllipticalDrop) {
-  const auto committed = committed_table2_verdicts();
-  EXPECT_EQ(committed.size(), 7u);
   for (const TableIIRow& row : table_ii()) {
     if (!row.pair) {
       EXPECT_THROW((void)parse_formulation(std::string(row.div) + "," + row.grad),
@@ -108,11 +107,26 @@ TEST(TableII, DriftsOnTheEllipticalDrop) {
                 v.energy ? "Yes" : "No", row.momenta, row.pvw);
     EXPECT_EQ(v.momenta ? "Yes" : "No", std::string(row.momenta)) << row.pair;
     EXPECT_EQ(v.energy ? "Yes" : "No", std::string(row.pvw)) << row.pair;
+  }
+}
+
+// The verdicts of the committed reference_data/sph/table2_drift.csv (same setup, written by
+// fsq-sph-validate table2) are Table II's columns for every runnable pair. A regression check
+// of fsq's own earlier output: with DriftsOnTheEllipticalDrop (the run's verdicts = Table II) it
+// says that the committed file is what the solver measures now.
+TEST(TableII, CommittedDriftVerdictsRegression) {
+  const auto committed = committed_table2_verdicts();
+  EXPECT_EQ(committed.size(), 7u);
+  int runnable = 0;
+  for (const TableIIRow& row : table_ii()) {
+    if (!row.pair) continue;
+    ++runnable;
     const auto it = committed.find(row.pair);
     ASSERT_NE(it, committed.end()) << row.pair;
-    EXPECT_EQ(it->second.first, v.momenta ? "Yes" : "No") << row.pair;
-    EXPECT_EQ(it->second.second, v.energy ? "Yes" : "No") << row.pair;
+    EXPECT_EQ(it->second.first, std::string(row.momenta)) << row.pair;
+    EXPECT_EQ(it->second.second, std::string(row.pvw)) << row.pair;
   }
+  EXPECT_EQ(runnable, 7);
 }
 
 // The symplectic (kick-drift-kick) option on the drop, (B,B), dx = 0.1, cfl 0.25 (leapfrog is
@@ -359,8 +373,8 @@ TEST(Sloshing, ForcedSwayAgainstLinearTheory) {
 // ---- determinism -----------------------------------------------------------------------------
 
 // Gather loops, serial reductions: 20 steps of the dam break give bitwise the same state on
-// 1 and 2 threads.
-TEST(Determinism, IndependentOfThreadCount) {
+// 1 and 2 threads (a determinism check, not a validation).
+TEST(Determinism, ThreadCountBitIdentity) {
   const Scene sc = scene("dam_break.json", {{"dx", 0.1}});
   auto final_state = [&](int threads) {
     omp_set_num_threads(threads);

@@ -1,6 +1,8 @@
 // The discrete identities of the operator forms, to round-off (Colagrossi et al. 2009, Sec. IV
 // and Table II, after discretisation): momentum conservation of the antisymmetric gradients
-// (B, C, D), the adjoint (discrete PVW) pairs (B,B), (C,C), (D,D), and what is refused.
+// (B, C, D), the adjoint (discrete PVW) pairs (B,B), (C,C), (D,D), and what is refused. These
+// hold by construction of the pair coefficients (the tests named ...Identity); the controls
+// (std, S and the non-adjoint pairs violate them by far) show that the checks can fail.
 #include "fsq/sph/formulation.hpp"
 #include "fsq/sph/neighbours.hpp"
 #include "fsq/sph/operators.hpp"
@@ -102,7 +104,7 @@ TEST_F(Fixture, CloudIsNotTrivial) {
 // Sum_i V_i G_i = 0 and sum_i V_i x_i x G_i = 0 for pair-symmetric coefficients c_ij = c_ji
 // (grad W_ij = -grad W_ji). Tolerance: 100 eps relative to the sum of |pair terms| (each pair
 // cancels exactly; only the summation order rounds).
-TEST_F(Fixture, AntisymmetricGradientsConserveMomenta) {
+TEST_F(Fixture, AntisymmetricGradientsConserveMomentaIdentity) {
   for (auto r : {momentum_residual(GradB{}), momentum_residual(GradC{}), momentum_residual(GradD{})}) {
     EXPECT_LT(r[0], 100 * kEps);
     EXPECT_LT(r[1], 100 * kEps);
@@ -119,7 +121,7 @@ TEST_F(Fixture, StdAndShepardGradientsDoNotConserveMomentum) {
 // Discrete PVW (eq. 28 after discretisation): sum V u.G(p) = -sum V p D(u) for every p and u
 // for the adjoint pairs (B,B), (C,C), (D,D). Tolerance 1000 eps relative to the two works (sums
 // of ~10^5 terms of both signs). Table II: PVW satisfied for exactly these three.
-TEST_F(Fixture, AdjointPairsSatisfyTheDiscretePVW) {
+TEST_F(Fixture, AdjointPairsSatisfyTheDiscretePVWIdentity) {
   for (const char* name : {"B,B", "C,C", "D,D"}) {
     const Formulation f = parse_formulation(name);
     EXPECT_TRUE(f.is_adjoint()) << name;
@@ -137,7 +139,7 @@ TEST_F(Fixture, OtherTableIIPairsViolateTheDiscretePVW) {
 
 // Constant p = p0: G^std(p0) = p0 sum_j grad W_ij V_j, the discrete eq. (18), which does not
 // vanish near the free surface; and G^B(p0) = 2 G^std(p0) exactly. Tolerance 10 eps of |G^std|.
-TEST_F(Fixture, ConstantPressureGivesTheDiscreteEq18) {
+TEST_F(Fixture, ConstantPressureGivesTheDiscreteEq18Identity) {
   cloud.p.setConstant(2.5);
   Array sx, sy, bx, by;
   pressure_gradient(GradStd{}, pairs, cloud, sx, sy);
@@ -150,7 +152,7 @@ TEST_F(Fixture, ConstantPressureGivesTheDiscreteEq18) {
 }
 
 // Results must not depend on the thread count (gather, no atomics): bitwise equal.
-TEST_F(Fixture, GradientIsIndependentOfThreadCount) {
+TEST_F(Fixture, GradientThreadCountBitIdentity) {
   Array g1x, g1y, g2x, g2y;
   const int saved = omp_get_max_threads(), saved_min = parallel_min_rows;
   parallel_min_rows = 0;
