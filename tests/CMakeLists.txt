@@ -24,6 +24,7 @@ add_executable(fsq_tests
   table2.test.cpp
   invariance.test.cpp
   radial_rounding.test.cpp
+  ordinary_scenes.test.cpp
 )
 target_link_libraries(fsq_tests PRIVATE fsq fsq_baselines fsq_warnings GTest::gtest_main
                       quadmath)  # float128 Owen's T (polygon_inverse_gamma.test.cpp)
