@@ -28,15 +28,15 @@ double bracketed_root(F f, double a, double b, double fa, double fb) {
 }
 
 /// g'(X) = 2 v . gamma' and g''(X) = 2 (|gamma'|^2 + v . gamma'') for the wave, g = rho^2
-/// (gamma'' = (0, y''), y'' = -A k^2 sin(alpha + k t), alpha the anchor's phase).
+/// (gamma'' = (0, y''), y'' = -A k^2 sin(alpha + k t), alpha the anchor's reduced phase: the
+/// argument then rounds by eps (pi + k t), not eps k |X|).
 double wave_g_prime(const WavePiece& w, double t) {
   const CurvePoint p = w.at(t);
   return 2 * dot(p.v, p.tangent);
 }
 double wave_g_second(const WavePiece& w, double t) {
   const CurvePoint p = w.at(t);
-  const double kt = w.k * t;
-  const double y2 = -w.A * w.k * w.k * (w.sin_anchor * std::cos(kt) + w.cos_anchor * std::sin(kt));
+  const double y2 = -w.A * w.k * w.k * std::sin(w.phase_anchor + w.k * t);
   return 2 * (dot(p.tangent, p.tangent) + p.v[1] * y2);
 }
 
@@ -76,7 +76,9 @@ CurvePoint ArcPiece::at(double phi) const {
 
 void WavePiece::set_anchor(double X, Vec2 x) {
   X_anchor = X;
-  const SinCos phi = sin_cos(reduced_phase(k, X, phase));
+  const DoubleDouble reduced = reduced_phase(k, X, phase);
+  phase_anchor = reduced.hi;
+  const SinCos phi = sin_cos(reduced);
   cos_anchor = phi.cos;
   sin_anchor = phi.sin;
   anchor = {X - x[0], (level - x[1]) + A * sin_anchor};

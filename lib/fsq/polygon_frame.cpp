@@ -47,6 +47,7 @@ PolygonFrame::PolygonFrame(const std::vector<Vec2>& vertices, Vec2 x, double rea
     : vertex_count_(vertices.size()), reach_(reach) {
   far_distance_ = std::numeric_limits<double>::infinity();
   const std::size_t n = vertices.size();
+  sides_.reserve(4);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 a = vertices[i], b = vertices[(i + 1) % n];
     // a first look in global coordinates, wrong by at most a few eps of them
@@ -57,7 +58,8 @@ PolygonFrame::PolygonFrame(const std::vector<Vec2>& vertices, Vec2 x, double rea
                           std::abs(x[0]) + std::abs(x[1]));
     if (rough <= reach + slack) sides_.push_back(frame_side(vertices, i, x));
   }
-  const FrameNearest near = nearest({0.0, 0.0});
+  origin_nearest_ = nearest({0.0, 0.0});
+  const FrameNearest& near = origin_nearest_;
   origin_inside_ = near.side != nullptr && near.distance < reach ? inside_at({0.0, 0.0}, near)
                                                                  : winds_around(vertices, x);
 }

@@ -57,6 +57,10 @@ class PolygonFrame {
   const FrameSide* side(int index) const;
   /// The nearest boundary point to p among the sides within reach.
   FrameNearest nearest(Vec2 p) const;
+  /// The same for x itself (found once, when the frame is built).
+  const FrameNearest& origin_nearest() const { return origin_nearest_; }
+  /// Whether x (not on the boundary) is in the fluid.
+  bool origin_inside() const { return origin_inside_; }
   /// Whether p (not on the boundary) is in the fluid.
   bool inside(Vec2 p) const;
   /// Vertex k as an offset from x (k the start of a side within reach).
@@ -70,6 +74,7 @@ class PolygonFrame {
   std::vector<FrameSide> sides_;
   std::size_t vertex_count_ = 0;
   double reach_ = 0.0, far_distance_ = 0.0;
+  FrameNearest origin_nearest_;
   bool origin_inside_ = false;
 };
 

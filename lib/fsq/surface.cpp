@@ -108,16 +108,18 @@ Location frame_location(std::shared_ptr<const PolygonFrame> frame, Vec2 p, doubl
                         double rounding) {
   Location loc;
   loc.polygon = frame;
-  const FrameNearest near = frame->nearest(p);
+  const bool origin = p[0] == 0.0 && p[1] == 0.0;
+  const FrameNearest near = origin ? frame->origin_nearest() : frame->nearest(p);
+  auto inside = [&] { return origin ? frame->origin_inside() : frame->inside(p); };
   if (near.side == nullptr || !(near.distance < frame->reach() - norm(p))) {
     loc.distance = near.side == nullptr ? frame->far_distance() : near.distance;
-    loc.kind = frame->inside(p) ? Location::Kind::inside : Location::Kind::outside;
+    loc.kind = inside() ? Location::Kind::inside : Location::Kind::outside;
     return loc;
   }
   loc.distance = near.distance;
   const double snap = 1e-14 * delta;
   if (near.distance > snap) {
-    if (frame->inside(p)) return loc;
+    if (inside()) return loc;
     // (a point meant to be on a slanted side; the moments are those of its exact position,
     // winding number 0 around it)
     loc.kind = near.distance <= rounding ? Location::Kind::boundary : Location::Kind::outside;
@@ -147,7 +149,7 @@ Location locate_polygon(const PolygonSurface& p, Vec2 x, double delta) {
   auto frame = std::make_shared<const PolygonFrame>(p.vertices, x, kPolygonFrameReach * delta);
   // the rounding of x's and the nearest side's coordinates: what a point meant to be on it misses
   // by
-  const FrameNearest near = frame->nearest({0.0, 0.0});
+  const FrameNearest& near = frame->origin_nearest();
   double scale = 0.0;
   if (near.side != nullptr) {
     const std::size_t n = p.vertices.size(), i = std::size_t(near.side->index);
