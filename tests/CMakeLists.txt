@@ -30,6 +30,11 @@ target_compile_definitions(fsq_tests PRIVATE FSQ_SOURCE_DIR="${PROJECT_SOURCE_DI
 add_dependencies(fsq_tests fsq-cli)
 include(GoogleTest)
 gtest_discover_tests(fsq_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# Every estimate at least its true error against every reference file (apps/fsq_sharpness.cpp;
+# --quick leaves out the wave's C and D forms, seconds a point). Sharpness is reported, not asserted.
+add_test(NAME SharpnessReport.EveryEstimateAtLeastItsTrueError
+         COMMAND fsq_sharpness --quick --out ${CMAKE_CURRENT_BINARY_DIR}/sharpness_quick.md)
+set_tests_properties(SharpnessReport.EveryEstimateAtLeastItsTrueError PROPERTIES TIMEOUT 600)
 # fsq crosscheck (issue 8): its own binary, since it links the solver library (fsq_sph)
 if(TARGET fsq_crosscheck)
   add_executable(fsq_crosscheck_tests crosscheck.test.cpp)

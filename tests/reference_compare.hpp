@@ -13,109 +13,15 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
-#include "fsq/oracle.hpp"
-#include "fsq/scene.hpp"
+#include "reference_rows.hpp"
 
 namespace fsq::reference {
-
-struct Row {
-  std::string case_name, kernel, fields, quantity, component;
-  double h = 1, b = 3, x = 0, y = 0, value = 0, error = 0;
-};
-
-/// Reads the rows of a reference CSV by its column names (kernel, h, b, fields, x, y, quantity,
-/// component, value, error, and case when present); '#' lines are comments.
-inline std::vector<Row> read_rows(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::vector<Row> rows;
-  std::string line;
-  std::map<std::string, int> column;
-  auto split = [](const std::string& s) {
-    std::vector<std::string> f;
-    std::stringstream ss(s);
-    std::string item;
-    while (std::getline(ss, item, ',')) f.push_back(item);
-    return f;
-  };
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    const auto f = split(line);
-    if (column.empty()) {
-      for (std::size_t i = 0; i < f.size(); ++i) column[f[i]] = int(i);
-      continue;
-    }
-    auto text = [&](const char* name) {
-      return column.count(name) ? f.at(column[name]) : std::string();
-    };
-    auto number = [&](const char* name, double fallback) {
-      const std::string t = text(name);
-      return t.empty() ? fallback : std::stod(t);
-    };
-    rows.push_back({text("case"), text("kernel"), text("fields"), text("quantity"),
-                    text("component"), number("h", 1), number("b", 3), number("x", 0),
-                    number("y", 0), number("value", 0), number("error", 0)});
-  }
-  return rows;
-}
-
-/// The field sets of tests/reference/SPEC.md: p, u_x, u_y.
-inline const std::map<std::string, std::array<const char*, 3>>& field_sets() {
-  static const std::map<std::string, std::array<const char*, 3>> sets = {
-      {"none", {"-y", "x", "-y"}},
-      {"linear", {"-y", "x", "-y"}},
-      {"quadratic", {"-y*(1 + x + y)", "x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"}},
-      {"cubic", {"-y*(1 + x^2 - 2*x*y + y^2)", "x^3 - y^2*x", "y^3 - 3*x^2*y + x*y"}}};
-  return sets;
-}
-
-/// A one-point scene for a row: its kernel, point and fields; the surface given by the caller.
-inline nlohmann::json scene_json(const Row& r, const nlohmann::json& surface,
-                                 const nlohmann::json& quantities) {
-  nlohmann::json k{{"type", r.kernel}, {"h", r.h}};
-  if (r.kernel == "gaussian") k["b"] = r.b;
-  const auto& f = field_sets().at(r.fields);
-  nlohmann::json j{{"kernel", k}, {"surface", surface}, {"points", {{r.x, r.y}}},
-                   {"p", f[0]},   {"u", {f[1], f[2]}},  {"tolerance", 1e-13}};
-  if (!quantities.is_null()) j["quantities"] = quantities;
-  return j;
-}
-
-/// The fast value and its estimate for a reference row, from the oracle's JSON output.
-inline std::pair<double, double> fast_value(const nlohmann::json& point, const Row& r) {
-  const int c = r.component == "y" ? 1 : 0;
-  auto pick = [&](const nlohmann::json& e) {
-    const auto& v = e.at("value");
-    return std::pair<double, double>{v.is_array() ? v[c].get<double>() : v.get<double>(),
-                                     e.at("error").get<double>()};
-  };
-  const std::string& q = r.quantity;
-  if (q == "Gamma" || q == "gradGamma" || q == "gradGamma_surface") return pick(point.at(q));
-  if (q == "p_mean") return pick(point.at("p").at("mean"));
-  if (q.rfind("gradp_", 0) == 0) return pick(point.at("gradp").at(q.substr(6)));
-  if (q.rfind("divu_", 0) == 0) return pick(point.at("divu").at(q.substr(5)));
-  throw std::runtime_error("unknown reference quantity " + q);
-}
-
-inline double natural_scale(const Row& r, const Scene& s) {
-  const double delta = std::visit([](const auto& k) { return k.support(); }, s.kernel);
-  const auto p = s.p.shifted(r.x, r.y), u = s.u.shifted(r.x, r.y), v = s.v.shifted(r.x, r.y);
-  const double ps = p.abs_bound(delta), us = std::max(u.abs_bound(delta), v.abs_bound(delta));
-  const std::string& q = r.quantity;
-  if (q == "Gamma") return 1.0;
-  if (q.rfind("gradGamma", 0) == 0) return 1.0 / r.h;
-  if (q == "p_mean") return ps;
-  if (q.rfind("gradp_", 0) == 0) return ps / r.h;
-  return us / r.h;
-}
 
 /// Checks every row against fsq (one evaluation per case, fields and point) and prints the
 /// worst ratios; scene_for gives the scene JSON of a row.
@@ -149,19 +55,6 @@ inline void expect_rows_match(const std::vector<Row>& rows, const std::string& l
   }
   std::printf("%s: %d values, worst |error|/allowed = %.3g, worst true/estimate = %.3g\n",
               label.c_str(), checked, worst_ratio, worst_under);
-}
-
-/// The flat-surface reference files (tests/reference/SPEC.md), and a test name for a file.
-inline std::vector<std::string> flat_reference_files() {
-  return {"flat_gaussian_h1_b2.csv",    "flat_gaussian_h1_b3.csv", "flat_gaussian_h1_b4.csv",
-          "flat_gaussian_h0.05_b3.csv", "flat_wendland_c2_h1.csv", "flat_cubic_spline_h1.csv"};
-}
-inline std::string test_name(const std::string& file, const std::string& prefix) {
-  std::string n =
-      file.substr(prefix.size(), file.size() - prefix.size() - 4);  // no prefix, no .csv
-  for (char& ch : n)
-    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-  return n;
 }
 
 }  // namespace fsq::reference
