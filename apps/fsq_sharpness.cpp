@@ -37,6 +37,7 @@ struct Options {
   fs::path data = fs::path(FSQ_SOURCE_DIR) / "reference_data";
   fs::path out;  // default: docs/accuracy/sharpness[_tol<t>].md in the source tree
   double tolerance = 1e-13;
+  std::string tolerance_text;  // as given, for the default file name
   bool quick = false;  // leave out the rows that cost seconds a point (the wave's C and D forms)
   std::vector<std::string> only;  // development aid: these files only
   int worst = 20;                 // rows listed with the largest estimate / true error
@@ -309,13 +310,9 @@ std::string report(const std::vector<Sample>& samples, const Options& opt,
          least_sharp(samples, opt.worst);
 }
 
-fs::path default_out(double tolerance) {
-  std::string name = "sharpness.md";
-  if (tolerance != 1e-13) {
-    char t[32];
-    std::snprintf(t, sizeof t, "sharpness_tol%g.md", tolerance);
-    name = t;
-  }
+fs::path default_out(const Options& opt) {
+  const std::string name =
+      opt.tolerance == 1e-13 ? "sharpness.md" : "sharpness_tol" + opt.tolerance_text + ".md";
   return fs::path(FSQ_SOURCE_DIR) / "docs" / "accuracy" / name;
 }
 
@@ -340,7 +337,7 @@ bool parse(int argc, char** argv, Options& opt, std::string& command) {
     if (a == "--quick")
       opt.quick = true;
     else if (a == "--tolerance" && has_value)
-      opt.tolerance = std::stod(argv[++i]);
+      opt.tolerance = std::stod(opt.tolerance_text = argv[++i]);
     else if (a == "--out" && has_value)
       opt.out = argv[++i];
     else if (a == "--data" && has_value)
@@ -353,7 +350,7 @@ bool parse(int argc, char** argv, Options& opt, std::string& command) {
       return false;
     if (a != "--out") command += " " + a + (a == "--quick" ? "" : " " + std::string(argv[i]));
   }
-  if (opt.out.empty()) opt.out = default_out(opt.tolerance);
+  if (opt.out.empty()) opt.out = default_out(opt);
   return opt.tolerance > 0 && opt.tolerance < 1;
 }
 
