@@ -73,7 +73,8 @@ inline const std::map<std::string, std::array<const char*, 3>>& field_sets() {
       {"none", {"-y", "x", "-y"}},
       {"linear", {"-y", "x", "-y"}},
       {"quadratic", {"-y*(1 + x + y)", "x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"}},
-      {"cubic", {"-y*(1 + x^2 - 2*x*y + y^2)", "x^3 - y^2*x", "y^3 - 3*x^2*y + x*y"}}};
+      {"cubic", {"-y*(1 + x^2 - 2*x*y + y^2)", "x^3 - y^2*x", "y^3 - 3*x^2*y + x*y"}},
+      {"cubic_p", {"x^3 - y^3 + x*y^2", "x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"}}};
   return sets;
 }
 
@@ -153,7 +154,8 @@ inline nlohmann::json quantities_for(const std::vector<std::string>& reference_q
 /// The flat-surface reference files (tests/reference/SPEC.md), and a test name for a file.
 inline std::vector<std::string> flat_reference_files() {
   return {"flat_gaussian_h1_b2.csv",    "flat_gaussian_h1_b3.csv", "flat_gaussian_h1_b4.csv",
-          "flat_gaussian_h0.05_b3.csv", "flat_wendland_c2_h1.csv", "flat_cubic_spline_h1.csv"};
+          "flat_gaussian_h0.05_b3.csv", "flat_wendland_c2_h1.csv", "flat_cubic_spline_h1.csv",
+          "flat_sharp_cd.csv"};
 }
 inline std::string test_name(const std::string& file, const std::string& prefix) {
   std::string n =

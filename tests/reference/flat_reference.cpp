@@ -7,19 +7,19 @@
 //
 // Deliberately no fsq header and no fsq code: own kernels, own fields, own algorithm, own precision.
 
+#include <omp.h>
+
+#include <algorithm>
 #include <boost/math/quadrature/tanh_sinh.hpp>
 #include <boost/math/special_functions/chebyshev.hpp>
 #include <boost/math/special_functions/gamma.hpp>
 #include <boost/multiprecision/float128.hpp>
-
-#include <omp.h>
-
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -137,12 +137,14 @@ struct Kernel {
 // ------------------------------------------------------------------------------------------
 // Fields
 // ------------------------------------------------------------------------------------------
-enum class FType { Linear, Quadratic, Cubic };
+enum class FType { Linear, Quadratic, Cubic, CubicP };
 const char* field_name(FType f) {
   switch (f) {
     case FType::Linear: return "linear";
     case FType::Quadratic: return "quadratic";
     case FType::Cubic: return "cubic";
+    case FType::CubicP:
+      return "cubic_p";
   }
   return "?";
 }
@@ -151,6 +153,8 @@ R field_p(FType f, const R& x, const R& y) {
     case FType::Linear: return -y;
     case FType::Quadratic: return -y * (1 + x + y);
     case FType::Cubic: return -y * (1 + x * x - 2 * x * y + y * y);
+    case FType::CubicP:
+      return x * x * x - y * y * y + x * y * y;
   }
   return 0;
 }
@@ -161,6 +165,7 @@ void field_u(FType f, const R& x, const R& y, R& ux, R& uy) {
       uy = -y;
       return;
     case FType::Quadratic:
+    case FType::CubicP:  // the quadratic set's u with a cubic p
       ux = x * x + x * y + y * y;
       uy = x * x - 2 * x * y + y * y;
       return;
@@ -781,6 +786,130 @@ int run_config(const Config& cfg, int threads) {
 }
 
 // ------------------------------------------------------------------------------------------
+// Case lists: single points with their own kernel and field sets (SPEC.md, "Case lists")
+// ------------------------------------------------------------------------------------------
+struct PointCase {
+  std::string kernel_name, h_str, b_str;
+  Kernel K;
+  double x0, y0;  // the point as fsq receives it (doubles)
+  std::vector<FType> fields;
+};
+
+struct CaseList {
+  std::string name, label;
+  std::vector<PointCase> cases;
+};
+
+// sharp_cd: points where fsq's C and D estimates were 100-1000x their true errors: the Gaussian
+// with b = 4 near the surface with a cubic p, and with b = 6 at depth 0.98 delta (where
+// 1 - Gamma(x*) is ~1e-15 over much of the support), plus b = 6 at two other depths.
+std::vector<CaseList> all_case_lists() {
+  const Kernel b4 = Kernel::gaussian(R(0.1), R(4)), b6 = Kernel::gaussian(R(0.01), R(6));
+  const FType Q = FType::Quadratic, P = FType::CubicP;
+  CaseList sharp{
+      "sharp_cd", "sharpness of the C and D estimates: gaussian h=0.1 b=4 and h=0.01 b=6", {}};
+  sharp.cases.push_back({"gaussian", "0.1", "4", b4, 0.2, -0.07, {P, Q}});
+  sharp.cases.push_back({"gaussian", "0.01", "6", b6, 0.0, -0.059, {Q, P}});
+  for (double d : {0.0, 0.03}) sharp.cases.push_back({"gaussian", "0.01", "6", b6, 0.003, -d, {Q}});
+  return {sharp};
+}
+
+struct CaseRows {
+  Geo geo;
+  std::vector<std::vector<Row>> fields;
+};
+
+// Every case's rows; Gamma(x*) per kernel (keyed by its label), calibrated once.
+std::vector<CaseRows> compute_case_list(const CaseList& list, int threads,
+                                        std::map<std::string, std::unique_ptr<GammaStar>>& stars) {
+  std::vector<CaseRows> out(list.cases.size());
+  for (const auto& c : list.cases) {
+    const std::string key = c.kernel_name + " h=" + c.h_str + " b=" + c.b_str;
+    if (stars.count(key)) continue;
+    stars[key] = std::make_unique<GammaStar>(c.K);
+    stars[key]->calibrate();
+  }
+  struct Task {
+    std::size_t c, f;
+  };
+  std::vector<Task> tasks;
+  for (std::size_t c = 0; c < list.cases.size(); ++c) {
+    out[c].fields.resize(list.cases[c].fields.size());
+    for (std::size_t f = 0; f < list.cases[c].fields.size(); ++f) tasks.push_back({c, f});
+  }
+  for (std::size_t c = 0; c < list.cases.size(); ++c) {
+    const PointCase& pc = list.cases[c];
+    DepthCase dc{"", R(0), R(-pc.y0), R(pc.x0), R(pc.y0)};
+    out[c].geo = compute_geo(pc.K, dc);
+  }
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (int t = 0; t < int(tasks.size()); ++t) {
+    const PointCase& pc = list.cases[tasks[t].c];
+    DepthCase dc{"", R(0), R(-pc.y0), R(pc.x0), R(pc.y0)};
+    GammaStar& gs = *stars.at(pc.kernel_name + " h=" + pc.h_str + " b=" + pc.b_str);
+    out[tasks[t].c].fields[tasks[t].f] =
+        compute_fields(pc.K, dc, pc.fields[tasks[t].f], out[tasks[t].c].geo, gs);
+    std::fprintf(stderr, "[%s]   case %zu %s done\n", list.name.c_str(), tasks[t].c,
+                 field_name(pc.fields[tasks[t].f]));
+  }
+  return out;
+}
+
+int run_case_list(const CaseList& list, int threads) {
+  const double t0 = now_s();
+  std::map<std::string, std::unique_ptr<GammaStar>> stars;
+  const auto rows = compute_case_list(list, threads, stars);
+  R maxerr = 0, calib = 0;
+  for (const auto& cr : rows)
+    for (const auto& f : cr.fields)
+      for (const Row& r : f) maxerr = std::max(maxerr, r.error);
+  for (const auto& [key, gs] : stars) calib = std::max(calib, gs->calib_err);
+  std::printf("# what: flat free-surface reference values for fsq, case list %s: %s\n",
+              list.name.c_str(), list.label.c_str());
+  std::printf(
+      "# how: as the kernel configurations (Cartesian strips, nested Boost tanh_sinh in "
+      "boost::multiprecision::float128, split at the support ends, eta=d and -y*=delta), each case "
+      "its own "
+      "kernel, point and field sets; tolerances outer %s inner %s; independent of lib/ "
+      "(tests/reference/SPEC.md); "
+      "b column = delta/h; run time %.0f s on %d threads\n",
+      fmt(g_tol.outer, "%.0Qe").c_str(), fmt(g_tol.inner, "%.0Qe").c_str(), now_s() - t0, threads);
+  std::printf(
+      "# command: build/release/tests/reference/fsq_flat_reference --cases %s%s > "
+      "reference_data/flat_%s.csv\n",
+      list.name.c_str(), g_extra_args.c_str(), list.name.c_str());
+  std::printf(
+      "# precision: largest error estimate over the file %s (absolute; as the kernel "
+      "configurations'); the "
+      "largest Gamma(x*) error %s (10x the largest difference to a tight recomputation and the "
+      "direct form)\n",
+      fmt(maxerr, "%.2Qe").c_str(), fmt(calib, "%.1Qe").c_str());
+  std::printf("kernel,h,b,fields,x,y,d_over_delta,quantity,component,value,error\n");
+  for (std::size_t c = 0; c < rows.size(); ++c) {
+    const PointCase& pc = list.cases[c];
+    auto print = [&](const Row& r) {
+      std::printf("%s,%s,%s,%s,%.17g,%.17g,%.17g,%s,%s,%s,%s\n", pc.kernel_name.c_str(),
+                  pc.h_str.c_str(), pc.b_str.c_str(), r.fields.c_str(), pc.x0,
+                  pc.y0 == 0 ? 0.0 : pc.y0, double(R(-pc.y0) / pc.K.delta), r.quantity.c_str(),
+                  r.component.c_str(), fmt(r.value, "%.19Qe").c_str(),
+                  fmt(r.error, "%.1Qe").c_str());
+    };
+    const Geo& g = rows[c].geo;
+    print({"none", "Gamma", "0", g.gamma.val, g.gamma.err});
+    print({"none", "gradGamma", "x", g.ggx.val, g.ggx.err});
+    print({"none", "gradGamma", "y", g.ggy.val, g.ggy.err});
+    print({"none", "gradGamma_surface", "x", R(0), R(0)});
+    print({"none", "gradGamma_surface", "y", g.ggs_y.val, g.ggs_y.err});
+    for (const auto& f : rows[c].fields)
+      for (const Row& r : f) print(r);
+  }
+  std::fflush(stdout);
+  std::fprintf(stderr, "[%s] done in %.1f s; max error estimate %s\n", list.name.c_str(),
+               now_s() - t0, fmt(maxerr, "%.2Qe").c_str());
+  return 0;
+}
+
+// ------------------------------------------------------------------------------------------
 // Figure mode (issue 3): the flat-surface curves of the paper's Fig. 3 and Figs. 6-11
 // ------------------------------------------------------------------------------------------
 // Gamma(D) at depth D as a Chebyshev series in t = sqrt(delta - D), for the Gaussian.
@@ -859,6 +988,10 @@ void field_grad_p(FType f, const R& x, const R& y, R& px, R& py) {
       px = -2 * x * y + 2 * y * y;
       py = -1 - x * x + 4 * x * y - 3 * y * y;
       return;
+    case FType::CubicP:  // p = x^3 - y^3 + x y^2
+      px = 3 * x * x + y * y;
+      py = -3 * y * y + 2 * x * y;
+      return;
   }
 }
 R field_div_u(FType f, const R& x, const R& y) {
@@ -866,6 +999,8 @@ R field_div_u(FType f, const R& x, const R& y) {
     case FType::Linear: return R(0);                        // 1 - 1
     case FType::Quadratic: return 2 * x + y + (-2 * x + 2 * y);  // = 3 y
     case FType::Cubic: return 3 * x * x - y * y + 3 * y * y - 3 * x * x + x;  // = 2 y^2 + x
+    case FType::CubicP:
+      return 3 * y;  // the quadratic set's u
   }
   return 0;
 }
@@ -1283,19 +1418,23 @@ int probe_main() {
 }
 
 void usage() {
-  std::fprintf(stderr,
-               "usage: fsq_flat_reference --config NAME [--threads N] > flat_NAME.csv\n"
-               "       fsq_flat_reference --list\n"
-               "       fsq_flat_reference --selfcheck\n"
-               "       fsq_flat_reference --figure N [--threads N] > figNN_reference.csv   (N in 3 6 7 8 9 10 11)\n"
-               "       fsq_flat_reference --figures DIR [--threads N]   (DIR/figNN_reference.csv for all)\n"
-               "options: --tol-outer X --tol-inner X --tol-gouter X --tol-ginner X --max-levels N\n");
+  std::fprintf(
+      stderr,
+      "usage: fsq_flat_reference --config NAME [--threads N] > flat_NAME.csv\n"
+      "       fsq_flat_reference --cases NAME [--threads N] > flat_NAME.csv   (case lists: "
+      "--list)\n"
+      "       fsq_flat_reference --list\n"
+      "       fsq_flat_reference --selfcheck\n"
+      "       fsq_flat_reference --figure N [--threads N] > figNN_reference.csv   (N in 3 6 7 8 9 "
+      "10 11)\n"
+      "       fsq_flat_reference --figures DIR [--threads N]   (DIR/figNN_reference.csv for all)\n"
+      "options: --tol-outer X --tol-inner X --tol-gouter X --tol-ginner X --max-levels N\n");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string config, figures_dir;
+  std::string config, figures_dir, case_list;
   std::vector<int> figures;
   int threads = 2;
   bool list = false, check = false, probe = false;
@@ -1312,6 +1451,8 @@ int main(int argc, char** argv) {
     if (a.rfind("--tol-", 0) == 0 || a == "--max-levels" || a == "--min-complement")
       g_extra_args += " " + a + " " + std::string(i + 1 < argc ? argv[i + 1] : "");
     if (a == "--config") config = next();
+    else if (a == "--cases")
+      case_list = next();
     else if (a == "--threads") threads = std::atoi(next().c_str());
     else if (a == "--figure") figures.push_back(std::atoi(next().c_str()));
     else if (a == "--figures") figures_dir = next();
@@ -1342,7 +1483,14 @@ int main(int argc, char** argv) {
   const auto cfgs = all_configs();
   if (list) {
     for (const auto& c : cfgs) std::printf("%s\n", c.name.c_str());
+    for (const auto& c : all_case_lists()) std::printf("--cases %s\n", c.name.c_str());
     return 0;
+  }
+  for (const auto& c : all_case_lists())
+    if (!case_list.empty() && c.name == case_list) return run_case_list(c, threads);
+  if (!case_list.empty()) {
+    std::fprintf(stderr, "unknown case list '%s' (use --list)\n", case_list.c_str());
+    return 2;
   }
   if (check) return selfcheck(threads);
   if (probe) return probe_main();
