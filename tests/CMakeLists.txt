@@ -1,6 +1,7 @@
 # GoogleTest suite, mirroring lib/fsq/. Each test names its reference and its tolerance.
 add_executable(fsq_tests
   kernel.test.cpp
+  chord_bounds.test.cpp
   polynomial.test.cpp
   expression.test.cpp
   flat_oracle.test.cpp
@@ -35,6 +36,11 @@ gtest_discover_tests(fsq_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_test(NAME SharpnessReport.EveryEstimateAtLeastItsTrueError
          COMMAND fsq_sharpness --quick --out ${CMAKE_CURRENT_BINARY_DIR}/sharpness_quick.md)
 set_tests_properties(SharpnessReport.EveryEstimateAtLeastItsTrueError PROPERTIES TIMEOUT 600)
+# the same at a loose tolerance, where the adaptive rules stop early and other nodes are met
+add_test(NAME SharpnessReport.EveryEstimateAtLeastItsTrueErrorAtTolerance1e-7
+         COMMAND fsq_sharpness --quick --tolerance 1e-7
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/sharpness_quick_tol1e-7.md)
+set_tests_properties(SharpnessReport.EveryEstimateAtLeastItsTrueErrorAtTolerance1e-7 PROPERTIES TIMEOUT 600)
 # fsq crosscheck (issue 8): its own binary, since it links the solver library (fsq_sph)
 if(TARGET fsq_crosscheck)
   add_executable(fsq_crosscheck_tests crosscheck.test.cpp)

@@ -40,6 +40,26 @@ const char* kGood = R"js({"kernel": {"type": "gaussian", "h": 0.05, "b": 3},
   "points": [[0, 0], [0.01, -0.05]], "p": "-y*(1 + x + y)",
   "quantities": ["Gamma", "gradGamma", "gradp:std,B,C", "divu:full"]})js";
 
+// Two flat scenes whose C and D estimates were 1e-13 - 1e-11 (the Gamma(x*) table's one absolute
+// bound): b = 4 near the surface with a cubic p, and b = 6 at depth 0.98 delta, where 1 - Gamma(x*)
+// is ~1e-15 (the second exited 2). Every quantity, the default tolerance 1e-13.
+TEST(Cli, FlatCAndDScenesReachTheDefaultTolerance) {
+  const char* scenes[] = {
+      R"js({"kernel": {"type": "gaussian", "h": 0.1, "b": 4}, "points": [[0.2, -0.07]],
+        "p": "x^3 - y^3 + x*y^2", "u": ["x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"]})js",
+      R"js({"kernel": {"type": "gaussian", "h": 0.01, "b": 6}, "points": [[0, -0.059]],
+        "p": "-y*(1 + x + y)", "u": ["x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"]})js"};
+  for (const char* scene : scenes) {
+    const CliRun r = run_fsq(scene);
+    EXPECT_EQ(r.code, 0) << r.err << scene;
+    const auto j = nlohmann::json::parse(r.out);
+    const auto& p = j["points"][0];
+    for (const char* f : {"C", "D"})
+      EXPECT_LT(p["gradp"][f]["error"].get<double>(), 1e-14) << f << scene;
+    EXPECT_LT(p["divu"]["C"]["error"].get<double>(), 1e-14) << scene;
+  }
+}
+
 TEST(Cli, PrintsTheDocumentedJsonShape) {
   const CliRun r = run_fsq(kGood);
   ASSERT_EQ(r.code, 0) << r.err;

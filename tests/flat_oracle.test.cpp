@@ -159,19 +159,39 @@ TEST(FlatOracle, SpectralConvergenceOfTheCapRule) {
 }
 
 TEST(FlatOracle, GammaTableAgreesWithDirectEvaluationWithinItsBound) {
-  // The C/D table against direct flat Gamma at 200 random depths in [0, delta].
+  // The C/D table against direct evaluation of 1 - Gamma (the cap, accurate relative to itself) at
+  // 200 random depths in [0, delta]: within the table's relative bound plus the direct value's
+  // own estimate, and that bound below 1e-13 (relative to 1 - Gamma, which is 1e-20 near delta).
   for (const auto& [kernel, b] : kernel_configs()) {
     const AnyKernel k = make_kernel(kernel, 0.37, b == 0 ? 3.0 : b);
     const FlatGammaTable table(k);
-    // bounded by the direct evaluations it is built from (adaptive, rel. tolerance 1e-14)
-    EXPECT_LT(table.error(), 5e-14) << kernel;
+    ASSERT_TRUE(table.relative()) << kernel;
+    EXPECT_EQ(table.error(), 0.0) << kernel;
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(0.0, 1.0);
+    double worst = 0.0;
     for (int i = 0; i < 200; ++i) {
       const double d = table.support() * u(rng);
-      const double direct = flat_moments(k, d, {0, -1, -1}).W.value(0, 0);
-      EXPECT_NEAR(table.gamma(d), direct, table.error()) << kernel << " d=" << d;
+      const auto [direct, direct_error] = flat_gamma_complement(k, d);
+      double relative = 0.0, slope = 0.0;
+      const double tabulated = table.complement(d, &relative, &slope);
+      EXPECT_LE(std::abs(tabulated - direct), relative * direct + direct_error)
+          << kernel << " d=" << d;
+      EXPECT_LT(relative, 1e-13) << kernel << " d=" << d;
+      EXPECT_NEAR(table.gamma(d), flat_moments(k, d, {0, -1, -1}).W.value(0, 0), 1e-15)
+          << kernel << " d=" << d;
+      worst = std::max(worst, std::abs(tabulated - direct) / direct);
     }
+    // at the Gaussian's panel ends (multiples of h) the slope stays finite: a non-edge panel's S
+    // is even in t there (a smooth function of the depth)
+    for (int i = 1; i < 10; ++i) {
+      double relative = 0.0, slope = 0.0;
+      table.complement(std::min(i * 0.37, table.support()), &relative, &slope);
+      EXPECT_TRUE(std::isfinite(relative) && std::isfinite(slope))
+          << kernel << " D = " << i << " h";
+    }
+    std::printf("%s: table vs direct 1 - Gamma, worst relative difference %.2g\n", kernel.c_str(),
+                worst);
   }
 }
 

@@ -24,23 +24,26 @@
 namespace fsq::reference {
 
 /// Checks every row against fsq (one evaluation per case, fields and point) and prints the
-/// worst ratios; scene_for gives the scene JSON of a row.
+/// worst ratios; scene_for gives the scene JSON of a row. With sharp > 0, every estimate is also
+/// at most sharp times its true error where that is above 1e-16 of the value's scale
+/// (max(|value|, natural scale): below it, rounding alone sets the true error).
 inline void expect_rows_match(const std::vector<Row>& rows, const std::string& label,
-                              const std::function<nlohmann::json(const Row&)>& scene_for) {
+                              const std::function<nlohmann::json(const Row&)>& scene_for,
+                              double sharp = 0.0) {
   std::map<std::string, nlohmann::json> cache;
-  double worst_ratio = 0.0, worst_under = 0.0;
+  double worst_ratio = 0.0, worst_under = 0.0, worst_over = 0.0;
   int checked = 0;
   for (const Row& r : rows) {
-    char key_text[160];
-    std::snprintf(key_text, sizeof key_text, "%s|%s|%s|%a|%a|%a", r.case_name.c_str(),
-                  r.kernel.c_str(), r.fields.c_str(), r.h, r.x, r.y);
+    char key_text[200];
+    std::snprintf(key_text, sizeof key_text, "%s|%s|%s|%a|%a|%a|%a", r.case_name.c_str(),
+                  r.kernel.c_str(), r.fields.c_str(), r.h, r.b, r.x, r.y);
     const Scene scene = parse_scene(scene_for(r));
     auto it = cache.find(key_text);
     if (it == cache.end())
       it = cache.emplace(key_text, to_json(Oracle(scene).evaluate(scene.points[0]))).first;
     const auto [value, estimate] = fast_value(it->second, r);
-    const double true_error = std::abs(value - r.value);
-    const double allowed = 1e-13 * std::abs(r.value) + 1e-14 * natural_scale(r, scene);
+    const double true_error = std::abs(value - r.value), natural = natural_scale(r, scene);
+    const double allowed = 1e-13 * std::abs(r.value) + 1e-14 * natural;
     const std::string where = r.case_name + " " + r.kernel + " h=" + std::to_string(r.h) + " " +
                               r.fields + " (" + std::to_string(r.x) + ", " + std::to_string(r.y) +
                               ") " + r.quantity + "." + r.component;
@@ -49,12 +52,20 @@ inline void expect_rows_match(const std::vector<Row>& rows, const std::string& l
     EXPECT_GE(estimate + 1e-300, true_error - r.error)
         << "estimate below the true error: " << where << " est=" << estimate
         << " true=" << true_error;
+    if (sharp > 0 && true_error > 1e-16 * std::max(std::abs(r.value), natural)) {
+      EXPECT_LE(estimate, sharp * true_error)
+          << "estimate above " << sharp << "x the true error: " << where << " est=" << estimate
+          << " true=" << true_error;
+      worst_over = std::max(worst_over, estimate / true_error);
+    }
     worst_ratio = std::max(worst_ratio, true_error / allowed);
     if (estimate > 0) worst_under = std::max(worst_under, (true_error - r.error) / estimate);
     ++checked;
   }
-  std::printf("%s: %d values, worst |error|/allowed = %.3g, worst true/estimate = %.3g\n",
+  std::printf("%s: %d values, worst |error|/allowed = %.3g, worst true/estimate = %.3g",
               label.c_str(), checked, worst_ratio, worst_under);
+  if (sharp > 0) std::printf(", worst estimate/true above the floor = %.3g", worst_over);
+  std::printf("\n");
 }
 
 }  // namespace fsq::reference

@@ -14,6 +14,8 @@
 // where the kernel is a small difference of its monomials.
 #pragma once
 
+#include <limits>
+
 #include "fsq/kernel.hpp"
 
 namespace fsq {
@@ -26,10 +28,25 @@ inline constexpr int kMaxChordOrder = 24;
 int chord_moments(const AnyKernel& kernel, RadialWeight weight, double eta, double c, int i_max,
                   double* value, double* error);
 
+/// Bounds on the relative rounding errors of gaussian_chord_moments' entries I_{2q}: w[q] for W,
+/// dw[q] for W'/r, q <= i_max / 2 (the others are not written: no initialisation on the hot path).
+struct GaussianChordBounds {
+  double w[kMaxChordOrder / 2 + 1], dw[kMaxChordOrder / 2 + 1];
+};
+
+/// The errors of the chord's inputs as the caller formed them: eta absolute, c relative (the
+/// default: eta exact, c = sqrt(delta^2 - eta^2) to 2 ulps).
+struct ChordInputErrors {
+  double eta = 0.0, c = 2 * std::numeric_limits<double>::epsilon();
+};
+
 /// The Gaussian's chord moments of W (i <= i_max_value) and W'/r (i <= i_max_gradient) from one
-/// shared series; a negative order skips that table. Relative error a few ulps per entry.
+/// shared series; a negative order skips that table. With bounds, each entry's relative rounding
+/// bound: ~(8 + 1.5 (eta/h)^2) eps where the chord is long (c^2 > (i_max/2 + 2.5) h^2), the
+/// series' (a few ulps per order of its mean term, and b^2 eps from e^{-b^2}) on short ones.
 void gaussian_chord_moments(const GaussianKernel& k, double eta, double c, int i_max_value,
-                            int i_max_gradient, double* value_w, double* value_dw);
+                            int i_max_gradient, double* value_w, double* value_dw,
+                            GaussianChordBounds* bounds = nullptr, ChordInputErrors inputs = {});
 
 /// The polynomial kernels' chord moments by adaptive Gauss-Kronrod (used near the top of the disc,
 /// and as the cross-check of their closed form in the tests).

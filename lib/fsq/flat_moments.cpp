@@ -35,31 +35,47 @@ std::vector<Component> components(FlatMomentOrders orders) {
 }
 
 /// Cap {eta > d} of the disc for the Gaussian, by Cartesian strips: cap_ij = int_d^delta eta^j
-/// I_i(eta) d(eta) with the closed-form chord moments I_i; eta = delta - (delta - d) u^2 removes
-/// the square-root end of c(eta) = sqrt(delta^2 - eta^2) (c = u sqrt((delta - d)(delta + eta))).
+/// I_i(eta) d(eta) with the closed-form chord moments I_i; eta = d + (delta - d) v (2 - v), i.e.
+/// delta - eta = (delta - d) u^2 with u = 1 - v, removes the square-root end of c(eta) =
+/// sqrt(delta^2 - eta^2) (c = u sqrt((delta - d)(delta + eta))). eta is formed as a sum of
+/// nonnegative terms, so it is known to 1.5 ulps relative (five roundings of half an ulp): its
+/// rounding moves the chord's Gaussian factor by ~3 (eta/h)^2 eps, where delta - span u^2 (to
+/// ~eps delta absolute) moved it by ~4 b (eta/h) eps.
+///
+/// Error: the quadrature's, plus the rounding of every node's values integrated over the rule
+/// (each value's relative bound r_q: the chord's, gaussian_chord_moments, and 2 + j ulps for the
+/// Jacobian and eta^j), as int r_q |f_q| (the weighted rule): where the L1 norm times the largest
+/// r_q anywhere would charge every node with the rounding of the short chords at the top of the
+/// disc.
 VectorIntegral gaussian_cap(const GaussianKernel& k, double d, FlatMomentOrders orders,
-                            const std::vector<Component>& comps, double rel_tol) {
+                            const std::vector<Component>& comps, double rel_tol,
+                            bool high_order = false) {
   const double delta = k.support(), span = delta - d;
   const double cuts[] = {0.0, 1.0};
-  auto integrand = [&](double u, double* f) {
-    const double eta = delta - span * u * u, c = u * std::sqrt(span * (delta + eta));
+  const std::size_t m = comps.size();
+  auto integrand = [&](double v, double* f) {
+    const double u = 1 - v, eta = d + span * v * (2 - v), c = u * std::sqrt(span * (delta + eta));
     double iw[kMaxChordOrder + 1], id[kMaxChordOrder + 1];
-    gaussian_chord_moments(k, eta, c, orders.W, orders.dW, iw, id);
+    GaussianChordBounds bounds;
+    // c^2 = span u^2 (delta + eta) while delta^2 - eta^2 = (span u^2 + (delta - d - span))
+    // (delta + eta): the rounding of span is a relative u_round / u^2 of c^2 near the top
+    const ChordInputErrors inputs{1.5 * kEps * eta, 2.5 * kEps + 0.25 * kEps / (u * u)};
+    gaussian_chord_moments(k, eta, c, orders.W, orders.dW, iw, id, &bounds, inputs);
     const double jac = 2 * span * u;
-    for (std::size_t q = 0; q < comps.size(); ++q) {
+    for (std::size_t q = 0; q < m; ++q) {
       const auto& cp = comps[q];
       f[q] = jac * ipow(eta, cp.j) * (cp.gradient ? id : iw)[cp.i];
+      f[m + q] = (cp.gradient ? bounds.dw : bounds.w)[cp.i / 2] + (2 + cp.j) * kEps;
     }
   };
-  // The integrand is entire in u but varies like e^{-eta^2/h^2} over the span delta - d: over a
+  // The integrand is entire in v but varies like e^{-eta^2/h^2} over the span delta - d: over a
   // span above 1.5 h one G20-K41 panel usually suffices where G10-K21 needs 3-5; below, one
-  // G10-K21 panel does.
-  auto r = span > 1.5 * k.h() ? integrate_gauss_kronrod<41>(integrand, cuts, comps.size(), rel_tol)
-                              : integrate_gauss_kronrod<21>(integrand, cuts, comps.size(), rel_tol);
-  // The chord moments carry a relative error up to (8 (i/2 + 2) + 4 b^2) eps (the rounding of the
-  // Gaussian's exponents, chord_moments.cpp): add it, over the L1 norm, to the quadrature's estimate.
-  for (std::size_t q = 0; q < comps.size(); ++q)
-    r.error[q] += (8.0 * (comps[q].i / 2 + 2) + 4 * k.b() * k.b()) * kEps * r.l1[q];
+  // G10-K21 panel does (high_order: G20-K41 for a tolerance near the rounding, where G10 would
+  // need bisections to agree with K21).
+  auto r = high_order || span > 1.5 * k.h()
+               ? integrate_gauss_kronrod<41, true>(integrand, cuts, m, rel_tol)
+               : integrate_gauss_kronrod<21, true>(integrand, cuts, m, rel_tol);
+  for (std::size_t q = 0; q < m; ++q) r.error[q] += r.weighted_l1[q];
   return r;
 }
 
@@ -247,10 +263,30 @@ double full_circle_trig_moment(int i, int j) {
 
 double gaussian_gamma_cap_integrand(const GaussianKernel& k, double depth, double u) {
   const double delta = k.support(), span = delta - depth;
-  const double eta = delta - span * u * u, c = u * std::sqrt(span * (delta + eta));
+  const double eta = depth + span * (1 - u) * (1 + u), c = u * std::sqrt(span * (delta + eta));
   double iw[1], e[1];
   chord_moments(k, RadialWeight::value, eta, c, 0, iw, e);
   return 2 * span * u * iw[0];
+}
+
+std::pair<double, double> flat_gamma_complement(const AnyKernel& kernel, double depth) {
+  if (!(depth >= 0.0) || !std::isfinite(depth))
+    throw std::invalid_argument("depth must be >= 0 and finite");
+  const double delta = std::visit([](const auto& k) { return k.support(); }, kernel);
+  if (depth >= delta) return {0.0, 0.0};
+  const std::vector<Component> comps{{false, 0, 0}};
+  const FlatMomentOrders orders{0, -1, -1};
+  // The cap's integrand is positive: its estimate is relative to the cap itself. 1e-15: the
+  // rule's estimate |K - G| (the Gauss rule's error) cannot fall much below that on its rounding.
+  const VectorIntegral r = std::visit(
+      [&](const auto& k) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(k)>, GaussianKernel>)
+          return gaussian_cap(k, depth, orders, comps, 1e-15, true);
+        else
+          return polar_cap(k, depth, orders, comps, 1e-15);
+      },
+      kernel);
+  return {r.value[0], r.error[0]};
 }
 
 FlatMoments flat_moments(const AnyKernel& kernel, double depth, FlatMomentOrders orders,

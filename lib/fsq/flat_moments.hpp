@@ -22,6 +22,7 @@
 // By the xi -> -xi symmetry every odd-i moment is exactly 0 and is not computed.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "fsq/kernel.hpp"
@@ -72,6 +73,12 @@ FlatMoments flat_moments(const AnyKernel& kernel, double depth, FlatMomentOrders
 /// Gamma(depth) samples (gamma_table.cpp), whose relative error near the support edge must stay
 /// relative to 1 - Gamma (a series' absolute bound would swamp it there).
 FlatMoments flat_moments(const AnyKernel& kernel, double depth, FlatMomentOrders orders);
+
+/// 1 - Gamma at depth d for the flat surface, as the cap of the support above the surface (the
+/// whole disc's integral of W is 1), with its error estimate: accurate relative to 1 - Gamma
+/// itself (the adaptive cap at 1e-16, a positive integrand), where 1 - (full - cap) would carry
+/// the full disc's rounding, ~1e-16 absolute. 0 for d >= delta. The samples of GammaTable.
+std::pair<double, double> flat_gamma_complement(const AnyKernel& kernel, double depth);
 
 /// The Gaussian cap integrand of mu^W_00 in its quadrature variable u in [0, 1] (so that
 /// Gamma = 1 - int_0^1 of it): exposed for the convergence study of the rule.

@@ -21,6 +21,16 @@
 // samples' own largest error estimate relative to 1 - Gamma. (The direct Gamma values
 // are themselves checked against the float128 reference in the tests; the table is checked
 // against direct evaluation at other random depths.)
+//
+// The flat surface's table is relative instead (relative() true, error() 0): 1 - Gamma =
+// (t / t_max)^m exp(S(t)) on the panel that ends at delta (m = 2k + 3, the power above) and
+// exp(S(t)) on the others, S a Chebyshev series of the logarithm of samples that are accurate
+// relative to 1 - Gamma (flat_gamma_complement). Its error is then relative at every depth,
+// ~1e-15 where 1 - Gamma is 1e-300 as where it is 1/2, which an absolute bound cannot be: the
+// samples' rounding near D = 0 (~1e-16 absolute) spreads through any interpolant over the whole
+// panel, and near D = delta 1 - Gamma is far below it. The Gaussian's panels are at most 1.5 h
+// deep: log(1 - Gamma) ~ -(D/h)^2 has complex singularities (zeros of 1 - Gamma) ~2h off the
+// real axis, so wider panels converge slowly for large b, and a narrower S rounds less.
 #pragma once
 
 #include <functional>
@@ -36,7 +46,7 @@ class GammaTable {
   /// Gamma at depth D in [0, delta] and its error estimate.
   using DepthGamma = std::function<std::pair<double, double>(double depth)>;
   /// The flat free surface (Gamma from the closed forms of flat_moments).
-  explicit GammaTable(const AnyKernel& kernel, int order = 48);
+  explicit GammaTable(const AnyKernel& kernel, int order = 32);
   /// A surface where Gamma depends on the depth only; gamma_at_depth is sampled at the nodes.
   GammaTable(const AnyKernel& kernel, DepthGamma gamma_at_depth, int order = 48);
   /// The same with extra depths where Gamma is not smooth, over [0, depth_end] (depth_end <= delta;
@@ -49,6 +59,12 @@ class GammaTable {
 
   /// 1 - Gamma at depth D >= 0 (0 for D >= delta; D clamped to [0, depth_end]).
   double complement(double depth) const;
+  /// The same with, for a relative table, bounds at D: *relative >= |table - (1 - Gamma)| /
+  /// (1 - Gamma), and *log_slope >= |d ln(1 - Gamma) / dD| (what an error in D does to it).
+  double complement(double depth, double* relative, double* log_slope) const;
+  /// Whether the bounds are relative (the flat surface's table) rather than error() +
+  /// relative_error() (1 - Gamma).
+  bool relative() const { return relative_; }
   double gamma(double depth) const { return 1.0 - complement(depth); }
   /// |interpolant - Gamma| <= error() + relative_error() (1 - Gamma): the interpolation's bound
   /// (absolute) and the samples' own error estimates (relative to 1 - Gamma).
@@ -65,8 +81,13 @@ class GammaTable {
   std::vector<double> inner_breaks_;
   void build(const AnyKernel& kernel, const DepthGamma& gamma_at_depth, const std::vector<double>& extra_breaks,
              bool cosine_map, int order);
+  void set_breaks(const AnyKernel& kernel, const std::vector<double>& extra_breaks);
+  std::vector<double> panel_ends(const AnyKernel& kernel) const;
+  void build_relative(const AnyKernel& kernel, int order);
+  void fit_log_panel(const AnyKernel& kernel, Panel& panel, int order);
   double delta_ = 0.0, depth_end_ = 0.0, error_ = 0.0, relative_error_ = 0.0;
   int samples_ = 0;
+  bool relative_ = false;
 };
 
 /// The flat surface's table (the name of the first version).

@@ -1,5 +1,5 @@
-// Globally adaptive Gauss-Kronrod (G10-K21 or G20-K41) quadrature of a vector-valued integrand on [a, b],
-// starting from given breakpoints (where the caller knows the integrand is not smooth).
+// Globally adaptive Gauss-Kronrod (G10-K21 or G20-K41) quadrature of a vector-valued integrand on
+// [a, b], starting from given breakpoints (where the caller knows the integrand is not smooth).
 //
 // Why not Boost's or GSL's driver: both integrate one scalar at a time, and fsq's integrands
 // are 10-60 moments sharing one (expensive) geometry per node. Boost supplies the nodes and
@@ -12,6 +12,11 @@
 // (the tolerance of Boost's integrators: relative to the L1 norm, so a component that cancels
 // to ~0 is not chased below round-off), or max_panels is reached (then converged = false).
 // The round-off floor is reported in the error but not chased: bisection cannot lower it.
+//
+// Weighted (the second template argument true): the integrand writes m more values, weights
+// w_c(t) >= 0 (bounds on the relative rounding of each component's value at the node), and the
+// result holds weighted_l1[c] = sum_k wk_k w_c(t_k) |f_c(t_k)| over every panel kept: exactly the
+// bound on what those roundings do to the Kronrod sum, at one multiply-add per component.
 #pragma once
 
 #include <algorithm>
@@ -29,6 +34,7 @@ namespace fsq {
 /// The result of a vector integral: value, error estimate and L1 norm per component.
 struct VectorIntegral {
   std::vector<double> value, error, l1;
+  std::vector<double> weighted_l1;  ///< sum of w_c |f_c| by the rule (weighted rules only)
   int evaluations = 0;
   int panels = 0;
   bool converged = true;
@@ -61,7 +67,7 @@ struct KronrodRule {
 
 struct Panel {
   double a, b;
-  std::vector<double> value, error, l1;
+  std::vector<double> value, error, l1, weighted_l1;
   double badness;  // max over components of error / (rel_tol l1)
 };
 
@@ -71,7 +77,7 @@ struct Panel {
 /// N = 21 (G10-K21, the default) or 41 (G20-K41, for very smooth integrands on long panels).
 /// abs_tol (empty, or one per component): a component also counts as converged when its summed
 /// estimate is at most abs_tol[c] (for a part of a sum whose other terms set the accuracy needed).
-template <int N = 21, class F>
+template <int N = 21, bool Weighted = false, class F>
 VectorIntegral integrate_gauss_kronrod(F&& f, std::span<const double> breaks, std::size_t m,
                                        double rel_tol = 1e-14, int max_panels = 400,
                                        std::span<const double> abs_tol = {}) {
@@ -79,12 +85,18 @@ VectorIntegral integrate_gauss_kronrod(F&& f, std::span<const double> breaks, st
   const auto& rule = detail::KronrodRule<N>::get();
   constexpr int half_nodes = detail::KronrodRule<N>::kHalf;
   constexpr double eps = std::numeric_limits<double>::epsilon();
-  std::vector<double> fx(m), fp(m), fm(m);
+  const std::size_t stored = Weighted ? 2 * m : m;  // the weights after the components
+  std::vector<double> fx(stored), fp(stored), fm(stored);
   VectorIntegral total;
 
   auto evaluate = [&](double a, double b) {
-    detail::Panel p{a, b, std::vector<double>(m, 0.0), std::vector<double>(m, 0.0),
-                    std::vector<double>(m, 0.0), 0.0};
+    detail::Panel p{a,
+                    b,
+                    std::vector<double>(m, 0.0),
+                    std::vector<double>(m, 0.0),
+                    std::vector<double>(m, 0.0),
+                    std::vector<double>(Weighted ? m : 0, 0.0),
+                    0.0};
     std::vector<double> gauss(m, 0.0);
     const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
     f(mid, fx.data());
@@ -92,6 +104,9 @@ VectorIntegral integrate_gauss_kronrod(F&& f, std::span<const double> breaks, st
       p.value[c] = rule.wk[0] * fx[c];
       p.l1[c] = rule.wk[0] * std::abs(fx[c]);
     }
+    if constexpr (Weighted)
+      for (std::size_t c = 0; c < m; ++c)
+        p.weighted_l1[c] = rule.wk[0] * fx[m + c] * std::abs(fx[c]);
     for (int i = 1; i < half_nodes; ++i) {
       f(mid - half * rule.x[i], fm.data());
       f(mid + half * rule.x[i], fp.data());
@@ -101,6 +116,9 @@ VectorIntegral integrate_gauss_kronrod(F&& f, std::span<const double> breaks, st
         p.value[c] += wk * s;
         p.l1[c] += wk * (std::abs(fm[c]) + std::abs(fp[c]));
       }
+      if constexpr (Weighted)
+        for (std::size_t c = 0; c < m; ++c)
+          p.weighted_l1[c] += wk * (fm[m + c] * std::abs(fm[c]) + fp[m + c] * std::abs(fp[c]));
       if (i % 2 == 1)  // (the Gauss nodes: x[1], x[3], ...; wg = 0 at the others)
         for (std::size_t c = 0; c < m; ++c) gauss[c] += wg * (fm[c] + fp[c]);
     }
@@ -112,6 +130,7 @@ VectorIntegral integrate_gauss_kronrod(F&& f, std::span<const double> breaks, st
       p.l1[c] *= scale;
       p.error[c] = std::abs(p.value[c] - gauss[c]);
     }
+    for (double& w : p.weighted_l1) w *= scale;
     return p;
   };
 
@@ -162,8 +181,11 @@ VectorIntegral integrate_gauss_kronrod(F&& f, std::span<const double> breaks, st
     panels.push_back(evaluate(mid, b));
   }
   total.value.assign(m, 0.0);
-  for (const auto& p : panels)
+  total.weighted_l1.assign(Weighted ? m : 0, 0.0);
+  for (const auto& p : panels) {
     for (std::size_t c = 0; c < m; ++c) total.value[c] += p.value[c];
+    for (std::size_t c = 0; c < p.weighted_l1.size(); ++c) total.weighted_l1[c] += p.weighted_l1[c];
+  }
   total.error = err;
   total.l1 = l1;
   total.panels = int(panels.size());

@@ -11,10 +11,12 @@
 // eta = alpha + (beta - alpha)(1 - cos s)/2 on each piece, which makes the (.)^{k+3/2} behaviour
 // of phi at eta = d - delta and the square root of c(eta) at eta = -delta analytic.
 //
-// The error estimate adds to the quadrature estimate the table's error bound (e absolute, rho
-// relative to 1 - Gamma) propagated exactly: it moves phi by at most e (1 + phi)^2 +
-// rho phi (1 + phi), integrated against |W'/r| over the band as two more components, times
-// delta^{i+j} (a bound on |xi^i eta^j| in the support).
+// The error estimate adds to the quadrature estimate the rounding of every node's values
+// integrated over the rule (a weighted rule, gauss_kronrod.hpp): the chord moments' own bounds
+// (with what the node's rounded eta does to them), and the table's relative bound rho at the
+// node's depth, with its slope times the depth's rounding: 1 - Gamma's relative error moves phi
+// by (1 + phi) times it. So a depth where 1 - Gamma is 1e-15 charges J with 1e-15 of rho, not
+// with the table's largest absolute error, and each J_ij with its own |xi^i eta^j| weight.
 #pragma once
 
 #include "fsq/flat_moments.hpp"
@@ -47,12 +49,14 @@ std::vector<double> band_tolerances(std::span<const MomentIndex> comps, double r
 /// Fills nu_ij = mu^dW_ij + J_ij for the listed (i, j) with the error: mu's, J's, Gamma(x*)'s
 /// through phi, delta^{i+j} gamma_error (a bound on int_band |W'/r| |d phi|: for a table with
 /// error e absolute and rho relative to 1 - Gamma, e K + rho L, K = int_band |W'/r| / Gamma*^2,
-/// L = int_band |W'/r| phi (1 + phi)), and 4 eps of the magnitudes.
+/// L = int_band |W'/r| phi (1 + phi); 0 where J's error holds it already), and 4 eps of the
+/// magnitudes.
 void assemble_inverse_gamma_moments(MomentTable& nu, const MomentTable& mu_dW,
                                     std::span<const MomentIndex> comps, std::span<const double> J,
                                     std::span<const double> J_error, double delta, double gamma_error);
 
-/// nu_ij given mu^dW (from flat_moments, at least to the same order) for a point at depth d.
+/// nu_ij given mu^dW (from flat_moments, at least to the same order) for a point at depth d;
+/// the table must be the flat surface's (relative()).
 InverseGammaMoments inverse_gamma_moments(const AnyKernel& kernel, const GammaTable& table,
                                           double depth, const MomentTable& mu_dW, int order,
                                           double rel_tol = 1e-14);
