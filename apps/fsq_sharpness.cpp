@@ -280,9 +280,10 @@ std::string least_sharp(const std::vector<Sample>& samples, int count) {
   return listing(rows);
 }
 
-std::string git_commit() {
-  const std::string cmd = "git -C '" + std::string(FSQ_SOURCE_DIR) +
-                          "' describe --always --dirty=' (with uncommitted changes)' 2>/dev/null";
+/// The output of a git command in the source tree (empty when git is not there).
+std::string git_output(const std::string& arguments) {
+  const std::string cmd =
+      "git -C '" + std::string(FSQ_SOURCE_DIR) + "' " + arguments + " 2>/dev/null";
   std::string text;
   if (FILE* pipe = popen(cmd.c_str(), "r")) {
     char buf[256];
@@ -290,7 +291,17 @@ std::string git_commit() {
     pclose(pipe);
   }
   while (!text.empty() && text.back() == '\n') text.pop_back();
-  return text.empty() ? "unknown" : text;
+  return text;
+}
+
+/// The commit the report is made at, and whether the tree differs from it outside the reports
+/// themselves (the other tolerances' reports of the same run are no change to the code).
+std::string git_commit() {
+  const std::string commit = git_output("rev-parse --short HEAD");
+  if (commit.empty()) return "unknown";
+  const std::string changes =
+      git_output("status --porcelain --untracked-files=no -- . ':(exclude)docs/accuracy'");
+  return changes.empty() ? commit : commit + " (with uncommitted changes)";
 }
 
 std::string report(const std::vector<Sample>& samples, const Options& opt,
