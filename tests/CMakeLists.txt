@@ -11,6 +11,7 @@ add_executable(fsq_tests
   cli.test.cpp
   curved.test.cpp
   curved_reference.test.cpp
+  curved_cd_reference.test.cpp
   curved_gamma.test.cpp
   disc_inverse_gamma.test.cpp
   polygon_inverse_gamma.test.cpp

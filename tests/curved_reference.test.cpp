@@ -18,12 +18,16 @@ using reference::Row;
 
 const std::filesystem::path kData = std::filesystem::path(FSQ_SOURCE_DIR) / "reference_data";
 
+/// Every curved_*.csv but the C and D groups (curved_cd_*.csv), whose scenes must ask for those
+/// forms and which tests/curved_cd_reference.test.cpp checks.
 std::vector<std::string> curved_files() {
   std::vector<std::string> files;
   if (std::filesystem::exists(kData))
     for (const auto& e : std::filesystem::directory_iterator(kData)) {
       const std::string name = e.path().filename().string();
-      if (name.rfind("curved_", 0) == 0 && e.path().extension() == ".csv") files.push_back(name);
+      if (name.rfind("curved_", 0) == 0 && name.rfind("curved_cd_", 0) != 0 &&
+          e.path().extension() == ".csv")
+        files.push_back(name);
     }
   std::sort(files.begin(), files.end());
   return files;

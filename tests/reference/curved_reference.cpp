@@ -46,6 +46,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
@@ -254,7 +255,17 @@ struct WaveCTol {
   long double gamma_ld = 1e-17L;
 };
 WaveCTol g_wave_c_tol;
+// A polygon's C forms (PolygonGammaStar: Gamma(x*) a 1-D tanh-sinh of erf columns at each node,
+// ~10^5-10^6 nodes a point): the nested float128 integrals and Gamma(x*) (long double; float128
+// for the spot checks and with all_f128) at these relative tolerances (CURVED_SPEC.md).
+struct CdTol {
+  R outer = R("1e-16"), inner = R("1e-17"), gamma = R("1e-24");
+  long double gamma_ld = 1e-17L;
+  bool all_f128 = false;
+};
+CdTol g_cd_tol;
 const bool g_debug = std::getenv("FSQ_REF_DEBUG") != nullptr;  // development aid: trace the outer pieces
+bool g_probe = false;  // development aid (--wave-probe): trace one Gamma(x*) of the wave
 
 struct Quads {
   tanh_sinh<R> outer, inner;
@@ -732,6 +743,142 @@ struct WaveOffset {
   }
 };
 
+// The loci inside a polygon where Gamma(x*) is not smooth (the C forms of a polygon), relative to
+// x: x*'s support circle tangent to a side inside its extent, i.e. x* on that side moved by delta
+// along its normal (inward: the corners' offsets; outward: where another part of a non-convex
+// polygon faces the side), or passing through a vertex (x* on the circle of radius delta about
+// it). Only the loci within delta of x are kept. Along a locus Gamma(x*) changes by
+// (distance)^{5/2} (a cap of the support beyond a side) or a higher power (a vertex crossing the
+// circle), so the nested integrals need splits on them: outer (xi) splits at their ends, the
+// circles' extreme abscissae, and every crossing of two curves among the loci, the sides and the
+// support circle of x, as far as it lies in the support and in the (closed) fluid; inner splits at
+// their points on each chord (etas).
+struct PolygonLoci {
+  using P2 = std::array<R, 2>;
+  struct Seg {
+    P2 a, b;
+  };
+  R delta;
+  std::vector<P2> v;  // the polygon's vertices
+  std::vector<Seg> segs;
+  std::vector<P2> centres;  // the vertex circles' centres (radius delta)
+
+  // squared distance of the point p from the segment [a, b]
+  static R seg_dist2(const P2& a, const P2& b, const P2& p) {
+    const R dx = b[0] - a[0], dy = b[1] - a[1], px = p[0] - a[0], py = p[1] - a[1];
+    const R l2 = dx * dx + dy * dy;
+    R t = l2 > 0 ? R((px * dx + py * dy) / l2) : R(0);
+    t = t < 0 ? R(0) : (t > 1 ? R(1) : t);
+    const R ex = px - t * dx, ey = py - t * dy;
+    return ex * ex + ey * ey;
+  }
+
+  PolygonLoci(const Geometry& g, const R& d) : delta(d), v(g.v) {
+    const std::size_t n = v.size();
+    const P2 o{R(0), R(0)};
+    for (std::size_t i = 0; i < n; ++i) {
+      const P2& P = v[i];
+      const P2& Q = v[(i + 1) % n];
+      const R dx = Q[0] - P[0], dy = Q[1] - P[1], len = sqrt(dx * dx + dy * dy);
+      const R nx = -dy / len * delta,
+              ny = dx / len * delta;  // inward normal x delta (counter-clockwise)
+      for (const int sg : {1, -1}) {
+        const Seg sgm{{P[0] + sg * nx, P[1] + sg * ny}, {Q[0] + sg * nx, Q[1] + sg * ny}};
+        if (seg_dist2(sgm.a, sgm.b, o) <= delta * delta * (1 + R("1e-20"))) segs.push_back(sgm);
+      }
+      const R r2 = P[0] * P[0] + P[1] * P[1];
+      if (r2 > 0 && r2 <= 4 * delta * delta * (1 + R("1e-20"))) centres.push_back(P);
+    }
+  }
+
+  // p in the closed polygon (crossing number, or within 1e-25 delta of a side)
+  bool in_fluid(const P2& p) const {
+    bool in = false;
+    const std::size_t n = v.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const P2& P = v[i];
+      const P2& Q = v[(i + 1) % n];
+      if ((P[1] > p[1]) != (Q[1] > p[1]) &&
+          p[0] < P[0] + (p[1] - P[1]) * (Q[0] - P[0]) / (Q[1] - P[1]))
+        in = !in;
+    }
+    if (in) return true;
+    const R tol2 = R("1e-50") * delta * delta;
+    for (std::size_t i = 0; i < n; ++i)
+      if (seg_dist2(v[i], v[(i + 1) % n], p) <= tol2) return true;
+    return false;
+  }
+  // the points of [a, b] on the circle of radius delta about c
+  void seg_circle(const P2& a, const P2& b, const P2& c, std::vector<P2>& out) const {
+    for (const R& t :
+         Geometry::edge_circle({a[0] - c[0], a[1] - c[1]}, {b[0] - c[0], b[1] - c[1]}, delta))
+      if (t >= 0 && t <= 1) out.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])});
+  }
+  static void seg_seg(const P2& a, const P2& b, const P2& c, const P2& d, std::vector<P2>& out) {
+    const R ux = b[0] - a[0], uy = b[1] - a[1], vx = d[0] - c[0], vy = d[1] - c[1];
+    const R den = ux * vy - uy * vx;
+    if (den == 0) return;  // parallel (no locus is collinear with a side in the cases here)
+    const R wx = c[0] - a[0], wy = c[1] - a[1];
+    const R t = (wx * vy - wy * vx) / den, u = (wx * uy - wy * ux) / den;
+    if (t >= 0 && t <= 1 && u >= 0 && u <= 1) out.push_back({a[0] + t * ux, a[1] + t * uy});
+  }
+  // two circles of radius delta about c1 and c2: delta^2 - d^2/4 factored
+  void circle_circle(const P2& c1, const P2& c2, std::vector<P2>& out) const {
+    const R dx = c2[0] - c1[0], dy = c2[1] - c1[1], dd = sqrt(dx * dx + dy * dy);
+    if (!(dd > 0) || dd > 2 * delta) return;
+    const R hl = sqrt((delta - dd / 2) * (delta + dd / 2)) / dd;
+    const R mx = (c1[0] + c2[0]) / 2, my = (c1[1] + c2[1]) / 2;
+    out.push_back({mx - hl * dy, my + hl * dx});
+    out.push_back({mx + hl * dy, my - hl * dx});
+  }
+
+  std::vector<R> outer_splits() const {
+    std::vector<P2> pts;
+    const P2 o{R(0), R(0)};
+    const std::size_t n = v.size();
+    for (std::size_t i = 0; i < segs.size(); ++i) {
+      const Seg& s = segs[i];
+      pts.push_back(s.a);
+      pts.push_back(s.b);
+      seg_circle(s.a, s.b, o, pts);
+      for (std::size_t j = 0; j < n; ++j) seg_seg(s.a, s.b, v[j], v[(j + 1) % n], pts);
+      for (std::size_t j = i + 1; j < segs.size(); ++j)
+        seg_seg(s.a, s.b, segs[j].a, segs[j].b, pts);
+      for (const P2& c : centres) seg_circle(s.a, s.b, c, pts);
+    }
+    for (std::size_t i = 0; i < centres.size(); ++i) {
+      const P2& c = centres[i];
+      pts.push_back({c[0] - delta, c[1]});
+      pts.push_back({c[0] + delta, c[1]});
+      circle_circle(o, c, pts);
+      for (std::size_t j = 0; j < n; ++j) seg_circle(v[j], v[(j + 1) % n], c, pts);
+      for (std::size_t j = i + 1; j < centres.size(); ++j) circle_circle(c, centres[j], pts);
+    }
+    std::vector<R> out;
+    for (const P2& p : pts)
+      if (p[0] * p[0] + p[1] * p[1] <= delta * delta * (1 + R("1e-24")) && in_fluid(p))
+        out.push_back(p[0]);
+    return out;
+  }
+  // eta of the loci's points on the vertical line xi, and of the circles' centre rows, where a
+  // chord just outside a circle passes closest to it (Gamma(x*) nearly singular there: the
+  // centre-row split of Setup::add_kink_circle)
+  void etas(const R& xi, std::vector<R>& out) const {
+    for (const Seg& s : segs)
+      if ((s.a[0] < xi && xi < s.b[0]) || (s.b[0] < xi && xi < s.a[0]))
+        out.push_back(s.a[1] + (xi - s.a[0]) * (s.b[1] - s.a[1]) / (s.b[0] - s.a[0]));
+    for (const P2& c : centres) {
+      out.push_back(c[1]);
+      const R u = xi - c[0];
+      if (abs(u) < delta) {
+        const R w = sqrt((delta - u) * (delta + u));
+        out.push_back(c[1] - w);
+        out.push_back(c[1] + w);
+      }
+    }
+  }
+};
+
 // Everything the integrals at one point need.
 struct Setup {
   Kernel K;
@@ -759,9 +906,16 @@ struct Setup {
   // A circle concentric with the disc, radius rk, where the integrand is not smooth (the C forms:
   // Gamma(x*) reaches 1 at depth delta, |x* - c| = R - delta): outer splits at its extreme
   // abscissae and its crossings with the support circle, inner splits where it crosses the chord.
+  // row: also an inner split at the circle's centre row eta = cy on every chord, where a chord just
+  // outside the circle passes closest to it: there Gamma(x*) ~ (dist + eta^2/2rk)^{5/2} is nearly
+  // singular, and unsplit the inner tanh-sinh runs to its last level at the outer nodes next to
+  // the circle's extreme abscissae (a drop smaller than the support: inner estimates 6e-22, 190 s
+  // a field set at its centre). The R >= delta drops of group bench are written without it.
   R kink = -1;
-  void add_kink_circle(const R& rk) {
+  bool kink_row = false;
+  void add_kink_circle(const R& rk, bool row = false) {
     kink = rk;
+    kink_row = row;
     std::vector<R> pts(outer.begin(), outer.end());
     pts.push_back(G.cx - rk);
     pts.push_back(G.cx + rk);
@@ -785,14 +939,26 @@ struct Setup {
     outer = sorted_inside(pts, -K.delta, K.delta);
   }
 
+  // A polygon's loci (the C forms: Gamma(x*) is not smooth there; PolygonLoci).
+  std::shared_ptr<const PolygonLoci> loci;
+  void add_polygon_loci() {
+    loci = std::make_shared<const PolygonLoci>(G, K.delta);
+    std::vector<R> pts(outer.begin(), outer.end());
+    const auto more = loci->outer_splits();
+    pts.insert(pts.end(), more.begin(), more.end());
+    outer = sorted_inside(pts, -K.delta, K.delta);
+  }
+
   std::vector<R> inner_splits(const R& xi) const {
     std::vector<R> s;
     if (offset) offset->etas(xi, s);
+    if (loci) loci->etas(xi, s);
     if (kink > 0 && abs(xi - G.cx) < kink) {
       const R u = xi - G.cx, c = sqrt((kink - u) * (kink + u));
       s.push_back(G.cy - c);
       s.push_back(G.cy + c);
     }
+    if (kink > 0 && kink_row) s.push_back(G.cy);
     if (K.odd_powers()) s.push_back(R(0));
     if (K.inner_circle() && abs(xi) < K.h) {
       const R c = sqrt((K.h - xi) * (K.h + xi));
@@ -898,15 +1064,69 @@ struct Setup {
 // largest difference plus the direct estimates), and, when the group is written, against the 2-D
 // strip Gamma (Setup::volume, an independent algorithm) at every point of a c_forms case (the
 // header's "gamma_star check").
+//
+// A drop smaller than the support (R < delta) has no depth at which Gamma = 1; Gamma(x*) is a
+// function of rho = |x* - c| in [0, R], by the same radial integral written for the inside:
+//   Gamma(rho) = pi C [h^2 (1 - e^{-D^2/h^2}) - e^{-b^2} D^2]
+//                + ∫_D^{min(R + rho, delta)} r W(r) omega_in(r) dr,
+// the first term the full circles r < D = R - rho (closed form), omega_in = 2 pi - omega =
+// 4 asin sqrt(q_in), q_in = 1 - w/2 = (R + rho - r)(r + D)/(4 rho r) (factored: no cancellation
+// as r -> R + rho, where the circle about x* leaves the drop; near r = D, 2 pi - 4 asin sqrt(w/2)).
+// Where x*'s support holds the whole drop (R + rho <= delta, i.e. rho <= rho_k = delta - R),
+// Gamma = ∫_drop W(x* - y) dy with the Gaussian's analytic continuation beyond delta never
+// reached: an entire function of x*; past rho_k the drop pokes out of the support circle
+// (internally tangent at rho_k) and Gamma loses (rho - rho_k)^{5/2} x analytic. So two Chebyshev
+// series: in rho on [0, min(rho_k, R)] and, when rho_k < R, in s = sqrt(rho - rho_k) on
+// [0, sqrt(R - rho_k)] (analytic in s), each of n_terms terms at its Chebyshev nodes from the
+// direct integral and checked against it at n_check midpoints of an equispaced grid of its
+// variable (the same bound as above). The nested integrals get the kink circle rho = rho_k
+// (add_kink_circle) when 0 < rho_k < R.
+struct ChebyshevFit {  // a Chebyshev series on [lo, hi] from values at the first-kind nodes
+  R lo = 0, hi = 1;
+  std::vector<R> coef;
+  template <class F>
+  void fit(F&& f, const R& a, const R& b, int n) {
+    lo = a;
+    hi = b;
+    std::vector<R> v(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) v[std::size_t(i)] = f(node(i, n));
+    coef.assign(std::size_t(n), R(0));
+    for (int j = 0; j < n; ++j) {
+      R sum = 0;
+      for (int i = 0; i < n; ++i) sum += v[std::size_t(i)] * cos(kPi * j * (i + R(0.5)) / n);
+      coef[std::size_t(j)] = 2 * sum / n;
+    }
+  }
+  R node(int i, int n) const { return lo + (hi - lo) * (1 + cos(kPi * (i + R(0.5)) / n)) / 2; }
+  R operator()(const R& t) const {  // Clenshaw
+    const R x = (2 * t - lo - hi) / (hi - lo);
+    R b1 = 0, b2 = 0;
+    for (std::size_t j = coef.size() - 1; j >= 1; --j) {
+      const R b0 = 2 * x * b1 - b2 + coef[j];
+      b2 = b1;
+      b1 = b0;
+    }
+    return x * b1 - b2 + coef[0] / 2;
+  }
+};
+
 struct DiscGammaStar {
   static constexpr int n_terms = 96, n_check = 41;
   const Kernel& K;
   R cx, cy, rad, tmax;  // the centre relative to the point x, the radius, sqrt(delta)
   std::vector<R> coef;
   R max_err = 0, check_diff = 0, min_gamma = 1;  // the table's bound, its check, Gamma at D = 0
+  // R < delta: Gamma(rho) from `inner` on [0, min(rho_k, R)] and `outer` in sqrt(rho - rho_k)
+  bool small = false;
+  R rho_k = -1;
+  ChebyshevFit inner, outer;
 
   DiscGammaStar(const Kernel& k, const Geometry& g) : K(k), cx(g.cx), cy(g.cy), rad(g.rad), tmax(sqrt(k.delta)) {
     tanh_sinh<R> quad(g_tol.max_levels, g_tol.min_complement);
+    if (rad < K.delta) {
+      build_small(quad);
+      return;
+    }
     std::vector<R> f(n_terms);
     R direct_err = 0;
     for (int i = 0; i < n_terms; ++i) {  // Chebyshev nodes of the first kind in t
@@ -961,8 +1181,68 @@ struct DiscGammaStar {
     const R u = xi - cx, v = eta - cy;
     return rad - sqrt(u * u + v * v);
   }
+  // R < delta: the two series, checked against gamma_small at n_check points each
+  void build_small(tanh_sinh<R>& quad) {
+    small = true;
+    rho_k = K.delta - rad;
+    R direct_err = 0;
+    auto gam = [&](const R& rho) {
+      const auto [v, e] = gamma_small(quad, rho);
+      direct_err = std::max(direct_err, e);
+      min_gamma = std::min(min_gamma, v);
+      return v;
+    };
+    const R a_end = rho_k < rad ? rho_k : rad;
+    inner.fit(gam, R(0), a_end, n_terms);
+    for (int i = 0; i < n_check; ++i) {
+      const R rho = a_end * (i + R(0.5)) / n_check;
+      check_diff = std::max(check_diff, R(abs(inner(rho) - gam(rho))));
+    }
+    if (rho_k < rad) {
+      auto gs = [&](const R& t) { return gam(rho_k + t * t); };
+      const R smax = sqrt(rad - rho_k);
+      outer.fit(gs, R(0), smax, n_terms);
+      for (int i = 0; i < n_check; ++i) {
+        const R t = smax * (i + R(0.5)) / n_check;
+        check_diff = std::max(check_diff, R(abs(outer(t) - gs(t))));
+      }
+    }
+    min_gamma = std::min(min_gamma, gam(rad));  // the surface (Gamma decreases outwards)
+    max_err = 2 * check_diff + direct_err;
+  }
+  // {Gamma, error estimate} at rho = |x* - c| in [0, R] of a drop with R < delta (see above)
+  std::pair<R, R> gamma_small(tanh_sinh<R>& quad, const R& rho) const {
+    const R delta = K.delta, D = rad - rho;
+    R v = kPi * K.C * (-K.h2 * expm1(-D * D / K.h2) - K.eb2 * D * D);  // the circles r < D
+    R err = 4 * std::numeric_limits<R>::epsilon() * abs(v);
+    if (rho > 0) {
+      const R top = rad + rho < delta ? R(rad + rho) : delta;
+      auto f = [&](const R& r, const R& c) -> R {
+        const R rmD = c < 0 ? R(-c) : R((top - D) - c);  // r - D
+        const R tmr = c > 0 ? c : R((top - D) + c);      // top - r
+        // the fractions of the circle inside and outside the drop, both factored (they add to 1):
+        // the smaller one goes into asin, so that neither end loses digits
+        const R q_in = ((rad + rho - top) + tmr) * (r + D) / (4 * rho * r);
+        const R q_out = rmD * (r + rho + rad) / (4 * rho * r);
+        const R angle =
+            q_in <= q_out ? R(4 * asin(sqrt(q_in))) : R(2 * kPi - 4 * asin(sqrt(q_out)));
+        return r * K.W(r * r, ((delta - top) + tmr) * (delta + r)) * angle;
+      };
+      R e = 0, l1 = 0;
+      v += ts_integrate(quad, f, D, top, g_tol.inner, &e, &l1);
+      err += e + 4 * std::numeric_limits<R>::epsilon() * l1;
+    }
+    return {v, err};
+  }
   // Gamma at x* = x + (xi, eta) in the drop (a node; depth < 0 only by rounding)
   R at(const R& xi, const R& eta) const {
+    if (small) {
+      const R u = xi - cx, w = eta - cy;
+      R rho = sqrt(u * u + w * w);
+      if (rho > rad) rho = rad;
+      if (rho_k < rad && rho > rho_k) return outer(sqrt(rho - rho_k));
+      return inner(rho);
+    }
     const R D = depth(xi, eta);
     if (D >= K.delta) return R(1);
     const R t = D > 0 ? R(sqrt(K.delta - D)) : tmax;
@@ -984,12 +1264,26 @@ struct DiscGammaStar {
 // nodes). Error: the largest tanh-sinh estimate over the nodes plus 4 eps (max_err); min_gamma is
 // the smallest value met (the error propagation of compute_c_forms). Checked, when the group is
 // written, against the 2-D strip Gamma(x) (Setup::volume) at every point of a wave c_forms case.
+// WaveGammaStar integrates every piece between the crossings it finds, whether or not it holds a
+// dry part (a column without one is 0 before any erf, so this costs ~81 cheap nodes a piece). The
+// crossings make the integrand smooth on each piece, and skipping pieces on a sample of the
+// surface (the rule of the committed bench rows, --wave-legacy-pieces: no crossing and the top
+// of the circle below the surface gives 1, and a piece counts as dry by its midpoint) is wrong
+// wherever the surface meets the circle within rounding: at a near-tangency at the midpoint (x*
+// on a crest's vertical delta below it, the circle touching the crest from below, the dry crescent
+// 2.1e-8 wide about it) and at a crossing so flat that the root search misses it (x* at a cusp
+// of the offset curve, where the circle osculates the surface: g ~ (t - t0)^3 lies below long
+// double's rounding over ~1e-7, the bound test takes the noise for a proof, and the dry region
+// 1.4e-7 beyond the flat crossing is skipped). Integrated, such a piece has only a high-order
+// kink where the dry part is thinner than the rounding.
+bool g_wave_legacy_pieces = false;
+
 struct WaveGammaStar {
   const Kernel& K;
   Geometry G;
   R tol;
   long double tol_ld;
-  mutable R max_err = 0, min_gamma = 1, spot_diff = 0;
+  mutable R max_err = 0, min_gamma = 1, spot_diff = 0, legacy_spot_diff = 0;
   mutable long spots = 0;
   R check_diff = 0;  // (the drop's table check; none here)
   struct Key {
@@ -1013,12 +1307,25 @@ struct WaveGammaStar {
   R at(const R& xi, const R& eta) const {
     const auto it = memo.find({xi, eta});
     if (it != memo.end()) return it->second;
-    const auto [g, e] = at_ld((G.x0 + xi).convert_to<long double>(), (G.y0 + eta).convert_to<long double>());
+    const long double X = (G.x0 + xi).convert_to<long double>(),
+                      Y = (G.y0 + eta).convert_to<long double>();
+    const auto [g, e] = at_ld(X, Y);
     max_err = std::max(max_err, R(e));
     min_gamma = std::min(min_gamma, R(g));
     if (memo.size() % 256 == 0) {
       const R g128 = at_f128(xi, eta);
       spot_diff = std::max(spot_diff, R(abs(g128 - R(g))));
+      // the committed bench rows' rule at the same node (--wave-legacy-pieces), for the record
+      const long double g_legacy = g_wave_legacy_pieces ? g : at_ld(X, Y, true).first;
+      legacy_spot_diff = std::max(legacy_spot_diff, R(abs(g128 - R(g_legacy))));
+      if (abs(g128 - R(g)) > R("1e-14") ||
+          abs(g128 - R(g_legacy)) > R("1e-14"))  // the node, for --wave-probe
+        std::fprintf(stderr,
+                     "spot outlier: x0 %s y0 %s xi %s eta %s ld %.21Le (est %.2Le) legacy %.21Le "
+                     "f128 %s node %zu\n",
+                     fmt(G.x0, "%.17Qg").c_str(), fmt(G.y0, "%.17Qg").c_str(),
+                     fmt(xi, "%.36Qe").c_str(), fmt(eta, "%.36Qe").c_str(), g, e, g_legacy,
+                     fmt(g128, "%.34Qe").c_str(), memo.size());
       ++spots;
     }
     memo.emplace(Key{xi, eta}, R(g));
@@ -1027,7 +1334,8 @@ struct WaveGammaStar {
 
   // {Gamma, estimate} at the absolute point (X, Y) in long double (the float128 algorithm of
   // at_f128 with the same steps; tolerance tol_ld, eps 1.1e-19)
-  std::pair<long double, long double> at_ld(long double X, long double Y) const {
+  std::pair<long double, long double> at_ld(long double X, long double Y,
+                                            bool legacy = g_wave_legacy_pieces) const {
     using L = long double;
     static thread_local tanh_sinh<L> quad(10, 1e-18L);
     const L A = G.A.convert_to<L>(), k = G.k.convert_to<L>(), phi = G.phi.convert_to<L>();
@@ -1043,7 +1351,12 @@ struct WaveGammaStar {
     auto gp = [&](L t) { return 2 * eta_s(t) * slope(t) + 2 * t; };
     const L M = 2 * (A * A * k * k + (std::abs(A) + std::abs(Y)) * std::abs(A) * k * k + 1);  // as wave_roots
     const auto roots = bound_roots_t<L>(g, gp, M, -delta, delta, delta, 62, 1e-15L);
-    if (roots.empty() && eta_s(0) > delta) return {1.0L, 0.0L};
+    if (g_probe) {
+      std::fprintf(stderr, "  at_ld: X %.21Le Y %.21Le, %zu roots:", X, Y, roots.size());
+      for (L r : roots) std::fprintf(stderr, " %.21Le (g %.3Le)", r, g(r));
+      std::fprintf(stderr, "\n");
+    }
+    if (legacy && roots.empty() && eta_s(0) > delta) return {1.0L, 0.0L};
     std::vector<L> cuts{-delta};
     for (L r : roots)
       if (r > cuts.back() && r < delta) cuts.push_back(r);
@@ -1051,7 +1364,7 @@ struct WaveGammaStar {
     L above = 0, err = 0;
     for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
       const L a = cuts[i], b = cuts[i + 1], m = (a + b) / 2;
-      if (!(eta_s(m) < std::sqrt((delta - m) * (delta + m)))) continue;
+      if (legacy && !(eta_s(m) < std::sqrt((delta - m) * (delta + m)))) continue;
       auto column = [&](L t, L c) -> L {
         const L dm = c > 0 ? (delta - b) + c : (delta - a) + c;
         const L dp = c > 0 ? (delta + b) - c : (delta + a) - c;
@@ -1063,14 +1376,19 @@ struct WaveGammaStar {
         return C * (std::exp(-t * t / h2) * half_root_pi_h * (std::erf(Yc / h) - std::erf(lo / h)) - eb2 * (Yc - lo));
       };
       L e = 0, l1 = 0;
-      above += quad.integrate(column, a, b, tol_ld, &e, &l1);
+      std::size_t lv = 0;
+      const L piece = quad.integrate(column, a, b, tol_ld, &e, &l1, &lv);
+      above += piece;
       err += e * (b - a) / 2;  // Boost 1.74 does not scale the estimate (ts_integrate)
+      if (g_probe)
+        std::fprintf(stderr, "  at_ld piece [%.21Le, %.21Le]: %.21Le, err %.2Le, levels %zu\n", a,
+                     b, piece, e * (b - a) / 2, lv);
     }
     return {1 - above, err + 8 * std::numeric_limits<L>::epsilon()};
   }
 
   // Gamma at x* = x + (xi, eta) in float128
-  R at_f128(const R& xi, const R& eta) const {
+  R at_f128(const R& xi, const R& eta, bool legacy = g_wave_legacy_pieces) const {
     static thread_local tanh_sinh<R> quad(g_tol.max_levels, g_tol.min_complement);
     Geometry gs = G;  // the geometry seen from x*
     gs.x0 = G.x0 + xi;
@@ -1078,13 +1396,18 @@ struct WaveGammaStar {
     const R delta = K.delta, h = K.h, half_root_pi_h = sqrt(kPi) * h / 2;
     auto erf_ = [](const R& v) { return R(erfq(v.backend().value())); };
     const auto roots = gs.wave_roots(delta);
-    if (roots.empty() && gs.wave_eta(R(0)) > delta) return R(1);  // the support circle lies in the fluid
+    if (g_probe) {
+      std::fprintf(stderr, "  at_f128: %zu roots:", roots.size());
+      for (const R& r : roots) std::fprintf(stderr, " %s", fmt(r, "%.30Qe").c_str());
+      std::fprintf(stderr, "\n");
+    }
+    if (legacy && roots.empty() && gs.wave_eta(R(0)) > delta) return R(1);
     const auto cuts = sorted_inside(roots, -delta, delta);
     R above = 0, err = 0;  // the integral over the support above the surface: Gamma = 1 - above
     for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
       const R a = cuts[i], b = cuts[i + 1];
       const R m = (a + b) / 2;
-      if (!(gs.wave_eta(m) < sqrt((delta - m) * (delta + m)))) continue;  // the chords here hold no dry part
+      if (legacy && !(gs.wave_eta(m) < sqrt((delta - m) * (delta + m)))) continue;
       auto column = [&](const R& t, const R& c) -> R {
         const R dm = c > 0 ? R((delta - b) + c) : R((delta - a) + c);  // delta - t (as in Setup::volume)
         const R dp = c > 0 ? R((delta + b) - c) : R((delta + a) - c);  // delta + t
@@ -1096,10 +1419,200 @@ struct WaveGammaStar {
         return K.C * (exp(-t * t / K.h2) * half_root_pi_h * (erf_(Y / h) - erf_(lo / h)) - K.eb2 * (Y - lo));
       };
       R e = 0, l1 = 0;
-      above += ts_integrate(quad, column, a, b, tol, &e, &l1);
+      const R piece = ts_integrate(quad, column, a, b, tol, &e, &l1);
+      above += piece;
       err += e;
+      if (g_probe)
+        std::fprintf(stderr, "  at_f128 piece [%s, %s]: %s, err %s\n", fmt(a, "%.30Qe").c_str(),
+                     fmt(b, "%.30Qe").c_str(), fmt(piece, "%.30Qe").c_str(),
+                     fmt(e, "%.2Qe").c_str());
     }
     return 1 - above;
+  }
+};
+
+// ------------------------------------------------------------------------------------------
+// Gamma(x*) inside a polygon, for the C forms: vertical lines with the Gaussian's erf
+// ------------------------------------------------------------------------------------------
+// As WaveGammaStar: Gamma(x*) = 1 - ∫ dt ∫_dry W dη, the dry part of the chord t of x*'s support
+// disc (coordinates about x*) the complement in [-Y, Y] of the fluid intervals that the
+// polygon's edge crossings cut out of the vertical line (half-open rule at the vertices), each dry
+// interval [lo, hi] in closed form,
+//   C [ e^{-t^2/h^2} (sqrt(pi) h/2) (erf(hi/h) - erf(lo/h)) - e^{-b^2} (hi - lo) ],
+// the erf difference as an erfc difference when both ends have the same sign (no cancellation
+// near the support circle, where both are near +-erf(b)). The outer integral by tanh-sinh between
+// the vertices' abscissae and the crossings of the sides with x*'s support circle (stable
+// quadratic, so none is missed): between them the crossings are linear in t and the chord's
+// structure is fixed, so the integrand is analytic inside each piece and the midpoint tells whether
+// it has a dry part. Exactly 1 when no side meets the circle and no vertex lies inside it.
+// Precision: long double for cost (~10^5-10^6 nodes a point; float128 costs ~30x), every 256th
+// new node also in float128 (tolerance `tol`; the largest difference is written to the header),
+// or float128 at every node (--cd-gamma-f128, the validation runs). Memoised by node, like the
+// wave.
+inline long double erf_t(long double v) { return std::erf(v); }
+inline long double erfc_t(long double v) { return std::erfc(v); }
+inline R erf_t(const R& v) { return R(erfq(v.backend().value())); }
+inline R erfc_t(const R& v) { return R(erfcq(v.backend().value())); }
+template <class T>
+T to_t(const R& v) {
+  if constexpr (std::is_same_v<T, R>)
+    return v;
+  else
+    return v.convert_to<T>();
+}
+// Roots t of |P + t (Q - P)|^2 = rho^2 (Geometry::edge_circle in the type T)
+template <class T>
+std::vector<T> edge_circle_t(const std::array<T, 2>& P, const std::array<T, 2>& Q, const T& rho) {
+  using std::sqrt;
+  const T dx = Q[0] - P[0], dy = Q[1] - P[1];
+  const T a = dx * dx + dy * dy, bh = P[0] * dx + P[1] * dy,
+          c = P[0] * P[0] + P[1] * P[1] - rho * rho;
+  const T disc = bh * bh - a * c;
+  if (!(disc > 0)) return {};
+  const T sq = sqrt(disc);
+  const T qq = bh >= 0 ? T(-(bh + sq)) : T(-bh + sq);
+  T t1 = qq / a, t2 = qq != 0 ? T(c / qq) : T(-t1);
+  if (t1 > t2) std::swap(t1, t2);
+  return {t1, t2};
+}
+
+struct PolygonGammaStar {
+  const Kernel& K;
+  std::vector<std::array<R, 2>> v;  // vertices relative to x
+  R tol;
+  long double tol_ld;
+  bool all_f128;
+  mutable R max_err = 0, min_gamma = 1, spot_diff = 0;
+  mutable long spots = 0;
+  R check_diff = 0;  // (the drop's table check; none here)
+  mutable std::unordered_map<WaveGammaStar::Key, R, WaveGammaStar::Hash> memo;
+  mutable double seconds = 0;                  // FSQ_REF_DEBUG: time in Gamma(x*)
+  mutable std::array<long, 16> level_count{};  // FSQ_REF_DEBUG: tanh-sinh levels of the pieces
+
+  PolygonGammaStar(const Kernel& k, const Geometry& g, const R& t, long double t_ld, bool f128)
+      : K(k), v(g.v), tol(t), tol_ld(t_ld), all_f128(f128) {}
+
+  R at(const R& xi, const R& eta) const {
+    const auto it = memo.find({xi, eta});
+    if (it != memo.end()) return it->second;
+    R g;
+    const double t0 = g_debug ? now_s() : 0;
+    if (all_f128) {
+      const auto [gv, e] = gamma_t<R>(xi, eta, tol);
+      g = gv;
+      max_err = std::max(max_err, e);
+    } else {
+      const auto [gv, e] =
+          gamma_t<long double>(to_t<long double>(xi), to_t<long double>(eta), tol_ld);
+      g = R(gv);
+      max_err = std::max(max_err, R(e));
+      if (memo.size() % 256 == 0) {
+        const R g128 = gamma_t<R>(xi, eta, tol).first;
+        spot_diff = std::max(spot_diff, R(abs(g128 - g)));
+        ++spots;
+        if (abs(g128 - g) > R("1e-14"))  // far beyond the estimates: the node
+          std::fprintf(stderr, "spot outlier: xi %s eta %s long double %s float128 %s\n",
+                       fmt(xi, "%.36Qe").c_str(), fmt(eta, "%.36Qe").c_str(),
+                       fmt(g, "%.21Qe").c_str(), fmt(g128, "%.34Qe").c_str());
+      }
+    }
+    min_gamma = std::min(min_gamma, g);
+    memo.emplace(WaveGammaStar::Key{xi, eta}, g);
+    if (g_debug) seconds += now_s() - t0;
+    return g;
+  }
+
+  // {Gamma, estimate} at x* = x + (X, Y), in the type T
+  template <class T>
+  std::pair<T, T> gamma_t(const T& X, const T& Y, const T& tolerance) const {
+    using std::abs, std::exp, std::sqrt;
+    // long double: at most 8 levels. A node next to a locus sees a sliver of dry support along
+    // the circle, whose closed form cancels to ~1e-16 relative, so it never meets 1e-17 of its own
+    // (tiny) size: 8 levels leave it an estimate of ~1e-26, kept in max_err (at the corner 34 000
+    // of 280 000 pieces stop there; with 10 levels at 1e-18, 14 000 ran to level 10, a third of
+    // all the columns).
+    static thread_local tanh_sinh<T> quad(
+        std::is_same_v<T, R> ? g_tol.max_levels : 8,
+        std::is_same_v<T, R> ? T(g_tol.min_complement) : T(1e-18L));
+    const T delta = to_t<T>(K.delta), h = to_t<T>(K.h), h2 = h * h, C = to_t<T>(K.C),
+            eb2 = to_t<T>(K.eb2);
+    const T half_root_pi_h = sqrt(to_t<T>(kPi)) * h / 2;
+    const std::size_t n = v.size();
+    std::vector<std::array<T, 2>> w(n);
+    std::vector<T> cuts;
+    bool touches = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      w[i] = {to_t<T>(v[i][0]) - X, to_t<T>(v[i][1]) - Y};
+      if (abs(w[i][0]) < delta) cuts.push_back(w[i][0]);
+      if (w[i][0] * w[i][0] + w[i][1] * w[i][1] < delta * delta) touches = true;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& P = w[i];
+      const auto& Q = w[(i + 1) % n];
+      for (const T& t : edge_circle_t<T>(P, Q, delta))
+        if (t >= 0 && t <= 1) {
+          cuts.push_back(P[0] + t * (Q[0] - P[0]));
+          touches = true;
+        }
+    }
+    if (!touches) return {T(1), T(0)};  // the support disc lies in the fluid
+    std::sort(cuts.begin(), cuts.end());
+    std::vector<T> pts{-delta};
+    for (const T& c : cuts)
+      if (c > pts.back() && c < delta) pts.push_back(c);
+    pts.push_back(delta);
+    std::vector<T> ys;
+    // the dry part of the chord t, [-Yc, Yc]: the closed form over each interval (f), or its length
+    auto dry = [&](const T& t, const T& Yc, bool length_only) -> T {
+      ys.clear();
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto& P = w[i];
+        const auto& Q = w[(i + 1) % n];
+        if ((P[0] <= t) != (Q[0] <= t))
+          ys.push_back(P[1] + (t - P[0]) * (Q[1] - P[1]) / (Q[0] - P[0]));
+      }
+      std::sort(ys.begin(), ys.end());
+      T sum = 0, cur = -Yc;
+      const T gt = exp(-t * t / h2) * half_root_pi_h;
+      auto add = [&](const T& lo, const T& hi) {
+        if (!(hi > lo)) return;
+        if (length_only) {
+          sum += hi - lo;
+          return;
+        }
+        const T de = lo >= 0 ? T(erfc_t(T(lo / h)) - erfc_t(T(hi / h)))
+                             : (hi <= 0 ? T(erfc_t(T(-hi / h)) - erfc_t(T(-lo / h)))
+                                        : T(erf_t(T(hi / h)) - erf_t(T(lo / h))));
+        sum += C * (gt * de - eb2 * (hi - lo));
+      };
+      for (std::size_t i = 0; i + 1 < ys.size(); i += 2) {
+        const T l = ys[i] > -Yc ? ys[i] : T(-Yc), u = ys[i + 1] < Yc ? ys[i + 1] : Yc;
+        if (!(u > l)) continue;
+        if (l > cur) add(cur, l);
+        if (u > cur) cur = u;
+      }
+      add(cur, Yc);
+      return sum;
+    };
+    T above = 0, err = 0;
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      const T a = pts[i], b = pts[i + 1], m = (a + b) / 2;
+      if (!(dry(m, sqrt((delta - m) * (delta + m)), true) > 0)) continue;
+      auto column = [&](const T& t, const T& c) -> T {
+        const T dm =
+            c > 0 ? T((delta - b) + c) : T((delta - a) + c);  // delta - t (as in Setup::volume)
+        const T dp = c > 0 ? T((delta + b) - c) : T((delta + a) - c);  // delta + t
+        const T Y2 = dm * dp;
+        if (!(Y2 > 0)) return T(0);
+        return dry(t, sqrt(Y2), false);
+      };
+      T e = 0, l1 = 0;
+      std::size_t lv = 0;
+      above += quad.integrate(column, a, b, tolerance, &e, &l1, &lv);
+      err += e * (b - a) / 2;  // Boost 1.74 does not scale the estimate (ts_integrate)
+      if (g_debug && !std::is_same_v<T, R>) ++level_count[std::min<std::size_t>(lv, 15)];
+    }
+    return {1 - above, err + 8 * std::numeric_limits<T>::epsilon()};
   }
 };
 
@@ -1416,6 +1929,70 @@ std::vector<Group> all_groups() {
     }
     G.push_back({"bench", "work-precision study (issue 6): drop and wave points at d/h 0, 0.5, 1, 2, 2.99", {dc, wc}});
   }
+  {
+    // The C and D forms off the flat surface (gradp_C, gradp_D, divu_C, Gamma(x*) at every node),
+    // gaussian h 0.1 b 3: a 90 degree corner (the square's (1, 1)), a 270 degree one (an L's
+    // re-entrant corner at the origin), a slab thinner than delta (both sides in every support),
+    // drops smaller than the support (R = 0.2: x*'s support holds the whole drop inside
+    // |x* - c| = delta - R; R = 0.05: everywhere) and one 1000 delta large far from the origin.
+    const double r2 = std::sqrt(2.0);
+    CaseDef c90{"cd_corner90", g01, rectangle(-1, 1, -1, 1), {{1, 1}}, true};
+    for (double t : {0.1, 0.5, 1.0}) c90.points.push_back({1 - t * d01 / r2, 1 - t * d01 / r2});
+    c90.points.push_back({1 - 0.5 * d01, 1});              // on the top side near the corner
+    c90.points.push_back({1 - 0.3 * d01, 1 - 0.8 * d01});  // within delta of both sides
+    c90.points.push_back(
+        {1 - 1.5 * d01, 1 - 0.5 * d01});  // the corner beyond the support, within 2 delta
+    G.push_back(
+        {"cd_corner90",
+         "C and D forms at a 90 degree corner: square [-1,1]^2 near (1,1), gaussian h=0.1 b=3",
+         {c90}});
+    CaseDef c270{"cd_corner270",
+                 g01,
+                 polygon({{-1, -1}, {1, -1}, {1, 0}, {0, 0}, {0, 1}, {-1, 1}}),
+                 {{0, 0}},
+                 true};
+    c270.points.push_back({0.5 * d01, 0});  // on the side y = 0 near the corner
+    for (double t : {0.1, 0.5, 1.0}) c270.points.push_back({-t * d01 / r2, -t * d01 / r2});
+    c270.points.push_back({0.3 * d01, -0.4 * d01});
+    c270.points.push_back({-0.4 * d01, 0.6 * d01});
+    G.push_back({"cd_corner270",
+                 "C and D forms at a 270 degree corner: the L [-1,1]^2 minus [0,1]^2, re-entrant "
+                 "corner (0,0), gaussian "
+                 "h=0.1 b=3",
+                 {c270}});
+    G.push_back({"cd_slab_thin",
+                 "C and D forms in the slab [-3,3]x[-0.02,0] (thickness 0.2 h), gaussian h=0.1 b=3",
+                 {CaseDef{"cd_slab_thin",
+                          g01,
+                          rectangle(-3, 3, -0.02, 0),
+                          {{0.1, -0.01}, {0.1, 0}, {0.1, -0.02}, {0.1, -0.005}},
+                          true}}});
+    G.push_back({"cd_small_drops",
+                 "C and D forms in drops smaller than the support: centre (0,0) R=0.2 and R=0.05, "
+                 "gaussian h=0.1 b=3",
+                 {CaseDef{"cd_small_drop",
+                          g01,
+                          disc(0, 0, 0.2, true),
+                          {{0, 0},
+                           {0.05, 0.03},
+                           {0.2 * std::cos(1.0), 0.2 * std::sin(1.0)},
+                           {0.19 * std::cos(1.0), 0.19 * std::sin(1.0)},
+                           {0.12 * std::cos(1.0), 0.12 * std::sin(1.0)},
+                           {0.1 * std::cos(1.0), 0.1 * std::sin(1.0)}},
+                          true},
+                  CaseDef{"cd_tiny_drop",
+                          g01,
+                          disc(0, 0, 0.05, true),
+                          {{0, 0}, {0.01, -0.02}, {0.05 * std::cos(2.0), 0.05 * std::sin(2.0)}},
+                          true}}});
+    CaseDef big = radial_case("cd_big_drop", g01, disc(1e3, -2e3, 300, true), 0.7,
+                              {0, 0.25, 0.5, 0.99, 1.25});
+    big.c_forms = true;
+    G.push_back({"cd_big_drop",
+                 "C and D forms in a drop of R = 300 (1000 delta) centred at (1e3,-2e3), gaussian "
+                 "h=0.1 b=3",
+                 {big}});
+  }
   return G;
 }
 
@@ -1524,17 +2101,56 @@ int run_group(const Group& grp, int threads) {
         wave_spot[t] = gs.spot_diff;
         wave_spots[t] = gs.spots;
         wave_nodes[t] = static_cast<long>(gs.memo.size());
-        if (g_debug)
-          std::fprintf(stderr, "  wave C forms: %zu Gamma(x*) nodes, largest estimate %s, smallest Gamma %s, %ld spot checks within %s\n",
-                       gs.memo.size(), fmt(gs.max_err, "%.1Qe").c_str(), fmt(gs.min_gamma, "%.6Qf").c_str(), gs.spots,
+        std::fprintf(stderr,
+                     "  wave C forms: %zu Gamma(x*) nodes, largest estimate %s, smallest Gamma %s, "
+                     "%ld spot checks within "
+                     "%s (the legacy piece rule at those nodes: within %s)\n",
+                     gs.memo.size(), fmt(gs.max_err, "%.1Qe").c_str(),
+                     fmt(gs.min_gamma, "%.6Qf").c_str(), gs.spots,
+                     fmt(gs.spot_diff, "%.1Qe").c_str(), fmt(gs.legacy_spot_diff, "%.1Qe").c_str());
+      }
+    } else if (c.c_forms && c.surface.type == SType::Polygon) {
+      if (S.K.type != KType::Gaussian)
+        throw std::logic_error("a polygon's c_forms need the Gaussian (erf columns)");
+      Setup SC = S;
+      SC.add_polygon_loci();
+      SC.tol_outer = g_cd_tol.outer;
+      SC.tol_inner = g_cd_tol.inner;
+      const PolygonGammaStar gs(SC.K, SC.G, g_cd_tol.gamma, g_cd_tol.gamma_ld, g_cd_tol.all_f128);
+      if (T.kind == 0) {
+        wave_check[t] = gs.at(R(0), R(0)) - res[t][0].r.val;
+      } else if (T.kind == 1) {  // both fields here, sharing the memoised Gamma(x*)
+        for (FType f : {FType::Linear, FType::Quadratic}) {
+          const auto cf = compute_c_forms(SC, gs, f);
+          res[t].insert(res[t].end(), cf.begin(), cf.end());
+        }
+        wave_gamma_err[t] = gs.max_err;
+        wave_spot[t] = gs.spot_diff;
+        wave_spots[t] = gs.spots;
+        wave_nodes[t] = static_cast<long>(gs.memo.size());
+        if (g_debug) {
+          std::fprintf(stderr,
+                       "  polygon C forms: %zu Gamma(x*) nodes (%.1f s), largest estimate %s, "
+                       "smallest Gamma %s, %ld spot checks within %s; levels:",
+                       gs.memo.size(), gs.seconds, fmt(gs.max_err, "%.1Qe").c_str(),
+                       fmt(gs.min_gamma, "%.6Qf").c_str(), gs.spots,
                        fmt(gs.spot_diff, "%.1Qe").c_str());
+          for (std::size_t l = 0; l < gs.level_count.size(); ++l)
+            if (gs.level_count[l]) std::fprintf(stderr, " %zu:%ld", l, gs.level_count[l]);
+          std::fprintf(stderr, "\n");
+        }
       }
     } else if (c.c_forms) {
-      if (c.surface.type != SType::Disc || !c.surface.inside || c.surface.radius < S.K.delta)
-        throw std::logic_error("c_forms needs a drop with R >= delta");
+      if (c.surface.type != SType::Disc || !c.surface.inside)
+        throw std::logic_error("c_forms needs a drop, a polygon or a wave");
       Setup SC = S;
-      SC.add_kink_circle(SC.G.rad - SC.K.delta);
       const DiscGammaStar gs(SC.K, SC.G);
+      if (!gs.small) {
+        SC.add_kink_circle(SC.G.rad - SC.K.delta);
+      } else if (gs.rho_k <
+                 SC.G.rad) {  // R < delta: x*'s support holds the whole drop inside rho_k
+        SC.add_kink_circle(gs.rho_k, true);
+      }
       table_check[t] = gs.check_diff;
       if (T.kind == 0) {  // the points inside the drop (the table's domain)
         if (gs.depth(R(0), R(0)) >= 0) gamma_star_check[t] = gs.at(R(0), R(0)) - res[t][0].r.val;
@@ -1559,7 +2175,6 @@ int run_group(const Group& grp, int threads) {
   R maxerr = 0, max_eq16 = 0, max_gamma_star = 0, max_table = 0;
   for (const R& g : gamma_star_check) max_gamma_star = std::max(max_gamma_star, R(abs(g)));
   for (const R& g : table_check) max_table = std::max(max_table, g);
-  const bool any_c = std::any_of(grp.cases.begin(), grp.cases.end(), [](const CaseDef& c) { return c.c_forms; });
   for (int t = 0; t < nt; t += 3) {
     std::vector<Row> all = res[t];
     all.insert(all.end(), res[t + 1].begin(), res[t + 1].end());
@@ -1597,7 +2212,30 @@ int run_group(const Group& grp, int threads) {
                "+ piece length x largest inner estimate, summed over pieces; pessimistic: |I_k - I_{k-1}|); largest "
                "|gradGamma - gradGamma_surface| (eq. 16, two independent integrals) %s\n",
                fmt(maxerr, "%.2Qe").c_str(), fmt(max_eq16, "%.2Qe").c_str());
-  if (any_c)
+  const bool any_small = std::any_of(grp.cases.begin(), grp.cases.end(), [](const CaseDef& c) {
+    return c.c_forms && c.surface.type == SType::Disc && c.surface.radius < c.kernel.delta();
+  });
+  const bool any_disc_c = std::any_of(grp.cases.begin(), grp.cases.end(), [](const CaseDef& c) {
+    return c.c_forms && c.surface.type == SType::Disc;
+  });
+  if (any_small)
+    std::fprintf(
+        fp,
+        "# gamma_star check: the C forms (gradp_C, gradp_D, divu_C) take Gamma(x*) from %d-term "
+        "Chebyshev "
+        "series of the 1-D radial integral (DiscGammaStar, CURVED_SPEC.md): for a drop smaller "
+        "than the "
+        "support (R < delta) two series, in rho = |x* - c| where x*'s support holds the whole drop "
+        "(rho <= delta - R) and in sqrt(rho - (delta - R)) beyond (the nested integrals split on "
+        "that "
+        "kink circle), for R >= delta one in sqrt(delta - depth); against that integral at %d "
+        "other "
+        "points of each series they differ by at most %s; at every point of those cases inside the "
+        "drop "
+        "(as rounded to double) they differ from the 2-D strip Gamma(x) above by at most %s\n",
+        DiscGammaStar::n_terms, DiscGammaStar::n_check, fmt(max_table, "%.2Qe").c_str(),
+        fmt(max_gamma_star, "%.2Qe").c_str());
+  else if (any_disc_c)
     std::fprintf(fp,
                  "# gamma_star check: the C forms (gradp_C, gradp_D, divu_C; cases with them only) take Gamma(x*) "
                  "from a %d-term Chebyshev series in sqrt(delta - depth) of the 1-D radial integral of 1 - Gamma "
@@ -1629,6 +2267,51 @@ int run_group(const Group& grp, int threads) {
                  g_wave_c_tol.gamma_ld, nodes, fmt(g_wave_c_tol.outer, "%.0Qe").c_str(),
                  fmt(g_wave_c_tol.inner, "%.0Qe").c_str(), fmt(we, "%.1Qe").c_str(), spots,
                  fmt(g_wave_c_tol.gamma, "%.0Qe").c_str(), fmt(ws, "%.1Qe").c_str(), fmt(wc, "%.2Qe").c_str());
+  }
+  const bool any_poly_c = std::any_of(grp.cases.begin(), grp.cases.end(), [](const CaseDef& c) {
+    return c.c_forms && c.surface.type == SType::Polygon;
+  });
+  if (any_poly_c) {
+    R pc = 0, pe = 0, ps = 0;
+    long nodes = 0, spots = 0;
+    for (int t = 0; t < nt; ++t) {
+      pc = std::max(pc, R(abs(wave_check[t])));
+      pe = std::max(pe, wave_gamma_err[t]);
+      ps = std::max(ps, wave_spot[t]);
+      nodes += wave_nodes[t];
+      spots += wave_spots[t];
+    }
+    if (g_cd_tol.all_f128)
+      std::fprintf(
+          fp,
+          "# polygon gamma_star check: the C forms take Gamma(x*) at every node from a 1-D "
+          "tanh-sinh in "
+          "float128 (tolerance %s) of closed-form erf columns over the dry part of x*'s support "
+          "(PolygonGammaStar, CURVED_SPEC.md), %ld distinct nodes; ",
+          fmt(g_cd_tol.gamma, "%.0Qe").c_str(), nodes);
+    else
+      std::fprintf(fp,
+                   "# polygon gamma_star check: the C forms take Gamma(x*) at every node from a "
+                   "1-D tanh-sinh in "
+                   "long double (tolerance %.0Le) of closed-form erf columns over the dry part of "
+                   "x*'s support "
+                   "(PolygonGammaStar, CURVED_SPEC.md), %ld distinct nodes; at %ld nodes (every "
+                   "256th) the same "
+                   "algorithm in float128 (tolerance %s) differs by at most %s; ",
+                   g_cd_tol.gamma_ld, nodes, spots, fmt(g_cd_tol.gamma, "%.0Qe").c_str(),
+                   fmt(ps, "%.1Qe").c_str());
+    std::fprintf(fp,
+                 "their nested integrals in float128 at tolerances outer %s inner %s, split on the "
+                 "loci where "
+                 "Gamma(x*) is not smooth (the sides moved by delta, the circles of radius delta "
+                 "about the vertices: "
+                 "their ends, extreme abscissae, crossings with each other, the sides and the "
+                 "support circle; "
+                 "PolygonLoci); largest Gamma(x*) estimate %s; at every point of those cases "
+                 "Gamma(x*) differs from "
+                 "the 2-D strip Gamma(x) above by at most %s\n",
+                 fmt(g_cd_tol.outer, "%.0Qe").c_str(), fmt(g_cd_tol.inner, "%.0Qe").c_str(),
+                 fmt(pe, "%.1Qe").c_str(), fmt(pc, "%.2Qe").c_str());
   }
   std::fprintf(fp, "# run time: %.0f s wall on %d threads (2-core shared machine, Release, GCC 12)\n", elapsed, threads);
   std::fprintf(fp, "case,kernel,h,b,fields,x,y,quantity,component,value,error\n");
@@ -1996,6 +2679,185 @@ int selfcheck(const std::vector<Group>& groups, int threads, const std::string& 
   return 0;
 }
 
+// Gamma(x*) of the C forms (PolygonGammaStar, DiscGammaStar) against the 2-D strip Gamma
+// (Setup::volume, an independent algorithm) at n pseudo-random double points x* within delta of
+// each point of the group's c_forms cases (polygons and drops), with the time a node costs.
+int gamma_check(const Group& grp, int n) {
+  R worst = 0;
+  for (const CaseDef& c : grp.cases) {
+    if (!c.c_forms || c.surface.type == SType::Wave) continue;
+    for (std::size_t pi = 0; pi < c.points.size(); ++pi) {
+      if (g_only_point >= 0 && static_cast<int>(pi) != g_only_point) continue;
+      const double px = c.points[pi][0], py = c.points[pi][1], d = c.kernel.delta();
+      const Setup S(c.kernel, c.surface, px, py);
+      std::unique_ptr<PolygonGammaStar> pg;
+      std::unique_ptr<DiscGammaStar> dg;
+      if (c.surface.type == SType::Polygon)
+        pg = std::make_unique<PolygonGammaStar>(S.K, S.G, g_cd_tol.gamma, g_cd_tol.gamma_ld,
+                                                g_cd_tol.all_f128);
+      else
+        dg = std::make_unique<DiscGammaStar>(S.K, S.G);
+      unsigned long long state = 0x9E3779B97F4A7C15ull + pi;
+      auto uniform = [&]() {  // xorshift64*, in [-1, 1)
+        state ^= state >> 12;
+        state ^= state << 25;
+        state ^= state >> 27;
+        return double((state * 0x2545F4914F6CDD1Dull) >> 11) / double(1ull << 52) - 1;
+      };
+      R worst_pt = 0, worst_ld = 0;
+      double t_ld = 0, t_128 = 0;
+      int done = 0;
+      std::vector<Iv> ivs;
+      while (done < n) {
+        const double u = uniform(), v = uniform();
+        if (u * u + v * v >= 1) continue;
+        const double qx = px + d * u, qy = py + d * v;
+        ivs.clear();
+        S.G.section(R(qx) - S.x0, R(2),
+                    ivs);  // x* in the fluid: on a fluid interval of its vertical line
+        const R e = R(qy) - S.y0;
+        if (!std::any_of(ivs.begin(), ivs.end(),
+                         [&](const Iv& iv) { return iv.lo < e && e < iv.hi; }))
+          continue;
+        ++done;
+        const Setup Q(c.kernel, c.surface, qx, qy);
+        const R strip =
+            Q.volume([&](const R& xi, const R& eta, const R& s) { return Q.W(xi, eta, s); }).val;
+        const R xi = R(qx) - S.x0, eta = R(qy) - S.y0;
+        R g;
+        if (pg) {
+          double t0 = now_s();
+          const auto ld = pg->gamma_t<long double>(to_t<long double>(xi), to_t<long double>(eta),
+                                                   g_cd_tol.gamma_ld);
+          t_ld += now_s() - t0;
+          t0 = now_s();
+          g = pg->gamma_t<R>(xi, eta, g_cd_tol.gamma).first;
+          t_128 += now_s() - t0;
+          worst_ld = std::max(worst_ld, R(abs(R(ld.first) - strip)));
+        } else {
+          const double t0 = now_s();
+          g = dg->at(xi, eta);
+          t_128 += now_s() - t0;
+        }
+        worst_pt = std::max(worst_pt, R(abs(g - strip)));
+      }
+      if (pg)
+        std::printf(
+            "%s point %zu: %d nodes, largest |Gamma* - strip Gamma| %s (float128), %s (long "
+            "double); "
+            "%.1f us a node (float128), %.1f us (long double)\n",
+            c.name.c_str(), pi, n, fmt(worst_pt, "%.2Qe").c_str(), fmt(worst_ld, "%.2Qe").c_str(),
+            1e6 * t_128 / n, 1e6 * t_ld / n);
+      else
+        std::printf(
+            "%s point %zu: %d nodes, largest |Gamma* - strip Gamma| %s (float128 table), %.1f us a "
+            "node\n",
+            c.name.c_str(), pi, n, fmt(worst_pt, "%.2Qe").c_str(), 1e6 * t_128 / n);
+      std::fflush(stdout);
+      worst = std::max(worst, std::max(worst_pt, worst_ld));
+    }
+  }
+  std::printf("largest difference %s\n", fmt(worst, "%.2Qe").c_str());
+  return 0;
+}
+
+// development aid (--wave-scan): the wave's Gamma(x*) in long double with the legacy piece rule
+// (the committed bench rows) and integrating every piece, against float128 (every piece), at the
+// points of the lower offset curve on the crests' verticals in the support of x (where nodes of
+// both an outer and an inner split meet), shifted by small steps in xi and eta
+int wave_scan(const std::vector<Group>& groups, const std::string& name, int pi) {
+  for (const Group& g : groups)
+    for (const CaseDef& c : g.cases) {
+      if (c.name != name) continue;
+      const Setup S(c.kernel, c.surface, c.points[pi][0], c.points[pi][1]);
+      const WaveGammaStar gs(S.K, S.G, g_wave_c_tol.gamma, g_wave_c_tol.gamma_ld);
+      const WaveOffset off(S.G, S.K.delta);
+      R worst_old = 0, worst_new = 0;
+      std::vector<std::pair<std::string, R>> verticals;
+      for (const R& v : off.crests()) verticals.push_back({"crest", v});
+      for (const R& v : off.cusps()) verticals.push_back({"cusp", v});
+      for (const R& v : off.circle_crossings()) verticals.push_back({"offset x support circle", v});
+      for (const auto& [what, xc] : verticals) {
+        std::vector<R> etas;
+        off.etas(xc, etas);
+        for (const R& ec : etas) {
+          std::printf("%s vertical xi %s, offset point eta %s\n", what.c_str(),
+                      fmt(xc, "%.36Qe").c_str(), fmt(ec, "%.36Qe").c_str());
+          for (const char* dx : {"0", "1e-19", "-1e-19", "1e-17", "-1e-17", "1e-15", "-1e-15",
+                                 "1e-12", "-1e-12", "1e-9", "-1e-9"})
+            for (const char* dy : {"0", "1e-22", "-1e-22", "1e-20", "-1e-20", "1e-18", "-1e-18",
+                                   "1e-16", "-1e-16"}) {
+              const R xi = xc + R(dx), eta = ec + R(dy);
+              const long double X = (S.G.x0 + xi).convert_to<long double>(),
+                                Y = (S.G.y0 + eta).convert_to<long double>();
+              const long double old_ld = gs.at_ld(X, Y, true).first;
+              const long double new_ld = gs.at_ld(X, Y, false).first;
+              const R f = gs.at_f128(xi, eta, false);
+              const R d_old = abs(R(old_ld) - f), d_new = abs(R(new_ld) - f);
+              worst_old = std::max(worst_old, d_old);
+              worst_new = std::max(worst_new, d_new);
+              if (d_old > R("1e-15") || d_new > R("1e-15")) {
+                std::printf(
+                    "  dxi %6s deta %6s: Gamma %s, legacy - float128 %s, every piece - float128 "
+                    "%s\n",
+                    dx, dy, fmt(f, "%.20Qe").c_str(), fmt(R(old_ld) - f, "%.2Qe").c_str(),
+                    fmt(R(new_ld) - f, "%.2Qe").c_str());
+                static int traced = 0;
+                if (traced++ < 2) {  // the roots and pieces of the first two
+                  std::fflush(stdout);
+                  g_probe = true;
+                  std::fprintf(stderr, "  xi %s eta %s\n", fmt(xi, "%.36Qe").c_str(),
+                               fmt(eta, "%.36Qe").c_str());
+                  gs.at_ld(X, Y, true);
+                  gs.at_f128(xi, eta, false);
+                  g_probe = false;
+                }
+              }
+            }
+        }
+      }
+      std::printf("largest |long double - float128|: legacy pieces %s, every piece %s\n",
+                  fmt(worst_old, "%.2Qe").c_str(), fmt(worst_new, "%.2Qe").c_str());
+      return 0;
+    }
+  return 2;
+}
+
+// development aid (--wave-probe XI ETA): the wave's Gamma(x*) at x* = x + (XI, ETA), x a point of a
+// wave case, in long double and float128 with their roots and pieces, and the 2-D strip Gamma at x*
+// (Setup::volume about x*, an independent algorithm)
+int wave_probe(const std::vector<Group>& groups, const std::string& name, int pi, const R& xi,
+               const R& eta) {
+  for (const Group& g : groups)
+    for (const CaseDef& c : g.cases) {
+      if (c.name != name) continue;
+      const Setup S(c.kernel, c.surface, c.points[pi][0], c.points[pi][1]);
+      const WaveGammaStar gs(S.K, S.G, g_wave_c_tol.gamma, g_wave_c_tol.gamma_ld);
+      g_probe = true;
+      const auto [gl, el] = gs.at_ld((S.G.x0 + xi).convert_to<long double>(),
+                                     (S.G.y0 + eta).convert_to<long double>());
+      const R g128 = gs.at_f128(xi, eta);
+      g_probe = false;
+      // the strip Gamma about x*: the Setup of the nearest double point, moved to x* exactly
+      Setup Q = S;
+      Q.G.x0 = S.G.x0 + xi;
+      Q.G.y0 = S.G.y0 + eta;
+      Q.x0 = Q.G.x0;
+      Q.y0 = Q.G.y0;
+      std::vector<R> pts = Q.G.crossings(Q.K.delta);
+      Q.outer = sorted_inside(pts, -Q.K.delta, Q.K.delta);
+      const Res strip = Q.volume([&](const R& a, const R& b, const R& s) { return Q.W(a, b, s); });
+      std::printf(
+          "x* = (%s, %s)\n  long double %.21Le (est %.2Le)\n  float128    %s\n  strips      %s "
+          "(est %s)\n",
+          fmt(Q.x0, "%.36Qe").c_str(), fmt(Q.y0, "%.36Qe").c_str(), gl, el,
+          fmt(g128, "%.34Qe").c_str(), fmt(strip.val, "%.34Qe").c_str(),
+          fmt(strip.err, "%.2Qe").c_str());
+      return 0;
+    }
+  return 2;
+}
+
 // development aid: the outer break points and the sections near them, for one point
 int probe(const std::vector<Group>& groups, const std::string& name, int pi) {
   for (const Group& g : groups)
@@ -2036,6 +2898,11 @@ void usage() {
                "       fsq_curved_reference --selfcheck [--quick] [--flat FILE] [--threads N]\n"
                "options: --tol-outer X --tol-inner X --max-levels N\n"
                "development: --only-point I, --only-case NAME, --wave-c-tol OUTER INNER GAMMA, --probe CASE [--only-point I] (break points and sections),\n"
+               "             --cd-tol OUTER INNER GAMMA (a polygon's C forms),\n"
+               "             --cd-gamma-f128 (a polygon's Gamma(x*) in float128 everywhere),\n"
+               "             --group NAME --gamma-check N (Gamma(x*) against strips),\n"
+               "             --wave-legacy-pieces (the wave's Gamma(x*) as in bench's rows),\n"
+               "             --wave-scan, --wave-probe XI ETA (the wave's Gamma(x*)),\n"
                "             FSQ_REF_DEBUG=1 (trace of the outer pieces)\n"
                "DIR defaults to reference_data (run from the repository root)\n");
 }
@@ -2046,7 +2913,10 @@ int main(int argc, char** argv) {
   std::string group, flat_csv = "reference_data/flat_gaussian_h1_b3.csv", probe_case;
   int threads = 1;
   bool all = false, list = false, check = false, json = false, quick = false, fig3 = false;
-  int fig3_points = 241;
+  int fig3_points = 241, gamma_check_n = 0;
+  bool wave_scan_mode = false;
+  std::string wave_probe_xi;
+  std::string wave_probe_eta;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -2058,8 +2928,9 @@ int main(int argc, char** argv) {
     };
     if (a.rfind("--tol-", 0) == 0 || a == "--max-levels")
       g_extra_args.append(" ").append(a).append(" ").append(i + 1 < argc ? argv[i + 1] : "");
-    if (a == "--wave-c-tol")
+    if (a == "--wave-c-tol" || a == "--cd-tol")
       for (int j = 0; j < 4 && i + j < argc; ++j) g_extra_args.append(" ").append(argv[i + j]);
+    if (a == "--cd-gamma-f128" || a == "--wave-legacy-pieces") g_extra_args.append(" ").append(a);
     if (a == "--group") group = next();
     else if (a == "--all") all = true;
     else if (a == "--json") json = true;
@@ -2080,6 +2951,19 @@ int main(int argc, char** argv) {
       g_wave_c_tol.outer = R(next());
       g_wave_c_tol.inner = R(next());
       g_wave_c_tol.gamma_ld = std::strtold(next().c_str(), nullptr);
+    }
+    else if (a == "--cd-tol") {  // a polygon's C forms: outer, inner, Gamma(x*) (long double)
+      g_cd_tol.outer = R(next());
+      g_cd_tol.inner = R(next());
+      g_cd_tol.gamma_ld = std::strtold(next().c_str(), nullptr);
+    }
+    else if (a == "--cd-gamma-f128") g_cd_tol.all_f128 = true;  // validation
+    else if (a == "--gamma-check") gamma_check_n = std::atoi(next().c_str());
+    else if (a == "--wave-legacy-pieces") g_wave_legacy_pieces = true;
+    else if (a == "--wave-scan") wave_scan_mode = true;
+    else if (a == "--wave-probe") {
+      wave_probe_xi = next();
+      wave_probe_eta = next();
     }
     else if (a == "--probe") probe_case = next();
     else if (a == "-h" || a == "--help") {
@@ -2103,6 +2987,12 @@ int main(int argc, char** argv) {
   if (check) return selfcheck(groups, threads, flat_csv, quick);
   if (fig3) return run_fig3(std::max(fig3_points, 2), threads);
   if (!probe_case.empty()) return probe(groups, probe_case, std::max(g_only_point, 0));
+  if (wave_scan_mode)
+    return wave_scan(groups, g_only_case.empty() ? "bench_wave" : g_only_case,
+                     std::max(g_only_point, 0));
+  if (!wave_probe_xi.empty())
+    return wave_probe(groups, g_only_case.empty() ? "bench_wave" : g_only_case,
+                      std::max(g_only_point, 0), R(wave_probe_xi), R(wave_probe_eta));
   if (json) return write_json(groups);
   if (all) {
     int rc = write_json(groups);
@@ -2110,7 +3000,8 @@ int main(int argc, char** argv) {
     return rc;
   }
   for (const Group& g : groups)
-    if (g.name == group) return run_group(g, threads);
+    if (g.name == group)
+      return gamma_check_n > 0 ? gamma_check(g, gamma_check_n) : run_group(g, threads);
   std::fprintf(stderr, "unknown group '%s' (use --list)\n", group.c_str());
   usage();
   return 2;
