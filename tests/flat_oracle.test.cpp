@@ -249,23 +249,29 @@ TEST(FlatOracle, GammaTableAgreesWithTheDirectPathItSamplesConsistency) {
 }
 
 TEST(FlatOracle, GammaTableMatchesTheFloat128References) {
-  // The C/D table (built once per kernel) against every Gamma row of the flat float128 reference
-  // files (tests/reference, no lib/ code) at depths inside the support: within the table's
-  // bound (error() + relative_error() (1 - Gamma), plus the reference's own estimate) and within
-  // 5e-14 absolute, the bound the Consistency test above holds it to.
+  // The C/D table against every Gamma row of the flat float128 reference files (tests/reference,
+  // no lib/ code) at depths inside the support: within the table's bound (error() +
+  // relative_error() (1 - Gamma), plus the reference's own estimate, plus the half unit in the
+  // last place of Gamma = 1 - complement, the rounding of the final subtraction) and within
+  // 5e-14 absolute, the bound the Consistency test above holds it to. A file may list several
+  // kernels (flat_sharp_cd does), so each row gets its own table.
   int checked = 0;
   for (const std::string& file : reference::flat_reference_files()) {
     const auto rows =
         reference::read_rows(std::filesystem::path(FSQ_SOURCE_DIR) / "reference_data" / file);
     ASSERT_FALSE(rows.empty()) << file;
-    const AnyKernel k = make_kernel(rows.front().kernel, rows.front().h, rows.front().b);
-    const FlatGammaTable table(k);
     for (const auto& r : rows) {
+      if (r.quantity != "Gamma") continue;
+      const FlatGammaTable table(make_kernel(r.kernel, r.h, r.b));
       const double d = -r.y;
-      if (r.quantity != "Gamma" || !(d < table.support())) continue;
+      if (!(d < table.support())) continue;
+      const double rounding = 0.5 * std::numeric_limits<double>::epsilon() * std::abs(r.value);
+      double local = 0.0;  // the relative table's bound at d
+      const double complement = table.complement(d, &local, nullptr);
+      const double relative = table.relative() ? local : table.relative_error();
       const double diff = std::abs(table.gamma(d) - r.value);
-      EXPECT_LE(diff, table.error() + table.relative_error() * (1 - r.value) + r.error)
-          << file << " d=" << d;
+      EXPECT_LE(diff, table.error() + relative * (1 - r.value) + r.error + rounding)
+          << file << " d=" << d << " 1 - Gamma " << complement << " vs " << 1 - r.value;
       EXPECT_LE(diff, 5e-14) << file << " d=" << d;
       ++checked;
     }
