@@ -80,6 +80,9 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
   const double g_drop = double((qR * qR - (qx * qx + qy * qy)) / (qR + __float128(D)));
   const double g = disc.fluid_inside ? g_drop : -g_drop;  // >= 0 in the fluid
   auto depth_of = [&](double sigma) { return disc.fluid_inside ? g - sigma : g + sigma; };
+  // |x* - x| <= reach in the band: in a drop x* lies within R of the centre, x within D of it.
+  // The moments' error scales are reach^{i+j} |M_00|, sharper than delta^{i+j} for a small drop.
+  const double reach = disc.fluid_inside ? std::min(delta, R + D) : delta;
 
   std::vector<MomentIndex> comps;
   for (int i = 0; i <= order; ++i)
@@ -117,7 +120,7 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
     std::sort(cuts.begin(), cuts.end());
 
     // M'_ij (local frame) at offset sigma into m[0..nl); the inner quadratures' largest error relative to
-    // delta^{i+j} |M_00|
+    // reach^{i+j} |M_00|
     double inner_ratio = 0.0;
     const auto radii = k.breakpoints();
     auto inner = [&](double sigma, double* m) {
@@ -159,20 +162,20 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
           integrate_gauss_kronrod<41>(arc, std::span<const double>(breaks.data(), n_breaks), nl, rel_tol);
       out.evaluations += r.evaluations;
       out.converged = out.converged && r.converged;
-      // W'/r <= 0 for every fsq kernel: |xi^i eta^j W'/r| <= delta^{i+j} |W'/r|, so each
-      // component's error is a multiple of delta^{i+j} |M_00|, the largest kept for J_00
+      // W'/r <= 0 for every fsq kernel: |xi^i eta^j W'/r| <= reach^{i+j} |W'/r|, so each
+      // component's error is a multiple of reach^{i+j} |M_00|, the largest kept for J_00
       const double scale = std::abs(r.value[0]);
       for (std::size_t q = 0; q < nl; ++q) {
         m[q] = r.value[q];
         if (scale > 0)
-          inner_ratio = std::max(inner_ratio, r.error[q] / (std::pow(delta, local[q].i + local[q].j) * scale));
+          inner_ratio = std::max(inner_ratio, r.error[q] / (std::pow(reach, local[q].i + local[q].j) * scale));
       }
     };
 
     std::vector<double> m(nl);
     // J to the accuracy nu needs, shared by the pieces and by the rotation's coefficients (|P_ab|
     // sum to at most 2^order); the two table weights are not chased
-    const std::vector<double> abs_tol = band_tolerances(local, rel_tol, delta, std::abs(mu_dW.value(0, 0)),
+    const std::vector<double> abs_tol = band_tolerances(local, rel_tol, reach, std::abs(mu_dW.value(0, 0)),
                                                         double(cuts.size()) * std::ldexp(1.0, order), 2);
     for (std::size_t p = 0; p + 1 < cuts.size(); ++p) {
       const double alpha = cuts[p], beta = cuts[p + 1];
@@ -181,8 +184,8 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
         const double sigma = alpha + (beta - alpha) * 0.5 * (1 - std::cos(u));
         const double s = D + sigma;
         const double jac = 0.5 * (beta - alpha) * std::sin(u);
-        const double comp = table.complement(std::max(depth_of(sigma), 0.0));
-        const double phi = comp / (1.0 - comp);
+        const double depth_star = std::max(depth_of(sigma), 0.0);
+        const double phi = table.complement(depth_star) / table.gamma(depth_star);
         if (phi == 0.0 || jac == 0.0) {
           std::fill(f, f + nl + 2, 0.0);
           return;
@@ -204,18 +207,21 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
       table_relative_weight += r.value[nl + 1] + r.error[nl + 1];
     }
     for (std::size_t q = 0; q < nl; ++q)
-      j_error[q] += inner_ratio * std::pow(delta, local[q].i + local[q].j) * std::abs(j_value[0]);
+      j_error[q] += inner_ratio * std::pow(reach, local[q].i + local[q].j) * std::abs(j_value[0]);
   }
   const auto [J, J_error] = rotate_moments(cb, sb, order, local, j_value, j_error, comps);
-  assemble_inverse_gamma_moments(out.nu, mu_dW, comps, J, J_error, delta,
+  assemble_inverse_gamma_moments(out.nu, mu_dW, comps, J, J_error, reach,
                                  table.error() * table_weight + table.relative_error() * table_relative_weight);
   return out;
 }
 
+/// The radial integral at depth D: 1 - Gamma = int r W omega dr (omega the angle of the circle of
+/// radius r about x* outside the fluid), or, `inside`, Gamma of a drop itself =
+/// 2 pi int_0^D r W dr + int r W (2 pi - omega) dr, each accurate relative to itself.
 template <RadialKernel K>
-std::pair<double, double> complement(const K& k, const DiscSurface& disc, double D) {
+std::pair<double, double> radial_integral(const K& k, const DiscSurface& disc, double D, bool inside) {
   const double delta = k.support(), R = disc.radius;
-  if (!(D < delta)) return {0.0, 0.0};
+  if (!(D < delta)) return {inside ? 1.0 : 0.0, 0.0};
   D = std::clamp(D, 0.0, disc.fluid_inside ? R : delta);
   const double s = disc.fluid_inside ? R - D : R + D;
   // Beyond r_full the circle of radius r about x holds the whole drop (omega = 2 pi: all of it
@@ -237,7 +243,7 @@ std::pair<double, double> complement(const K& k, const DiscSurface& disc, double
       const double r = a + (b - a) * 0.5 * (1 - std::cos(u));
       const double gap = (delta - b) + (b - a) * 0.5 * (1 + std::cos(u));  // delta - r, accurate near delta
       const double jac = 0.5 * (b - a) * std::sin(u);
-      double omega = 2 * kPi;
+      double omega = 2 * kPi, omega_in = 0.0;
       if (!full) {
         // omega = 4 asin sqrt(w/2); where w/2 nears 1 (the circle about x* nearly all outside
         // the drop, or inside the cavity) asin loses digits, and omega = 2 pi - 4 asin sqrt(1 -
@@ -248,13 +254,15 @@ std::pair<double, double> complement(const K& k, const DiscSurface& disc, double
                                                 : (r - D) * (2 * R + D - r) / (4 * s * r);
         if (half_w <= 0.5) {
           omega = 4 * std::asin(std::sqrt(std::clamp(half_w, 0.0, 1.0)));
+          omega_in = 2 * kPi - omega;
         } else {
           const double rest = disc.fluid_inside ? ((r_full - b) + u_minus) * (r + D) / (4 * s * r)
                                                 : (r + D) * (r + 2 * R + D) / (4 * s * r);
-          omega = 2 * kPi - 4 * std::asin(std::sqrt(std::clamp(rest, 0.0, 1.0)));
+          omega_in = 4 * std::asin(std::sqrt(std::clamp(rest, 0.0, 1.0)));
+          omega = 2 * kPi - omega_in;
         }
       }
-      f[0] = jac * r * k.W_gap(r, gap) * omega;
+      f[0] = jac * r * k.W_gap(r, gap) * (inside ? omega_in : omega);
       f[1] = std::abs(f[0]) * (r / k.h()) * (r / k.h());
     };
     const double not_chased[] = {0.0, std::numeric_limits<double>::infinity()};
@@ -265,25 +273,33 @@ std::pair<double, double> complement(const K& k, const DiscSurface& disc, double
     l1 += v.l1[0];
     l1_exponent += v.value[1] + v.error[1];
   };
-  if (r_full < delta) {
+  double inner = 0.0;
+  if (inside) {
+    // the circles of radius r < D lie wholly in the drop
+    k.radial_moments(RadialWeight::value, 0.0, D, 0, &inner);
+    inner *= 2 * kPi;
+    piece(D, std::min(r_full, delta), false);
+  } else if (r_full < delta) {
     piece(D, r_full, false);
     piece(r_full, delta, true);
   } else {
     piece(D, delta, false);
   }
+  sum += inner;
   // Each node errs by a few eps (W, omega's asin and sqrt, the products: 12 eps) and, for the
   // Gaussian, by the rounding of its exponent z = r^2/h^2 carried into e^{-z}: 2 z eps (W_gap
   // keeps the truncated difference accurate near the edge). Weighted by the integrand, z
   // averages to about 1 where the outer nodes, z ~ b^2, carry e^{-b^2}-small weights.
   const double gaussian = std::is_same_v<K, GaussianKernel> ? 1.0 : 0.0;
-  return {sum, error + 12 * kEps * l1 + 2 * kEps * gaussian * l1_exponent};
+  return {sum, error + 12 * kEps * l1 + 2 * kEps * gaussian * l1_exponent +
+                   (k.inner_rounding() + 2 * kEps) * inner};
 }
 
 }  // namespace
 
 std::pair<double, double> disc_gamma_complement(const AnyKernel& kernel, const DiscSurface& disc,
                                                 double depth) {
-  return std::visit([&](const auto& k) { return complement(k, disc, depth); }, kernel);
+  return std::visit([&](const auto& k) { return radial_integral(k, disc, depth, false); }, kernel);
 }
 
 std::vector<double> disc_gamma_breakpoints(const AnyKernel& kernel, const DiscSurface& disc) {
@@ -303,6 +319,10 @@ std::vector<double> disc_gamma_breakpoints(const AnyKernel& kernel, const DiscSu
   return out;
 }
 
+std::pair<double, double> disc_gamma_inside(const AnyKernel& kernel, const DiscSurface& disc, double depth) {
+  return std::visit([&](const auto& k) { return radial_integral(k, disc, depth, true); }, kernel);
+}
+
 GammaTable disc_gamma_table(const AnyKernel& kernel, const DiscSurface& disc) {
   const double delta = std::visit([](const auto& k) { return k.support(); }, kernel);
   auto sampler = [&kernel, disc](double depth) {
@@ -310,7 +330,14 @@ GammaTable disc_gamma_table(const AnyKernel& kernel, const DiscSurface& disc) {
     return std::pair{1.0 - complement, error};
   };
   if (disc.radius >= delta) return GammaTable(kernel, sampler);
-  return GammaTable(kernel, sampler, disc_gamma_breakpoints(kernel, disc), disc.fluid_inside ? disc.radius : delta);
+  const std::vector<double> breaks = disc_gamma_breakpoints(kernel, disc);
+  // a drop whose Gamma stays below 1/2 (even at its centre): the table holds Gamma itself, from
+  // its own radial integral, whose digits phi = 1/Gamma - 1 needs
+  if (disc.fluid_inside && disc_gamma_inside(kernel, disc, disc.radius).first < 0.5) {
+    auto inside = [&kernel, disc](double depth) { return disc_gamma_inside(kernel, disc, depth); };
+    return GammaTable(kernel, inside, breaks, disc.radius, 48, GammaTable::Stored::gamma);
+  }
+  return GammaTable(kernel, sampler, breaks, disc.fluid_inside ? disc.radius : delta);
 }
 
 InverseGammaMoments disc_inverse_gamma_moments(const AnyKernel& kernel, const GammaTable& table,

@@ -59,13 +59,18 @@ namespace fsq {
 std::pair<double, double> disc_gamma_complement(const AnyKernel& kernel, const DiscSurface& disc,
                                                 double depth);
 
+/// Gamma itself at depth D in [0, R] in a drop, by the same radial integral over the angles inside
+/// the drop (and 2 pi int_0^D r W dr for the circles wholly inside): accurate relative to Gamma,
+/// where 1 - Gamma is near 1 (a drop much smaller than the support).
+std::pair<double, double> disc_gamma_inside(const AnyKernel& kernel, const DiscSurface& disc, double depth);
+
 /// The depths in (0, depth_end) where Gamma(depth) is not smooth besides the kernel's breakpoints:
 /// empty for R >= delta; for R < delta those where x*'s circle of radius rho holds the whole disc.
 std::vector<double> disc_gamma_breakpoints(const AnyKernel& kernel, const DiscSurface& disc);
 
 /// The disc's Gamma(depth) table, sampled by disc_gamma_complement: for R >= delta the flat
 /// breakpoints over [0, delta]; for R < delta also disc_gamma_breakpoints(), over [0, R] (drop) or
-/// [0, delta] (cavity).
+/// [0, delta] (cavity); a drop whose Gamma stays below 1/2 tabulates Gamma (disc_gamma_inside).
 GammaTable disc_gamma_table(const AnyKernel& kernel, const DiscSurface& disc);
 
 /// nu_ij, i + j <= order, for a centre x in the fluid of the disc, given mu^dW at x to that order

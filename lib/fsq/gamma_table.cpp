@@ -60,7 +60,8 @@ struct Sampler {
   const GammaTable::DepthGamma* gamma;
   double d_right, d_left;
   bool cosine;
-  std::vector<std::pair<double, double>> samples;  // 1 - Gamma and its error estimate
+  GammaTable::Stored stored;
+  std::vector<std::pair<double, double>> samples;  // the stored value and its error estimate
   int evaluations = 0;
 };
 
@@ -69,10 +70,10 @@ double sample_complement(double t, void* params) {
   const double depth = s->cosine ? s->d_left + (s->d_right - s->d_left) * 0.5 * (1 - std::cos(t))
                                  : std::max(s->d_right - t * t, 0.0);
   const auto [gamma, error] = (*s->gamma)(depth);
-  const double complement = 1.0 - gamma;
-  s->samples.emplace_back(complement, error);
+  const double value = s->stored == GammaTable::Stored::gamma ? gamma : 1.0 - gamma;
+  s->samples.emplace_back(value, error);
   ++s->evaluations;
-  return complement;
+  return value;
 }
 
 /// The Chebyshev coefficients of the samples on [0, t_max] at GSL's nodes (as gsl_cheb_init:
@@ -174,8 +175,9 @@ GammaTable::GammaTable(const AnyKernel& kernel, DepthGamma gamma_at_depth, int o
 }
 
 GammaTable::GammaTable(const AnyKernel& kernel, DepthGamma gamma_at_depth, const std::vector<double>& extra_breaks,
-                       double depth_end, int order) {
+                       double depth_end, int order, Stored stored) {
   depth_end_ = depth_end;
+  stored_ = stored;
   build(kernel, gamma_at_depth, extra_breaks, true, order);
 }
 
@@ -210,7 +212,7 @@ void GammaTable::build(const AnyKernel& kernel, const DepthGamma& gamma_at_depth
                 std::size_t(order),
                 {}};
     if (panel.series == nullptr) throw std::bad_alloc();
-    Sampler sampler{&gamma_at_depth, panel.d_right, panel.d_left, cosine_map, {}, 0};
+    Sampler sampler{&gamma_at_depth, panel.d_right, panel.d_left, cosine_map, stored_, {}, 0};
     interpolate(panel.series, sampler, panel.t_max);
     const double* coeffs = gsl_cheb_coeffs(panel.series);
     double largest = 0.0;
@@ -229,6 +231,13 @@ void GammaTable::build(const AnyKernel& kernel, const DepthGamma& gamma_at_depth
     error_ = std::max(error_, 2 * max_diff + 4 * GSL_DBL_EPSILON);
     all_samples.insert(all_samples.end(), sampler.samples.begin(), sampler.samples.end());
     panels_.push_back(panel);
+  }
+  if (stored_ == Stored::gamma) {
+    // the samples' errors are relative to Gamma, not to 1 - Gamma: their largest, absolute
+    double worst = 0.0;
+    for (const auto& [value, e] : all_samples) worst = std::max(worst, e);
+    error_ += worst;
+    return;
   }
   // The samples' errors as e_abs + rho (1 - Gamma), any split being a valid bound: the one that
   // minimises e_abs |mu_00| + rho |J_00| when |J_00| = |mu_00| / 4 (typical near the surface).
@@ -360,7 +369,8 @@ GammaTable::GammaTable(GammaTable&& o) noexcept
       error_(o.error_),
       relative_error_(o.relative_error_),
       samples_(o.samples_),
-      relative_(o.relative_) {
+      relative_(o.relative_),
+      stored_(o.stored_) {
   o.panels_.clear();
 }
 GammaTable& GammaTable::operator=(GammaTable&& o) noexcept {
@@ -372,6 +382,7 @@ GammaTable& GammaTable::operator=(GammaTable&& o) noexcept {
   std::swap(relative_error_, o.relative_error_);
   std::swap(samples_, o.samples_);
   std::swap(relative_, o.relative_);
+  std::swap(stored_, o.stored_);
   return *this;
 }
 
@@ -403,6 +414,17 @@ double GammaTable::complement(double depth, double* relative, double* log_slope)
 double GammaTable::complement(double depth) const {
   if (depth >= delta_) return 0.0;
   if (relative_) return complement(depth, nullptr, nullptr);
+  const double value = stored_value(depth);
+  return stored_ == Stored::gamma ? 1.0 - value : value;
+}
+
+double GammaTable::gamma(double depth) const {
+  if (stored_ == Stored::gamma && depth < delta_) return stored_value(depth);
+  return 1.0 - complement(depth);
+}
+
+/// The series (not the relative form) at depth D: 1 - Gamma or Gamma, as stored.
+double GammaTable::stored_value(double depth) const {
   depth = std::clamp(depth, 0.0, depth_end_);
   for (const auto& p : panels_) {
     if (depth <= p.d_right) {

@@ -43,6 +43,10 @@ namespace fsq {
 
 class GammaTable {
  public:
+  /// What the series holds: 1 - Gamma (accurate where Gamma nears 1), or Gamma itself (accurate
+  /// where Gamma is small everywhere: a drop much smaller than the support, where phi = 1/Gamma -
+  /// 1 needs Gamma's own digits).
+  enum class Stored { complement, gamma };
   /// Gamma at depth D in [0, delta] and its error estimate.
   using DepthGamma = std::function<std::pair<double, double>(double depth)>;
   /// The flat free surface (Gamma from the closed forms of flat_moments).
@@ -52,7 +56,7 @@ class GammaTable {
   /// The same with extra depths where Gamma is not smooth, over [0, depth_end] (depth_end <= delta;
   /// complement() clamps deeper depths to it): every panel by the cosine map (see above).
   GammaTable(const AnyKernel& kernel, DepthGamma gamma_at_depth, const std::vector<double>& extra_breaks,
-             double depth_end, int order = 48);
+             double depth_end, int order = 48, Stored stored = Stored::complement);
   ~GammaTable();
   GammaTable(GammaTable&&) noexcept;
   GammaTable& operator=(GammaTable&&) noexcept;
@@ -65,9 +69,11 @@ class GammaTable {
   /// Whether the bounds are relative (the flat surface's table) rather than error() +
   /// relative_error() (1 - Gamma).
   bool relative() const { return relative_; }
-  double gamma(double depth) const { return 1.0 - complement(depth); }
+  /// Gamma at depth D >= 0 (1 for D >= delta).
+  double gamma(double depth) const;
   /// |interpolant - Gamma| <= error() + relative_error() (1 - Gamma): the interpolation's bound
-  /// (absolute) and the samples' own error estimates (relative to 1 - Gamma).
+  /// (absolute) and the samples' own error estimates (relative to 1 - Gamma; folded into error()
+  /// when the table stores Gamma).
   double error() const { return error_; }
   double relative_error() const { return relative_error_; }
   double support() const { return delta_; }
@@ -81,6 +87,7 @@ class GammaTable {
   std::vector<double> inner_breaks_;
   void build(const AnyKernel& kernel, const DepthGamma& gamma_at_depth, const std::vector<double>& extra_breaks,
              bool cosine_map, int order);
+  double stored_value(double depth) const;
   void set_breaks(const AnyKernel& kernel, const std::vector<double>& extra_breaks);
   std::vector<double> panel_ends(const AnyKernel& kernel) const;
   void build_relative(const AnyKernel& kernel, int order);
@@ -88,6 +95,7 @@ class GammaTable {
   double delta_ = 0.0, depth_end_ = 0.0, error_ = 0.0, relative_error_ = 0.0;
   int samples_ = 0;
   bool relative_ = false;
+  Stored stored_ = Stored::complement;
 };
 
 /// The flat surface's table (the name of the first version).

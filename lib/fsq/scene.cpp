@@ -405,13 +405,11 @@ Scene parse_scene(const json& j) {
     fail(degree == s.p.degree() ? "p" : "u",
          "degree " + std::to_string(degree) + " is above 19, the most that is supported");
   s.request = parse_quantities(member(j, "quantities"));
-  const auto* disc = std::get_if<DiscSurface>(&s.surface);
-  if (member(j, "quantities") == nullptr && !std::holds_alternative<FlatSurface>(s.surface) &&
-      !(disc != nullptr && disc->radius >= delta)) {
+  if (member(j, "quantities") == nullptr &&
+      (std::holds_alternative<PolygonSurface>(s.surface) || std::holds_alternative<WaveSurface>(s.surface))) {
     // gradp C and D and divu C need Gamma(x*) over the support: the flat surface's and a disc's
-    // of radius >= delta are fast; a polygon's costs 0.05-0.5 s a point and a wave's 1-2 s (asked
-    // for by name only); a smaller disc's estimates stay near 1e-12, above the default
-    // tolerance; divu D = B / Gamma(x) needs none
+    // come from a table of the depth and take milliseconds; a polygon's costs 0.05-0.5 s a point
+    // and a wave's 1-2 s (asked for by name only); divu D = B / Gamma(x) needs none
     std::erase(s.request.gradp, GradientForm::C);
     std::erase(s.request.gradp, GradientForm::D);
     std::erase(s.request.divu, DivergenceForm::C);

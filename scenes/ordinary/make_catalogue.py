@@ -38,8 +38,8 @@ for a in [5, 30, 90, 150, 270, 355]:
         add(stem + "_near", f"The same {a} degree corner, points 0.05 and 0.8 delta from the vertex, every form but C and D", k,
             {"type": "polygon", "vertices": v}, far, NO_CD)
 
-# drops and cavities, R from delta/2 to 1e4 delta, centred far from the origin
-for Rd in [0.5, 1, 10, 1e4]:
+# drops and cavities, R from delta/6 to 1e4 delta, centred far from the origin
+for label, Rd in [("1/6", 1 / 6), ("0.5", 0.5), ("1", 1), ("10", 10), ("1e4", 1e4)]:
     for fluid in ["inside", "outside"]:
         h = 0.01; k = gauss(h); d = support(k); R = Rd * d; c = (1e3, -2e3); s = -1 if fluid == "inside" else 1
         if fluid == "inside" and Rd < 1:
@@ -48,7 +48,7 @@ for Rd in [0.5, 1, 10, 1e4]:
             pts = [(c[0] + (R + s * 0.3 * d) * math.cos(0.7), c[1] + (R + s * 0.3 * d) * math.sin(0.7)),
                    (c[0] + (R + s * 0.9 * d) * math.cos(2.0), c[1] + (R + s * 0.9 * d) * math.sin(2.0))]
         kind = "drop" if fluid == "inside" else "cavity"
-        add(f"{kind}_R{Rd:g}delta", f"A {kind} of radius {Rd:g} delta centred at (1e3, -2e3)", k,
+        add(f"{kind}_R{label.replace('/', '_')}delta", f"A {kind} of radius {label} delta centred at (1e3, -2e3)", k,
             {"type": "disc", "center": list(c), "radius": R, "fluid": fluid}, pts)
 
 # waves with 1, 3 and 6 wavelengths across the support's diameter (steepness A k = 0.3)
@@ -61,7 +61,7 @@ for wl in [1, 3, 6]:
         {"type": "wave", "amplitude": A, "wavenumber": kw, "phase": 0.3}, [(xs, ys - 0.8 * d)], NO_CD)
 
 # Gaussian b from 1.5 to 6, Wendland C2 and the cubic spline
-for b in [1.5, 2, 4, 6]:
+for b in [1.5, 2, 4, 6, 8, 10]:
     h = 0.01; k = gauss(h, b); d = support(k)
     add(f"flat_b{b:g}", f"The flat surface, Gaussian b = {b:g}: depths 0.1, 0.5 and 0.98 delta", k, {"type": "flat"},
         [(0.2, -0.1 * d), (0.2, -0.5 * d), (0.2, -0.98 * d)])
