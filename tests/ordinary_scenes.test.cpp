@@ -1,8 +1,8 @@
 // The catalogue of ordinary scenes (scenes/ordinary/: tanks 10 h to 1e5 h long, corners of 5 to
 // 355 degrees at h from 1e-4 to 1, drops and cavities of radius delta/6 to 1e4 delta far from
-// the origin, waves of 1 to 6 wavelengths across the support, Gaussian b from 1.5 to 10, Wendland
-// C2 and the cubic spline, every form, C and D included) run as a user runs them: `fsq eval`
-// at the default tolerance, which must end with exit 0 (every estimate within 1e-13 of its
+// the origin, waves of 0.01 to 6 wavelengths across the support, Gaussian b from 1.5 to 10,
+// Wendland C2 and the cubic spline, every form, C and D included) run as a user runs them: `fsq
+// eval` at the default tolerance, which must end with exit 0 (every estimate within 1e-13 of its
 // value's scale). The values' truth is checked elsewhere (the reference files); this checks
 // that the estimates on scenes of real size and place are sharp enough to pass.
 #include <gtest/gtest.h>

@@ -81,7 +81,11 @@ void WavePiece::set_anchor(double X, Vec2 x) {
   const SinCos phi = sin_cos(reduced);
   cos_anchor = phi.cos;
   sin_anchor = phi.sin;
-  anchor = {X - x[0], (level - x[1]) + A * sin_anchor};
+  // The height in 64 bits: in double, A sin rounds by eps |A| (an ulp of the sine, half of the
+  // product), which for a wave many supports high is far more than the offset's own half ulp;
+  // sinl of the reduced phase and the sum leave 2^-63 (|A| + |level - y|).
+  const long double sine = sinl(static_cast<long double>(reduced.hi) + reduced.lo);
+  anchor = {X - x[0], static_cast<double>((static_cast<long double>(level) - x[1]) + A * sine)};
 }
 
 // With alpha = k X_anchor + phase and beta = k t / 2: y(X_anchor + t) - y(X_anchor) =

@@ -119,8 +119,8 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
     for (double b : table.breakpoints()) add(disc.fluid_inside ? g - b : b - g);
     std::sort(cuts.begin(), cuts.end());
 
-    // M'_ij (local frame) at offset sigma into m[0..nl); the inner quadratures' largest error relative to
-    // reach^{i+j} |M_00|
+    // M'_ij (local frame) at offset sigma into m[0..nl); the inner quadratures' largest error
+    // relative to reach^{i+j} |M_00|
     double inner_ratio = 0.0;
     const auto radii = k.breakpoints();
     auto inner = [&](double sigma, double* m) {
@@ -168,15 +168,17 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
       for (std::size_t q = 0; q < nl; ++q) {
         m[q] = r.value[q];
         if (scale > 0)
-          inner_ratio = std::max(inner_ratio, r.error[q] / (std::pow(reach, local[q].i + local[q].j) * scale));
+          inner_ratio = std::max(inner_ratio,
+                                 r.error[q] / (std::pow(reach, local[q].i + local[q].j) * scale));
       }
     };
 
     std::vector<double> m(nl);
     // J to the accuracy nu needs, shared by the pieces and by the rotation's coefficients (|P_ab|
     // sum to at most 2^order); the two table weights are not chased
-    const std::vector<double> abs_tol = band_tolerances(local, rel_tol, reach, std::abs(mu_dW.value(0, 0)),
-                                                        double(cuts.size()) * std::ldexp(1.0, order), 2);
+    const std::vector<double> abs_tol =
+        band_tolerances(local, rel_tol, reach, std::abs(mu_dW.value(0, 0)),
+                        double(cuts.size()) * std::ldexp(1.0, order), 2);
     for (std::size_t p = 0; p + 1 < cuts.size(); ++p) {
       const double alpha = cuts[p], beta = cuts[p + 1];
       if (!(beta > alpha)) continue;
@@ -210,8 +212,9 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
       j_error[q] += inner_ratio * std::pow(reach, local[q].i + local[q].j) * std::abs(j_value[0]);
   }
   const auto [J, J_error] = rotate_moments(cb, sb, order, local, j_value, j_error, comps);
-  assemble_inverse_gamma_moments(out.nu, mu_dW, comps, J, J_error, reach,
-                                 table.error() * table_weight + table.relative_error() * table_relative_weight);
+  assemble_inverse_gamma_moments(
+      out.nu, mu_dW, comps, J, J_error, reach,
+      table.error() * table_weight + table.relative_error() * table_relative_weight);
   return out;
 }
 
@@ -219,7 +222,8 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
 /// radius r about x* outside the fluid), or, `inside`, Gamma of a drop itself =
 /// 2 pi int_0^D r W dr + int r W (2 pi - omega) dr, each accurate relative to itself.
 template <RadialKernel K>
-std::pair<double, double> radial_integral(const K& k, const DiscSurface& disc, double D, bool inside) {
+std::pair<double, double> radial_integral(const K& k, const DiscSurface& disc, double D,
+                                          bool inside) {
   const double delta = k.support(), R = disc.radius;
   if (!(D < delta)) return {inside ? 1.0 : 0.0, 0.0};
   D = std::clamp(D, 0.0, disc.fluid_inside ? R : delta);
@@ -319,7 +323,8 @@ std::vector<double> disc_gamma_breakpoints(const AnyKernel& kernel, const DiscSu
   return out;
 }
 
-std::pair<double, double> disc_gamma_inside(const AnyKernel& kernel, const DiscSurface& disc, double depth) {
+std::pair<double, double> disc_gamma_inside(const AnyKernel& kernel, const DiscSurface& disc,
+                                            double depth) {
   return std::visit([&](const auto& k) { return radial_integral(k, disc, depth, true); }, kernel);
 }
 

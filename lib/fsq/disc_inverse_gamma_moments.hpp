@@ -62,7 +62,8 @@ std::pair<double, double> disc_gamma_complement(const AnyKernel& kernel, const D
 /// Gamma itself at depth D in [0, R] in a drop, by the same radial integral over the angles inside
 /// the drop (and 2 pi int_0^D r W dr for the circles wholly inside): accurate relative to Gamma,
 /// where 1 - Gamma is near 1 (a drop much smaller than the support).
-std::pair<double, double> disc_gamma_inside(const AnyKernel& kernel, const DiscSurface& disc, double depth);
+std::pair<double, double> disc_gamma_inside(const AnyKernel& kernel, const DiscSurface& disc,
+                                            double depth);
 
 /// The depths in (0, depth_end) where Gamma(depth) is not smooth besides the kernel's breakpoints:
 /// empty for R >= delta; for R < delta those where x*'s circle of radius rho holds the whole disc.

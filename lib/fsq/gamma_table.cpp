@@ -174,8 +174,9 @@ GammaTable::GammaTable(const AnyKernel& kernel, DepthGamma gamma_at_depth, int o
   build(kernel, gamma_at_depth, {}, false, order);
 }
 
-GammaTable::GammaTable(const AnyKernel& kernel, DepthGamma gamma_at_depth, const std::vector<double>& extra_breaks,
-                       double depth_end, int order, Stored stored) {
+GammaTable::GammaTable(const AnyKernel& kernel, DepthGamma gamma_at_depth,
+                       const std::vector<double>& extra_breaks, double depth_end, int order,
+                       Stored stored) {
   depth_end_ = depth_end;
   stored_ = stored;
   build(kernel, gamma_at_depth, extra_breaks, true, order);

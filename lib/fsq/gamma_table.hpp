@@ -55,8 +55,9 @@ class GammaTable {
   GammaTable(const AnyKernel& kernel, DepthGamma gamma_at_depth, int order = 48);
   /// The same with extra depths where Gamma is not smooth, over [0, depth_end] (depth_end <= delta;
   /// complement() clamps deeper depths to it): every panel by the cosine map (see above).
-  GammaTable(const AnyKernel& kernel, DepthGamma gamma_at_depth, const std::vector<double>& extra_breaks,
-             double depth_end, int order = 48, Stored stored = Stored::complement);
+  GammaTable(const AnyKernel& kernel, DepthGamma gamma_at_depth,
+             const std::vector<double>& extra_breaks, double depth_end, int order = 48,
+             Stored stored = Stored::complement);
   ~GammaTable();
   GammaTable(GammaTable&&) noexcept;
   GammaTable& operator=(GammaTable&&) noexcept;

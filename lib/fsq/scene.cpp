@@ -405,8 +405,8 @@ Scene parse_scene(const json& j) {
     fail(degree == s.p.degree() ? "p" : "u",
          "degree " + std::to_string(degree) + " is above 19, the most that is supported");
   s.request = parse_quantities(member(j, "quantities"));
-  if (member(j, "quantities") == nullptr &&
-      (std::holds_alternative<PolygonSurface>(s.surface) || std::holds_alternative<WaveSurface>(s.surface))) {
+  if (member(j, "quantities") == nullptr && (std::holds_alternative<PolygonSurface>(s.surface) ||
+                                             std::holds_alternative<WaveSurface>(s.surface))) {
     // gradp C and D and divu C need Gamma(x*) over the support: the flat surface's and a disc's
     // come from a table of the depth and take milliseconds; a polygon's costs 0.05-0.5 s a point
     // and a wave's 1-2 s (asked for by name only); divu D = B / Gamma(x) needs none

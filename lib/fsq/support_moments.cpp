@@ -505,10 +505,14 @@ SupportMoments integrate(const K& kernel, Location where, const std::vector<Curv
 /// come from R - D formed from the exact inputs (surface.cpp) and R |x - centre| sin^2(phi/2), a
 /// polygon's from its frame (every side's distance from x from the exact inputs:
 /// polygon_frame.hpp), a wave's from its anchor (the phase reduced from the exact k X + phase,
-/// the height to a few eps of |A| + delta).
+/// the height in 64 bits: 2^-63 (|A| + |level - y|), |level - y| <= |A| + delta where the wave
+/// meets the support, before its final half ulp) and the rise from it, 2 A cos sin to a few eps
+/// of itself (at most |A| k of the offset along the wave).
 double geometry_rounding(const Surface& surface, double delta) {
   const auto* wave = std::get_if<WaveSurface>(&surface);
-  return 4 * kEps * (delta + (wave != nullptr ? 2 * std::abs(wave->amplitude) : 0.0));
+  if (wave == nullptr) return 4 * kEps * delta;
+  const double A = std::abs(wave->amplitude);
+  return 4 * kEps * delta * (1 + A * wave->wavenumber) + 0x1p-62 * (2 * A + delta);
 }
 
 template <RadialKernel K>

@@ -51,8 +51,9 @@ for label, Rd in [("1/6", 1 / 6), ("0.5", 0.5), ("1", 1), ("10", 10), ("1e4", 1e
         add(f"{kind}_R{label.replace('/', '_')}delta", f"A {kind} of radius {label} delta centred at (1e3, -2e3)", k,
             {"type": "disc", "center": list(c), "radius": R, "fluid": fluid}, pts)
 
-# waves with 1, 3 and 6 wavelengths across the support's diameter (steepness A k = 0.3)
-for wl in [1, 3, 6]:
+# waves with 0.01 (a wave 9.5 delta high), 1, 3 and 6 wavelengths across the support's diameter
+# (steepness A k = 0.3; 6 is the most the reader allows at b = 3: a wavelength of h)
+for wl in [0.01, 1, 3, 6]:
     h = 0.01; k = gauss(h); d = support(k); kw = wl * 2 * math.pi / (2 * d); A = 0.3 / kw; xs = 0.123
     ys = A * math.sin(kw * xs + 0.3)
     add(f"wave_{wl}_wavelengths", f"A wave with {wl} wavelengths across the support (A k = 0.3), the C and D forms 0.2 delta below it", k,

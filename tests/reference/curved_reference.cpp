@@ -23,15 +23,14 @@
 // own precision.  (The kernel and field formulas repeat those of flat_reference.cpp on purpose:
 // both files are stand-alone.)
 
-#include <boost/math/quadrature/tanh_sinh.hpp>
-#include <boost/math/special_functions/gamma.hpp>
-#include <boost/math/tools/toms748_solve.hpp>
-#include <boost/multiprecision/float128.hpp>
-
 #include <omp.h>
 
 #include <algorithm>
 #include <array>
+#include <boost/math/quadrature/tanh_sinh.hpp>
+#include <boost/math/special_functions/gamma.hpp>
+#include <boost/math/tools/toms748_solve.hpp>
+#include <boost/multiprecision/float128.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -1916,6 +1915,21 @@ std::vector<Group> all_groups() {
                  cs});
   }
   {
+    // A wave much taller than the support (A = 9.5 delta, steepness A k = 0.3, a wavelength of 200
+    // h): its height is known to eps |A| only if formed carelessly, far more than the support's
+    // own rounding; fsq's estimates must hold without growing with A.
+    const KernelDef kd = gaussian(0.01);
+    const double d = kd.delta(), k = 2 * std::numbers::pi / 6, A = 0.3 / k, phi = 0.3, xs = 0.123;
+    auto ys = [&](double x) { return A * std::sin(k * x + phi); };
+    G.push_back({"wave_tall",
+                 "wave y = 0.2865 sin(1.047 x + 0.3) fluid below (A = 9.5 delta, A k = 0.3), "
+                 "gaussian b=3 h=0.01",
+                 {{"wave_tall",
+                   kd,
+                   wave(A, k, phi),
+                   {{xs, ys(xs) - 0.2 * d}, {xs, ys(xs) - 0.7 * d}, {xs, ys(xs)}}}}});
+  }
+  {
     // The work-precision study's curved points (issue 6, bench/): gaussian h 0.1 b 3 at depths
     // d/h in {0, 0.5, 1, 2, 2.99}: the drop along the angle 0.7 (radius R - d), the wave below
     // x = 0.2 (vertical distance d). Written with --out to a scratch directory and kept as
@@ -2890,14 +2904,19 @@ int probe(const std::vector<Group>& groups, const std::string& name, int pi) {
 
 void usage() {
   std::fprintf(stderr,
-               "usage: fsq_curved_reference --group NAME [--threads N] [--out DIR]   writes DIR/curved_NAME.csv\n"
-               "       fsq_curved_reference --all [--threads N] [--out DIR]          every group + curved_cases.json\n"
-               "       fsq_curved_reference --json [--out DIR]                        only DIR/curved_cases.json\n"
+               "usage: fsq_curved_reference --group NAME [--threads N] [--out DIR]   writes "
+               "DIR/curved_NAME.csv\n"
+               "       fsq_curved_reference --all [--threads N] [--out DIR]          every group + "
+               "curved_cases.json\n"
+               "       fsq_curved_reference --json [--out DIR]                        only "
+               "DIR/curved_cases.json\n"
                "       fsq_curved_reference --list\n"
-               "       fsq_curved_reference --figure3 [--points N] [--threads N] [--out DIR]   DIR/fig03_curved_reference.csv\n"
+               "       fsq_curved_reference --figure3 [--points N] [--threads N] [--out DIR]   "
+               "DIR/fig03_curved_reference.csv\n"
                "       fsq_curved_reference --selfcheck [--quick] [--flat FILE] [--threads N]\n"
                "options: --tol-outer X --tol-inner X --max-levels N\n"
-               "development: --only-point I, --only-case NAME, --wave-c-tol OUTER INNER GAMMA, --probe CASE [--only-point I] (break points and sections),\n"
+               "development: --only-point I, --only-case NAME, --wave-c-tol OUTER INNER GAMMA, "
+               "--probe CASE [--only-point I] (break points and sections),\n"
                "             --cd-tol OUTER INNER GAMMA (a polygon's C forms),\n"
                "             --cd-gamma-f128 (a polygon's Gamma(x*) in float128 everywhere),\n"
                "             --group NAME --gamma-check N (Gamma(x*) against strips),\n"
@@ -2951,21 +2970,23 @@ int main(int argc, char** argv) {
       g_wave_c_tol.outer = R(next());
       g_wave_c_tol.inner = R(next());
       g_wave_c_tol.gamma_ld = std::strtold(next().c_str(), nullptr);
-    }
-    else if (a == "--cd-tol") {  // a polygon's C forms: outer, inner, Gamma(x*) (long double)
+    } else if (a == "--cd-tol") {  // a polygon's C forms: outer, inner, Gamma(x*) (long double)
       g_cd_tol.outer = R(next());
       g_cd_tol.inner = R(next());
       g_cd_tol.gamma_ld = std::strtold(next().c_str(), nullptr);
-    }
-    else if (a == "--cd-gamma-f128") g_cd_tol.all_f128 = true;  // validation
-    else if (a == "--gamma-check") gamma_check_n = std::atoi(next().c_str());
-    else if (a == "--wave-legacy-pieces") g_wave_legacy_pieces = true;
-    else if (a == "--wave-scan") wave_scan_mode = true;
+    } else if (a == "--cd-gamma-f128")
+      g_cd_tol.all_f128 = true;  // validation
+    else if (a == "--gamma-check")
+      gamma_check_n = std::atoi(next().c_str());
+    else if (a == "--wave-legacy-pieces")
+      g_wave_legacy_pieces = true;
+    else if (a == "--wave-scan")
+      wave_scan_mode = true;
     else if (a == "--wave-probe") {
       wave_probe_xi = next();
       wave_probe_eta = next();
-    }
-    else if (a == "--probe") probe_case = next();
+    } else if (a == "--probe")
+      probe_case = next();
     else if (a == "-h" || a == "--help") {
       usage();
       return 0;
