@@ -66,20 +66,6 @@ std::vector<std::string> reference_files(const Options& opt) {
   return files;
 }
 
-/// case name -> surface JSON: curved_cases.json, and the work-precision study's two cases
-/// (tests/reference/CURVED_SPEC.md, group bench: the drop of group drop, the wave of group wave).
-std::map<std::string, json> case_surfaces(const fs::path& data) {
-  std::map<std::string, json> out;
-  std::ifstream in(data / "curved_cases.json");
-  if (in)
-    for (const auto& c : json::parse(in)) out[c.at("case").get<std::string>()] = c.at("surface");
-  out.emplace("bench_drop",
-              json{{"type", "disc"}, {"center", {0.1, -0.2}}, {"radius", 1}, {"fluid", "inside"}});
-  out.emplace("bench_wave",
-              json{{"type", "wave"}, {"amplitude", 0.04}, {"wavenumber", 10}, {"phase", 0.3}});
-  return out;
-}
-
 double segment_distance(double px, double py, const json& a, const json& b) {
   const double ax = a[0], ay = a[1], dx = double(b[0]) - ax, dy = double(b[1]) - ay;
   const double t = std::clamp(((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
@@ -164,7 +150,7 @@ void evaluate_point(const std::string& file, const std::vector<Row>& rows, const
 }
 
 std::vector<Sample> evaluate_all(const Options& opt) {
-  const auto cases = case_surfaces(opt.data);
+  const auto cases = fsq::reference::curved_surfaces(opt.data);
   std::vector<Sample> samples;
   for (const std::string& file : reference_files(opt)) {
     const auto t0 = std::chrono::steady_clock::now();

@@ -21,26 +21,9 @@ using reference::Row;
 
 const std::filesystem::path kData = std::filesystem::path(FSQ_SOURCE_DIR) / "reference_data";
 
-std::vector<std::string> cd_files() {
-  std::vector<std::string> files;
-  if (std::filesystem::exists(kData))
-    for (const auto& e : std::filesystem::directory_iterator(kData)) {
-      const std::string name = e.path().filename().string();
-      if (name.rfind("curved_cd_", 0) == 0 && e.path().extension() == ".csv") files.push_back(name);
-    }
-  std::sort(files.begin(), files.end());
-  return files;
-}
+std::vector<std::string> cd_files() { return reference::reference_files(kData, "curved_cd_"); }
 
-/// case name -> its surface JSON
-std::map<std::string, nlohmann::json> surfaces() {
-  std::ifstream in(kData / "curved_cases.json");
-  std::map<std::string, nlohmann::json> out;
-  if (!in) return out;
-  for (const auto& c : nlohmann::json::parse(in))
-    out[c.at("case").get<std::string>()] = c.at("surface");
-  return out;
-}
+std::map<std::string, nlohmann::json> surfaces() { return reference::curved_surfaces(kData); }
 
 bool is_c_form(const Row& r) {
   return r.quantity == "gradp_C" || r.quantity == "gradp_D" || r.quantity == "divu_C";

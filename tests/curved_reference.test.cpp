@@ -21,27 +21,10 @@ const std::filesystem::path kData = std::filesystem::path(FSQ_SOURCE_DIR) / "ref
 /// Every curved_*.csv but the C and D groups (curved_cd_*.csv), whose scenes must ask for those
 /// forms and which tests/curved_cd_reference.test.cpp checks.
 std::vector<std::string> curved_files() {
-  std::vector<std::string> files;
-  if (std::filesystem::exists(kData))
-    for (const auto& e : std::filesystem::directory_iterator(kData)) {
-      const std::string name = e.path().filename().string();
-      if (name.rfind("curved_", 0) == 0 && name.rfind("curved_cd_", 0) != 0 &&
-          e.path().extension() == ".csv")
-        files.push_back(name);
-    }
-  std::sort(files.begin(), files.end());
-  return files;
+  return reference::reference_files(kData, "curved_", "curved_cd_");
 }
 
-/// case name -> its surface JSON
-std::map<std::string, nlohmann::json> surfaces() {
-  std::ifstream in(kData / "curved_cases.json");
-  std::map<std::string, nlohmann::json> out;
-  if (!in) return out;
-  for (const auto& c : nlohmann::json::parse(in))
-    out[c.at("case").get<std::string>()] = c.at("surface");
-  return out;
-}
+std::map<std::string, nlohmann::json> surfaces() { return reference::curved_surfaces(kData); }
 
 TEST(CurvedReference, TheFilesAreThere) {
   EXPECT_GE(curved_files().size(), 10u) << "reference_data/curved_*.csv missing";

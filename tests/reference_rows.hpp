@@ -151,6 +151,33 @@ inline nlohmann::json quantities_for(const std::vector<std::string>& reference_q
   return out;
 }
 
+/// The .csv files of dir whose names start with prefix and not with except (when given), sorted;
+/// none when dir is missing.
+inline std::vector<std::string> reference_files(const std::filesystem::path& dir,
+                                                const std::string& prefix,
+                                                const std::string& except = "") {
+  std::vector<std::string> files;
+  if (std::filesystem::exists(dir))
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+      const std::string name = e.path().filename().string();
+      if (name.starts_with(prefix) && (except.empty() || !name.starts_with(except)) &&
+          e.path().extension() == ".csv")
+        files.push_back(name);
+    }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+/// case name -> its surface JSON, from dir/curved_cases.json (empty when it is missing).
+inline std::map<std::string, nlohmann::json> curved_surfaces(const std::filesystem::path& dir) {
+  std::ifstream in(dir / "curved_cases.json");
+  std::map<std::string, nlohmann::json> out;
+  if (!in) return out;
+  for (const auto& c : nlohmann::json::parse(in))
+    out[c.at("case").get<std::string>()] = c.at("surface");
+  return out;
+}
+
 /// The flat-surface reference files (tests/reference/SPEC.md), and a test name for a file.
 inline std::vector<std::string> flat_reference_files() {
   return {"flat_gaussian_h1_b2.csv",    "flat_gaussian_h1_b3.csv", "flat_gaussian_h1_b4.csv",
