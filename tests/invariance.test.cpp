@@ -97,6 +97,26 @@ void expect_same(const std::vector<std::vector<Value>>& base,
   }
 }
 
+/// Scenes that must give the same results: each against the first since start() (expect_same),
+/// with the worst change and estimate ratio over all of them for print().
+class SameResults {
+ public:
+  void start() { base_.clear(); }
+  void expect(const json& scene, const std::string& what) {
+    const auto values = evaluate(scene);
+    if (base_.empty()) base_ = values;
+    expect_same(base_, values, what, &worst_value_, &worst_estimate_);
+  }
+  void print(const char* what) const {
+    std::printf("%s: worst change %.3g of the scale, worst estimate ratio %.3g\n", what,
+                worst_value_, worst_estimate_);
+  }
+
+ private:
+  std::vector<std::vector<Value>> base_;
+  double worst_value_ = 0, worst_estimate_ = 1;
+};
+
 constexpr double kH = 0x1p-7;  // delta = 3 h = 0.0234
 
 json polygon_scene(const std::vector<std::array<double, 2>>& vertices,
@@ -115,8 +135,7 @@ const json kFigureForms = {"Gamma", "gradGamma", "p", "gradp:std,B,S,full", "div
 TEST(Invariance, TanksOfAnySizeAnywhereGiveTheSameValuesNearTheirCorner) {
   // tanks L x L/2 with their top-left corner at T, points near it: 0.5 h and 0.875 h from the
   // corner, 2 h and 3 h in, 0.25 h under the top side 0.125 from the corner
-  double worst_value = 0, worst_estimate = 1;
-  std::vector<std::vector<Value>> base;
+  SameResults same;
   for (double L : {0x1p-2, 0x1p3, 0x1p9, 0x1p15}) {
     for (std::array<double, 2> T :
          {std::array{0.0, 0.0}, std::array{0x1p14, -0x1p13}, std::array{-0x1.8p13, 0x1p12}}) {
@@ -126,15 +145,12 @@ TEST(Invariance, TanksOfAnySizeAnywhereGiveTheSameValuesNearTheirCorner) {
                         {at(0.5 * kH, -0.875 * kH), at(2 * kH, -3 * kH), at(0.125, -0.25 * kH)},
                         kFigureForms),
           T[0], T[1]);
-      const auto values = evaluate(scene);
-      if (base.empty()) base = values;
       char what[96];
       std::snprintf(what, sizeof what, "tank L = %g at (%g, %g)", L, T[0], T[1]);
-      expect_same(base, values, what, &worst_value, &worst_estimate);
+      same.expect(scene, what);
     }
   }
-  std::printf("tanks: worst change %.3g of the scale, worst estimate ratio %.3g\n", worst_value,
-              worst_estimate);
+  same.print("tanks");
 }
 
 TEST(Invariance, CornersAndSlabsWithTheirCAndDFormsAnywhere) {
@@ -151,28 +167,26 @@ TEST(Invariance, CornersAndSlabsWithTheirCAndDFormsAnywhere) {
                                      {"slab 0.5 delta thick",
                                       {{-a, -1.5 * kH}, {a, -1.5 * kH}, {a, 0}, {-a, 0}},
                                       {{0.0, -0.75 * kH}}}};
-  double worst_value = 0, worst_estimate = 1;
+  SameResults same;
   for (const Shape& s : shapes) {
-    std::vector<std::vector<Value>> base;
+    same.start();
     for (std::array<double, 2> T : {std::array{0.0, 0.0}, std::array{0x1p14, -0x1p13}}) {
       auto moved = [&](std::vector<std::array<double, 2>> v) {
         for (auto& p : v) p = {p[0] + T[0], p[1] + T[1]};
         return v;
       };
-      const auto values = evaluate(
-          translated_fields(polygon_scene(moved(s.vertices), moved(s.points), all), T[0], T[1]));
-      if (base.empty()) base = values;
-      expect_same(base, values, s.name, &worst_value, &worst_estimate);
+      same.expect(
+          translated_fields(polygon_scene(moved(s.vertices), moved(s.points), all), T[0], T[1]),
+          s.name);
     }
   }
-  std::printf("corner, slab: worst change %.3g of the scale, worst estimate ratio %.3g\n",
-              worst_value, worst_estimate);
+  same.print("corner, slab");
 }
 
 TEST(Invariance, DropsAndCavitiesAnywhere) {
-  double worst_value = 0, worst_estimate = 1;
+  SameResults same;
   for (const char* fluid : {"inside", "outside"}) {
-    std::vector<std::vector<Value>> base;
+    same.start();
     for (std::array<double, 2> T :
          {std::array{0.0, 0.0}, std::array{0x1p14, 0x1p13}, std::array{-0x1p12, 0x1p14}}) {
       const double R = 0x1p-1, s = std::string(fluid) == "inside" ? -1 : 1;
@@ -184,21 +198,17 @@ TEST(Invariance, DropsAndCavitiesAnywhere) {
             {{T[0], T[1] + R + s * 0.5 * kH}, {T[0] + 0.375, T[1] + (s < 0 ? 0.25 : 0.375)}}},
            {"quantities", {"Gamma", "gradGamma", "gradp:std,B,S,C,D", "divu:full,B,C"}}},
           T[0], T[1]);
-      const auto values = evaluate(scene);
-      if (base.empty()) base = values;
-      expect_same(base, values, std::string("disc, fluid ") + fluid, &worst_value, &worst_estimate);
+      same.expect(scene, std::string("disc, fluid ") + fluid);
     }
   }
-  std::printf("discs: worst change %.3g of the scale, worst estimate ratio %.3g\n", worst_value,
-              worst_estimate);
+  same.print("discs");
 }
 
 TEST(Invariance, WavesAnywhere) {
   // y = level + A sin(k x + phase): moved by T, the phase by -k T (exact: k, T dyadic), the
   // level by T[1]; the support (delta = 0.0234) meets about a third of a wavelength
   const double A = 0x1.4p-5, k = 8.0, phase = 0.25;
-  double worst_value = 0, worst_estimate = 1;
-  std::vector<std::vector<Value>> base;
+  SameResults same;
   for (std::array<double, 2> T :
        {std::array{0.0, 0.0}, std::array{0x1p14, 0x1p13}, std::array{-0x1.8p14, -0x1p12}}) {
     const json scene = translated_fields(
@@ -212,18 +222,14 @@ TEST(Invariance, WavesAnywhere) {
          {"points", {{T[0] + 0.5, T[1] - 0x1.8p-5}, {T[0] + 0.1875, T[1] + 0x1p-6}}},
          {"quantities", kFigureForms}},
         T[0], T[1]);
-    const auto values = evaluate(scene);
-    if (base.empty()) base = values;
-    expect_same(base, values, "wave", &worst_value, &worst_estimate);
+    same.expect(scene, "wave");
   }
-  std::printf("waves: worst change %.3g of the scale, worst estimate ratio %.3g\n", worst_value,
-              worst_estimate);
+  same.print("waves");
 }
 
 TEST(Invariance, WaveCAndDFormsAnywhere) {
   const double A = 0x1.4p-5, k = 8.0, phase = 0.25;
-  double worst_value = 0, worst_estimate = 1;
-  std::vector<std::vector<Value>> base;
+  SameResults same;
   for (std::array<double, 2> T : {std::array{0.0, 0.0}, std::array{0x1p14, 0x1p13}}) {
     const json scene = translated_fields({{"kernel", {{"type", "gaussian"}, {"h", kH}, {"b", 3}}},
                                           {"surface",
@@ -235,29 +241,22 @@ TEST(Invariance, WaveCAndDFormsAnywhere) {
                                           {"points", {{T[0] + 0.5, T[1] - 0x1.8p-5}}},
                                           {"quantities", {"gradp:C,D", "divu:C"}}},
                                          T[0], T[1]);
-    const auto values = evaluate(scene);
-    if (base.empty()) base = values;
-    expect_same(base, values, "wave C and D", &worst_value, &worst_estimate);
+    same.expect(scene, "wave C and D");
   }
-  std::printf("wave C, D: worst change %.3g of the scale, worst estimate ratio %.3g\n", worst_value,
-              worst_estimate);
+  same.print("wave C, D");
 }
 
 TEST(Invariance, FlatSurfaceAnywhereAlongIt) {
-  double worst_value = 0, worst_estimate = 1;
-  std::vector<std::vector<Value>> base;
+  SameResults same;
   for (double T : {0.0, 0x1p14, -0x1.8p16}) {
     const json scene = translated_fields(
         {{"kernel", {{"type", "gaussian"}, {"h", kH}, {"b", 3}}},
          {"points", {{T + 0.25, -0.5 * kH}, {T, -2.5 * kH}}},
          {"quantities", {"Gamma", "gradGamma", "gradp:std,B,S,C,D", "divu:full,B,C"}}},
         T, 0.0);
-    const auto values = evaluate(scene);
-    if (base.empty()) base = values;
-    expect_same(base, values, "flat", &worst_value, &worst_estimate);
+    same.expect(scene, "flat");
   }
-  std::printf("flat: worst change %.3g of the scale, worst estimate ratio %.3g\n", worst_value,
-              worst_estimate);
+  same.print("flat");
 }
 
 // ---- the error-free offsets against float128 ----------------------------------------------
