@@ -2775,66 +2775,72 @@ int gamma_check(const Group& grp, int n) {
   return 0;
 }
 
+/// The case of that name in the groups, or none (the development aids' --only-case lookup).
+const CaseDef* find_case(const std::vector<Group>& groups, const std::string& name) {
+  for (const Group& g : groups)
+    for (const CaseDef& c : g.cases)
+      if (c.name == name) return &c;
+  return nullptr;
+}
+
 // development aid (--wave-scan): the wave's Gamma(x*) in long double with the legacy piece rule
 // (the committed bench rows) and integrating every piece, against float128 (every piece), at the
 // points of the lower offset curve on the crests' verticals in the support of x (where nodes of
 // both an outer and an inner split meet), shifted by small steps in xi and eta
 int wave_scan(const std::vector<Group>& groups, const std::string& name, int pi) {
-  for (const Group& g : groups)
-    for (const CaseDef& c : g.cases) {
-      if (c.name != name) continue;
-      const Setup S(c.kernel, c.surface, c.points[pi][0], c.points[pi][1]);
-      const WaveGammaStar gs(S.K, S.G, g_wave_c_tol.gamma, g_wave_c_tol.gamma_ld);
-      const WaveOffset off(S.G, S.K.delta);
-      R worst_old = 0, worst_new = 0;
-      std::vector<std::pair<std::string, R>> verticals;
-      for (const R& v : off.crests()) verticals.push_back({"crest", v});
-      for (const R& v : off.cusps()) verticals.push_back({"cusp", v});
-      for (const R& v : off.circle_crossings()) verticals.push_back({"offset x support circle", v});
-      for (const auto& [what, xc] : verticals) {
-        std::vector<R> etas;
-        off.etas(xc, etas);
-        for (const R& ec : etas) {
-          std::printf("%s vertical xi %s, offset point eta %s\n", what.c_str(),
-                      fmt(xc, "%.36Qe").c_str(), fmt(ec, "%.36Qe").c_str());
-          for (const char* dx : {"0", "1e-19", "-1e-19", "1e-17", "-1e-17", "1e-15", "-1e-15",
-                                 "1e-12", "-1e-12", "1e-9", "-1e-9"})
-            for (const char* dy : {"0", "1e-22", "-1e-22", "1e-20", "-1e-20", "1e-18", "-1e-18",
-                                   "1e-16", "-1e-16"}) {
-              const R xi = xc + R(dx), eta = ec + R(dy);
-              const long double X = (S.G.x0 + xi).convert_to<long double>(),
-                                Y = (S.G.y0 + eta).convert_to<long double>();
-              const long double old_ld = gs.at_ld(X, Y, true).first;
-              const long double new_ld = gs.at_ld(X, Y, false).first;
-              const R f = gs.at_f128(xi, eta, false);
-              const R d_old = abs(R(old_ld) - f), d_new = abs(R(new_ld) - f);
-              worst_old = std::max(worst_old, d_old);
-              worst_new = std::max(worst_new, d_new);
-              if (d_old > R("1e-15") || d_new > R("1e-15")) {
-                std::printf(
-                    "  dxi %6s deta %6s: Gamma %s, legacy - float128 %s, every piece - float128 "
-                    "%s\n",
-                    dx, dy, fmt(f, "%.20Qe").c_str(), fmt(R(old_ld) - f, "%.2Qe").c_str(),
-                    fmt(R(new_ld) - f, "%.2Qe").c_str());
-                static int traced = 0;
-                if (traced++ < 2) {  // the roots and pieces of the first two
-                  std::fflush(stdout);
-                  g_probe = true;
-                  std::fprintf(stderr, "  xi %s eta %s\n", fmt(xi, "%.36Qe").c_str(),
-                               fmt(eta, "%.36Qe").c_str());
-                  gs.at_ld(X, Y, true);
-                  gs.at_f128(xi, eta, false);
-                  g_probe = false;
-                }
-              }
+  const CaseDef* found = find_case(groups, name);
+  if (found == nullptr) return 2;
+  const CaseDef& c = *found;
+  const Setup S(c.kernel, c.surface, c.points[pi][0], c.points[pi][1]);
+  const WaveGammaStar gs(S.K, S.G, g_wave_c_tol.gamma, g_wave_c_tol.gamma_ld);
+  const WaveOffset off(S.G, S.K.delta);
+  R worst_old = 0, worst_new = 0;
+  std::vector<std::pair<std::string, R>> verticals;
+  for (const R& v : off.crests()) verticals.push_back({"crest", v});
+  for (const R& v : off.cusps()) verticals.push_back({"cusp", v});
+  for (const R& v : off.circle_crossings()) verticals.push_back({"offset x support circle", v});
+  for (const auto& [what, xc] : verticals) {
+    std::vector<R> etas;
+    off.etas(xc, etas);
+    for (const R& ec : etas) {
+      std::printf("%s vertical xi %s, offset point eta %s\n", what.c_str(),
+                  fmt(xc, "%.36Qe").c_str(), fmt(ec, "%.36Qe").c_str());
+      for (const char* dx : {"0", "1e-19", "-1e-19", "1e-17", "-1e-17", "1e-15", "-1e-15", "1e-12",
+                             "-1e-12", "1e-9", "-1e-9"})
+        for (const char* dy :
+             {"0", "1e-22", "-1e-22", "1e-20", "-1e-20", "1e-18", "-1e-18", "1e-16", "-1e-16"}) {
+          const R xi = xc + R(dx), eta = ec + R(dy);
+          const long double X = (S.G.x0 + xi).convert_to<long double>(),
+                            Y = (S.G.y0 + eta).convert_to<long double>();
+          const long double old_ld = gs.at_ld(X, Y, true).first;
+          const long double new_ld = gs.at_ld(X, Y, false).first;
+          const R f = gs.at_f128(xi, eta, false);
+          const R d_old = abs(R(old_ld) - f), d_new = abs(R(new_ld) - f);
+          worst_old = std::max(worst_old, d_old);
+          worst_new = std::max(worst_new, d_new);
+          if (d_old > R("1e-15") || d_new > R("1e-15")) {
+            std::printf(
+                "  dxi %6s deta %6s: Gamma %s, legacy - float128 %s, every piece - float128 "
+                "%s\n",
+                dx, dy, fmt(f, "%.20Qe").c_str(), fmt(R(old_ld) - f, "%.2Qe").c_str(),
+                fmt(R(new_ld) - f, "%.2Qe").c_str());
+            static int traced = 0;
+            if (traced++ < 2) {  // the roots and pieces of the first two
+              std::fflush(stdout);
+              g_probe = true;
+              std::fprintf(stderr, "  xi %s eta %s\n", fmt(xi, "%.36Qe").c_str(),
+                           fmt(eta, "%.36Qe").c_str());
+              gs.at_ld(X, Y, true);
+              gs.at_f128(xi, eta, false);
+              g_probe = false;
             }
+          }
         }
-      }
-      std::printf("largest |long double - float128|: legacy pieces %s, every piece %s\n",
-                  fmt(worst_old, "%.2Qe").c_str(), fmt(worst_new, "%.2Qe").c_str());
-      return 0;
     }
-  return 2;
+  }
+  std::printf("largest |long double - float128|: legacy pieces %s, every piece %s\n",
+              fmt(worst_old, "%.2Qe").c_str(), fmt(worst_new, "%.2Qe").c_str());
+  return 0;
 }
 
 // development aid (--wave-probe XI ETA): the wave's Gamma(x*) at x* = x + (XI, ETA), x a point of a
@@ -2842,64 +2848,60 @@ int wave_scan(const std::vector<Group>& groups, const std::string& name, int pi)
 // (Setup::volume about x*, an independent algorithm)
 int wave_probe(const std::vector<Group>& groups, const std::string& name, int pi, const R& xi,
                const R& eta) {
-  for (const Group& g : groups)
-    for (const CaseDef& c : g.cases) {
-      if (c.name != name) continue;
-      const Setup S(c.kernel, c.surface, c.points[pi][0], c.points[pi][1]);
-      const WaveGammaStar gs(S.K, S.G, g_wave_c_tol.gamma, g_wave_c_tol.gamma_ld);
-      g_probe = true;
-      const auto [gl, el] = gs.at_ld((S.G.x0 + xi).convert_to<long double>(),
-                                     (S.G.y0 + eta).convert_to<long double>());
-      const R g128 = gs.at_f128(xi, eta);
-      g_probe = false;
-      // the strip Gamma about x*: the Setup of the nearest double point, moved to x* exactly
-      Setup Q = S;
-      Q.G.x0 = S.G.x0 + xi;
-      Q.G.y0 = S.G.y0 + eta;
-      Q.x0 = Q.G.x0;
-      Q.y0 = Q.G.y0;
-      std::vector<R> pts = Q.G.crossings(Q.K.delta);
-      Q.outer = sorted_inside(pts, -Q.K.delta, Q.K.delta);
-      const Res strip = Q.volume([&](const R& a, const R& b, const R& s) { return Q.W(a, b, s); });
-      std::printf(
-          "x* = (%s, %s)\n  long double %.21Le (est %.2Le)\n  float128    %s\n  strips      %s "
-          "(est %s)\n",
-          fmt(Q.x0, "%.36Qe").c_str(), fmt(Q.y0, "%.36Qe").c_str(), gl, el,
-          fmt(g128, "%.34Qe").c_str(), fmt(strip.val, "%.34Qe").c_str(),
-          fmt(strip.err, "%.2Qe").c_str());
-      return 0;
-    }
-  return 2;
+  const CaseDef* found = find_case(groups, name);
+  if (found == nullptr) return 2;
+  const CaseDef& c = *found;
+  const Setup S(c.kernel, c.surface, c.points[pi][0], c.points[pi][1]);
+  const WaveGammaStar gs(S.K, S.G, g_wave_c_tol.gamma, g_wave_c_tol.gamma_ld);
+  g_probe = true;
+  const auto [gl, el] =
+      gs.at_ld((S.G.x0 + xi).convert_to<long double>(), (S.G.y0 + eta).convert_to<long double>());
+  const R g128 = gs.at_f128(xi, eta);
+  g_probe = false;
+  // the strip Gamma about x*: the Setup of the nearest double point, moved to x* exactly
+  Setup Q = S;
+  Q.G.x0 = S.G.x0 + xi;
+  Q.G.y0 = S.G.y0 + eta;
+  Q.x0 = Q.G.x0;
+  Q.y0 = Q.G.y0;
+  std::vector<R> pts = Q.G.crossings(Q.K.delta);
+  Q.outer = sorted_inside(pts, -Q.K.delta, Q.K.delta);
+  const Res strip = Q.volume([&](const R& a, const R& b, const R& s) { return Q.W(a, b, s); });
+  std::printf(
+      "x* = (%s, %s)\n  long double %.21Le (est %.2Le)\n  float128    %s\n  strips      %s "
+      "(est %s)\n",
+      fmt(Q.x0, "%.36Qe").c_str(), fmt(Q.y0, "%.36Qe").c_str(), gl, el, fmt(g128, "%.34Qe").c_str(),
+      fmt(strip.val, "%.34Qe").c_str(), fmt(strip.err, "%.2Qe").c_str());
+  return 0;
 }
 
 // development aid: the outer break points and the sections near them, for one point
 int probe(const std::vector<Group>& groups, const std::string& name, int pi) {
-  for (const Group& g : groups)
-    for (const CaseDef& c : g.cases) {
-      if (c.name != name) continue;
-      const Setup S(c.kernel, c.surface, c.points[pi][0], c.points[pi][1]);
-      std::vector<Iv> ivs;
-      for (std::size_t i = 0; i + 1 < S.outer.size(); ++i) {
-        const R a = S.outer[i], b = S.outer[i + 1];
-        std::printf("outer piece [%s, %s]\n", fmt(a, "%.30Qe").c_str(), fmt(b, "%.30Qe").c_str());
-        for (const R& f : {R("1e-30"), R("1e-20"), R("1e-10"), R("0.5"), R(1) - R("1e-10"), R(1) - R("1e-30")}) {
-          const R xi = a + f * (b - a);
-          const R Y = sqrt((S.K.delta - xi) * (S.K.delta + xi));
-          ivs.clear();
-          S.G.section(xi, Y, ivs);
-          std::printf("  xi = a + %s (b-a): Y %s:", fmt(f, "%.0Qe").c_str(), fmt(Y, "%.6Qe").c_str());
-          for (const Iv& iv : ivs)
-            std::printf(" [%s, %s] (len %s)", fmt(iv.lo, "%.6Qe").c_str(), fmt(iv.hi, "%.6Qe").c_str(),
-                        fmt(iv.hi - iv.lo, "%.3Qe").c_str());
-          std::printf("\n");
-        }
-      }
-      for (const Piece& p : S.pieces)
-        std::printf("surface piece [%s, %s], %zu splits\n", fmt(p.a, "%.20Qe").c_str(), fmt(p.b, "%.20Qe").c_str(),
-                    p.splits.size());
-      return 0;
+  const CaseDef* found = find_case(groups, name);
+  if (found == nullptr) return 2;
+  const CaseDef& c = *found;
+  const Setup S(c.kernel, c.surface, c.points[pi][0], c.points[pi][1]);
+  std::vector<Iv> ivs;
+  for (std::size_t i = 0; i + 1 < S.outer.size(); ++i) {
+    const R a = S.outer[i], b = S.outer[i + 1];
+    std::printf("outer piece [%s, %s]\n", fmt(a, "%.30Qe").c_str(), fmt(b, "%.30Qe").c_str());
+    for (const R& f :
+         {R("1e-30"), R("1e-20"), R("1e-10"), R("0.5"), R(1) - R("1e-10"), R(1) - R("1e-30")}) {
+      const R xi = a + f * (b - a);
+      const R Y = sqrt((S.K.delta - xi) * (S.K.delta + xi));
+      ivs.clear();
+      S.G.section(xi, Y, ivs);
+      std::printf("  xi = a + %s (b-a): Y %s:", fmt(f, "%.0Qe").c_str(), fmt(Y, "%.6Qe").c_str());
+      for (const Iv& iv : ivs)
+        std::printf(" [%s, %s] (len %s)", fmt(iv.lo, "%.6Qe").c_str(), fmt(iv.hi, "%.6Qe").c_str(),
+                    fmt(iv.hi - iv.lo, "%.3Qe").c_str());
+      std::printf("\n");
     }
-  return 2;
+  }
+  for (const Piece& p : S.pieces)
+    std::printf("surface piece [%s, %s], %zu splits\n", fmt(p.a, "%.20Qe").c_str(),
+                fmt(p.b, "%.20Qe").c_str(), p.splits.size());
+  return 0;
 }
 
 void usage() {
