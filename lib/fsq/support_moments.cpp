@@ -504,15 +504,19 @@ SupportMoments integrate(const K& kernel, Location where, const std::vector<Curv
 /// The rounding of the geometry seen from a centre, a few eps of the support: a disc's offsets
 /// come from R - D formed from the exact inputs (surface.cpp) and R |x - centre| sin^2(phi/2), a
 /// polygon's from its frame (every side's distance from x from the exact inputs:
-/// polygon_frame.hpp), a wave's from its anchor (the phase reduced from the exact k X + phase,
-/// the height in 64 bits: 2^-63 (|A| + |level - y|), |level - y| <= |A| + delta where the wave
-/// meets the support, before its final half ulp) and the rise from it, 2 A cos sin to a few eps
-/// of itself (at most |A| k of the offset along the wave).
+/// polygon_frame.hpp), a wave's from its anchor: the phase reduced from the exact k X + phase,
+/// the height in 64 bits (2^-63 (|A| + |level - y|), |level - y| <= |A| + delta where the wave
+/// meets the support) and the rise from it, 2 A cos sin to a few eps of itself (at most |A| k of
+/// the offset along the wave). A wave seen from a centre (the C/D band: wave_inverse_gamma_moments)
+/// has its phase rounded to a double, half an ulp of pi moving the height by eps |A|, and its
+/// level less the centre's height rounded by half an ulp of itself, at most |A| + 2 delta; both
+/// are charged, so that the bound holds in either frame.
 double geometry_rounding(const Surface& surface, double delta) {
   const auto* wave = std::get_if<WaveSurface>(&surface);
   if (wave == nullptr) return 4 * kEps * delta;
   const double A = std::abs(wave->amplitude);
-  return 4 * kEps * delta * (1 + A * wave->wavenumber) + 0x1p-62 * (2 * A + delta);
+  const double frame = kEps * A + 0.5 * kEps * std::min(std::abs(wave->level), A + 2 * delta);
+  return 4 * kEps * delta * (1 + A * wave->wavenumber) + 0x1p-62 * (2 * A + delta) + frame;
 }
 
 template <RadialKernel K>
