@@ -186,8 +186,7 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
         const double sigma = alpha + (beta - alpha) * 0.5 * (1 - std::cos(u));
         const double s = D + sigma;
         const double jac = 0.5 * (beta - alpha) * std::sin(u);
-        const double depth_star = std::max(depth_of(sigma), 0.0);
-        const double phi = table.complement(depth_star) / table.gamma(depth_star);
+        const double phi = table.phi(std::max(depth_of(sigma), 0.0));
         if (phi == 0.0 || jac == 0.0) {
           std::fill(f, f + nl + 2, 0.0);
           return;

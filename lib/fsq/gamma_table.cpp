@@ -424,6 +424,15 @@ double GammaTable::gamma(double depth) const {
   return 1.0 - complement(depth);
 }
 
+double GammaTable::phi(double depth) const {
+  if (stored_ == Stored::gamma && depth < delta_) {
+    const double gamma = stored_value(depth);
+    return (1.0 - gamma) / gamma;
+  }
+  const double complement = this->complement(depth);
+  return complement / (1.0 - complement);
+}
+
 /// The series (not the relative form) at depth D: 1 - Gamma or Gamma, as stored.
 double GammaTable::stored_value(double depth) const {
   depth = std::clamp(depth, 0.0, depth_end_);

@@ -72,6 +72,9 @@ class GammaTable {
   bool relative() const { return relative_; }
   /// Gamma at depth D >= 0 (1 for D >= delta).
   double gamma(double depth) const;
+  /// phi = 1/Gamma - 1 at depth D >= 0 from one evaluation, with the stored value's digits
+  /// (1 - Gamma over Gamma either way).
+  double phi(double depth) const;
   /// |interpolant - Gamma| <= error() + relative_error() (1 - Gamma): the interpolation's bound
   /// (absolute) and the samples' own error estimates (relative to 1 - Gamma; folded into error()
   /// when the table stores Gamma).
