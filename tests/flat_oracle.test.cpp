@@ -6,8 +6,10 @@
 #include <boost/math/quadrature/gauss.hpp>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <tuple>
 
 #include "fsq/flat_moments.hpp"
 #include "fsq/flat_oracle.hpp"
@@ -254,7 +256,8 @@ TEST(FlatOracle, GammaTableMatchesTheFloat128References) {
   // relative_error() (1 - Gamma), plus the reference's own estimate, plus the half unit in the
   // last place of Gamma = 1 - complement, the rounding of the final subtraction) and within
   // 5e-14 absolute, the bound the Consistency test above holds it to. A file may list several
-  // kernels (flat_sharp_cd does), so each row gets its own table.
+  // kernels (flat_sharp_cd does), so each row takes the table of its own kernel.
+  std::map<std::tuple<std::string, double, double>, FlatGammaTable> tables;
   int checked = 0;
   for (const std::string& file : reference::flat_reference_files()) {
     const auto rows =
@@ -262,7 +265,11 @@ TEST(FlatOracle, GammaTableMatchesTheFloat128References) {
     ASSERT_FALSE(rows.empty()) << file;
     for (const auto& r : rows) {
       if (r.quantity != "Gamma") continue;
-      const FlatGammaTable table(make_kernel(r.kernel, r.h, r.b));
+      const auto key = std::tuple{r.kernel, r.h, r.b};
+      auto it = tables.find(key);
+      if (it == tables.end())
+        it = tables.emplace(key, FlatGammaTable(make_kernel(r.kernel, r.h, r.b))).first;
+      const FlatGammaTable& table = it->second;
       const double d = -r.y;
       if (!(d < table.support())) continue;
       const double rounding = 0.5 * std::numeric_limits<double>::epsilon() * std::abs(r.value);
