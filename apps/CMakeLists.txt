@@ -2,10 +2,10 @@
 add_executable(fsq-cli fsq.cpp fsq_figures.cpp fsq_maps.cpp fsq_bench.cpp fsq_bench_report.cpp fsq_table1.cpp
                        fsq_table2.cpp fsq_crosscheck.cpp)
 set_target_properties(fsq-cli PROPERTIES OUTPUT_NAME fsq)
-target_link_libraries(fsq-cli PRIVATE fsq fsq_baselines fsq_crosscheck fsq_warnings CLI11::CLI11)
+target_link_libraries(fsq-cli PRIVATE fsq fsq_paper fsq_baselines fsq_particles fsq_warnings CLI11::CLI11)
 
 # The sharpness report: fsq's estimates against their true errors over every reference file
-# (reads them with the reference tests' tests/reference_rows.hpp).
+# (reads them with the reference tests' tests/support/reference_rows.hpp).
 add_executable(fsq_sharpness fsq_sharpness.cpp)
 target_include_directories(fsq_sharpness PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(fsq_sharpness PRIVATE fsq fsq_warnings)

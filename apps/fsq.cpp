@@ -14,8 +14,8 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "fsq/flat_oracle.hpp"
-#include "fsq/scene.hpp"
+#include "fsq/oracle/oracle.hpp"
+#include "fsq/oracle/scene.hpp"
 #include "fsq_bench.hpp"
 #include "fsq_crosscheck.hpp"
 #include "fsq_figures.hpp"
@@ -96,7 +96,7 @@ void write_indented(std::ostream& out, const std::string& text, const char* inde
 int run_eval(const std::string& path, const std::string& output) {
   const fsq::Scene scene = fsq::parse_scene_text(path == "-" ? std::string(std::istreambuf_iterator<char>(std::cin), {}) : read_file(path));
   const auto t0 = std::chrono::steady_clock::now();
-  const fsq::FlatOracle oracle(scene);
+  const fsq::Oracle oracle(scene);
   const auto t1 = std::chrono::steady_clock::now();
   std::optional<AtomicOutput> file;
   if (!output.empty()) file.emplace(output);
@@ -213,7 +213,7 @@ int main(int argc, char** argv) {
                    "(about 0.2 s of CPU a node near its corners: hours at --kronrod 61)");
   fsq_app::CrosscheckOptions cc_opt;
   auto* crosscheck = app.add_subcommand("crosscheck", "The oracle against particles: a snapshot (CSV) against its scene, or --study (issue 8)");
-  crosscheck->add_option("snapshot", cc_opt.snapshot, "Particle snapshot (CSV; header in lib/fsq/snapshot.hpp)");
+  crosscheck->add_option("snapshot", cc_opt.snapshot, "Particle snapshot (CSV; header in lib/fsq/particles/snapshot.hpp)");
   crosscheck->add_option("scene", cc_opt.scene, "Scene (JSON): kernel, surface, fields, quantities; points may be left out");
   crosscheck->add_option("--columns", cc_opt.columns, "Column mapping field=header,... (e.g. x=Points:0,y=Points:2,p=Pressure)");
   crosscheck->add_flag("--json", cc_opt.json, "Print the summary as JSON instead of Markdown");

@@ -25,10 +25,10 @@
 #include <tuple>
 
 #include "baselines.hpp"
-#include "fsq/flat_oracle.hpp"
-#include "fsq/gamma_table.hpp"
-#include "fsq/scene.hpp"
-#include "fsq/sweep.hpp"
+#include "fsq/oracle/oracle.hpp"
+#include "fsq/moments/gamma_table.hpp"
+#include "fsq/oracle/scene.hpp"
+#include "fsq/oracle/sweep.hpp"
 #include "fsq_bench_rows.hpp"
 #include "reference.hpp"
 #include "study.hpp"
@@ -225,7 +225,7 @@ struct Runner {
           pts[static_cast<std::size_t>(i)] = study::point(study::kB * static_cast<double>(i) / static_cast<double>(std::max(n - 1, 1L)));
         const fsq::Scene scene = fsq::parse_scene(study::scene_json(pts, quantities, 1e-13));
         const double t0 = thread_cpu_seconds();
-        const fsq::FlatOracle oracle(scene);
+        const fsq::Oracle oracle(scene);
         const double setup = thread_cpu_seconds() - t0;
         for (int threads : {1, 2}) {
           const double s = wall_time([&] { return fsq::evaluate_points(oracle, scene.points, threads); }, opt.quick ? 1 : 3);

@@ -422,7 +422,7 @@ std::string to_markdown(const Study& all) {
        "**drop** (h = 0.1, delta = 0.3; disc centre (0.1, -0.2), R = 1, fluid inside; the point on the ray at angle 0.7 "
        "at radius R - d) and **wave** (h = 0.1; y = 0.04 sin(10 x + 0.3), fluid below; the point at x = 0.2, a vertical "
        "distance d below the wave), both against reference_data/bench_curved_gaussian_h0.1_b3.csv (float128, "
-       "tests/reference/fsq_curved_reference --group bench). The drop has C forms (the reference's Gamma(x*) a float128 "
+       "tools/reference/fsq_curved_reference --group bench). The drop has C forms (the reference's Gamma(x*) a float128 "
        "radial integral at every node; the baselines' Gamma(x*) fsq's disc table, not split at its kink circle "
        "|x* - c| = R - delta: the generic codes know no circles)"
     << (has_wave_c(all) ? ", and so has the wave (the reference's Gamma(x*) by erf vertical lines at every node, split on "

@@ -1,4 +1,4 @@
-// `fsq crosscheck` (issue 8): see fsq_crosscheck.hpp and lib/fsq/crosscheck.hpp.
+// `fsq crosscheck` (issue 8): see fsq_crosscheck.hpp and lib/fsq/particles/crosscheck.hpp.
 #include "fsq_crosscheck.hpp"
 
 #include <cstdio>
@@ -10,7 +10,7 @@
 #include <optional>
 #include <sstream>
 
-#include "fsq/crosscheck.hpp"
+#include "fsq/particles/crosscheck.hpp"
 #include "fsq_figures.hpp"
 
 namespace fsq_app {

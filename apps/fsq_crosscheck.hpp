@@ -1,5 +1,5 @@
 // `fsq crosscheck` (issue 8): the oracle against particles, the command-line side of
-// lib/fsq/crosscheck.hpp.
+// lib/fsq/particles/crosscheck.hpp.
 //
 //   fsq crosscheck SNAPSHOT.csv SCENE.json [--columns field=header,...] [--json]
 //                  [--plot plots/crosscheck.png] [-o per-particle.csv] [--shift DX,DY]

@@ -1,6 +1,6 @@
 // `fsq figure N` and `fsq figures`: the paper's figures, regenerated (issue 3).
 //
-// For each figure: evaluate its curves (lib/fsq/figures.hpp), write plots/data/figNN.csv (the
+// For each figure: evaluate its curves (lib/fsq/paper/figures.hpp), write plots/data/figNN.csv (the
 // fast-path curves it plots; the independent reference is reference_data/figNN_reference.csv) and
 // plots/figNN.gp, and render plots/figNN.png and .svg with gnuplot.
 //
@@ -18,7 +18,7 @@
 
 #include "fsq_figures.hpp"
 
-#include "fsq/figures.hpp"
+#include "fsq/paper/figures.hpp"
 
 extern char** environ;
 

@@ -6,8 +6,10 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <vector>
 
-#include "fsq/maps.hpp"
+#include "fsq/paper/maps.hpp"
+#include "fsq_figures.hpp"
 
 namespace fsq_app {
 namespace {
@@ -30,27 +32,26 @@ int run_maps(const MapsOptions& opt) {
     fs::create_directories(opt.out_dir);
     fs::create_directories(opt.data_dir);
     const auto t0 = std::chrono::steady_clock::now();
-    std::string scripts;
+    std::vector<std::string> scripts;
     for (const auto& spec : fsq::maps::standard_maps(opt.b, opt.n)) {
       const auto grid = fsq::maps::evaluate(spec);
       const fs::path csv = fs::path(opt.data_dir) / (spec.name + ".csv");
       const fs::path gp = fs::path(opt.out_dir) / (spec.name + ".gp");
       write_file(csv, fsq::maps::to_csv(spec, grid));
-      write_file(gp,
-                 fsq::maps::to_gnuplot(spec, fs::absolute(csv).string(),
-                                       fs::absolute(fs::path(opt.out_dir) / spec.name).string()));
+      const fs::path data_from_out =
+          fs::relative(fs::absolute(opt.data_dir), fs::absolute(opt.out_dir));
+      write_file(gp, fsq::maps::to_gnuplot(spec, data_from_out.generic_string()));
       std::fprintf(stderr, "fsq maps: %s (%d x %d points, largest estimate %.1e)\n",
                    csv.string().c_str(), spec.n, spec.n, grid.worst_error);
-      if (!scripts.empty()) scripts.append(" ");
-      scripts.append(gp.string());
+      scripts.push_back(gp.string());
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::fprintf(stderr, "fsq maps: computed in %.2f s\n", seconds);
     if (!opt.render) return 0;
-    std::string cmd = "gnuplot";
-    cmd.append(" ").append(scripts);
-    if (std::system(cmd.c_str()) != 0) {
+    std::string vars = "datadir='";
+    vars.append(opt.data_dir).append("'; outdir='").append(opt.out_dir).append("'");
+    if (!run_gnuplot(vars, scripts)) {
       std::fprintf(stderr,
                    "fsq maps: gnuplot failed (is it installed?); CSV and .gp are written\n");
       return 3;

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "fsq/table1.hpp"
+#include "fsq/paper/table1.hpp"
 
 namespace fsq_app {
 namespace {

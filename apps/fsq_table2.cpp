@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <unistd.h>
 
-#include "fsq/table2.hpp"
+#include "fsq/paper/table2.hpp"
 
 namespace fsq_app {
 

@@ -1,4 +1,4 @@
-// `fsq table2`: Table II of the paper as measured numbers (lib/fsq/table2.hpp), written to
+// `fsq table2`: Table II of the paper as measured numbers (lib/fsq/paper/table2.hpp), written to
 // OUT_DIR/table2.md and OUT_DIR/table2.json; the Markdown (or with --json the JSON) on stdout.
 #pragma once
 

@@ -8,8 +8,6 @@ endif()
 add_executable(fsq_curved_bench curved_bench.cpp)
 target_link_libraries(fsq_curved_bench PRIVATE fsq fsq_warnings benchmark::benchmark)
 
-# float128 reference values at the work-precision study's depths (bench/reference/README.md)
-add_subdirectory(reference)
 
 # The work-precision study as Google Benchmark cases (counters: true error, evaluations)
 add_executable(fsq_work_precision_bench work_precision_bench.cpp)

@@ -12,8 +12,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "fsq/oracle.hpp"
-#include "fsq/scene.hpp"
+#include "fsq/oracle/oracle.hpp"
+#include "fsq/oracle/scene.hpp"
 
 namespace {
 

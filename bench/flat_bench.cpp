@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fsq/flat_moments.hpp"
-#include "fsq/flat_oracle.hpp"
-#include "fsq/scene.hpp"
+#include "fsq/moments/flat_moments.hpp"
+#include "fsq/oracle/oracle.hpp"
+#include "fsq/oracle/scene.hpp"
 
 namespace {
 
@@ -24,7 +24,7 @@ fsq::Scene scene(const std::string& kernel, const nlohmann::json& quantities) {
 }
 
 void run(benchmark::State& state, const fsq::Scene& s) {
-  const fsq::FlatOracle oracle(s);
+  const fsq::Oracle oracle(s);
   std::size_t i = 0;
   for (auto _ : state) {
     auto r = oracle.evaluate(s.point(i++ % s.point_count()));

@@ -14,9 +14,9 @@
 #include <string>
 
 #include "baselines.hpp"
-#include "fsq/flat_oracle.hpp"
-#include "fsq/gamma_table.hpp"
-#include "fsq/scene.hpp"
+#include "fsq/oracle/oracle.hpp"
+#include "fsq/moments/gamma_table.hpp"
+#include "fsq/oracle/scene.hpp"
 #include "reference.hpp"
 #include "study.hpp"
 
@@ -58,7 +58,7 @@ void run_fsq(benchmark::State& state, Quantity q, double tol) {
   const Setup& s = setup();
   const auto x = s.point();
   const fsq::Scene scene = fsq::parse_scene(study::scene_json({x}, {study::scene_quantity(q)}, tol, s.geometry));
-  const fsq::FlatOracle oracle(scene);
+  const fsq::Oracle oracle(scene);
   fsq::PointResult r;
   for (auto _ : state) {
     r = oracle.evaluate(x);

@@ -1,47 +1,40 @@
-# The fsq library: one concept per header in lib/fsq/.
+# The fsq libraries, one folder per layer under lib/fsq/ (docs/architecture.md), included as
+# "fsq/<layer>/<header>.hpp"; each layer's single-consumer internals sit in its detail/.
+#
+#   fsq            the oracle core: kernels -> numerics -> fields -> geometry -> moments ->
+#                  operators -> oracle
+#   fsq_paper      the paper's studies (figures, maps, Tables I and II) over the core
+#   fsq_sph        the particle solver (lib/sph/)
+#   fsq_particles  the oracle against particles: snapshots, particle sums, the cross-check
 add_library(fsq
-  fsq/kernel.cpp
-  fsq/flat_moments.cpp
-  fsq/chebyshev_series.cpp
-  fsq/curved_gamma.cpp
-  fsq/gaussian_tail_table.cpp
-  fsq/chord_moments.cpp
-  fsq/polynomial.cpp
-  fsq/expression.cpp
-  fsq/gamma_table.cpp
-  fsq/inverse_gamma_moments.cpp
-  fsq/disc_inverse_gamma_moments.cpp
-  fsq/polygon_inverse_gamma_moments.cpp
-  fsq/wave_inverse_gamma_moments.cpp
-  fsq/lipschitz_roots.cpp
-  fsq/operators.cpp
-  fsq/scene.cpp
-  fsq/oracle.cpp
-  fsq/curve.cpp
-  fsq/polygon_frame.cpp
-  fsq/surface.cpp
-  fsq/support_moments.cpp
-  fsq/maps.cpp
-  fsq/figures.cpp
-  fsq/sweep.cpp
-  fsq/table1.cpp
-  fsq/domain_integral.cpp
-  fsq/exchanged_forms.cpp
-  fsq/table2.cpp
+  fsq/kernels/kernel.cpp
+  fsq/kernels/detail/gaussian_tail_table.cpp
+  fsq/numerics/chebyshev_series.cpp
+  fsq/numerics/lipschitz_roots.cpp
+  fsq/fields/polynomial.cpp
+  fsq/fields/expression.cpp
+  fsq/geometry/curve.cpp
+  fsq/geometry/polygon_frame.cpp
+  fsq/geometry/surface.cpp
+  fsq/moments/flat_moments.cpp
+  fsq/moments/chord_moments.cpp
+  fsq/moments/support_moments.cpp
+  fsq/moments/gamma_table.cpp
+  fsq/moments/inverse_gamma_moments.cpp
+  fsq/moments/disc_inverse_gamma_moments.cpp
+  fsq/moments/polygon_inverse_gamma_moments.cpp
+  fsq/moments/wave_inverse_gamma_moments.cpp
+  fsq/moments/detail/curved_gamma.cpp
+  fsq/operators/operators.cpp
+  fsq/oracle/scene.cpp
+  fsq/oracle/oracle.cpp
+  fsq/oracle/sweep.cpp
 )
 target_include_directories(fsq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fsq PUBLIC Boost::boost GSL::gsl Eigen3::Eigen nlohmann_json::nlohmann_json
                       PRIVATE fsq_warnings OpenMP::OpenMP_CXX)
 target_compile_features(fsq PUBLIC cxx_std_20)
 
-# The particle solver (issue 7) lives in lib/sph/ with its own target fsq_sph.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sph/CMakeLists.txt)
-  add_subdirectory(sph)
-endif()
-
-# The oracle against particles (issue 8): snapshots, particle sums (reusing fsq_sph's cell list
-# and pair coefficients) and the cross-check.
-if(TARGET fsq_sph)
-  add_library(fsq_crosscheck fsq/snapshot.cpp fsq/particle_sum.cpp fsq/crosscheck.cpp)
-  target_link_libraries(fsq_crosscheck PUBLIC fsq fsq_sph PRIVATE fsq_warnings)
-endif()
+add_subdirectory(fsq/paper)
+add_subdirectory(sph)
+add_subdirectory(fsq/particles)

@@ -1,5 +1,5 @@
 # fig03.gp: Colagrossi et al. (2009), Fig. 3.
-# Written by `fsq figure 3` from lib/fsq/figures.cpp (edit there, not here).
+# Written by `fsq figure 3` from lib/fsq/paper/figures.cpp (edit there, not here).
 # Run from plots/: gnuplot fig03.gp   (or gnuplot -e "datadir='...'; outdir='...'" fig03.gp)
 reset
 if (!exists("datadir")) datadir = 'data'

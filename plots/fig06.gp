@@ -1,5 +1,5 @@
 # fig06.gp: Colagrossi et al. (2009), Fig. 6.
-# Written by `fsq figure 6` from lib/fsq/figures.cpp (edit there, not here).
+# Written by `fsq figure 6` from lib/fsq/paper/figures.cpp (edit there, not here).
 # Run from plots/: gnuplot fig06.gp   (or gnuplot -e "datadir='...'; outdir='...'" fig06.gp)
 reset
 if (!exists("datadir")) datadir = 'data'

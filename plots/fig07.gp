@@ -1,5 +1,5 @@
 # fig07.gp: Colagrossi et al. (2009), Fig. 7.
-# Written by `fsq figure 7` from lib/fsq/figures.cpp (edit there, not here).
+# Written by `fsq figure 7` from lib/fsq/paper/figures.cpp (edit there, not here).
 # Run from plots/: gnuplot fig07.gp   (or gnuplot -e "datadir='...'; outdir='...'" fig07.gp)
 reset
 if (!exists("datadir")) datadir = 'data'

@@ -1,5 +1,5 @@
 # fig08.gp: Colagrossi et al. (2009), Fig. 8.
-# Written by `fsq figure 8` from lib/fsq/figures.cpp (edit there, not here).
+# Written by `fsq figure 8` from lib/fsq/paper/figures.cpp (edit there, not here).
 # Run from plots/: gnuplot fig08.gp   (or gnuplot -e "datadir='...'; outdir='...'" fig08.gp)
 reset
 if (!exists("datadir")) datadir = 'data'

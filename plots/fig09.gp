@@ -1,5 +1,5 @@
 # fig09.gp: Colagrossi et al. (2009), Fig. 9.
-# Written by `fsq figure 9` from lib/fsq/figures.cpp (edit there, not here).
+# Written by `fsq figure 9` from lib/fsq/paper/figures.cpp (edit there, not here).
 # Run from plots/: gnuplot fig09.gp   (or gnuplot -e "datadir='...'; outdir='...'" fig09.gp)
 reset
 if (!exists("datadir")) datadir = 'data'

@@ -1,5 +1,5 @@
 # fig10.gp: Colagrossi et al. (2009), Fig. 10.
-# Written by `fsq figure 10` from lib/fsq/figures.cpp (edit there, not here).
+# Written by `fsq figure 10` from lib/fsq/paper/figures.cpp (edit there, not here).
 # Run from plots/: gnuplot fig10.gp   (or gnuplot -e "datadir='...'; outdir='...'" fig10.gp)
 reset
 if (!exists("datadir")) datadir = 'data'

@@ -1,5 +1,5 @@
 # fig11.gp: Colagrossi et al. (2009), Fig. 11.
-# Written by `fsq figure 11` from lib/fsq/figures.cpp (edit there, not here).
+# Written by `fsq figure 11` from lib/fsq/paper/figures.cpp (edit there, not here).
 # Run from plots/: gnuplot fig11.gp   (or gnuplot -e "datadir='...'; outdir='...'" fig11.gp)
 reset
 if (!exists("datadir")) datadir = 'data'

@@ -1,9 +1,13 @@
-# map_corner.gp, written by `fsq maps` from lib/fsq/maps.cpp (edit there).
+# map_corner.gp, written by `fsq maps` from lib/fsq/paper/maps.cpp (edit there).
+# Run from its folder: gnuplot map_corner.gp   (or gnuplot -e "datadir='...'; outdir='...'" map_corner.gp)
+if (!exists("datadir")) datadir = '../reference_data'
+if (!exists("outdir")) outdir = '.'
+data = datadir.'/map_corner.csv'
 set encoding utf8
 set datafile separator ','
 do for [fmt in "png svg"] {
   if (fmt eq "png") { set terminal pngcairo size 1400,640 enhanced font 'DejaVu Sans,14' } else { set terminal svg size 1400,640 enhanced font 'DejaVu Sans,14' }
-  set output "/work/main/plots/map_corner".'.'.fmt
+  set output outdir.'/map_corner.'.fmt
   set multiplot layout 1,2 title "Corner of a block (interior angle 90°): Γ → 1/4 at the vertex, 1/2 along the sides" font ',15'
   set size ratio -1
   set xrange [-4.5:0.75]
@@ -15,11 +19,11 @@ do for [fmt in "png svg"] {
   set title 'Γ (Gaussian, b = 3)'
   set palette defined (0 '#2c7bb6', 0.5 '#ffffbf', 1 '#d7191c')
   set cbrange [0:1]
-  plot "/work/main/reference_data/map_corner.csv" skip 5 using 1:2:3 with image notitle
+  plot data skip 5 using 1:2:3 with image notitle
   set title '|∇Γ| h'
   set palette defined (0 '#ffffff', 1 '#fdae61', 2 '#7b3294')
   set autoscale cb
-  plot "/work/main/reference_data/map_corner.csv" skip 5 using 1:2:4 with image notitle
+  plot data skip 5 using 1:2:4 with image notitle
   unset multiplot
   set output
 }

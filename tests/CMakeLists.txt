@@ -1,35 +1,40 @@
-# GoogleTest suite, mirroring lib/fsq/. Each test names its reference and its tolerance.
+# The GoogleTest suite, one folder per kind (docs/testing.md): unit/<layer>/ mirrors lib/fsq/'s
+# layers; reference/ compares with the float128 files of tools/reference; cli/ runs the fsq binary;
+# paper/ the paper's figures, claims and tables and the work-precision study; particles/ the
+# cross-check against particle snapshots; sph/ the solver. support/ holds their shared helpers.
+# Each test names its reference and its tolerance.
 add_executable(fsq_tests
-  kernel.test.cpp
-  chord_bounds.test.cpp
-  polynomial.test.cpp
-  expression.test.cpp
-  flat_oracle.test.cpp
-  flat_reference.test.cpp
-  flat_gamma_cap.test.cpp
-  figures.test.cpp
-  claims.test.cpp
-  cli.test.cpp
-  curved.test.cpp
-  curved_reference.test.cpp
-  curved_cd_reference.test.cpp
-  curved_gamma.test.cpp
-  disc_inverse_gamma.test.cpp
-  polygon_inverse_gamma.test.cpp
-  wave_inverse_gamma.test.cpp
-  sweep.test.cpp
-  bench.test.cpp
-  baselines.test.cpp
-  bad_inputs.test.cpp
-  long_runs.test.cpp
-  table1.test.cpp
-  table2.test.cpp
-  invariance.test.cpp
-  radial_rounding.test.cpp
-  ordinary_scenes.test.cpp
+  unit/kernels/kernel.test.cpp
+  unit/kernels/radial_rounding.test.cpp
+  unit/fields/polynomial.test.cpp
+  unit/fields/expression.test.cpp
+  unit/moments/chord_bounds.test.cpp
+  unit/moments/flat_gamma_cap.test.cpp
+  unit/moments/curved_gamma.test.cpp
+  unit/moments/disc_inverse_gamma.test.cpp
+  unit/moments/polygon_inverse_gamma.test.cpp
+  unit/moments/wave_inverse_gamma.test.cpp
+  unit/oracle/flat_oracle.test.cpp
+  unit/oracle/curved.test.cpp
+  unit/oracle/invariance.test.cpp
+  unit/oracle/sweep.test.cpp
+  reference/flat_reference.test.cpp
+  reference/curved_reference.test.cpp
+  reference/curved_cd_reference.test.cpp
+  cli/cli.test.cpp
+  cli/bad_inputs.test.cpp
+  cli/ordinary_scenes.test.cpp
+  cli/long_runs.test.cpp
+  paper/figures.test.cpp
+  paper/claims.test.cpp
+  paper/table1.test.cpp
+  paper/table2.test.cpp
+  paper/baselines.test.cpp
+  paper/bench.test.cpp
 )
-target_link_libraries(fsq_tests PRIVATE fsq fsq_baselines fsq_warnings GTest::gtest_main
-                      quadmath)  # float128 Owen's T (polygon_inverse_gamma.test.cpp)
+target_link_libraries(fsq_tests PRIVATE fsq fsq_paper fsq_baselines fsq_warnings GTest::gtest_main
+                      quadmath)  # float128 Owen's T (unit/moments/polygon_inverse_gamma.test.cpp)
+target_include_directories(fsq_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fsq_tests PRIVATE FSQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                             FSQ_BINARY="$<TARGET_FILE:fsq-cli>")
 add_dependencies(fsq_tests fsq-cli)
@@ -46,9 +51,10 @@ add_test(NAME SharpnessReport.EveryEstimateAtLeastItsTrueErrorAtTolerance1e-7
                  --out ${CMAKE_CURRENT_BINARY_DIR}/sharpness_quick_tol1e-7.md)
 set_tests_properties(SharpnessReport.EveryEstimateAtLeastItsTrueErrorAtTolerance1e-7 PROPERTIES TIMEOUT 600)
 # fsq crosscheck (issue 8): its own binary, since it links the solver library (fsq_sph)
-if(TARGET fsq_crosscheck)
-  add_executable(fsq_crosscheck_tests crosscheck.test.cpp)
-  target_link_libraries(fsq_crosscheck_tests PRIVATE fsq_crosscheck fsq_warnings GTest::gtest_main)
+if(TARGET fsq_particles)
+  add_executable(fsq_crosscheck_tests particles/crosscheck.test.cpp)
+  target_link_libraries(fsq_crosscheck_tests PRIVATE fsq_particles fsq_warnings GTest::gtest_main)
+  target_include_directories(fsq_crosscheck_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(fsq_crosscheck_tests PRIVATE FSQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                         FSQ_BINARY="$<TARGET_FILE:fsq-cli>")
   add_dependencies(fsq_crosscheck_tests fsq-cli)

@@ -11,7 +11,7 @@
 // only the interface. Strips run along either axis (Geometry::strip_axis): the wave is cut into
 // vertical strips, on which its fluid part is one interval.
 //
-// Quantities (tests/reference/SPEC.md, Colagrossi et al. 2009):
+// Quantities (tools/reference/SPEC.md, Colagrossi et al. 2009):
 //   Gamma      int W                                          (eq. 10)
 //   gradGamma  int grad W                                     (eq. 16, volume)
 //   gradp_B    int (p* + p) grad W                            (eq. 31)
@@ -29,8 +29,8 @@
 #include <string>
 #include <vector>
 
-#include "fsq/kernel.hpp"
-#include "fsq/polynomial.hpp"
+#include "fsq/kernels/kernel.hpp"
+#include "fsq/fields/polynomial.hpp"
 
 namespace fsq::bench {
 
@@ -199,7 +199,7 @@ class Problem {
   double gamma_x() const { return gamma_x_; }
   /// Levels where the integrand is not smooth (Gamma(x*) kinks for the C forms).
   std::vector<double> kinks() const;
-  /// Natural scale of the quantity (1, 1/h, P/h, U/h as in tests/flat_reference.test.cpp).
+  /// Natural scale of the quantity (1, 1/h, P/h, U/h as in tests/reference/flat_reference.test.cpp).
   double scale() const;
 
  private:

@@ -1,7 +1,7 @@
 // The float128 references of the work-precision study and the study's error measure: the flat
-// surface (reference_data/bench_gaussian_h1_b3.csv, written by bench/reference) and the drop and
+// surface (reference_data/bench_gaussian_h1_b3.csv, written by tools/reference) and the drop and
 // wave points (reference_data/bench_curved_gaussian_h0.1_b3.csv, group "bench" of
-// tests/reference/fsq_curved_reference); both CSV layouts are read by their header names, the
+// tools/reference/fsq_curved_reference); both CSV layouts are read by their header names, the
 // rows of the "linear" field set skipped.
 #pragma once
 
@@ -16,7 +16,7 @@ namespace fsq::bench {
 
 class Reference {
  public:
-  /// Reads the CSV (tests/reference/SPEC.md format); throws std::invalid_argument if unreadable.
+  /// Reads the CSV (tools/reference/SPEC.md format); throws std::invalid_argument if unreadable.
   explicit Reference(const std::string& path);
   /// The value at the point x, components x, y (or the scalar in [0]).
   std::array<double, 2> at(std::array<double, 2> x, Quantity q) const;

@@ -5,9 +5,9 @@
 #include <map>
 #include <stdexcept>
 
-#include "fsq/disc_inverse_gamma_moments.hpp"
-#include "fsq/expression.hpp"
-#include "fsq/support_moments.hpp"
+#include "fsq/moments/disc_inverse_gamma_moments.hpp"
+#include "fsq/fields/expression.hpp"
+#include "fsq/moments/support_moments.hpp"
 
 namespace fsq::bench::study {
 
@@ -34,7 +34,7 @@ double h_of(const std::string& geometry) { return geometry == "flat" ? kH : kCur
 
 std::array<double, 2> point(const std::string& geometry, double d_over_h) {
   if (geometry == "flat") return point(d_over_h);
-  if (geometry == "drop") {  // as tests/reference/curved_reference.cpp, group "bench"
+  if (geometry == "drop") {  // as tools/reference/curved_reference.cpp, group "bench"
     const double r = kDropR - d_over_h * kCurvedH;
     return {kDropCx + r * std::cos(kDropAngle), kDropCy + r * std::sin(kDropAngle)};
   }

@@ -1,6 +1,6 @@
 // The configuration of the work-precision study (issue 6), shared by `fsq bench` and the Google
 // Benchmark binary: Gaussian h = 1, b = 3, point x0 = 0.3 h at depths d/h, the "quadratic"
-// fields of tests/reference/SPEC.md, and fsq itself as a method (scene, value extraction).
+// fields of tools/reference/SPEC.md, and fsq itself as a method (scene, value extraction).
 #pragma once
 
 #include <array>
@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "fsq/flat_oracle.hpp"
-#include "fsq/gamma_table.hpp"
+#include "fsq/oracle/oracle.hpp"
+#include "fsq/moments/gamma_table.hpp"
 #include "problem.hpp"
 
 namespace fsq::bench::study {
@@ -27,11 +27,11 @@ Fields fields();
 AnyKernel kernel();
 
 // The curved rows (issue 6, "a drop and a wave point"): Gaussian h = 0.1, b = 3 (delta = 0.3),
-// the same fields; the drop is the disc of tests/reference/CURVED_SPEC.md (centre (0.1, -0.2),
+// the same fields; the drop is the disc of tools/reference/CURVED_SPEC.md (centre (0.1, -0.2),
 // R = 1 >= delta, fluid inside), its points on the ray at angle 0.7 at radius R - d; the wave is
 // y = 0.04 sin(10 x + 0.3), fluid below, its points at x = 0.2, a vertical distance d below it.
 // Reference: reference_data/bench_curved_gaussian_h0.1_b3.csv (group "bench" of
-// tests/reference/fsq_curved_reference, C forms included). The drop's C forms take Gamma(x*) from
+// tools/reference/fsq_curved_reference, C forms included). The drop's C forms take Gamma(x*) from
 // fsq's disc table (drop_gamma_table), the wave's from fsq's support_moments (wave_gamma_star).
 inline const std::vector<std::string> kGeometries = {"flat", "drop", "wave"};
 inline constexpr double kCurvedH = 0.1;
@@ -41,8 +41,8 @@ AnyKernel kernel(const std::string& geometry);
 /// The baselines' geometry at x.
 std::shared_ptr<const Geometry> geometry(const std::string& geometry, std::array<double, 2> x);
 /// The wave's C rows are in the study: reference_data/bench_curved_gaussian_h0.1_b3.csv holds them
-/// (tests/reference/fsq_curved_reference --group bench, 4791 s on 2 threads; see
-/// bench/reference/README.md).
+/// (tools/reference/fsq_curved_reference --group bench, 4791 s on 2 threads; see
+/// tools/reference/BENCH.md).
 inline constexpr bool kWaveCForms = true;
 /// Whether the study has quantity q on `geometry` (every quantity on each of kGeometries; the
 /// wave's C forms when kWaveCForms).

@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "fsq/expression.hpp"
+#include "fsq/fields/expression.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

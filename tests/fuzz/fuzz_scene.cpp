@@ -9,8 +9,8 @@
 #include <string>
 #include <variant>
 
-#include "fsq/scene.hpp"
-#include "fsq/surface.hpp"
+#include "fsq/oracle/scene.hpp"
+#include "fsq/geometry/surface.hpp"
 
 namespace {
 

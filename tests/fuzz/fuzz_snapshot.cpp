@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <string>
 
-#include "fsq/snapshot.hpp"
+#include "fsq/particles/snapshot.hpp"
 
 namespace {
 

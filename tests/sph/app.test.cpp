@@ -1,7 +1,7 @@
 // The fsq-sph program itself (FSQ_BINARY is fsq-sph here): a run that ends draws the progress
 // bar to 100 % and writes the series and the snapshots; --quiet silences the bar; a run that
 // blows up stops with exit code 3 and the reason, and still writes its last snapshot.
-#include "../subprocess.hpp"
+#include "support/subprocess.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

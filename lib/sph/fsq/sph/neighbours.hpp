@@ -8,7 +8,7 @@
 // antisymmetric forms conserve momentum to round-off.
 #pragma once
 
-#include "fsq/kernel.hpp"
+#include "fsq/kernels/kernel.hpp"
 #include "fsq/sph/particles.hpp"
 
 #include <cstdint>

@@ -12,7 +12,7 @@
 //               "formats": ["csv", "vtp"], "probes": [[4, 0.1]]}}
 #pragma once
 
-#include "fsq/kernel.hpp"
+#include "fsq/kernels/kernel.hpp"
 #include "fsq/sph/eos.hpp"
 #include "fsq/sph/formulation.hpp"
 #include "fsq/sph/walls.hpp"

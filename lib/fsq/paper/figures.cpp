@@ -1,0 +1,728 @@
+#include "fsq/paper/figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <tuple>
+
+#include "fsq/fields/expression.hpp"
+#include "fsq/oracle/oracle.hpp"
+#include "fsq/oracle/oracle.hpp"
+#include "fsq/oracle/scene.hpp"
+#include "fsq/geometry/surface.hpp"
+
+namespace fsq::figures {
+
+namespace {
+
+// Gaussian kernel h of the appendix figures (paper: h = 0.05 and h = 0.02).
+constexpr double kH1 = 0.05, kH2 = 0.02;
+
+const char* kLinearP = "-y";                  // p = -c0 y, c0 = 1 (Figs. 6, 8)
+const char* kQuadraticP = "-y*(1 + x + y)";   // p = -c0 y (1 + c1 x + c2 y), c0 = c1 = c2 = 1 (Figs. 7, 9)
+const std::array<std::string, 2> kLinearU{"x", "-y"};                                // Fig. 10
+const std::array<std::string, 2> kQuadraticU{"x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"};  // Fig. 11
+
+std::string fmt_h(double h) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", h);
+  return buf;
+}
+
+// Legend pieces in the paper's notation (gnuplot enhanced text).
+std::string grad_label(const std::string& form) { return form.empty() ? "⟨∇p⟩" : "⟨∇p⟩^" + form; }
+std::string div_label(const std::string& form) {
+  return form.empty() ? "⟨div {/:Bold u}⟩" : "⟨div {/:Bold u}⟩^" + form;
+}
+
+Curve gradp_curve(GradientForm f, const std::string& form_label, int component, const std::string& p,
+                  double h, double b, const std::string& style) {
+  Curve c;
+  c.label = grad_label(form_label) + ", h = " + fmt_h(h);  // h in every legend
+  c.source = Source::gradp;
+  c.gradient_form = f;
+  c.component = component;
+  c.p = p;
+  c.h = h;
+  c.b = b;
+  c.style = style;
+  return c;
+}
+
+Curve gradp_exact_curve(int component, const std::string& p, double h, double b) {
+  Curve c;
+  c.label = "analytic";
+  c.source = Source::gradp_exact;
+  c.component = component;
+  c.p = p;
+  c.h = h;
+  c.b = b;
+  c.style = "solid";
+  return c;
+}
+
+Curve divu_curve(DivergenceForm f, const std::string& form_label, const std::array<std::string, 2>& u,
+                 double h, double b, const std::string& style) {
+  Curve c;
+  c.label = div_label(form_label) + ", h = " + fmt_h(h);
+  c.source = Source::divu;
+  c.divergence_form = f;
+  c.u = u;
+  c.h = h;
+  c.b = b;
+  c.style = style;
+  return c;
+}
+
+Curve divu_exact_curve(const std::array<std::string, 2>& u, double h, double b) {
+  Curve c;
+  c.label = "analytic";
+  c.source = Source::divu_exact;
+  c.u = u;
+  c.h = h;
+  c.b = b;
+  c.style = "solid";
+  return c;
+}
+
+const char* kDpDy = "∂p/∂y";
+const char* kDpDx = "∂p/∂x";
+const char* kAbsY = "|y|";
+
+Panel arrow_panel(const std::array<std::string, 2>& u, const std::string& title, double delta) {
+  Panel p;
+  p.title = title;
+  p.xlabel = "x";
+  p.ylabel = "y";
+  p.is_arrow_plot = true;
+  p.arrows.u = u;
+  p.arrows.x_half_width = delta;
+  p.arrows.depth = delta;
+  p.arrows.nx = 13;
+  p.arrows.ny = 7;
+  return p;
+}
+
+}  // namespace
+
+std::string Curve::quantity() const {
+  const char* comp = component == 0 ? "x" : "y";
+  switch (source) {
+    case Source::gamma: return "Gamma";
+    case Source::grad_gamma_y: return "gradGamma (volume form), y component";
+    case Source::gradp: return "gradp:" + gradient_form_name(gradient_form) + ", " + comp + " component";
+    case Source::gradp_exact: return std::string("gradp:analytic, ") + comp + " component";
+    case Source::divu: return "divu:" + divergence_form_name(divergence_form);
+    case Source::divu_exact: return "divu:analytic";
+  }
+  return "?";
+}
+
+std::string Curve::field() const {
+  switch (source) {
+    case Source::gradp:
+    case Source::gradp_exact: return "p = " + p;
+    case Source::divu:
+    case Source::divu_exact: return "u = (" + u[0] + ", " + u[1] + ")";
+    default: return "-";
+  }
+}
+
+std::string Curve::geometry() const {
+  if (surface.empty()) return "flat";
+  const Surface sf = parse_surface(nlohmann::json::parse(surface));
+  auto pt = [](double x, double y) {
+    std::string t = "(";
+    t.append(fmt_h(x)).append(", ").append(fmt_h(y)).append(")");
+    return t;
+  };
+  if (const auto* d = std::get_if<DiscSurface>(&sf)) {
+    std::string t = "disc centre ";
+    t.append(pt(d->centre[0], d->centre[1])).append(" R ").append(fmt_h(d->radius));
+    return t.append(d->fluid_inside ? " fluid inside" : " fluid outside");
+  }
+  if (const auto* poly = std::get_if<PolygonSurface>(&sf)) {
+    std::string t = "polygon";
+    for (const Vec2& v : poly->vertices) t.append(" ").append(pt(v[0], v[1]));
+    return t;
+  }
+  return surface_name(sf);
+}
+
+std::vector<int> figure_numbers() { return {3, 6, 7, 8, 9, 10, 11}; }
+
+namespace {
+
+// Fig. 3, lower row: Gamma of the Gaussian near non-flat surfaces, each placed so that (0, 0) is
+// the surface point (or the corner vertex) and x = (0, -d) runs along the inward normal (or the
+// bisector) into the fluid. Radius 2 delta (a moderate curvature, kappa delta = 1/2); the
+// polygons' far sides lie beyond the support of every point (d <= 3h, delta = 3h: 10 > 2 x 3).
+std::string disc_json(double cy, double radius, bool inside) {
+  return nlohmann::json{{"type", "disc"}, {"center", {0.0, cy}}, {"radius", radius},
+                        {"fluid", inside ? "inside" : "outside"}}
+      .dump();
+}
+std::string gaussian_label_of(double b) { return "Gaussian (B1), b = " + fmt_h(b) + ", h = 1"; }
+std::string polygon_json(const std::vector<std::array<double, 2>>& vertices) {
+  return nlohmann::json{{"type", "polygon"}, {"vertices", vertices}}.dump();
+}
+
+}  // namespace
+
+Figure figure3(double b) {
+  Figure f;
+  f.number = 3;
+  f.name = "fig03";
+  f.caption = "Γ(x) near a flat, a curved and a cornered free surface (h = 1; lower row: " + gaussian_label_of(b) +
+              ")";
+  f.points = 241;  // |y|/h = 3 i / 240: the cubic spline's q = 1 (d = h) and d = 2h, 3h on the grid
+  f.rows = 2;
+  const double extent = std::max(b, 2.0);  // the Gaussian support b h, at least the 2h of the others
+  struct K {
+    const char* type;
+    std::string label;
+    const char* style;
+  };
+  const std::string gaussian_label = gaussian_label_of(b);
+  const std::vector<K> kernels{{"gaussian", gaussian_label, "solid"},
+                               {"wendland_c2", "Wendland C2, h = 1", "dashed"},
+                               {"cubic_spline", "cubic B-spline, h = 1", "dotted"}};
+  Panel left, right;
+  left.title = "Γ = ∫_{Ω*} W dV*, flat surface y = 0";
+  left.xlabel = "|y| / h";
+  left.ylabel = "Γ";
+  right.title = "∂Γ/∂y = ∫_{Ω*} ∂W/∂y dV*, flat surface y = 0";
+  right.xlabel = "|y| / h";
+  right.ylabel = "∂Γ/∂y  (× h)";
+  left.key_position = right.key_position = "bottom right";
+  Curve c;
+  for (const auto& k : kernels) {
+    c.label = k.label;
+    c.kernel = k.type;
+    c.h = 1.0;
+    c.b = b;
+    c.y_extent = extent;
+    c.style = k.style;
+    c.source = Source::gamma;
+    left.curves.push_back(c);
+    c.source = Source::grad_gamma_y;
+    right.curves.push_back(c);
+  }
+  // Lower row: the Gaussian only, the flat curve first (the same as the upper left one).
+  Curve flat = left.curves.front();
+  flat.label = "flat y = 0";
+  const double radius = 2.0 * b;  // R = 2 delta (h = 1)
+  auto gaussian_on = [&](const std::string& label, const std::string& surface, const char* style) {
+    Curve g = flat;
+    g.label = label;
+    g.surface = surface;
+    g.style = style;
+    return g;
+  };
+  // the corners' far sides: 10 h for b <= 3, (10/3) delta beyond (then always > d + delta)
+  const double far = std::max(10.0, 10.0 * b / 3.0);
+  Panel curved, corner;
+  curved.title = "Γ inside a drop, outside a cavity (normal to the circle), R = 2δ = " + fmt_h(radius) + "h";
+  curved.xlabel = "distance d from the surface / h";
+  curved.ylabel = "Γ";
+  curved.curves = {flat,
+                   gaussian_on("drop, Γ(0) ≈ 1/2 − 0.141 h/R", disc_json(-radius, radius, true), "dashed"),
+                   gaussian_on("cavity, Γ(0) ≈ 1/2 + 0.141 h/R", disc_json(radius, radius, false),
+                               "dotted")};
+  corner.title = "Γ along the bisector of a corner";
+  corner.xlabel = "distance s from the vertex / h";
+  corner.ylabel = "Γ";
+  corner.curves = {flat,
+                   gaussian_on("90° corner, Γ(vertex) = 1/4", polygon_json({{0, 0}, {-far, -far}, {far, -far}}), "dashed"),
+                   gaussian_on("270° corner, Γ(vertex) = 3/4",
+                               polygon_json({{0, 0}, {-far, far}, {-far, -far}, {far, -far}, {far, far}}), "dotted")};
+  curved.key_position = corner.key_position = "bottom right";
+  corner.ytic_step = 0.25;  // the vertex values 1/4 and 3/4 on tics
+  f.panels = {left, right, curved, corner};
+  return f;
+}
+
+Figure figure6(double b) {
+  Figure f;
+  f.number = 6;
+  f.name = "fig06";
+  f.caption = "p = -y: the standard gradient halves at the surface; Bonet-Lok oscillates around the exact value";
+  Panel left, right;
+  left.title = "p = -y, standard formula";
+  left.xlabel = right.xlabel = kAbsY;
+  left.ylabel = right.ylabel = kDpDy;
+  left.curves = {gradp_exact_curve(1, kLinearP, kH1, b),
+                 gradp_curve(GradientForm::std, "", 1, kLinearP, kH1, b, "dashed"),
+                 gradp_curve(GradientForm::std, "", 1, kLinearP, kH2, b, "dotted")};
+  right.title = "p = -y, h = 0.05";
+  right.curves = {gradp_exact_curve(1, kLinearP, kH1, b),
+                  gradp_curve(GradientForm::B, "B", 1, kLinearP, kH1, b, "dashdot"),
+                  gradp_curve(GradientForm::std, "", 1, kLinearP, kH1, b, "dashed")};
+  f.panels = {left, right};
+  return f;
+}
+
+Figure figure7(double b) {
+  Figure f;
+  f.number = 7;
+  f.name = "fig07";
+  f.caption = "p = -y(1 + x + y), h = 0.05: Shepard is best in y, worse than the standard formula in x";
+  Panel left, right;
+  left.title = "p = -y(1 + x + y), h = 0.05, y derivative";
+  right.title = "p = -y(1 + x + y), h = 0.05, x derivative";
+  left.xlabel = right.xlabel = kAbsY;
+  left.ylabel = kDpDy;
+  right.ylabel = kDpDx;
+  left.curves = {gradp_exact_curve(1, kQuadraticP, kH1, b),
+                 gradp_curve(GradientForm::std, "", 1, kQuadraticP, kH1, b, "dashed"),
+                 gradp_curve(GradientForm::B, "B", 1, kQuadraticP, kH1, b, "dashdot"),
+                 gradp_curve(GradientForm::S, "S", 1, kQuadraticP, kH1, b, "dotted")};
+  right.curves = {gradp_exact_curve(0, kQuadraticP, kH1, b),
+                  gradp_curve(GradientForm::std, "", 0, kQuadraticP, kH1, b, "dashed"),
+                  gradp_curve(GradientForm::S, "S", 0, kQuadraticP, kH1, b, "dotted")};
+  right.key_position = "top left";
+  f.panels = {left, right};
+  return f;
+}
+
+Figure figure8(double b) {
+  Figure f;
+  f.number = 8;
+  f.name = "fig08";
+  f.caption = "linear p = -y: symmetrised Shepard (C) against Bonet-Lok (B), h = 0.05 and 0.02";
+  Panel left, right;
+  left.xlabel = right.xlabel = kAbsY;
+  left.ylabel = right.ylabel = kDpDy;
+  for (auto [panel, h] : {std::pair{&left, kH1}, std::pair{&right, kH2}}) {
+    panel->title = "p = -y, h = " + fmt_h(h);
+    panel->curves = {gradp_exact_curve(1, kLinearP, h, b),
+                     gradp_curve(GradientForm::B, "B", 1, kLinearP, h, b, "dashdot"),
+                     gradp_curve(GradientForm::C, "C", 1, kLinearP, h, b, "longdash")};
+  }
+  f.panels = {left, right};
+  return f;
+}
+
+Figure figure9(double b) {
+  Figure f;
+  f.number = 9;
+  f.name = "fig09";
+  f.caption = "quadratic p = -y(1 + x + y), h = 0.05: C against B, y and x derivatives";
+  Panel left, right;
+  left.title = "p = -y(1 + x + y), h = 0.05, y derivative";
+  right.title = "p = -y(1 + x + y), h = 0.05, x derivative";
+  left.xlabel = right.xlabel = kAbsY;
+  left.ylabel = kDpDy;
+  right.ylabel = kDpDx;
+  for (auto [panel, comp] : {std::pair{&left, 1}, std::pair{&right, 0}}) {
+    panel->curves = {gradp_exact_curve(comp, kQuadraticP, kH1, b),
+                     gradp_curve(GradientForm::B, "B", comp, kQuadraticP, kH1, b, "dashdot"),
+                     gradp_curve(GradientForm::C, "C", comp, kQuadraticP, kH1, b, "longdash")};
+  }
+  right.key_position = "top left";
+  f.panels = {left, right};
+  return f;
+}
+
+Figure figure10(double b) {
+  Figure f;
+  f.number = 10;
+  f.name = "fig10";
+  f.caption = "u = (x, -y): the full divergence is exact; without surface terms (B) it is not, for any h";
+  Panel left;
+  left.title = "u = (x, -y)";
+  left.xlabel = kAbsY;
+  left.ylabel = "div {/:Bold u}";
+  left.curves = {divu_exact_curve(kLinearU, kH1, b),
+                 divu_curve(DivergenceForm::full, "", kLinearU, kH1, b, "dashed"),
+                 divu_curve(DivergenceForm::full, "", kLinearU, kH2, b, "longdash"),
+                 divu_curve(DivergenceForm::B, "B", kLinearU, kH1, b, "dashdot"),
+                 divu_curve(DivergenceForm::B, "B", kLinearU, kH2, b, "dotted")};
+  left.key_position = "top right";
+  f.panels = {left, arrow_panel(kLinearU, "u = (x, -y) near the free surface y = 0", b * kH1)};
+  return f;
+}
+
+Figure figure11(double b) {
+  Figure f;
+  f.number = 11;
+  f.name = "fig11";
+  f.caption = "u = (x^2+xy+y^2, x^2-2xy+y^2), h = 0.05: full and B divergences are both close to div u = 3y";
+  Panel left;
+  left.title = "u = (x^2+xy+y^2, x^2-2xy+y^2), h = 0.05";
+  left.xlabel = kAbsY;
+  left.ylabel = "div {/:Bold u}";
+  left.curves = {divu_exact_curve(kQuadraticU, kH1, b),
+                 divu_curve(DivergenceForm::full, "", kQuadraticU, kH1, b, "dashed"),
+                 divu_curve(DivergenceForm::B, "B", kQuadraticU, kH1, b, "dashdot")};
+  left.key_position = "top right";
+  f.panels = {left, arrow_panel(kQuadraticU, "u near the free surface y = 0", b * kH1)};
+  return f;
+}
+
+Figure make_figure(int n, double b) {
+  switch (n) {
+    case 3: return figure3(b);
+    case 6: return figure6(b);
+    case 7: return figure7(b);
+    case 8: return figure8(b);
+    case 9: return figure9(b);
+    case 10: return figure10(b);
+    case 11: return figure11(b);
+    default: throw std::invalid_argument("no figure " + std::to_string(n) + " (fsq reproduces 3, 6, 7, 8, 9, 10, 11)");
+  }
+}
+
+namespace {
+
+double support_of(const Curve& c) {
+  return c.kernel == "gaussian" ? c.b * c.h : 2.0 * c.h;
+}
+
+double curve_extent(const Curve& c) { return c.y_extent > 0 ? c.y_extent : support_of(c); }
+
+// One oracle sweep: every curve with the same kernel, h, b, fields and extent.
+using GroupKey =
+    std::tuple<std::string, double, double, std::string, std::string, std::string, double, std::string>;
+GroupKey key_of(const Curve& c) {
+  return {c.kernel, c.h, c.b, c.p, c.u[0], c.u[1], curve_extent(c), c.surface};
+}
+
+}  // namespace
+
+double evaluate(Figure& fig, int n) {
+  if (n == 0) n = fig.points;
+  if (n < 2) throw std::invalid_argument("figures::evaluate: at least two points per curve");
+  std::map<GroupKey, std::vector<Curve*>> groups;
+  for (auto& panel : fig.panels)
+    for (auto& c : panel.curves) groups[key_of(c)].push_back(&c);
+  double worst = 0.0;
+  for (auto& [key, curves] : groups) {
+    const Curve& c0 = *curves.front();
+    const double extent = curve_extent(c0);
+    std::vector<double> abs_y(static_cast<std::size_t>(n));
+    nlohmann::json pts = nlohmann::json::array();
+    for (int i = 0; i < n; ++i) {
+      abs_y[std::size_t(i)] = extent * double(i) / double(n - 1);
+      pts.push_back({0.0, -abs_y[std::size_t(i)]});
+    }
+    // The quantities this group needs (the oracle computes only what is asked).
+    std::vector<std::string> grad_forms, div_forms;
+    bool gamma = true, grad_gamma = false;
+    for (const Curve* c : curves) {
+      if (c->source == Source::gradp) grad_forms.push_back(gradient_form_name(c->gradient_form));
+      if (c->source == Source::divu) div_forms.push_back(divergence_form_name(c->divergence_form));
+      if (c->source == Source::grad_gamma_y) grad_gamma = true;
+    }
+    auto join = [](std::vector<std::string> v) {
+      std::sort(v.begin(), v.end());
+      v.erase(std::unique(v.begin(), v.end()), v.end());
+      std::string s;
+      for (const auto& x : v) s += (s.empty() ? "" : ",") + x;
+      return s;
+    };
+    nlohmann::json q = nlohmann::json::array();
+    if (gamma) q.push_back("Gamma");
+    if (grad_gamma) q.push_back("gradGamma_volume");
+    if (!grad_forms.empty()) q.push_back("gradp:" + join(grad_forms));
+    if (!div_forms.empty()) q.push_back("divu:" + join(div_forms));
+    nlohmann::json scene_json = {{"kernel", {{"type", c0.kernel}, {"h", c0.h}}},
+                                 {"points", pts},
+                                 {"p", c0.p},
+                                 {"u", {c0.u[0], c0.u[1]}},
+                                 {"quantities", q}};
+    if (c0.kernel == "gaussian") scene_json["kernel"]["b"] = c0.b;
+    if (!c0.surface.empty()) scene_json["surface"] = nlohmann::json::parse(c0.surface);
+    const Scene scene = parse_scene(scene_json);
+    std::vector<PointResult> results(static_cast<std::size_t>(n));
+    // The flat surface has its own closed forms; every other one the cone decomposition.
+    auto sweep = [&](const auto& oracle) {
+      // Each point is independent: the results do not depend on how the loop is scheduled.
+#ifdef _OPENMP
+#pragma omp parallel for schedule(dynamic, 4)
+#endif
+      for (int i = 0; i < n; ++i) results[std::size_t(i)] = oracle.evaluate(scene.points[std::size_t(i)]);
+    };
+    if (c0.surface.empty())
+      sweep(Oracle(scene));
+    else
+      sweep(Oracle(scene));
+    for (Curve* c : curves) {
+      c->abs_y = abs_y;
+      c->value.assign(std::size_t(n), 0.0);
+      c->error.assign(std::size_t(n), 0.0);
+      for (std::size_t i = 0; i < std::size_t(n); ++i) {
+        const PointResult& r = results[i];
+        double v = 0, e = 0;
+        switch (c->source) {
+          case Source::gamma: v = r.gamma->value; e = r.gamma->error; break;
+          case Source::grad_gamma_y: v = r.grad_gamma->value[1]; e = r.grad_gamma->error; break;
+          case Source::gradp_exact: v = r.gradp_exact[std::size_t(c->component)]; break;
+          case Source::divu_exact: v = r.divu_exact; break;
+          case Source::gradp:
+            for (const auto& [form, est] : r.gradp)
+              if (form == c->gradient_form) {
+                v = est.value[std::size_t(c->component)];
+                e = est.error;
+              }
+            break;
+          case Source::divu:
+            for (const auto& [form, est] : r.divu)
+              if (form == c->divergence_form) {
+                v = est.value;
+                e = est.error;
+              }
+            break;
+        }
+        c->value[i] = v;
+        c->error[i] = e;
+      }
+    }
+  }
+  // Worst error estimate relative to each panel's scale (its largest |value|).
+  for (const auto& panel : fig.panels) {
+    double scale = 0.0;
+    for (const auto& c : panel.curves)
+      for (double v : c.value) scale = std::max(scale, std::abs(v));
+    if (scale == 0.0) scale = 1.0;
+    for (const auto& c : panel.curves)
+      for (double e : c.error) worst = std::max(worst, e / scale);
+  }
+  // Arrow sketches: the field on a grid (to_csv scales the arrows for plotting).
+  for (auto& panel : fig.panels) {
+    if (!panel.is_arrow_plot) continue;
+    ArrowField& a = panel.arrows;
+    const Polynomial2 u = parse_polynomial(a.u[0]), v = parse_polynomial(a.u[1]);
+    a.arrows.clear();
+    const double dx = 2 * a.x_half_width / (a.nx - 1), dy = a.depth / (a.ny - 1);
+    for (int j = 0; j < a.ny; ++j)
+      for (int i = 0; i < a.nx; ++i) {
+        const double x = -a.x_half_width + dx * i, y = -a.depth + dy * j;
+        a.arrows.push_back({x, y, u(x, y), v(x, y)});
+      }
+  }
+  return worst;
+}
+
+namespace {
+
+std::string g17(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string kernel_text(const Curve& c) {
+  return c.kernel == "gaussian" ? "gaussian (B1), h=" + fmt_h(c.h) + ", b=" + fmt_h(c.b)
+                                : c.kernel + ", h=" + fmt_h(c.h) + ", support 2h";
+}
+
+// Arrow scale: the longest arrow spans 0.9 of the smaller grid cell.
+double arrow_scale(const ArrowField& a) {
+  double longest = 0;
+  for (const auto& r : a.arrows) longest = std::max(longest, std::hypot(r[2], r[3]));
+  const double cell = std::min(2 * a.x_half_width / (a.nx - 1), a.depth / (a.ny - 1));
+  return longest > 0 ? 0.9 * cell / longest : 1.0;
+}
+
+}  // namespace
+
+std::string to_csv(const Figure& fig, const std::string& command, double worst_relative) {
+  std::ostringstream o;
+  o << "# fsq " << fig.name << ": Colagrossi, Antuono & Le Touze, Phys. Rev. E 79, 056701 (2009), Fig. "
+    << fig.number << "\n";
+  o << "# " << fig.caption << "\n";
+  o << "# geometry: flat free surface y = 0, fluid y <= 0, points x = (0, y), abscissa |y|";
+  bool curved = false;
+  for (const auto& panel : fig.panels)
+    for (const auto& c : panel.curves) curved = curved || !c.surface.empty();
+  if (curved)
+    o << "; a curve with a surface= field: that surface (scene JSON), placed so that (0, 0) is its "
+         "surface point or corner vertex and x = (0, -|y|) runs along the inward normal or bisector";
+  o << "\n";
+  o << "# command: " << command << "\n";
+  o << "# precision: fsq fast path (FlatOracle" << (curved ? "; Oracle, the cone decomposition, for a curve with a surface=" : "")
+    << ", scene tolerance 1e-13); worst error estimate " << g17(worst_relative)
+    << " relative to each panel's largest |value|. The data the pictures plot, NOT an independent "
+       "reference: that is reference_data/" << fig.name << "_reference.csv"
+    << (curved ? " and " + fig.name + "_curved_reference.csv" : "")
+    << " (float128, tools/reference), which tests/paper/figures.test.cpp compares with these curves.\n";
+  o << "# layout: one block per curve ('# curve k' then rows abs_y,value,error_estimate), blocks "
+       "separated by two blank lines (gnuplot index k); arrow sketches follow as x,y,ux,uy,dx,dy\n";
+  int k = 0;
+  for (std::size_t p = 0; p < fig.panels.size(); ++p)
+    for (const auto& c : fig.panels[p].curves) {
+      if (k > 0) o << "\n\n";
+      o << "# curve " << k++ << ": panel " << p + 1 << " | quantity=" << c.quantity()
+        << " | field=" << c.field() << " | kernel=" << kernel_text(c) << " | abs_y in [0, "
+        << g17(c.abs_y.empty() ? 0.0 : c.abs_y.back()) << "] | points=" << c.abs_y.size()
+        << " | legend=" << c.label << (c.surface.empty() ? "" : " | surface=" + c.surface) << "\n";
+      o << "abs_y,value,error_estimate\n";
+      for (std::size_t i = 0; i < c.abs_y.size(); ++i)
+        o << g17(c.abs_y[i]) << ',' << g17(c.value[i]) << ',' << g17(c.error[i]) << '\n';
+    }
+  for (std::size_t p = 0; p < fig.panels.size(); ++p) {
+    const Panel& panel = fig.panels[p];
+    if (!panel.is_arrow_plot) continue;
+    const double s = arrow_scale(panel.arrows);
+    if (k > 0) o << "\n\n";
+    o << "# arrows " << k++ << ": panel " << p + 1 << " | field=u = (" << panel.arrows.u[0] << ", "
+      << panel.arrows.u[1] << ") | dx,dy = u scaled by " << g17(s) << " for plotting\n";
+    o << "x,y,ux,uy,dx,dy\n";
+    for (const auto& r : panel.arrows.arrows)
+      o << g17(r[0]) << ',' << g17(r[1]) << ',' << g17(r[2]) << ',' << g17(r[3]) << ',' << g17(s * r[2])
+        << ',' << g17(s * r[3]) << '\n';
+  }
+  return o.str();
+}
+
+namespace {
+
+// The paper's line styles (solid, dashed, dash-dotted, dotted), with one colour per form so that
+// a form looks the same in every panel; the smaller h of a two-h figure gets a darker shade.
+std::string style_spec(const Curve& c, int index_in_panel) {
+  const std::string dt = c.style == "dashed"    ? "dt (12,6)"
+                         : c.style == "dotted"  ? "dt (2,4)"
+                         : c.style == "dashdot" ? "dt (12,5,2,5)"
+                         : c.style == "longdash" ? "dt (24,7)"
+                                                : "dt solid";
+  const bool analytic = c.source == Source::gradp_exact || c.source == Source::divu_exact;
+  if (analytic)  // wide and dark grey underneath, so that a form on top of it (Fig. 10) shows
+    return "lc rgb '#505050' lw 5 " + dt;
+  const bool fine = c.h < 0.05;
+  std::string colour;
+  if (c.source == Source::gradp) {
+    switch (c.gradient_form) {
+      case GradientForm::std: colour = fine ? "#7f0000" : "#d62728"; break;
+      case GradientForm::B: colour = fine ? "#08306b" : "#1f77b4"; break;
+      case GradientForm::S: colour = "#2ca02c"; break;
+      case GradientForm::C: colour = fine ? "#4a1486" : "#9467bd"; break;
+      default: colour = "#ff7f0e";
+    }
+  } else if (c.source == Source::divu) {
+    colour = c.divergence_form == DivergenceForm::full ? (fine ? "#7f0000" : "#d62728")
+                                                       : (fine ? "#08306b" : "#1f77b4");
+  } else {
+    static const char* kernel_colours[] = {"#ff7f0e", "#d62728", "#1f77b4"};
+    colour = kernel_colours[index_in_panel % 3];
+  }
+  return "lc rgb '" + colour + "' lw 2.5 " + dt;
+}
+
+std::string quote(const std::string& s) {
+  std::string r = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') r += '\\';
+    r += ch;
+  }
+  return r + "\"";
+}
+
+}  // namespace
+
+std::string to_gnuplot(const Figure& fig) {
+  std::ostringstream o;
+  o << "# " << fig.name << ".gp: Colagrossi et al. (2009), Fig. " << fig.number << ".\n";
+  o << "# Written by `fsq figure " << fig.number
+    << "` from lib/fsq/paper/figures.cpp (edit there, not here).\n";
+  o << "# Run from plots/: gnuplot " << fig.name << ".gp   (or gnuplot -e \"datadir='...'; outdir='...'\" "
+    << fig.name << ".gp)\n";
+  // reset: a script's picture must not depend on the scripts run before it in the same gnuplot
+  o << "reset\n";
+  o << "if (!exists(\"datadir\")) datadir = 'data'\n";
+  o << "if (!exists(\"outdir\")) outdir = '.'\n";
+  o << "data = datadir.'/" << fig.name << ".csv'\n";
+  o << "set encoding utf8\n";
+  o << "do for [fmt in \"png svg\"] {\n";
+  const int rows = std::max(fig.rows, 1), cols = int(fig.panels.size() + std::size_t(rows) - 1) / rows;
+  const std::string size = "1500," + std::to_string(rows == 1 ? 600 : 560 * rows);
+  o << "  if (fmt eq \"png\") { set terminal pngcairo size " << size << " enhanced font 'DejaVu Sans,14' }"
+    << " else { set terminal svg size " << size << " enhanced font 'DejaVu Sans,14' }\n";
+  o << "  set output outdir.'/" << fig.name << ".'.fmt\n";
+  o << "  set multiplot layout " << rows << "," << cols << " title "
+    << quote("Fig. " + std::to_string(fig.number) + ": " + fig.caption) << " font ',15'\n";
+  // Block indices: all curves first (in panel order), then the arrow sketches (as in to_csv).
+  int curve_index = 0, arrow_index = 0;
+  bool any_ytic_step = false;
+  for (const auto& panel : fig.panels) any_ytic_step = any_ytic_step || panel.ytic_step > 0;
+  for (const auto& panel : fig.panels) arrow_index += int(panel.curves.size());
+  for (const auto& panel : fig.panels) {
+    o << "  unset object; unset arrow; unset label; unset key; set size noratio\n";
+    o << "  set datafile separator ','\n";
+    o << "  set title " << quote(panel.title) << "\n";
+    o << "  set xlabel " << quote(panel.xlabel) << "\n  set ylabel " << quote(panel.ylabel) << "\n";
+    o << "  set grid lc rgb '#dddddd'\n  set border lw 1.2\n  set autoscale y\n";
+    if (any_ytic_step) {
+      if (panel.ytic_step > 0) o << "  set ytics " << g17(panel.ytic_step) << "\n";
+      else o << "  set ytics autofreq\n";
+    }
+    if (!panel.is_arrow_plot) {
+      double xmax = 0;
+      for (const auto& c : panel.curves) xmax = std::max(xmax, c.abs_y.empty() ? 0.0 : c.abs_y.back());
+      o << "  set xrange [0:" << g17(xmax) << "]\n";
+      // a margin above and below, so that no curve (the analytic -1 of Fig. 6) runs along the frame
+      o << "  set offsets 0, 0, graph 0.05, graph 0.05\n";
+      o << "  set key " << panel.key_position << " Left reverse box opaque spacing 1.3 width 1\n";
+      o << "  plot ";
+      int computed = 0;
+      for (std::size_t i = 0; i < panel.curves.size(); ++i) {
+        const auto& c = panel.curves[i];
+        if (i) o << ", \\\n       ";
+        const bool analytic = c.source == Source::gradp_exact || c.source == Source::divu_exact;
+        o << "data index " << curve_index++ << " skip 1 using 1:2 with lines "
+          << style_spec(c, analytic ? 0 : computed++)
+          << " title " << quote(c.label);
+      }
+      o << "\n";
+    } else {
+      const ArrowField& a = panel.arrows;
+      const double w = a.x_half_width, d = a.depth;
+      const double mx = 0.08 * w, my = 0.25 * d;
+      o << "  set xrange [" << g17(-w - mx) << ":" << g17(w + mx) << "]\n";
+      o << "  set yrange [" << g17(-d - my) << ":" << g17(my) << "]\n";
+      o << "  set size ratio -1\n  set offsets 0, 0, 0, 0\n";
+      o << "  set object 1 rect from " << g17(-w - mx) << "," << g17(-d - my) << " to " << g17(w + mx)
+        << ",0 fc rgb '#dbe9f6' fs solid 1.0 noborder behind\n";
+      o << "  set arrow 1 from " << g17(-w - mx) << ",0 to " << g17(w + mx)
+        << ",0 nohead lw 2.5 lc rgb '#1f4e79' front\n";
+      o << "  set label 1 'free surface y = 0' at " << g17(-w) << "," << g17(0.45 * my)
+        << " tc rgb '#1f4e79' front\n";
+      o << "  set label 2 'fluid' at " << g17(0.7 * w) << "," << g17(-d - 0.6 * my) << " tc rgb '#1f4e79' front\n";
+      o << "  plot data index " << arrow_index++
+        << " skip 1 using ($1-$5/2):($2-$6/2):5:6 with vectors head filled size screen 0.008,25 lw 1.6 lc rgb '#c0392b' notitle\n";
+    }
+  }
+  o << "  unset multiplot\n  set output\n}\n";
+  return o.str();
+}
+
+std::vector<CsvCurve> read_csv_curves(const std::string& csv_text) {
+  std::vector<CsvCurve> out;
+  std::istringstream in(csv_text);
+  std::string line;
+  bool in_curve = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("# curve ", 0) == 0) {
+      out.push_back({line, {}, {}});
+      in_curve = true;
+      continue;
+    }
+    if (line.rfind("# arrows", 0) == 0) {
+      in_curve = false;
+      continue;
+    }
+    if (!in_curve || line.empty() || line[0] == '#' || line[0] == 'a') continue;
+    double y = 0, v = 0, e = 0;
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf", &y, &v, &e) == 3) {
+      out.back().abs_y.push_back(y);
+      out.back().value.push_back(v);
+    }
+  }
+  return out;
+}
+
+}  // namespace fsq::figures

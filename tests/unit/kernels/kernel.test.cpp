@@ -1,0 +1,275 @@
+// Kernel invariants: unit mass, moments, derivatives, closed forms.
+#include "fsq/kernels/kernel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace fsq {
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+std::vector<AnyKernel> all_kernels(double h) {
+  return {GaussianKernel(h, 3.0), GaussianKernel(h, 2.0), GaussianKernel(h, 4.0),
+          GaussianKernel(h, 1.0), WendlandC2Kernel(h), CubicSplineKernel(h)};
+}
+
+// Reference: adaptive Gauss-Kronrod (Boost) of the kernel itself, split at its breakpoints.
+template <class K, class F>
+double reference_radial(const K& k, F f, double a, double b) {
+  std::vector<double> cuts{a};
+  for (double r : k.breakpoints())
+    if (r > a && r < b) cuts.push_back(r);
+  cuts.push_back(b);
+  double s = 0;
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i)
+    s += boost::math::quadrature::gauss_kronrod<double, 61>::integrate(f, cuts[i], cuts[i + 1], 4,
+                                                                       1e-17);
+  return s;
+}
+
+TEST(Kernel, UnitMassOverTheFullDiscForEveryKernelAndH) {
+  // 2 pi int_0^delta r W dr = 1: the normalisation is derived from this very moment, so the
+  // evidence is the independent adaptive rule on W itself (first assertion). The second
+  // (radial_moments against 1) is an identity for the polynomial kernels, whose normalisation is
+  // computed by the same exact Gauss-Legendre rule; for the Gaussian it compares the incomplete
+  // gamma closed form of the moments with the P(2, b^2) of the normalisation.
+  for (double h : {1.0, 0.1, 0.01}) {
+    for (const auto& any : all_kernels(h)) {
+      std::visit(
+          [&](const auto& k) {
+            const double mass = 2 * std::numbers::pi *
+                                reference_radial(k, [&](double r) { return r * k.W(r); }, 0.0,
+                                                 k.support());
+            EXPECT_NEAR(mass, 1.0, 20 * kEps) << k.name() << " h=" << h;
+            double m[1];
+            k.radial_moments(RadialWeight::value, 0.0, k.support(), 0, m);
+            EXPECT_NEAR(2 * std::numbers::pi * m[0], 1.0, 8 * kEps) << k.name();
+          },
+          any);
+    }
+  }
+}
+
+TEST(Kernel, DerivedNormalisationsMatchTheLiterature) {
+  const double h = 0.37, pi = std::numbers::pi;
+  // eq. (B1): 1 / (pi h^2 [1 - (1 + b^2) e^{-b^2}])
+  EXPECT_NEAR(GaussianKernel(h, 3).normalisation() * pi * h * h * (1 - 10 * std::exp(-9.0)), 1.0,
+              4 * kEps);
+  EXPECT_NEAR(WendlandC2Kernel(h).normalisation() / (7 / (4 * pi * h * h)), 1.0, 4 * kEps);
+  EXPECT_NEAR(CubicSplineKernel(h).normalisation() / (10 / (7 * pi * h * h)), 1.0, 4 * kEps);
+}
+
+// The kernels written out here in long double, independently of kernel.cpp: eq. (B1) (with
+// e^{-q^2} - e^{-b^2} = e^{-b^2} expm1(b^2 - q^2), exact near the edge), Wendland C2
+// 7/(4 pi h^2) (1 - q/2)^4 (2q + 1) and the cubic spline 10/(7 pi h^2) {1 - 3q^2/2 + 3q^3/4 for
+// q <= 1, (2 - q)^3/4 for 1 <= q <= 2}; zero for q >= q_max.
+long double closed_form_W(const std::string& name, long double h, long double b, long double r) {
+  const long double pi = std::numbers::pi_v<long double>, q = r / h;
+  if (name == "gaussian") {
+    if (!(q < b)) return 0.0L;
+    const long double norm = pi * h * h * (1 - (1 + b * b) * std::exp(-b * b));
+    return std::exp(-b * b) * std::expm1((b - q) * (b + q)) / norm;
+  }
+  if (!(q < 2)) return 0.0L;
+  if (name == "wendland_c2") return 7 / (4 * pi * h * h) * std::pow(1 - q / 2, 4) * (2 * q + 1);
+  const long double w = q <= 1 ? 1 - 1.5L * q * q + 0.75L * q * q * q : std::pow(2 - q, 3) / 4;
+  return 10 / (7 * pi * h * h) * w;
+}
+
+/// (dW/dr)/r of the two polynomial kernels, from the closed forms above:
+/// Wendland C2 -5 C (1 - q/2)^3 / h^2; cubic spline C (9q/4 - 3) / h^2 for q <= 1 and
+/// -3 C (2 - q)^2 / (4 q h^2) for 1 <= q <= 2, with C the normalisation.
+long double closed_form_dW_over_r(const std::string& name, long double h, long double r) {
+  const long double pi = std::numbers::pi_v<long double>, q = r / h;
+  if (!(q < 2)) return 0.0L;
+  if (name == "wendland_c2") return -5 * 7 / (4 * pi * h * h) * std::pow(1 - q / 2, 3) / (h * h);
+  const long double C = 10 / (7 * pi * h * h);
+  return q <= 1 ? C * (2.25L * q - 3) / (h * h) : -0.75L * C * (2 - q) * (2 - q) / (q * h * h);
+}
+
+TEST(Kernel, ValuesMatchTheirClosedFormsAndVanishBeyondTheSupport) {
+  // h = 0.5 keeps delta = b h exact for every b here, so both sides see the same support.
+  // Tolerance 16 eps of the value: a handful of roundings in each (the Gaussian's expm1 form
+  // keeps its relative accuracy up to the edge, the polynomials are evaluated by Horner).
+  int compared = 0;
+  for (const auto& any : all_kernels(0.5)) {
+    std::visit(
+        [&](const auto& k) {
+          const long double b = k.support() / k.h();
+          for (double f : {0.0, 0.1, 0.3, 0.5, 0.77, 0.9, 0.999, 1 - 1e-6}) {
+            const double r = f * k.support();
+            const long double ref = closed_form_W(k.name(), k.h(), b, r);
+            EXPECT_NEAR(k.W(r), double(ref), 16 * kEps * double(ref)) << k.name() << " r=" << r;
+            EXPECT_GT(k.W(r), 0.0) << k.name() << " r=" << r;
+            ++compared;
+          }
+          // compact support: zero on and beyond the circle (a definition; the code returns 0 for
+          // r >= delta, so these three hold by construction and guard only against its removal)
+          EXPECT_EQ(k.W(k.support()), 0.0);
+          EXPECT_EQ(k.W(2 * k.support()), 0.0);
+          EXPECT_EQ(k.dW(k.support() * 1.5), 0.0);
+        },
+        any);
+  }
+  EXPECT_EQ(compared, 6 * 8);
+}
+
+TEST(Kernel, DerivativeMatchesCentralDifferences) {
+  // Richardson-extrapolated central differences; tolerance 1e-9 relative to max|W'| (the
+  // difference formula's own error at step 1e-3 h, extrapolated, is ~1e-12).
+  for (const auto& any : all_kernels(0.7)) {
+    std::visit(
+        [](const auto& k) {
+          const double hs = 1e-3 * k.h();
+          for (double q = 0.05; q < k.support() / k.h() - 0.05; q += 0.0973) {
+            const double r = q * k.h();
+            auto d = [&](double s) { return (k.W(r + s) - k.W(r - s)) / (2 * s); };
+            const double fd = (4 * d(hs / 2) - d(hs)) / 3;
+            EXPECT_NEAR(k.dW(r), fd, 1e-9 * std::abs(k.dW_over_r(0.0)) * k.h()) << k.name() << q;
+            // an identity (the Gaussian's dW is r dW_over_r by definition in kernel.cpp): the
+            // two entry points stay consistent for the polynomial kernels' separate code
+            EXPECT_NEAR(k.dW_over_r(r) * r, k.dW(r), 4 * kEps * std::abs(k.dW(r)) + 1e-300);
+          }
+        },
+        any);
+  }
+}
+
+TEST(Kernel, RadialMomentsMatchAnIndependentAdaptiveRule) {
+  // out[n] = int r^{n+1} K dr against Boost's adaptive Gauss-Kronrod, for full, inner, outer
+  // and short intervals; tolerance 1e-14 relative to int |r^{n+1} K| over the interval, plus the
+  // conditioning of the integrand itself: a node r carries a rounding error eps r, which near the
+  // support edge moves f = r^{n+1} K by eps r |f'| (both rules see it; ~ 4 eps delta max|f|).
+  for (const auto& any : all_kernels(0.3)) {
+    std::visit(
+        [](const auto& k) {
+          const double d = k.support();
+          const std::pair<double, double> intervals[] = {
+              {0, d}, {0, 0.3 * d}, {0.2 * d, 0.9 * d}, {0.7 * d, d}, {d * (1 - 1e-6), d}};
+          for (auto [a, b] : intervals) {
+            for (auto weight : {RadialWeight::value, RadialWeight::gradient}) {
+              double m[9];
+              k.radial_moments(weight, a, b, 8, m);
+              for (int n = 0; n <= 8; ++n) {
+                auto f = [&](double r) {
+                  return std::pow(r, n + 1) *
+                         (weight == RadialWeight::value ? k.W(r) : k.dW_over_r(r));
+                };
+                const double ref = reference_radial(k, f, a, b);
+                const double l1 = reference_radial(k, [&](double r) { return std::abs(f(r)); }, a, b);
+                const double fmax = std::max(std::abs(f(a)), std::abs(f(b)));
+                EXPECT_NEAR(m[n], ref, 1e-14 * l1 + 4 * kEps * d * fmax) << k.name() << " n=" << n << " [" << a << ","
+                                                   << b << "]";
+              }
+            }
+          }
+        },
+        any);
+  }
+}
+
+TEST(Kernel, BadParametersAreRejectedWithTheirName) {
+  EXPECT_THROW(GaussianKernel(0.0, 3), std::invalid_argument);
+  EXPECT_THROW(GaussianKernel(-1.0, 3), std::invalid_argument);
+  EXPECT_THROW(GaussianKernel(1.0, std::nan("")), std::invalid_argument);
+  EXPECT_THROW(GaussianKernel(1.0, 30.0), std::invalid_argument);
+  EXPECT_THROW(WendlandC2Kernel(std::numeric_limits<double>::infinity()), std::invalid_argument);
+  EXPECT_THROW(make_kernel("quintic", 1.0), std::invalid_argument);
+  try {
+    make_kernel("gaussian", -2.0);
+    ADD_FAILURE() << "h = -2 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("h"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace fsq
+
+#include "fsq/moments/chord_moments.hpp"
+
+namespace fsq {
+namespace {
+
+TEST(ChordMoments, PolynomialKernelsMatchAnIndependentRuleOnTheirClosedForms) {
+  // chord_moments (int xi^i K(sqrt(xi^2 + eta^2)) d xi over the chord, K = W or W'/r) for the
+  // polynomial kernels against Boost's adaptive Gauss-Kronrod in long double on the closed forms
+  // above (not kernel.cpp), split where the chord crosses the cubic spline's q = 1; chords at
+  // heights |eta| <= 0.74 delta, both weights, every highest order i_max <= 8 a caller may ask.
+  // Tolerance: the estimate plus 1e-14 of the scale c^i |I_0| (an upper bound of int |xi^i K| up
+  // to the sign changes of K), and, whatever the estimate says, 1e-13 of the scale. (The estimate
+  // alone falls short on the W'/r chord through the kernel centre, eta = 0, by up to 4x, ~40 eps
+  // of the moment: likely the rounding of r = sqrt(delta^2 - s) near xi = 0, which it does not
+  // count; the worst ratio of the difference to the estimate is printed.)
+  // chord_moments takes its closed form (binomial sums, the asinh recurrence) where that form's
+  // round-off bound is below 1e-14 of every moment, else the adaptive rule of chord_moments.cpp;
+  // both paths are held to the same reference, and the count of each is printed.
+  using Rule = boost::math::quadrature::gauss_kronrod<long double, 61>;
+  int closed_form = 0, adaptive = 0;
+  double worst_ratio = 0;
+  std::string worst_at;
+  auto check = [&](const auto& k) {
+    const double delta = k.support();
+    for (double f : {0.0, 1e-9, 1e-3, 0.1, 0.37, 0.5, 0.74}) {
+      for (double sign : {1.0, -1.0}) {
+        const double eta = sign * f * delta, c = std::sqrt((delta - eta) * (delta + eta));
+        std::vector<long double> cuts{0.0L};
+        for (double rk : k.breakpoints())
+          if (rk > std::abs(eta) && rk < delta)
+            cuts.push_back(std::sqrt((long double)rk * rk - (long double)eta * eta));
+        cuts.push_back(c);
+        for (auto weight : {RadialWeight::value, RadialWeight::gradient}) {
+          double reference[9] = {};  // the even orders; the odd ones vanish by symmetry
+          for (int i = 0; i <= 8; i += 2)
+            for (std::size_t p = 0; p + 1 < cuts.size(); ++p)
+              reference[i] += double(Rule::integrate(
+                  [&](long double xi) {
+                    const long double r = std::sqrt(xi * xi + (long double)eta * eta);
+                    const long double K = weight == RadialWeight::value
+                                              ? closed_form_W(k.name(), k.h(), 0, r)
+                                              : closed_form_dW_over_r(k.name(), k.h(), r);
+                    return 2 * std::pow(xi, i) * K;  // the chord is symmetric: twice [0, c]
+                  },
+                  cuts[p], cuts[p + 1], 8, 1e-17L));
+          for (int i_max = 0; i_max <= 8; ++i_max) {
+            double value[9], error[9], fallback[9], fallback_err[9];
+            chord_moments(k, weight, eta, c, i_max, value, error);
+            polynomial_chord_adaptive(k, weight, eta, c, i_max, fallback, fallback_err);
+            bool same = true;
+            for (int i = 0; i <= i_max; i += 2) same = same && value[i] == fallback[i];
+            ++(same ? adaptive : closed_form);
+            for (int i = 0; i <= i_max; i += 2) {
+              const double ref = reference[i], scale = std::abs(reference[0]) * std::pow(c, i);
+              const std::string where = k.name() + " eta/delta=" + std::to_string(eta / delta) +
+                                        " i=" + std::to_string(i) + " of " + std::to_string(i_max);
+              EXPECT_NEAR(value[i], ref, error[i] + 1e-14 * scale) << where;
+              EXPECT_NEAR(value[i], ref, 1e-13 * scale) << where;
+              if (error[i] > 0 && std::abs(value[i] - ref) / error[i] > worst_ratio) {
+                worst_ratio = std::abs(value[i] - ref) / error[i];
+                char diff[64];
+                std::snprintf(diff, sizeof diff, ": |difference| %.2g of the scale",
+                              std::abs(value[i] - ref) / scale);
+                worst_at = where + (weight == RadialWeight::value ? " W" : " W'/r") + diff;
+              }
+            }
+          }
+        }
+      }
+    }
+  };
+  check(WendlandC2Kernel(0.4));
+  check(CubicSplineKernel(0.4));
+  std::printf(
+      "%d requests by the closed form, %d by the adaptive rule; "
+      "worst |fsq - ref| / estimate %.3g (%s)\n",
+      closed_form, adaptive, worst_ratio, worst_at.c_str());
+  EXPECT_EQ(closed_form + adaptive, 2 * 7 * 2 * 2 * 9);
+}
+
+}  // namespace
+}  // namespace fsq
