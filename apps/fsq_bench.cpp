@@ -1,4 +1,4 @@
-// `fsq bench`: the work-precision study of issue 6 (see fsq_bench.hpp for what and how to run).
+// `fsq bench`: the work-precision study (see fsq_bench.hpp for what and how to run).
 //
 // Timing: each (method, setting, quantity, depth) is called once as a probe (discarded: first
 // calls build caches), then in batches of at least min_time, `repeats` times; the best batch's
@@ -203,7 +203,7 @@ struct Runner {
           if (!study::has_quantity(g, q) || !wanted_quantity(q)) continue;
           const bool baselines_here =
               !opt.quick || std::find(quick_depths.begin(), quick_depths.end(), d) != quick_depths.end();
-          // --quick: the wave's C forms (fsq's slow band integral, ~2 s a point) at the baselines' depth only
+          // --quick: the wave's C forms (fsq's slow band integral) at the baselines' depth only
           const bool slow_fsq = g == "wave" && fsq::bench::needs_gamma_star(q);
           if (wanted("fsq") && (baselines_here || !slow_fsq)) run_fsq(g, d, q);
           for (const auto& m : baselines)

@@ -1,4 +1,4 @@
-// `fsq bench` (issue 6): the work-precision study. Time per evaluation against the true error
+// `fsq bench`: the work-precision study. Time per evaluation against the true error
 // (against the float128 reference reference_data/bench_gaussian_h1_b3.csv) of fsq and of the
 // generic baselines of bench/baselines/, all in the same run, for Gamma, gradGamma, gradp B and
 // C, div u full and C at d/h in {0, 0.5, 1, 2, 2.99} (Gaussian h = 1, b = 3, x0 = 0.3 h,

@@ -100,7 +100,7 @@ static bool has_wave_c(const Study& s) {
 nlohmann::json to_json(const Study& s) {
   using nlohmann::json;
   json j;
-  j["what"] = "fsq work-precision study (issue 6): time per evaluation against the true error";
+  j["what"] = "fsq work-precision study: time per evaluation against the true error";
   j["configuration"] = {{"kernel", "gaussian"}, {"h", 1.0}, {"b", 3.0}, {"x0", 0.3},
                         {"p", "-y*(1 + x + y)"}, {"u", {"x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"}},
                         {"surface", "flat"},
@@ -231,7 +231,8 @@ std::vector<std::string> quantities_in(const Study& s) {
   return out;
 }
 
-/// The issue's goals as measured ratios of this run, met or not (s filtered to one geometry).
+/// The study's goals (docs/performance.md) as measured ratios of this run, met or not (s filtered
+/// to one geometry).
 void goal_statements(std::ostringstream& o, const Study& s,
                      const std::map<std::pair<std::string, std::string>, std::vector<Point>>& agg) {
   const auto qs = quantities_in(s);

@@ -1,4 +1,4 @@
-// `fsq crosscheck` (issue 8): see fsq_crosscheck.hpp and lib/fsq/particles/crosscheck.hpp.
+// `fsq crosscheck`: see fsq_crosscheck.hpp and lib/fsq/particles/crosscheck.hpp.
 #include "fsq_crosscheck.hpp"
 
 #include <cstdio>

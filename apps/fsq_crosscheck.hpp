@@ -1,4 +1,4 @@
-// `fsq crosscheck` (issue 8): the oracle against particles, the command-line side of
+// `fsq crosscheck`: the oracle against particles, the command-line side of
 // lib/fsq/particles/crosscheck.hpp.
 //
 //   fsq crosscheck SNAPSHOT.csv SCENE.json [--columns field=header,...] [--json]

@@ -1,4 +1,4 @@
-// `fsq figure N` and `fsq figures`: the paper's figures, regenerated (issue 3).
+// `fsq figure N` and `fsq figures`: the paper's figures, regenerated (docs/paper.md#figures).
 //
 // For each figure: evaluate its curves (lib/fsq/paper/figures.hpp), write plots/data/figNN.csv (the
 // fast-path curves it plots; the independent reference is reference_data/figNN_reference.csv) and
@@ -98,9 +98,8 @@ inline int run_figures_unguarded(const FiguresOptions& opt) {
   const auto t1 = std::chrono::steady_clock::now();
   int status = 0;
   if (opt.render) {
-    // One gnuplot process runs every script in turn. Measured on this 2-core machine under the
-    // usual load (10-15): two processes in parallel cost 0.1 s more CPU (a second start-up) and
-    // were slower in wall time (median 1.43 s against 1.18 s); they only win on an idle machine.
+    // One gnuplot process runs every script in turn: a second process in parallel costs a second
+    // start-up and wins wall time only on an idle machine.
     // No shell: posix_spawnp. (appends rather than "literal" + std::string: GCC 12 warns falsely
     // with -Wrestrict there)
     std::string vars = "datadir='";

@@ -1,4 +1,4 @@
-// `fsq figure N` and `fsq figures` (issue 3): the command-line side of lib/fsq/paper/figures.hpp.
+// `fsq figure N` and `fsq figures`: the command-line side of lib/fsq/paper/figures.hpp.
 #pragma once
 
 #include <string>

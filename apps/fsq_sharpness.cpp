@@ -1,6 +1,6 @@
 // fsq_sharpness: how close fsq's error estimates are to its true errors, against every
 // independent reference file of reference_data/ (flat_*.csv, curved_*.csv with curved_cases.json,
-// bench_*.csv; made by tools/reference and tools/reference in float128, sharing no code with lib/).
+// bench_*.csv; made in float128 by the generators of tools/reference/, sharing no code with lib/).
 //
 // For every row: true error = |fsq - reference|, scale = max(|reference|, the natural scale of
 // the quantity, reference_rows.hpp). An estimate is honest when it is at least the true error

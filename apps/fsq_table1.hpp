@@ -1,4 +1,4 @@
-// `fsq table1` (issue 5): Table I of the paper as measured numbers (lib/fsq/paper/table1.hpp), written
+// `fsq table1`: Table I of the paper as measured numbers (lib/fsq/paper/table1.hpp), written
 // to OUT_DIR/table1.md and OUT_DIR/table1.json and printed as Markdown (or JSON with --json).
 #pragma once
 

@@ -20,7 +20,7 @@ int run_table2(const Table2Options& opt) try {
   config.threads = opt.threads;
   config.kronrod = opt.kronrod;
   config.nested_polygon = opt.nested;
-  // progress on stderr when it is a terminal (the --nested run takes hours)
+  // progress on stderr when it is a terminal (a --nested run is long)
   if (isatty(fileno(stderr)) != 0)
     config.progress = [](const std::string& integral, std::size_t done, std::size_t total) {
       std::fprintf(stderr, "\rfsq table2: %s: %zu / %zu nodes%s", integral.c_str(), done, total, done == total ? "\n" : "");

@@ -1,12 +1,12 @@
 // Google Benchmark of curved and composite surfaces against the flat surface in the same run
-// (issue 4 goal: a curved or polygon point at full accuracy costs at most 5x a flat one). The
+// (the goal: a curved or polygon point at full accuracy costs at most 5x a flat one). The
 // same 64 points across the layer as flat_bench.cpp, relative to each surface: under a drop of
 // radius 1, a cavity, a block's side and corner, and a steep wave (A k = 0.4). Times are
 // reported, never asserted; compare the rows of one run (or count instructions with callgrind).
 // Quantities: Gamma, gradGamma, gradp B, std+B+S, everything but C/D, and gradp C (its Gamma(x*)
-// table built outside the timed loop; the polygon's C is its slow path, ~0.2 s a point, and the
-// wave's the band integral with an adaptive Gamma(x*) a node, ~1 s a point: here delta A k^2 =
-// 0.6, the sharp-crested bench wave (1.2) being in fsq_work_precision_bench, FSQ_BENCH_GEOMETRY=wave).
+// table built outside the timed loop; the polygon's C is its slow path, and the wave's the band
+// integral with an adaptive Gamma(x*) a node: here delta A k^2 = 0.6, the sharp-crested bench
+// wave (1.2) being in fsq_work_precision_bench, FSQ_BENCH_GEOMETRY=wave).
 #include <benchmark/benchmark.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Google Benchmark of the flat-surface oracle at b = 3 and full accuracy (issue 2 targets:
+// Google Benchmark of the flat-surface oracle at b = 3 and full accuracy (the goals:
 // Gamma and gradGamma <= 1 us per point; std, B, S of quadratic fields <= 3 us; C and D <= 30 us
 // after a set-up of <= 5 ms). Points sweep the layer 0 <= |y| <= delta. Times are reported,
 // never asserted.
@@ -53,7 +53,7 @@ void BM_GammaTableSetup(benchmark::State& state) {
   }
 }
 
-// Where the time of BM_Gamma goes (issue 6: Gamma at full accuracy <= 1 us): the moment
+// Where the time of BM_Gamma goes (the goal: Gamma at full accuracy <= 1 us): the moment
 // computation alone (no scene, no result assembly), and the Gamma(x*) table lookup that the C and
 // D forms use (accurate to its error(), ~1e-16, and a function of the depth only).
 void BM_GammaMomentsOnly(benchmark::State& state) {

@@ -1,4 +1,4 @@
-// Google Benchmark of the work-precision study (issue 6): fsq and every baseline of
+// Google Benchmark of the work-precision study: fsq and every baseline of
 // bench/baselines/ on the same integrals (Gaussian b = 3, quadratic fields; bench/baselines/study.hpp),
 // each over its range of settings, at one depth d/h (default 1; FSQ_BENCH_DEPTH to change it: 0,
 // 0.5, 1, 2, 2.99) on one geometry (FSQ_BENCH_GEOMETRY: flat (default; h = 1, x0 = 0.3 h), drop or

@@ -1,7 +1,9 @@
-# The GoogleTest suite, one folder per kind (docs/testing.md): unit/<layer>/ mirrors lib/fsq/'s
-# layers; reference/ compares with the float128 files of tools/reference; cli/ runs the fsq binary;
-# paper/ the paper's figures, claims and tables and the work-precision study; particles/ the
-# cross-check against particle snapshots; sph/ the solver. support/ holds their shared helpers.
+# The GoogleTest suite, one folder per kind (docs/testing.md): unit/<layer>/ holds the unit tests
+# of a layer of lib/fsq/ (kernels, fields, moments, oracle; numerics, geometry and operators are
+# tested through moments/ and oracle/); reference/ compares with the float128 files of
+# tools/reference; cli/ runs the fsq binary; paper/ the paper's figures, claims and tables and the
+# work-precision study; particles/ the cross-check against particle snapshots; sph/ the solver.
+# support/ holds their shared helpers.
 # Each test names its reference and its tolerance.
 add_executable(fsq_tests
   unit/kernels/kernel.test.cpp
@@ -50,7 +52,7 @@ add_test(NAME SharpnessReport.EveryEstimateAtLeastItsTrueErrorAtTolerance1e-7
          COMMAND fsq_sharpness --quick --tolerance 1e-7
                  --out ${CMAKE_CURRENT_BINARY_DIR}/sharpness_quick_tol1e-7.md)
 set_tests_properties(SharpnessReport.EveryEstimateAtLeastItsTrueErrorAtTolerance1e-7 PROPERTIES TIMEOUT 600)
-# fsq crosscheck (issue 8): its own binary, since it links the solver library (fsq_sph)
+# fsq crosscheck: its own binary, since it links the solver library (fsq_sph)
 if(TARGET fsq_particles)
   add_executable(fsq_crosscheck_tests particles/crosscheck.test.cpp)
   target_link_libraries(fsq_crosscheck_tests PRIVATE fsq_particles fsq_warnings GTest::gtest_main)

@@ -1,4 +1,4 @@
-# The generic baselines of the work-precision study (issue 6): one method per file, used by
+# The generic baselines of the work-precision study: one method per file, used by
 # `fsq bench` (apps/fsq_bench.cpp). Built with the library (no Google Benchmark needed).
 find_library(CUBATURE_LIBRARY cubature REQUIRED)
 find_path(CUBATURE_INCLUDE_DIR cubature.h REQUIRED)

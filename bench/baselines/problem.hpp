@@ -1,4 +1,4 @@
-// The integrals of the work-precision study (issue 6), stated once for every generic baseline.
+// The integrals of the work-precision study, stated once for every generic baseline.
 //
 // A Problem is one quantity at one point: a (vector) integrand over Omega* = B_delta(x) ∩ fluid,
 // plus, for div u full, an integrand over the free-surface piece of dOmega* (eq. 23). The

@@ -145,7 +145,7 @@ const std::map<std::string, std::vector<double>> kWaveCSettings = {
     {"hcubature_split", {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9}},
     {"gsl_cquad", {1e-4, 1e-6, 1e-8}},
     {"boost_gauss_kronrod", {1e-4, 1e-6, 1e-8}},
-    {"boost_tanh_sinh", {1e-4, 1e-6}},  // 1e-4 already reaches ~1e-12 in 1-2 s, 1e-6 takes 7-16 s
+    {"boost_tanh_sinh", {1e-4, 1e-6}},  // 1e-4 already reaches ~1e-12; 1e-6 costs several times more
     {"gsl_vegas", {1e3, 1e4}},
     {"particle_lattice", {1.33, 2, 4, 8, 16, 32}},
 };

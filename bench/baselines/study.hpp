@@ -1,4 +1,4 @@
-// The configuration of the work-precision study (issue 6), shared by `fsq bench` and the Google
+// The configuration of the work-precision study, shared by `fsq bench` and the Google
 // Benchmark binary: Gaussian h = 1, b = 3, point x0 = 0.3 h at depths d/h, the "quadratic"
 // fields of tools/reference/SPEC.md, and fsq itself as a method (scene, value extraction).
 #pragma once
@@ -26,7 +26,7 @@ std::array<double, 2> point(double d_over_h);
 Fields fields();
 AnyKernel kernel();
 
-// The curved rows (issue 6, "a drop and a wave point"): Gaussian h = 0.1, b = 3 (delta = 0.3),
+// The curved rows (a drop and a wave point): Gaussian h = 0.1, b = 3 (delta = 0.3),
 // the same fields; the drop is the disc of tools/reference/CURVED_SPEC.md (centre (0.1, -0.2),
 // R = 1 >= delta, fluid inside), its points on the ray at angle 0.7 at radius R - d; the wave is
 // y = 0.04 sin(10 x + 0.3), fluid below, its points at x = 0.2, a vertical distance d below it.
@@ -41,8 +41,7 @@ AnyKernel kernel(const std::string& geometry);
 /// The baselines' geometry at x.
 std::shared_ptr<const Geometry> geometry(const std::string& geometry, std::array<double, 2> x);
 /// The wave's C rows are in the study: reference_data/bench_curved_gaussian_h0.1_b3.csv holds them
-/// (tools/reference/fsq_curved_reference --group bench, 4791 s on 2 threads; see
-/// tools/reference/BENCH.md).
+/// (tools/reference/fsq_curved_reference --group bench; its cost: tools/reference/BENCH.md).
 inline constexpr bool kWaveCForms = true;
 /// Whether the study has quantity q on `geometry` (every quantity on each of kGeometries; the
 /// wave's C forms when kWaveCForms).
@@ -65,13 +64,13 @@ std::unique_ptr<GammaTable> drop_gamma_table();
 GammaStar drop_gamma_star(const GammaTable& table);
 /// Gamma(x*) under the wave from fsq's cone decomposition (support_moments, Gamma alone, relative
 /// tolerance 1e-14, as the Oracle's wave C/D path takes it; a node above the surface by rounding
-/// is moved onto it): the wave's C-form baselines' provider, 30-250 us a call.
+/// is moved onto it): the wave's C-form baselines' provider, an adaptive quadrature a call.
 GammaStar wave_gamma_star();
 /// The settings of baseline m for q on `geometry` (quick: its quick settings). The wave's C forms
 /// cost one support_moments call per integrand node, so there the baselines are capped (study.cpp,
 /// kWaveCSettings): the nested strips to 1e-6 or 1e-8, hcubature_split to 1e-9, VEGAS at 10^3-10^4
 /// calls, the lattice unchanged; none for hcubature_box and hcubature_split_nested (10^6 nodes, or
-/// a nested Gamma(x*) a node: minutes an evaluation).
+/// a nested Gamma(x*) a node: far beyond the budget).
 std::vector<double> settings(const MethodInfo& m, const std::string& geometry, Quantity q, bool quick);
 /// The problem of q on `geometry` at depth d/h; a C form on the drop needs drop_table.
 Problem curved_problem(Quantity q, const std::string& geometry, double d_over_h,

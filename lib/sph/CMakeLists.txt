@@ -1,5 +1,5 @@
 # fsq_sph: a small 2-D weakly compressible SPH solver with the operator pairs of
-# Colagrossi, Antuono & Le Touze, Phys. Rev. E 79, 056701 (2009), Table II (issue 7).
+# Colagrossi, Antuono & Le Touze, Phys. Rev. E 79, 056701 (2009), Table II.
 add_library(fsq_sph
   fsq/sph/neighbours.cpp
   fsq/sph/formulation.cpp

@@ -1,4 +1,4 @@
-// The command-line contract of `fsq eval` (DESIGN "Command line"): JSON output of the documented
+// The command-line contract of `fsq eval` (docs/cli.md): JSON output of the documented
 // shape, exit code 0 ok / 1 bad input (one line naming the field) / 2 accuracy not reached.
 #include <gtest/gtest.h>
 
@@ -40,9 +40,9 @@ const char* kGood = R"js({"kernel": {"type": "gaussian", "h": 0.05, "b": 3},
   "points": [[0, 0], [0.01, -0.05]], "p": "-y*(1 + x + y)",
   "quantities": ["Gamma", "gradGamma", "gradp:std,B,C", "divu:full"]})js";
 
-// Two flat scenes whose C and D estimates were 1e-13 - 1e-11 (the Gamma(x*) table's one absolute
-// bound): b = 4 near the surface with a cubic p, and b = 6 at depth 0.98 delta, where 1 - Gamma(x*)
-// is ~1e-15 (the second exited 2). Every quantity, the default tolerance 1e-13.
+// Two flat scenes where one absolute bound of the Gamma(x*) table over all depths would put the C
+// and D estimates at 1e-13 - 1e-11: b = 4 near the surface with a cubic p, and b = 6 at depth
+// 0.98 delta, where 1 - Gamma(x*) is ~1e-15. Every quantity, the default tolerance 1e-13.
 TEST(Cli, FlatCAndDScenesReachTheDefaultTolerance) {
   const char* scenes[] = {
       R"js({"kernel": {"type": "gaussian", "h": 0.1, "b": 4}, "points": [[0.2, -0.07]],

@@ -1,4 +1,4 @@
-// Long runs of `fsq eval` (issue 9): the output is streamed point by point in exactly the JSON
+// Long runs of `fsq eval`: the output is streamed point by point in exactly the JSON
 // that one dump of the whole document gives, its peak memory does not grow with the number of
 // points, `-o FILE` replaces FILE only when the run is complete (an interrupted run leaves no
 // half-written file), and a tolerance that cannot be reached exits 2 saying what was reached.
@@ -42,8 +42,9 @@ json without_timings(json j) {
 }
 
 TEST(LongRuns, SweepIsMadePointByPointAndEndsExactlyAtItsEnds) {
-  // (y1 - y0) (n - 1) / (n - 1) rounds to 0.2 + 2^-55 for y = [-0.2, 0], n = 10^5: the last
-  // point was 2.8e-17 above the surface and the scene was refused. Nothing is stored per point.
+  // (y1 - y0) (n - 1) / (n - 1) rounds to 0.2 + 2^-55 for y = [-0.2, 0], n = 10^5: a last point
+  // made that way would lie 2.8e-17 above the surface, and the scene would be refused. Nothing is
+  // stored per point.
   const fsq::Scene s = fsq::parse_scene(sweep_scene(100'000, {"Gamma"}));
   EXPECT_TRUE(s.points.empty());
   ASSERT_EQ(s.point_count(), 100'000u);
@@ -54,8 +55,8 @@ TEST(LongRuns, SweepIsMadePointByPointAndEndsExactlyAtItsEnds) {
 }
 
 TEST(LongRuns, StreamedOutputIsExactlyTheDumpOfTheWholeDocument) {
-  // Before streaming, fsq printed json.dump(1) of {"points": [...], "summary": {...}}; the
-  // streamed text must be that, byte for byte (nlohmann prints doubles to round trip exactly).
+  // The streamed text must be json.dump(1) of {"points": [...], "summary": {...}}, byte for byte
+  // (nlohmann prints doubles to round trip exactly).
   for (const char* name : {"flat_quadratic.json", "flat_sweep_wendland.json"}) {
     const auto r = fsq_test::run_fsq_args(
         {"eval", std::string(FSQ_SOURCE_DIR) + "/scenes/" + name}, "stream");
@@ -99,10 +100,9 @@ TEST(LongRuns, InterruptedRunLeavesThePreviousFileAndNoTemporary) {
 }
 
 TEST(LongRuns, PeakMemoryDoesNotGrowWithTheNumberOfPoints) {
-  // Before streaming, every point's result and JSON were held to the end: the peak grew from
-  // 56 MiB at 10^4 points to 309 MiB at 10^5 (ASan build, measured), about 2.9 KiB a point.
-  // Streamed, the points are made one at a time and nothing is kept per point: the two peaks may
-  // differ only by allocator noise, allowed 4 MiB (under 50 bytes a point, 1/60 of before).
+  // The points are made one at a time and nothing is kept per point: the two peaks may differ
+  // only by allocator noise, allowed 4 MiB (under 50 bytes a point; holding every point's result
+  // and JSON to the end would take kilobytes a point).
   // AddressSanitizer quarantines freed memory (256 MiB by default), which would count every
   // allocation ever made: the quarantine is turned off for the child.
   const std::vector<std::string> env{"ASAN_OPTIONS=quarantine_size_mb=0:detect_leaks=1"};
@@ -120,7 +120,7 @@ TEST(LongRuns, PeakMemoryDoesNotGrowWithTheNumberOfPoints) {
 
 TEST(LongRuns, UnreachableToleranceExitsTwoAndSaysWhatWasReached) {
   // Numbers never silently degrade: 1e-15 is below the round-off floor of the C form's estimate
-  // (README, Accuracy). fsq still writes every value with its estimate, and says on one line
+  // (docs/accuracy.md). fsq still writes every value with its estimate, and says on one line
   // which tolerance was asked and which worst estimate was reached: the one in the summary.
   const json scene = {{"kernel", {{"type", "gaussian"}, {"h", 0.05}}},
                       {"points", {{0, -0.05}, {0.01, -0.02}}},

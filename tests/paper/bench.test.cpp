@@ -1,10 +1,10 @@
-// `fsq bench --quick --json` (issue 6): the documented JSON shape, every error finite, and fsq's
+// `fsq bench --quick --json`: the documented JSON shape, every error finite, and fsq's
 // own true errors (against the float128 references reference_data/bench_gaussian_h1_b3.csv and,
 // for the drop and wave rows, bench_curved_gaussian_h0.1_b3.csv) at most 1e-13 for every
 // geometry, quantity and depth d/h in {0, 0.5, 1, 2, 2.99}. The error is
 // max |value - ref| / max(|ref|, natural scale): 1e-13 is the study's goal for fsq (and the
 // flat oracle's tolerance in tests/reference/flat_reference.test.cpp); --quick has fsq's wave C forms at
-// d/h 1 only (~2 s a point), all five depths being checked by BenchWaveCForms below. No time is
+// d/h 1 only (the slow ones), all five depths being checked by BenchWaveCForms below. No time is
 // checked, only that the times are positive numbers.
 #include <gtest/gtest.h>
 
@@ -133,7 +133,7 @@ TEST(BenchCli, MergeKeepsTheEarlierRunsOtherCells) {
   fs::remove_all(dir);
 }
 
-// The wave's C forms (issue 6's last rows): fsq's Oracle (wave_inverse_gamma_moments.hpp, the
+// The wave's C forms (the study's last rows): fsq's Oracle (wave_inverse_gamma_moments.hpp, the
 // band integral with an adaptive Gamma(x*) a node) at tolerance 1e-13 against the float128
 // reference's (tools/reference/fsq_curved_reference, group bench: nested tanh-sinh, Gamma(x*) by
 // erf vertical lines at every node, split on the offset curve) at all five depths under the
@@ -169,7 +169,7 @@ TEST(BenchWaveCForms, FsqAgreesWithTheFloat128ReferenceWithinItsEstimate) {
 // The wave's C-form baselines (their Gamma(x*) fsq's support_moments, study::wave_gamma_star)
 // against the float128 reference, through Gauss-Kronrod on vertical strips: their
 // strips are not split on the offset curve, where Gamma(x*) is not smooth: asked 1e-6, Gauss-Kronrod
-// stops 3e-11 from the reference at d/h 1 (measured, 0.2 s); checked at 1e-9 of the natural scale.
+// stops ~3e-11 from the reference at d/h 1; checked at 1e-9 of the natural scale.
 // A wrong provider (Gamma(x*) = 1 or at the wrong point) is off by 1e-2 or more.
 TEST(BenchWaveCForms, BaselinesWithFsqGammaStarGiveTheFloat128Reference) {
   namespace study = fsq::bench::study;

@@ -1,8 +1,9 @@
-// The claims of Colagrossi, Antuono & Le Touzé (2009) that the numbers can check, PAPER_NOTES §5,
-// one named test per claim 1-13. Each test measures, prints the measured numbers, and asserts
-// what they show. Geometry: flat free surface y = 0, fluid below, points x = (0, y), Gaussian
-// kernel (B1) with b = 3 unless said. "The layer" is 0 <= |y| <= delta = b h, sampled at 201
-// equally spaced points; a "mean error over the layer" is the trapezoid mean of |form - exact|.
+// The claims of Colagrossi, Antuono & Le Touzé (2009) that the numbers can check
+// (docs/paper.md#claims), one named test per claim 1-13. Each test measures, prints the measured
+// numbers, and asserts what they show. Geometry: flat free surface y = 0, fluid below, points
+// x = (0, y), Gaussian kernel (B1) with b = 3 unless said. "The layer" is 0 <= |y| <= delta = b h,
+// sampled at 201 equally spaced points; a "mean error over the layer" is the trapezoid mean of
+// |form - exact|.
 // Claims that need h -> 0 (2, 6, 7, 8, 12) use h = 0.1, 0.05, 0.025, 0.0125 and fit
 // log|quantity| = a + s log h by least squares; the asserted slope window says what "O(h)",
 // "O(1/h)" or "does not decrease" means for each.
@@ -521,7 +522,7 @@ TEST(PaperClaims, Claim11_SymmetrisedShepardAgainstBonetLok) {
     const double rb = rms_err(GradientForm::B), rc = rms_err(GradientForm::C);
     std::printf("  %-16s %6.3f %4s %14.6e %14.6e %8.4f %12.6e %12.6e %12.6e %12.6e\n", c.p, c.h,
                 c.comp ? "y" : "x", eb, ec, ec / eb, mb, mc, rb, rc);
-    // What the numbers show (see README_FIGURES.md): in y, C beats B on the max and the rms
+    // What the numbers show (see plots/README_FIGURES.md): in y, C beats B on the max and the rms
     // error for both fields (by 2.6x and 1.3x for linear p), but on the mean |error| only for
     // quadratic p (ratio 0.95): for linear p C's mean |error| is 10 % above B's. In x at x = 0,
     // C = S (the p(x) term has no x component by symmetry), which is worse than B = std.

@@ -236,7 +236,7 @@ TEST(FigureScripts, EveryBlockPlottedWithLegend) {
   }
 }
 
-// What the figures are (PAPER_NOTES §4): checked on the definitions, not the numbers.
+// What the figures are (docs/paper.md#figures): checked on the definitions, not the numbers.
 TEST(FigureDefinitions, MatchPaperNotes) {
   const Figure f6 = figure6();
   ASSERT_EQ(f6.panels.size(), 2u);

@@ -229,7 +229,8 @@ const std::map<std::string, Expected> kExpected = {
     {"divu:S", {true, true}},      {"divu:C", {false, false}},    {"divu:D", {true, false}},
     {"gradp:full", {false, false}}, {"gradp:std", {false, false}}, {"gradp:B", {false, false}},
     {"gradp:S", {true, true}},     {"gradp:C", {true, false}},    {"gradp:D", {false, false}}};
-// The forms the oracle may still refuse on the drop (the lead is adding them).
+// The only rows that may be pending on the drop, should the oracle refuse their forms there: the
+// C and D forms, the ones that need Gamma(x*).
 const std::set<std::string> kMayBePending = {"gradp:C", "gradp:D", "divu:C"};
 
 const t1::Row* find(const t1::Table& t, const std::string& form, t1::Geometry g) {

@@ -1,5 +1,5 @@
-// Table II (issue 5): the domain integrator against closed forms, and `fsq table2` against the
-// paper's verdicts and against the committed reference_data/table2.json.
+// Table II (docs/paper.md#table-ii): the domain integrator against closed forms, and `fsq table2`
+// against the paper's verdicts and against the committed reference_data/table2.json.
 #include <gtest/gtest.h>
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
@@ -218,7 +218,7 @@ TEST(ExchangedForms, EqualTheNestedIntegralsOnADrop) {
 // Whether the oracle gives C and D on this surface (else those rows must be pending).
 bool oracle_has_c_and_d(const json& surface) {
   try {
-    // the table's kernel (h = 0.1, b = 3): a disc's C and D need R >= delta
+    // the table's kernel (h = 0.1, b = 3)
     fsq::Oracle(fsq::parse_scene(json{{"kernel", {{"type", "gaussian"}, {"h", 0.1}, {"b", 3}}},
                                       {"surface", surface},
                                       {"points", {{0.5, 0.4}}},
@@ -236,7 +236,7 @@ void expect_same_measure(const json& now, const json& ref, const char* key, cons
   const std::string err = std::string(key) + "_error";
   const double tol = 2 * (now[err].get<double>() + ref[err].get<double>()) + 1e-14 * std::abs(b);
   EXPECT_NEAR(a, b, tol) << where << " " << key
-                         << ": reference_data/table2.json is stale? regenerate it with `fsq table2` (README)";
+                         << ": reference_data/table2.json is stale? regenerate it with `fsq table2` (docs/paper.md#table-ii)";
 }
 
 // One run of `fsq table2 --json --out-dir DIR` per process (the two tests below share it): the
@@ -332,7 +332,7 @@ TEST(Table2, CommittedTableRegression) {
                               b["domain"].get<std::string>();
     for (const char* key : {"div", "grad", "domain", "pending", "consistent", "pvw", "momenta", "no_surface_terms"})
       EXPECT_EQ(a[key], b[key]) << where << " " << key
-                                << ": reference_data/table2.json is stale? regenerate it with `fsq table2` (README)";
+                                << ": reference_data/table2.json is stale? regenerate it with `fsq table2` (docs/paper.md#table-ii)";
     if (a["pending"].get<bool>() || b["pending"].get<bool>()) continue;
     for (const char* key : {"pvw_residual", "momentum_linear", "momentum_angular", "surface_terms"})
       expect_same_measure(a, b, key, where);

@@ -1,4 +1,4 @@
-// fsq crosscheck (issue 8): the snapshot reader, the particle sums, the cross-check, the study.
+// fsq crosscheck: the snapshot reader, the particle sums, the cross-check, the study.
 //
 // References: the bad-snapshot catalogue (tests/particles/bad_snapshots/, exact messages); the particle sums
 // against an independent long-double brute-force loop with the Gaussian written out here (not
@@ -331,8 +331,9 @@ TEST(Crosscheck, DiscretisationErrorOfTheSurfaceLayerIsSecondOrder) {
   // the boundary costs O(dx^2) (Euler-Maclaurin: the midpoint rule's endpoint term); the kernel's
   // kink (W) or jump (grad W, the truncated Gaussian has W'(delta) != 0) on the support circle adds
   // an erratic O(dx^{3/2})-like lattice-point term of small amplitude. Measured over h/dx = 2, 4, 8:
-  // 1.9 - 2.1 for Gamma, grad p (std, B, S, C, D) and div u (B, C, D) in the layer (README). The
-  // asserted window [1.6, 2.5] says "second order" and fails for first order or a wrong form.
+  // 1.9 - 2.1 for Gamma, grad p (std, B, S, C, D) and div u (B, C, D) in the layer
+  // (docs/crosscheck.md). The asserted window [1.6, 2.5] says "second order" and fails for first
+  // order or a wrong form.
   const fsq::Scene scene = fsq::parse_scene_text(R"J({"kernel": {"type": "gaussian", "h": 0.05, "b": 3},
     "surface": {"type": "flat"}, "points": [[0.0185, -0.0125], [0.0185, -0.0375], [0.0185, -0.075]],
     "p": "-y*(1 + x + y)", "u": ["x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"],

@@ -38,7 +38,7 @@ TEST(CurvedCdReference, TheFilesAreThere) {
 
 class CurvedCdReference : public ::testing::TestWithParam<std::string> {};
 
-/// Rows fsq does not yet meet, skipped with the reason (none at present).
+/// Rows fsq does not meet, skipped with the reason (none).
 const std::map<std::string, std::string> kKnownGaps = {};
 
 TEST_P(CurvedCdReference, EveryValueWithinToleranceAndEveryEstimateHonest) {

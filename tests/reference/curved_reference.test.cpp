@@ -2,8 +2,8 @@
 // (reference_data/curved_<group>.csv and curved_cases.json, made by tools/reference/
 // fsq_curved_reference: Cartesian strips whose fluid intervals come from the exact geometry,
 // nested tanh-sinh in 113-bit precision, sharing no code with lib/). Same tolerance and the same
-// promise about estimates as the flat surface (reference_compare.hpp). The hard cases of issue 4
-// are groups of that file: a drop and a cavity at 10 distances from the surface (on it, 1e-12
+// promise about estimates as the flat surface (reference_compare.hpp). The hard cases are
+// groups of that file: a drop and a cavity at 10 distances from the surface (on it, 1e-12
 // delta, ..., exactly delta: the support tangent from either side), drops smaller than the
 // support, Wendland and cubic spline drops, h from 1e-6 to 1, b from 1 to 8, a square's corner
 // and edge, 5 and 355 degree corners, slabs of 0.2 h and thinner than 2 delta, a steep wave.
@@ -33,10 +33,10 @@ TEST(CurvedReference, TheFilesAreThere) {
 
 class CurvedReference : public ::testing::TestWithParam<std::string> {};
 
-/// Groups fsq does not yet meet (issue 4 stays open for them), skipped with the reason. None at
-/// present: b = 8 (radial tails by the upper incomplete gamma), the 5 and 355 degree corners
-/// (sides anchored at their end nearer the centre, sector ends as the sides' unit vectors) and
-/// h = 1e-6 R (the disc's distance from the exact inputs) all meet the tolerance and the promise.
+/// Groups fsq does not meet, skipped with the reason. None: the hardest, b = 8 (radial tails by
+/// the upper incomplete gamma), the 5 and 355 degree corners (sides anchored at their end nearer
+/// the centre, sector ends as the sides' unit vectors) and h = 1e-6 R (the disc's distance from
+/// the exact inputs), meet the tolerance and the promise.
 const std::map<std::string, std::string> kKnownGaps = {};
 
 TEST_P(CurvedReference, EveryValueWithinToleranceAndEveryEstimateHonest) {

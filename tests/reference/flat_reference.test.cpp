@@ -21,9 +21,9 @@ TEST_P(FlatReference, EveryValueWithinToleranceAndEveryEstimateHonest) {
 }
 
 // The case list sharp_cd (tools/reference/SPEC.md): the Gaussian with b = 4 near the surface
-// with a cubic p and b = 6 at depth 0.98 delta, where the C and D estimates were 100-1000x their
-// true errors (the Gamma(x*) table's one absolute bound over all depths): now within 100x
-// wherever the true error is above 1e-16 of the scale.
+// with a cubic p and b = 6 at depth 0.98 delta, where one absolute bound of the Gamma(x*) table
+// over all depths would put the C and D estimates at 100-1000x their true errors: they must stay
+// within 100x wherever the true error is above 1e-16 of the scale.
 TEST(FlatReferenceSharpness, SharpCdCasesWithin100xOfTheirTrueErrors) {
   const auto path = std::filesystem::path(FSQ_SOURCE_DIR) / "reference_data" / "flat_sharp_cd.csv";
   const auto rows = reference::read_rows(path);

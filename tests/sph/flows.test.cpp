@@ -1,6 +1,6 @@
 // Validation flows at CI size (each a few seconds on 2 cores); bigger runs are documented in
 // lib/sph/README.md. Every test states its reference and its tolerance, and prints the measured
-// numbers (they are quoted in the README).
+// numbers (lib/sph/README.md quotes them).
 #include "fsq/sph/elliptical_drop.hpp"
 #include "fsq/sph/linear_sloshing.hpp"
 #include "fsq/sph/validation.hpp"
@@ -154,7 +154,8 @@ TEST(EllipticalDrop, SymplecticIntegrator) {
 // ---- hydrostatic tank ------------------------------------------------------------------------
 
 // A 1 x 1 m tank at rest, settled for 1 s (about 2 periods of the first sloshing mode, 30 sound
-// crossings). Reference: p = rho0 g (H - y). Tolerances from the measured numbers (README).
+// crossings). Reference: p = rho0 g (H - y). Tolerances from the measured numbers
+// (lib/sph/README.md).
 TEST(Hydrostatic, PressureAfterSettling) {
   const Scene sc = scene("hydrostatic.json", {{"walls", {{"right", 1.0}}},
                                               {"output", {{"probes", {{0.5, 0.5}}}}},

@@ -2,7 +2,7 @@
 // tools/reference/: Cartesian strips, nested tanh-sinh in float128, no lib/ code), shared by the
 // flat and the curved reference tests.
 //
-// Tolerance (issues 2 and 4): |fsq - ref| <= 1e-13 |ref| + 1e-14 scale, where scale is the
+// Tolerance: |fsq - ref| <= 1e-13 |ref| + 1e-14 scale, where scale is the
 // natural size of the quantity (1 for Gamma, 1/h for gradGamma, the bound P = sum |p_ij|
 // delta^{i+j} of the field over the support for <p>, P/h for gradients, the same with u for
 // divergences): the absolute part applies where the value is zero or the result of a

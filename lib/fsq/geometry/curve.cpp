@@ -43,9 +43,9 @@ double wave_g_second(const WavePiece& w, double t) {
 /// The wave window [a, b] cut at the critical points of rho^2 (the roots of g', every one
 /// isolated by lipschitz_roots with |g'''| = |6 gamma'.gamma'' + 2 v.gamma'''| <= 6 S Acc +
 /// 2 V |A| k^3): intervals on which rho^2, and so rho^2 - r^2 for every r, is monotone.
-/// (A bound on g'' alone, an interval being monotone once |g'(a)| + |g'(b)| > L2 (b - a),
-/// bisected to a floor over the whole stretch where g' stays below L2 times the floor: 62 000
-/// intervals below a crest whose evolute passes near x, where g' has a near-double zero.)
+/// (A bound on g'' alone, an interval being monotone once |g'(a)| + |g'(b)| > L2 (b - a), would
+/// bisect to the floor over the whole stretch where g' stays below L2 times the floor: below a
+/// crest whose evolute passes near x, where g' has a near-double zero.)
 std::vector<WaveInterval> wave_partition(const WavePiece& w, double a, double b, double v_bound) {
   const double S = w.speed_bound(), acc = w.acceleration_bound();
   const double M3 = 6 * S * acc + 2 * v_bound * acc * w.k;
@@ -91,8 +91,8 @@ void WavePiece::set_anchor(double X, Vec2 x) {
 // With alpha = k X_anchor + phase and beta = k t / 2: y(X_anchor + t) - y(X_anchor) =
 // 2 A cos(alpha + beta) sin(beta) (no cancellation for small t) and y' = A k cos(alpha + 2 beta),
 // both by the angle-addition formulas from one sin and cos of beta (the piece keeps alpha's):
-// three transcendentals a point were two fifths of a wave's Gamma. Each is accurate to a few eps
-// absolute, as the direct cosines of a rounded argument were.
+// three transcendentals a point would be a large share of a wave's Gamma. Each is accurate to a
+// few eps absolute, as the direct cosines of a rounded argument are.
 CurvePoint WavePiece::at(double t) const {
   const double beta = 0.5 * k * t;
   const double sb = std::sin(beta), cb = std::cos(beta);

@@ -1,5 +1,5 @@
 // Smooth pieces of a free surface, seen from a kernel centre x: the geometry the cone
-// decomposition (PAPER_NOTES §6) integrates over.
+// decomposition (docs/method.md) integrates over.
 //
 // Each piece is a parametrised curve gamma(t), t in [t0, t1], traversed in the parameter's
 // direction times `orientation` (+1 or -1) so that the fluid lies on the left of the oriented
@@ -11,7 +11,7 @@
 // with offset(t) and q(t) formed without cancellation. This keeps the geometry consistent to
 // the last bit near the anchor, where the integrand of a point close to the surface has a
 // peak of width |anchor|: the angle swept there, int det(v, gamma')/rho^2 dt, then comes out
-// exactly as the analytic geometry says (PAPER_NOTES §6: split, and integrate small things).
+// exactly as the analytic geometry says (docs/method.md: split, and integrate small things).
 //
 //   SegmentPiece  a straight side (polygon edge, flat surface): v(s) = s e - c n_left;
 //   ArcPiece      a circle of radius R around c (a drop, or a cavity with orientation -1);

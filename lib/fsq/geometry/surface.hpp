@@ -1,4 +1,4 @@
-// Free-surface geometries (issue 4): the fluid domain Omega and its boundary, every side free.
+// Free-surface geometries: the fluid domain Omega and its boundary, every side free.
 //
 //   flat     y = 0, fluid y <= 0                       {"type": "flat"}
 //   disc     a drop (fluid inside) or a cavity/bubble  {"type": "disc", "center": [cx, cy],

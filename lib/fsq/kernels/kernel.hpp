@@ -23,7 +23,7 @@
 
 namespace fsq {
 
-/// x^n for small integer n >= 0 by repeated squaring (std::pow is ~20x slower in hot loops).
+/// x^n for small integer n >= 0 by repeated squaring (std::pow is far slower in hot loops).
 inline double ipow(double x, int n) {
   double r = 1.0;
   for (; n > 0; n >>= 1, x *= x)
@@ -72,7 +72,7 @@ class GaussianKernel {
   /// e^{-b^2} against the exponential. Measured against float128 incomplete gamma functions at
   /// 8000 gaps and b from 1 to 10 (worst: tails 1.3 b^2 eps; inner moments 26 eps at b = 1,
   /// 6.6 eps at b = 3, 18 eps at b = 10), bounded here by (8 + 1.5 b^2) eps and
-  /// (8 + 20 / b^2 + 0.15 b^2) eps, and checked by tests/unit/kernels/kernel.test.cpp.
+  /// (8 + 20 / b^2 + 0.15 b^2) eps, and checked by tests/unit/kernels/radial_rounding.test.cpp.
   double tail_rounding() const;
   double inner_rounding() const;
   std::string name() const { return "gaussian"; }
@@ -105,7 +105,7 @@ class PiecewisePolynomialKernel {
   double dW_over_r(double r) const;
   double W_gap(double r, double gap) const;  ///< as GaussianKernel::W_gap
   /// As GaussianKernel's: the Gauss rules' sums over polynomial pieces (at most 5.5 eps measured
-  /// against float128, tests/unit/kernels/kernel.test.cpp).
+  /// against float128, tests/unit/kernels/radial_rounding.test.cpp).
   double tail_rounding() const;
   double inner_rounding() const { return tail_rounding(); }
   double dW_over_r_gap(double r, double gap) const;

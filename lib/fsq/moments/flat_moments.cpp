@@ -40,7 +40,7 @@ std::vector<Component> components(FlatMomentOrders orders) {
 /// sqrt(delta^2 - eta^2) (c = u sqrt((delta - d)(delta + eta))). eta is formed as a sum of
 /// nonnegative terms, so it is known to 1.5 ulps relative (five roundings of half an ulp): its
 /// rounding moves the chord's Gaussian factor by ~3 (eta/h)^2 eps, where delta - span u^2 (to
-/// ~eps delta absolute) moved it by ~4 b (eta/h) eps.
+/// ~eps delta absolute) would move it by ~4 b (eta/h) eps.
 ///
 /// Error: the quadrature's, plus the rounding of every node's values integrated over the rule
 /// (each value's relative bound r_q: the chord's, gaussian_chord_moments, and 2 + j ulps for the
@@ -87,8 +87,7 @@ VectorIntegral gaussian_cap(const GaussianKernel& k, double d, FlatMomentOrders 
 /// even entire function of sigma), so the series converges geometrically; (delta - d)^{5/2} at
 /// d -> delta is just s^5. The series' bound is returned as the estimate of every value; a
 /// request tighter than the table serves (GaussianCapTable::serves) keeps the adaptive path.
-/// (b = 3: N = 64, bound 1.06e-14, dominated by the samples' own pessimistic rounding estimate
-/// 6.2e-15; the deviations seen are < 8e-16.)
+/// The bound is dominated by the samples' own pessimistic rounding estimate.
 class GaussianCapTable {
  public:
   explicit GaussianCapTable(const GaussianKernel& k) : h_(k.h()), b_(k.b()), delta_(k.support()) {

@@ -15,7 +15,7 @@
 // - Gaussian (separable in xi, eta): Cartesian strips, cap_ij = int_d^delta eta^j I_i(eta),
 //   with closed-form chord moments I_i (chord_moments.hpp);
 // - polynomial kernels (exact radial moments): the cone decomposition from the kernel centre
-//   (PAPER_NOTES §6), theta in (theta0, pi - theta0), sin(theta0) = d/delta, r in (d/sin, delta):
+//   (docs/method.md), theta in (theta0, pi - theta0), sin(theta0) = d/delta, r in (d/sin, delta):
 //   cap_ij = int cos^i sin^j R_{i+j}(d/sin(theta), delta) d(theta), R_n = int r^{n+1} K dr,
 //   with panels graded geometrically from theta0 (the integrand is singular at theta = 0).
 // Both by adaptive Gauss-Kronrod (gauss_kronrod.hpp), whose estimate is returned per moment.

@@ -6,7 +6,7 @@
 //
 // Near D = delta, 1 - Gamma behaves like (delta - D)^{k + 3/2} (k the order to which W vanishes
 // at the support edge: 1 for the Gaussian, 4 Wendland C2, 3 cubic spline), so a polynomial in D
-// converges slowly; in t = sqrt(D_right - D) it is analytic (PAPER_NOTES §6). The table is a
+// converges slowly; in t = sqrt(D_right - D) it is analytic (docs/method.md). The table is a
 // Chebyshev series (GSL gsl_cheb) of 1 - Gamma in t on each panel between the kernel's
 // breakpoints (the cubic spline's q = 1 makes Gamma non-smooth at D = h).
 //
@@ -102,7 +102,7 @@ class GammaTable {
   Stored stored_ = Stored::complement;
 };
 
-/// The flat surface's table (the name of the first version).
+/// The flat surface's table: a GammaTable made by its default constructor.
 using FlatGammaTable = GammaTable;
 
 }  // namespace fsq

@@ -44,8 +44,8 @@ class ChebyshevSeries {
   double error() const { return error_; }                ///< bound on |series - f| on [0, 1]
   double sample_error() const { return sample_error_; }  ///< the samples' largest estimate
   int terms() const { return int(c_.size()); }
-  /// sum c_m T_m(2 s - 1), T_m by doubling (chebyshev_by_doubling; Clenshaw's latency chain was
-  /// two thirds of a flat Gamma), then the sum in four independent accumulators.
+  /// sum c_m T_m(2 s - 1), T_m by doubling (chebyshev_by_doubling; Clenshaw's latency chain would
+  /// dominate a flat Gamma), then the sum in four independent accumulators.
   double operator()(double s) const {
     const std::size_t n = c_.size();
     double T[kMaxTerms];

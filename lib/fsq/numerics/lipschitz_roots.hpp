@@ -1,5 +1,5 @@
 // Every root of a scalar function on an interval, none missed: isolation by a bound on the
-// second derivative (issue 4: the crossings of a wave with circles and offset curves, and of a
+// second derivative (the crossings of a wave with circles and offset curves, and of a
 // ray with them, where sampling could step over two close roots or a touching one).
 #pragma once
 

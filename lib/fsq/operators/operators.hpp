@@ -1,4 +1,4 @@
-// The smoothed operators of Colagrossi, Antuono & Le Touzé (2009), §2 of PAPER_NOTES, as finite
+// The smoothed operators of Colagrossi, Antuono & Le Touzé (2009) (docs/conventions.md), as finite
 // combinations of the moments of the truncated support, for polynomial fields.
 //
 // In local coordinates xi = x* - x a field is f(x + xi) = sum f_ij xi^i eta^j (Polynomial2::

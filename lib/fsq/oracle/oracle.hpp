@@ -1,9 +1,10 @@
 // The oracle: every requested quantity of a scene at a point, with error estimates.
 //
-// Plans only what the scene asks (DESIGN "model only what a scene needs"): the moment orders
-// follow the fields' degrees, and the Gamma(x*) table and the 1/Gamma(x*)-weighted moments are
-// built only when a C or D form is requested. The flat surface uses its dedicated closed forms
-// (flat_moments.hpp); every other surface the cone decomposition (support_moments.hpp).
+// Plans only what the scene asks ("model only what a scene needs", docs/architecture.md): the
+// moment orders follow the fields' degrees, and the Gamma(x*) table and the 1/Gamma(x*)-weighted
+// moments are built only when a C or D form is requested. The flat surface uses its dedicated
+// closed forms (flat_moments.hpp); every other surface the cone decomposition
+// (support_moments.hpp).
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-// A scene: what a user asks fsq to compute (DESIGN.md "scene"), read from JSON and validated.
+// A scene: what a user asks fsq to compute (docs/scenes.md), read from JSON and validated.
 //
 //   {"kernel": {"type": "gaussian", "h": 0.05, "b": 3},     // or wendland_c2 / cubic_spline
 //    "surface": {"type": "flat"},                             // or disc, polygon, wave (surface.hpp)
@@ -72,18 +72,19 @@ struct Scene {
 
 /// The smallest tolerance fsq accepts: the round-off floor of its estimates is a few eps.
 inline constexpr double kMinTolerance = 1e-15;
-/// The Gaussian's b and the kernels' h that fsq accepts: where its error estimates were checked to
+/// The Gaussian's b and the kernels' h that fsq accepts: where its error estimates are checked to
 /// bound the error. b: the paper's b = O(1); outside [1, 10] the round-off of the closed-form
-/// moments of the full disc (growing as 1/b^2 below, b^2 above) exceeds their estimate (measured:
-/// Gamma deep in the fluid 4.5x its estimate at b = 0.25, 2.8x at b = 20). h: a length scale; the
-/// closed-form checks (Gamma = 1/2, 1, grad p of a linear p) hold for 1e-40 <= h <= 1e60, and at
-/// h = 1e100 grad Gamma ~ 1/h underflows to 0: the limits keep ten decades of margin.
+/// moments of the full disc (growing as 1/b^2 below, b^2 above) exceeds their estimate, deep in
+/// the fluid as well. h: a length scale; the closed-form checks (Gamma = 1/2, 1, grad p of a
+/// linear p) hold for 1e-40 <= h <= 1e60, and at h = 1e100 grad Gamma ~ 1/h underflows to 0: the
+/// limits keep ten decades of margin.
 inline constexpr double kMinB = 1.0, kMaxB = 10.0;
 inline constexpr double kMinH = 1e-30, kMaxH = 1e30;
 /// The most points a sweep may ask for: a guard against a typo (n = 1e12 would run for weeks);
 /// the points are streamed, so the limit is one of time, not memory.
 inline constexpr long long kMaxSweepPoints = 10'000'000;
-/// The steepest wave fsq accepts (A k; the issue asks for 0.4, a real wave breaks at ~0.45).
+/// The steepest wave fsq accepts (A k): well above the ~0.45 at which a real wave breaks, up to
+/// the bound the C and D forms need (A k < 1, wave_inverse_gamma_moments.hpp).
 inline constexpr double kMaxWaveSteepness = 1.0;
 
 Scene parse_scene(const nlohmann::json& j);

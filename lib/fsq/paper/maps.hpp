@@ -1,4 +1,4 @@
-// Maps of Gamma and |grad Gamma| near a corner and near a drop (issue 4; they join the paper's
+// Maps of Gamma and |grad Gamma| near a corner and near a drop (they join the paper's
 // Fig. 3, which shows Gamma against depth under a flat surface only).
 //
 // A map is a regular grid over a rectangle; grid points outside the fluid are NaN, so a plot

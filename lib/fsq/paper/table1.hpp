@@ -1,4 +1,4 @@
-// Table I of Colagrossi, Antuono & Le Touzé (2009) as measured numbers (issue 5, PAPER_NOTES §3):
+// Table I of Colagrossi, Antuono & Le Touzé (2009) as measured numbers (docs/paper.md#table-i):
 // for each of the 12 forms, on the flat surface and on a drop, whether the error vanishes as
 // h -> 0, how fast, and what it tends to when it does not.
 //
@@ -21,7 +21,7 @@
 // form's e_inf is the O(h_K^2) remainder, ~h_K e_K; an inconsistent one's is ~e_K), or when every
 // error is within 100 times the oracle's estimate (exact to quadrature accuracy).
 //
-// Theory (theory(); README "Table I"): by Taylor expansion about x and integration by parts,
+// Theory (theory(); docs/paper.md#table-i): by Taylor expansion about x and integration by parts,
 // ∫ ξ_k ∂_l W dV* = Γ δ_kl - ∫_{∂Ω_F∩B} ξ_k W n_l dS* (ξ = x* - x). With p = 0 on ∂Ω_F the
 // surface term of eq. (15) vanishes, so full = std = ⟨∇p⟩ = Γ ∇p + O(h) -> ∇p/2 (eqs. 13, 20);
 // B = std on the surface (p(x) = 0); S = ⟨∇p⟩/Γ = ∇p + O(h) at every depth; C = S on the surface

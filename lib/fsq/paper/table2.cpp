@@ -328,7 +328,8 @@ Table2Row measure_row(const Table2Pair& pair, const DomainCase& d, const DomainI
 }  // namespace
 
 const std::vector<Table2Pair>& table2_pairs() {
-  // PAPER_NOTES §3: consistency, PVW satisfied (h > 0), momenta conserved, no surface terms needed
+  // docs/paper.md#table-ii: consistency, PVW satisfied (h > 0), momenta conserved, no surface
+  // terms needed
   static const std::vector<Table2Pair> pairs{
       {"full", "full", {false, false, false, false}}, {"S", "S", {true, false, false, false}},
       {"B", "full", {false, false, false, true}},     {"B", "S", {true, false, false, true}},
@@ -383,8 +384,8 @@ Table2 compute_table2(const Table2Config& config) {
       exchanged_integrand(forms, x, v, e);
     };
     // The C and D rows: nested (the oracle's forms at each node) where that is fast (the disc),
-    // else by the exchanged order. A polygon's nested C/D (polygon_inverse_gamma_moments.hpp) take
-    // about 0.2 s a point near the corners: hours for the rectangle's 63 257 nodes.
+    // else by the exchanged order. A polygon's nested C/D (polygon_inverse_gamma_moments.hpp) need
+    // a Gamma(x*) at every radial node near the corners, too slow for the rectangle's outer rule.
     const bool polygon = std::holds_alternative<PolygonSurface>(base.surface);
     info.cd_method = polygon && !config.nested_polygon ? "exchanged" : "nested";
     std::optional<Oracle> oracle;

@@ -1,4 +1,4 @@
-// Table II of Colagrossi, Antuono & Le Touzé (2009) as measured numbers (issue 5, PAPER_NOTES §3):
+// Table II of Colagrossi, Antuono & Le Touzé (2009) as measured numbers (docs/paper.md#table-ii):
 // for the paper's nine (div u, grad p) pairs, on a disc and on a rectangle whose whole boundary is
 // free surface, with a pressure p that vanishes on the boundary and is not symmetric and a
 // non-symmetric polynomial virtual displacement dw:
@@ -13,8 +13,8 @@
 // estimates. A property counts as satisfied when residual + estimate <= 1e-10 and as violated when
 // residual - estimate >= 1e-4; in between it is undecided (no verdict: the tests fail on it).
 // Consistency is Table I's (reference_data/table1.json when it exists, else the paper's Table I,
-// labelled). Rows whose forms the oracle cannot give on a surface yet (C and D on curved
-// surfaces and polygons) are "pending" with the oracle's reason: no number is made up for them.
+// labelled). Rows whose forms the oracle refuses on a surface are "pending" with the oracle's
+// reason: no number is made up for them.
 #pragma once
 
 #include <array>
@@ -41,7 +41,7 @@ struct Table2Config {
   std::string table1_json;             ///< Table I's measured verdicts, if this file exists
   int threads = 0;                     ///< OpenMP threads (0: its default); results do not depend on it
   /// C and D nested (the oracle's forms at every node) on the polygon too, and checked there
-  /// against the exchanged order: about 0.2 s of CPU a node near the corners (hours at kronrod 61)
+  /// against the exchanged order: slow, a Gamma(x*) at every radial node near the corners
   bool nested_polygon = false;
   /// told the nodes done of each integral over a domain (domain_integral.hpp), if set
   std::function<void(const std::string& integral, std::size_t done, std::size_t total)> progress;

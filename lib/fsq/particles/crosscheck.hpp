@@ -1,4 +1,4 @@
-// The oracle against particles (issue 8): for every particle of a snapshot, the continuous value
+// The oracle against particles: for every particle of a snapshot, the continuous value
 // of each requested form (Oracle::evaluate), its particle-summation value (particle_sum.hpp) and
 // the code's own value when the snapshot has one, with the error split
 //   smoothing error      = continuous - exact   (exact: the analytic field's derivative;

@@ -1,4 +1,4 @@
-// Particle-summation values of the forms (issue 8): the discrete counterparts of the oracle's
+// Particle-summation values of the forms: the discrete counterparts of the oracle's
 // integrals, at a particle or at any point, from particle positions, volumes and fields.
 //
 //   Gamma_i      = sum_j W_ij V_j                                   (discrete eq. 10)

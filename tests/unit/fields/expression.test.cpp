@@ -230,7 +230,7 @@ INSTANTIATE_TEST_SUITE_P(
 // clang-format on
 
 TEST(ParsePolynomial, MessageFormat) {
-  // The format of the brief: reason, 1-based column, quoted text.
+  // The format of expression.hpp's example: reason, 1-based column, quoted text.
   try {
     parse_polynomial("-y*(1 + x");
     FAIL() << "accepted";

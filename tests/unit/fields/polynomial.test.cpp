@@ -298,7 +298,7 @@ TEST(Polynomial2, IsFinite) {
 }
 
 TEST(Polynomial2, ToStringFormat) {
-  // The format documented in polynomial.hpp; the first string is the example of the brief.
+  // The format documented in polynomial.hpp; the first string is its example.
   EXPECT_EQ(field1().to_string(), "-y - x*y - y^2");
   EXPECT_EQ(field2().to_string(), "x^2 + x*y + y^2");
   EXPECT_EQ(field3().to_string(), "x^2 - 2*x*y + y^2");

@@ -4,8 +4,9 @@
 //    the series is not used) at 2000 depths off the series' nodes, for b = 2, 3, 4 and h = 0.05,
 //    1: the difference within the sum of both estimates, and below 2e-15 (the samples' rounding
 //    noise is ~2e-16, the bound ~1e-14); a consistency check, the series being made from that path;
-//  - the oracle's Gamma-only scene against the float128 references (tools/reference/
-//    fsq_flat_reference: reference_data/flat_gaussian_h*_b*.csv, and tools/reference's file):
+//  - the oracle's Gamma-only scene against the float128 references of tools/reference/
+//    (reference_data/flat_gaussian_h*_b*.csv of fsq_flat_reference, bench_gaussian_h1_b3.csv of
+//    fsq_bench_reference):
 //    every value within its estimate and within 4e-15 (fsq's goal is 1e-13; the largest error
 //    seen is 1.9e-15 at h = 0.05, where the adaptive path is off by 1.3e-15 as well).
 #include <gtest/gtest.h>

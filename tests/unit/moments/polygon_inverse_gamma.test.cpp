@@ -157,7 +157,7 @@ TEST(PolygonInverseGamma, NearOneSideOfABigSquareIsTheFlatSurface) {
 
 // The other kernels take Gamma(x*) from the cone decomposition and have loci at their breakpoint
 // radius too (the cubic spline's r = h): the same comparison at one depth whose support crosses
-// the locus at distance h from the side (seconds: 20 us a Gamma).
+// the locus at distance h from the side (slow: an adaptive Gamma a node).
 TEST(PolygonInverseGamma, CubicSplineNearASideIsTheFlatSurface) {
   const fsq::AnyKernel spline = fsq::make_kernel("cubic_spline", 1.0);
   const double depth = 2.6, support = 2.0;
@@ -185,7 +185,7 @@ TEST(PolygonInverseGamma, CubicSplineNearASideIsTheFlatSurface) {
 // 0 and delta from the sides through the vertex at the origin, the circle of radius delta about
 // it) by an N-point Gauss-Legendre rule (Boost's nodes) after t = a + (b - a)(1 - cos u)/2 (the
 // square roots where the pieces' ends meet become analytic). Gamma(x*) in closed form, which the
-// first test holds to the cone decomposition (the cone decomposition here would cost a minute).
+// first test holds to the cone decomposition (the cone decomposition here would be far slower).
 // Returns J_00, J_01, J_10 (fsq's order).
 template <int N>
 std::array<double, 3> reference_J(const PolygonSurface& p, Vec2 x) {

@@ -211,8 +211,8 @@ TEST(WaveInverseGamma, BandMomentsAgreeWithVerticalLines) {
 // against the float128 reference (reference_data/bench_curved_gaussian_h0.1_b3.csv, case
 // bench_wave: tools/reference/fsq_curved_reference, group bench; nested tanh-sinh split on the
 // offset curve, Gamma(x*) by erf vertical lines at every node, no lib/ code): grad p C and D,
-// div u C and D, linear and quadratic fields, d/h in {0, 0.5, 1, 2, 2.99} (ten Oracle points of
-// ~2 s). Tolerance and promise of reference_compare.hpp: |fsq - ref| <= 1e-13 |ref| + 1e-14
+// div u C and D, linear and quadratic fields, d/h in {0, 0.5, 1, 2, 2.99} (ten slow Oracle
+// points). Tolerance and promise of reference_compare.hpp: |fsq - ref| <= 1e-13 |ref| + 1e-14
 // scale, and every estimate at least the true error.
 TEST(WaveInverseGamma, OracleCAndDUnderASharpWaveMatchTheFloat128Reference) {
   const auto rows = fsq::reference::bench_curved_rows("bench_wave", [](const std::string& q) {
@@ -242,8 +242,8 @@ TEST(WaveInverseGamma, OracleGivesCAndDUnderAWaveToTheRequestedToleranceConsiste
   ASSERT_EQ(r.gradp.size(), 2u);
   ASSERT_EQ(r.divu.size(), 1u);
   // wave.json's wave: delta A k^2 = 1.2, swallowtails below the crests, at the default tolerance
-  // 1e-13 (a support that barely reaches a crest once took 164 000 nodes for its Gamma, and the
-  // Oracle refused this case)
+  // 1e-13 (the hard case: a support that barely reaches a crest, whose Gamma must be integrated
+  // to the moment's accuracy, not its own)
   const fsq::Scene sharp = fsq::parse_scene_text(R"json({
     "kernel": {"type": "gaussian", "h": 0.1, "b": 3},
     "surface": {"type": "wave", "amplitude": 0.04, "wavenumber": 10, "phase": 0.3},

@@ -1,4 +1,4 @@
-// Curved and composite free surfaces (issue 4), checked against what does not share their code:
+// Curved and composite free surfaces, checked against what does not share their code:
 // - the flat closed forms (flat_moments.cpp: disc minus cap, Cartesian strips) for the cone
 //   decomposition run on a flat surface and on a large polygon with one side at y = 0;
 // - exact values: Gamma = alpha / 2 pi at a corner whose sides leave the support, the moments of
@@ -460,7 +460,7 @@ namespace fsq {
 namespace {
 
 TEST(Scenes, EveryExampleSceneMeetsItsToleranceByItsOwnEstimateConsistency) {
-  // The scenes the README points to (scenes/*.json, not the particle solver's scenes/sph/):
+  // The example scenes (scenes/*.json, not the particle solver's scenes/sph/):
   // every point converges and every estimate is within the scene's tolerance. The truth here is
   // fsq's own estimate: a smoke test that every example runs and claims its tolerance, not
   // accuracy evidence (the estimates are held to independent references elsewhere). Sweep

@@ -1,4 +1,5 @@
-// Closed forms and claims that the flat-surface oracle must reproduce exactly (PAPER_NOTES §2, §6).
+// Closed forms and claims that the flat-surface oracle must reproduce exactly (docs/conventions.md,
+// docs/method.md).
 // Tolerances are small multiples of eps = 2.2e-16 relative to the natural scale of the value
 // (1 for Gamma, 1/h for gradients of Gamma, P/h for field gradients, P = max |field| on the support).
 #include <gtest/gtest.h>
@@ -51,8 +52,8 @@ const ScalarEstimate& divu(const PointResult& r, DivergenceForm f) {
 }
 
 TEST(FlatSurfaceOracle, CheckValuesOfPaperNotes) {
-  // PAPER_NOTES §6: Gaussian b = 3, h = 1, depth d (17 significant digits given). They are the
-  // closed form Gamma(d) = 1 - int_d^delta I(eta) d eta with the chord integral
+  // The check values of docs/method.md: Gaussian b = 3, h = 1, depth d (17 significant digits).
+  // They are the closed form Gamma(d) = 1 - int_d^delta I(eta) d eta with the chord integral
   // I(eta) = N [sqrt(pi) e^{-eta^2} erf(c) - 2 c e^{-b^2}], c = sqrt(delta^2 - eta^2),
   // N = 1 / (pi (1 - (1 + b^2) e^{-b^2})), and dGamma/dd = I(d); evaluated at 40 digits (mpmath)
   // they agree with every digit below. Tolerance 2 eps (4 eps for the derivative): rounding.
@@ -113,7 +114,8 @@ TEST(FlatSurfaceOracle, DeeperThanTheSupportEverythingIsTheInteriorValue) {
   }
 }
 
-/// The hard depths of issue 2 and between, over 0 <= |y| <= delta, at x = 0.1 h.
+/// The hard depths (on the surface, just under it, just short of delta and at it) and between,
+/// over 0 <= |y| <= delta, at x = 0.1 h.
 std::vector<std::array<double, 2>> layer_points(double h, double delta) {
   std::vector<std::array<double, 2>> points;
   for (double f : {0.0, 1e-12, 1e-6, 0.01, 0.2, 0.5, 0.77, 0.99, 1 - 1e-9, 1.0})

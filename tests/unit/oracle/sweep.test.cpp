@@ -1,5 +1,5 @@
-// Parallel sweeps (lib/fsq/oracle/sweep.hpp): the results of evaluate_points are bit-for-bit those of
-// a serial loop, whatever the number of OpenMP threads (issue 6). Compared: every double of
+// Parallel sweeps (lib/fsq/oracle/sweep.hpp): the results of evaluate_points are bit-for-bit
+// those of a serial loop, whatever the number of OpenMP threads. Compared: every double of
 // every result (values and estimates), as raw bits, for 1 and 2 threads and against
 // Oracle::evaluate point by point. No time is measured.
 #include <gtest/gtest.h>

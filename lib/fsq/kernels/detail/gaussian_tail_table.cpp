@@ -147,7 +147,7 @@ void GaussianTailTable::tails(double gap, double* value, double* gradient, doubl
   const double t = 2 * (gap - p * width_) * inv_width_ - 1;
   const int F = functions_;
   const double* c = &coef_[std::size_t(p) * std::size_t(degree_) * std::size_t(F)];
-  // T_m(t) by doubling (chebyshev_series.hpp; Clenshaw's latency made this the integrand's
+  // T_m(t) by doubling (chebyshev_series.hpp; Clenshaw's latency would make this the integrand's
   // dearest part), then sum_m c_m T_m for all functions at once, even and odd m in separate
   // accumulators
   double T[kMaxDegree];

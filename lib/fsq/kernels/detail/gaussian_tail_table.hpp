@@ -4,12 +4,12 @@
 //   Rbar^W_n(g) = int_{delta-g}^{delta} r^{n+1} W(r) dr,  Rbar^dW_n(g) = the same with W'(r)/r,
 //
 // n = 0..n_W and 0..n_dW, which GaussianKernel::radial_tails forms from incomplete-gamma ladders
-// or a 10-20 node expm1 rule (~1 us a node). W vanishes linearly at the support edge, so that
+// or a 10-20 node expm1 rule, dear at every node. W vanishes linearly at the support edge, so that
 // F^W_n = Rbar^W_n / g^2 and F^dW_n = Rbar^dW_n / g are entire and of one sign on [0, delta];
 // each varies like e^{g (2 delta - g)/h^2}, by e^{b^2} over the range. On P equal panels of the
 // gap (the exponent moving by at most ~1.5 across one) a Chebyshev series of degree D represents
 // them to a relative accuracy near eps. Evaluation: T_m(t) by doubling (a dependency chain of
-// log2 D steps; Clenshaw's chain of D steps was latency-bound, ~70 ns a node), then sum_m c_m T_m
+// log2 D steps; Clenshaw's chain of D steps is latency-bound), then sum_m c_m T_m
 // for all functions at once (vectorised over them), ~D (n_W + n_dW + 2) multiply-adds: a few
 // times less than the ladders.
 //

@@ -1,14 +1,15 @@
 // Ladders of lower incomplete gamma functions gamma(a0 + k, z) and of upper ones Gamma(a0 + k, z),
 // k = 0..count-1, to full relative accuracy, for the Gaussian kernel's closed-form moments.
 //
-// Boost's tgamma_lower computes one value at a time (~10x the cost of the whole ladder here); the
+// Boost's tgamma_lower computes one value at a time, each dearer than the whole ladder here; the
 // kernels need 5-20 consecutive orders at every quadrature node. The top order comes from the
 // series gamma(a, z) = z^a e^{-z} sum_k z^k / (a (a+1) ... (a+k)) (DLMF 8.7.1), the lower ones
 // from the downward recurrence gamma(a, z) = (gamma(a+1, z) + z^a e^{-z}) / a (DLMF 8.8.1), which
 // adds positive terms and so loses nothing. The upper ladder (a0 = 1 or 1/2 + m) starts from
 // Gamma(1, z) = e^{-z} or Gamma(1/2, z) = sqrt(pi) erfc(sqrt z) and recurs upward,
 // Gamma(a+1, z) = a Gamma(a, z) + z^a e^{-z} (DLMF 8.8.2): positive terms again.
-// tests/unit/oracle/curved.test.cpp checks the radial tails they give against Boost in float128.
+// tests/unit/kernels/radial_rounding.test.cpp checks the radial tails they give against Boost in
+// float128.
 #pragma once
 
 #include <cmath>

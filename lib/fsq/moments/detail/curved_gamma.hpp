@@ -1,5 +1,5 @@
 // Gamma alone on a curved or composite surface without the cone decomposition's quadrature
-// (issue 6: Gamma at full accuracy in about a microsecond), for the Gaussian kernel (B1):
+// (the goal: Gamma at full accuracy in about a microsecond), for the Gaussian kernel (B1):
 //
 //   disc     Gamma depends on the distance d from the surface alone: 1 - Gamma(d) as a Chebyshev
 //            series in s = sqrt((delta - d)/delta) (chebyshev_series.hpp) built once per

@@ -1,6 +1,6 @@
 // Integrals over a bounded fluid domain Omega (every side a free surface) of a function of x that
 // is known pointwise with an error estimate, such as the oracle's smoothed operators (Table II,
-// PAPER_NOTES §3: int_Omega p <div dw> dV, int_Omega <grad p> dV, ...).
+// docs/paper.md#table-ii: int_Omega p <div dw> dV, int_Omega <grad p> dV, ...).
 //
 // The forms are not smooth where the support B_delta(x) starts to meet the surface: at distance
 // delta from each side, where they behave like (delta - d)^(k + 3/2), and, for a polygon, on the

@@ -1,5 +1,5 @@
 // The C and D forms integrated over a bounded domain with the order of integration exchanged
-// (issue 5: Table II on the rectangle, whose nested C/D integrand would cost hours).
+// (Table II on the rectangle, where the nested C/D integrand is far too slow).
 //
 // The parts of <grad p>^C, <grad p>^D (eqs. 39, 44) and <div u>^C (eq. 43) that need Gamma(x*)
 // are J_f(x) = int_Omega f(x*) grad_x W(x - x*) / Gamma(x*) dV*, with f = 1, p or u. Against a
@@ -20,8 +20,8 @@
 // The exchanged integrand needs Gamma and the moments at one point: it is smooth between the
 // loci of Gamma itself (distance delta from the surface, circles of radius delta about the
 // corners), where domain_integral.hpp's rules split, and costs what the B form costs. The nested
-// integrand J_f(x) also bends at distance 2 delta, and needs 10^4-10^5 Gamma(x*) a point near a
-// corner (polygon_inverse_gamma_moments.hpp).
+// integrand J_f(x) also bends at distance 2 delta, and needs a Gamma(x*) at every radial node of
+// a point near a corner (polygon_inverse_gamma_moments.hpp).
 //
 // What it measures and what it does not. The exchanged integrals are the nested ones (the
 // Table II test computes both on the disc, where the nested path is fast, and compares them

@@ -143,7 +143,7 @@ DropHistory drop_history(const Scene& sc, const std::vector<double>& times) {
 // ---- Table II --------------------------------------------------------------------------------
 
 const std::array<TableIIRow, 9>& table_ii() {
-  // PAPER_NOTES §3, Table II; the row "B, full" runs as "B,std" (the same volume integral
+  // Table II (docs/paper.md#table-ii); the row "B, full" runs as "B,std" (the same volume integral
   // without the surface term, which is what "no surface terms needed: Yes" means).
   static const std::array<TableIIRow, 9> rows{{
       {"full", "full", "No", "No", "No", "No", nullptr},
@@ -195,13 +195,13 @@ DriftVerdict drift_verdict(const Drift& d, const Drift& half) {
   // Linear momentum: an antisymmetric pair force cancels in every sum, so only round-off is left
   // (~1e-16 per step, a few hundred steps): 1e-13. Angular momentum: the pair forces are central
   // as well, but it is a quadratic invariant, which RK4 does not keep exactly; its truncation
-  // error must also fall with the step (required: a factor 2; measured 12-31 for the PVW pairs
-  // and (B,C), 3.3 for (B,D), 1.0 for the non-conservative pairs).
+  // error must also fall with the step (required: a factor 2, well apart from the factors the
+  // conservative and the non-conservative pairs show: lib/sph/README.md).
   v.momenta = d.momentum < 1e-13 && half.momentum < 1e-13 && d.angular < 1e-8 &&
               half.angular < d.angular / 2;
   // Energy: the discrete PVW pairs conserve it in the semi-discrete system, so the drift is the
-  // time integrator's and falls with dt (required: a factor 4; measured 31); the others drift by
-  // a semi-discrete amount that does not (measured factors 1.00-1.02).
+  // time integrator's and falls with dt (required: a factor 4); the others drift by a
+  // semi-discrete amount that does not (the measured factors: lib/sph/README.md).
   v.energy = std::abs(d.energy) < 1e-4 && std::abs(half.energy) < std::abs(d.energy) / 4;
   return v;
 }

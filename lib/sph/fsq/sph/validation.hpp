@@ -65,8 +65,8 @@ DropHistory drop_history(const Scene& scene, const std::vector<double>& times);
 
 // ---- Table II --------------------------------------------------------------------------------
 
-/// One row of Table II (PAPER_NOTES §3): the paper's forms and columns, and the fsq-sph pair that
-/// runs it (nullptr: refused, it needs the free-surface integral).
+/// One row of Table II (docs/paper.md#table-ii): the paper's forms and columns, and the fsq-sph
+/// pair that runs it (nullptr: refused, it needs the free-surface integral).
 struct TableIIRow {
   const char* div;
   const char* grad;
