@@ -4,13 +4,13 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <numbers>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "fsq/fields/expression.hpp"
+#include "fsq/numerics/format.hpp"
 
 namespace fsq {
 namespace {
@@ -39,10 +39,20 @@ std::string shown(const std::string& name, std::size_t width = 40) {
 }
 
 // A number as a message shows it: 6 significant digits ("0.02", "1e-300", "20").
-std::string shown(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
+std::string shown(double v) { return format_number("%.6g", v); }
+
+// A power of ten as a range in a message shows it: "1e-30", "1e30".
+std::string shown_power(double v) {
+  std::string text = format_number("%.0e", v);
+  if (const auto plus = text.find('+'); plus != std::string::npos) text.erase(plus, 1);
   return text;
+}
+
+// A count that is a power of ten, as "10^7".
+std::string shown_power_of_ten(long long n) {
+  int exponent = 0;
+  for (; n >= 10; n /= 10) ++exponent;
+  return "10^" + std::to_string(exponent);
 }
 
 // Levenshtein distance, to suggest the key meant by a typo ("kernal").
@@ -182,7 +192,7 @@ std::array<double, 2> point(const json& j, const std::string& field,
 }  // namespace
 
 // The last point is `to` as given: from + (to - from) (n - 1) / (n - 1), rounded twice, can pass
-// it by an ulp (a sweep to y = 0 then ended above the surface); the points before it are at least
+// it by an ulp (a sweep to y = 0 would end above the surface); the points before it are at least
 // |to - from| / (n - 1) away, far more than the rounding.
 std::array<double, 2> Sweep::at(std::size_t i) const {
   if (n == 1) return from;
@@ -261,13 +271,10 @@ Surface parse_surface(const json& surf) {
   fail("surface.type", "unknown surface '" + shown(type) + "' (expected flat, disc, polygon or wave)");
 }
 
-Scene parse_scene(const json& j) {
-  if (!j.is_object()) fail("(top level)", "expected a JSON object");
-  check_keys(j, "", {"kernel", "surface", "points", "sweep", "p", "u", "quantities", "tolerance",
-                     "description"});
-  Scene s;
-  // kernel
-  const json* k = member(j, "kernel");
+namespace {
+
+// The kernel: its type, h and b, each within the range where fsq's estimates hold.
+void parse_kernel(const json* k, Scene& s) {
   if (k == nullptr) fail("kernel", "missing (e.g. {\"type\": \"gaussian\", \"h\": 0.05, \"b\": 3})");
   if (!k->is_object()) fail("kernel", "expected an object");
   check_keys(*k, "kernel", {"type", "h", "b"});
@@ -281,17 +288,16 @@ Scene parse_scene(const json& j) {
   s.h = number(*h, "kernel.h");
   if (!(s.h > 0)) fail("kernel.h", "must be positive");
   if (!(s.h >= kMinH && s.h <= kMaxH))
-    fail("kernel.h", "h = " + shown(s.h) +
-                         " is outside [1e-30, 1e30], the range where fsq's values neither "
-                         "underflow nor overflow");
+    fail("kernel.h", "h = " + shown(s.h) + " is outside [" + shown_power(kMinH) + ", " +
+                         shown_power(kMaxH) +
+                         "], the range where fsq's values neither underflow nor overflow");
   if (const json* b = member(*k, "b")) {
     if (s.kernel_type != "gaussian") fail("kernel.b", "only the gaussian kernel takes b");
     s.b = number(*b, "kernel.b");
     if (!(s.b > 0)) fail("kernel.b", "must be positive");
     if (!(s.b >= kMinB && s.b <= kMaxB))
-      fail("kernel.b", "b = " + shown(s.b) +
-                           " is outside [1, 10], the range where fsq's error estimates hold (the "
-                           "paper's b = O(1))");
+      fail("kernel.b", "b = " + shown(s.b) + " is outside [" + shown(kMinB) + ", " + shown(kMaxB) +
+                           "], the range where fsq's error estimates hold (the paper's b = O(1))");
   }
   try {
     s.kernel = make_kernel(s.kernel_type, s.h, s.b);
@@ -303,88 +309,98 @@ Scene parse_scene(const json& j) {
                                                  : "kernel",
          what);
   }
-  const double delta = std::visit([](const auto& kk) { return kk.support(); }, s.kernel);
-  // surface
-  if (const json* surf = member(j, "surface")) s.surface = parse_surface(*surf);
-  if (const auto* w = std::get_if<WaveSurface>(&s.surface)) {
-    // the cost of a point grows with the wave's steepness and with the wavelengths in one
-    // support; beyond these limits a wave is neither physical (Stokes: A k < 0.45) nor resolved
-    // by the kernel (a wavelength shorter than h)
-    if (!(std::abs(w->amplitude) * w->wavenumber <= kMaxWaveSteepness))
-      fail("surface.amplitude", "steepness A k = " + shown(std::abs(w->amplitude) * w->wavenumber) +
-                                    " is above " + shown(kMaxWaveSteepness) +
-                                    " (a real wave breaks at A k ~ 0.45)");
-    if (!(w->wavenumber * s.h <= 2 * std::numbers::pi))
-      fail("surface.wavenumber", "the wavelength 2 pi / k = " + shown(2 * std::numbers::pi / w->wavenumber) +
-                                     " is shorter than the kernel's h = " + shown(s.h) +
-                                     ": no kernel resolves it");
-  }
-  // points or sweep
-  const json* pts = member(j, "points");
-  const json* sweep = member(j, "sweep");
-  if ((pts == nullptr) == (sweep == nullptr)) fail("points", "give exactly one of points or sweep");
-  if (pts != nullptr) {
-    if (!pts->is_array()) fail("points", "expected an array of [x, y]");
-    if (pts->empty()) fail("points", "is empty");
-    for (std::size_t i = 0; i < pts->size(); ++i)
-      s.points.push_back(point((*pts)[i], "points[" + std::to_string(i) + "]"));
+}
+
+// The cost of a point grows with the wave's steepness and with the wavelengths in one support;
+// beyond these limits a wave is neither physical (Stokes: A k < 0.45) nor resolved by the kernel
+// (a wavelength shorter than h).
+void check_wave(const WaveSurface& w, double h) {
+  if (!(std::abs(w.amplitude) * w.wavenumber <= kMaxWaveSteepness))
+    fail("surface.amplitude", "steepness A k = " + shown(std::abs(w.amplitude) * w.wavenumber) +
+                                  " is above " + shown(kMaxWaveSteepness) +
+                                  " (a real wave breaks at A k ~ 0.45)");
+  if (!(w.wavenumber * h <= 2 * std::numbers::pi))
+    fail("surface.wavenumber", "the wavelength 2 pi / k = " + shown(2 * std::numbers::pi / w.wavenumber) +
+                                   " is shorter than the kernel's h = " + shown(h) +
+                                   ": no kernel resolves it");
+}
+
+// "sweep": {"x": x, "y": [from, to], "n": n} or {"from": [x, y], "to": [x, y], "n": n}.
+Sweep parse_sweep(const json& sweep) {
+  if (!sweep.is_object())
+    fail("sweep", "expected {\"x\": x, \"y\": [from, to], \"n\": n} or {\"from\": [x, y], \"to\": [x, y], \"n\": n}");
+  check_keys(sweep, "sweep", {"x", "y", "from", "to", "n"});
+  const json* sn = member(sweep, "n");
+  if (sn == nullptr) fail("sweep.n", "missing");
+  // parsed text gives unsigned integers, a json built in C++ signed ones: both are accepted
+  const bool positive = sn->is_number_unsigned() ? sn->get<std::uint64_t>() >= 1
+                                                 : sn->is_number_integer() && sn->get<std::int64_t>() >= 1;
+  if (!positive) fail("sweep.n", "expected a positive integer, got " + shown(sn->dump()));
+  if (sn->get<std::uint64_t>() > std::uint64_t(kMaxSweepPoints))
+    fail("sweep.n", "at most " + shown_power_of_ten(kMaxSweepPoints) +
+                        " points per scene (a guard against typos: split longer runs)");
+  std::array<double, 2> from{}, to{};
+  if (member(sweep, "from") != nullptr || member(sweep, "to") != nullptr) {
+    if (member(sweep, "x") != nullptr || member(sweep, "y") != nullptr)
+      fail("sweep", "give either x and y, or from and to");
+    if (member(sweep, "from") == nullptr || member(sweep, "to") == nullptr)
+      fail("sweep", "needs both from and to");
+    from = point(*member(sweep, "from"), "sweep.from");
+    to = point(*member(sweep, "to"), "sweep.to");
   } else {
-    if (!sweep->is_object())
-      fail("sweep", "expected {\"x\": x, \"y\": [from, to], \"n\": n} or {\"from\": [x, y], \"to\": [x, y], \"n\": n}");
-    check_keys(*sweep, "sweep", {"x", "y", "from", "to", "n"});
-    const json* sn = member(*sweep, "n");
-    if (sn == nullptr) fail("sweep.n", "missing");
-    // parsed text gives unsigned integers, a json built in C++ signed ones: both are accepted
-    const bool positive = sn->is_number_unsigned() ? sn->get<std::uint64_t>() >= 1
-                                                   : sn->is_number_integer() && sn->get<std::int64_t>() >= 1;
-    if (!positive) fail("sweep.n", "expected a positive integer, got " + shown(sn->dump()));
-    if (sn->get<std::uint64_t>() > std::uint64_t(kMaxSweepPoints))
-      fail("sweep.n", "at most 10^7 points per scene (a guard against typos: split longer runs)");
-    std::array<double, 2> from{}, to{};
-    if (member(*sweep, "from") != nullptr || member(*sweep, "to") != nullptr) {
-      if (member(*sweep, "x") != nullptr || member(*sweep, "y") != nullptr)
-        fail("sweep", "give either x and y, or from and to");
-      if (member(*sweep, "from") == nullptr || member(*sweep, "to") == nullptr)
-        fail("sweep", "needs both from and to");
-      from = point(*member(*sweep, "from"), "sweep.from");
-      to = point(*member(*sweep, "to"), "sweep.to");
-    } else {
-      const json* sx = member(*sweep, "x");
-      const json* sy = member(*sweep, "y");
-      if (sx == nullptr || sy == nullptr) fail("sweep", "needs x, y and n (or from, to and n)");
-      const double x = number(*sx, "sweep.x");
-      const auto range = point(*sy, "sweep.y", "[from, to]");
-      from = {x, range[0]};
-      to = {x, range[1]};
-    }
-    s.sweep = Sweep{from, to, sn->get<std::size_t>()};
+    const json* sx = member(sweep, "x");
+    const json* sy = member(sweep, "y");
+    if (sx == nullptr || sy == nullptr) fail("sweep", "needs x, y and n (or from, to and n)");
+    const double x = number(*sx, "sweep.x");
+    const auto range = point(*sy, "sweep.y", "[from, to]");
+    from = {x, range[0]};
+    to = {x, range[1]};
   }
-  // Every point in the fluid: of a sweep in a convex fluid (flat, a drop, a convex polygon) its
-  // two ends suffice; elsewhere, or to name the first point outside, every point, by the cheap
-  // test of in_fluid().
+  return Sweep{from, to, sn->get<std::size_t>()};
+}
+
+// Exactly one of "points" and "sweep".
+void parse_points(const json* pts, const json* sweep, Scene& s) {
+  if ((pts == nullptr) == (sweep == nullptr)) fail("points", "give exactly one of points or sweep");
+  if (pts == nullptr) {
+    s.sweep = parse_sweep(*sweep);
+    return;
+  }
+  if (!pts->is_array()) fail("points", "expected an array of [x, y]");
+  if (pts->empty()) fail("points", "is empty");
+  for (std::size_t i = 0; i < pts->size(); ++i)
+    s.points.push_back(point((*pts)[i], "points[" + std::to_string(i) + "]"));
+}
+
+// Every point in the fluid: of a sweep in a convex fluid (flat, a drop, a convex polygon) its
+// two ends suffice; elsewhere, or to name the first point outside, every point, by the cheap
+// test of in_fluid(). `listed`: the scene gives "points", not a sweep.
+void check_in_fluid(const Scene& s, bool listed, double delta) {
   const std::size_t n = s.point_count();
-  const bool ends_only = pts == nullptr && convex_fluid(s.surface) &&
+  const bool ends_only = !listed && convex_fluid(s.surface) &&
                         in_fluid(s.surface, s.point(0), delta) && in_fluid(s.surface, s.point(n - 1), delta);
+  const bool flat = std::holds_alternative<FlatSurface>(s.surface);
   for (std::size_t i = 0; i < n; i = (ends_only && i + 1 < n) ? n - 1 : i + 1) {
     const auto x = s.point(i);
     if (!ends_only && in_fluid(s.surface, x, delta)) continue;
     const Location where = locate(s.surface, x, delta);
-    if (where.kind == Location::Kind::outside && std::holds_alternative<FlatSurface>(s.surface))
-      fail(pts ? "points[" + std::to_string(i) + "]" : (s.sweep->from[0] == s.sweep->to[0] ? "sweep.y" : "sweep"),
+    if (where.kind != Location::Kind::outside) continue;
+    const std::string field = listed ? "points[" + std::to_string(i) + "]" : "sweep";
+    if (flat) {
+      const bool vertical = !listed && s.sweep->from[0] == s.sweep->to[0];  // its y range is wrong
+      fail(vertical ? "sweep.y" : field,
            "y = " + shown(x[1]) + " is above the free surface y = 0: the point is outside the fluid");
-    if (where.kind == Location::Kind::outside) {
-      std::ostringstream msg;
-      msg.precision(17);
-      msg << "(" << x[0] << ", " << x[1] << ") is outside the fluid ("
-          << (std::holds_alternative<FlatSurface>(s.surface) ? "above the free surface y = 0"
-              : convex_fluid(s.surface) || !std::holds_alternative<DiscSurface>(s.surface)
-                  ? "outside the " + surface_name(s.surface)
-                  : std::string("inside the cavity"))
-          << ", distance " << where.distance << ")";
-      fail(pts ? "points[" + std::to_string(i) + "]" : "sweep", msg.str());
     }
+    const std::string side = convex_fluid(s.surface) || !std::holds_alternative<DiscSurface>(s.surface)
+                                 ? "outside the " + surface_name(s.surface)
+                                 : std::string("inside the cavity");
+    fail(field, "(" + g17(x[0]) + ", " + g17(x[1]) + ") is outside the fluid (" + side + ", distance " +
+                    g17(where.distance) + ")");
   }
-  // fields
+}
+
+// The fields p and u, and their degree within what the moment tables serve.
+void parse_fields(const json& j, Scene& s) {
   if (const json* p = member(j, "p")) {
     s.p_text = p->is_string() ? p->get<std::string>() : "";
     s.p = expression(*p, "p");
@@ -401,26 +417,49 @@ Scene parse_scene(const json& j) {
     s.v = parse_polynomial(s.u_text[1]);
   }
   const int degree = std::max({s.p.degree(), s.u.degree(), s.v.degree()});
-  if (degree + 1 > 20)
-    fail(degree == s.p.degree() ? "p" : "u",
-         "degree " + std::to_string(degree) + " is above 19, the most that is supported");
+  if (degree > kMaxFieldDegree)
+    fail(degree == s.p.degree() ? "p" : "u", "degree " + std::to_string(degree) + " is above " +
+                                                 std::to_string(kMaxFieldDegree) +
+                                                 ", the most that is supported");
+}
+
+void parse_tolerance(const json& t, Scene& s) {
+  s.tolerance = number(t, "tolerance");
+  if (!(s.tolerance > 0 && s.tolerance < 1)) fail("tolerance", "must be in (0, 1)");
+  if (s.tolerance < kMinTolerance)
+    fail("tolerance", "below what double precision can deliver: what can be reached is about " +
+                          shown(kMinTolerance) +
+                          " relative (the round-off floor of fsq's estimates); ask for " +
+                          shown(kMinTolerance) + " or more");
+}
+
+}  // namespace
+
+Scene parse_scene(const json& j) {
+  if (!j.is_object()) fail("(top level)", "expected a JSON object");
+  check_keys(j, "", {"kernel", "surface", "points", "sweep", "p", "u", "quantities", "tolerance",
+                     "description"});
+  Scene s;
+  parse_kernel(member(j, "kernel"), s);
+  const double delta = std::visit([](const auto& kk) { return kk.support(); }, s.kernel);
+  if (const json* surf = member(j, "surface")) s.surface = parse_surface(*surf);
+  if (const auto* w = std::get_if<WaveSurface>(&s.surface)) check_wave(*w, s.h);
+  const json* pts = member(j, "points");
+  parse_points(pts, member(j, "sweep"), s);
+  check_in_fluid(s, pts != nullptr, delta);
+  parse_fields(j, s);
   s.request = parse_quantities(member(j, "quantities"));
   if (member(j, "quantities") == nullptr && (std::holds_alternative<PolygonSurface>(s.surface) ||
                                              std::holds_alternative<WaveSurface>(s.surface))) {
     // gradp C and D and divu C need Gamma(x*) over the support: the flat surface's and a disc's
-    // come from a table of the depth and take milliseconds; a polygon's costs 0.05-0.5 s a point
-    // and a wave's 1-2 s (asked for by name only); divu D = B / Gamma(x) needs none
+    // come from a table in the depth, a polygon's and a wave's from a band integral with Gamma(x*)
+    // at every node, orders of magnitude dearer, so these are computed when asked for by name
+    // only; divu D = B / Gamma(x) needs none
     std::erase(s.request.gradp, GradientForm::C);
     std::erase(s.request.gradp, GradientForm::D);
     std::erase(s.request.divu, DivergenceForm::C);
   }
-  if (const json* t = member(j, "tolerance")) {
-    s.tolerance = number(*t, "tolerance");
-    if (!(s.tolerance > 0 && s.tolerance < 1)) fail("tolerance", "must be in (0, 1)");
-    if (s.tolerance < kMinTolerance)
-      fail("tolerance", "below what double precision can deliver: what can be reached is about "
-                        "1e-15 relative (the round-off floor of fsq's estimates); ask for 1e-15 or more");
-  }
+  if (const json* t = member(j, "tolerance")) parse_tolerance(*t, s);
   return s;
 }
 

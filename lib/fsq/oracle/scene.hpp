@@ -1,4 +1,4 @@
-// A scene: what a user asks fsq to compute (DESIGN.md "scene"), read from JSON and validated.
+// A scene: what a user asks fsq to compute (docs/scenes.md), read from JSON and validated.
 //
 //   {"kernel": {"type": "gaussian", "h": 0.05, "b": 3},     // or wendland_c2 / cubic_spline
 //    "surface": {"type": "flat"},                             // or disc, polygon, wave (surface.hpp)
@@ -8,7 +8,7 @@
 //    "quantities": ["Gamma", "gradGamma", "p", "gradp:std,B,S,C,D", "divu:full,B,C"],
 //    "tolerance": 1e-13}
 //
-// Defaults: b = 3, p = "-y", u = ["x", "-y"], every quantity, tolerance 1e-13.
+// Defaults: b = 3, p = "-y", u = ["x", "-y"], every quantity, tolerance kDefaultTolerance (1e-13).
 // Every problem is reported as a SceneError whose message names the field ("kernel.h", "points[2]").
 #pragma once
 
@@ -48,6 +48,29 @@ struct Sweep {
   std::array<double, 2> at(std::size_t i) const;
 };
 
+/// The tolerance of a scene that gives none: every estimate within it of its natural scale.
+inline constexpr double kDefaultTolerance = 1e-13;
+/// The smallest tolerance fsq accepts: the round-off floor of its estimates is a few eps.
+inline constexpr double kMinTolerance = 1e-15;
+/// The Gaussian's b and the kernels' h that fsq accepts: where its error estimates are checked to
+/// bound the error (docs/accuracy.md). b: the paper's b = O(1); outside [1, 10] the round-off of
+/// the closed-form moments of the full disc, growing as 1/b^2 below and b^2 above, exceeds their
+/// estimate. h: a length scale; the closed-form checks (Gamma = 1/2, 1, grad p of a linear p) hold
+/// for 1e-40 <= h <= 1e60, and at h = 1e100 grad Gamma ~ 1/h underflows to 0: the limits keep ten
+/// decades of margin.
+inline constexpr double kMinB = 1.0, kMaxB = 10.0;
+inline constexpr double kMinH = 1e-30, kMaxH = 1e30;
+/// The most points a sweep may ask for: a guard against a typo (n = 1e12 would run for weeks);
+/// the points are streamed, so the limit is one of time, not memory.
+inline constexpr long long kMaxSweepPoints = 10'000'000;
+/// The steepest wave fsq accepts (A k; a real wave breaks at ~0.45, so this leaves room for
+/// every physical one).
+inline constexpr double kMaxWaveSteepness = 1.0;
+/// The highest degree of p and u: a field of degree n needs its moments to order n + 1 (its
+/// gradient and divergence forms), which the moment tables (kMaxRadialOrder) serve with a margin.
+inline constexpr int kMaxFieldDegree = 19;
+static_assert(kMaxFieldDegree + 1 <= kMaxRadialOrder);
+
 struct Scene {
   AnyKernel kernel = GaussianKernel(1.0, 3.0);
   std::string kernel_type = "gaussian";
@@ -67,24 +90,8 @@ struct Scene {
   std::array<std::string, 2> u_text{"x", "-y"};
   Polynomial2 p, u, v;
   Request request;
-  double tolerance = 1e-13;
+  double tolerance = kDefaultTolerance;
 };
-
-/// The smallest tolerance fsq accepts: the round-off floor of its estimates is a few eps.
-inline constexpr double kMinTolerance = 1e-15;
-/// The Gaussian's b and the kernels' h that fsq accepts: where its error estimates were checked to
-/// bound the error. b: the paper's b = O(1); outside [1, 10] the round-off of the closed-form
-/// moments of the full disc (growing as 1/b^2 below, b^2 above) exceeds their estimate (measured:
-/// Gamma deep in the fluid 4.5x its estimate at b = 0.25, 2.8x at b = 20). h: a length scale; the
-/// closed-form checks (Gamma = 1/2, 1, grad p of a linear p) hold for 1e-40 <= h <= 1e60, and at
-/// h = 1e100 grad Gamma ~ 1/h underflows to 0: the limits keep ten decades of margin.
-inline constexpr double kMinB = 1.0, kMaxB = 10.0;
-inline constexpr double kMinH = 1e-30, kMaxH = 1e30;
-/// The most points a sweep may ask for: a guard against a typo (n = 1e12 would run for weeks);
-/// the points are streamed, so the limit is one of time, not memory.
-inline constexpr long long kMaxSweepPoints = 10'000'000;
-/// The steepest wave fsq accepts (A k; the issue asks for 0.4, a real wave breaks at ~0.45).
-inline constexpr double kMaxWaveSteepness = 1.0;
 
 Scene parse_scene(const nlohmann::json& j);
 Surface parse_surface(const nlohmann::json& surface);  ///< the "surface" object
