@@ -1,9 +1,10 @@
 // The oracle: every requested quantity of a scene at a point, with error estimates.
 //
-// Plans only what the scene asks (DESIGN "model only what a scene needs"): the moment orders
-// follow the fields' degrees, and the Gamma(x*) table and the 1/Gamma(x*)-weighted moments are
-// built only when a C or D form is requested. The flat surface uses its dedicated closed forms
-// (flat_moments.hpp); every other surface the cone decomposition (support_moments.hpp).
+// Plans only what the scene asks (docs/architecture.md, "model only what a scene needs"): the
+// moment orders follow the fields' degrees, and the Gamma(x*) table and the 1/Gamma(x*)-weighted
+// moments are built only when a C or D form is requested. The flat surface uses its dedicated
+// closed forms (flat_moments.hpp); every other surface the cone decomposition
+// (support_moments.hpp).
 #pragma once
 
 #include <array>
@@ -42,6 +43,11 @@ class Oracle {
   const Scene& scene() const { return scene_; }
 
  private:
+  struct Moments;
+  PointMoments flat_point_moments(double depth, Moments& m, PointResult& out) const;
+  PointMoments general_point_moments(std::array<double, 2> x, Moments& m, PointResult& out) const;
+  void evaluate_forms(std::array<double, 2> x, const PointMoments& m, PointResult& out) const;
+
   Scene scene_;
   std::unique_ptr<GammaTable> table_;
   FlatMomentOrders orders_;
