@@ -26,6 +26,16 @@ struct TriangleIndex {
   int operator()(int i, int j) const { return i * (n + 1) - i * (i - 1) / 2 + j; }
 };
 
+/// Where a node's radial values change source, as a fraction of delta: at a gap delta - rho below
+/// kEdgeGap delta the tails come from the table or from radial_tails, and the direct form takes
+/// R_n(rho) = R_n(delta) - Rbar_n(rho), at least R_n((1 - kEdgeGap) delta): no cancellation.
+/// Towards the centre the tails must meet the kernel's full-disc moments exactly, which
+/// radial_tails' closed forms do (a point in a thin wedge subtracts tails of nearly the full size
+/// from them, to which the series is not accurate enough), and the direct form takes R_n(rho)
+/// from its own closed forms, accurate where it is small (R_n(delta) - Rbar_n(rho) would carry
+/// eps R_n(delta)).
+constexpr double kEdgeGap = 0.5;
+
 /// The integrand of (*) and of the surface moments at one parameter value, for all requested
 /// orders: [W tail | dW tail | surface x | surface y], each a triangle in (i, j).
 template <RadialKernel K>
@@ -49,20 +59,26 @@ struct PieceIntegrand {
     // delta - rho from delta^2 - rho^2 = (delta - da)(delta + da) - q: no cancellation where
     // the piece runs close to the support circle
     const double gap = std::max(((delta - da) * (delta + da) - p.q) / (delta + rho), 0.0);
-    const int nW = orders.W, nd = orders.dW, ns = orders.surface;
     // at rho = 0 (x on the piece, at this very point) det = 0: the tails vanish
     const double c = rho > 0 ? p.v[0] / rho : 0.0, s = rho > 0 ? p.v[1] / rho : 0.0;
     const double theta_prime = rho > 0 ? jacobian * piece.orientation * p.det / rho2 : 0.0;
     double tail_W[kMaxRadialOrder + 1], tail_dW[kMaxRadialOrder + 1];
-    // the series near the support edge only: towards the centre (gap -> delta) the tails must
-    // meet the kernel's full-disc moments exactly, which radial_tails' closed forms do (a point
-    // in a thin wedge subtracts tails of nearly the full size from them: the series over the
-    // whole gap missed curved_wedge5.csv's gradp S by 5x its tolerance)
     double W = 0.0;  // at the node, for the surface moments (the table's, or W_gap below)
-    const bool from_table = table != nullptr && gap < 0.5 * delta;
-    if (full_W != nullptr && gap >= 0.5 * delta) {
-      // the direct form towards the centre: R_n(rho) from its own closed forms, accurate where
-      // it is small (R_n(delta) - Rbar_n(rho) would carry eps R_n(delta))
+    const bool from_table = radial_values(rho, gap, tail_W, tail_dW, W);
+    double* o = out;
+    emit_tail(tail_W, orders.W, c, s, theta_prime, o);
+    emit_tail(tail_dW, orders.dW, c, s, theta_prime, o);
+    if (orders.surface >= 0) {
+      if (!(from_table && table->has_weight())) W = kernel.W_gap(rho, gap);
+      emit_surface(p, W * piece.orientation * jacobian, o);
+    }
+  }
+  /// The tails Rbar_n(rho) of each weight at a node, or in the direct form R_n(rho) (kEdgeGap);
+  /// W at the node when the table gives it. Returns whether the tails came from the table.
+  bool radial_values(double rho, double gap, double* tail_W, double* tail_dW, double& W) const {
+    const int nW = orders.W, nd = orders.dW;
+    const bool from_table = table != nullptr && gap < kEdgeGap * delta;
+    if (full_W != nullptr && gap >= kEdgeGap * delta) {
       if (nW >= 0) kernel.radial_moments(RadialWeight::value, 0.0, rho, nW, tail_W);
       if (nd >= 0) kernel.radial_moments(RadialWeight::gradient, 0.0, rho, nd, tail_dW);
     } else if (from_table) {
@@ -70,38 +86,37 @@ struct PieceIntegrand {
     } else {
       kernel.radial_tails(gap, nW, nd, tail_W, tail_dW);
     }
-    if (full_W != nullptr && gap < 0.5 * delta) {
-      // near the edge R_n(rho) = R_n(delta) - Rbar_n(rho), at least R_n(delta / 2): no cancellation
+    if (full_W != nullptr && gap < kEdgeGap * delta) {
       for (int k = 0; k <= nW; ++k) tail_W[k] = full_W[k] - tail_W[k];
       for (int k = 0; k <= nd; ++k) tail_dW[k] = full_dW[k] - tail_dW[k];
     }
-    double* o = out;
-    auto emit_tail = [&](const double* tail, int n) {
-      if (n < 0) return;
-      double scaled[kMaxRadialOrder + 1];  // (theta' = 0 at rho = 0, where the tails are finite)
-      for (int k = 0; k <= n; ++k) scaled[k] = tail[k] * theta_prime;
-      double ci = 1.0;
-      for (int i = 0; i <= n; ++i, ci *= c) {
-        double sj = ci;
-        for (int j = 0; i + j <= n; ++j, sj *= s) *o++ = sj * scaled[i + j];
-      }
-    };
-    emit_tail(tail_W, nW);
-    emit_tail(tail_dW, nd);
-    if (ns >= 0) {
-      if (!(from_table && table->has_weight())) W = kernel.W_gap(rho, gap);
-      const double w = W * piece.orientation * jacobian;
-      const double nx = w * p.tangent[1],
-                   ny = -w * p.tangent[0];  // n dS = (gamma'_y, -gamma'_x) dt
-      double* ox = o;
-      double* oy = o + triangle_size(ns);
-      double vi = 1.0;
-      for (int i = 0; i <= ns; ++i, vi *= p.v[0]) {
-        double vj = 1.0;
-        for (int j = 0; i + j <= ns; ++j, vj *= p.v[1]) {
-          *ox++ = vi * vj * nx;
-          *oy++ = vi * vj * ny;
-        }
+    return from_table;
+  }
+  /// cos^i sin^j tail_{i+j} theta' for i + j <= n, appended at o.
+  static void emit_tail(const double* tail, int n, double c, double s, double theta_prime,
+                        double*& o) {
+    if (n < 0) return;
+    double scaled[kMaxRadialOrder + 1];  // (theta' = 0 at rho = 0, where the tails are finite)
+    for (int k = 0; k <= n; ++k) scaled[k] = tail[k] * theta_prime;
+    double ci = 1.0;
+    for (int i = 0; i <= n; ++i, ci *= c) {
+      double sj = ci;
+      for (int j = 0; i + j <= n; ++j, sj *= s) *o++ = sj * scaled[i + j];
+    }
+  }
+  /// v_x^i v_y^j w n dS for the surface moments, x then y, at o; w = W orientation dt/du.
+  void emit_surface(const CurvePoint& p, double w, double* o) const {
+    const int ns = orders.surface;
+    const double nx = w * p.tangent[1],
+                 ny = -w * p.tangent[0];  // n dS = (gamma'_y, -gamma'_x) dt
+    double* ox = o;
+    double* oy = o + triangle_size(ns);
+    double vi = 1.0;
+    for (int i = 0; i <= ns; ++i, vi *= p.v[0]) {
+      double vj = 1.0;
+      for (int j = 0; i + j <= ns; ++j, vj *= p.v[1]) {
+        *ox++ = vi * vj * nx;
+        *oy++ = vi * vj * ny;
       }
     }
   }
@@ -120,11 +135,11 @@ double speed(const CurvePiece& piece, double t) {
 /// peak of width w; in u it becomes ~ 1/cosh(u), analytic in a strip, and the whole interval
 /// spans only ~2 ln(2 L / w) in u: Gauss-Kronrod converges exponentially without grading.
 ///
-/// A straight side whose foot (at distance c) is not that close (w = c >= (b - a) / 3) is
+/// A straight side whose foot (at distance c) is not that close (w = c >= (b - a) / kSinhRatio) is
 /// integrated in its angle instead, t = t_min + c tan(u): then rho = c / cos(u) and theta' = 1,
 /// and the integrand, trigonometric powers times Rbar_n(c / cos u), is analytic up to
 /// u = +-pi/2, far beyond the support's crossings at |u| = acos(c / delta); in t its branch
-/// points at t_min +- i c would sit beside the foot, which therefore had to be a break.
+/// points at t_min +- i c would sit beside the foot, which would then have to be a break.
 struct IntervalPlan {
   std::vector<double> breaks;  ///< in t, or in u when w > 0
   double t_min = 0.0, w = 0.0;
@@ -145,9 +160,15 @@ struct IntervalPlan {
 
 /// The longest first panel in the sinh variable: a close centre's interval spans ~2 ln(2 L / w)
 /// in u, and G20-K41 on a panel much longer than ~2.5 fails and is bisected (its 41 nodes
-/// wasted). Measured over the 64 points of bench/curved_bench.cpp: 2.5 takes the fewest nodes
-/// (3 and 2 take ~8% more, no split ~15% more).
+/// wasted). 2.5 takes the fewest nodes over the points of bench/curved_bench.cpp (shorter and
+/// longer caps, or none, take more).
 constexpr double kMaxSinhPanel = 2.5;
+/// The sinh map is taken when the interval is longer than kSinhRatio peak widths w: below, one
+/// panel resolves the peak as it is (chosen with kMaxSinhPanel on the same points).
+constexpr double kSinhRatio = 3;
+/// A floor on |gamma'| that keeps the peak width r_min / |gamma'| finite where a piece's speed
+/// vanishes.
+constexpr double kMinSpeed = 1e-300;
 
 /// Splits every interval of the sorted breaks br longer than `longest` into equal parts.
 void split_long_panels(std::vector<double>& br, double longest) {
@@ -183,8 +204,8 @@ IntervalPlan plan_interval(const CurvePiece& piece, double a, double b,
   plan.t_min = t_min;
   // (x on the piece: rho -> 0 at t_min, where the integrand is only piecewise smooth; the
   // breakpoint suffices)
-  const double width = r_min / std::max(speed(piece, t_min), 1e-300);
-  if (r_min > 0 && width < (b - a) / 3) {  // (a third: measured, as kMaxSinhPanel)
+  const double width = r_min / std::max(speed(piece, t_min), kMinSpeed);
+  if (r_min > 0 && width < (b - a) / kSinhRatio) {
     plan.w = width;
     for (double& t : br) t = std::asinh((t - t_min) / width);
     br.front() = std::asinh((a - t_min) / width);  // ends exactly where the interval ends
@@ -214,9 +235,9 @@ IntervalPlan plan_interval(const CurvePiece& piece, double a, double b,
 ///   int_{Omega*} |xi^i eta^j K| dA >= int_0^d r^{n+1} |K| dr * int_0^{2 pi} |cos^i sin^j| dtheta,
 /// the angular factor 2 B((i + 1)/2, (j + 1)/2); every kernel here has W >= 0 and W' <= 0, so
 /// |int r^{n+1} K dr| is that radial factor. Without it, a support that barely reaches the surface
-/// (a cap of depth 1e-10 delta below a crest) had its tails chased to 1e-14 of their own size,
-/// below the rounding of the gap delta - rho that they depend on: 164 000 nodes, not converged,
-/// for a change far below the moment's accuracy. The surface moments keep their own tolerance.
+/// (a cap of depth 1e-10 delta below a crest) would have its tails chased to 1e-14 of their own
+/// size, below the rounding of the gap delta - rho that they depend on, for a change far below
+/// the moment's accuracy, and would not converge. The surface moments keep their own tolerance.
 template <RadialKernel K>
 std::vector<double> tail_allowance(const K& kernel, const Location& where, MomentOrders orders,
                                    double rel_tol, std::size_t intervals, std::size_t m) {
@@ -358,6 +379,200 @@ Form choose_form(const Location& where, const std::vector<CurvePiece>& pieces,
   return form;
 }
 
+/// R_n(r) of each weight, n up to the orders asked (entries beyond them are 0).
+struct RadialMoments {
+  double W[kMaxRadialOrder + 1] = {}, dW[kMaxRadialOrder + 1] = {};
+};
+
+template <RadialKernel K>
+RadialMoments radial_moments_to(const K& kernel, double r, MomentOrders orders) {
+  RadialMoments out;
+  if (orders.W >= 0) kernel.radial_moments(RadialWeight::value, 0.0, r, orders.W, out.W);
+  if (orders.dW >= 0) kernel.radial_moments(RadialWeight::gradient, 0.0, r, orders.dW, out.dW);
+  return out;
+}
+
+/// The Gaussian's radial tails from their series when it is built (gaussian_tail_table.hpp);
+/// nullptr for the other kernels, or when no piece needs tails.
+template <RadialKernel K>
+const GaussianTailTable* tail_table_for([[maybe_unused]] const K& kernel,
+                                        [[maybe_unused]] const std::vector<CurvePiece>& pieces,
+                                        [[maybe_unused]] MomentOrders orders) {
+  if constexpr (std::is_same_v<K, GaussianKernel>) {
+    if (!pieces.empty() && std::max(orders.W, orders.dW) >= 0) {
+      const GaussianTailTable& t = GaussianTailTable::of(kernel, orders.W, orders.dW, orders.surface >= 0);
+      if (t.ok()) return &t;
+    }
+  }
+  return nullptr;
+}
+
+/// The sums of the inside intervals' integrals, per component: values, estimates, L1 norms.
+struct IntervalSums {
+  std::vector<double> sum, err, l1;
+  explicit IntervalSums(std::size_t m) : sum(m, 0.0), err(m, 0.0), l1(m, 0.0) {}
+};
+
+/// The panel cap of each inside interval's rule: a node costs a few closed-form tails, and an
+/// interval of a wave that winds through the support, or a tangency's narrow peak, may need many
+/// panels before it converges; beyond the cap the interval reports converged = false.
+constexpr int kIntervalMaxPanels = 2000;
+
+/// The cone decomposition at one located centre: what its steps share.
+template <RadialKernel K>
+struct ConeDecomposition {
+  const K& kernel;
+  MomentOrders orders;
+  double delta;
+  const GaussianTailTable* tail_table;
+  Form form;
+  RadialMoments full;  ///< R_n(delta), the full disc's
+
+  /// Integrates (*) over every inside interval; adds the rules' counts to out.
+  IntervalSums integrate_intervals(const std::vector<Interval>& intervals,
+                                   const std::vector<double>& allowance, std::size_t m,
+                                   double rel_tol, SupportMoments& out) const {
+    IntervalSums sums(m);
+    for (const auto& iv : intervals) {
+      const CurvePiece& piece = *iv.piece;
+      const PieceIntegrand<K> integrand{kernel,
+                                        piece,
+                                        orders,
+                                        delta,
+                                        tail_table,
+                                        form.direct ? full.W : nullptr,
+                                        form.direct ? full.dW : nullptr};
+      const IntervalPlan plan = plan_interval(piece, iv.a, iv.b, kernel.breakpoints());
+      auto in_u = [&](double u, double* o) {  // the integrand after t = t_min + w sinh(u)
+        const auto [t, dt] = plan.map(u);
+        integrand.eval(t, dt, o);
+      };
+      const VectorIntegral r =
+          plan.w > 0
+              ? integrate_gauss_kronrod<41>(in_u, plan.breaks, m, rel_tol, kIntervalMaxPanels, allowance)
+              : integrate_gauss_kronrod<41>(integrand, plan.breaks, m, rel_tol, kIntervalMaxPanels,
+                                            allowance);
+      out.evaluations += r.evaluations;
+      out.converged = out.converged && r.converged;
+      for (std::size_t c = 0; c < m; ++c) {
+        sums.sum[c] += r.value[c];
+        sums.err[c] += r.error[c];
+        sums.l1[c] += r.l1[c];
+      }
+    }
+    return sums;
+  }
+
+  /// The nodes' own rounding, relative to the L1 norms: each radial value from its closed form
+  /// (kernel.hpp's bounds) or from the tail table (its a posteriori bound), whichever it came
+  /// from; in the direct form the nodes near the edge take R_n(delta) - Rbar_n(rho): the tail's
+  /// error relative to R_n(rho) >= R_n((1 - kEdgeGap) delta) is at most (g - 1) times its own,
+  /// g = R_n(delta) / R_n((1 - kEdgeGap) delta), and the difference rounds by eps g.
+  double node_rounding(double table_error) const {
+    const double rounding = std::max(kernel.tail_rounding(), table_error);
+    if (!form.direct) return rounding;
+    const RadialMoments edge = radial_moments_to(kernel, (1 - kEdgeGap) * delta, orders);
+    double growth = 1.0;
+    for (int k = 0; k <= orders.W; ++k) growth = std::max(growth, std::abs(full.W[k] / edge.W[k]));
+    for (int k = 0; k <= orders.dW; ++k) growth = std::max(growth, std::abs(full.dW[k] / edge.dW[k]));
+    return std::max(kernel.inner_rounding(), rounding * (growth - 1) + kEps * growth);
+  }
+};
+
+/// What a moment's error adds to its quadrature estimate and the rounding of its sum.
+struct ErrorTerms {
+  double delta, b;
+  bool direct;
+  double node_rounding;  ///< relative to the L1 norm
+  double snap;           ///< the distance of a centre snapped onto the surface, or 0
+  /// Near d = delta a tail scales like (delta - d)^p, p <= 4, so that an error in the geometry
+  /// moves it by up to 4 (error / (delta - d_min)) of its size (its L1 norm bounds the size). In
+  /// the direct form a point's offset errs by a few eps of its distance rho from x (geometry is
+  /// 4 eps delta for segments and circles), which moves R_n(rho) by at most (n + 2) times that
+  /// relative error (|K| decreasing: rho^{n+2} |K(rho)| <= (n + 2) |R_n(rho)|).
+  double geometry, geometry_factor;
+  /// A support that only grazes the surface (its distance within `geometry` of delta, or none
+  /// of its pieces found inside): the part cut off, or not, lies in the annulus
+  /// delta - g < r < delta, g = delta + geometry - distance, of area <= 2 pi delta g; the
+  /// surface inside it is shorter than 2 pi delta (a drop filling the annulus). Each bounds the
+  /// moments it may have missed by its weight's largest value there times delta^(i+j).
+  double graze, W_graze, dW_graze;
+
+  double geometry_of(int n) const { return direct ? (n + 2) * geometry / delta : geometry_factor; }
+  double graze_bound(double weight_max, bool area) const {
+    if (!(graze > 0)) return 0.0;
+    return (area ? 2 * std::numbers::pi * delta * graze : 2 * std::numbers::pi * delta) * weight_max;
+  }
+};
+
+template <RadialKernel K>
+ErrorTerms error_terms(const ConeDecomposition<K>& cone, const Location& where,
+                       const std::vector<CurvePiece>& pieces, double geometry, double table_error) {
+  const K& kernel = cone.kernel;
+  const double delta = cone.delta;
+  const bool on_surface = where.kind == Location::Kind::boundary && !where.resolved_outside;
+  ErrorTerms e{};
+  e.delta = delta;
+  e.b = delta / kernel.h();
+  e.direct = cone.form.direct;
+  e.node_rounding = cone.node_rounding(table_error);
+  // a centre snapped onto the surface: its distance times a bound on the moments' gradient
+  e.snap = on_surface ? where.distance : 0.0;
+  double d_min = delta;
+  for (const auto& piece : pieces) d_min = std::min(d_min, piece.anchor_distance);
+  e.geometry = geometry;
+  e.geometry_factor = 4 * geometry / std::max(delta - d_min, geometry);
+  e.graze = pieces.empty() && !on_surface ? std::max(0.0, delta + geometry - where.distance) : 0.0;
+  const double r_graze = std::max(delta - e.graze, 0.0);
+  e.W_graze = std::max(std::abs(kernel.W(r_graze)), std::abs(kernel.W(delta)));
+  e.dW_graze = std::max(std::abs(kernel.dW_over_r(r_graze)), std::abs(kernel.dW_over_r(delta)));
+  return e;
+}
+
+/// mu_ij of one weight from the sums at components offset + (i, j): the full disc's R_n(delta)
+/// times A_ij (complement form: less the tails) or times the arcs (direct form: plus the pieces').
+void fill_volume(MomentTable& table, RadialWeight weight, int n, std::size_t offset,
+                 const double* full, const MomentTable& angular, const IntervalSums& sums,
+                 const ErrorTerms& e) {
+  if (n < 0) return;
+  table = MomentTable(n);
+  const double delta = e.delta, b = e.b;
+  const TriangleIndex idx{n};
+  for (int i = 0; i <= n; ++i) {
+    for (int j = 0; i + j <= n; ++j) {
+      const std::size_t c = offset + std::size_t(idx(i, j));
+      const double disc = full[i + j] * angular.value(i, j);
+      const double value = e.direct ? disc + sums.sum[c] : disc - sums.sum[c];
+      const double magnitude = std::abs(disc) + sums.l1[c];
+      table.set(i, j, value,
+                sums.err[c] + 4 * kEps * magnitude + std::abs(full[i + j]) * angular.error(i, j) +
+                    (e.node_rounding + e.geometry_of(i + j)) * sums.l1[c] +
+                    e.snap * (i + j + 2 * b * b + 2) / delta * magnitude +
+                    e.graze_bound(weight == RadialWeight::value ? e.W_graze : e.dW_graze, true) *
+                        std::pow(delta, i + j));
+    }
+  }
+}
+
+/// s^x_ij, s^y_ij from the sums at components offset + (i, j) and offset + size + (i, j).
+void fill_surface(SupportMoments& out, int ns, std::size_t offset, std::size_t size,
+                  const IntervalSums& sums, const ErrorTerms& e) {
+  if (ns < 0) return;
+  const double delta = e.delta, b = e.b;
+  out.surface_x = MomentTable(ns);
+  out.surface_y = MomentTable(ns);
+  const TriangleIndex idx{ns};
+  for (int i = 0; i <= ns; ++i) {
+    for (int j = 0; i + j <= ns; ++j) {
+      const std::size_t cx = offset + std::size_t(idx(i, j)), cy = cx + size;
+      const double fx = e.snap * (i + j + 2 * b * b + 2) / delta + e.node_rounding + e.geometry_factor;
+      const double missed = e.graze_bound(e.W_graze, false) * std::pow(delta, i + j);
+      out.surface_x.set(i, j, sums.sum[cx], sums.err[cx] + fx * sums.l1[cx] + missed);
+      out.surface_y.set(i, j, sums.sum[cy], sums.err[cy] + fx * sums.l1[cy] + missed);
+    }
+  }
+}
+
 /// The moments at a located centre from the boundary pieces near it; `geometry` bounds the
 /// rounding of the pieces' offsets from the centre.
 template <RadialKernel K>
@@ -366,138 +581,27 @@ SupportMoments integrate(const K& kernel, Location where, const std::vector<Curv
   const double delta = kernel.support();
   SupportMoments out;
   out.location = std::move(where);
-  const int nW = orders.W, nd = orders.dW, ns = orders.surface;
-  const std::size_t size_W = triangle_size(nW), size_d = triangle_size(nd),
-                    size_s = triangle_size(ns);
+  const std::size_t size_W = triangle_size(orders.W), size_d = triangle_size(orders.dW),
+                    size_s = triangle_size(orders.surface);
   const std::size_t m = size_W + size_d + 2 * size_s;
-  std::vector<double> sum(m, 0.0), err(m, 0.0), l1(m, 0.0);
-  // the Gaussian's radial tails from their series when it is built (gaussian_tail_table.hpp)
-  const GaussianTailTable* tail_table = nullptr;
-  if constexpr (std::is_same_v<K, GaussianKernel>) {
-    if (!pieces.empty() && std::max(nW, nd) >= 0) {
-      const GaussianTailTable& t = GaussianTailTable::of(kernel, nW, nd, ns >= 0);
-      if (t.ok()) tail_table = &t;
-    }
-  }
+  const GaussianTailTable* tail_table = tail_table_for(kernel, pieces, orders);
   const double table_error = tail_table != nullptr ? tail_table->relative_error() : 0.0;
   const std::vector<Interval> intervals = inside_intervals(pieces, delta);
-  const int n_max = std::max(nW, nd);
-  const Form form = choose_form(out.location, pieces, intervals, std::max(n_max, 0));
-  double full_W[kMaxRadialOrder + 1], full_dW[kMaxRadialOrder + 1];
-  if (nW >= 0) kernel.radial_moments(RadialWeight::value, 0.0, delta, nW, full_W);
-  if (nd >= 0) kernel.radial_moments(RadialWeight::gradient, 0.0, delta, nd, full_dW);
+  const int n_max = std::max(orders.W, orders.dW);
+  const ConeDecomposition<K> cone{kernel,
+                                  orders,
+                                  delta,
+                                  tail_table,
+                                  choose_form(out.location, pieces, intervals, std::max(n_max, 0)),
+                                  radial_moments_to(kernel, delta, orders)};
   const std::vector<double> allowance =
       tail_allowance(kernel, out.location, orders, rel_tol, intervals.size(), m);
-  for (const auto& iv : intervals) {
-    const CurvePiece& piece = *iv.piece;
-    const PieceIntegrand<K> integrand{kernel,
-                                      piece,
-                                      orders,
-                                      delta,
-                                      tail_table,
-                                      form.direct ? full_W : nullptr,
-                                      form.direct ? full_dW : nullptr};
-    const IntervalPlan plan = plan_interval(piece, iv.a, iv.b, kernel.breakpoints());
-    auto in_u = [&](double u, double* o) {  // the integrand after t = t_min + w sinh(u)
-      const auto [t, dt] = plan.map(u);
-      integrand.eval(t, dt, o);
-    };
-    const VectorIntegral r =
-        plan.w > 0 ? integrate_gauss_kronrod<41>(in_u, plan.breaks, m, rel_tol, 2000, allowance)
-                   : integrate_gauss_kronrod<41>(integrand, plan.breaks, m, rel_tol, 2000, allowance);
-    out.evaluations += r.evaluations;
-    out.converged = out.converged && r.converged;
-    for (std::size_t c = 0; c < m; ++c) {
-      sum[c] += r.value[c];
-      err[c] += r.error[c];
-      l1[c] += r.l1[c];
-    }
-  }
-
-  const bool on_surface =
-      out.location.kind == Location::Kind::boundary && !out.location.resolved_outside;
-  // a centre snapped onto the surface: its distance times a bound on the moments' gradient
-  const double h = kernel.h(), b = delta / h;
-  // the nodes' own rounding: each radial value from its closed form (kernel.hpp's bounds) or
-  // from the tail table (its a posteriori bound), whichever it came from; in the direct form the
-  // nodes near the edge take R_n(delta) - Rbar_n(rho): the tail's error relative to
-  // R_n(rho) >= R_n(delta / 2) is at most (g - 1) times its own, g = R_n(delta) / R_n(delta / 2),
-  // and the difference rounds by eps g
-  double kernel_rounding = std::max(kernel.tail_rounding(), table_error);
-  if (form.direct) {
-    double half_W[kMaxRadialOrder + 1], half_dW[kMaxRadialOrder + 1], growth = 1.0;
-    if (nW >= 0) kernel.radial_moments(RadialWeight::value, 0.0, 0.5 * delta, nW, half_W);
-    if (nd >= 0) kernel.radial_moments(RadialWeight::gradient, 0.0, 0.5 * delta, nd, half_dW);
-    for (int k = 0; k <= nW; ++k) growth = std::max(growth, std::abs(full_W[k] / half_W[k]));
-    for (int k = 0; k <= nd; ++k) growth = std::max(growth, std::abs(full_dW[k] / half_dW[k]));
-    kernel_rounding =
-        std::max(kernel.inner_rounding(), kernel_rounding * (growth - 1) + kEps * growth);
-  }
-  const double snap = on_surface ? out.location.distance : 0.0;
-  // Near d = delta a tail scales like (delta - d)^p, p <= 4, so that an error in the geometry
-  // moves it by up to 4 (error / (delta - d_min)) of its size (its L1 norm bounds the size). In
-  // the direct form a point's offset errs by a few eps of its distance rho from x (geometry is
-  // 4 eps delta for segments and circles), which moves R_n(rho) by at most (n + 2) times that
-  // relative error (|K| decreasing: rho^{n+2} |K(rho)| <= (n + 2) |R_n(rho)|).
-  double d_min = delta;
-  for (const auto& piece : pieces) d_min = std::min(d_min, piece.anchor_distance);
-  const double geometry_factor = 4 * geometry / std::max(delta - d_min, geometry);
-  auto geometry_of = [&](int n) {
-    return form.direct ? (n + 2) * geometry / delta : geometry_factor;
-  };
-  // A support that only grazes the surface (its distance within `geometry` of delta, or none
-  // of its pieces found inside): the part cut off, or not, lies in the annulus
-  // delta - g < r < delta, g = delta + geometry - distance, of area <= 2 pi delta g; the
-  // surface inside it is shorter than 2 pi delta (a drop filling the annulus). Each bounds the
-  // moments it may have missed by its weight's largest value there times delta^(i+j).
-  const double graze = pieces.empty() && !on_surface
-                           ? std::max(0.0, delta + geometry - out.location.distance)
-                           : 0.0;
-  auto graze_bound = [&](double weight_max, bool area) {
-    if (!(graze > 0)) return 0.0;
-    return (area ? 2 * std::numbers::pi * delta * graze : 2 * std::numbers::pi * delta) * weight_max;
-  };
-  const double r_graze = std::max(delta - graze, 0.0);
-  const double W_graze = std::max(std::abs(kernel.W(r_graze)), std::abs(kernel.W(delta)));
-  const double dW_graze =
-      std::max(std::abs(kernel.dW_over_r(r_graze)), std::abs(kernel.dW_over_r(delta)));
-  auto fill = [&](MomentTable& table, RadialWeight weight, int n, std::size_t offset) {
-    if (n < 0) return;
-    table = MomentTable(n);
-    const double* full = weight == RadialWeight::value ? full_W : full_dW;
-    const TriangleIndex idx{n};
-    for (int i = 0; i <= n; ++i) {
-      for (int j = 0; i + j <= n; ++j) {
-        const std::size_t c = offset + std::size_t(idx(i, j));
-        const double disc = full[i + j] * form.angular.value(i, j);
-        const double value = form.direct ? disc + sum[c] : disc - sum[c];
-        const double magnitude = std::abs(disc) + l1[c];
-        table.set(i, j, value,
-                  err[c] + 4 * kEps * magnitude + std::abs(full[i + j]) * form.angular.error(i, j) +
-                      (kernel_rounding + geometry_of(i + j)) * l1[c] +
-                      snap * (i + j + 2 * b * b + 2) / delta * magnitude +
-                      graze_bound(weight == RadialWeight::value ? W_graze : dW_graze, true) *
-                          std::pow(delta, i + j));
-      }
-    }
-  };
-  fill(out.W, RadialWeight::value, nW, 0);
-  fill(out.dW, RadialWeight::gradient, nd, size_W);
-  if (ns >= 0) {
-    out.surface_x = MomentTable(ns);
-    out.surface_y = MomentTable(ns);
-    const TriangleIndex idx{ns};
-    for (int i = 0; i <= ns; ++i) {
-      for (int j = 0; i + j <= ns; ++j) {
-        const std::size_t cx = size_W + size_d + std::size_t(idx(i, j)), cy = cx + size_s;
-        const double fx =
-            snap * (i + j + 2 * b * b + 2) / delta + kernel_rounding + geometry_factor;
-        const double missed = graze_bound(W_graze, false) * std::pow(delta, i + j);
-        out.surface_x.set(i, j, sum[cx], err[cx] + fx * l1[cx] + missed);
-        out.surface_y.set(i, j, sum[cy], err[cy] + fx * l1[cy] + missed);
-      }
-    }
-  }
+  const IntervalSums sums = cone.integrate_intervals(intervals, allowance, m, rel_tol, out);
+  const ErrorTerms e = error_terms(cone, out.location, pieces, geometry, table_error);
+  fill_volume(out.W, RadialWeight::value, orders.W, 0, cone.full.W, cone.form.angular, sums, e);
+  fill_volume(out.dW, RadialWeight::gradient, orders.dW, size_W, cone.full.dW, cone.form.angular, sums,
+              e);
+  fill_surface(out, orders.surface, size_W + size_d, size_s, sums, e);
   return out;
 }
 

@@ -1,11 +1,11 @@
 // Moments of a radial kernel over the truncated support Omega_* = B_delta(x) ∩ Omega for any
-// free surface of surface.hpp (issue 4), in local coordinates xi = x* - x, eta = y* - y:
+// free surface of surface.hpp, in local coordinates xi = x* - x, eta = y* - y:
 //
 //   mu^W_ij  = int_{Omega*} xi^i eta^j W(r) dA,      mu^dW_ij = int_{Omega*} xi^i eta^j W'(r)/r dA,
 //   s^x_ij, s^y_ij = int_{dOmega_F ∩ B_delta} xi^i eta^j W(r) n*_{x,y} dS*   (the free-surface part
-//                    of d Omega*; W = 0 on the support circle, PAPER_NOTES §1).
+//                    of d Omega*; W = 0 on the support circle, docs/conventions.md).
 //
-// Method: the cone decomposition from the kernel centre (PAPER_NOTES §6). With R_n(rho) =
+// Method: the cone decomposition from the kernel centre (docs/method.md). With R_n(rho) =
 // int_0^rho r^{n+1} K dr (K = W or W'/r) and n = i + j, every boundary piece of Omega* gives
 // int cos^i sin^j R_n(rho(t)) dtheta(t); the support-circle arcs give R_n(delta) times an angular
 // integral. Writing R_n(rho) = R_n(delta) - Rbar_n(rho), Rbar_n(rho) = int_rho^delta r^{n+1} K dr,
@@ -18,7 +18,7 @@
 //
 // Only the free-surface pieces inside the disc are integrated, where Rbar_n vanishes at the
 // ends (rho = delta): the support barely touching the surface gives a small, accurately
-// integrated correction to the full-disc value (the cancellation of PAPER_NOTES §6 avoided).
+// integrated correction to the full-disc value (the cancellation of docs/method.md avoided).
 // Each piece is split at its crossings of the support circle and of the kernel's break radii,
 // at its points nearest x (where, for a centre close to the surface, t - t_min = w sinh(u)
 // turns theta's peak of width w into a smooth bump; a straight side whose foot is farther is
