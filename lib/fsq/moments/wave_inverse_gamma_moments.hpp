@@ -33,12 +33,12 @@
 // angle, and the Gamma evaluations' estimates propagated through phi (|d phi| <= e / Gamma^2)
 // integrated against |W'|, times delta^{i+j}; J to the accuracy nu = mu + J needs.
 //
-// Cost: some 10^4 radial nodes, each one adaptive Gamma(x*) (30-250 us): 1-2 s a point, sharp
-// crests (delta A k^2 > 1, swallowtails below them) included. Those took minutes until two
-// fixes in the cone decomposition of Gamma(x*): the wave's partition at the critical points of
-// rho^2 isolates them with a bound on the third derivative (curve.cpp; it bisected 62 000
-// intervals where the evolute passes near x*), and the tails of a support that barely reaches a
-// crest are integrated to the moment's accuracy, not their own (support_moments.cpp).
+// Cost: every radial node is one adaptive Gamma(x*), so a point costs far more than under a flat
+// surface or a disc (docs/performance.md). Sharp crests (delta A k^2 > 1, swallowtails below
+// them) stay within that because the cone decomposition of Gamma(x*) isolates the wave's critical
+// points of rho^2 with a bound on the third derivative (curve.cpp), instead of bisecting where the
+// evolute passes near x*, and integrates the tails of a support that barely reaches a crest to
+// the moment's accuracy, not their own (support_moments.cpp).
 #pragma once
 
 #include "fsq/moments/inverse_gamma_moments.hpp"
