@@ -138,7 +138,7 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel_any, const Gamma
     };
     const double range[] = {0.0, std::numbers::pi};
     // smooth on each piece after the substitution: the G20-K41 rule needs the fewest nodes
-    const auto r = integrate_gauss_kronrod<41, true>(integrand, range, m, rel_tol, 400, abs_tol);
+    const auto r = integrate_gauss_kronrod<41, true>(integrand, range, m, rel_tol, kBandMaxPanels, abs_tol);
     // J is needed only to the accuracy of nu = mu + J: a band far thinner than the support (a
     // point near depth 2 delta) may stop at the panel limit on its own round-off and still be
     // well within that (judged below, once J is summed)

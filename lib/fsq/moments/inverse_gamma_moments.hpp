@@ -33,6 +33,11 @@ struct InverseGammaMoments {
   bool converged = true;
 };
 
+/// The panel cap of each adaptive rule of a band integral (outer, angular and radial): a node
+/// costs Gamma(x*) or a whole ray, and J is needed only to the accuracy of nu (band_tolerances),
+/// which a rule meets long before; one that does not stops here and reports converged = false.
+inline constexpr int kBandMaxPanels = 400;
+
 /// An (i, j) of a moment table.
 struct MomentIndex {
   int i, j;

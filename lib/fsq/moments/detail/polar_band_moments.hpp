@@ -96,7 +96,8 @@ void polar_band_moments(const K& k, Vec2 x, const std::vector<double>& events, c
         f[nr] = std::abs(w) * complement_error / (gamma * gamma);
       };
       const double range[] = {0.0, kPi};
-      const VectorIntegral r = integrate_gauss_kronrod<41>(integrand, range, nr + 1, rel_tol, 400, radial_abs_tol);
+      const VectorIntegral r = integrate_gauss_kronrod<41>(integrand, range, nr + 1, rel_tol, kBandMaxPanels,
+                                                           radial_abs_tol);
       out.evaluations += r.evaluations;
       out.converged = out.converged && r.converged;
       for (std::size_t n = 0; n < nr; ++n) {
@@ -125,7 +126,7 @@ void polar_band_moments(const K& k, Vec2 x, const std::vector<double>& events, c
       for (std::size_t n = 0; n <= nr; ++n) f[nc + n] = jac * radial[nr + n];
     };
     const double range[] = {0.0, kPi};
-    const VectorIntegral r = integrate_gauss_kronrod<41>(integrand, range, na, rel_tol, 400, abs_tol);
+    const VectorIntegral r = integrate_gauss_kronrod<41>(integrand, range, na, rel_tol, kBandMaxPanels, abs_tol);
     out.converged = out.converged && r.converged;
     for (std::size_t q = 0; q < nc; ++q) {
       j_value[q] += r.value[q];
