@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <numbers>
@@ -63,11 +62,16 @@ std::pair<std::vector<double>, std::vector<double>> rotate_moments(
   return {J, J_error};
 }
 
+/// x seen from the disc: its distance D from the centre c, the direction (cb, sb) of x - c, its
+/// depth g (>= 0 in the fluid), and the reach of x* - x in the band.
+struct DiscView {
+  double D, cb, sb, g, reach;
+  bool fluid_inside;
+  double depth_of(double sigma) const { return fluid_inside ? g - sigma : g + sigma; }
+};
+
 template <RadialKernel K>
-InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurface& disc, Vec2 x,
-                            const MomentTable& mu_dW, int order, double rel_tol) {
-  InverseGammaMoments out;
-  out.nu = MomentTable(order);
+DiscView disc_view(const K& k, const DiscSurface& disc, Vec2 x) {
   const double delta = k.support(), R = disc.radius;
   const double ax = x[0] - disc.centre[0], ay = x[1] - disc.centre[1];
   const double D = std::hypot(ax, ay);
@@ -79,142 +83,217 @@ InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurfa
                    qR = R;
   const double g_drop = double((qR * qR - (qx * qx + qy * qy)) / (qR + __float128(D)));
   const double g = disc.fluid_inside ? g_drop : -g_drop;  // >= 0 in the fluid
-  auto depth_of = [&](double sigma) { return disc.fluid_inside ? g - sigma : g + sigma; };
   // |x* - x| <= reach in the band: in a drop x* lies within R of the centre, x within D of it.
   // The moments' error scales are reach^{i+j} |M_00|, sharper than delta^{i+j} for a small drop.
   const double reach = disc.fluid_inside ? std::min(delta, R + D) : delta;
+  return {D, cb, sb, g, reach, disc.fluid_inside};
+}
 
+/// The outer integral's pieces in sigma over [lo, hi]: where M_ij(s) or phi is not smooth.
+template <RadialKernel K>
+std::vector<double> sigma_cuts(const K& k, const GammaTable& table, const DiscView& v, double lo,
+                               double hi) {
+  const double delta = k.support(), D = v.D;
+  std::vector<double> cuts{lo, hi};
+  auto add = [&](double sigma) {
+    if (sigma > lo && sigma < hi) cuts.push_back(sigma);
+  };
+  add(0.0);                // s = D: x* = x on the circle
+  add(delta - 2 * D);      // s = delta - D: the circle inside the support
+  for (double r : k.breakpoints()) {
+    add(r);                                  // s = D + r
+    add(D >= r ? -r : r - 2 * D);            // s = |D - r|
+  }
+  for (double b : table.breakpoints()) add(v.fluid_inside ? v.g - b : b - v.g);
+  std::sort(cuts.begin(), cuts.end());
+  return cuts;
+}
+
+/// M'_ij(sigma) (local frame): the integral of xi'^i eta'^j W'/r over the arc of the circle of
+/// radius s = D + sigma about the centre inside the support, theta and -theta together. Keeps
+/// the inner rules' largest error relative to reach^{i+j} |M_00|.
+template <RadialKernel K>
+struct ArcMoments {
+  const K& k;
+  double D, reach, rel_tol;
+  std::span<const MomentIndex> local;
+  InverseGammaMoments& out;
+  double inner_ratio = 0.0;
+
+  void operator()(double sigma, double* m) {
+    const std::size_t nl = local.size();
+    const double delta = k.support();
+    std::fill(m, m + nl, 0.0);
+    const double s = D + sigma;
+    // 1 - cos theta_m = (delta^2 - sigma^2) / (2 s D), accurate near theta_m = 0
+    double theta_m = kPi;
+    if (s * D > 0) {
+      const double one_minus_c = (delta - sigma) * (delta + sigma) / (2 * s * D);
+      if (one_minus_c <= 0) return;
+      if (one_minus_c < 2) theta_m = 2 * std::asin(std::sqrt(0.5 * one_minus_c));
+    }
+    // 0, theta_m and the breakpoints' angles (a kernel has at most kMaxPieces - 1 breakpoints):
+    // on the stack, as this runs at every outer node
+    std::array<double, PiecewisePolynomialKernel::kMaxPieces + 1> breaks{0.0, theta_m};
+    std::size_t n_breaks = 2;
+    for (double r : k.breakpoints()) {
+      if (s * D <= 0) break;
+      const double omc = (r - sigma) * (r + sigma) / (2 * s * D);
+      if (omc > 0 && omc < 2) {
+        const double t = 2 * std::asin(std::sqrt(0.5 * omc));
+        if (t > 0 && t < theta_m) breaks[n_breaks++] = t;
+      }
+    }
+    // at most kMaxPieces + 1 angles, said to GCC: its -Warray-bounds sees std::sort's branch for
+    // long ranges
+    if (n_breaks > breaks.size()) __builtin_unreachable();
+    std::sort(breaks.begin(), breaks.begin() + std::ptrdiff_t(n_breaks));
+    auto arc = [&](double theta, double* f) {
+      // sin theta = 2 sin(theta/2) cos(theta/2): one sincos a node
+      const double half = std::sin(0.5 * theta), half_cos = std::cos(0.5 * theta);
+      const double st = 2 * half * half_cos;
+      const double r = std::sqrt(sigma * sigma + 4 * s * D * half * half);
+      const double w = k.dW_over_r(r);
+      // x* - x in the local frame: xi' = s cos theta - D without cancellation, eta' = s sin theta;
+      // the arc's halves +-theta give 2 xi'^i eta'^j (j even)
+      const double xr = sigma - 2 * s * half * half, yr = s * st;
+      for (std::size_t q = 0; q < nl; ++q) f[q] = 2 * w * ipow(xr, local[q].i) * ipow(yr, local[q].j);
+    };
+    // G20-K41: one panel resolves the arc (the Gaussian in theta spans at most b widths)
+    const VectorIntegral r =
+        integrate_gauss_kronrod<41>(arc, std::span<const double>(breaks.data(), n_breaks), nl, rel_tol);
+    out.evaluations += r.evaluations;
+    out.converged = out.converged && r.converged;
+    // W'/r <= 0 for every fsq kernel: |xi^i eta^j W'/r| <= reach^{i+j} |W'/r|, so each
+    // component's error is a multiple of reach^{i+j} |M_00|, the largest kept for J_00
+    const double scale = std::abs(r.value[0]);
+    for (std::size_t q = 0; q < nl; ++q) {
+      m[q] = r.value[q];
+      if (scale > 0)
+        inner_ratio = std::max(inner_ratio,
+                               r.error[q] / (std::pow(reach, local[q].i + local[q].j) * scale));
+    }
+  }
+};
+
+/// J'_ab in the local frame with its error, and the table error's two weights:
+/// int_band |W'/r| / Gamma*^2 and int_band |W'/r| phi (1 + phi) (the table error e + rho (1 - Gamma)
+/// moves phi by (e + rho (1 - Gamma)) / Gamma^2 <= e (1 + phi)^2 + rho phi (1 + phi)).
+struct LocalBand {
+  std::vector<double> value, error;
+  double table_weight = 0.0, table_relative_weight = 0.0;
+  explicit LocalBand(std::size_t nl) : value(nl, 0.0), error(nl, 0.0) {}
+};
+
+/// The outer integral over the band [lo, hi] in sigma, piece by piece.
+template <RadialKernel K>
+LocalBand band_integral(const K& k, const GammaTable& table, const DiscView& v,
+                        std::span<const MomentIndex> local, double lo, double hi,
+                        const MomentTable& mu_dW, int order, double rel_tol, InverseGammaMoments& out) {
+  const std::size_t nl = local.size();
+  LocalBand band(nl);
+  const std::vector<double> cuts = sigma_cuts(k, table, v, lo, hi);
+  ArcMoments<K> inner{k, v.D, v.reach, rel_tol, local, out};
+  std::vector<double> m(nl);
+  // J to the accuracy nu needs, shared by the pieces and by the rotation's coefficients (|P_ab|
+  // sum to at most 2^order); the two table weights are not chased
+  const std::vector<double> abs_tol =
+      band_tolerances(local, rel_tol, v.reach, std::abs(mu_dW.value(0, 0)),
+                      double(cuts.size()) * std::ldexp(1.0, order), 2);
+  for (std::size_t p = 0; p + 1 < cuts.size(); ++p) {
+    const double alpha = cuts[p], beta = cuts[p + 1];
+    if (!(beta > alpha)) continue;
+    auto integrand = [&](double u, double* f) {
+      const double sigma = alpha + (beta - alpha) * 0.5 * (1 - std::cos(u));
+      const double s = v.D + sigma;
+      const double jac = 0.5 * (beta - alpha) * std::sin(u);
+      const double phi = table.phi(std::max(v.depth_of(sigma), 0.0));
+      if (phi == 0.0 || jac == 0.0) {
+        std::fill(f, f + nl + 2, 0.0);
+        return;
+      }
+      inner(sigma, m.data());
+      for (std::size_t c = 0; c < nl; ++c) f[c] = jac * phi * s * m[c];
+      // the table error's weights: |M_00| = int |W'/r| (W'/r <= 0), 1/Gamma^2 = (1 + phi)^2
+      f[nl] = jac * s * std::abs(m[0]) * (1 + phi) * (1 + phi);
+      f[nl + 1] = jac * s * std::abs(m[0]) * phi * (1 + phi);
+    };
+    const double range[] = {0.0, kPi};
+    const auto r = integrate_gauss_kronrod<21>(integrand, range, nl + 2, rel_tol, kBandMaxPanels, abs_tol);
+    out.converged = out.converged && r.converged;
+    for (std::size_t q = 0; q < nl; ++q) {
+      band.value[q] += r.value[q];
+      band.error[q] += r.error[q];
+    }
+    band.table_weight += r.value[nl] + r.error[nl];
+    band.table_relative_weight += r.value[nl + 1] + r.error[nl + 1];
+  }
+  for (std::size_t q = 0; q < nl; ++q)
+    band.error[q] += inner.inner_ratio * std::pow(v.reach, local[q].i + local[q].j) * std::abs(band.value[0]);
+  return band;
+}
+
+template <RadialKernel K>
+InverseGammaMoments compute(const K& k, const GammaTable& table, const DiscSurface& disc, Vec2 x,
+                            const MomentTable& mu_dW, int order, double rel_tol) {
+  InverseGammaMoments out;
+  out.nu = MomentTable(order);
+  const double delta = k.support();
+  const DiscView v = disc_view(k, disc, x);
   std::vector<MomentIndex> comps;
   for (int i = 0; i <= order; ++i)
     for (int j = 0; i + j <= order; ++j) comps.push_back({i, j});
   // The band integrals are taken in x's local frame (xi', eta') = (along x - c, across it), where
   // the disc is symmetric about eta' = 0: the moments odd in eta' vanish and the two halves of an
   // arc (theta and -theta) add without cancellation. (Summed in the global frame, xi and eta of
-  // the two halves cancel to |sigma| / delta of their size: at h = 1e-4 R the inner rules could
-  // not converge and a point took up to a minute.) rotate_moments() turns them into the global ones.
+  // the two halves would cancel to |sigma| / delta of their size, beyond what the inner rules can
+  // resolve at h = 1e-4 R.) rotate_moments() turns them into the global ones.
   std::vector<MomentIndex> local;
   for (int i = 0; i <= order; ++i)
     for (int j = 0; i + j <= order; j += 2) local.push_back({i, j});
-  const std::size_t nl = local.size();
 
   // the band where phi may be nonzero (depth < delta, s >= 0), within the support's annulus
-  const double band_lo = disc.fluid_inside ? std::max(g - delta, -D) : -g;
-  const double band_hi = disc.fluid_inside ? g : delta - g;
+  const double band_lo = disc.fluid_inside ? std::max(v.g - delta, -v.D) : -v.g;
+  const double band_hi = disc.fluid_inside ? v.g : delta - v.g;
   const double lo = std::max(band_lo, -delta), hi = std::min(band_hi, delta);
-  std::vector<double> j_value(nl, 0.0), j_error(nl, 0.0);  // local frame
-  // int_band |W'/r| / Gamma*^2 and int_band |W'/r| phi (1 + phi): the table error e + rho (1 - Gamma)
-  // moves phi by (e + rho (1 - Gamma)) / Gamma^2 <= e (1 + phi)^2 + rho phi (1 + phi)
-  double table_weight = 0.0, table_relative_weight = 0.0;
-  if (hi > lo) {
-    std::vector<double> cuts{lo, hi};
-    auto add = [&](double sigma) {
-      if (sigma > lo && sigma < hi) cuts.push_back(sigma);
-    };
-    add(0.0);                // s = D: x* = x on the circle
-    add(delta - 2 * D);      // s = delta - D: the circle inside the support
-    for (double r : k.breakpoints()) {
-      add(r);                                  // s = D + r
-      add(D >= r ? -r : r - 2 * D);            // s = |D - r|
-    }
-    for (double b : table.breakpoints()) add(disc.fluid_inside ? g - b : b - g);
-    std::sort(cuts.begin(), cuts.end());
-
-    // M'_ij (local frame) at offset sigma into m[0..nl); the inner quadratures' largest error
-    // relative to reach^{i+j} |M_00|
-    double inner_ratio = 0.0;
-    const auto radii = k.breakpoints();
-    auto inner = [&](double sigma, double* m) {
-      std::fill(m, m + nl, 0.0);
-      const double s = D + sigma;
-      // 1 - cos theta_m = (delta^2 - sigma^2) / (2 s D), accurate near theta_m = 0
-      double theta_m = kPi;
-      if (s * D > 0) {
-        const double one_minus_c = (delta - sigma) * (delta + sigma) / (2 * s * D);
-        if (one_minus_c <= 0) return;
-        if (one_minus_c < 2) theta_m = 2 * std::asin(std::sqrt(0.5 * one_minus_c));
-      }
-      // 0, theta_m and the breakpoints' angles (a kernel has at most kMaxPieces - 1 breakpoints):
-      // on the stack, as this runs at every outer node
-      std::array<double, PiecewisePolynomialKernel::kMaxPieces + 1> breaks{0.0, theta_m};
-      std::size_t n_breaks = 2;
-      for (double r : radii) {
-        if (s * D <= 0) break;
-        const double omc = (r - sigma) * (r + sigma) / (2 * s * D);
-        if (omc > 0 && omc < 2) {
-          const double t = 2 * std::asin(std::sqrt(0.5 * omc));
-          if (t > 0 && t < theta_m) breaks[n_breaks++] = t;
-        }
-      }
-      std::sort(breaks.begin(), breaks.begin() + std::ptrdiff_t(n_breaks));
-      auto arc = [&](double theta, double* f) {
-        // sin theta = 2 sin(theta/2) cos(theta/2): one sincos a node
-        const double half = std::sin(0.5 * theta), half_cos = std::cos(0.5 * theta);
-        const double st = 2 * half * half_cos;
-        const double r = std::sqrt(sigma * sigma + 4 * s * D * half * half);
-        const double w = k.dW_over_r(r);
-        // x* - x in the local frame: xi' = s cos theta - D without cancellation, eta' = s sin theta;
-        // the arc's halves +-theta give 2 xi'^i eta'^j (j even)
-        const double xr = sigma - 2 * s * half * half, yr = s * st;
-        for (std::size_t q = 0; q < nl; ++q) f[q] = 2 * w * ipow(xr, local[q].i) * ipow(yr, local[q].j);
-      };
-      // G20-K41: one panel resolves the arc (the Gaussian in theta spans at most b widths)
-      const VectorIntegral r =
-          integrate_gauss_kronrod<41>(arc, std::span<const double>(breaks.data(), n_breaks), nl, rel_tol);
-      out.evaluations += r.evaluations;
-      out.converged = out.converged && r.converged;
-      // W'/r <= 0 for every fsq kernel: |xi^i eta^j W'/r| <= reach^{i+j} |W'/r|, so each
-      // component's error is a multiple of reach^{i+j} |M_00|, the largest kept for J_00
-      const double scale = std::abs(r.value[0]);
-      for (std::size_t q = 0; q < nl; ++q) {
-        m[q] = r.value[q];
-        if (scale > 0)
-          inner_ratio = std::max(inner_ratio,
-                                 r.error[q] / (std::pow(reach, local[q].i + local[q].j) * scale));
-      }
-    };
-
-    std::vector<double> m(nl);
-    // J to the accuracy nu needs, shared by the pieces and by the rotation's coefficients (|P_ab|
-    // sum to at most 2^order); the two table weights are not chased
-    const std::vector<double> abs_tol =
-        band_tolerances(local, rel_tol, reach, std::abs(mu_dW.value(0, 0)),
-                        double(cuts.size()) * std::ldexp(1.0, order), 2);
-    for (std::size_t p = 0; p + 1 < cuts.size(); ++p) {
-      const double alpha = cuts[p], beta = cuts[p + 1];
-      if (!(beta > alpha)) continue;
-      auto integrand = [&](double u, double* f) {
-        const double sigma = alpha + (beta - alpha) * 0.5 * (1 - std::cos(u));
-        const double s = D + sigma;
-        const double jac = 0.5 * (beta - alpha) * std::sin(u);
-        const double phi = table.phi(std::max(depth_of(sigma), 0.0));
-        if (phi == 0.0 || jac == 0.0) {
-          std::fill(f, f + nl + 2, 0.0);
-          return;
-        }
-        inner(sigma, m.data());
-        for (std::size_t c = 0; c < nl; ++c) f[c] = jac * phi * s * m[c];
-        // the table error's weights: |M_00| = int |W'/r| (W'/r <= 0), 1/Gamma^2 = (1 + phi)^2
-        f[nl] = jac * s * std::abs(m[0]) * (1 + phi) * (1 + phi);
-        f[nl + 1] = jac * s * std::abs(m[0]) * phi * (1 + phi);
-      };
-      const double range[] = {0.0, kPi};
-      const auto r = integrate_gauss_kronrod<21>(integrand, range, nl + 2, rel_tol, 400, abs_tol);
-      out.converged = out.converged && r.converged;
-      for (std::size_t q = 0; q < nl; ++q) {
-        j_value[q] += r.value[q];
-        j_error[q] += r.error[q];
-      }
-      table_weight += r.value[nl] + r.error[nl];
-      table_relative_weight += r.value[nl + 1] + r.error[nl + 1];
-    }
-    for (std::size_t q = 0; q < nl; ++q)
-      j_error[q] += inner_ratio * std::pow(reach, local[q].i + local[q].j) * std::abs(j_value[0]);
-  }
-  const auto [J, J_error] = rotate_moments(cb, sb, order, local, j_value, j_error, comps);
+  LocalBand band(local.size());
+  if (hi > lo) band = band_integral(k, table, v, local, lo, hi, mu_dW, order, rel_tol, out);
+  const auto [J, J_error] = rotate_moments(v.cb, v.sb, order, local, band.value, band.error, comps);
   assemble_inverse_gamma_moments(
-      out.nu, mu_dW, comps, J, J_error, reach,
-      table.error() * table_weight + table.relative_error() * table_relative_weight);
+      out.nu, mu_dW, comps, J, J_error, v.reach,
+      table.error() * band.table_weight + table.relative_error() * band.table_relative_weight);
   return out;
+}
+
+/// The radial integral samples the disc's Gamma table to the round-off floor of fsq's estimates
+/// (kMinTolerance), relative to itself, so that the table serves every scene tolerance; a sample
+/// that reaches the panel cap keeps its estimate, which the table's error carries.
+constexpr double kSampleTolerance = 1e-15;
+constexpr int kSampleMaxPanels = 400;
+
+/// The angle of the circle of radius r about x* (at depth D, s from the centre) outside the
+/// fluid, and the angle inside it, 2 pi minus the other.
+struct CircleAngles {
+  double outside, inside;
+};
+
+/// omega = 4 asin sqrt(w/2); where w/2 nears 1 (the circle about x* nearly all outside the drop,
+/// or inside the cavity) asin loses digits, and omega = 2 pi - 4 asin sqrt(1 - w/2) with 1 - w/2
+/// formed from its own factors: (r_full - r)(r + D) / (4 s r) for a drop, (r + D)(r + 2 R + D) /
+/// (4 s r) for a cavity, r_full - r = (r_full - b) + (b - r) at a node r of a piece ending at b.
+CircleAngles circle_angles(const DiscSurface& disc, double D, double s, double r_full, double r,
+                           double b, double b_minus_r) {
+  const double R = disc.radius;
+  const double half_w = disc.fluid_inside ? (r - D) * (r - D + 2 * R) / (4 * s * r)
+                                          : (r - D) * (2 * R + D - r) / (4 * s * r);
+  if (half_w <= 0.5) {
+    const double omega = 4 * std::asin(std::sqrt(std::clamp(half_w, 0.0, 1.0)));
+    return {omega, 2 * kPi - omega};
+  }
+  const double rest = disc.fluid_inside ? ((r_full - b) + b_minus_r) * (r + D) / (4 * s * r)
+                                        : (r + D) * (r + 2 * R + D) / (4 * s * r);
+  const double omega_in = 4 * std::asin(std::sqrt(std::clamp(rest, 0.0, 1.0)));
+  return {2 * kPi - omega_in, omega_in};
 }
 
 /// The radial integral at depth D: 1 - Gamma = int r W omega dr (omega the angle of the circle of
@@ -246,31 +325,17 @@ std::pair<double, double> radial_integral(const K& k, const DiscSurface& disc, d
       const double r = a + (b - a) * 0.5 * (1 - std::cos(u));
       const double gap = (delta - b) + (b - a) * 0.5 * (1 + std::cos(u));  // delta - r, accurate near delta
       const double jac = 0.5 * (b - a) * std::sin(u);
-      double omega = 2 * kPi, omega_in = 0.0;
+      CircleAngles omega{2 * kPi, 0.0};
       if (!full) {
-        // omega = 4 asin sqrt(w/2); where w/2 nears 1 (the circle about x* nearly all outside
-        // the drop, or inside the cavity) asin loses digits, and omega = 2 pi - 4 asin sqrt(1 -
-        // w/2) with 1 - w/2 formed from its own factors: (r_full - r)(r + D) / (4 s r) for a drop,
-        // (r + D)(r + 2 R + D) / (4 s r) for a cavity
         const double u_minus = (b - a) * 0.5 * (1 + std::cos(u));  // b - r
-        const double half_w = disc.fluid_inside ? (r - D) * (r - D + 2 * R) / (4 * s * r)
-                                                : (r - D) * (2 * R + D - r) / (4 * s * r);
-        if (half_w <= 0.5) {
-          omega = 4 * std::asin(std::sqrt(std::clamp(half_w, 0.0, 1.0)));
-          omega_in = 2 * kPi - omega;
-        } else {
-          const double rest = disc.fluid_inside ? ((r_full - b) + u_minus) * (r + D) / (4 * s * r)
-                                                : (r + D) * (r + 2 * R + D) / (4 * s * r);
-          omega_in = 4 * std::asin(std::sqrt(std::clamp(rest, 0.0, 1.0)));
-          omega = 2 * kPi - omega_in;
-        }
+        omega = circle_angles(disc, D, s, r_full, r, b, u_minus);
       }
-      f[0] = jac * r * k.W_gap(r, gap) * (inside ? omega_in : omega);
+      f[0] = jac * r * k.W_gap(r, gap) * (inside ? omega.inside : omega.outside);
       f[1] = std::abs(f[0]) * (r / k.h()) * (r / k.h());
     };
     const double not_chased[] = {0.0, std::numeric_limits<double>::infinity()};
     const VectorIntegral v =
-        integrate_gauss_kronrod<21>(integrand, cuts, 2, 1e-15, 400, not_chased);
+        integrate_gauss_kronrod<21>(integrand, cuts, 2, kSampleTolerance, kSampleMaxPanels, not_chased);
     sum += v.value[0];
     error += v.error[0];
     l1 += v.l1[0];
