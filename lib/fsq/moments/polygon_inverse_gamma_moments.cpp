@@ -86,10 +86,11 @@ void ray_crossings(Vec2 x, Vec2 e, const Circle& c, double t_max, std::vector<do
 //   int e^{-c^2 sec^2 phi / h^2} dphi = int e^{-(c/h)^2 (1 + a^2)} da / (1 + a^2) = 2 pi [T(sqrt2 |c|/h, a)]
 // (Owen's T function, Boost) between a = s1/|c| and s2/|c|, and int sec^2 phi dphi = (s2 - s1)/|c|:
 //   side = sign(c) A [pi h^2 dT - E/2 ((h^2 + delta^2) dphi - |c| (s2 - s1))].
-// Owen's T runs in double (Boost's default promotes a double argument to long double: 5x the
-// time, four fifths of a polygon Gamma). Its error is then absolute: at most 7.2e-17 (0.33 eps) over
-// 2e5 random (h, a), |a| from 1e-6 to 50 and h up to 3 sqrt2 (against float128 Owen's T; the
-// promoted one 1.4e-17), so the bound allows 2 eps absolute a T value.
+// Owen's T runs in double (Boost's default promotes a double argument to long double, several
+// times slower, and the T values are most of a polygon Gamma). Its error is then absolute: at
+// most 7.2e-17 (0.33 eps) over 2e5 random (h, a), |a| from 1e-6 to 50 and h up to 3 sqrt2
+// (against float128 Owen's T; the promoted one 1.4e-17), so the bound allows 2 eps absolute a
+// T value.
 // The error: a rounding bound, 16 eps times the terms' magnitudes plus the two T values' 2 eps
 // each, times A pi h^2.
 PolygonGammaComplement gaussian_polygon_complement(const GaussianKernel& k,

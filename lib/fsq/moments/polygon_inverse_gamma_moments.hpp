@@ -22,9 +22,9 @@
 // ray's crossings change: directions of the vertices and of the offset segments' ends, of every
 // intersection of two curves among sides, loci and the circles r = delta, r = r_k about x, of
 // the tangents from x to the locus circles, and of any line through x. Between these events
-// each angular and radial piece is integrated by adaptive G20-K41 (fewer nodes than G10-K21
-// here: 55 000 against 93 000 near a side) after t = alpha + (beta - alpha)(1 - cos u)/2, which
-// makes the half-integer powers at both ends analytic.
+// each angular and radial piece is integrated by adaptive G20-K41 (it needs fewer nodes than
+// G10-K21 here) after t = alpha + (beta - alpha)(1 - cos u)/2, which makes the half-integer
+// powers at both ends analytic.
 //
 // Error estimate: the angular rule's, plus the radial rules' estimates integrated over the
 // angle as more components of the angular integral (|cos^i sin^j| <= 1), plus the Gamma
@@ -33,9 +33,9 @@
 // rel_tol delta^{i+j} |mu_00| (shared by the pieces): where phi is small, its rounding (from
 // 1 - Gamma) is all the relative precision it has, and chasing J's own L1 norm would not end.
 //
-// Cost: a point near a side or a corner needs some 10^4-10^5 radial nodes, each one Gamma(x*)
-// (about 1 us in closed form, 20 us adaptive): 0.1-0.3 s a point for the Gaussian, seconds for
-// the others. An oracle, not a fast path.
+// Cost: every radial node is one Gamma(x*), in closed form for the Gaussian and adaptive for the
+// others, so a point near a side or a corner costs far more than under a flat surface
+// (docs/performance.md). An oracle, not a fast path.
 #pragma once
 
 #include "fsq/moments/inverse_gamma_moments.hpp"

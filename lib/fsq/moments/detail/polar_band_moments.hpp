@@ -56,22 +56,23 @@ struct PolarBand {
   std::function<GammaStar(Vec2 x_star)> gamma_star;
 };
 
-/// Adds J's evaluations to out and assembles out.nu = mu^dW + J (order `order`) from the sorted
-/// angular events (spanning 2 pi).
+/// The radial integrals along one direction theta: radial[0..nr) the values int t^n W'(t) phi dt
+/// over the ray's pieces in the band, [nr] the Gamma errors' weight, [nr + 1 ..) the radial
+/// rules' error estimates.
 template <RadialKernel K>
-void polar_band_moments(const K& k, Vec2 x, const std::vector<double>& events, const PolarBand& band,
-                        const MomentTable& mu_dW, int order, double rel_tol, InverseGammaMoments& out) {
-  constexpr double kPi = std::numbers::pi;
-  const double delta = k.support();
-  std::vector<MomentIndex> comps;
-  for (int i = 0; i <= order; ++i)
-    for (int j = 0; i + j <= order; ++j) comps.push_back({i, j});
-  const std::size_t nc = comps.size(), nr = std::size_t(order) + 1;
-  const double mu00 = std::abs(mu_dW.value(0, 0));
-  // radial moments along direction theta: radial[0..nr) the values, [nr] the Gamma errors'
-  // weight, [nr + 1 ..) the radial rules' error estimates
-  std::vector<double> radial(2 * nr + 1), radial_abs_tol(nr + 1, std::numeric_limits<double>::infinity());
-  auto ray = [&](double theta) {
+struct PolarRay {
+  const K& k;
+  Vec2 x;
+  const PolarBand& band;
+  std::size_t nr;
+  double mu00, rel_tol;
+  InverseGammaMoments& out;
+  std::vector<double> radial = std::vector<double>(2 * nr + 1);
+  std::vector<double> radial_abs_tol = std::vector<double>(nr + 1, std::numeric_limits<double>::infinity());
+
+  void operator()(double theta) {
+    constexpr double kPi = std::numbers::pi;
+    const double delta = k.support();
     std::fill(radial.begin(), radial.end(), 0.0);
     const Vec2 e{std::cos(theta), std::sin(theta)};
     std::vector<double> cuts{0.0, delta};
@@ -85,28 +86,50 @@ void polar_band_moments(const K& k, Vec2 x, const std::vector<double>& events, c
       const double alpha = cuts[c], beta = cuts[c + 1];
       if (!(beta > alpha)) continue;
       if (!band.in_band({x[0] + 0.5 * (alpha + beta) * e[0], x[1] + 0.5 * (alpha + beta) * e[1]})) continue;
-      auto integrand = [&](double u, double* f) {
-        const double t = alpha + (beta - alpha) * 0.5 * (1 - std::cos(u));
-        const double jac = 0.5 * (beta - alpha) * std::sin(u);
-        const GammaStar g = band.gamma_star({x[0] + t * e[0], x[1] + t * e[1]});
-        const double gamma = g.gamma, phi = g.complement / gamma, complement_error = g.error;
-        const double w = jac * k.dW_over_r(t) * t;  // W'(t) dt
-        double tn = 1.0;
-        for (std::size_t n = 0; n < nr; ++n, tn *= t) f[n] = w * tn * phi;
-        f[nr] = std::abs(w) * complement_error / (gamma * gamma);
-      };
-      const double range[] = {0.0, kPi};
-      const VectorIntegral r = integrate_gauss_kronrod<41>(integrand, range, nr + 1, rel_tol, kBandMaxPanels,
-                                                           radial_abs_tol);
-      out.evaluations += r.evaluations;
-      out.converged = out.converged && r.converged;
-      for (std::size_t n = 0; n < nr; ++n) {
-        radial[n] += r.value[n];
-        radial[nr + 1 + n] += r.error[n];
-      }
-      radial[nr] += r.value[nr] + r.error[nr];
+      piece(e, alpha, beta);
     }
-  };
+  }
+
+  /// The radial piece [alpha, beta] of the ray x + t e, after t = alpha + (beta - alpha)(1 - cos u)/2.
+  void piece(Vec2 e, double alpha, double beta) {
+    constexpr double kPi = std::numbers::pi;
+    auto integrand = [&](double u, double* f) {
+      const double t = alpha + (beta - alpha) * 0.5 * (1 - std::cos(u));
+      const double jac = 0.5 * (beta - alpha) * std::sin(u);
+      const GammaStar g = band.gamma_star({x[0] + t * e[0], x[1] + t * e[1]});
+      const double gamma = g.gamma, phi = g.complement / gamma, complement_error = g.error;
+      const double w = jac * k.dW_over_r(t) * t;  // W'(t) dt
+      double tn = 1.0;
+      for (std::size_t n = 0; n < nr; ++n, tn *= t) f[n] = w * tn * phi;
+      f[nr] = std::abs(w) * complement_error / (gamma * gamma);
+    };
+    const double range[] = {0.0, kPi};
+    const VectorIntegral r =
+        integrate_gauss_kronrod<41>(integrand, range, nr + 1, rel_tol, kBandMaxPanels, radial_abs_tol);
+    out.evaluations += r.evaluations;
+    out.converged = out.converged && r.converged;
+    for (std::size_t n = 0; n < nr; ++n) {
+      radial[n] += r.value[n];
+      radial[nr + 1 + n] += r.error[n];
+    }
+    radial[nr] += r.value[nr] + r.error[nr];
+  }
+};
+
+/// Adds J's evaluations to out and assembles out.nu = mu^dW + J (order `order`) from the sorted
+/// angular events (spanning 2 pi).
+template <RadialKernel K>
+void polar_band_moments(const K& k, Vec2 x, const std::vector<double>& events, const PolarBand& band,
+                        const MomentTable& mu_dW, int order, double rel_tol, InverseGammaMoments& out) {
+  constexpr double kPi = std::numbers::pi;
+  const double delta = k.support();
+  std::vector<MomentIndex> comps;
+  for (int i = 0; i <= order; ++i)
+    for (int j = 0; i + j <= order; ++j) comps.push_back({i, j});
+  const std::size_t nc = comps.size(), nr = std::size_t(order) + 1;
+  const double mu00 = std::abs(mu_dW.value(0, 0));
+  PolarRay<K> ray{k, x, band, nr, mu00, rel_tol, out};
+  const std::vector<double>& radial = ray.radial;
 
   // angular components: the nc moments, the Gamma errors' weight, the nr radial errors
   const std::size_t na = nc + 1 + nr;
