@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "fsq/numerics/format.hpp"
+
 namespace fsq {
 namespace {
 
@@ -165,27 +167,26 @@ ColumnMap parse_column_map(const std::string& text) {
   return map;
 }
 
-Snapshot parse_snapshot_text(const std::string& text, const std::string& source,
-                             const ColumnMap& columns) {
-  Snapshot s;
-  s.source = source;
-  // lines, without their '\r'; trailing blank lines are the end of the file
+namespace {
+
+/// The lines of the text, without their '\r'; trailing blank lines are the end of the file.
+std::vector<std::string> split_lines(const std::string& text) {
   std::vector<std::string> lines;
-  {
-    std::size_t start = 0;
-    while (start < text.size()) {
-      std::size_t end = text.find('\n', start);
-      if (end == std::string::npos) end = text.size();
-      std::string l = text.substr(start, end - start);
-      if (!l.empty() && l.back() == '\r') l.pop_back();
-      lines.push_back(std::move(l));
-      start = end + 1;
-    }
-    while (!lines.empty() && lines.back().find_first_not_of(" \t") == std::string::npos) lines.pop_back();
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string l = text.substr(start, end - start);
+    if (!l.empty() && l.back() == '\r') l.pop_back();
+    lines.push_back(std::move(l));
+    start = end + 1;
   }
-  if (lines.empty()) fail(at(source, 1), "empty file: expected a header line (" + field_list() + ")");
-  // header
-  const std::vector<Cell> header = split(lines[0], at(source, 1));
+  while (!lines.empty() && lines.back().find_first_not_of(" \t") == std::string::npos) lines.pop_back();
+  return lines;
+}
+
+/// The header's names: none empty, none twice.
+void check_header(const std::vector<Cell>& header, const std::string& source) {
   for (std::size_t a = 0; a < header.size(); ++a) {
     if (header[a].text.empty())
       fail(at(source, 1, header[a].column), "empty column name (column " + std::to_string(a + 1) + ")");
@@ -194,13 +195,24 @@ Snapshot parse_snapshot_text(const std::string& text, const std::string& source,
         fail(at(source, 1, header[a].column), "duplicate column '" + printable(header[a].text) +
                                                   "' (also column " + std::to_string(b + 1) + ")");
   }
+}
+
+/// Which column each field reads, and which columns are read.
+struct ColumnIndex {
+  std::map<std::string, int> of;  // field -> column
+  std::vector<bool> used;
+};
+
+/// Each field's column: the one --columns maps to it, else the one of its aliases that the header
+/// has; a required field without one is an error, as are two columns for one field.
+ColumnIndex index_columns(const std::vector<Cell>& header, const ColumnMap& columns,
+                          const std::string& source, const std::string& header_line) {
   auto find = [&](const std::string& name) -> int {
     for (std::size_t a = 0; a < header.size(); ++a)
       if (header[a].text == name) return static_cast<int>(a);
     return -1;
   };
-  std::map<std::string, int> index;  // field -> column
-  std::vector<bool> used(header.size(), false);
+  ColumnIndex index{{}, std::vector<bool>(header.size(), false)};
   for (const auto& f : fields()) {
     int col = -1;
     if (auto m = columns.find(f.name); m != columns.end()) {
@@ -219,30 +231,25 @@ Snapshot parse_snapshot_text(const std::string& text, const std::string& source,
       }
     }
     if (col >= 0) {
-      if (used[col])
+      if (index.used[col])
         fail(at(source, 1, header[col].column),
              "column '" + printable(header[col].text) + "' mapped to two fields");
-      index[f.name] = col;
-      used[col] = true;
+      index.of[f.name] = col;
+      index.used[col] = true;
     } else if (f.required) {
       fail(at(source, 1), std::string("missing column '") + f.name + "' (header: " +
-                              printable(lines[0]) + ")");
+                              printable(header_line) + ")");
     }
   }
-  const bool has_volume = index.count("volume") > 0;
-  if (!has_volume && (!index.count("mass") || !index.count("rho")))
-    fail(at(source, 1), "missing column 'volume' (or both 'mass' and 'rho')");
-  if (index.count("gradp_x") != index.count("gradp_y"))
-    fail(at(source, 1), "gradp_x and gradp_y go together: only one is given");
-  s.volume_from_mass = !has_volume;
-  if (has_volume) {  // mass and density are then not read: say so
-    for (const char* f : {"mass", "rho"})
-      if (auto it = index.find(f); it != index.end()) used[it->second] = false, index.erase(it);
-  }
-  for (std::size_t a = 0; a < header.size(); ++a)
-    if (!used[a]) s.ignored.push_back(header[a].text);
-  if (lines.size() == 1) fail(at(source, 1), "no particles: the file has a header only");
-  // rows
+  return index;
+}
+
+/// The values of every indexed field, row by row (each row's file line into `line`).
+std::map<std::string, std::vector<double>> read_rows(const std::vector<std::string>& lines,
+                                                     const std::vector<Cell>& header,
+                                                     const std::map<std::string, int>& index,
+                                                     const std::string& source,
+                                                     std::vector<std::size_t>& line) {
   std::map<std::string, std::vector<double>> values;
   for (std::size_t l = 1; l < lines.size(); ++l) {
     const std::string where = at(source, l + 1);
@@ -253,7 +260,7 @@ Snapshot parse_snapshot_text(const std::string& text, const std::string& source,
                       std::to_string(header.size()));
     for (const auto& [name, col] : index)
       values[name].push_back(number(row[col], where, header[col].text));
-    s.line.push_back(l + 1);
+    line.push_back(l + 1);
     auto positive = [&](const char* f) {
       if (!index.count(f)) return;
       const int col = index.at(f);
@@ -263,6 +270,12 @@ Snapshot parse_snapshot_text(const std::string& text, const std::string& source,
     };
     for (const char* f : {"volume", "mass", "rho"}) positive(f);
   }
+  return values;
+}
+
+/// The fields' values into the snapshot: the volume given, or m / rho.
+void assign_values(Snapshot& s, std::map<std::string, std::vector<double>>& values,
+                   const std::map<std::string, int>& index, bool has_volume) {
   s.x = std::move(values["x"]);
   s.y = std::move(values["y"]);
   s.p = std::move(values["p"]);
@@ -276,13 +289,41 @@ Snapshot parse_snapshot_text(const std::string& text, const std::string& source,
     for (std::size_t i = 0; i < m.size(); ++i) {
       s.volume.push_back(m[i] / rho[i]);
       if (!(s.volume.back() > 0 && std::isfinite(s.volume.back())))  // m / rho under- or overflows
-        fail(at(source, s.line[i]), "mass / rho = " + std::to_string(s.volume.back()) +
-                                        " is not a positive finite volume");
+        fail(at(s.source, s.line[i]), "mass / rho = " + std::to_string(s.volume.back()) +
+                                          " is not a positive finite volume");
     }
   }
   for (auto [name, target] : std::array<std::pair<const char*, std::vector<double>*>, 4>{
            {{"gradp_x", &s.gradp_x}, {"gradp_y", &s.gradp_y}, {"divu", &s.divu}, {"gamma", &s.gamma}}})
     if (index.count(name)) *target = std::move(values[name]);
+}
+
+}  // namespace
+
+Snapshot parse_snapshot_text(const std::string& text, const std::string& source,
+                             const ColumnMap& columns) {
+  Snapshot s;
+  s.source = source;
+  const std::vector<std::string> lines = split_lines(text);
+  if (lines.empty()) fail(at(source, 1), "empty file: expected a header line (" + field_list() + ")");
+  const std::vector<Cell> header = split(lines[0], at(source, 1));
+  check_header(header, source);
+  ColumnIndex index = index_columns(header, columns, source, lines[0]);
+  const bool has_volume = index.of.count("volume") > 0;
+  if (!has_volume && (!index.of.count("mass") || !index.of.count("rho")))
+    fail(at(source, 1), "missing column 'volume' (or both 'mass' and 'rho')");
+  if (index.of.count("gradp_x") != index.of.count("gradp_y"))
+    fail(at(source, 1), "gradp_x and gradp_y go together: only one is given");
+  s.volume_from_mass = !has_volume;
+  if (has_volume) {  // mass and density are then not read: say so
+    for (const char* f : {"mass", "rho"})
+      if (auto it = index.of.find(f); it != index.of.end()) index.used[it->second] = false, index.of.erase(it);
+  }
+  for (std::size_t a = 0; a < header.size(); ++a)
+    if (!index.used[a]) s.ignored.push_back(header[a].text);
+  if (lines.size() == 1) fail(at(source, 1), "no particles: the file has a header only");
+  auto values = read_rows(lines, header, index.of, source, s.line);
+  assign_values(s, values, index.of, has_volume);
   return s;
 }
 
@@ -298,12 +339,10 @@ void check_in_fluid(const Snapshot& s, const Surface& surface, double delta) {
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (in_fluid(surface, {s.x[i], s.y[i]}, delta)) continue;
     const Location loc = locate(surface, {s.x[i], s.y[i]}, delta);
-    char buf[160];
-    std::snprintf(buf, sizeof buf,
-                  "particle %zu at (%.17g, %.17g) is outside the fluid of the scene's %s surface "
-                  "(distance %.3g from it)",
-                  i + 1, s.x[i], s.y[i], surface_name(surface).c_str(), loc.distance);
-    fail(at(s.source, s.line[i]), buf);
+    fail(at(s.source, s.line[i]), "particle " + std::to_string(i + 1) + " at (" + g17(s.x[i]) + ", " +
+                                      g17(s.y[i]) + ") is outside the fluid of the scene's " +
+                                      surface_name(surface) + " surface (distance " +
+                                      format_number("%.3g", loc.distance) + " from it)");
   }
 }
 

@@ -1,4 +1,4 @@
-// A particle snapshot (issue 8): the particles of an SPH code at one instant, read from CSV.
+// A particle snapshot: the particles of an SPH code at one instant, read from CSV.
 //
 // Header (first line; names are case-sensitive, order free, quotes around a name allowed):
 //   x, y                  position
