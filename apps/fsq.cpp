@@ -146,43 +146,35 @@ int run_eval(const std::string& path, const std::string& output) {
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{
-      "fsq: continuous SPH integrals near a free surface, by exact quadrature.\n"
-      "Colagrossi, Antuono & Le Touze, Phys. Rev. E 79, 056701 (2009)."};
-  app.require_subcommand(1);
-  std::string scene_path, output_path;
+CLI::App* add_eval(CLI::App& app, std::string& scene_path, std::string& output_path) {
   auto* eval = app.add_subcommand("eval", "Evaluate a scene (JSON) and print the results as JSON");
   eval->add_option("scene", scene_path, "Scene file (JSON), or - for standard input")->required();
   eval->add_option("-o,--output", output_path,
                    "Write the results to FILE (as FILE.tmp, renamed when complete; removed on SIGINT)");
-  fsq_app::FiguresOptions fig_opt;
-  int fig_number = 0;
-  auto add_figure_options = [&fig_opt](CLI::App* c) {
-    c->add_option("--b", fig_opt.b, "Gaussian support ratio delta/h (the paper: b = O(1))")
-        ->capture_default_str();
-    c->add_option("--out-dir", fig_opt.out_dir, "Folder for the gnuplot scripts and pictures")
-        ->capture_default_str();
-    c->add_option("--data-dir", fig_opt.data_dir, "Folder for the curves (CSV)")->capture_default_str();
-    c->add_flag("!--no-render", fig_opt.render, "Write CSV and .gp only; do not run gnuplot");
-  };
-  auto* figure = app.add_subcommand(
-      "figure", "Regenerate one figure of the paper (3, 6, 7, 8, 9, 10, 11): CSV, gnuplot script, PNG, SVG");
-  figure->add_option("N", fig_number, "Figure number")->required()->check(CLI::IsMember({3, 6, 7, 8, 9, 10, 11}));
-  add_figure_options(figure);
-  auto* figures = app.add_subcommand("figures", "Regenerate every figure of the paper (run from the repository root)");
-  add_figure_options(figures);
-  fsq_app::MapsOptions maps_opt;
+  return eval;
+}
+
+void add_figure_options(CLI::App* c, fsq_app::FiguresOptions& fig_opt) {
+  c->add_option("--b", fig_opt.b, "Gaussian support ratio delta/h (the paper: b = O(1))")
+      ->capture_default_str();
+  c->add_option("--out-dir", fig_opt.out_dir, "Folder for the gnuplot scripts and pictures")
+      ->capture_default_str();
+  c->add_option("--data-dir", fig_opt.data_dir, "Folder for the curves (CSV)")->capture_default_str();
+  c->add_flag("!--no-render", fig_opt.render, "Write CSV and .gp only; do not run gnuplot");
+}
+
+CLI::App* add_maps(CLI::App& app, fsq_app::MapsOptions& maps_opt) {
   auto* maps = app.add_subcommand("maps", "Maps of Gamma and |grad Gamma| near a corner and a drop: CSV, PNG, SVG");
   maps->add_option("--b", maps_opt.b, "Gaussian support ratio delta/h")->capture_default_str();
   maps->add_option("--n", maps_opt.n, "Grid points per side")->capture_default_str()->check(CLI::Range(3, 2001));
   maps->add_option("--out-dir", maps_opt.out_dir, "Folder for the gnuplot scripts and pictures")->capture_default_str();
   maps->add_option("--data-dir", maps_opt.data_dir, "Folder for the maps (CSV)")->capture_default_str();
   maps->add_flag("!--no-render", maps_opt.render, "Write CSV and .gp only; do not run gnuplot");
-  fsq_app::BenchOptions bench_opt;
-  auto* bench = app.add_subcommand("bench", "Work-precision study: fsq against generic quadrature (issue 6)");
+  return maps;
+}
+
+CLI::App* add_bench(CLI::App& app, fsq_app::BenchOptions& bench_opt) {
+  auto* bench = app.add_subcommand("bench", "Work-precision study: fsq against generic quadrature");
   bench->add_flag("--quick", bench_opt.quick, "CI smoke run (< 1 min): one setting per method");
   bench->add_flag("--json", bench_opt.json, "Print the measurements as JSON instead of the summary table");
   bench->add_option("--out-dir", bench_opt.out_dir, "Write work_precision.{json,csv,md,png,svg} and cost_growth.* here");
@@ -197,11 +189,17 @@ int main(int argc, char** argv) {
                     "Keep the rows of an earlier run in this folder (work_precision.csv, cost_growth.dat) for the "
                     "cells this run does not measure");
   bench->add_flag("!--no-render", bench_opt.render, "Do not run gnuplot");
-  fsq_app::Table1Options table1_opt;
-  auto* table1 = app.add_subcommand("table1", "Table I of the paper, measured: consistency of the 12 forms (issue 5)");
+  return bench;
+}
+
+CLI::App* add_table1(CLI::App& app, fsq_app::Table1Options& table1_opt) {
+  auto* table1 = app.add_subcommand("table1", "Table I of the paper, measured: consistency of the 12 forms");
   table1->add_flag("--json", table1_opt.json, "Print JSON instead of Markdown");
   table1->add_option("--out-dir", table1_opt.out_dir, "Write table1.md and table1.json here")->capture_default_str();
-  fsq_app::Table2Options table2_opt;
+  return table1;
+}
+
+CLI::App* add_table2(CLI::App& app, fsq_app::Table2Options& table2_opt) {
   auto* table2 = app.add_subcommand("table2", "Table II of the paper measured: PVW and momentum residuals of the nine pairs");
   table2->add_flag("--json", table2_opt.json, "Print the JSON instead of the Markdown table");
   table2->add_option("--out-dir", table2_opt.out_dir, "Write table2.md and table2.json here")->capture_default_str();
@@ -211,8 +209,11 @@ int main(int argc, char** argv) {
   table2->add_flag("--nested", table2_opt.nested,
                    "C and D nested on the rectangle too, checked against the exchanged order "
                    "(about 0.2 s of CPU a node near its corners: hours at --kronrod 61)");
-  fsq_app::CrosscheckOptions cc_opt;
-  auto* crosscheck = app.add_subcommand("crosscheck", "The oracle against particles: a snapshot (CSV) against its scene, or --study (issue 8)");
+  return table2;
+}
+
+CLI::App* add_crosscheck(CLI::App& app, fsq_app::CrosscheckOptions& cc_opt) {
+  auto* crosscheck = app.add_subcommand("crosscheck", "The oracle against particles: a snapshot (CSV) against its scene, or --study");
   crosscheck->add_option("snapshot", cc_opt.snapshot, "Particle snapshot (CSV; header in lib/fsq/particles/snapshot.hpp)");
   crosscheck->add_option("scene", cc_opt.scene, "Scene (JSON): kernel, surface, fields, quantities; points may be left out");
   crosscheck->add_option("--columns", cc_opt.columns, "Column mapping field=header,... (e.g. x=Points:0,y=Points:2,p=Pressure)");
@@ -224,6 +225,36 @@ int main(int argc, char** argv) {
   crosscheck->add_flag("--study", cc_opt.study, "The lattice convergence study (flat surface, drop)");
   crosscheck->add_option("--ratios", cc_opt.ratios, "h/dx of the study")->delimiter(',')->capture_default_str();
   crosscheck->add_flag("!--no-render", cc_opt.render, "Do not run gnuplot");
+  return crosscheck;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "fsq: continuous SPH integrals near a free surface, by exact quadrature.\n"
+      "Colagrossi, Antuono & Le Touze, Phys. Rev. E 79, 056701 (2009)."};
+  app.require_subcommand(1);
+  std::string scene_path, output_path;
+  auto* eval = add_eval(app, scene_path, output_path);
+  fsq_app::FiguresOptions fig_opt;
+  int fig_number = 0;
+  auto* figure = app.add_subcommand(
+      "figure", "Regenerate one figure of the paper (3, 6, 7, 8, 9, 10, 11): CSV, gnuplot script, PNG, SVG");
+  figure->add_option("N", fig_number, "Figure number")->required()->check(CLI::IsMember({3, 6, 7, 8, 9, 10, 11}));
+  add_figure_options(figure, fig_opt);
+  auto* figures = app.add_subcommand("figures", "Regenerate every figure of the paper (run from the repository root)");
+  add_figure_options(figures, fig_opt);
+  fsq_app::MapsOptions maps_opt;
+  auto* maps = add_maps(app, maps_opt);
+  fsq_app::BenchOptions bench_opt;
+  auto* bench = add_bench(app, bench_opt);
+  fsq_app::Table1Options table1_opt;
+  auto* table1 = add_table1(app, table1_opt);
+  fsq_app::Table2Options table2_opt;
+  auto* table2 = add_table2(app, table2_opt);
+  fsq_app::CrosscheckOptions cc_opt;
+  auto* crosscheck = add_crosscheck(app, cc_opt);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
