@@ -21,6 +21,7 @@ add_library(fsq
   fsq/moments/support_moments.cpp
   fsq/moments/gamma_table.cpp
   fsq/moments/inverse_gamma_moments.cpp
+  fsq/moments/flat_inverse_gamma_moments.cpp
   fsq/moments/disc_inverse_gamma_moments.cpp
   fsq/moments/polygon_inverse_gamma_moments.cpp
   fsq/moments/wave_inverse_gamma_moments.cpp

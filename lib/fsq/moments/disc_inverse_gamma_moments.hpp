@@ -1,5 +1,5 @@
 // The 1/Gamma(x*)-weighted moments of the C and D forms (eqs. 39-44) near a disc (a drop or a
-// cavity), the curved counterpart of inverse_gamma_moments.hpp:
+// cavity), the curved counterpart of flat_inverse_gamma_moments.hpp:
 //
 //   nu_ij = mu^dW_ij + J_ij,  J_ij = int_{Omega* in the band} xi^i eta^j W'(r)/r phi(x*) dA,
 //   phi = 1/Gamma(x*) - 1,  (xi, eta) = x* - x,  r = |x* - x|.

@@ -1,6 +1,7 @@
 // The 1/Gamma(x*)-weighted moments of the C and D forms (eqs. 39-44) inside a polygon, whose
 // Gamma(x*) depends on both coordinates of x* (near a corner) so that no table in the depth
-// serves, unlike inverse_gamma_moments.hpp (flat) and disc_inverse_gamma_moments.hpp (disc):
+// serves, unlike under the flat surface (flat_inverse_gamma_moments.hpp) or a disc
+// (disc_inverse_gamma_moments.hpp):
 //
 //   nu_ij = mu^dW_ij + J_ij,  J_ij = int_{Omega*} xi^i eta^j W'(r)/r phi(x*) dA,  phi = 1/Gamma - 1,
 //

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fsq/moments/disc_inverse_gamma_moments.hpp"
-#include "fsq/moments/inverse_gamma_moments.hpp"
+#include "fsq/moments/flat_inverse_gamma_moments.hpp"
 #include "fsq/moments/polygon_inverse_gamma_moments.hpp"
 #include "fsq/moments/wave_inverse_gamma_moments.hpp"
 

@@ -24,7 +24,7 @@
 
 #include "fsq/moments/flat_moments.hpp"
 #include "fsq/moments/gamma_table.hpp"
-#include "fsq/moments/inverse_gamma_moments.hpp"
+#include "fsq/moments/flat_inverse_gamma_moments.hpp"
 #include "fsq/oracle/oracle.hpp"
 #include "fsq/moments/polygon_inverse_gamma_moments.hpp"
 #include "fsq/oracle/scene.hpp"
