@@ -1,6 +1,7 @@
 // The 1/Gamma(x*)-weighted moments of the C and D forms (eqs. 39-44) inside a polygon, whose
 // Gamma(x*) depends on both coordinates of x* (near a corner) so that no table in the depth
-// serves, unlike inverse_gamma_moments.hpp (flat) and disc_inverse_gamma_moments.hpp (disc):
+// serves, unlike under the flat surface (flat_inverse_gamma_moments.hpp) or a disc
+// (disc_inverse_gamma_moments.hpp):
 //
 //   nu_ij = mu^dW_ij + J_ij,  J_ij = int_{Omega*} xi^i eta^j W'(r)/r phi(x*) dA,  phi = 1/Gamma - 1,
 //
@@ -22,9 +23,9 @@
 // ray's crossings change: directions of the vertices and of the offset segments' ends, of every
 // intersection of two curves among sides, loci and the circles r = delta, r = r_k about x, of
 // the tangents from x to the locus circles, and of any line through x. Between these events
-// each angular and radial piece is integrated by adaptive G20-K41 (fewer nodes than G10-K21
-// here) after t = alpha + (beta - alpha)(1 - cos u)/2, which makes the half-integer powers at
-// both ends analytic.
+// each angular and radial piece is integrated by adaptive G20-K41 (it needs fewer nodes than
+// G10-K21 here) after t = alpha + (beta - alpha)(1 - cos u)/2, which makes the half-integer
+// powers at both ends analytic.
 //
 // Error estimate: the angular rule's, plus the radial rules' estimates integrated over the
 // angle as more components of the angular integral (|cos^i sin^j| <= 1), plus the Gamma
@@ -33,9 +34,9 @@
 // rel_tol delta^{i+j} |mu_00| (shared by the pieces): where phi is small, its rounding (from
 // 1 - Gamma) is all the relative precision it has, and chasing J's own L1 norm would not end.
 //
-// Cost: a point near a side or a corner needs many radial nodes, each one Gamma(x*) (in closed
-// form for the Gaussian, adaptive for the others; docs/performance.md). An oracle, not a fast
-// path.
+// Cost: every radial node is one Gamma(x*), in closed form for the Gaussian and adaptive for the
+// others, so a point near a side or a corner costs far more than under a flat surface
+// (docs/performance.md). An oracle, not a fast path.
 #pragma once
 
 #include "fsq/moments/inverse_gamma_moments.hpp"

@@ -18,7 +18,7 @@
 //
 // Only the free-surface pieces inside the disc are integrated, where Rbar_n vanishes at the
 // ends (rho = delta): the support barely touching the surface gives a small, accurately
-// integrated correction to the full-disc value (avoiding the cancellation docs/method.md names).
+// integrated correction to the full-disc value (the cancellation of docs/method.md avoided).
 // Each piece is split at its crossings of the support circle and of the kernel's break radii,
 // at its points nearest x (where, for a centre close to the surface, t - t_min = w sinh(u)
 // turns theta's peak of width w into a smooth bump; a straight side whose foot is farther is
