@@ -4,29 +4,25 @@
 // (a method is as good as its worst point), the time the mean over the depths.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include "fsq/numerics/format.hpp"
 #include "fsq_bench_rows.hpp"
 
 namespace fsq_app::bench_report {
 namespace {
 
-std::string num(double v, const char* f = "%.3g") {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+using fsq::format_number;
 
 /// "1.2 us", "35 ms", ...
 std::string duration(double s) {
-  if (s < 1e-6) return num(s * 1e9, "%.3g") + " ns";
-  if (s < 1e-3) return num(s * 1e6, "%.3g") + " us";
-  if (s < 1.0) return num(s * 1e3, "%.3g") + " ms";
-  return num(s, "%.3g") + " s";
+  if (s < 1e-6) return format_number("%.3g", s * 1e9) + " ns";
+  if (s < 1e-3) return format_number("%.3g", s * 1e6) + " us";
+  if (s < 1.0) return format_number("%.3g", s * 1e3) + " ms";
+  return format_number("%.3g", s) + " s";
 }
 
 const std::vector<std::string> kQuantityOrder = {"Gamma", "gradGamma", "gradp_B", "gradp_C", "divu_full", "divu_C"};
@@ -136,9 +132,10 @@ std::string to_csv(const Study& s) {
   o << "# fsq bench" << (s.quick ? " --quick" : "") << ": work-precision rows (" << s.machine << ")\n";
   o << "geometry,method,quantity,d_over_h,setting_name,setting,error,seconds_per_eval,error_estimate,evaluations,converged,gamma_star\n";
   for (const Row& r : s.rows)
-    o << r.geometry << ',' << r.method << ',' << r.quantity << ',' << num(r.d_over_h, "%.17g") << ',' << r.setting_name << ','
-      << num(r.setting, "%.17g") << ',' << num(r.error, "%.6e") << ',' << num(r.seconds_per_eval, "%.6e") << ','
-      << num(r.error_estimate, "%.3e") << ',' << r.evaluations << ',' << (r.converged ? 1 : 0) << ','
+    o << r.geometry << ',' << r.method << ',' << r.quantity << ',' << format_number("%.17g", r.d_over_h) << ','
+      << r.setting_name << ',' << format_number("%.17g", r.setting) << ',' << format_number("%.6e", r.error) << ','
+      << format_number("%.6e", r.seconds_per_eval) << ','
+      << format_number("%.3e", r.error_estimate) << ',' << r.evaluations << ',' << (r.converged ? 1 : 0) << ','
       << r.gamma_star << '\n';
   return o.str();
 }
@@ -247,7 +244,8 @@ void goal_statements(std::ostringstream& o, const Study& s,
       ++n;
     }
   if (n > 0)
-    o << "- Gamma at full accuracy (tolerance 1e-13, worst error " << num(err, "%.1e") << ") <= 1 us: mean "
+    o << "- Gamma at full accuracy (tolerance 1e-13, worst error " << format_number("%.1e", err)
+      << ") <= 1 us: mean "
       << duration(mean / n) << ", slowest depth " << duration(hi) << ": "
       << (hi <= 1e-6 ? "met at every depth" : (mean / n <= 1e-6 ? "met on the mean, not at every depth" : "not met"))
       << ".\n";
@@ -272,10 +270,10 @@ void goal_statements(std::ostringstream& o, const Study& s,
         compared = true;
       }
       // a quantity the baseline never ran on (hcubature_box skips the wave's C forms) is no ratio
-      if (!reached) unreached.push_back(q + " (best " + num(worst_best, "%.0e") + ")");
+      if (!reached) unreached.push_back(q + " (best " + format_number("%.0e", worst_best) + ")");
       else if (!compared) not_run.push_back(q);
-      else if (lo >= 1000) met.push_back(q + " " + num(lo, "%.3g") + "x");
-      else missed.push_back(q + " " + num(lo, "%.3g") + "x");
+      else if (lo >= 1000) met.push_back(q + " " + format_number("%.3g", lo) + "x");
+      else missed.push_back(q + " " + format_number("%.3g", lo) + "x");
     }
     auto list = [&](const char* what, const std::vector<std::string>& v) {
       if (v.empty()) return;
@@ -296,7 +294,7 @@ void goal_statements(std::ostringstream& o, const Study& s,
     const auto it = agg.find({"fsq", q});
     if (it != agg.end())
       for (const Point& p : it->second) e = std::min(e, p.worst_error);
-    o << ' ' << q << " (" << num(e, "%.0e") << ")";
+    o << ' ' << q << " (" << format_number("%.0e", e) << ")";
   }
   o << ". Where each baseline stalls: its best error over its settings (worst over the depths; a method stops at "
        "its tightest setting, or when an evaluation takes more than the budget; `*`: it reported not meeting its "
@@ -314,7 +312,8 @@ void goal_statements(std::ostringstream& o, const Study& s,
       for (const Point& p : it->second)
         if (p.worst_error < best->worst_error) best = &p;
       o << ' ' << q << ' ' << (best->worst_error <= 1e-13 ? "reaches (" : "stalls at ")
-        << num(best->worst_error, "%.0e") << (best->worst_error <= 1e-13 ? ")" : "") << (best->converged ? "" : "*")
+        << format_number("%.0e", best->worst_error) << (best->worst_error <= 1e-13 ? ")" : "")
+        << (best->converged ? "" : "*")
         << ';';
     }
     o << '\n';
@@ -339,7 +338,8 @@ void geometry_sections(std::ostringstream& o, const Study& s) {
       const Point* best = &it->second.front();
       for (const Point& p : it->second)
         if (p.worst_error < best->worst_error) best = &p;
-      o << ' ' << num(best->worst_error, "%.1e") << " in " << duration(best->mean_seconds) << (best->converged ? "" : "*")
+      o << ' ' << format_number("%.1e", best->worst_error) << " in " << duration(best->mean_seconds)
+        << (best->converged ? "" : "*")
         << " |";
     }
     o << '\n';
@@ -347,7 +347,7 @@ void geometry_sections(std::ostringstream& o, const Study& s) {
 
   // 2. goal ratios at equal accuracy
   for (const double target : {1e-6, 1e-10}) {
-    o << "\n**Time ratio at equal accuracy " << num(target, "%.0e")
+    o << "\n**Time ratio at equal accuracy " << format_number("%.0e", target)
       << "**: the fastest setting of each method with error <= the target, divided by fsq's; "
          "minimum and maximum over the depths (`n/r`: never reached at some depth, with the best error reached).\n\n";
     quantity_header(o);
@@ -374,8 +374,8 @@ void geometry_sections(std::ostringstream& o, const Study& s) {
           lo = std::min(lo, ratio);
           hi = std::max(hi, ratio);
         }
-        if (reached && hi > 0) o << ' ' << num(lo, "%.3g") << " - " << num(hi, "%.3g") << " |";
-        else o << " n/r (" << num(worst_best, "%.0e") << ") |";
+        if (reached && hi > 0) o << ' ' << format_number("%.3g", lo) << " - " << format_number("%.3g", hi) << " |";
+        else o << " n/r (" << format_number("%.0e", worst_best) << ") |";
       }
       o << '\n';
     }
@@ -405,7 +405,8 @@ void geometry_sections(std::ostringstream& o, const Study& s) {
         ++n;
       }
     if (n == 0) continue;
-    o << "| " << q << " (tolerance " << num(tight, "%.0e") << ") | " << num(err, "%.1e") << " | "
+    o << "| " << q << " (tolerance " << format_number("%.0e", tight) << ") | " << format_number("%.1e", err)
+      << " | "
       << duration(mean / n) << " (" << duration(lo) << " - " << duration(hi) << ") |\n";
   }
 
@@ -415,7 +416,7 @@ std::string to_markdown(const Study& all) {
   std::ostringstream o;
   o << "Command: `" << all.command << "` (" << all.machine << "). "
     << "Gaussian b = 3, quadratic fields, d/h in {";
-  for (std::size_t i = 0; i < all.depths.size(); ++i) o << (i ? ", " : "") << num(all.depths[i], "%g");
+  for (std::size_t i = 0; i < all.depths.size(); ++i) o << (i ? ", " : "") << format_number("%g", all.depths[i]);
   o << "}. Error: the largest component error over max(|reference|, natural scale), worst over the depths; "
        "time: per evaluation (thread CPU time), best of the repeats, mean over the depths. Geometries: "
        "**flat** (h = 1, x0 = 0.3 h, surface y = 0; reference reference_data/bench_gaussian_h1_b3.csv), "
@@ -455,7 +456,7 @@ std::string to_markdown(const Study& all) {
       o << "| " << r.kind << " | " << r.points << " | " << duration(r.setup_seconds) << " | "
         << duration(r.sweep_seconds) << " | " << duration(r.sweep_seconds / static_cast<double>(r.points)) << " | "
         << (two ? duration(two->sweep_seconds) : "-") << " | "
-        << (two ? num(r.sweep_seconds / two->sweep_seconds, "%.2f") : "-") << " |\n";
+        << (two ? format_number("%.2f", r.sweep_seconds / two->sweep_seconds) : "-") << " |\n";
     }
   }
   for (const SetupRow& r : s.setup) o << "\nSet-up: " << r.what << ": " << duration(r.seconds) << ".\n";
@@ -475,8 +476,9 @@ std::string work_precision_data(const Study& all) {
         const auto it = agg.find({m, q});
         if (it != agg.end())
           for (const Point& p : it->second)
-            o << num(std::max(p.worst_error, 1e-17), "%.6e") << ' ' << num(p.mean_seconds, "%.6e") << ' '
-              << num(p.setting, "%.6g") << '\n';
+            o << format_number("%.6e", std::max(p.worst_error, 1e-17)) << ' '
+              << format_number("%.6e", p.mean_seconds) << ' '
+              << format_number("%.6g", p.setting) << '\n';
         else
           o << "NaN NaN NaN\n";  // keeps the block (gnuplot skips the point)
         o << "\n\n";
@@ -525,7 +527,8 @@ std::string cost_growth_data(const Study& s) {
       o << "# " << kind << " " << threads << " thread(s)\n";
       for (const ScalingRow& r : s.scaling)
         if (r.kind == kind && r.threads == threads)
-          o << r.points << ' ' << num(r.sweep_seconds, "%.6e") << ' ' << num(r.setup_seconds, "%.6e") << '\n';
+          o << r.points << ' ' << format_number("%.6e", r.sweep_seconds) << ' '
+            << format_number("%.6e", r.setup_seconds) << '\n';
       o << "\n\n";
     }
   return o.str();

@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 
+#include "fsq/numerics/format.hpp"
 #include "fsq/particles/crosscheck.hpp"
 #include "fsq_figures.hpp"
 
@@ -190,11 +191,9 @@ bool plot_study(const std::vector<fsq::StudyResult>& results, const fs::path& pn
       d << "# " << r.name << ": " << r.columns[c] << "\n";
       for (const auto& row : r.rows) d << 1.0 / row.h_over_dx << ' ' << row.error[c] << '\n';
       d << "\n\n";
-      char order[32];
-      std::snprintf(order, sizeof order, "%.2f", r.order[c]);
       gp << (c ? ", " : "") << quoted(data.string()) << " index " << block
          << " using 1:($2 > 0 ? $2 : 1/0) with linespoints title '" << gp_text(r.columns[c]) << " (order "
-         << order << ")'";
+         << fsq::format_number("%.2f", r.order[c]) << ")'";
     }
     gp << ", 0.05*x**2 dt 2 lc 'black' title 'dx^2'\n";
   }

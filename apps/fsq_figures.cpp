@@ -18,6 +18,7 @@
 
 #include "fsq_figures.hpp"
 
+#include "fsq/numerics/format.hpp"
 #include "fsq/paper/figures.hpp"
 
 extern char** environ;
@@ -45,12 +46,6 @@ bool run_gnuplot(const std::string& vars, const std::vector<std::string>& script
   const pid_t pid = spawn_gnuplot(vars, scripts);
   int wstatus = 0;
   return pid > 0 && waitpid(pid, &wstatus, 0) == pid && WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0;
-}
-
-inline std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
 }
 
 inline int run_figures_unguarded(const FiguresOptions& opt);
@@ -89,7 +84,7 @@ inline int run_figures_unguarded(const FiguresOptions& opt) {
     fsq::figures::Figure fig = fsq::figures::make_figure(n, opt.b);
     const double worst = fsq::figures::evaluate(fig);
     const std::string command =
-        "fsq figure " + std::to_string(n) + (opt.b == 3.0 ? "" : " --b " + number_text(opt.b));
+        "fsq figure " + std::to_string(n) + (opt.b == 3.0 ? "" : " --b " + fsq::format_number("%g", opt.b));
     write_text(data_dir / (fig.name + ".csv"), fsq::figures::to_csv(fig, command, worst));
     write_text(out_dir / (fig.name + ".gp"), fsq::figures::to_gnuplot(fig));
     std::fprintf(stderr, "fsq figure %d: %s/%s.csv (worst relative error estimate %.2g)\n", n,

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "fsq/numerics/format.hpp"
 #include "fsq/oracle/oracle.hpp"
 #include "fsq/oracle/scene.hpp"
 #include "support/reference_rows.hpp"
@@ -185,15 +186,11 @@ Distribution distribution(std::vector<double> v) {
   return d;
 }
 
-std::string number(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.2g", x);
-  return text;
-}
-
 std::string cells(const Distribution& d) {
   if (d.n == 0) return "– | – | –";
-  return number(d.median) + " | " + number(d.p90) + " | " + number(d.worst);
+  constexpr const char* kCell = "%.2g";  // a ratio of the report: two significant digits
+  return fsq::format_number(kCell, d.median) + " | " + fsq::format_number(kCell, d.p90) + " | " +
+         fsq::format_number(kCell, d.worst);
 }
 
 /// One table line: the values of a group and their three distributions.

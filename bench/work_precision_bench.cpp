@@ -16,6 +16,7 @@
 #include "baselines.hpp"
 #include "fsq/oracle/oracle.hpp"
 #include "fsq/moments/gamma_table.hpp"
+#include "fsq/numerics/format.hpp"
 #include "fsq/oracle/scene.hpp"
 #include "reference.hpp"
 #include "study.hpp"
@@ -84,23 +85,17 @@ void run_baseline(benchmark::State& state, const fsq::bench::MethodInfo& m, Quan
   state.counters["evaluations"] = static_cast<double>(e.evaluations);
 }
 
-std::string setting_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 void register_all() {
   for (Quantity q : fsq::bench::kQuantities) {
     if (!study::has_quantity(setup().geometry, q)) continue;
     const std::string qn = fsq::bench::quantity_name(q);
     for (double tol : {1e-5, 1e-9, 1e-13})
-      benchmark::RegisterBenchmark(("fsq/" + qn + "/" + setting_text(tol)).c_str(),
+      benchmark::RegisterBenchmark(("fsq/" + qn + "/" + fsq::format_number("%g", tol)).c_str(),
                                    [q, tol](benchmark::State& st) { run_fsq(st, q, tol); });
     for (const auto& m : fsq::bench::all_baselines()) {
       if (m.c_forms_only && !fsq::bench::needs_gamma_star(q)) continue;
       for (double setting : study::settings(m, setup().geometry, q, false))
-        benchmark::RegisterBenchmark((m.name + "/" + qn + "/" + setting_text(setting)).c_str(),
+        benchmark::RegisterBenchmark((m.name + "/" + qn + "/" + fsq::format_number("%g", setting)).c_str(),
                                      [m, q, setting](benchmark::State& st) { run_baseline(st, m, q, setting); })
             ->Unit(benchmark::kMicrosecond);
     }

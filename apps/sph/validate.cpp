@@ -14,6 +14,8 @@
 #include "fsq/sph/linear_sloshing.hpp"
 #include "fsq/sph/validation.hpp"
 
+#include "fsq/numerics/format.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -117,15 +119,12 @@ struct Table2Entry {
   DriftVerdict verdict;
 };
 
-std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2e", x);
-  return buf;
-}
+using fsq::format_number;
+constexpr const char* kSci = "%.2e";  // a drift, a time or a spacing: three significant digits
 
 std::string status(const Drift& d) {
   std::string s = d.failure ? "blew up at t = " : "ran to t = ";
-  return s.append(sci(d.t)).append(" s");
+  return s.append(format_number(kSci, d.t)).append(" s");
 }
 
 const char* yes_no(bool b) { return b ? "Yes" : "No"; }
@@ -134,10 +133,10 @@ void write_table2(const std::vector<Table2Entry>& rows, double dx, const Scene& 
                   const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   std::string setup = "elliptical drop (scenes/sph/elliptical_drop.json): R = 1, A0 = 100 1/s, ";
-  setup.append("c0 = 1400, dx = ").append(sci(dx)).append(" (");
+  setup.append("c0 = 1400, dx = ").append(format_number(kSci, dx)).append(" (");
   setup.append(std::to_string(rows.back().d.particles));
   setup.append(" particles), positions jittered by 0.1 dx, alpha = 0, RK4, t_end = ");
-  setup.append(sci(sc.t_end)).append(" s, cfl 0.5 and 0.25");
+  setup.append(format_number(kSci, sc.t_end)).append(" s, cfl 0.5 and 0.25");
   {
     auto md = open_csv(dir / "table2_drift.md");
     md << "# Table II on the elliptical drop: drifts of the invariants (fsq-sph)\n\n"
@@ -158,9 +157,10 @@ void write_table2(const std::vector<Table2Entry>& rows, double dx, const Scene& 
         md << "refused (needs the free-surface integral) | - | - | - | - | - | - | - | - |\n";
         continue;
       }
-      md << '`' << r.pair << "` | " << status(e.d) << " | " << sci(e.d.momentum) << " | "
-         << sci(e.d.angular) << " | " << sci(e.half.angular) << " | " << sci(e.d.energy) << " | "
-         << sci(e.half.energy) << " | " << yes_no(e.verdict.momenta) << " | "
+      md << '`' << r.pair << "` | " << status(e.d) << " | " << format_number(kSci, e.d.momentum) << " | "
+         << format_number(kSci, e.d.angular) << " | " << format_number(kSci, e.half.angular) << " | "
+         << format_number(kSci, e.d.energy) << " | " << format_number(kSci, e.half.energy) << " | "
+         << yes_no(e.verdict.momenta) << " | "
          << yes_no(e.verdict.energy) << " |\n";
     }
     md << "\nVerdicts (fsq::sph::drift_verdict): momenta conserved = linear momentum below 1e-13 "

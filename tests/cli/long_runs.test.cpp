@@ -12,6 +12,7 @@
 #include <string>
 #include <thread>
 
+#include "fsq/numerics/format.hpp"
 #include "fsq/oracle/scene.hpp"
 #include "support/subprocess.hpp"
 
@@ -133,11 +134,8 @@ TEST(LongRuns, UnreachableToleranceExitsTwoAndSaysWhatWasReached) {
   const json out = json::parse(fsq_test::read_text(file));  // the values reached are kept
   const double worst = out["summary"]["worst_relative_error_estimate"].get<double>();
   EXPECT_GT(worst, 1e-15);
-  char expected[200];
-  std::snprintf(expected, sizeof expected,
-                "fsq eval: requested tolerance 1e-15 not reached: worst relative error estimate %.3g\n",
-                worst);
-  EXPECT_EQ(r.err, expected);
+  EXPECT_EQ(r.err, "fsq eval: requested tolerance 1e-15 not reached: worst relative error estimate " +
+                       fsq::format_number("%.3g", worst) + "\n");
 }
 
 TEST(LongRuns, ValuesThatOverflowAreNotReachedNeverSilentlyAccepted) {

@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "fsq/fields/expression.hpp"
+#include "fsq/numerics/format.hpp"
 #include "fsq/oracle/oracle.hpp"
 #include "fsq/oracle/oracle.hpp"
 #include "fsq/oracle/scene.hpp"
@@ -27,11 +28,8 @@ const char* kQuadraticP = "-y*(1 + x + y)";   // p = -c0 y (1 + c1 x + c2 y), c0
 const std::array<std::string, 2> kLinearU{"x", "-y"};                                // Fig. 10
 const std::array<std::string, 2> kQuadraticU{"x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"};  // Fig. 11
 
-std::string fmt_h(double h) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", h);
-  return buf;
-}
+// A parameter in a legend, a title or a CSV header: %g's shortest text (0.05, 6, 1e-05).
+constexpr const char* kLabel = "%g";
 
 // Legend pieces in the paper's notation (gnuplot enhanced text).
 std::string grad_label(const std::string& form) { return form.empty() ? "⟨∇p⟩" : "⟨∇p⟩^" + form; }
@@ -42,7 +40,7 @@ std::string div_label(const std::string& form) {
 Curve gradp_curve(GradientForm f, const std::string& form_label, int component, const std::string& p,
                   double h, double b, const std::string& style) {
   Curve c;
-  c.label = grad_label(form_label) + ", h = " + fmt_h(h);  // h in every legend
+  c.label = grad_label(form_label) + ", h = " + format_number(kLabel, h);  // h in every legend
   c.source = Source::gradp;
   c.gradient_form = f;
   c.component = component;
@@ -68,7 +66,7 @@ Curve gradp_exact_curve(int component, const std::string& p, double h, double b)
 Curve divu_curve(DivergenceForm f, const std::string& form_label, const std::array<std::string, 2>& u,
                  double h, double b, const std::string& style) {
   Curve c;
-  c.label = div_label(form_label) + ", h = " + fmt_h(h);
+  c.label = div_label(form_label) + ", h = " + format_number(kLabel, h);
   c.source = Source::divu;
   c.divergence_form = f;
   c.u = u;
@@ -137,12 +135,12 @@ std::string Curve::geometry() const {
   const Surface sf = parse_surface(nlohmann::json::parse(surface));
   auto pt = [](double x, double y) {
     std::string t = "(";
-    t.append(fmt_h(x)).append(", ").append(fmt_h(y)).append(")");
+    t.append(format_number(kLabel, x)).append(", ").append(format_number(kLabel, y)).append(")");
     return t;
   };
   if (const auto* d = std::get_if<DiscSurface>(&sf)) {
     std::string t = "disc centre ";
-    t.append(pt(d->centre[0], d->centre[1])).append(" R ").append(fmt_h(d->radius));
+    t.append(pt(d->centre[0], d->centre[1])).append(" R ").append(format_number(kLabel, d->radius));
     return t.append(d->fluid_inside ? " fluid inside" : " fluid outside");
   }
   if (const auto* poly = std::get_if<PolygonSurface>(&sf)) {
@@ -166,7 +164,7 @@ std::string disc_json(double cy, double radius, bool inside) {
                         {"fluid", inside ? "inside" : "outside"}}
       .dump();
 }
-std::string gaussian_label_of(double b) { return "Gaussian (B1), b = " + fmt_h(b) + ", h = 1"; }
+std::string gaussian_label_of(double b) { return "Gaussian (B1), b = " + format_number(kLabel, b) + ", h = 1"; }
 std::string polygon_json(const std::vector<std::array<double, 2>>& vertices) {
   return nlohmann::json{{"type", "polygon"}, {"vertices", vertices}}.dump();
 }
@@ -226,7 +224,7 @@ Figure figure3(double b) {
   // the corners' far sides: 10 h for b <= 3, (10/3) delta beyond (then always > d + delta)
   const double far = std::max(10.0, 10.0 * b / 3.0);
   Panel curved, corner;
-  curved.title = "Γ inside a drop, outside a cavity (normal to the circle), R = 2δ = " + fmt_h(radius) + "h";
+  curved.title = "Γ inside a drop, outside a cavity (normal to the circle), R = 2δ = " + format_number(kLabel, radius) + "h";
   curved.xlabel = "distance d from the surface / h";
   curved.ylabel = "Γ";
   curved.curves = {flat,
@@ -298,7 +296,7 @@ Figure figure8(double b) {
   left.xlabel = right.xlabel = kAbsY;
   left.ylabel = right.ylabel = kDpDy;
   for (auto [panel, h] : {std::pair{&left, kH1}, std::pair{&right, kH2}}) {
-    panel->title = "p = -y, h = " + fmt_h(h);
+    panel->title = "p = -y, h = " + format_number(kLabel, h);
     panel->curves = {gradp_exact_curve(1, kLinearP, h, b),
                      gradp_curve(GradientForm::B, "B", 1, kLinearP, h, b, "dashdot"),
                      gradp_curve(GradientForm::C, "C", 1, kLinearP, h, b, "longdash")};
@@ -510,15 +508,9 @@ double evaluate(Figure& fig, int n) {
 
 namespace {
 
-std::string g17(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 std::string kernel_text(const Curve& c) {
-  return c.kernel == "gaussian" ? "gaussian (B1), h=" + fmt_h(c.h) + ", b=" + fmt_h(c.b)
-                                : c.kernel + ", h=" + fmt_h(c.h) + ", support 2h";
+  return c.kernel == "gaussian" ? "gaussian (B1), h=" + format_number(kLabel, c.h) + ", b=" + format_number(kLabel, c.b)
+                                : c.kernel + ", h=" + format_number(kLabel, c.h) + ", support 2h";
 }
 
 // Arrow scale: the longest arrow spans 0.9 of the smaller grid cell.

@@ -2,21 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <sstream>
 
 #include "fsq/moments/support_moments.hpp"
+#include "fsq/numerics/format.hpp"
 
 namespace fsq::maps {
 namespace {
-
-std::string g17(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 std::string quote(const std::string& s) { return "\"" + s + "\""; }
 
@@ -97,21 +91,18 @@ std::string to_csv(const MapSpec& spec, const MapGrid& grid) {
   o << "# how: fsq's cone decomposition (lib/fsq/moments/support_moments.hpp) at every grid point, "
        "tolerance 1e-14\n";
   o << "# command: fsq maps\n";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.1e", grid.worst_error);
-  o << "# precision: largest error estimate over the map " << buf << " (absolute)\n";
+  o << "# precision: largest error estimate over the map " << format_number("%.1e", grid.worst_error)
+    << " (absolute)\n";
   o << "x,y,Gamma,abs_gradGamma\n";
   const int n = spec.n;
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
       const std::size_t k = std::size_t(j) * n + i;
-      std::snprintf(buf, sizeof buf, "%.10g,%.10g,", grid.x[i], grid.y[j]);
-      o << buf;
+      o << format_number("%.10g", grid.x[i]) << ',' << format_number("%.10g", grid.y[j]) << ',';
       if (std::isnan(grid.gamma[k])) {
         o << "NaN,NaN\n";
       } else {
-        std::snprintf(buf, sizeof buf, "%.17g,%.17g\n", grid.gamma[k], grid.grad_gamma_norm[k]);
-        o << buf;
+        o << g17(grid.gamma[k]) << ',' << g17(grid.grad_gamma_norm[k]) << '\n';
       }
     }
     o << "\n";  // gnuplot: one block per row

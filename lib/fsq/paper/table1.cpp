@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -12,6 +11,7 @@
 #include <string_view>
 
 #include "fsq/fields/expression.hpp"
+#include "fsq/numerics/format.hpp"
 #include "fsq/oracle/oracle.hpp"
 #include "fsq/fields/polynomial.hpp"
 #include "fsq/oracle/scene.hpp"
@@ -34,9 +34,7 @@ Form divu(DivergenceForm d) { return {Kind::divu, GradientForm::std, d}; }
 std::string number(double v, const char* format = "%.3g") {
   if (std::isnan(v)) return "–";
   if (std::string_view(format) == "%.4f" && std::abs(v) < 5e-5) v = 0.0;  // no "-0.0000"
-  char buf[48];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
+  return format_number(format, v);
 }
 
 // The error of one form at one oracle point, and the oracle's bound on it: the Euclidean norm of

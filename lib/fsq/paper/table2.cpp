@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "fsq/paper/detail/domain_integral.hpp"
 #include "fsq/paper/detail/exchanged_forms.hpp"
+#include "fsq/numerics/format.hpp"
 #include "fsq/oracle/oracle.hpp"
 
 namespace fsq {
@@ -495,11 +495,7 @@ std::string measured_cell(const std::optional<bool>& m, bool paper) {
   return s;
 }
 
-std::string sci(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1e", v);
-  return buf;
-}
+constexpr const char* kRatio = "%.1e";  // a measured ratio in the table: two significant digits
 
 }  // namespace
 
@@ -527,9 +523,10 @@ std::string to_markdown(const Table2& t) {
         << yes_no(r.paper.momenta) << ") | pending | pending (paper: " << yes_no(r.paper.no_surface_terms) << ") |\n";
       continue;
     }
-    o << sci(r.pvw_residual.value) << " ± " << sci(r.pvw_residual.error) << " | " << measured_cell(r.pvw, r.paper.pvw)
-      << " | " << sci(r.momentum_linear.value) << " | " << sci(r.momentum_angular.value) << " | "
-      << measured_cell(r.momenta, r.paper.momenta) << " | " << sci(r.surface_terms.value) << " | "
+    o << format_number(kRatio, r.pvw_residual.value) << " ± " << format_number(kRatio, r.pvw_residual.error)
+      << " | " << measured_cell(r.pvw, r.paper.pvw) << " | " << format_number(kRatio, r.momentum_linear.value)
+      << " | " << format_number(kRatio, r.momentum_angular.value) << " | "
+      << measured_cell(r.momenta, r.paper.momenta) << " | " << format_number(kRatio, r.surface_terms.value) << " | "
       << measured_cell(r.no_surface_terms, r.paper.no_surface_terms) << " |\n";
   }
   o << "\nConsistency: " << (t.rows.empty() ? std::string("-") : t.rows.front().consistency_source)
@@ -537,8 +534,9 @@ std::string to_markdown(const Table2& t) {
   for (const auto& d : t.domains)
     if (d.exchange_check)
       o << "\nThe exchanged order against the nested C/D integrals on the " << d.name << ": largest difference "
-        << sci(d.exchange_check->ratio) << " of their summed estimates (" << d.exchange_check->worst << "), "
-        << sci(d.exchange_check->relative) << " of the integrand's L1 norm.\n";
+        << format_number(kRatio, d.exchange_check->ratio) << " of their summed estimates ("
+        << d.exchange_check->worst << "), "
+        << format_number(kRatio, d.exchange_check->relative) << " of the integrand's L1 norm.\n";
   for (const auto& d : t.domains)
     if (d.cd_method == "exchanged") {
       o << "\n(*) On the " << d.name

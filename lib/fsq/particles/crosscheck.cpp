@@ -2,17 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
 
+#include "fsq/numerics/format.hpp"
+
 namespace fsq {
 namespace {
 
 using json = nlohmann::json;
+
+constexpr const char* kCell = "%.3g";  // a number in a summary table: three significant digits
 
 template <class V, class F>
 const typename V::value_type::second_type& form_value(const V& list, F form) {
@@ -31,12 +34,6 @@ bool has(const std::vector<GradientForm>& l, GradientForm f) {
 }
 bool has(const std::vector<DivergenceForm>& l, DivergenceForm f) {
   return std::find(l.begin(), l.end(), f) != l.end();
-}
-
-std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
 }
 
 }  // namespace
@@ -257,8 +254,8 @@ std::vector<ColumnSummary> summarise(const Crosscheck& c, const std::optional<Re
 namespace {
 std::string band_label(const BandStats& b) {
   std::string t = std::isinf(b.hi) ? "≥ " : "[";  // appends: GCC 12's false -Wrestrict
-  t.append(number_text(b.lo));
-  if (!std::isinf(b.hi)) t.append(", ").append(number_text(b.hi)).append(")");
+  t.append(format_number(kCell, b.lo));
+  if (!std::isinf(b.hi)) t.append(", ").append(format_number(kCell, b.hi)).append(")");
   return t;
 }
 }  // namespace
@@ -275,10 +272,11 @@ std::string summary_markdown(const Crosscheck& c, const std::vector<ColumnSummar
        << (s.has_code ? "---|" : "") << "\n";
     for (const auto& b : s.bands) {
       if (b.count == 0) continue;
-      md << "| " << band_label(b) << " | " << b.count << " | " << number_text(b.smoothing_max) << " | "
-         << number_text(b.smoothing_rms) << " | " << number_text(b.discretisation_max) << " | "
-         << number_text(b.discretisation_rms) << " |";
-      if (s.has_code) md << " " << number_text(b.code_max) << " |";
+      md << "| " << band_label(b) << " | " << b.count << " | " << format_number(kCell, b.smoothing_max)
+         << " | " << format_number(kCell, b.smoothing_rms) << " | "
+         << format_number(kCell, b.discretisation_max) << " | " << format_number(kCell, b.discretisation_rms)
+         << " |";
+      if (s.has_code) md << " " << format_number(kCell, b.code_max) << " |";
       md << "\n";
     }
   }
@@ -426,14 +424,14 @@ std::string study_markdown(const std::vector<StudyResult>& results) {
   std::ostringstream md;
   for (const auto& r : results) {
     md << "\n### " << r.name << ": max |particle − continuous| over the probes\n\n| column | continuous (probe 1) |";
-    for (const auto& row : r.rows) md << " h/Δx = " << number_text(row.h_over_dx) << " |";
+    for (const auto& row : r.rows) md << " h/Δx = " << format_number(kCell, row.h_over_dx) << " |";
     md << " order |\n|---|---|";
     for (std::size_t k = 0; k < r.rows.size(); ++k) md << "---|";
     md << "---|\n";
     for (std::size_t c = 0; c < r.columns.size(); ++c) {
-      md << "| " << r.columns[c] << " | " << number_text(r.limit[c]) << " |";
-      for (const auto& row : r.rows) md << " " << number_text(row.error[c]) << " |";
-      md << " " << (std::isnan(r.order[c]) ? std::string("–") : number_text(r.order[c])) << " |\n";
+      md << "| " << r.columns[c] << " | " << format_number(kCell, r.limit[c]) << " |";
+      for (const auto& row : r.rows) md << " " << format_number(kCell, row.error[c]) << " |";
+      md << " " << (std::isnan(r.order[c]) ? std::string("–") : format_number(kCell, r.order[c])) << " |\n";
     }
   }
   return md.str();

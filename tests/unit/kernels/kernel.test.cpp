@@ -192,6 +192,7 @@ TEST(Kernel, BadParametersAreRejectedWithTheirName) {
 }  // namespace fsq
 
 #include "fsq/moments/chord_moments.hpp"
+#include "fsq/numerics/format.hpp"
 
 namespace fsq {
 namespace {
@@ -251,10 +252,8 @@ TEST(ChordMoments, PolynomialKernelsMatchAnIndependentRuleOnTheirClosedForms) {
               EXPECT_NEAR(value[i], ref, 1e-13 * scale) << where;
               if (error[i] > 0 && std::abs(value[i] - ref) / error[i] > worst_ratio) {
                 worst_ratio = std::abs(value[i] - ref) / error[i];
-                char diff[64];
-                std::snprintf(diff, sizeof diff, ": |difference| %.2g of the scale",
-                              std::abs(value[i] - ref) / scale);
-                worst_at = where + (weight == RadialWeight::value ? " W" : " W'/r") + diff;
+                worst_at = where + (weight == RadialWeight::value ? " W" : " W'/r") + ": |difference| " +
+                           format_number("%.2g", std::abs(value[i] - ref) / scale) + " of the scale";
               }
             }
           }

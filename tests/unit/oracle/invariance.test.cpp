@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "fsq/numerics/exact_offsets.hpp"
+#include "fsq/numerics/format.hpp"
 #include "fsq/oracle/oracle.hpp"
 #include "fsq/geometry/polygon_frame.hpp"
 #include "fsq/oracle/scene.hpp"
@@ -29,10 +30,7 @@ using nlohmann::json;
 
 /// p and u of the reference files (quadratic), moved with the scene by (tx, ty).
 json translated_fields(json scene, double tx, double ty) {
-  char X[64], Y[64];  // 17 digits: the same doubles
-  std::snprintf(X, sizeof X, "(x - %.17g)", tx);
-  std::snprintf(Y, sizeof Y, "(y - %.17g)", ty);
-  const std::string x = X, y = Y;
+  const std::string x = "(x - " + g17(tx) + ")", y = "(y - " + g17(ty) + ")";  // 17 digits: the same doubles
   scene["p"] = "-" + y + "*(1 + " + x + " + " + y + ")";
   scene["u"] = {x + "^2 + " + x + "*" + y + " + " + y + "^2",
                 x + "^2 - 2*" + x + "*" + y + " + " + y + "^2"};
