@@ -238,25 +238,25 @@ TEST(FigureScripts, EveryBlockPlottedWithLegend) {
 
 // What the figures are (PAPER_NOTES §4): checked on the definitions, not the numbers.
 TEST(FigureDefinitions, MatchPaperNotes) {
-  const Figure f6 = figure6();
+  const Figure f6 = make_figure(6);
   ASSERT_EQ(f6.panels.size(), 2u);
   EXPECT_EQ(f6.panels[0].curves.size(), 3u);  // exact, std h = 0.05, std h = 0.02
   EXPECT_EQ(f6.panels[0].curves[2].h, 0.02);
-  const Figure f7 = figure7();
+  const Figure f7 = make_figure(7);
   EXPECT_EQ(f7.panels[0].curves.size(), 4u);  // exact, std, B, S in y
   EXPECT_EQ(f7.panels[1].curves.size(), 3u);  // exact, std, S in x
   EXPECT_EQ(f7.panels[1].curves[0].component, 0);
-  EXPECT_TRUE(figure10().panels[1].is_arrow_plot);
-  EXPECT_TRUE(figure11().panels[1].is_arrow_plot);
+  EXPECT_TRUE(make_figure(10).panels[1].is_arrow_plot);
+  EXPECT_TRUE(make_figure(11).panels[1].is_arrow_plot);
   EXPECT_THROW(make_figure(5), std::invalid_argument);
   // |y| runs over [0, delta] for each h: 0.15 for h = 0.05 and 0.06 for h = 0.02 (b = 3).
-  Figure f8 = figure8();
+  Figure f8 = make_figure(8);
   evaluate(f8, 201);
   EXPECT_DOUBLE_EQ(f8.panels[0].curves[1].abs_y.back(), 0.15);
   EXPECT_DOUBLE_EQ(f8.panels[1].curves[1].abs_y.back(), 0.06);
   // Fig. 3: the flat row (three kernels), then the Gaussian near a drop and a cavity of radius
   // 2 delta and along the bisector of 90 and 270 degree corners, each with the flat curve.
-  const Figure f3 = figure3();
+  const Figure f3 = make_figure(3);
   ASSERT_EQ(f3.panels.size(), 4u);
   EXPECT_EQ(f3.rows, 2);
   EXPECT_EQ(f3.panels[2].curves[0].geometry(), "flat");

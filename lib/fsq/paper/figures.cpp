@@ -10,100 +10,20 @@
 #include <tuple>
 
 #include "fsq/fields/expression.hpp"
+#include "fsq/geometry/surface.hpp"
 #include "fsq/numerics/format.hpp"
 #include "fsq/oracle/oracle.hpp"
-#include "fsq/oracle/oracle.hpp"
 #include "fsq/oracle/scene.hpp"
-#include "fsq/geometry/surface.hpp"
+#include "fsq/oracle/sweep.hpp"
 
 namespace fsq::figures {
 
 namespace {
 
-// Gaussian kernel h of the appendix figures (paper: h = 0.05 and h = 0.02).
-constexpr double kH1 = 0.05, kH2 = 0.02;
-
-const char* kLinearP = "-y";                  // p = -c0 y, c0 = 1 (Figs. 6, 8)
-const char* kQuadraticP = "-y*(1 + x + y)";   // p = -c0 y (1 + c1 x + c2 y), c0 = c1 = c2 = 1 (Figs. 7, 9)
-const std::array<std::string, 2> kLinearU{"x", "-y"};                                // Fig. 10
-const std::array<std::string, 2> kQuadraticU{"x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"};  // Fig. 11
-
 // A parameter in a legend, a title or a CSV header: %g's shortest text (0.05, 6, 1e-05).
 constexpr const char* kLabel = "%g";
 
-// Legend pieces in the paper's notation (gnuplot enhanced text).
-std::string grad_label(const std::string& form) { return form.empty() ? "⟨∇p⟩" : "⟨∇p⟩^" + form; }
-std::string div_label(const std::string& form) {
-  return form.empty() ? "⟨div {/:Bold u}⟩" : "⟨div {/:Bold u}⟩^" + form;
-}
-
-Curve gradp_curve(GradientForm f, const std::string& form_label, int component, const std::string& p,
-                  double h, double b, const std::string& style) {
-  Curve c;
-  c.label = grad_label(form_label) + ", h = " + format_number(kLabel, h);  // h in every legend
-  c.source = Source::gradp;
-  c.gradient_form = f;
-  c.component = component;
-  c.p = p;
-  c.h = h;
-  c.b = b;
-  c.style = style;
-  return c;
-}
-
-Curve gradp_exact_curve(int component, const std::string& p, double h, double b) {
-  Curve c;
-  c.label = "analytic";
-  c.source = Source::gradp_exact;
-  c.component = component;
-  c.p = p;
-  c.h = h;
-  c.b = b;
-  c.style = "solid";
-  return c;
-}
-
-Curve divu_curve(DivergenceForm f, const std::string& form_label, const std::array<std::string, 2>& u,
-                 double h, double b, const std::string& style) {
-  Curve c;
-  c.label = div_label(form_label) + ", h = " + format_number(kLabel, h);
-  c.source = Source::divu;
-  c.divergence_form = f;
-  c.u = u;
-  c.h = h;
-  c.b = b;
-  c.style = style;
-  return c;
-}
-
-Curve divu_exact_curve(const std::array<std::string, 2>& u, double h, double b) {
-  Curve c;
-  c.label = "analytic";
-  c.source = Source::divu_exact;
-  c.u = u;
-  c.h = h;
-  c.b = b;
-  c.style = "solid";
-  return c;
-}
-
-const char* kDpDy = "∂p/∂y";
-const char* kDpDx = "∂p/∂x";
-const char* kAbsY = "|y|";
-
-Panel arrow_panel(const std::array<std::string, 2>& u, const std::string& title, double delta) {
-  Panel p;
-  p.title = title;
-  p.xlabel = "x";
-  p.ylabel = "y";
-  p.is_arrow_plot = true;
-  p.arrows.u = u;
-  p.arrows.x_half_width = delta;
-  p.arrows.depth = delta;
-  p.arrows.nx = 13;
-  p.arrows.ny = 7;
-  return p;
-}
+std::string figure_name(int number) { return (number < 10 ? "fig0" : "fig") + std::to_string(number); }
 
 }  // namespace
 
@@ -169,24 +89,14 @@ std::string polygon_json(const std::vector<std::array<double, 2>>& vertices) {
   return nlohmann::json{{"type", "polygon"}, {"vertices", vertices}}.dump();
 }
 
-}  // namespace
-
-Figure figure3(double b) {
-  Figure f;
-  f.number = 3;
-  f.name = "fig03";
-  f.caption = "Γ(x) near a flat, a curved and a cornered free surface (h = 1; lower row: " + gaussian_label_of(b) +
-              ")";
-  f.points = 241;  // |y|/h = 3 i / 240: the cubic spline's q = 1 (d = h) and d = 2h, 3h on the grid
-  f.rows = 2;
-  const double extent = std::max(b, 2.0);  // the Gaussian support b h, at least the 2h of the others
+// Fig. 3, upper row: Gamma (left) and dGamma/dy (right) of three kernels, h = 1, under y = 0.
+std::array<Panel, 2> flat_row(double b) {
   struct K {
     const char* type;
     std::string label;
     const char* style;
   };
-  const std::string gaussian_label = gaussian_label_of(b);
-  const std::vector<K> kernels{{"gaussian", gaussian_label, "solid"},
+  const std::vector<K> kernels{{"gaussian", gaussian_label_of(b), "solid"},
                                {"wendland_c2", "Wendland C2, h = 1", "dashed"},
                                {"cubic_spline", "cubic B-spline, h = 1", "dotted"}};
   Panel left, right;
@@ -203,15 +113,19 @@ Figure figure3(double b) {
     c.kernel = k.type;
     c.h = 1.0;
     c.b = b;
-    c.y_extent = extent;
+    c.y_extent = std::max(b, 2.0);  // the Gaussian support b h, at least the 2h of the others
     c.style = k.style;
     c.source = Source::gamma;
     left.curves.push_back(c);
     c.source = Source::grad_gamma_y;
     right.curves.push_back(c);
   }
-  // Lower row: the Gaussian only, the flat curve first (the same as the upper left one).
-  Curve flat = left.curves.front();
+  return {left, right};
+}
+
+// Fig. 3, lower row: the Gaussian only, near a drop and a cavity (left) and along the bisectors
+// of two corners (right), each after the flat curve `flat` (the Gaussian of the upper row).
+std::array<Panel, 2> curved_row(Curve flat, double b) {
   flat.label = "flat y = 0";
   const double radius = 2.0 * b;  // R = 2 delta (h = 1)
   auto gaussian_on = [&](const std::string& label, const std::string& surface, const char* style) {
@@ -224,7 +138,8 @@ Figure figure3(double b) {
   // the corners' far sides: 10 h for b <= 3, (10/3) delta beyond (then always > d + delta)
   const double far = std::max(10.0, 10.0 * b / 3.0);
   Panel curved, corner;
-  curved.title = "Γ inside a drop, outside a cavity (normal to the circle), R = 2δ = " + format_number(kLabel, radius) + "h";
+  curved.title =
+      "Γ inside a drop, outside a cavity (normal to the circle), R = 2δ = " + format_number(kLabel, radius) + "h";
   curved.xlabel = "distance d from the surface / h";
   curved.ylabel = "Γ";
   curved.curves = {flat,
@@ -240,139 +155,194 @@ Figure figure3(double b) {
                                polygon_json({{0, 0}, {-far, far}, {-far, -far}, {far, -far}, {far, far}}), "dotted")};
   curved.key_position = corner.key_position = "bottom right";
   corner.ytic_step = 0.25;  // the vertex values 1/4 and 3/4 on tics
+  return {curved, corner};
+}
+
+Figure figure3(double b) {
+  Figure f;
+  f.number = 3;
+  f.name = figure_name(3);
+  f.caption = "Γ(x) near a flat, a curved and a cornered free surface (h = 1; lower row: " + gaussian_label_of(b) +
+              ")";
+  f.points = 241;  // |y|/h = 3 i / 240: the cubic spline's q = 1 (d = h) and d = 2h, 3h on the grid
+  f.rows = 2;
+  const auto [left, right] = flat_row(b);
+  const auto [curved, corner] = curved_row(left.curves.front(), b);
   f.panels = {left, right, curved, corner};
   return f;
 }
 
-Figure figure6(double b) {
-  Figure f;
-  f.number = 6;
-  f.name = "fig06";
-  f.caption = "p = -y: the standard gradient halves at the surface; Bonet-Lok oscillates around the exact value";
-  Panel left, right;
-  left.title = "p = -y, standard formula";
-  left.xlabel = right.xlabel = kAbsY;
-  left.ylabel = right.ylabel = kDpDy;
-  left.curves = {gradp_exact_curve(1, kLinearP, kH1, b),
-                 gradp_curve(GradientForm::std, "", 1, kLinearP, kH1, b, "dashed"),
-                 gradp_curve(GradientForm::std, "", 1, kLinearP, kH2, b, "dotted")};
-  right.title = "p = -y, h = 0.05";
-  right.curves = {gradp_exact_curve(1, kLinearP, kH1, b),
-                  gradp_curve(GradientForm::B, "B", 1, kLinearP, kH1, b, "dashdot"),
-                  gradp_curve(GradientForm::std, "", 1, kLinearP, kH1, b, "dashed")};
-  f.panels = {left, right};
-  return f;
+// ---------------------------------------------------------------------------------------------
+// Figs. 6-11 (docs/paper.md#figures): each plots one SPH operator of one field against its
+// analytic value along x = (0, y), with the Gaussian kernel at the paper's h = 0.05 and 0.02.
+
+constexpr double kH1 = 0.05, kH2 = 0.02;
+
+const char* kLinearP = "-y";                  // p = -c0 y, c0 = 1 (Figs. 6, 8)
+const char* kQuadraticP = "-y*(1 + x + y)";   // p = -c0 y (1 + c1 x + c2 y), c0 = c1 = c2 = 1 (Figs. 7, 9)
+const std::array<std::string, 2> kLinearU{"x", "-y"};                                // Fig. 10
+const std::array<std::string, 2> kQuadraticU{"x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"};  // Fig. 11
+
+/// The operator a figure plots: the pressure gradient (Figs. 6-9) or the velocity divergence.
+enum class Plot { gradp, divu };
+
+/// One curve: an SPH form at one h, or (analytic) the exact value, in one of the paper's styles.
+struct CurveRow {
+  bool analytic = false;
+  GradientForm gradient_form = GradientForm::std;
+  DivergenceForm divergence_form = DivergenceForm::full;
+  double h = kH1;
+  const char* style = "solid";
+};
+CurveRow analytic(double h = kH1) { return {true, GradientForm::std, DivergenceForm::full, h, "solid"}; }
+CurveRow form(GradientForm f, double h, const char* style) { return {false, f, DivergenceForm::full, h, style}; }
+CurveRow form(DivergenceForm f, double h, const char* style) { return {false, GradientForm::std, f, h, style}; }
+
+struct PanelRow {
+  std::string title;
+  std::vector<CurveRow> curves;
+  int component = 1;  ///< of the gradient: 0 x, 1 y
+  std::string key_position = "top right";
+};
+
+struct FigureRow {
+  int number = 0;
+  std::string caption;
+  Plot plot = Plot::gradp;
+  std::string p = kLinearP;                 ///< the field of the gradient figures
+  std::array<std::string, 2> u = kLinearU;  ///< the field of the divergence figures
+  std::vector<PanelRow> panels;
+  std::string arrows_title{};  ///< a sketch of u after the panels (Figs. 10, 11); empty: none
+};
+
+const std::vector<FigureRow>& appendix_figures() {
+  using G = GradientForm;
+  using D = DivergenceForm;
+  static const std::vector<FigureRow> rows{
+      {.number = 6,
+       .caption = "p = -y: the standard gradient halves at the surface; Bonet-Lok oscillates around the exact value",
+       .plot = Plot::gradp,
+       .p = kLinearP,
+       .panels = {{"p = -y, standard formula",
+                   {analytic(), form(G::std, kH1, "dashed"), form(G::std, kH2, "dotted")}},
+                  {"p = -y, h = 0.05", {analytic(), form(G::B, kH1, "dashdot"), form(G::std, kH1, "dashed")}}}},
+      {.number = 7,
+       .caption = "p = -y(1 + x + y), h = 0.05: Shepard is best in y, worse than the standard formula in x",
+       .plot = Plot::gradp,
+       .p = kQuadraticP,
+       .panels = {{"p = -y(1 + x + y), h = 0.05, y derivative",
+                   {analytic(), form(G::std, kH1, "dashed"), form(G::B, kH1, "dashdot"), form(G::S, kH1, "dotted")}},
+                  {.title = "p = -y(1 + x + y), h = 0.05, x derivative",
+                   .curves = {analytic(), form(G::std, kH1, "dashed"), form(G::S, kH1, "dotted")},
+                   .component = 0,
+                   .key_position = "top left"}}},
+      {.number = 8,
+       .caption = "linear p = -y: symmetrised Shepard (C) against Bonet-Lok (B), h = 0.05 and 0.02",
+       .plot = Plot::gradp,
+       .p = kLinearP,
+       .panels = {{"p = -y, h = 0.05", {analytic(kH1), form(G::B, kH1, "dashdot"), form(G::C, kH1, "longdash")}},
+                  {"p = -y, h = 0.02", {analytic(kH2), form(G::B, kH2, "dashdot"), form(G::C, kH2, "longdash")}}}},
+      {.number = 9,
+       .caption = "quadratic p = -y(1 + x + y), h = 0.05: C against B, y and x derivatives",
+       .plot = Plot::gradp,
+       .p = kQuadraticP,
+       .panels = {{"p = -y(1 + x + y), h = 0.05, y derivative",
+                   {analytic(), form(G::B, kH1, "dashdot"), form(G::C, kH1, "longdash")}},
+                  {.title = "p = -y(1 + x + y), h = 0.05, x derivative",
+                   .curves = {analytic(), form(G::B, kH1, "dashdot"), form(G::C, kH1, "longdash")},
+                   .component = 0,
+                   .key_position = "top left"}}},
+      {.number = 10,
+       .caption = "u = (x, -y): the full divergence is exact; without surface terms (B) it is not, for any h",
+       .plot = Plot::divu,
+       .u = kLinearU,
+       .panels = {{"u = (x, -y)",
+                   {analytic(), form(D::full, kH1, "dashed"), form(D::full, kH2, "longdash"),
+                    form(D::B, kH1, "dashdot"), form(D::B, kH2, "dotted")}}},
+       .arrows_title = "u = (x, -y) near the free surface y = 0"},
+      {.number = 11,
+       .caption = "u = (x^2+xy+y^2, x^2-2xy+y^2), h = 0.05: full and B divergences are both close to div u = 3y",
+       .plot = Plot::divu,
+       .u = kQuadraticU,
+       .panels = {{"u = (x^2+xy+y^2, x^2-2xy+y^2), h = 0.05",
+                   {analytic(), form(D::full, kH1, "dashed"), form(D::B, kH1, "dashdot")}}},
+       .arrows_title = "u near the free surface y = 0"},
+  };
+  return rows;
 }
 
-Figure figure7(double b) {
-  Figure f;
-  f.number = 7;
-  f.name = "fig07";
-  f.caption = "p = -y(1 + x + y), h = 0.05: Shepard is best in y, worse than the standard formula in x";
-  Panel left, right;
-  left.title = "p = -y(1 + x + y), h = 0.05, y derivative";
-  right.title = "p = -y(1 + x + y), h = 0.05, x derivative";
-  left.xlabel = right.xlabel = kAbsY;
-  left.ylabel = kDpDy;
-  right.ylabel = kDpDx;
-  left.curves = {gradp_exact_curve(1, kQuadraticP, kH1, b),
-                 gradp_curve(GradientForm::std, "", 1, kQuadraticP, kH1, b, "dashed"),
-                 gradp_curve(GradientForm::B, "B", 1, kQuadraticP, kH1, b, "dashdot"),
-                 gradp_curve(GradientForm::S, "S", 1, kQuadraticP, kH1, b, "dotted")};
-  right.curves = {gradp_exact_curve(0, kQuadraticP, kH1, b),
-                  gradp_curve(GradientForm::std, "", 0, kQuadraticP, kH1, b, "dashed"),
-                  gradp_curve(GradientForm::S, "S", 0, kQuadraticP, kH1, b, "dotted")};
-  right.key_position = "top left";
-  f.panels = {left, right};
-  return f;
+// The legend in the paper's notation (gnuplot enhanced text): ⟨∇p⟩, ⟨∇p⟩^B, ⟨div u⟩^B, ..., h.
+std::string legend(Plot plot, const CurveRow& r) {
+  if (r.analytic) return "analytic";
+  const bool standard = plot == Plot::gradp ? r.gradient_form == GradientForm::std
+                                            : r.divergence_form == DivergenceForm::full;
+  std::string label = plot == Plot::gradp ? "⟨∇p⟩" : "⟨div {/:Bold u}⟩";  // appends: GCC 12's false -Wrestrict
+  if (!standard)
+    label.append("^").append(plot == Plot::gradp ? gradient_form_name(r.gradient_form)
+                                                 : divergence_form_name(r.divergence_form));
+  return label.append(", h = ").append(format_number(kLabel, r.h));
 }
 
-Figure figure8(double b) {
+Curve appendix_curve(const FigureRow& f, const PanelRow& panel, const CurveRow& r, double b) {
+  Curve c;
+  c.label = legend(f.plot, r);
+  if (f.plot == Plot::gradp)
+    c.source = r.analytic ? Source::gradp_exact : Source::gradp;
+  else
+    c.source = r.analytic ? Source::divu_exact : Source::divu;
+  c.gradient_form = r.gradient_form;
+  c.divergence_form = r.divergence_form;
+  c.component = panel.component;
+  c.p = f.p;
+  c.u = f.u;
+  c.h = r.h;
+  c.b = b;
+  c.style = r.style;
+  return c;
+}
+
+// The arrow sketch of Figs. 10 and 11: u on a 13 x 7 grid over the support delta under y = 0.
+Panel arrow_panel(const FigureRow& f, double delta) {
+  Panel p;
+  p.title = f.arrows_title;
+  p.xlabel = "x";
+  p.ylabel = "y";
+  p.is_arrow_plot = true;
+  p.arrows.u = f.u;
+  p.arrows.x_half_width = delta;
+  p.arrows.depth = delta;
+  p.arrows.nx = 13;
+  p.arrows.ny = 7;
+  return p;
+}
+
+Figure appendix_figure(const FigureRow& row, double b) {
   Figure f;
-  f.number = 8;
-  f.name = "fig08";
-  f.caption = "linear p = -y: symmetrised Shepard (C) against Bonet-Lok (B), h = 0.05 and 0.02";
-  Panel left, right;
-  left.xlabel = right.xlabel = kAbsY;
-  left.ylabel = right.ylabel = kDpDy;
-  for (auto [panel, h] : {std::pair{&left, kH1}, std::pair{&right, kH2}}) {
-    panel->title = "p = -y, h = " + format_number(kLabel, h);
-    panel->curves = {gradp_exact_curve(1, kLinearP, h, b),
-                     gradp_curve(GradientForm::B, "B", 1, kLinearP, h, b, "dashdot"),
-                     gradp_curve(GradientForm::C, "C", 1, kLinearP, h, b, "longdash")};
+  f.number = row.number;
+  f.name = figure_name(row.number);
+  f.caption = row.caption;
+  for (const PanelRow& r : row.panels) {
+    Panel p;
+    p.title = r.title;
+    p.xlabel = "|y|";
+    p.ylabel = row.plot == Plot::divu ? "div {/:Bold u}" : r.component == 0 ? "∂p/∂x" : "∂p/∂y";
+    p.key_position = r.key_position;
+    for (const CurveRow& c : r.curves) p.curves.push_back(appendix_curve(row, r, c, b));
+    f.panels.push_back(p);
   }
-  f.panels = {left, right};
+  if (!row.arrows_title.empty()) f.panels.push_back(arrow_panel(row, b * kH1));
   return f;
 }
 
-Figure figure9(double b) {
-  Figure f;
-  f.number = 9;
-  f.name = "fig09";
-  f.caption = "quadratic p = -y(1 + x + y), h = 0.05: C against B, y and x derivatives";
-  Panel left, right;
-  left.title = "p = -y(1 + x + y), h = 0.05, y derivative";
-  right.title = "p = -y(1 + x + y), h = 0.05, x derivative";
-  left.xlabel = right.xlabel = kAbsY;
-  left.ylabel = kDpDy;
-  right.ylabel = kDpDx;
-  for (auto [panel, comp] : {std::pair{&left, 1}, std::pair{&right, 0}}) {
-    panel->curves = {gradp_exact_curve(comp, kQuadraticP, kH1, b),
-                     gradp_curve(GradientForm::B, "B", comp, kQuadraticP, kH1, b, "dashdot"),
-                     gradp_curve(GradientForm::C, "C", comp, kQuadraticP, kH1, b, "longdash")};
-  }
-  right.key_position = "top left";
-  f.panels = {left, right};
-  return f;
-}
-
-Figure figure10(double b) {
-  Figure f;
-  f.number = 10;
-  f.name = "fig10";
-  f.caption = "u = (x, -y): the full divergence is exact; without surface terms (B) it is not, for any h";
-  Panel left;
-  left.title = "u = (x, -y)";
-  left.xlabel = kAbsY;
-  left.ylabel = "div {/:Bold u}";
-  left.curves = {divu_exact_curve(kLinearU, kH1, b),
-                 divu_curve(DivergenceForm::full, "", kLinearU, kH1, b, "dashed"),
-                 divu_curve(DivergenceForm::full, "", kLinearU, kH2, b, "longdash"),
-                 divu_curve(DivergenceForm::B, "B", kLinearU, kH1, b, "dashdot"),
-                 divu_curve(DivergenceForm::B, "B", kLinearU, kH2, b, "dotted")};
-  left.key_position = "top right";
-  f.panels = {left, arrow_panel(kLinearU, "u = (x, -y) near the free surface y = 0", b * kH1)};
-  return f;
-}
-
-Figure figure11(double b) {
-  Figure f;
-  f.number = 11;
-  f.name = "fig11";
-  f.caption = "u = (x^2+xy+y^2, x^2-2xy+y^2), h = 0.05: full and B divergences are both close to div u = 3y";
-  Panel left;
-  left.title = "u = (x^2+xy+y^2, x^2-2xy+y^2), h = 0.05";
-  left.xlabel = kAbsY;
-  left.ylabel = "div {/:Bold u}";
-  left.curves = {divu_exact_curve(kQuadraticU, kH1, b),
-                 divu_curve(DivergenceForm::full, "", kQuadraticU, kH1, b, "dashed"),
-                 divu_curve(DivergenceForm::B, "B", kQuadraticU, kH1, b, "dashdot")};
-  left.key_position = "top right";
-  f.panels = {left, arrow_panel(kQuadraticU, "u near the free surface y = 0", b * kH1)};
-  return f;
-}
+}  // namespace
 
 Figure make_figure(int n, double b) {
-  switch (n) {
-    case 3: return figure3(b);
-    case 6: return figure6(b);
-    case 7: return figure7(b);
-    case 8: return figure8(b);
-    case 9: return figure9(b);
-    case 10: return figure10(b);
-    case 11: return figure11(b);
-    default: throw std::invalid_argument("no figure " + std::to_string(n) + " (fsq reproduces 3, 6, 7, 8, 9, 10, 11)");
-  }
+  if (n == 3) return figure3(b);
+  for (const FigureRow& row : appendix_figures())
+    if (row.number == n) return appendix_figure(row, b);
+  std::string known;
+  for (int m : figure_numbers()) known += (known.empty() ? "" : ", ") + std::to_string(m);
+  throw std::invalid_argument("no figure " + std::to_string(n) + " (fsq reproduces " + known + ")");
 }
 
 namespace {

@@ -89,19 +89,17 @@ struct Figure {
 /// The figure numbers fsq reproduces, in order.
 std::vector<int> figure_numbers();
 
-// One small function per figure; b is the Gaussian support ratio delta/h (paper: b = O(1)).
-/// Gamma and dGamma/dy against |y|/h for three kernels (flat surface, upper row); Gamma of the
-/// Gaussian near a drop and a cavity of radius 2 delta and along the bisectors of 90 and 270
-/// degree corners, with the flat curve for comparison (lower row).
-Figure figure3(double b = 3.0);
-Figure figure6(double b = 3.0);   ///< p = -y: <grad p> for h = 0.05, 0.02; <grad p>^B vs std
-Figure figure7(double b = 3.0);   ///< p = -y(1 + x + y): std, B, S in y; std, S in x
-Figure figure8(double b = 3.0);   ///< linear p: B and C, h = 0.05 and 0.02
-Figure figure9(double b = 3.0);   ///< quadratic p: B and C, y and x derivatives
-Figure figure10(double b = 3.0);  ///< u = (x, -y): <div u> full and B; arrow sketch
-Figure figure11(double b = 3.0);  ///< u = (x^2+xy+y^2, x^2-2xy+y^2): full and B; arrows
-
-/// Figure n (one of figure_numbers()); throws std::invalid_argument otherwise.
+/// Figure n (one of figure_numbers()); throws std::invalid_argument otherwise. b is the Gaussian
+/// support ratio delta/h (paper: b = O(1)).
+///  3: Gamma and dGamma/dy against |y|/h for three kernels (flat surface, upper row); Gamma of
+///     the Gaussian near a drop and a cavity of radius 2 delta and along the bisectors of 90 and
+///     270 degree corners, with the flat curve for comparison (lower row).
+///  6: p = -y: <grad p> for h = 0.05, 0.02; <grad p>^B against std.
+///  7: p = -y(1 + x + y), h = 0.05: std, B, S in y; std, S in x.
+///  8: linear p: B and C, h = 0.05 and 0.02.
+///  9: quadratic p, h = 0.05: B and C, y and x derivatives.
+/// 10: u = (x, -y): <div u> full and B, h = 0.05 and 0.02; an arrow sketch of u.
+/// 11: u = (x^2+xy+y^2, x^2-2xy+y^2), h = 0.05: full and B; an arrow sketch of u.
 Figure make_figure(int n, double b = 3.0);
 
 /// Fills every curve (and arrow field) of the figure at points_per_curve abscissae (0: the
