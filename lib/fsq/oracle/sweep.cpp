@@ -16,6 +16,8 @@ std::vector<PointResult> evaluate_points(const Oracle& oracle, std::span<const s
   std::mutex failure_mutex;
 #pragma omp parallel for schedule(dynamic, 4) num_threads(n_threads)
   for (long i = 0; i < n; ++i) {
+    // An exception must not leave the parallel region (OpenMP would terminate the program): the
+    // first one is kept and rethrown on the calling thread.
     try {
       results[static_cast<std::size_t>(i)] = oracle.evaluate(points[static_cast<std::size_t>(i)]);
     } catch (...) {

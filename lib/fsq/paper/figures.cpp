@@ -360,98 +360,88 @@ GroupKey key_of(const Curve& c) {
   return {c.kernel, c.h, c.b, c.p, c.u[0], c.u[1], curve_extent(c), c.surface};
 }
 
-}  // namespace
-
-double evaluate(Figure& fig, int n) {
-  if (n == 0) n = fig.points;
-  if (n < 2) throw std::invalid_argument("figures::evaluate: at least two points per curve");
+std::map<GroupKey, std::vector<Curve*>> curve_groups(Figure& fig) {
   std::map<GroupKey, std::vector<Curve*>> groups;
   for (auto& panel : fig.panels)
     for (auto& c : panel.curves) groups[key_of(c)].push_back(&c);
-  double worst = 0.0;
-  for (auto& [key, curves] : groups) {
-    const Curve& c0 = *curves.front();
-    const double extent = curve_extent(c0);
-    std::vector<double> abs_y(static_cast<std::size_t>(n));
-    nlohmann::json pts = nlohmann::json::array();
-    for (int i = 0; i < n; ++i) {
-      abs_y[std::size_t(i)] = extent * double(i) / double(n - 1);
-      pts.push_back({0.0, -abs_y[std::size_t(i)]});
-    }
-    // The quantities this group needs (the oracle computes only what is asked).
-    std::vector<std::string> grad_forms, div_forms;
-    bool gamma = true, grad_gamma = false;
-    for (const Curve* c : curves) {
-      if (c->source == Source::gradp) grad_forms.push_back(gradient_form_name(c->gradient_form));
-      if (c->source == Source::divu) div_forms.push_back(divergence_form_name(c->divergence_form));
-      if (c->source == Source::grad_gamma_y) grad_gamma = true;
-    }
-    auto join = [](std::vector<std::string> v) {
-      std::sort(v.begin(), v.end());
-      v.erase(std::unique(v.begin(), v.end()), v.end());
-      std::string s;
-      for (const auto& x : v) s += (s.empty() ? "" : ",") + x;
-      return s;
-    };
-    nlohmann::json q = nlohmann::json::array();
-    if (gamma) q.push_back("Gamma");
-    if (grad_gamma) q.push_back("gradGamma_volume");
-    if (!grad_forms.empty()) q.push_back("gradp:" + join(grad_forms));
-    if (!div_forms.empty()) q.push_back("divu:" + join(div_forms));
-    nlohmann::json scene_json = {{"kernel", {{"type", c0.kernel}, {"h", c0.h}}},
-                                 {"points", pts},
-                                 {"p", c0.p},
-                                 {"u", {c0.u[0], c0.u[1]}},
-                                 {"quantities", q}};
-    if (c0.kernel == "gaussian") scene_json["kernel"]["b"] = c0.b;
-    if (!c0.surface.empty()) scene_json["surface"] = nlohmann::json::parse(c0.surface);
-    const Scene scene = parse_scene(scene_json);
-    std::vector<PointResult> results(static_cast<std::size_t>(n));
-    // The flat surface has its own closed forms; every other one the cone decomposition.
-    auto sweep = [&](const auto& oracle) {
-      // Each point is independent: the results do not depend on how the loop is scheduled.
-#ifdef _OPENMP
-#pragma omp parallel for schedule(dynamic, 4)
-#endif
-      for (int i = 0; i < n; ++i) results[std::size_t(i)] = oracle.evaluate(scene.points[std::size_t(i)]);
-    };
-    if (c0.surface.empty())
-      sweep(Oracle(scene));
-    else
-      sweep(Oracle(scene));
-    for (Curve* c : curves) {
-      c->abs_y = abs_y;
-      c->value.assign(std::size_t(n), 0.0);
-      c->error.assign(std::size_t(n), 0.0);
-      for (std::size_t i = 0; i < std::size_t(n); ++i) {
-        const PointResult& r = results[i];
-        double v = 0, e = 0;
-        switch (c->source) {
-          case Source::gamma: v = r.gamma->value; e = r.gamma->error; break;
-          case Source::grad_gamma_y: v = r.grad_gamma->value[1]; e = r.grad_gamma->error; break;
-          case Source::gradp_exact: v = r.gradp_exact[std::size_t(c->component)]; break;
-          case Source::divu_exact: v = r.divu_exact; break;
-          case Source::gradp:
-            for (const auto& [form, est] : r.gradp)
-              if (form == c->gradient_form) {
-                v = est.value[std::size_t(c->component)];
-                e = est.error;
-              }
-            break;
-          case Source::divu:
-            for (const auto& [form, est] : r.divu)
-              if (form == c->divergence_form) {
-                v = est.value;
-                e = est.error;
-              }
-            break;
-        }
-        c->value[i] = v;
-        c->error[i] = e;
-      }
-    }
+  return groups;
+}
+
+// The quantities a group needs, in scene syntax: the oracle computes only what is asked.
+nlohmann::json quantities_of(const std::vector<Curve*>& curves) {
+  std::vector<std::string> grad_forms, div_forms;
+  bool grad_gamma = false;
+  for (const Curve* c : curves) {
+    if (c->source == Source::gradp) grad_forms.push_back(gradient_form_name(c->gradient_form));
+    if (c->source == Source::divu) div_forms.push_back(divergence_form_name(c->divergence_form));
+    if (c->source == Source::grad_gamma_y) grad_gamma = true;
   }
-  // Worst error estimate relative to each panel's scale (its largest |value|).
+  auto join = [](std::vector<std::string> v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    std::string s;
+    for (const auto& x : v) s += (s.empty() ? "" : ",") + x;
+    return s;
+  };
+  nlohmann::json q = nlohmann::json::array({"Gamma"});
+  if (grad_gamma) q.push_back("gradGamma_volume");
+  if (!grad_forms.empty()) q.push_back("gradp:" + join(grad_forms));
+  if (!div_forms.empty()) q.push_back("divu:" + join(div_forms));
+  return q;
+}
+
+// The scene of a group: its kernel, fields and surface at the points x = (0, -|y|).
+Scene group_scene(const Curve& c0, const std::vector<double>& abs_y, const nlohmann::json& quantities) {
+  nlohmann::json points = nlohmann::json::array();
+  for (double d : abs_y) points.push_back({0.0, -d});
+  nlohmann::json scene = {{"kernel", {{"type", c0.kernel}, {"h", c0.h}}},
+                          {"points", points},
+                          {"p", c0.p},
+                          {"u", {c0.u[0], c0.u[1]}},
+                          {"quantities", quantities}};
+  if (c0.kernel == "gaussian") scene["kernel"]["b"] = c0.b;
+  if (!c0.surface.empty()) scene["surface"] = nlohmann::json::parse(c0.surface);
+  return parse_scene(scene);
+}
+
+// What curve c plots at one point, and its error estimate (0 for an analytic value).
+std::pair<double, double> value_and_error(const Curve& c, const PointResult& r) {
+  const auto k = std::size_t(c.component);
+  switch (c.source) {
+    case Source::gamma: return {r.gamma->value, r.gamma->error};
+    case Source::grad_gamma_y: return {r.grad_gamma->value[1], r.grad_gamma->error};
+    case Source::gradp_exact: return {r.gradp_exact[k], 0.0};
+    case Source::divu_exact: return {r.divu_exact, 0.0};
+    case Source::gradp:
+      for (const auto& [form, est] : r.gradp)
+        if (form == c.gradient_form) return {est.value[k], est.error};
+      break;
+    case Source::divu:
+      for (const auto& [form, est] : r.divu)
+        if (form == c.divergence_form) return {est.value, est.error};
+      break;
+  }
+  return {0.0, 0.0};
+}
+
+// Fills every curve of one group from one sweep of the oracle over the group's abscissae.
+void evaluate_group(const std::vector<Curve*>& curves, int n) {
+  const double extent = curve_extent(*curves.front());
+  std::vector<double> abs_y(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) abs_y[std::size_t(i)] = extent * double(i) / double(n - 1);
+  const Scene scene = group_scene(*curves.front(), abs_y, quantities_of(curves));
+  const std::vector<PointResult> results = evaluate_points(Oracle(scene), scene.points);
+  for (Curve* c : curves) {
+    c->abs_y = abs_y;
+    c->value.assign(abs_y.size(), 0.0);
+    c->error.assign(abs_y.size(), 0.0);
+    for (std::size_t i = 0; i < abs_y.size(); ++i) std::tie(c->value[i], c->error[i]) = value_and_error(*c, results[i]);
+  }
+}
+
+// The worst error estimate relative to each panel's scale (its largest |value|).
+double worst_relative_error(const Figure& fig) {
+  double worst = 0.0;
   for (const auto& panel : fig.panels) {
     double scale = 0.0;
     for (const auto& c : panel.curves)
@@ -460,20 +450,30 @@ double evaluate(Figure& fig, int n) {
     for (const auto& c : panel.curves)
       for (double e : c.error) worst = std::max(worst, e / scale);
   }
-  // Arrow sketches: the field on a grid (to_csv scales the arrows for plotting).
-  for (auto& panel : fig.panels) {
-    if (!panel.is_arrow_plot) continue;
-    ArrowField& a = panel.arrows;
-    const Polynomial2 u = parse_polynomial(a.u[0]), v = parse_polynomial(a.u[1]);
-    a.arrows.clear();
-    const double dx = 2 * a.x_half_width / (a.nx - 1), dy = a.depth / (a.ny - 1);
-    for (int j = 0; j < a.ny; ++j)
-      for (int i = 0; i < a.nx; ++i) {
-        const double x = -a.x_half_width + dx * i, y = -a.depth + dy * j;
-        a.arrows.push_back({x, y, u(x, y), v(x, y)});
-      }
-  }
   return worst;
+}
+
+// An arrow sketch: the field on its grid (to_csv scales the arrows for plotting).
+void fill_arrows(ArrowField& a) {
+  const Polynomial2 u = parse_polynomial(a.u[0]), v = parse_polynomial(a.u[1]);
+  a.arrows.clear();
+  const double dx = 2 * a.x_half_width / (a.nx - 1), dy = a.depth / (a.ny - 1);
+  for (int j = 0; j < a.ny; ++j)
+    for (int i = 0; i < a.nx; ++i) {
+      const double x = -a.x_half_width + dx * i, y = -a.depth + dy * j;
+      a.arrows.push_back({x, y, u(x, y), v(x, y)});
+    }
+}
+
+}  // namespace
+
+double evaluate(Figure& fig, int n) {
+  if (n == 0) n = fig.points;
+  if (n < 2) throw std::invalid_argument("figures::evaluate: at least two points per curve");
+  for (const auto& [key, curves] : curve_groups(fig)) evaluate_group(curves, n);
+  for (auto& panel : fig.panels)
+    if (panel.is_arrow_plot) fill_arrows(panel.arrows);
+  return worst_relative_error(fig);
 }
 
 namespace {
@@ -507,8 +507,10 @@ std::string to_csv(const Figure& fig, const std::string& command, double worst_r
          "surface point or corner vertex and x = (0, -|y|) runs along the inward normal or bisector";
   o << "\n";
   o << "# command: " << command << "\n";
-  o << "# precision: fsq fast path (FlatOracle" << (curved ? "; Oracle, the cone decomposition, for a curve with a surface=" : "")
-    << ", scene tolerance 1e-13); worst error estimate " << g17(worst_relative)
+  o << "# precision: fsq's oracle (the flat surface's closed forms"
+    << (curved ? "; the cone decomposition for a curve with a surface=" : "")
+    << "; scene tolerance " << format_number(kLabel, Scene{}.tolerance)  // group_scene keeps the default
+    << "); worst error estimate " << g17(worst_relative)
     << " relative to each panel's largest |value|. The data the pictures plot, NOT an independent "
        "reference: that is reference_data/" << fig.name << "_reference.csv"
     << (curved ? " and " + fig.name + "_curved_reference.csv" : "")

@@ -103,9 +103,9 @@ std::vector<int> figure_numbers();
 Figure make_figure(int n, double b = 3.0);
 
 /// Fills every curve (and arrow field) of the figure at points_per_curve abscissae (0: the
-/// figure's own `points`). Curves sharing kernel, h, b and fields share one oracle. The points are
-/// independent (an OpenMP loop when lib/fsq is built with OpenMP, which it is not today: the whole
-/// sweep costs ~0.07 s of CPU); results do not depend on the thread count.
+/// figure's own `points`). Curves sharing kernel, h, b, fields and surface share one oracle, swept
+/// in parallel over the points (sweep.hpp): the results do not depend on the thread count, and an
+/// exception of any point reaches the caller.
 /// Returns the worst relative error estimate of any value (error / max(|value|, curve scale)).
 double evaluate(Figure& fig, int points_per_curve = 0);
 
