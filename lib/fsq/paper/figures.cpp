@@ -479,8 +479,9 @@ double evaluate(Figure& fig, int n) {
 namespace {
 
 std::string kernel_text(const Curve& c) {
-  return c.kernel == "gaussian" ? "gaussian (B1), h=" + format_number(kLabel, c.h) + ", b=" + format_number(kLabel, c.b)
-                                : c.kernel + ", h=" + format_number(kLabel, c.h) + ", support 2h";
+  return c.kernel == "gaussian"
+             ? "gaussian (B1), h=" + format_number(kLabel, c.h) + ", b=" + format_number(kLabel, c.b)
+             : c.kernel + ", h=" + format_number(kLabel, c.h) + ", support 2h";
 }
 
 // Arrow scale: the longest arrow spans 0.9 of the smaller grid cell.
@@ -491,17 +492,20 @@ double arrow_scale(const ArrowField& a) {
   return longest > 0 ? 0.9 * cell / longest : 1.0;
 }
 
-}  // namespace
+bool has_curved_surface(const Figure& fig) {
+  for (const auto& panel : fig.panels)
+    for (const auto& c : panel.curves)
+      if (!c.surface.empty()) return true;
+  return false;
+}
 
-std::string to_csv(const Figure& fig, const std::string& command, double worst_relative) {
-  std::ostringstream o;
+// The '#' lines before the blocks: the figure, where its points lie, how they were computed.
+void write_csv_header(std::ostream& o, const Figure& fig, const std::string& command, double worst_relative) {
+  const bool curved = has_curved_surface(fig);
   o << "# fsq " << fig.name << ": Colagrossi, Antuono & Le Touze, Phys. Rev. E 79, 056701 (2009), Fig. "
     << fig.number << "\n";
   o << "# " << fig.caption << "\n";
   o << "# geometry: flat free surface y = 0, fluid y <= 0, points x = (0, y), abscissa |y|";
-  bool curved = false;
-  for (const auto& panel : fig.panels)
-    for (const auto& c : panel.curves) curved = curved || !c.surface.empty();
   if (curved)
     o << "; a curve with a surface= field: that surface (scene JSON), placed so that (0, 0) is its "
          "surface point or corner vertex and x = (0, -|y|) runs along the inward normal or bisector";
@@ -517,6 +521,13 @@ std::string to_csv(const Figure& fig, const std::string& command, double worst_r
     << " (float128, tools/reference), which tests/paper/figures.test.cpp compares with these curves.\n";
   o << "# layout: one block per curve ('# curve k' then rows abs_y,value,error_estimate), blocks "
        "separated by two blank lines (gnuplot index k); arrow sketches follow as x,y,ux,uy,dx,dy\n";
+}
+
+}  // namespace
+
+std::string to_csv(const Figure& fig, const std::string& command, double worst_relative) {
+  std::ostringstream o;
+  write_csv_header(o, fig, command, worst_relative);
   int k = 0;
   for (std::size_t p = 0; p < fig.panels.size(); ++p)
     for (const auto& c : fig.panels[p].curves) {
@@ -588,8 +599,49 @@ std::string quote(const std::string& s) {
 
 }  // namespace
 
-std::string to_gnuplot(const Figure& fig) {
-  std::ostringstream o;
+namespace {
+
+// A panel of curves: data blocks curve_index, curve_index + 1, ... (one per curve, as in to_csv).
+void write_curve_panel(std::ostream& o, const Panel& panel, int& curve_index) {
+  double xmax = 0;
+  for (const auto& c : panel.curves) xmax = std::max(xmax, c.abs_y.empty() ? 0.0 : c.abs_y.back());
+  o << "  set xrange [0:" << g17(xmax) << "]\n";
+  // a margin above and below, so that no curve (the analytic -1 of Fig. 6) runs along the frame
+  o << "  set offsets 0, 0, graph 0.05, graph 0.05\n";
+  o << "  set key " << panel.key_position << " Left reverse box opaque spacing 1.3 width 1\n";
+  o << "  plot ";
+  int computed = 0;
+  for (std::size_t i = 0; i < panel.curves.size(); ++i) {
+    const auto& c = panel.curves[i];
+    if (i) o << ", \\\n       ";
+    const bool analytic = c.source == Source::gradp_exact || c.source == Source::divu_exact;
+    o << "data index " << curve_index++ << " skip 1 using 1:2 with lines "
+      << style_spec(c, analytic ? 0 : computed++)
+      << " title " << quote(c.label);
+  }
+  o << "\n";
+}
+
+// An arrow sketch (data block arrow_index): the fluid box under the free surface, then the arrows.
+void write_arrow_panel(std::ostream& o, const ArrowField& a, int& arrow_index) {
+  const double w = a.x_half_width, d = a.depth;
+  const double mx = 0.08 * w, my = 0.25 * d;
+  o << "  set xrange [" << g17(-w - mx) << ":" << g17(w + mx) << "]\n";
+  o << "  set yrange [" << g17(-d - my) << ":" << g17(my) << "]\n";
+  o << "  set size ratio -1\n  set offsets 0, 0, 0, 0\n";
+  o << "  set object 1 rect from " << g17(-w - mx) << "," << g17(-d - my) << " to " << g17(w + mx)
+    << ",0 fc rgb '#dbe9f6' fs solid 1.0 noborder behind\n";
+  o << "  set arrow 1 from " << g17(-w - mx) << ",0 to " << g17(w + mx)
+    << ",0 nohead lw 2.5 lc rgb '#1f4e79' front\n";
+  o << "  set label 1 'free surface y = 0' at " << g17(-w) << "," << g17(0.45 * my)
+    << " tc rgb '#1f4e79' front\n";
+  o << "  set label 2 'fluid' at " << g17(0.7 * w) << "," << g17(-d - 0.6 * my) << " tc rgb '#1f4e79' front\n";
+  o << "  plot data index " << arrow_index++
+    << " skip 1 using ($1-$5/2):($2-$6/2):5:6 with vectors head filled size screen 0.008,25 lw 1.6 lc rgb '#c0392b' notitle\n";
+}
+
+// The script's head: where it reads and writes, and the multiplot of the figure's panels.
+void write_gnuplot_head(std::ostream& o, const Figure& fig) {
   o << "# " << fig.name << ".gp: Colagrossi et al. (2009), Fig. " << fig.number << ".\n";
   o << "# Written by `fsq figure " << fig.number
     << "` from lib/fsq/paper/figures.cpp (edit there, not here).\n";
@@ -609,6 +661,13 @@ std::string to_gnuplot(const Figure& fig) {
   o << "  set output outdir.'/" << fig.name << ".'.fmt\n";
   o << "  set multiplot layout " << rows << "," << cols << " title "
     << quote("Fig. " + std::to_string(fig.number) + ": " + fig.caption) << " font ',15'\n";
+}
+
+}  // namespace
+
+std::string to_gnuplot(const Figure& fig) {
+  std::ostringstream o;
+  write_gnuplot_head(o, fig);
   // Block indices: all curves first (in panel order), then the arrow sketches (as in to_csv).
   int curve_index = 0, arrow_index = 0;
   bool any_ytic_step = false;
@@ -624,41 +683,10 @@ std::string to_gnuplot(const Figure& fig) {
       if (panel.ytic_step > 0) o << "  set ytics " << g17(panel.ytic_step) << "\n";
       else o << "  set ytics autofreq\n";
     }
-    if (!panel.is_arrow_plot) {
-      double xmax = 0;
-      for (const auto& c : panel.curves) xmax = std::max(xmax, c.abs_y.empty() ? 0.0 : c.abs_y.back());
-      o << "  set xrange [0:" << g17(xmax) << "]\n";
-      // a margin above and below, so that no curve (the analytic -1 of Fig. 6) runs along the frame
-      o << "  set offsets 0, 0, graph 0.05, graph 0.05\n";
-      o << "  set key " << panel.key_position << " Left reverse box opaque spacing 1.3 width 1\n";
-      o << "  plot ";
-      int computed = 0;
-      for (std::size_t i = 0; i < panel.curves.size(); ++i) {
-        const auto& c = panel.curves[i];
-        if (i) o << ", \\\n       ";
-        const bool analytic = c.source == Source::gradp_exact || c.source == Source::divu_exact;
-        o << "data index " << curve_index++ << " skip 1 using 1:2 with lines "
-          << style_spec(c, analytic ? 0 : computed++)
-          << " title " << quote(c.label);
-      }
-      o << "\n";
-    } else {
-      const ArrowField& a = panel.arrows;
-      const double w = a.x_half_width, d = a.depth;
-      const double mx = 0.08 * w, my = 0.25 * d;
-      o << "  set xrange [" << g17(-w - mx) << ":" << g17(w + mx) << "]\n";
-      o << "  set yrange [" << g17(-d - my) << ":" << g17(my) << "]\n";
-      o << "  set size ratio -1\n  set offsets 0, 0, 0, 0\n";
-      o << "  set object 1 rect from " << g17(-w - mx) << "," << g17(-d - my) << " to " << g17(w + mx)
-        << ",0 fc rgb '#dbe9f6' fs solid 1.0 noborder behind\n";
-      o << "  set arrow 1 from " << g17(-w - mx) << ",0 to " << g17(w + mx)
-        << ",0 nohead lw 2.5 lc rgb '#1f4e79' front\n";
-      o << "  set label 1 'free surface y = 0' at " << g17(-w) << "," << g17(0.45 * my)
-        << " tc rgb '#1f4e79' front\n";
-      o << "  set label 2 'fluid' at " << g17(0.7 * w) << "," << g17(-d - 0.6 * my) << " tc rgb '#1f4e79' front\n";
-      o << "  plot data index " << arrow_index++
-        << " skip 1 using ($1-$5/2):($2-$6/2):5:6 with vectors head filled size screen 0.008,25 lw 1.6 lc rgb '#c0392b' notitle\n";
-    }
+    if (panel.is_arrow_plot)
+      write_arrow_panel(o, panel.arrows, arrow_index);
+    else
+      write_curve_panel(o, panel, curve_index);
   }
   o << "  unset multiplot\n  set output\n}\n";
   return o.str();
