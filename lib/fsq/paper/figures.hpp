@@ -1,11 +1,11 @@
 // The figures of Colagrossi, Antuono & Le Touzé (2009), Appendix B (Figs. 6-11) and Fig. 3, as
 // data: each figure is a list of panels, each panel a list of curves, and each curve says what
 // it is (quantity, form, component, field, kernel, h, b, surface) and how to compute it. Evaluating
-// a figure fills the curves by sweeping the oracle along x = (0, y), |y| in [0, delta]
-// (PAPER_NOTES §4): the flat-surface oracle under y = 0, the general one (oracle.hpp) for the
-// curved and cornered surfaces of Fig. 3's lower row, each placed so that (0, 0) is its surface
-// point (or corner vertex) and -y its inward normal (or bisector). The CSV writer and the
-// gnuplot-script writer only read the filled figure.
+// a figure fills the curves by sweeping the oracle (oracle.hpp) along x = (0, y), |y| in
+// [0, delta] (docs/paper.md#figures): under the flat surface y = 0, or, in Fig. 3's lower row,
+// near a curved or cornered surface placed so that (0, 0) is its surface point (or corner vertex)
+// and -y its inward normal (or bisector). The CSV writer and the gnuplot-script writer only read
+// the filled figure.
 //
 // Names follow the paper: the legend of a curve is the paper's notation (⟨∇p⟩, ⟨∇p⟩^B, ...),
 // written for gnuplot's enhanced-text mode.
@@ -71,7 +71,8 @@ struct Panel {
   double ytic_step = 0.0;  ///< distance between y tics; 0: gnuplot's choice
 };
 
-/// Number of abscissae per curve (>= 201, PAPER_NOTES/issue 3).
+/// Abscissae per curve: |y| in steps of delta / 200, as in the float128 reference curves of
+/// reference_data/ that tests/paper/figures.test.cpp compares point by point.
 inline constexpr int kPointsPerCurve = 201;
 
 struct Figure {
@@ -106,12 +107,13 @@ Figure make_figure(int n, double b = 3.0);
 /// figure's own `points`). Curves sharing kernel, h, b, fields and surface share one oracle, swept
 /// in parallel over the points (sweep.hpp): the results do not depend on the thread count, and an
 /// exception of any point reaches the caller.
-/// Returns the worst relative error estimate of any value (error / max(|value|, curve scale)).
+/// Returns the worst relative error estimate of any value: its error over the largest |value| of
+/// its panel.
 double evaluate(Figure& fig, int points_per_curve = 0);
 
 /// The CSV of a filled figure: a '#' header (figure, what each curve is, command, precision),
 /// then one block per curve ("# curve k" line, rows "abs_y,value,error"), blocks separated by
-/// two blank lines (gnuplot `index k`); arrow fields follow as blocks of "x,y,ux,uy".
+/// two blank lines (gnuplot `index k`); arrow fields follow as blocks of "x,y,ux,uy,dx,dy".
 std::string to_csv(const Figure& fig, const std::string& command, double worst_relative);
 
 /// The gnuplot script for a filled figure: reads `datadir . '/figNN.csv'`, writes
