@@ -42,16 +42,28 @@ TEST(Sweep, OneAndTwoThreadsAndASerialLoopBitIdentity) {
       {"p", "-y*(1 + x + y)"},
       {"u", {"x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"}}});
   const Oracle oracle(scene);
-  const auto one = evaluate_points(oracle, scene.points, 1);
-  const auto two = evaluate_points(oracle, scene.points, 2);
-  ASSERT_EQ(one.size(), scene.points.size());
-  ASSERT_EQ(two.size(), scene.points.size());
-  for (std::size_t i = 0; i < scene.points.size(); ++i) {
-    const auto serial = numbers(oracle.evaluate(scene.points[i]));
+  const auto points = scene.all_points();
+  ASSERT_EQ(points.size(), 203u);
+  const auto one = evaluate_points(oracle, points, 1);
+  const auto two = evaluate_points(oracle, points, 2);
+  ASSERT_EQ(one.size(), points.size());
+  ASSERT_EQ(two.size(), points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto serial = numbers(oracle.evaluate(points[i]));
     EXPECT_GT(serial.size(), 20u);
     EXPECT_TRUE(same_bits(numbers(one[i]), serial)) << "point " << i << " (1 thread)";
     EXPECT_TRUE(same_bits(numbers(two[i]), serial)) << "point " << i << " (2 threads)";
   }
+}
+
+// An exception in a worker thread reaches the caller: a point above the flat surface (a negative
+// depth, which the scene's own points are checked against) among points in the fluid.
+TEST(Sweep, AnExceptionOfOnePointReachesTheCaller) {
+  const Scene scene = parse_scene(nlohmann::json{{"kernel", {{"type", "wendland_c2"}, {"h", 1}}}, {"points", {{0, -1}}}});
+  const Oracle oracle(scene);
+  std::vector<std::array<double, 2>> points(64, {0.0, -0.5});
+  points[37] = {0.0, 0.5};
+  EXPECT_THROW(evaluate_points(oracle, points, 2), std::invalid_argument);
 }
 
 TEST(Sweep, AnEmptyListGivesAnEmptyResult) {
