@@ -1,4 +1,4 @@
-// fsq-sph: runs a 2-D weakly compressible SPH scene (lib/sph/README.md lists the scene fields).
+// fsq-sph: runs a 2-D weakly compressible SPH scene (docs/solver.md lists the scene fields).
 //   fsq-sph scenes/sph/dam_break.json [--out DIR] [--t-end T] [--formulation B,C] [--dx DX]
 // Writes DIR/series.csv and DIR/snapshot_NNNN.{csv,vtp}; progress on stderr.
 // Exit codes: 0 done, 1 bad input, 3 the run stopped (NaN or blow-up; the reason is printed).
@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
   std::string scene_path, out_dir, formulation;
   double t_end = 0, dx = 0;
   bool quiet = false;
-  app.add_option("scene", scene_path, "scene JSON file (see lib/sph/README.md)")->required();
+  app.add_option("scene", scene_path, "scene JSON file (see docs/solver.md)")->required();
   app.add_option("--out", out_dir, "output directory (overrides output.dir)");
   app.add_option("--t-end", t_end, "end time (overrides time.end)");
   app.add_option("--dx", dx, "particle spacing (overrides dx)");

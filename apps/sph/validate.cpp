@@ -1,5 +1,5 @@
 // fsq-sph-validate: the validation runs of fsq-sph at documented (bigger than CI) sizes, the data
-// of the plots plots/sph_*.gp and the Table II drift file (lib/sph/README.md).
+// of the plots plots/sph_*.gp and the Table II drift file (docs/solver.md).
 //   fsq-sph-validate table2 [--dx 0.1] [--out reference_data/sph]
 //       -> table2_drift.{md,csv,json}: drifts of linear and angular momentum and energy on the
 //          elliptical drop for the nine pairs of Table II, beside the table's columns

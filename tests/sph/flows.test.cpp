@@ -1,6 +1,6 @@
 // Validation flows at CI size (each a few seconds on 2 cores); bigger runs are documented in
-// lib/sph/README.md. Every test states its reference and its tolerance, and prints the measured
-// numbers (lib/sph/README.md quotes them).
+// docs/solver.md. Every test states its reference and its tolerance, and prints the measured
+// numbers (docs/solver.md quotes them).
 #include "fsq/sph/elliptical_drop.hpp"
 #include "fsq/sph/linear_sloshing.hpp"
 #include "fsq/sph/validation.hpp"
@@ -155,7 +155,7 @@ TEST(EllipticalDrop, SymplecticIntegrator) {
 
 // A 1 x 1 m tank at rest, settled for 1 s (about 2 periods of the first sloshing mode, 30 sound
 // crossings). Reference: p = rho0 g (H - y). Tolerances from the measured numbers
-// (lib/sph/README.md).
+// (docs/solver.md).
 TEST(Hydrostatic, PressureAfterSettling) {
   const Scene sc = scene("hydrostatic.json", {{"walls", {{"right", 1.0}}},
                                               {"output", {{"probes", {{0.5, 0.5}}}}},
@@ -271,7 +271,7 @@ TEST(StandingWave, PeriodAgainstLinearTheory) {
 // omega_1^2 = g k_1 tanh(k_1 H), k_1 = pi/L (omega_1 = 5.3165 rad/s, T_1 = 1.1818 s).
 // Measured at dx = H/10 (200 particles): omega = 5.2793 rad/s, 0.70 % low (period 1.1902 s, the
 // same resolution error as the standing wave at this dx); dx = H/20 via scenes/sph/sloshing_burst.json
-// is in lib/sph/README.md. Tolerance 2 %: about three times the H/10 resolution error, and tight
+// is in docs/solver.md. Tolerance 2 %: about three times the H/10 resolution error, and tight
 // enough to tell the finite-depth dispersion relation from its limits (deep water sqrt(g k_1) is
 // 4.4 % higher, shallow water k_1 sqrt(g H) 31 % higher, the second mode 47 % higher). The
 // burst must excite the mode (range > 5 mm) and keep it linear (range < 0.1 H each way; measured
@@ -337,7 +337,7 @@ TEST(Sloshing, ForcedSwayStartsOnTheLinearSteadyState) {
 // resonance, on either side of it: the response changes sign), started on the linear steady
 // state (fluid.initial "forced_sway"); the forced part of each observable fitted over the last
 // 3 (0.7) and 5 (1.3) forcing periods (validation.hpp, forced_sway). dx = H/10 (200 particles).
-// Measured (lib/sph/README.md, fsq-sph-validate forced-sway):
+// Measured (docs/solver.md, fsq-sph-validate forced-sway):
 //   surface mode-1 amplitude vs Ahat_1:  H/10 +2.0 % / -2.8 %, H/20 -0.19 % / +0.52 %
 //   wall force, part beyond the rigid rho L H X w^2:  H/10 +0.9 % / -4.1 %, H/20 +0.21 % / -0.39 %
 //   wall elevation vs eta(0, t):  H/10 -7.3 % / -0.4 %, H/20 -2.3 % / +3.8 % (the corner)

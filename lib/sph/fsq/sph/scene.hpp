@@ -1,5 +1,5 @@
 // Scene files for fsq-sph (JSON, the same style as the rest of fsq). Every field, its default
-// and its meaning are listed in lib/sph/README.md; an example:
+// and its meaning are listed in docs/solver.md; an example:
 //   {"kernel": {"type": "gaussian", "h_over_dx": 1.33, "b": 3},
 //    "formulation": "B,C", "dx": 0.05,
 //    "fluid": {"rho0": 1000, "eos": {"type": "tait", "gamma": 7},

@@ -196,12 +196,12 @@ DriftVerdict drift_verdict(const Drift& d, const Drift& half) {
   // (~1e-16 per step, a few hundred steps): 1e-13. Angular momentum: the pair forces are central
   // as well, but it is a quadratic invariant, which RK4 does not keep exactly; its truncation
   // error must also fall with the step (required: a factor 2, well apart from the factors the
-  // conservative and the non-conservative pairs show: lib/sph/README.md).
+  // conservative and the non-conservative pairs show: docs/solver.md).
   v.momenta = d.momentum < 1e-13 && half.momentum < 1e-13 && d.angular < 1e-8 &&
               half.angular < d.angular / 2;
   // Energy: the discrete PVW pairs conserve it in the semi-discrete system, so the drift is the
   // time integrator's and falls with dt (required: a factor 4); the others drift by a
-  // semi-discrete amount that does not (the measured factors: lib/sph/README.md).
+  // semi-discrete amount that does not (the measured factors: docs/solver.md).
   v.energy = std::abs(d.energy) < 1e-4 && std::abs(half.energy) < std::abs(d.energy) / 4;
   return v;
 }

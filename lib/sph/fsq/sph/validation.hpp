@@ -1,7 +1,7 @@
 // The validation cases of fsq-sph as functions: each runs a scene and measures it against its
 // reference (closed form, ODE, linear theory, experiment). Shared by the tests (tests/sph, at CI
 // size) and by fsq-sph-validate (bigger runs, the plot data of plots/sph_*.gp and the Table II
-// drift file reference_data/sph/table2_drift.*). lib/sph/README.md quotes the measured numbers.
+// drift file reference_data/sph/table2_drift.*). docs/solver.md quotes the measured numbers.
 #pragma once
 
 #include "fsq/sph/solver.hpp"
