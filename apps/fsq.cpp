@@ -1,6 +1,8 @@
 // fsq: exact quadrature of the continuous SPH integrals near a free surface.
 // A thin front end over lib/fsq: parse, evaluate, print. Exit codes: 0 ok, 1 bad input,
 // 2 requested accuracy not reached.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <chrono>
@@ -12,7 +14,6 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
-#include <unistd.h>
 
 #include "fsq/oracle/oracle.hpp"
 #include "fsq/oracle/scene.hpp"
@@ -64,7 +65,8 @@ class AtomicOutput {
   void commit() {
     out_.close();
     if (!out_) fail("cannot write '" + temporary_ + "'");
-    if (std::rename(temporary_.c_str(), path_.c_str()) != 0) fail("cannot rename '" + temporary_ + "' to '" + path_ + "'");
+    if (std::rename(temporary_.c_str(), path_.c_str()) != 0)
+      fail("cannot rename '" + temporary_ + "' to '" + path_ + "'");
     g_temporary[0] = '\0';
   }
 
@@ -94,7 +96,8 @@ void write_indented(std::ostream& out, const std::string& text, const char* inde
 // Evaluates the scene and writes {"points": [...], "summary": {...}} point by point, exactly as
 // nlohmann::json::dump(1) of the whole document would, so memory does not grow with the points.
 int run_eval(const std::string& path, const std::string& output) {
-  const fsq::Scene scene = fsq::parse_scene_text(path == "-" ? std::string(std::istreambuf_iterator<char>(std::cin), {}) : read_file(path));
+  const fsq::Scene scene = fsq::parse_scene_text(
+      path == "-" ? std::string(std::istreambuf_iterator<char>(std::cin), {}) : read_file(path));
   const auto t0 = std::chrono::steady_clock::now();
   const fsq::Oracle oracle(scene);
   const auto t1 = std::chrono::steady_clock::now();
@@ -140,7 +143,8 @@ int run_eval(const std::string& path, const std::string& output) {
     std::fprintf(stderr,
                  "fsq eval: requested tolerance %.3g not reached: worst relative error estimate "
                  "%.3g%s\n",
-                 scene.tolerance, worst, converged ? "" : " (an adaptive rule hit its panel limit)");
+                 scene.tolerance, worst,
+                 converged ? "" : " (an adaptive rule hit its panel limit)");
     return kNotReached;
   }
   return 0;
@@ -149,8 +153,9 @@ int run_eval(const std::string& path, const std::string& output) {
 CLI::App* add_eval(CLI::App& app, std::string& scene_path, std::string& output_path) {
   auto* eval = app.add_subcommand("eval", "Evaluate a scene (JSON) and print the results as JSON");
   eval->add_option("scene", scene_path, "Scene file (JSON), or - for standard input")->required();
-  eval->add_option("-o,--output", output_path,
-                   "Write the results to FILE (as FILE.tmp, renamed when complete; removed on SIGINT)");
+  eval->add_option(
+      "-o,--output", output_path,
+      "Write the results to FILE (as FILE.tmp, renamed when complete; removed on SIGINT)");
   return eval;
 }
 
@@ -159,16 +164,22 @@ void add_figure_options(CLI::App* c, fsq_app::FiguresOptions& fig_opt) {
       ->capture_default_str();
   c->add_option("--out-dir", fig_opt.out_dir, "Folder for the gnuplot scripts and pictures")
       ->capture_default_str();
-  c->add_option("--data-dir", fig_opt.data_dir, "Folder for the curves (CSV)")->capture_default_str();
+  c->add_option("--data-dir", fig_opt.data_dir, "Folder for the curves (CSV)")
+      ->capture_default_str();
   c->add_flag("!--no-render", fig_opt.render, "Write CSV and .gp only; do not run gnuplot");
 }
 
 CLI::App* add_maps(CLI::App& app, fsq_app::MapsOptions& maps_opt) {
-  auto* maps = app.add_subcommand("maps", "Maps of Gamma and |grad Gamma| near a corner and a drop: CSV, PNG, SVG");
+  auto* maps = app.add_subcommand(
+      "maps", "Maps of Gamma and |grad Gamma| near a corner and a drop: CSV, PNG, SVG");
   maps->add_option("--b", maps_opt.b, "Gaussian support ratio delta/h")->capture_default_str();
-  maps->add_option("--n", maps_opt.n, "Grid points per side")->capture_default_str()->check(CLI::Range(3, 2001));
-  maps->add_option("--out-dir", maps_opt.out_dir, "Folder for the gnuplot scripts and pictures")->capture_default_str();
-  maps->add_option("--data-dir", maps_opt.data_dir, "Folder for the maps (CSV)")->capture_default_str();
+  maps->add_option("--n", maps_opt.n, "Grid points per side")
+      ->capture_default_str()
+      ->check(CLI::Range(3, 2001));
+  maps->add_option("--out-dir", maps_opt.out_dir, "Folder for the gnuplot scripts and pictures")
+      ->capture_default_str();
+  maps->add_option("--data-dir", maps_opt.data_dir, "Folder for the maps (CSV)")
+      ->capture_default_str();
   maps->add_flag("!--no-render", maps_opt.render, "Write CSV and .gp only; do not run gnuplot");
   return maps;
 }
@@ -176,34 +187,51 @@ CLI::App* add_maps(CLI::App& app, fsq_app::MapsOptions& maps_opt) {
 CLI::App* add_bench(CLI::App& app, fsq_app::BenchOptions& bench_opt) {
   auto* bench = app.add_subcommand("bench", "Work-precision study: fsq against generic quadrature");
   bench->add_flag("--quick", bench_opt.quick, "CI smoke run (< 1 min): one setting per method");
-  bench->add_flag("--json", bench_opt.json, "Print the measurements as JSON instead of the summary table");
-  bench->add_option("--out-dir", bench_opt.out_dir, "Write work_precision.{json,csv,md,png,svg} and cost_growth.* here");
-  bench->add_option("--reference", bench_opt.reference, "float128 reference CSV")->capture_default_str();
-  bench->add_option("--curved-reference", bench_opt.curved_reference,
-                    "float128 reference CSV of the drop and wave rows (default: next to --reference)");
-  bench->add_option("--geometries", bench_opt.geometries, "Only these of flat, drop, wave")->delimiter(',');
-  bench->add_option("--methods", bench_opt.methods, "Only these methods (fsq and/or baseline names)")->delimiter(',');
-  bench->add_option("--quantities", bench_opt.quantities, "Only these (Gamma, gradGamma, gradp_B, gradp_C, divu_full, "
-                    "divu_C); skips the cost growth")->delimiter(',');
+  bench->add_flag("--json", bench_opt.json,
+                  "Print the measurements as JSON instead of the summary table");
+  bench->add_option("--out-dir", bench_opt.out_dir,
+                    "Write work_precision.{json,csv,md,png,svg} and cost_growth.* here");
+  bench->add_option("--reference", bench_opt.reference, "float128 reference CSV")
+      ->capture_default_str();
+  bench->add_option(
+      "--curved-reference", bench_opt.curved_reference,
+      "float128 reference CSV of the drop and wave rows (default: next to --reference)");
+  bench->add_option("--geometries", bench_opt.geometries, "Only these of flat, drop, wave")
+      ->delimiter(',');
+  bench
+      ->add_option("--methods", bench_opt.methods, "Only these methods (fsq and/or baseline names)")
+      ->delimiter(',');
+  bench
+      ->add_option("--quantities", bench_opt.quantities,
+                   "Only these (Gamma, gradGamma, gradp_B, gradp_C, divu_full, "
+                   "divu_C); skips the cost growth")
+      ->delimiter(',');
   bench->add_option("--merge", bench_opt.merge,
-                    "Keep the rows of an earlier run in this folder (work_precision.csv, cost_growth.dat) for the "
+                    "Keep the rows of an earlier run in this folder (work_precision.csv, "
+                    "cost_growth.dat) for the "
                     "cells this run does not measure");
   bench->add_flag("!--no-render", bench_opt.render, "Do not run gnuplot");
   return bench;
 }
 
 CLI::App* add_table1(CLI::App& app, fsq_app::Table1Options& table1_opt) {
-  auto* table1 = app.add_subcommand("table1", "Table I of the paper, measured: consistency of the 12 forms");
+  auto* table1 =
+      app.add_subcommand("table1", "Table I of the paper, measured: consistency of the 12 forms");
   table1->add_flag("--json", table1_opt.json, "Print JSON instead of Markdown");
-  table1->add_option("--out-dir", table1_opt.out_dir, "Write table1.md and table1.json here")->capture_default_str();
+  table1->add_option("--out-dir", table1_opt.out_dir, "Write table1.md and table1.json here")
+      ->capture_default_str();
   return table1;
 }
 
 CLI::App* add_table2(CLI::App& app, fsq_app::Table2Options& table2_opt) {
-  auto* table2 = app.add_subcommand("table2", "Table II of the paper measured: PVW and momentum residuals of the nine pairs");
+  auto* table2 = app.add_subcommand(
+      "table2", "Table II of the paper measured: PVW and momentum residuals of the nine pairs");
   table2->add_flag("--json", table2_opt.json, "Print the JSON instead of the Markdown table");
-  table2->add_option("--out-dir", table2_opt.out_dir, "Write table2.md and table2.json here")->capture_default_str();
-  table2->add_option("--kronrod", table2_opt.kronrod, "Points of the outer Kronrod rule per direction")
+  table2->add_option("--out-dir", table2_opt.out_dir, "Write table2.md and table2.json here")
+      ->capture_default_str();
+  table2
+      ->add_option("--kronrod", table2_opt.kronrod,
+                   "Points of the outer Kronrod rule per direction")
       ->check(CLI::IsMember({21, 41, 61}))
       ->capture_default_str();
   table2->add_flag("--nested", table2_opt.nested,
@@ -213,17 +241,32 @@ CLI::App* add_table2(CLI::App& app, fsq_app::Table2Options& table2_opt) {
 }
 
 CLI::App* add_crosscheck(CLI::App& app, fsq_app::CrosscheckOptions& cc_opt) {
-  auto* crosscheck = app.add_subcommand("crosscheck", "The oracle against particles: a snapshot (CSV) against its scene, or --study");
-  crosscheck->add_option("snapshot", cc_opt.snapshot, "Particle snapshot (CSV; header in lib/fsq/particles/snapshot.hpp)");
-  crosscheck->add_option("scene", cc_opt.scene, "Scene (JSON): kernel, surface, fields, quantities; points may be left out");
-  crosscheck->add_option("--columns", cc_opt.columns, "Column mapping field=header,... (e.g. x=Points:0,y=Points:2,p=Pressure)");
+  auto* crosscheck = app.add_subcommand(
+      "crosscheck", "The oracle against particles: a snapshot (CSV) against its scene, or --study");
+  crosscheck->add_option("snapshot", cc_opt.snapshot,
+                         "Particle snapshot (CSV; header in lib/fsq/particles/snapshot.hpp)");
+  crosscheck->add_option(
+      "scene", cc_opt.scene,
+      "Scene (JSON): kernel, surface, fields, quantities; points may be left out");
+  crosscheck->add_option("--columns", cc_opt.columns,
+                         "Column mapping field=header,... (e.g. x=Points:0,y=Points:2,p=Pressure)");
   crosscheck->add_flag("--json", cc_opt.json, "Print the summary as JSON instead of Markdown");
-  crosscheck->add_option("--plot", cc_opt.plot, "Picture of the errors (PNG; .dat and .gp beside it)");
+  crosscheck->add_option("--plot", cc_opt.plot,
+                         "Picture of the errors (PNG; .dat and .gp beside it)");
   crosscheck->add_option("-o,--output", cc_opt.output, "Per-particle CSV");
-  crosscheck->add_option("--shift", cc_opt.shift, "DX,DY added to every particle position (a code's surface onto the scene's)")->delimiter(',');
-  crosscheck->add_option("--region", cc_opt.region, "X0,X1,Y0,Y1: summarise only these particles (all enter the sums)")->delimiter(',');
-  crosscheck->add_flag("--study", cc_opt.study, "The lattice convergence study (flat surface, drop)");
-  crosscheck->add_option("--ratios", cc_opt.ratios, "h/dx of the study")->delimiter(',')->capture_default_str();
+  crosscheck
+      ->add_option("--shift", cc_opt.shift,
+                   "DX,DY added to every particle position (a code's surface onto the scene's)")
+      ->delimiter(',');
+  crosscheck
+      ->add_option("--region", cc_opt.region,
+                   "X0,X1,Y0,Y1: summarise only these particles (all enter the sums)")
+      ->delimiter(',');
+  crosscheck->add_flag("--study", cc_opt.study,
+                       "The lattice convergence study (flat surface, drop)");
+  crosscheck->add_option("--ratios", cc_opt.ratios, "h/dx of the study")
+      ->delimiter(',')
+      ->capture_default_str();
   crosscheck->add_flag("!--no-render", cc_opt.render, "Do not run gnuplot");
   return crosscheck;
 }
@@ -240,10 +283,14 @@ int main(int argc, char** argv) {
   fsq_app::FiguresOptions fig_opt;
   int fig_number = 0;
   auto* figure = app.add_subcommand(
-      "figure", "Regenerate one figure of the paper (3, 6, 7, 8, 9, 10, 11): CSV, gnuplot script, PNG, SVG");
-  figure->add_option("N", fig_number, "Figure number")->required()->check(CLI::IsMember({3, 6, 7, 8, 9, 10, 11}));
+      "figure",
+      "Regenerate one figure of the paper (3, 6, 7, 8, 9, 10, 11): CSV, gnuplot script, PNG, SVG");
+  figure->add_option("N", fig_number, "Figure number")
+      ->required()
+      ->check(CLI::IsMember({3, 6, 7, 8, 9, 10, 11}));
   add_figure_options(figure, fig_opt);
-  auto* figures = app.add_subcommand("figures", "Regenerate every figure of the paper (run from the repository root)");
+  auto* figures = app.add_subcommand(
+      "figures", "Regenerate every figure of the paper (run from the repository root)");
   add_figure_options(figures, fig_opt);
   fsq_app::MapsOptions maps_opt;
   auto* maps = add_maps(app, maps_opt);

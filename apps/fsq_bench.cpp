@@ -25,8 +25,8 @@
 #include <tuple>
 
 #include "baselines.hpp"
-#include "fsq/oracle/oracle.hpp"
 #include "fsq/moments/gamma_table.hpp"
+#include "fsq/oracle/oracle.hpp"
 #include "fsq/oracle/scene.hpp"
 #include "fsq/oracle/sweep.hpp"
 #include "fsq_bench_rows.hpp"
@@ -36,8 +36,8 @@
 namespace fsq_app {
 namespace {
 
-using fsq::bench::Quantity;
 using bench_report::Row;
+using fsq::bench::Quantity;
 using Clock = std::chrono::steady_clock;
 
 namespace study = fsq::bench::study;
@@ -49,7 +49,9 @@ struct Timing {
   int repeats;
 };
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 /// CPU time of the calling thread: on a shared machine it counts only our own work, where the
 /// wall clock would also count the time other processes hold the core.
@@ -116,13 +118,17 @@ struct Runner {
 
   void progress(const Row& r) const {
     std::fprintf(stderr, "fsq bench: %-4s %-22s %-9s d/h %-4g %s %-8.3g error %.2e  %.3g s/eval\n",
-                 r.geometry.c_str(), r.method.c_str(), r.quantity.c_str(), r.d_over_h, r.setting_name.c_str(), r.setting, r.error, r.seconds_per_eval);
+                 r.geometry.c_str(), r.method.c_str(), r.quantity.c_str(), r.d_over_h,
+                 r.setting_name.c_str(), r.setting, r.error, r.seconds_per_eval);
   }
 
-  const fsq::bench::Reference& reference_of(const std::string& g) const { return g == "flat" ? ref : curved_ref; }
+  const fsq::bench::Reference& reference_of(const std::string& g) const {
+    return g == "flat" ? ref : curved_ref;
+  }
 
   fsq::bench::Problem problem(const std::string& g, Quantity q, double d_over_h) const {
-    return g == "flat" ? study::problem(q, d_over_h, *table) : study::curved_problem(q, g, d_over_h, drop_table.get());
+    return g == "flat" ? study::problem(q, d_over_h, *table)
+                       : study::curved_problem(q, g, d_over_h, drop_table.get());
   }
 
   void run_fsq(const std::string& g, double d_over_h, Quantity q) {
@@ -131,13 +137,17 @@ struct Runner {
     const fsq::bench::Problem p = problem(g, q, d_over_h);
     const std::vector<double> tolerances = opt.quick ? std::vector<double>{1e-13} : kFsqTolerances;
     for (double tol : tolerances) {
-      const fsq::Scene scene = fsq::parse_scene(study::scene_json({x}, {study::scene_quantity(q)}, tol, g));
+      const fsq::Scene scene =
+          fsq::parse_scene(study::scene_json({x}, {study::scene_quantity(q)}, tol, g));
       const fsq::Oracle oracle(scene);
       fsq::PointResult r;
       const double s = time_per_call([&] { r = oracle.evaluate(x); }, timing);
-      Row row{"fsq", fsq::bench::quantity_name(q), "tolerance", fsq::bench::needs_gamma_star(q) ? "fsq_table" : "none",
-              g, d_over_h, tol};
-      row.error = fsq::bench::true_error(study::fsq_value(r, q, &row.error_estimate), reference, p.components(), p.scale());
+      Row row{"fsq",       fsq::bench::quantity_name(q),
+              "tolerance", fsq::bench::needs_gamma_star(q) ? "fsq_table" : "none",
+              g,           d_over_h,
+              tol};
+      row.error = fsq::bench::true_error(study::fsq_value(r, q, &row.error_estimate), reference,
+                                         p.components(), p.scale());
       row.seconds_per_eval = s;
       row.evaluations = r.evaluations;
       row.converged = r.converged;
@@ -146,7 +156,8 @@ struct Runner {
     }
   }
 
-  void run_baseline(const fsq::bench::MethodInfo& m, const std::string& g, double d_over_h, Quantity q) {
+  void run_baseline(const fsq::bench::MethodInfo& m, const std::string& g, double d_over_h,
+                    Quantity q) {
     const bool cform = fsq::bench::needs_gamma_star(q);
     if (m.c_forms_only && !cform) return;
     const auto reference = reference_of(g).at(study::point(g, d_over_h), q);
@@ -155,8 +166,13 @@ struct Runner {
       if (m.prepare) m.prepare(p, setting);
       fsq::bench::Estimate e;
       const double s = time_per_call([&] { e = m.run(p, setting); }, timing);
-      Row row{m.name, fsq::bench::quantity_name(q), m.setting_name,
-              cform ? (m.own_gamma_star ? "own" : "fsq_table") : "none", g, d_over_h, setting};
+      Row row{m.name,
+              fsq::bench::quantity_name(q),
+              m.setting_name,
+              cform ? (m.own_gamma_star ? "own" : "fsq_table") : "none",
+              g,
+              d_over_h,
+              setting};
       row.error = fsq::bench::true_error(e.value, reference, p.components(), p.scale());
       row.seconds_per_eval = s;
       row.error_estimate = e.error_estimate;
@@ -174,35 +190,42 @@ struct Runner {
       const auto x = study::point(1.0);
       const fsq::Oracle gamma_only(fsq::parse_scene(study::scene_json({x}, {"Gamma"}, 1e-13)));
       (void)gamma_only.evaluate(x);
-      results.setup.push_back({"the Gamma-only cap series (Gaussian b = 3, h = 1; built by the first Gamma-only "
-                               "evaluation of a kernel, once per thread)",
-                               thread_cpu_seconds() - t0});
+      results.setup.push_back(
+          {"the Gamma-only cap series (Gaussian b = 3, h = 1; built by the first Gamma-only "
+           "evaluation of a kernel, once per thread)",
+           thread_cpu_seconds() - t0});
     }
     t0 = thread_cpu_seconds();
     table = std::make_unique<fsq::FlatGammaTable>(study::kernel());
-    results.setup.push_back({"FlatGammaTable (Gaussian b = 3, h = 1): the Gamma(x*) table of the C/D forms",
-                             thread_cpu_seconds() - t0});
+    results.setup.push_back(
+        {"FlatGammaTable (Gaussian b = 3, h = 1): the Gamma(x*) table of the C/D forms",
+         thread_cpu_seconds() - t0});
     t0 = thread_cpu_seconds();
     drop_table = study::drop_gamma_table();
-    results.setup.push_back({"the drop's GammaTable (Gaussian b = 3, h = 0.1, R = 1; sampled by the disc's radial "
-                             "integral, as fsq's Oracle builds it): Gamma(x*) of the drop's C-form baselines",
-                             thread_cpu_seconds() - t0});
+    results.setup.push_back(
+        {"the drop's GammaTable (Gaussian b = 3, h = 0.1, R = 1; sampled by the disc's radial "
+         "integral, as fsq's Oracle builds it): Gamma(x*) of the drop's C-form baselines",
+         thread_cpu_seconds() - t0});
     const auto baselines = fsq::bench::all_baselines();
     if (wanted("fsq")) results.methods.push_back("fsq");
     for (const auto& m : baselines)
       if (wanted(m.name)) results.methods.push_back(m.name);
     results.depths = study::kDepths;
     for (const auto& g : study::kGeometries) {
-      if (!opt.geometries.empty() && std::find(opt.geometries.begin(), opt.geometries.end(), g) == opt.geometries.end())
+      if (!opt.geometries.empty() &&
+          std::find(opt.geometries.begin(), opt.geometries.end(), g) == opt.geometries.end())
         continue;
       results.geometries.push_back(g);
-      // --quick: fsq at every depth (but the wave's C forms), the baselines at two depths (flat) or one (curved)
-      const std::vector<double>& quick_depths = g == "flat" ? kQuickBaselineDepths : kQuickCurvedDepths;
+      // --quick: fsq at every depth (but the wave's C forms), the baselines at two depths (flat) or
+      // one (curved)
+      const std::vector<double>& quick_depths =
+          g == "flat" ? kQuickBaselineDepths : kQuickCurvedDepths;
       for (double d : study::kDepths)
         for (Quantity q : fsq::bench::kQuantities) {
           if (!study::has_quantity(g, q) || !wanted_quantity(q)) continue;
           const bool baselines_here =
-              !opt.quick || std::find(quick_depths.begin(), quick_depths.end(), d) != quick_depths.end();
+              !opt.quick ||
+              std::find(quick_depths.begin(), quick_depths.end(), d) != quick_depths.end();
           // --quick: the wave's C forms (fsq's slow band integral) at the baselines' depth only
           const bool slow_fsq = g == "wave" && fsq::bench::needs_gamma_star(q);
           if (wanted("fsq") && (baselines_here || !slow_fsq)) run_fsq(g, d, q);
@@ -214,7 +237,8 @@ struct Runner {
 
   /// Cost growth: sweeps through the layer |y| <= delta at x = x0, N points.
   void run_scaling() {
-    const std::vector<long> sizes = opt.quick ? std::vector<long>{10, 100} : std::vector<long>{10, 100, 1000, 10000};
+    const std::vector<long> sizes =
+        opt.quick ? std::vector<long>{10, 100} : std::vector<long>{10, 100, 1000, 10000};
     const std::vector<std::pair<std::string, nlohmann::json>> kinds = {
         {"figure", {"Gamma", "gradGamma", "p", "gradp:std,B,S", "divu:full,B,S"}},
         {"CD", {"gradp:C,D", "divu:C,D"}}};
@@ -222,16 +246,21 @@ struct Runner {
       for (long n : sizes) {
         std::vector<std::array<double, 2>> pts(static_cast<std::size_t>(n));
         for (long i = 0; i < n; ++i)
-          pts[static_cast<std::size_t>(i)] = study::point(study::kB * static_cast<double>(i) / static_cast<double>(std::max(n - 1, 1L)));
+          pts[static_cast<std::size_t>(i)] = study::point(study::kB * static_cast<double>(i) /
+                                                          static_cast<double>(std::max(n - 1, 1L)));
         const fsq::Scene scene = fsq::parse_scene(study::scene_json(pts, quantities, 1e-13));
         const double t0 = thread_cpu_seconds();
         const fsq::Oracle oracle(scene);
         const double setup = thread_cpu_seconds() - t0;
         for (int threads : {1, 2}) {
-          const double s = wall_time([&] { return fsq::evaluate_points(oracle, scene.points, threads); }, opt.quick ? 1 : 3);
+          const double s =
+              wall_time([&] { return fsq::evaluate_points(oracle, scene.points, threads); },
+                        opt.quick ? 1 : 3);
           results.scaling.push_back({kind, n, threads, setup, s});
-          std::fprintf(stderr, "fsq bench: sweep %-6s %6ld points %d thread(s): set-up %.3g s, sweep %.3g s\n",
-                       kind.c_str(), n, threads, setup, s);
+          std::fprintf(
+              stderr,
+              "fsq bench: sweep %-6s %6ld points %d thread(s): set-up %.3g s, sweep %.3g s\n",
+              kind.c_str(), n, threads, setup, s);
         }
       }
   }
@@ -241,7 +270,8 @@ std::string machine_note() {
   std::string note;
   std::ifstream load("/proc/loadavg");
   std::string l1, l5, l15;
-  if (load >> l1 >> l5 >> l15) note.append("load average ").append(l1).append(" ").append(l5).append(" ").append(l15);
+  if (load >> l1 >> l5 >> l15)
+    note.append("load average ").append(l1).append(" ").append(l5).append(" ").append(l15);
   return note;
 }
 
@@ -281,7 +311,8 @@ std::string read_text(const std::filesystem::path& path) {
 void merge_earlier_run(bench_report::Study& s, const std::string& dir) {
   namespace fs = std::filesystem;
   std::string machine;
-  const auto earlier = bench_report::rows_from_csv(read_text(fs::path(dir) / "work_precision.csv"), &machine);
+  const auto earlier =
+      bench_report::rows_from_csv(read_text(fs::path(dir) / "work_precision.csv"), &machine);
   std::set<std::tuple<std::string, std::string, std::string>> measured;
   for (const Row& r : s.rows) measured.insert({r.geometry, r.method, r.quantity});
   std::size_t kept = 0;
@@ -291,10 +322,12 @@ void merge_earlier_run(bench_report::Study& s, const std::string& dir) {
       ++kept;
     }
   auto geometry_index = [](const std::string& g) {
-    return std::find(study::kGeometries.begin(), study::kGeometries.end(), g) - study::kGeometries.begin();
+    return std::find(study::kGeometries.begin(), study::kGeometries.end(), g) -
+           study::kGeometries.begin();
   };
-  std::stable_sort(s.rows.begin(), s.rows.end(),
-                   [&](const Row& a, const Row& b) { return geometry_index(a.geometry) < geometry_index(b.geometry); });
+  std::stable_sort(s.rows.begin(), s.rows.end(), [&](const Row& a, const Row& b) {
+    return geometry_index(a.geometry) < geometry_index(b.geometry);
+  });
   std::vector<std::string> order{"fsq"};
   for (const auto& m : fsq::bench::all_baselines()) order.push_back(m.name);
   auto has = [&](auto field, const std::string& v) {
@@ -307,10 +340,15 @@ void merge_earlier_run(bench_report::Study& s, const std::string& dir) {
   for (const auto& g : study::kGeometries)
     if (has(&Row::geometry, g)) s.geometries.push_back(g);
   const fs::path sweeps = fs::path(dir) / "cost_growth.dat";
-  if (s.scaling.empty() && fs::exists(sweeps)) s.scaling = bench_report::scaling_from_data(read_text(sweeps));
-  s.machine.append("; with ").append(std::to_string(kept)).append(" rows of the earlier run in ").append(dir);
+  if (s.scaling.empty() && fs::exists(sweeps))
+    s.scaling = bench_report::scaling_from_data(read_text(sweeps));
+  s.machine.append("; with ")
+      .append(std::to_string(kept))
+      .append(" rows of the earlier run in ")
+      .append(dir);
   s.machine.append(" (").append(machine).append(")");
-  std::fprintf(stderr, "fsq bench: kept %zu rows of %s for the cells not measured here\n", kept, dir.c_str());
+  std::fprintf(stderr, "fsq bench: kept %zu rows of %s for the cells not measured here\n", kept,
+               dir.c_str());
 }
 
 }  // namespace
@@ -319,9 +357,12 @@ int run_bench(const BenchOptions& opt) {
   try {
     std::string curved = opt.curved_reference;
     if (curved.empty())
-      curved = (std::filesystem::path(opt.reference).parent_path() / "bench_curved_gaussian_h0.1_b3.csv").string();
+      curved =
+          (std::filesystem::path(opt.reference).parent_path() / "bench_curved_gaussian_h0.1_b3.csv")
+              .string();
     for (const auto& g : opt.geometries)
-      if (std::find(study::kGeometries.begin(), study::kGeometries.end(), g) == study::kGeometries.end())
+      if (std::find(study::kGeometries.begin(), study::kGeometries.end(), g) ==
+          study::kGeometries.end())
         throw std::invalid_argument("unknown geometry '" + g + "'");
     Runner run{opt, opt.quick ? Timing{1e-3, 0.2, 1} : Timing{0.03, 3.0, 3}, opt.reference, curved};
     for (const auto& q : opt.quantities) {
@@ -341,11 +382,14 @@ int run_bench(const BenchOptions& opt) {
     if (opt.quantities.empty()) run.run_scaling();
     run.results.machine.append("; after: ").append(machine_note());
     run.results.command = command_of(opt);
-    std::fprintf(stderr, "fsq bench: %zu measurements in %.1f s\n", run.results.rows.size(), seconds_since(t0));
+    std::fprintf(stderr, "fsq bench: %zu measurements in %.1f s\n", run.results.rows.size(),
+                 seconds_since(t0));
     if (!opt.merge.empty()) merge_earlier_run(run.results, opt.merge);
     const bench_report::Study& s = run.results;
-    if (opt.json) std::printf("%s\n", bench_report::to_json(s).dump(1).c_str());
-    else std::printf("%s", bench_report::to_markdown(s).c_str());
+    if (opt.json)
+      std::printf("%s\n", bench_report::to_json(s).dump(1).c_str());
+    else
+      std::printf("%s", bench_report::to_markdown(s).c_str());
     if (!opt.out_dir.empty()) {
       namespace fs = std::filesystem;
       fs::create_directories(opt.out_dir);
@@ -361,12 +405,16 @@ int run_bench(const BenchOptions& opt) {
         std::string cmd = "cd '";
         cmd.append(dir.string()).append("' && gnuplot work_precision.gp cost_growth.gp");
         if (std::system(cmd.c_str()) != 0) {
-          std::fprintf(stderr, "fsq bench: gnuplot failed (is it installed?); the data and .gp are written\n");
+          std::fprintf(
+              stderr,
+              "fsq bench: gnuplot failed (is it installed?); the data and .gp are written\n");
           return 3;
         }
       }
-      std::fprintf(stderr, "fsq bench: wrote %s/work_precision.{json,csv,md,png,svg}, cost_growth.{png,svg}\n",
-                   opt.out_dir.c_str());
+      std::fprintf(
+          stderr,
+          "fsq bench: wrote %s/work_precision.{json,csv,md,png,svg}, cost_growth.{png,svg}\n",
+          opt.out_dir.c_str());
     }
     return 0;
   } catch (const std::exception& e) {

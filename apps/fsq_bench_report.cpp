@@ -25,7 +25,8 @@ std::string duration(double s) {
   return format_number("%.3g", s) + " s";
 }
 
-const std::vector<std::string> kQuantityOrder = {"Gamma", "gradGamma", "gradp_B", "gradp_C", "divu_full", "divu_C"};
+const std::vector<std::string> kQuantityOrder = {"Gamma",   "gradGamma", "gradp_B",
+                                                 "gradp_C", "divu_full", "divu_C"};
 
 struct Point {  // one (method, quantity, setting) over the depths
   double setting = 0, worst_error = 0, mean_seconds = 0;
@@ -38,7 +39,8 @@ std::map<std::pair<std::string, std::string>, std::vector<Point>> aggregate(cons
   std::map<std::pair<std::string, std::string>, std::vector<Point>> out;
   for (const Row& r : s.rows) {
     auto& v = out[{r.method, r.quantity}];
-    auto it = std::find_if(v.begin(), v.end(), [&](const Point& p) { return p.setting == r.setting; });
+    auto it =
+        std::find_if(v.begin(), v.end(), [&](const Point& p) { return p.setting == r.setting; });
     if (it == v.end()) {
       v.push_back({r.setting, 0, 0, 0, true});
       it = v.end() - 1;
@@ -53,7 +55,8 @@ std::map<std::pair<std::string, std::string>, std::vector<Point>> aggregate(cons
   return out;
 }
 
-const Row* fastest_within(const Study& s, const std::string& method, const std::string& q, double d, double target) {
+const Row* fastest_within(const Study& s, const std::string& method, const std::string& q, double d,
+                          double target) {
   const Row* best = nullptr;
   for (const Row& r : s.rows)
     if (r.method == method && r.quantity == q && r.d_over_h == d && r.error <= target &&
@@ -97,46 +100,71 @@ nlohmann::json to_json(const Study& s) {
   using nlohmann::json;
   json j;
   j["what"] = "fsq work-precision study: time per evaluation against the true error";
-  j["configuration"] = {{"kernel", "gaussian"}, {"h", 1.0}, {"b", 3.0}, {"x0", 0.3},
-                        {"p", "-y*(1 + x + y)"}, {"u", {"x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"}},
-                        {"surface", "flat"},
-                        {"curved", {{"h", 0.1}, {"geometries", {"drop: disc centre (0.1, -0.2), R = 1, fluid inside, points "
-                                                                "on the ray at angle 0.7 at radius R - d",
-                                                                "wave: y = 0.04 sin(10 x + 0.3), fluid below, points at x = 0.2 "
-                                                                "a vertical distance d below it"}},
-                                    {"reference", "reference_data/bench_curved_gaussian_h0.1_b3.csv (float128)"},
-                                    {"quantities", has_wave_c(s) ? "C forms on both (their baselines take Gamma(x*) from fsq: the disc table on the drop, support_moments on the wave, where they are capped: bench/baselines/study.hpp)"
-                                                                  : "C forms on the drop (their baselines take Gamma(x*) from fsq's disc table), none on the wave (study::kWaveCForms off)"}}},
-                        {"error", "max_c |value_c - reference_c| / max(|reference|_inf, natural scale)"},
-                        {"reference", "reference_data/bench_gaussian_h1_b3.csv (float128)"}};
+  j["configuration"] = {
+      {"kernel", "gaussian"},
+      {"h", 1.0},
+      {"b", 3.0},
+      {"x0", 0.3},
+      {"p", "-y*(1 + x + y)"},
+      {"u", {"x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"}},
+      {"surface", "flat"},
+      {"curved",
+       {{"h", 0.1},
+        {"geometries",
+         {"drop: disc centre (0.1, -0.2), R = 1, fluid inside, points "
+          "on the ray at angle 0.7 at radius R - d",
+          "wave: y = 0.04 sin(10 x + 0.3), fluid below, points at x = 0.2 "
+          "a vertical distance d below it"}},
+        {"reference", "reference_data/bench_curved_gaussian_h0.1_b3.csv (float128)"},
+        {"quantities", has_wave_c(s)
+                           ? "C forms on both (their baselines take Gamma(x*) from fsq: the disc "
+                             "table on the drop, support_moments on the wave, where they are "
+                             "capped: bench/baselines/study.hpp)"
+                           : "C forms on the drop (their baselines take Gamma(x*) from fsq's disc "
+                             "table), none on the wave (study::kWaveCForms off)"}}},
+      {"error", "max_c |value_c - reference_c| / max(|reference|_inf, natural scale)"},
+      {"reference", "reference_data/bench_gaussian_h1_b3.csv (float128)"}};
   j["quick"] = s.quick;
   j["machine"] = s.machine;
   j["rows"] = json::array();
   for (const Row& r : s.rows)
-    j["rows"].push_back({{"method", r.method}, {"quantity", r.quantity}, {"geometry", r.geometry}, {"d_over_h", r.d_over_h},
-                         {"setting_name", r.setting_name}, {"setting", r.setting}, {"error", r.error},
-                         {"seconds_per_eval", r.seconds_per_eval}, {"error_estimate", r.error_estimate},
-                         {"evaluations", r.evaluations}, {"converged", r.converged},
+    j["rows"].push_back({{"method", r.method},
+                         {"quantity", r.quantity},
+                         {"geometry", r.geometry},
+                         {"d_over_h", r.d_over_h},
+                         {"setting_name", r.setting_name},
+                         {"setting", r.setting},
+                         {"error", r.error},
+                         {"seconds_per_eval", r.seconds_per_eval},
+                         {"error_estimate", r.error_estimate},
+                         {"evaluations", r.evaluations},
+                         {"converged", r.converged},
                          {"gamma_star", r.gamma_star}});
   j["scaling"] = json::array();
   for (const ScalingRow& r : s.scaling)
-    j["scaling"].push_back({{"kind", r.kind}, {"points", r.points}, {"threads", r.threads},
-                            {"setup_seconds", r.setup_seconds}, {"sweep_seconds", r.sweep_seconds}});
+    j["scaling"].push_back({{"kind", r.kind},
+                            {"points", r.points},
+                            {"threads", r.threads},
+                            {"setup_seconds", r.setup_seconds},
+                            {"sweep_seconds", r.sweep_seconds}});
   j["setup"] = json::array();
-  for (const SetupRow& r : s.setup) j["setup"].push_back({{"what", r.what}, {"seconds", r.seconds}});
+  for (const SetupRow& r : s.setup)
+    j["setup"].push_back({{"what", r.what}, {"seconds", r.seconds}});
   return j;
 }
 
 std::string to_csv(const Study& s) {
   std::ostringstream o;
-  o << "# fsq bench" << (s.quick ? " --quick" : "") << ": work-precision rows (" << s.machine << ")\n";
-  o << "geometry,method,quantity,d_over_h,setting_name,setting,error,seconds_per_eval,error_estimate,evaluations,converged,gamma_star\n";
+  o << "# fsq bench" << (s.quick ? " --quick" : "") << ": work-precision rows (" << s.machine
+    << ")\n";
+  o << "geometry,method,quantity,d_over_h,setting_name,setting,error,seconds_per_eval,error_"
+       "estimate,evaluations,converged,gamma_star\n";
   for (const Row& r : s.rows)
-    o << r.geometry << ',' << r.method << ',' << r.quantity << ',' << format_number("%.17g", r.d_over_h) << ','
-      << r.setting_name << ',' << format_number("%.17g", r.setting) << ',' << format_number("%.6e", r.error) << ','
-      << format_number("%.6e", r.seconds_per_eval) << ','
-      << format_number("%.3e", r.error_estimate) << ',' << r.evaluations << ',' << (r.converged ? 1 : 0) << ','
-      << r.gamma_star << '\n';
+    o << r.geometry << ',' << r.method << ',' << r.quantity << ','
+      << format_number("%.17g", r.d_over_h) << ',' << r.setting_name << ','
+      << format_number("%.17g", r.setting) << ',' << format_number("%.6e", r.error) << ','
+      << format_number("%.6e", r.seconds_per_eval) << ',' << format_number("%.3e", r.error_estimate)
+      << ',' << r.evaluations << ',' << (r.converged ? 1 : 0) << ',' << r.gamma_star << '\n';
   return o.str();
 }
 
@@ -157,7 +185,8 @@ std::vector<Row> rows_from_csv(const std::string& text, std::string* machine) {
     std::vector<std::string> f;
     std::istringstream fields(line);
     for (std::string item; std::getline(fields, item, ',');) f.push_back(item);
-    if (f.size() != 12) throw std::runtime_error("work-precision CSV: 12 fields expected in '" + line + "'");
+    if (f.size() != 12)
+      throw std::runtime_error("work-precision CSV: 12 fields expected in '" + line + "'");
     try {
       Row r;
       r.geometry = f[0];
@@ -246,14 +275,15 @@ void goal_statements(std::ostringstream& o, const Study& s,
     }
   if (n > 0)
     o << "- Gamma at full accuracy (tolerance 1e-13, worst error " << format_number("%.1e", err)
-      << ") <= 1 us: mean "
-      << duration(mean / n) << ", slowest depth " << duration(hi) << ": "
-      << (hi <= 1e-6 ? "met at every depth" : (mean / n <= 1e-6 ? "met on the mean, not at every depth" : "not met"))
+      << ") <= 1 us: mean " << duration(mean / n) << ", slowest depth " << duration(hi) << ": "
+      << (hi <= 1e-6 ? "met at every depth"
+                     : (mean / n <= 1e-6 ? "met on the mean, not at every depth" : "not met"))
       << ".\n";
   // (b) at equal accuracy 1e-10, fsq >= 1000x faster than hcubature on the same integral
   for (const std::string hc : {"hcubature_box", "hcubature_split"}) {
     if (std::find(s.methods.begin(), s.methods.end(), hc) == s.methods.end()) continue;
-    o << "- At equal accuracy 1e-10, fsq >= 1000x faster than " << hc << " (smallest ratio over the depths):";
+    o << "- At equal accuracy 1e-10, fsq >= 1000x faster than " << hc
+      << " (smallest ratio over the depths):";
     std::vector<std::string> met, missed, unreached, not_run;
     for (const auto& q : qs) {
       double lo = 1e300, worst_best = 0;
@@ -271,10 +301,14 @@ void goal_statements(std::ostringstream& o, const Study& s,
         compared = true;
       }
       // a quantity the baseline never ran on (hcubature_box skips the wave's C forms) is no ratio
-      if (!reached) unreached.push_back(q + " (best " + format_number("%.0e", worst_best) + ")");
-      else if (!compared) not_run.push_back(q);
-      else if (lo >= 1000) met.push_back(q + " " + format_number("%.3g", lo) + "x");
-      else missed.push_back(q + " " + format_number("%.3g", lo) + "x");
+      if (!reached)
+        unreached.push_back(q + " (best " + format_number("%.0e", worst_best) + ")");
+      else if (!compared)
+        not_run.push_back(q);
+      else if (lo >= 1000)
+        met.push_back(q + " " + format_number("%.3g", lo) + "x");
+      else
+        missed.push_back(q + " " + format_number("%.3g", lo) + "x");
     }
     auto list = [&](const char* what, const std::vector<std::string>& v) {
       if (v.empty()) return;
@@ -297,8 +331,10 @@ void goal_statements(std::ostringstream& o, const Study& s,
       for (const Point& p : it->second) e = std::min(e, p.worst_error);
     o << ' ' << q << " (" << format_number("%.0e", e) << ")";
   }
-  o << ". Where each baseline stalls: its best error over its settings (worst over the depths; a method stops at "
-       "its tightest setting, or when an evaluation takes more than the budget; `*`: it reported not meeting its "
+  o << ". Where each baseline stalls: its best error over its settings (worst over the depths; a "
+       "method stops at "
+       "its tightest setting, or when an evaluation takes more than the budget; `*`: it reported "
+       "not meeting its "
        "target there; `reaches`: it gets to 1e-13 too):\n";
   for (const auto& m : s.methods) {
     if (m == "fsq") continue;
@@ -314,8 +350,7 @@ void goal_statements(std::ostringstream& o, const Study& s,
         if (p.worst_error < best->worst_error) best = &p;
       o << ' ' << q << ' ' << (best->worst_error <= 1e-13 ? "reaches (" : "stalls at ")
         << format_number("%.0e", best->worst_error) << (best->worst_error <= 1e-13 ? ")" : "")
-        << (best->converged ? "" : "*")
-        << ';';
+        << (best->converged ? "" : "*") << ';';
     }
     o << '\n';
   }
@@ -340,8 +375,7 @@ void geometry_sections(std::ostringstream& o, const Study& s) {
       for (const Point& p : it->second)
         if (p.worst_error < best->worst_error) best = &p;
       o << ' ' << format_number("%.1e", best->worst_error) << " in " << duration(best->mean_seconds)
-        << (best->converged ? "" : "*")
-        << " |";
+        << (best->converged ? "" : "*") << " |";
     }
     o << '\n';
   }
@@ -350,7 +384,8 @@ void geometry_sections(std::ostringstream& o, const Study& s) {
   for (const double target : {1e-6, 1e-10}) {
     o << "\n**Time ratio at equal accuracy " << format_number("%.0e", target)
       << "**: the fastest setting of each method with error <= the target, divided by fsq's; "
-         "minimum and maximum over the depths (`n/r`: never reached at some depth, with the best error reached).\n\n";
+         "minimum and maximum over the depths (`n/r`: never reached at some depth, with the best "
+         "error reached).\n\n";
     quantity_header(o);
     for (const auto& m : s.methods) {
       if (m == "fsq") continue;
@@ -375,8 +410,10 @@ void geometry_sections(std::ostringstream& o, const Study& s) {
           lo = std::min(lo, ratio);
           hi = std::max(hi, ratio);
         }
-        if (reached && hi > 0) o << ' ' << format_number("%.3g", lo) << " - " << format_number("%.3g", hi) << " |";
-        else o << " n/r (" << format_number("%.0e", worst_best) << ") |";
+        if (reached && hi > 0)
+          o << ' ' << format_number("%.3g", lo) << " - " << format_number("%.3g", hi) << " |";
+        else
+          o << " n/r (" << format_number("%.0e", worst_best) << ") |";
       }
       o << '\n';
     }
@@ -385,12 +422,15 @@ void geometry_sections(std::ostringstream& o, const Study& s) {
   goal_statements(o, s, agg);
 
   // 3. fsq itself
-  o << "\n**fsq at full accuracy** (its default tolerance 1e-13): worst true error over the depths, and time per "
-       "evaluation (mean; min - max over the depths).\n\n| quantity | worst error | time per evaluation |\n|---|---|---|\n";
+  o << "\n**fsq at full accuracy** (its default tolerance 1e-13): worst true error over the "
+       "depths, and time per "
+       "evaluation (mean; min - max over the depths).\n\n| quantity | worst error | time per "
+       "evaluation |\n|---|---|---|\n";
   for (const auto& q : kQuantityOrder) {
     double tight = 1e-13;
     bool has_default = false;
-    for (const Row& r : s.rows) has_default = has_default || (r.method == "fsq" && r.quantity == q && r.setting == 1e-13);
+    for (const Row& r : s.rows)
+      has_default = has_default || (r.method == "fsq" && r.quantity == q && r.setting == 1e-13);
     if (!has_default) tight = 1e300;
     if (!has_default)
       for (const Row& r : s.rows)
@@ -406,9 +446,9 @@ void geometry_sections(std::ostringstream& o, const Study& s) {
         ++n;
       }
     if (n == 0) continue;
-    o << "| " << q << " (tolerance " << format_number("%.0e", tight) << ") | " << format_number("%.1e", err)
-      << " | "
-      << duration(mean / n) << " (" << duration(lo) << " - " << duration(hi) << ") |\n";
+    o << "| " << q << " (tolerance " << format_number("%.0e", tight) << ") | "
+      << format_number("%.1e", err) << " | " << duration(mean / n) << " (" << duration(lo) << " - "
+      << duration(hi) << ") |\n";
   }
 
 }  // geometry_sections
@@ -417,24 +457,38 @@ std::string to_markdown(const Study& all) {
   std::ostringstream o;
   o << "Command: `" << all.command << "` (" << all.machine << "). "
     << "Gaussian b = 3, quadratic fields, d/h in {";
-  for (std::size_t i = 0; i < all.depths.size(); ++i) o << (i ? ", " : "") << format_number("%g", all.depths[i]);
-  o << "}. Error: the largest component error over max(|reference|, natural scale), worst over the depths; "
-       "time: per evaluation (thread CPU time), best of the repeats, mean over the depths. Geometries: "
-       "**flat** (h = 1, x0 = 0.3 h, surface y = 0; reference reference_data/bench_gaussian_h1_b3.csv), "
-       "**drop** (h = 0.1, delta = 0.3; disc centre (0.1, -0.2), R = 1, fluid inside; the point on the ray at angle 0.7 "
-       "at radius R - d) and **wave** (h = 0.1; y = 0.04 sin(10 x + 0.3), fluid below; the point at x = 0.2, a vertical "
-       "distance d below the wave), both against reference_data/bench_curved_gaussian_h0.1_b3.csv (float128, "
-       "tools/reference/fsq_curved_reference --group bench). The drop has C forms (the reference's Gamma(x*) a float128 "
-       "radial integral at every node; the baselines' Gamma(x*) fsq's disc table, not split at its kink circle "
+  for (std::size_t i = 0; i < all.depths.size(); ++i)
+    o << (i ? ", " : "") << format_number("%g", all.depths[i]);
+  o << "}. Error: the largest component error over max(|reference|, natural scale), worst over the "
+       "depths; "
+       "time: per evaluation (thread CPU time), best of the repeats, mean over the depths. "
+       "Geometries: "
+       "**flat** (h = 1, x0 = 0.3 h, surface y = 0; reference "
+       "reference_data/bench_gaussian_h1_b3.csv), "
+       "**drop** (h = 0.1, delta = 0.3; disc centre (0.1, -0.2), R = 1, fluid inside; the point on "
+       "the ray at angle 0.7 "
+       "at radius R - d) and **wave** (h = 0.1; y = 0.04 sin(10 x + 0.3), fluid below; the point "
+       "at x = 0.2, a vertical "
+       "distance d below the wave), both against reference_data/bench_curved_gaussian_h0.1_b3.csv "
+       "(float128, "
+       "tools/reference/fsq_curved_reference --group bench). The drop has C forms (the reference's "
+       "Gamma(x*) a float128 "
+       "radial integral at every node; the baselines' Gamma(x*) fsq's disc table, not split at its "
+       "kink circle "
        "|x* - c| = R - delta: the generic codes know no circles)"
-    << (has_wave_c(all) ? ", and so has the wave (the reference's Gamma(x*) by erf vertical lines at every node, split on "
-                          "the offset curve where it is not smooth; the baselines' Gamma(x*) fsq's support_moments at "
-                          "~20-250 us a node, so their settings there are capped and hcubature_box and "
-                          "hcubature_split_nested skipped)"
-                        : ", the wave none in this run (study::kWaveCForms off)")
+    << (has_wave_c(all)
+            ? ", and so has the wave (the reference's Gamma(x*) by erf vertical lines at every "
+              "node, split on "
+              "the offset curve where it is not smooth; the baselines' Gamma(x*) fsq's "
+              "support_moments at "
+              "~20-250 us a node, so their settings there are capped and hcubature_box and "
+              "hcubature_split_nested skipped)"
+            : ", the wave none in this run (study::kWaveCForms off)")
     << ". On the curved geometries "
-       "hcubature_split is hcubature on the strip pieces of Omega* (each mapped to the unit square), the flat one's polar "
-       "sectors being specific to the flat surface; the drop is cut into horizontal strips, the wave into vertical ones.\n";
+       "hcubature_split is hcubature on the strip pieces of Omega* (each mapped to the unit "
+       "square), the flat one's polar "
+       "sectors being specific to the flat surface; the drop is cut into horizontal strips, the "
+       "wave into vertical ones.\n";
   for (const auto& g : all.geometries) {
     const Study s = only(all, g);
     if (s.rows.empty()) continue;
@@ -445,29 +499,35 @@ std::string to_markdown(const Study& all) {
 
   // 4. cost growth
   if (!s.scaling.empty()) {
-    o << "\n**Cost growth** (sweep at x = 0.3 h through |y| <= delta, tolerance 1e-13; `figure`: Gamma, gradGamma, "
-         "<p>, gradp std/B/S, divu full/B/S; `CD`: gradp C/D and divu C/D sharing one Gamma(x*) table; the set-up, "
+    o << "\n**Cost growth** (sweep at x = 0.3 h through |y| <= delta, tolerance 1e-13; `figure`: "
+         "Gamma, gradGamma, "
+         "<p>, gradp std/B/S, divu full/B/S; `CD`: gradp C/D and divu C/D sharing one Gamma(x*) "
+         "table; the set-up, "
          "building the oracle and its table, is separate):\n\n"
-         "| kind | points | set-up | sweep, 1 thread | per point | sweep, 2 threads | speed-up |\n|---|---|---|---|---|---|---|\n";
+         "| kind | points | set-up | sweep, 1 thread | per point | sweep, 2 threads | speed-up "
+         "|\n|---|---|---|---|---|---|---|\n";
     for (const ScalingRow& r : s.scaling) {
       if (r.threads != 1) continue;
       const ScalingRow* two = nullptr;
       for (const ScalingRow& t : s.scaling)
         if (t.kind == r.kind && t.points == r.points && t.threads == 2) two = &t;
       o << "| " << r.kind << " | " << r.points << " | " << duration(r.setup_seconds) << " | "
-        << duration(r.sweep_seconds) << " | " << duration(r.sweep_seconds / static_cast<double>(r.points)) << " | "
+        << duration(r.sweep_seconds) << " | "
+        << duration(r.sweep_seconds / static_cast<double>(r.points)) << " | "
         << (two ? duration(two->sweep_seconds) : "-") << " | "
         << (two ? format_number("%.2f", r.sweep_seconds / two->sweep_seconds) : "-") << " |\n";
     }
   }
-  for (const SetupRow& r : s.setup) o << "\nSet-up: " << r.what << ": " << duration(r.seconds) << ".\n";
+  for (const SetupRow& r : s.setup)
+    o << "\nSet-up: " << r.what << ": " << duration(r.seconds) << ".\n";
   return o.str();
 }
 
 std::string work_precision_data(const Study& all) {
   // one gnuplot index block per (geometry, quantity, method): worst error, mean seconds, by setting
   std::ostringstream o;
-  o << "# fsq bench: work-precision points (worst error over the depths, mean time); index = geometry x quantity x method\n";
+  o << "# fsq bench: work-precision points (worst error over the depths, mean time); index = "
+       "geometry x quantity x method\n";
   int block = 0;
   for (const auto& g : all.geometries) {
     const auto agg = aggregate(only(all, g));
@@ -478,8 +538,8 @@ std::string work_precision_data(const Study& all) {
         if (it != agg.end())
           for (const Point& p : it->second)
             o << format_number("%.6e", std::max(p.worst_error, 1e-17)) << ' '
-              << format_number("%.6e", p.mean_seconds) << ' '
-              << format_number("%.6g", p.setting) << '\n';
+              << format_number("%.6e", p.mean_seconds) << ' ' << format_number("%.6g", p.setting)
+              << '\n';
         else
           o << "NaN NaN NaN\n";  // keeps the block (gnuplot skips the point)
         o << "\n\n";
@@ -493,13 +553,20 @@ std::string work_precision_gnuplot(const Study& s) {
   const std::vector<std::string> colours = {"#000000", "#1f77b4", "#2ca02c", "#17becf", "#ff7f0e",
                                             "#d62728", "#9467bd", "#8c564b", "#e377c2"};
   const std::size_t ng = std::max<std::size_t>(s.geometries.size(), 1), nq = kQuantityOrder.size();
-  o << "# fsq bench: work-precision plot (run in the folder of work_precision.dat); rows: geometries, columns: quantities\n"
+  o << "# fsq bench: work-precision plot (run in the folder of work_precision.dat); rows: "
+       "geometries, columns: quantities\n"
        "reset\n"
        "do for [fmt in 'png svg'] {\n"
-       "  if (fmt eq 'png') { set terminal pngcairo size 2700," << 480 * ng + 60 << " enhanced font 'DejaVu Sans,12' }"
-       " else { set terminal svg size 2700," << 480 * ng + 60 << " enhanced font 'DejaVu Sans,12' }\n"
+       "  if (fmt eq 'png') { set terminal pngcairo size 2700,"
+    << 480 * ng + 60
+    << " enhanced font 'DejaVu Sans,12' }"
+       " else { set terminal svg size 2700,"
+    << 480 * ng + 60
+    << " enhanced font 'DejaVu Sans,12' }\n"
        "  set output 'work_precision.'.fmt\n"
-       "  set multiplot layout " << ng << "," << nq << " title 'Time per evaluation against the true error (worst over d/h = 0, 0.5, 1, 2, 2.99; "
+       "  set multiplot layout "
+    << ng << "," << nq
+    << " title 'Time per evaluation against the true error (worst over d/h = 0, 0.5, 1, 2, 2.99; "
        "Gaussian b = 3; rows: flat h = 1, drop and wave h = 0.1; errors < 1e-17 drawn at 1e-17)'\n"
        "  set logscale xy\n  set format x '10^{%L}'\n  set format y '10^{%L}'\n"
        "  set xlabel 'true error'\n  set ylabel 'seconds per evaluation'\n  set grid\n"
@@ -507,11 +574,13 @@ std::string work_precision_gnuplot(const Study& s) {
   const std::size_t nm = s.methods.size();
   for (std::size_t gi = 0; gi < s.geometries.size(); ++gi)
     for (std::size_t qi = 0; qi < nq; ++qi) {
-      o << "  set title '" << s.geometries[gi] << ": " << kQuantityOrder[qi] << "' noenhanced\n  plot ";
+      o << "  set title '" << s.geometries[gi] << ": " << kQuantityOrder[qi]
+        << "' noenhanced\n  plot ";
       for (std::size_t mi = 0; mi < nm; ++mi) {
-        o << (mi ? ", \\\n       " : "") << "'work_precision.dat' index " << (gi * nq + qi) * nm + mi
-          << " using 1:2 with linespoints lw 2 pt " << (mi % 13) + 1 << " lc rgb '" << colours[mi % colours.size()]
-          << "' title '" << s.methods[mi] << "' noenhanced";
+        o << (mi ? ", \\\n       " : "") << "'work_precision.dat' index "
+          << (gi * nq + qi) * nm + mi << " using 1:2 with linespoints lw 2 pt " << (mi % 13) + 1
+          << " lc rgb '" << colours[mi % colours.size()] << "' title '" << s.methods[mi]
+          << "' noenhanced";
       }
       o << "\n";
     }
@@ -521,7 +590,8 @@ std::string work_precision_gnuplot(const Study& s) {
 
 std::string cost_growth_data(const Study& s) {
   std::ostringstream o;
-  o << "# fsq bench: cost growth; index 0..3 = figure 1 thread, figure 2 threads, CD 1 thread, CD 2 threads\n"
+  o << "# fsq bench: cost growth; index 0..3 = figure 1 thread, figure 2 threads, CD 1 thread, CD "
+       "2 threads\n"
        "# points sweep_seconds setup_seconds\n";
   for (const std::string kind : {"figure", "CD"})
     for (int threads : {1, 2}) {
@@ -542,15 +612,22 @@ std::string cost_growth_gnuplot(const Study&) {
          "  if (fmt eq 'png') { set terminal pngcairo size 900,650 enhanced font 'DejaVu Sans,12' }"
          " else { set terminal svg size 900,650 enhanced font 'DejaVu Sans,12' }\n"
          "  set output 'cost_growth.'.fmt\n"
-         "  set title 'Sweep time against the number of points (tolerance 1e-13; set-up separate)'\n"
+         "  set title 'Sweep time against the number of points (tolerance 1e-13; set-up "
+         "separate)'\n"
          "  set logscale xy\n  set format x '10^{%L}'\n  set format y '10^{%L}'\n  set grid\n"
          "  set xlabel 'points'\n  set ylabel 'seconds'\n  set key top left\n"
-         "  plot 'cost_growth.dat' index 0 using 1:2 with linespoints lw 2 lc rgb '#1f77b4' title 'figure quantities, 1 thread', \\\n"
-         "       'cost_growth.dat' index 1 using 1:2 with linespoints lw 2 dt 2 lc rgb '#1f77b4' title 'figure quantities, 2 threads', \\\n"
-         "       'cost_growth.dat' index 2 using 1:2 with linespoints lw 2 lc rgb '#d62728' title 'C and D forms, 1 thread', \\\n"
-         "       'cost_growth.dat' index 3 using 1:2 with linespoints lw 2 dt 2 lc rgb '#d62728' title 'C and D forms, 2 threads', \\\n"
-         "       'cost_growth.dat' index 2 using 1:3 with lines lw 1 dt 3 lc rgb '#d62728' title 'C/D set-up (oracle + Gamma(x*) table)', \\\n"
-         "       'cost_growth.dat' index 0 using 1:3 with lines lw 1 dt 3 lc rgb '#1f77b4' title 'figure set-up (oracle)'\n"
+         "  plot 'cost_growth.dat' index 0 using 1:2 with linespoints lw 2 lc rgb '#1f77b4' title "
+         "'figure quantities, 1 thread', \\\n"
+         "       'cost_growth.dat' index 1 using 1:2 with linespoints lw 2 dt 2 lc rgb '#1f77b4' "
+         "title 'figure quantities, 2 threads', \\\n"
+         "       'cost_growth.dat' index 2 using 1:2 with linespoints lw 2 lc rgb '#d62728' title "
+         "'C and D forms, 1 thread', \\\n"
+         "       'cost_growth.dat' index 3 using 1:2 with linespoints lw 2 dt 2 lc rgb '#d62728' "
+         "title 'C and D forms, 2 threads', \\\n"
+         "       'cost_growth.dat' index 2 using 1:3 with lines lw 1 dt 3 lc rgb '#d62728' title "
+         "'C/D set-up (oracle + Gamma(x*) table)', \\\n"
+         "       'cost_growth.dat' index 0 using 1:3 with lines lw 1 dt 3 lc rgb '#1f77b4' title "
+         "'figure set-up (oracle)'\n"
          "  set output\n}\n";
 }
 

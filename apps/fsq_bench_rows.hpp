@@ -1,5 +1,6 @@
-// The measurements of `fsq bench` (apps/fsq_bench.cpp) and their reports (apps/fsq_bench_report.cpp):
-// JSON, CSV, the markdown summary (stall points, goal ratios) and the gnuplot scripts.
+// The measurements of `fsq bench` (apps/fsq_bench.cpp) and their reports
+// (apps/fsq_bench_report.cpp): JSON, CSV, the markdown summary (stall points, goal ratios) and the
+// gnuplot scripts.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -38,10 +39,10 @@ struct Study {
   std::vector<Row> rows;
   std::vector<ScalingRow> scaling;
   std::vector<SetupRow> setup;
-  std::vector<std::string> methods;  ///< in plotting order
-  std::vector<double> depths;        ///< d/h
-  std::vector<std::string> geometries;  ///< flat, drop, wave (those run)
-  std::string machine;               ///< load average etc., for the record
+  std::vector<std::string> methods;                   ///< in plotting order
+  std::vector<double> depths;                         ///< d/h
+  std::vector<std::string> geometries;                ///< flat, drop, wave (those run)
+  std::string machine;                                ///< load average etc., for the record
   std::string command = "fsq bench --out-dir plots";  ///< how it was made, for the record
 };
 

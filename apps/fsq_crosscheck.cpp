@@ -28,7 +28,8 @@ std::string cat(std::initializer_list<std::string> parts) {
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw fsq::SceneError(cat({"cannot read scene file '", fsq::printable(path, 1000), "'"}));
+  if (!in)
+    throw fsq::SceneError(cat({"cannot read scene file '", fsq::printable(path, 1000), "'"}));
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -58,17 +59,21 @@ std::string gp_text(const std::string& s) {
 }
 
 /// The picture of both errors against depth: PNG at `png`, the data and the script beside it.
-bool plot_errors(const fsq::Crosscheck& c, const std::optional<fsq::Region>& region, const fs::path& png,
-                 bool render) {
-  const fs::path data = fs::path(png).replace_extension(".dat"), script = fs::path(png).replace_extension(".gp");
+bool plot_errors(const fsq::Crosscheck& c, const std::optional<fsq::Region>& region,
+                 const fs::path& png, bool render) {
+  const fs::path data = fs::path(png).replace_extension(".dat"),
+                 script = fs::path(png).replace_extension(".gp");
   std::ostringstream d;
   fsq::write_error_blocks(d, c, region);
   write_file(data, d.str());
   std::ostringstream gp;
   gp << "# fsq crosscheck: |smoothing| and |discretisation| error against depth (written by fsq)\n"
-     << "set terminal pngcairo size 1400,560 font ',10'\nset output " << quoted(png.string()) << "\n"
-     << "set multiplot layout 1,2 title " << quoted(gp_text(cat({"fsq crosscheck: ", c.source}))) << "\n"
-     << "set logscale y\nset format y '10^{%L}'\nset xlabel 'depth / h'\nset key outside right font ',8'\n"
+     << "set terminal pngcairo size 1400,560 font ',10'\nset output " << quoted(png.string())
+     << "\n"
+     << "set multiplot layout 1,2 title " << quoted(gp_text(cat({"fsq crosscheck: ", c.source})))
+     << "\n"
+     << "set logscale y\nset format y '10^{%L}'\nset xlabel 'depth / h'\nset key outside right "
+        "font ',8'\n"
      << "set arrow from " << c.delta / c.h << ", graph 0 to " << c.delta / c.h
      << ", graph 1 nohead dt 2\n"
      << "names = '";
@@ -85,10 +90,11 @@ bool plot_errors(const fsq::Crosscheck& c, const std::optional<fsq::Region>& reg
 }
 
 int run_snapshot(const CrosscheckOptions& opt) {
-  fsq::Snapshot snapshot =
-      fsq::read_snapshot(opt.snapshot, opt.columns.empty() ? fsq::ColumnMap{} : fsq::parse_column_map(opt.columns));
+  fsq::Snapshot snapshot = fsq::read_snapshot(
+      opt.snapshot, opt.columns.empty() ? fsq::ColumnMap{} : fsq::parse_column_map(opt.columns));
   if (!opt.shift.empty() && opt.shift.size() != 2) throw fsq::SceneError("--shift: expected DX,DY");
-  if (!opt.region.empty() && opt.region.size() != 4) throw fsq::SceneError("--region: expected X0,X1,Y0,Y1");
+  if (!opt.region.empty() && opt.region.size() != 4)
+    throw fsq::SceneError("--region: expected X0,X1,Y0,Y1");
   if (!opt.shift.empty()) fsq::shift_snapshot(snapshot, opt.shift[0], opt.shift[1]);
   const fsq::Scene scene = fsq::crosscheck_scene(read_text(opt.scene), snapshot);
   fsq::Crosscheck c = fsq::run_crosscheck(snapshot, scene);
@@ -98,15 +104,17 @@ int run_snapshot(const CrosscheckOptions& opt) {
     std::size_t n = 0;
     for (std::size_t i = 0; i < c.x.size(); ++i) n += region->contains(c.x[i], c.y[i]);
     char note[200];
-    std::snprintf(note, sizeof note,
-                  "summary over the %zu of %zu particles in x in [%g, %g], y in [%g, %g] (--region; "
-                  "every particle enters the sums and the per-particle CSV)",
-                  n, c.x.size(), region->x0, region->x1, region->y0, region->y1);
+    std::snprintf(
+        note, sizeof note,
+        "summary over the %zu of %zu particles in x in [%g, %g], y in [%g, %g] (--region; "
+        "every particle enters the sums and the per-particle CSV)",
+        n, c.x.size(), region->x0, region->x1, region->y0, region->y1);
     c.notes.push_back(note);
   }
   if (!opt.shift.empty()) {
     char note[120];
-    std::snprintf(note, sizeof note, "positions shifted by (%g, %g) (--shift)", opt.shift[0], opt.shift[1]);
+    std::snprintf(note, sizeof note, "positions shifted by (%g, %g) (--shift)", opt.shift[0],
+                  opt.shift[1]);
     c.notes.push_back(note);
   }
   const auto summary = fsq::summarise(c, region);
@@ -122,7 +130,8 @@ int run_snapshot(const CrosscheckOptions& opt) {
   int status = c.converged ? 0 : 2;
   if (!c.converged) std::fprintf(stderr, "fsq crosscheck: an oracle value missed its tolerance\n");
   if (!opt.plot.empty() && !plot_errors(c, region, opt.plot, opt.render)) {
-    std::fprintf(stderr, "fsq crosscheck: gnuplot failed (is it installed?); data and .gp are written\n");
+    std::fprintf(stderr,
+                 "fsq crosscheck: gnuplot failed (is it installed?); data and .gp are written\n");
     status = 3;
   }
   return status;
@@ -137,7 +146,8 @@ std::vector<fsq::StudyResult> run_study_cases(const std::vector<double>& ratios)
     std::string t = "[";
     for (double d : {0.25, 0.75, 1.5, 2.5}) {
       const auto x = point(d * h);
-      t.append(t.size() > 1 ? ", " : "").append(cat({"[", std::to_string(x[0]), ", ", std::to_string(x[1]), "]"}));
+      t.append(t.size() > 1 ? ", " : "")
+          .append(cat({"[", std::to_string(x[0]), ", ", std::to_string(x[1]), "]"}));
     }
     return t.append("]");
   };
@@ -158,12 +168,14 @@ std::vector<fsq::StudyResult> run_study_cases(const std::vector<double>& ratios)
   };
   const std::vector<Case> cases = {
       {"flat, surface layer (depth 0.25-2.5 h)",
-       cat({"{", kernel, R"("surface": {"type": "flat"}, "points": )", probes_text(flat_point), ", ", flat_fields, "}"})},
+       cat({"{", kernel, R"("surface": {"type": "flat"}, "points": )", probes_text(flat_point),
+            ", ", flat_fields, "}"})},
       {"flat, interior (depth 4.5 h)",
-       cat({"{", kernel, R"("surface": {"type": "flat"}, "points": [[)", std::to_string(0.37 * h), ", ",
-            std::to_string(-4.5 * h), "]], ", flat_fields, "}"})},
+       cat({"{", kernel, R"("surface": {"type": "flat"}, "points": [[)", std::to_string(0.37 * h),
+            ", ", std::to_string(-4.5 * h), "]], ", flat_fields, "}"})},
       {"drop R = 1, surface layer (depth 0.25-2.5 h)",
-       cat({"{", kernel, R"("surface": {"type": "disc", "center": [0, 0], "radius": 1, "fluid": "inside"}, "points": )",
+       cat({"{", kernel,
+            R"("surface": {"type": "disc", "center": [0, 0], "radius": 1, "fluid": "inside"}, "points": )",
             probes_text(drop_point), ", ", drop_fields, "}"})},
   };
   std::vector<fsq::StudyResult> out;
@@ -176,14 +188,18 @@ std::vector<fsq::StudyResult> run_study_cases(const std::vector<double>& ratios)
 }
 
 bool plot_study(const std::vector<fsq::StudyResult>& results, const fs::path& png, bool render) {
-  const fs::path data = fs::path(png).replace_extension(".dat"), script = fs::path(png).replace_extension(".gp");
+  const fs::path data = fs::path(png).replace_extension(".dat"),
+                 script = fs::path(png).replace_extension(".gp");
   std::ostringstream d, gp;
   d.precision(6);
   gp << "# fsq crosscheck --study: discretisation error against dx/h (written by fsq)\n"
-     << "set terminal pngcairo size 1500,520 font ',10'\nset output " << quoted(png.string()) << "\n"
+     << "set terminal pngcairo size 1500,520 font ',10'\nset output " << quoted(png.string())
+     << "\n"
      << "set multiplot layout 1," << results.size()
-     << " title 'fsq crosscheck --study: max |particle - continuous|, h fixed, dx/h -> 0 (lattice)'\n"
-     << "set logscale xy\nset format y '10^{%L}'\nset xlabel 'dx / h'\nset key top left font ',7'\n";
+     << " title 'fsq crosscheck --study: max |particle - continuous|, h fixed, dx/h -> 0 "
+        "(lattice)'\n"
+     << "set logscale xy\nset format y '10^{%L}'\nset xlabel 'dx / h'\nset key top left font "
+        "',7'\n";
   std::size_t block = 0;
   for (const auto& r : results) {
     gp << "set title " << quoted(r.name) << "\nplot ";
@@ -192,8 +208,8 @@ bool plot_study(const std::vector<fsq::StudyResult>& results, const fs::path& pn
       for (const auto& row : r.rows) d << 1.0 / row.h_over_dx << ' ' << row.error[c] << '\n';
       d << "\n\n";
       gp << (c ? ", " : "") << quoted(data.string()) << " index " << block
-         << " using 1:($2 > 0 ? $2 : 1/0) with linespoints title '" << gp_text(r.columns[c]) << " (order "
-         << fsq::format_number("%.2f", r.order[c]) << ")'";
+         << " using 1:($2 > 0 ? $2 : 1/0) with linespoints title '" << gp_text(r.columns[c])
+         << " (order " << fsq::format_number("%.2f", r.order[c]) << ")'";
     }
     gp << ", 0.05*x**2 dt 2 lc 'black' title 'dx^2'\n";
   }
@@ -217,7 +233,8 @@ int run_study(const CrosscheckOptions& opt) {
               << fsq::study_markdown(results);
   }
   if (!opt.plot.empty() && !plot_study(results, opt.plot, opt.render)) {
-    std::fprintf(stderr, "fsq crosscheck: gnuplot failed (is it installed?); data and .gp are written\n");
+    std::fprintf(stderr,
+                 "fsq crosscheck: gnuplot failed (is it installed?); data and .gp are written\n");
     return 3;
   }
   return 0;

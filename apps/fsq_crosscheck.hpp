@@ -4,7 +4,8 @@
 //   fsq crosscheck SNAPSHOT.csv SCENE.json [--columns field=header,...] [--json]
 //                  [--plot plots/crosscheck.png] [-o per-particle.csv] [--shift DX,DY]
 //                  [--region X0,X1,Y0,Y1]
-//   fsq crosscheck --study [--ratios 1.33,2,4,8,16] [--plot plots/crosscheck_convergence.png] [--json]
+//   fsq crosscheck --study [--ratios 1.33,2,4,8,16] [--plot plots/crosscheck_convergence.png]
+//   [--json]
 #pragma once
 
 #include <string>

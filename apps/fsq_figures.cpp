@@ -4,6 +4,8 @@
 // fast-path curves it plots; the independent reference is reference_data/figNN_reference.csv) and
 // plots/figNN.gp, and render plots/figNN.png and .svg with gnuplot.
 //
+#include "fsq_figures.hpp"
+
 #include <spawn.h>
 #include <sys/wait.h>
 
@@ -15,8 +17,6 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include "fsq_figures.hpp"
 
 #include "fsq/numerics/format.hpp"
 #include "fsq/paper/figures.hpp"
@@ -45,7 +45,8 @@ static pid_t spawn_gnuplot(const std::string& vars, const std::vector<std::strin
 bool run_gnuplot(const std::string& vars, const std::vector<std::string>& scripts) {
   const pid_t pid = spawn_gnuplot(vars, scripts);
   int wstatus = 0;
-  return pid > 0 && waitpid(pid, &wstatus, 0) == pid && WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0;
+  return pid > 0 && waitpid(pid, &wstatus, 0) == pid && WIFEXITED(wstatus) &&
+         WEXITSTATUS(wstatus) == 0;
 }
 
 inline int run_figures_unguarded(const FiguresOptions& opt);
@@ -83,8 +84,8 @@ inline int run_figures_unguarded(const FiguresOptions& opt) {
   for (int n : numbers) {
     fsq::figures::Figure fig = fsq::figures::make_figure(n, opt.b);
     const double worst = fsq::figures::evaluate(fig);
-    const std::string command =
-        "fsq figure " + std::to_string(n) + (opt.b == 3.0 ? "" : " --b " + fsq::format_number("%g", opt.b));
+    const std::string command = "fsq figure " + std::to_string(n) +
+                                (opt.b == 3.0 ? "" : " --b " + fsq::format_number("%g", opt.b));
     write_text(data_dir / (fig.name + ".csv"), fsq::figures::to_csv(fig, command, worst));
     write_text(out_dir / (fig.name + ".gp"), fsq::figures::to_gnuplot(fig));
     std::fprintf(stderr, "fsq figure %d: %s/%s.csv (worst relative error estimate %.2g)\n", n,
@@ -100,9 +101,11 @@ inline int run_figures_unguarded(const FiguresOptions& opt) {
     std::string vars = "datadir='";
     vars.append(data_dir.string()).append("'; outdir='").append(out_dir.string()).append("'");
     std::vector<std::string> scripts;
-    for (int n : numbers) scripts.push_back((out_dir / (fsq::figures::make_figure(n, opt.b).name + ".gp")).string());
+    for (int n : numbers)
+      scripts.push_back((out_dir / (fsq::figures::make_figure(n, opt.b).name + ".gp")).string());
     if (!run_gnuplot(vars, scripts)) {
-      std::fprintf(stderr, "fsq figure: gnuplot failed (is it installed?); CSV and .gp are written\n");
+      std::fprintf(stderr,
+                   "fsq figure: gnuplot failed (is it installed?); CSV and .gp are written\n");
       status = 3;
     }
   }

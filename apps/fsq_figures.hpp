@@ -7,11 +7,11 @@
 namespace fsq_app {
 
 struct FiguresOptions {
-  std::vector<int> numbers;          ///< empty: all
+  std::vector<int> numbers;  ///< empty: all
   double b = 3.0;
-  std::string out_dir = "plots";     ///< .gp, .png, .svg
-  std::string data_dir = "plots/data";     ///< .csv (the fast-path curves the pictures plot)
-  bool render = true;                ///< run gnuplot
+  std::string out_dir = "plots";        ///< .gp, .png, .svg
+  std::string data_dir = "plots/data";  ///< .csv (the fast-path curves the pictures plot)
+  bool render = true;                   ///< run gnuplot
 };
 
 /// Writes the CSV and gnuplot script of each requested figure and renders PNG and SVG.

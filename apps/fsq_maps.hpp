@@ -1,5 +1,5 @@
-// `fsq maps`: maps of Gamma and |grad Gamma| near a corner and a drop (lib/fsq/paper/maps.hpp), as CSV
-// in the data folder and PNG/SVG pictures in the plots folder (beside the paper's Fig. 3).
+// `fsq maps`: maps of Gamma and |grad Gamma| near a corner and a drop (lib/fsq/paper/maps.hpp), as
+// CSV in the data folder and PNG/SVG pictures in the plots folder (beside the paper's Fig. 3).
 #pragma once
 
 #include <string>

@@ -7,8 +7,8 @@
 namespace fsq_app {
 
 struct Table1Options {
-  bool json = false;                        ///< print JSON instead of Markdown
-  std::string out_dir = "reference_data";   ///< table1.md, table1.json
+  bool json = false;                       ///< print JSON instead of Markdown
+  std::string out_dir = "reference_data";  ///< table1.md, table1.json
 };
 
 /// 0 on success, 1 when a file cannot be written.

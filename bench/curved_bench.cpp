@@ -86,7 +86,9 @@ const json kGradpC = json({"gradp:C"});
 void BM_GradpC_Flat(benchmark::State& st) { run(st, scene(flat, {0.01, 0}, {0, -1}, kGradpC)); }
 void BM_GradpC_Drop(benchmark::State& st) { run(st, scene(drop, {c, s}, {-c, -s}, kGradpC)); }
 void BM_GradpC_Cavity(benchmark::State& st) { run(st, scene(cavity, {c, s}, {c, s}, kGradpC)); }
-void BM_GradpC_BlockSide(benchmark::State& st) { run(st, scene(block, {0.01, 0}, {0, -1}, kGradpC)); }
+void BM_GradpC_BlockSide(benchmark::State& st) {
+  run(st, scene(block, {0.01, 0}, {0, -1}, kGradpC));
+}
 void BM_GradpC_BlockCorner(benchmark::State& st) {
   run(st, scene(block, {1, 0}, {-M_SQRT1_2, -M_SQRT1_2}, kGradpC));
 }

@@ -15,10 +15,11 @@ namespace {
 fsq::Scene scene(const std::string& kernel, const nlohmann::json& quantities) {
   nlohmann::json k{{"type", kernel}, {"h", 0.05}};
   if (kernel == "gaussian") k["b"] = 3;
-  nlohmann::json j{{"kernel", k},
-                   {"sweep", {{"x", 0.0}, {"y", {-0.1, 0.0}}, {"n", 64}}},  // inside the layer for every kernel
-                   {"p", "-y*(1 + x + y)"},
-                   {"u", {"x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"}}};
+  nlohmann::json j{
+      {"kernel", k},
+      {"sweep", {{"x", 0.0}, {"y", {-0.1, 0.0}}, {"n", 64}}},  // inside the layer for every kernel
+      {"p", "-y*(1 + x + y)"},
+      {"u", {"x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"}}};
   if (!quantities.is_null()) j["quantities"] = quantities;  // null: every quantity
   return fsq::parse_scene(j);
 }
@@ -35,8 +36,12 @@ void run(benchmark::State& state, const fsq::Scene& s) {
 
 void BM_Gamma(benchmark::State& st) { run(st, scene("gaussian", {"Gamma"})); }
 void BM_GradGammaVolume(benchmark::State& st) { run(st, scene("gaussian", {"gradGamma_volume"})); }
-void BM_GradGammaSurface(benchmark::State& st) { run(st, scene("gaussian", {"gradGamma_surface"})); }
-void BM_GammaAndGradGamma(benchmark::State& st) { run(st, scene("gaussian", {"Gamma", "gradGamma"})); }
+void BM_GradGammaSurface(benchmark::State& st) {
+  run(st, scene("gaussian", {"gradGamma_surface"}));
+}
+void BM_GammaAndGradGamma(benchmark::State& st) {
+  run(st, scene("gaussian", {"Gamma", "gradGamma"}));
+}
 void BM_GradpStdBS(benchmark::State& st) { run(st, scene("gaussian", {"gradp:std,B,S"})); }
 void BM_DivuFullB(benchmark::State& st) { run(st, scene("gaussian", {"divu:full,B"})); }
 void BM_GradpCD(benchmark::State& st) { run(st, scene("gaussian", {"gradp:C,D"})); }

@@ -2,16 +2,15 @@
 //   fsq-sph scenes/sph/dam_break.json [--out DIR] [--t-end T] [--formulation B,C] [--dx DX]
 // Writes DIR/series.csv and DIR/snapshot_NNNN.{csv,vtp}; progress on stderr.
 // Exit codes: 0 done, 1 bad input, 3 the run stopped (NaN or blow-up; the reason is printed).
-#include "fsq/sph/output.hpp"
-#include "fsq/sph/solver.hpp"
-
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+
+#include "fsq/sph/output.hpp"
+#include "fsq/sph/solver.hpp"
 
 namespace {
 
@@ -21,8 +20,8 @@ void progress(double t, double t_end, double dt, long steps, bool done) {
   const int width = 30;
   const double f = std::min(t / t_end, 1.0);
   const int filled = static_cast<int>(f * width);
-  std::fprintf(stderr, "\r[%.*s%*s] %5.1f%%  t = %.4g  dt = %.3g  steps = %ld%s",
-               filled, "==============================", width - filled, "", 100 * f, t, dt, steps,
+  std::fprintf(stderr, "\r[%.*s%*s] %5.1f%%  t = %.4g  dt = %.3g  steps = %ld%s", filled,
+               "==============================", width - filled, "", 100 * f, t, dt, steps,
                done ? "\n" : "");
   std::fflush(stderr);
 }
@@ -47,9 +46,10 @@ class SnapshotWriter {
 int run(const Scene& scene, bool quiet) {
   std::filesystem::create_directories(scene.output.dir);
   Solver solver(scene);
-  std::fprintf(stderr, "fsq-sph: %s, %ld particles, formulation %s, kernel %s h = %.4g, c0 = %.4g\n",
-               scene.name.c_str(), static_cast<long>(solver.state().size()),
-               scene.formulation.name().c_str(), scene.kernel_type.c_str(), scene.h(), scene.eos.c0);
+  std::fprintf(
+      stderr, "fsq-sph: %s, %ld particles, formulation %s, kernel %s h = %.4g, c0 = %.4g\n",
+      scene.name.c_str(), static_cast<long>(solver.state().size()),
+      scene.formulation.name().c_str(), scene.kernel_type.c_str(), scene.h(), scene.eos.c0);
   SeriesWriter series((std::filesystem::path(scene.output.dir) / "series.csv").string(),
                       scene.output.probes.size());
   SnapshotWriter snaps(scene);
@@ -102,8 +102,9 @@ int run(const Scene& scene, bool quiet) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"fsq-sph: 2-D weakly compressible SPH with the operator pairs of Colagrossi, "
-               "Antuono & Le Touze (2009), Table II"};
+  CLI::App app{
+      "fsq-sph: 2-D weakly compressible SPH with the operator pairs of Colagrossi, "
+      "Antuono & Le Touze (2009), Table II"};
   std::string scene_path, out_dir, formulation;
   double t_end = 0, dx = 0;
   bool quiet = false;

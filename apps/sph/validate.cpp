@@ -10,14 +10,7 @@
 //       -> the CSVs of the plots (hydrostatic, elliptical drop, standing wave, forced sway, dam
 //          break, sloshing burst); scenes/sph/plots.sh runs this and gnuplot
 // Run from the repository root (scenes are read from scenes/sph/, or --scenes DIR).
-#include "fsq/sph/elliptical_drop.hpp"
-#include "fsq/sph/linear_sloshing.hpp"
-#include "fsq/sph/validation.hpp"
-
-#include "fsq/numerics/format.hpp"
-
 #include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +18,11 @@
 #include <fstream>
 #include <iostream>
 #include <numbers>
+
+#include "fsq/numerics/format.hpp"
+#include "fsq/sph/elliptical_drop.hpp"
+#include "fsq/sph/linear_sloshing.hpp"
+#include "fsq/sph/validation.hpp"
 
 namespace {
 
@@ -45,12 +43,12 @@ std::ofstream open_csv(const std::filesystem::path& path) {
   return out;
 }
 
-// ---- forced sway ---------------------------------------------------------------------------------
+// ---- forced sway
+// ---------------------------------------------------------------------------------
 
 /// The forced-sway scene: the 1 x 0.5 m tank of sloshing.json swayed continuously at
 /// ratio * omega_1, started on the linear steady state (or from rest), periods forcing periods.
-Scene sway_scene(double dx, double ratio, double X, double periods, bool from_rest,
-                 double c0 = 0) {
+Scene sway_scene(double dx, double ratio, double X, double periods, bool from_rest, double c0 = 0) {
   const double w1 = RectangularTank{1.0, 0.5, 9.81}.omega(1), w = ratio * w1;
   json patch = {{"dx", dx},
                 {"fluid", {{"initial", {{"type", from_rest ? "hydrostatic" : "forced_sway"}}}}},
@@ -80,9 +78,10 @@ void write_sway_csv(const std::string& path, const ForcedSwayResult& r) {
 }
 
 void print_response(const char* name, const Response& r, const char* unit) {
-  std::printf("  %-18s SPH %+.6e sin %+.2e cos, linear %+.6e sin %s (error %+.3e); free part "
-              "%.2e at %.4f rad/s\n", name, r.s, r.c, r.theory, unit, r.error(), r.free,
-              r.free_omega);
+  std::printf(
+      "  %-18s SPH %+.6e sin %+.2e cos, linear %+.6e sin %s (error %+.3e); free part "
+      "%.2e at %.4f rad/s\n",
+      name, r.s, r.c, r.theory, unit, r.error(), r.free, r.free_omega);
 }
 
 void print_sway(const Scene& sc, const ForcedSwayResult& r) {
@@ -92,9 +91,11 @@ void print_sway(const Scene& sc, const ForcedSwayResult& r) {
   print_response("mode 3 amplitude", r.mode3, "m");
   print_response("wall elevation", r.wall, "m");
   print_response("wall force", r.force, "N/m");
-  std::printf("  wall force minus its rigid part rho L H X w^2 = %.4e N/m: SPH %+.6e, linear "
-              "%+.6e, error %+.3e\n", r.force_rigid, r.force.s - r.force_rigid,
-              r.force.theory - r.force_rigid, r.sloshing_force_error());
+  std::printf(
+      "  wall force minus its rigid part rho L H X w^2 = %.4e N/m: SPH %+.6e, linear "
+      "%+.6e, error %+.3e\n",
+      r.force_rigid, r.force.s - r.force_rigid, r.force.theory - r.force_rigid,
+      r.sloshing_force_error());
 }
 
 int forced_sway_command(double dx, double ratio, double X, double periods, bool from_rest,
@@ -111,7 +112,8 @@ int forced_sway_command(double dx, double ratio, double X, double periods, bool 
   return 0;
 }
 
-// ---- Table II ------------------------------------------------------------------------------------
+// ---- Table II
+// ------------------------------------------------------------------------------------
 
 struct Table2Entry {
   const TableIIRow* row;
@@ -157,10 +159,10 @@ void write_table2(const std::vector<Table2Entry>& rows, double dx, const Scene& 
         md << "refused (needs the free-surface integral) | - | - | - | - | - | - | - | - |\n";
         continue;
       }
-      md << '`' << r.pair << "` | " << status(e.d) << " | " << format_number(kSci, e.d.momentum) << " | "
-         << format_number(kSci, e.d.angular) << " | " << format_number(kSci, e.half.angular) << " | "
-         << format_number(kSci, e.d.energy) << " | " << format_number(kSci, e.half.energy) << " | "
-         << yes_no(e.verdict.momenta) << " | "
+      md << '`' << r.pair << "` | " << status(e.d) << " | " << format_number(kSci, e.d.momentum)
+         << " | " << format_number(kSci, e.d.angular) << " | "
+         << format_number(kSci, e.half.angular) << " | " << format_number(kSci, e.d.energy) << " | "
+         << format_number(kSci, e.half.energy) << " | " << yes_no(e.verdict.momenta) << " | "
          << yes_no(e.verdict.energy) << " |\n";
     }
     md << "\nVerdicts (fsq::sph::drift_verdict): momenta conserved = linear momentum below 1e-13 "
@@ -184,31 +186,37 @@ void write_table2(const std::vector<Table2Entry>& rows, double dx, const Scene& 
         csv << "refused,,,,,,,,,\n";
         continue;
       }
-      csv << '"' << r.pair << "\"," << (e.d.failure ? 1 : 0) << ',' << e.d.t << ','
-          << e.d.momentum << ',' << e.d.angular << ',' << e.half.angular << ',' << e.d.energy
-          << ',' << e.half.energy << ',' << yes_no(e.verdict.momenta) << ','
-          << yes_no(e.verdict.energy) << '\n';
+      csv << '"' << r.pair << "\"," << (e.d.failure ? 1 : 0) << ',' << e.d.t << ',' << e.d.momentum
+          << ',' << e.d.angular << ',' << e.half.angular << ',' << e.d.energy << ','
+          << e.half.energy << ',' << yes_no(e.verdict.momenta) << ',' << yes_no(e.verdict.energy)
+          << '\n';
     }
   }
   json j = {{"setup", setup}, {"rows", json::array()}};
   for (const Table2Entry& e : rows) {
     const TableIIRow& r = *e.row;
-    json row = {{"div", r.div}, {"grad", r.grad},
-                {"paper", {{"consistent", r.consistent}, {"pvw", r.pvw}, {"momenta", r.momenta},
-                           {"no_surface_terms", r.no_surface_terms}}}};
+    json row = {{"div", r.div},
+                {"grad", r.grad},
+                {"paper",
+                 {{"consistent", r.consistent},
+                  {"pvw", r.pvw},
+                  {"momenta", r.momenta},
+                  {"no_surface_terms", r.no_surface_terms}}}};
     if (!r.pair) {
       row["pair"] = nullptr;
       row["refused"] = "needs the free-surface integral";
     } else {
       auto drift = [](const Drift& d) {
-        return json{{"momentum", d.momentum}, {"angular", d.angular}, {"energy", d.energy},
-                    {"t_reached", d.t}, {"steps", d.steps},
-                    {"failure", d.failure ? json(*d.failure) : json(nullptr)}};
+        return json{
+            {"momentum", d.momentum}, {"angular", d.angular},
+            {"energy", d.energy},     {"t_reached", d.t},
+            {"steps", d.steps},       {"failure", d.failure ? json(*d.failure) : json(nullptr)}};
       };
       row["pair"] = r.pair;
       row["drift"] = drift(e.d);
       row["drift_half_dt"] = drift(e.half);
-      row["measured"] = {{"momenta", yes_no(e.verdict.momenta)}, {"energy", yes_no(e.verdict.energy)}};
+      row["measured"] = {{"momenta", yes_no(e.verdict.momenta)},
+                         {"energy", yes_no(e.verdict.energy)}};
     }
     j["rows"].push_back(row);
   }
@@ -229,11 +237,12 @@ int table2_command(double dx, const std::string& out) {
       e.d = drop_drift(sc);
       e.half = drop_drift(half);
       e.verdict = drift_verdict(e.d, e.half);
-      std::printf("%-6s momentum %.2e angular %.2e (dt/2 %.2e) energy %+.2e (dt/2 %+.2e)  %s  "
-                  "measured: momenta %s energy %s | Table II: momenta %s PVW %s\n",
-                  r.pair, e.d.momentum, e.d.angular, e.half.angular, e.d.energy, e.half.energy,
-                  status(e.d).c_str(), yes_no(e.verdict.momenta), yes_no(e.verdict.energy),
-                  r.momenta, r.pvw);
+      std::printf(
+          "%-6s momentum %.2e angular %.2e (dt/2 %.2e) energy %+.2e (dt/2 %+.2e)  %s  "
+          "measured: momenta %s energy %s | Table II: momenta %s PVW %s\n",
+          r.pair, e.d.momentum, e.d.angular, e.half.angular, e.d.energy, e.half.energy,
+          status(e.d).c_str(), yes_no(e.verdict.momenta), yes_no(e.verdict.energy), r.momenta,
+          r.pvw);
     }
     rows.push_back(e);
   }
@@ -241,7 +250,8 @@ int table2_command(double dx, const std::string& out) {
   return 0;
 }
 
-// ---- plot data -----------------------------------------------------------------------------------
+// ---- plot data
+// -----------------------------------------------------------------------------------
 
 /// Columns sampled on a common time grid, written as one CSV.
 struct Table {
@@ -260,8 +270,10 @@ struct Table {
     for (std::size_t r = 0; r < rows; ++r) {
       for (std::size_t c = 0; c < cols.size(); ++c) {
         if (c) out << ',';
-        if (r < cols[c].size()) out << cols[c][r];
-        else out << "NaN";
+        if (r < cols[c].size())
+          out << cols[c][r];
+        else
+          out << "NaN";
       }
       out << '\n';
     }
@@ -277,16 +289,18 @@ void require_ok(const Recording& r, const std::string& what) {
 void data_hydrostatic(const std::filesystem::path& dir) {
   Table series;
   for (double dx : {0.05, 0.025}) {
-    const Scene sc = scene("hydrostatic.json",
-                           {{"dx", dx}, {"walls", {{"right", 1.0}}},
-                            {"fluid", {{"blocks", {{{"shape", "rectangle"}, {"min", {0, 0}},
-                                                    {"max", {1, 1}}}}}}},
-                            {"output", {{"probes", json::array()}}}});
+    const Scene sc = scene(
+        "hydrostatic.json",
+        {{"dx", dx},
+         {"walls", {{"right", 1.0}}},
+         {"fluid", {{"blocks", {{{"shape", "rectangle"}, {"min", {0, 0}}, {"max", {1, 1}}}}}}},
+         {"output", {{"probes", json::array()}}}});
     const HydrostaticResult r = hydrostatic(sc, 0.01);
     require_ok(r.recording, "hydrostatic");
-    std::printf("hydrostatic dx = %g: rms |p - rho g (H - y)| / (rho g H) = %.3e, max|u| / sqrt(gH) "
-                "= %.3e, bottom force / weight = %.5f\n", dx, r.rms_pressure_error,
-                r.spurious_speed, r.bottom_force);
+    std::printf(
+        "hydrostatic dx = %g: rms |p - rho g (H - y)| / (rho g H) = %.3e, max|u| / sqrt(gH) "
+        "= %.3e, bottom force / weight = %.5f\n",
+        dx, r.rms_pressure_error, r.spurious_speed, r.bottom_force);
     if (series.names.empty()) series.add("t", r.recording.column(&Diagnostics::t));
     std::vector<double> speed = r.recording.column(&Diagnostics::max_speed);
     for (double& v : speed) v /= std::sqrt(9.81 * r.H);
@@ -319,12 +333,14 @@ void data_drop(const std::filesystem::path& dir) {
   t.add("b_ode", b);
   for (double hdx : {1.33, 2.0})
     for (double dx : {0.1, 0.05, 0.025}) {
-      const Scene sc = scene("elliptical_drop.json", {{"dx", dx}, {"kernel", {{"h_over_dx", hdx}}}});
+      const Scene sc =
+          scene("elliptical_drop.json", {{"dx", dx}, {"kernel", {{"h_over_dx", hdx}}}});
       const DropHistory h = drop_history(sc, times);
       if (h.failure) throw std::runtime_error("elliptical drop: " + *h.failure);
-      std::printf("elliptical drop dx = %g h/dx = %g (%ld particles): a = %.6f (ODE %.6f), "
-                  "b = %.6f, error %.3e at t = %.4f s\n", dx, hdx, h.particles, h.a.back(),
-                  h.a_ode.back(), h.b.back(), h.error, h.t.back());
+      std::printf(
+          "elliptical drop dx = %g h/dx = %g (%ld particles): a = %.6f (ODE %.6f), "
+          "b = %.6f, error %.3e at t = %.4f s\n",
+          dx, hdx, h.particles, h.a.back(), h.a_ode.back(), h.b.back(), h.error, h.t.back());
       char name[48];
       std::snprintf(name, sizeof name, "h%g_dx%g", hdx, dx);
       std::vector<double> sa{1}, sb{1};
@@ -371,9 +387,9 @@ void data_forced_sway(const std::filesystem::path& dir) {
     char name[40];
     std::snprintf(name, sizeof name, "forced_sway_%g.csv", ratio);
     write_sway_csv((dir / name).string(), r);
-    points << ratio << ',' << sc.dx << ',' << r.mode1.s << ',' << r.mode1.theory << ','
-           << r.mode3.s << ',' << r.mode3.theory << ',' << r.wall.s << ',' << r.wall.theory << ','
-           << r.force.s << ',' << r.force.theory << '\n';
+    points << ratio << ',' << sc.dx << ',' << r.mode1.s << ',' << r.mode1.theory << ',' << r.mode3.s
+           << ',' << r.mode3.theory << ',' << r.wall.s << ',' << r.wall.theory << ',' << r.force.s
+           << ',' << r.force.theory << '\n';
   }
   auto curve = open_csv(dir / "forced_sway_response.csv");
   curve << "ratio,mode1_over_X,eta_wall_over_X,force_over_rho_L_H_X_w1sq\n";
@@ -404,11 +420,14 @@ void data_sloshing_burst(const std::filesystem::path& dir) {
   require_ok(r, "sloshing burst");
   std::vector<double> t, eta;
   for (const Diagnostics& d : r.series)
-    if (d.t > s.scene().tank.duration + 0.02 && d.t < 3.7) t.push_back(d.t), eta.push_back(d.eta_left);
+    if (d.t > s.scene().tank.duration + 0.02 && d.t < 3.7)
+      t.push_back(d.t), eta.push_back(d.eta_left);
   const double w = fitted_frequency(t, eta, 0.7 * 5.31655, 1.3 * 5.31655);
-  std::printf("sloshing burst dx = %g: wall elevation frequency over %.2f..%.2f s %.5f rad/s "
-              "(omega_1 = %.5f, error %+.3e)\n", s.scene().dx, t.front(), t.back(), w,
-              RectangularTank{1.0, 0.5, 9.81}.omega(1), w / RectangularTank{1.0, 0.5, 9.81}.omega(1) - 1);
+  std::printf(
+      "sloshing burst dx = %g: wall elevation frequency over %.2f..%.2f s %.5f rad/s "
+      "(omega_1 = %.5f, error %+.3e)\n",
+      s.scene().dx, t.front(), t.back(), w, RectangularTank{1.0, 0.5, 9.81}.omega(1),
+      w / RectangularTank{1.0, 0.5, 9.81}.omega(1) - 1);
   auto out = open_csv(dir / "sloshing_burst.csv");
   out << "t,eta_left\n";
   for (const Diagnostics& d : r.series) out << d.t << ',' << d.eta_left << '\n';
@@ -417,9 +436,9 @@ void data_sloshing_burst(const std::filesystem::path& dir) {
 int data_command(const std::filesystem::path& dir, std::vector<std::string> cases) {
   std::filesystem::create_directories(dir);
   const std::vector<std::pair<std::string, void (*)(const std::filesystem::path&)>> all = {
-      {"hydrostatic", data_hydrostatic},   {"drop", data_drop},
+      {"hydrostatic", data_hydrostatic},     {"drop", data_drop},
       {"standing_wave", data_standing_wave}, {"forced_sway", data_forced_sway},
-      {"dam_break", data_dam_break},       {"sloshing_burst", data_sloshing_burst}};
+      {"dam_break", data_dam_break},         {"sloshing_burst", data_sloshing_burst}};
   if (cases.empty())
     for (const auto& c : all) cases.push_back(c.first);
   for (const std::string& name : cases) {
@@ -455,7 +474,8 @@ int main(int argc, char** argv) {
   double t2_dx = 0.1;
   std::string t2_out = "reference_data/sph";
   table2->add_option("--dx", t2_dx, "particle spacing of the drop (R = 1)")->capture_default_str();
-  table2->add_option("--out", t2_out, "directory for table2_drift.{md,csv,json}")->capture_default_str();
+  table2->add_option("--out", t2_out, "directory for table2_drift.{md,csv,json}")
+      ->capture_default_str();
 
   auto* data = app.add_subcommand("data", "the CSVs of the plots plots/sph_*.gp");
   std::string data_out = "reference_data/sph";

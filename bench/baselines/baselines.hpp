@@ -1,6 +1,7 @@
 // The generic baselines of the work-precision study, one per file in bench/baselines/:
 //   hcubature_box      libcubature hcubature on the bounding box, integrand x indicator of Omega*
-//   hcubature_split    hcubature on the polar sectors of Omega* (Geometry::patches), the best smooth
+//   hcubature_split    hcubature on the polar sectors of Omega* (Geometry::patches), the best
+//   smooth
 //                      split we could hand it; hcubature_split_nested also computes every Gamma(x*)
 //                      of the C forms by its own nested hcubature (no table)
 //   gsl_cquad          GSL CQUAD nested over Cartesian strips

@@ -5,9 +5,8 @@
 // user would, we add an absolute floor: one G15-K31 pass first; if its error is already below the
 // absolute tolerance that is the result, otherwise the relative tolerance handed to Boost is
 // raised to abs / |first estimate| where that is larger.
-#include <boost/math/quadrature/gauss_kronrod.hpp>
-
 #include <algorithm>
+#include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <cmath>
 
 #include "baselines.hpp"
@@ -16,7 +15,8 @@
 namespace fsq::bench {
 namespace {
 
-OneDResult gauss_kronrod(const std::function<double(double)>& f, double a, double b, double rel, double abs) {
+OneDResult gauss_kronrod(const std::function<double(double)>& f, double a, double b, double rel,
+                         double abs) {
   OneDResult r;
   if (!(b > a)) return r;
   using GK = boost::math::quadrature::gauss_kronrod<double, 31>;
@@ -35,7 +35,8 @@ OneDResult gauss_kronrod(const std::function<double(double)>& f, double a, doubl
 }  // namespace
 
 MethodInfo boost_gauss_kronrod_method() {
-  return nested_strips_method("boost_gauss_kronrod", "Boost gauss_kronrod<31> nested over Cartesian strips",
+  return nested_strips_method("boost_gauss_kronrod",
+                              "Boost gauss_kronrod<31> nested over Cartesian strips",
                               {1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-14}, gauss_kronrod);
 }
 

@@ -3,7 +3,6 @@
 // level (building its abscissa tables is the expensive part, not counted per evaluation).
 // Boost 1.74 returns the error estimate of the integral mapped to [-1, 1]: rescaled here.
 #include <boost/math/quadrature/tanh_sinh.hpp>
-
 #include <cmath>
 #include <stdexcept>
 
@@ -14,12 +13,14 @@ namespace fsq::bench {
 namespace {
 
 struct Integrators {
-  boost::math::quadrature::tanh_sinh<double> level[2] = {boost::math::quadrature::tanh_sinh<double>(15),
-                                                         boost::math::quadrature::tanh_sinh<double>(15)};
+  boost::math::quadrature::tanh_sinh<double> level[2] = {
+      boost::math::quadrature::tanh_sinh<double>(15),
+      boost::math::quadrature::tanh_sinh<double>(15)};
   int depth = 0;
 };
 
-OneDResult tanh_sinh(const std::function<double(double)>& f, double a, double b, double rel, double) {
+OneDResult tanh_sinh(const std::function<double(double)>& f, double a, double b, double rel,
+                     double) {
   static thread_local Integrators ts;
   OneDResult r;
   if (!(b > a)) return r;

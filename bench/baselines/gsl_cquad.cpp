@@ -26,18 +26,22 @@ struct Workspaces {
   }
 };
 
-OneDResult cquad(const std::function<double(double)>& f, double a, double b, double rel, double abs) {
+OneDResult cquad(const std::function<double(double)>& f, double a, double b, double rel,
+                 double abs) {
   static thread_local Workspaces ws;
   gsl_set_error_handler_off();
   OneDResult r;
   if (!(b > a)) return r;
   gsl_function g;
-  g.function = [](double x, void* p) { return (*static_cast<const std::function<double(double)>*>(p))(x); };
+  g.function = [](double x, void* p) {
+    return (*static_cast<const std::function<double(double)>*>(p))(x);
+  };
   g.params = const_cast<std::function<double(double)>*>(&f);
   size_t evals = 0;
   auto* w = ws.level[ws.depth];
   ++ws.depth;
-  const int status = gsl_integration_cquad(&g, a, b, abs, std::max(rel, kGslFloor), w, &r.value, &r.error, &evals);
+  const int status =
+      gsl_integration_cquad(&g, a, b, abs, std::max(rel, kGslFloor), w, &r.value, &r.error, &evals);
   --ws.depth;
   r.ok = status == GSL_SUCCESS;
   return r;

@@ -77,7 +77,9 @@ Estimate vegas(const Problem& p, double calls_d) {
 }  // namespace
 
 MethodInfo gsl_vegas_method() {
-  return {"gsl_vegas", "calls", "GSL VEGAS Monte Carlo, bounding box x indicator",
+  return {"gsl_vegas",
+          "calls",
+          "GSL VEGAS Monte Carlo, bounding box x indicator",
           {1e3, 1e4, 1e5, 1e6},  // not 1e7: as costly as the rest of the study, for one more decade
           {1e4},
           vegas};

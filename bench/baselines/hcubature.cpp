@@ -14,8 +14,8 @@ struct Context {
 };
 }  // namespace
 
-void hcubature_add(unsigned fdim, unsigned dim, const BoxIntegrand& f, const double* lo, const double* hi,
-                   double rel, double abs, std::size_t max_eval, Estimate& e) {
+void hcubature_add(unsigned fdim, unsigned dim, const BoxIntegrand& f, const double* lo,
+                   const double* hi, double rel, double abs, std::size_t max_eval, Estimate& e) {
   Context ctx{&f};
   auto thunk = [](unsigned, const double* x, void* data, unsigned, double* out) -> int {
     auto* c = static_cast<Context*>(data);
@@ -24,7 +24,8 @@ void hcubature_add(unsigned fdim, unsigned dim, const BoxIntegrand& f, const dou
     return 0;
   };
   double val[2] = {0, 0}, err[2] = {0, 0};
-  const int status = hcubature(fdim, thunk, &ctx, dim, lo, hi, max_eval, abs, rel, ERROR_INDIVIDUAL, val, err);
+  const int status =
+      hcubature(fdim, thunk, &ctx, dim, lo, hi, max_eval, abs, rel, ERROR_INDIVIDUAL, val, err);
   bool met = status == 0;
   for (unsigned c = 0; c < fdim; ++c) {
     e.value[c] += val[c];
@@ -35,7 +36,8 @@ void hcubature_add(unsigned fdim, unsigned dim, const BoxIntegrand& f, const dou
   e.converged = e.converged && met;
 }
 
-void hcubature_surface(const Problem& p, double rel, double abs, std::size_t max_eval, Estimate& e) {
+void hcubature_surface(const Problem& p, double rel, double abs, std::size_t max_eval,
+                       Estimate& e) {
   if (!p.has_surface()) return;
   const SurfacePiece s = *p.geometry().surface();
   const BoxIntegrand f = [&](const double* t, double* out) {

@@ -13,9 +13,10 @@ namespace fsq::bench {
 /// f(x, out): x the point (dim coordinates), out the fdim values.
 using BoxIntegrand = std::function<void(const double* x, double* out)>;
 
-/// Adds the integral of f over [lo, hi] (dim = 1 or 2) to e (value, estimate, evaluations, converged).
-void hcubature_add(unsigned fdim, unsigned dim, const BoxIntegrand& f, const double* lo, const double* hi,
-                   double rel, double abs, std::size_t max_eval, Estimate& e);
+/// Adds the integral of f over [lo, hi] (dim = 1 or 2) to e (value, estimate, evaluations,
+/// converged).
+void hcubature_add(unsigned fdim, unsigned dim, const BoxIntegrand& f, const double* lo,
+                   const double* hi, double rel, double abs, std::size_t max_eval, Estimate& e);
 
 /// The free-surface piece of div u full by 1-D hcubature (nothing for other quantities).
 void hcubature_surface(const Problem& p, double rel, double abs, std::size_t max_eval, Estimate& e);

@@ -17,7 +17,9 @@ MethodInfo hcubature_box_method() {
     hcubature_surface(p, tol, abs, kHcubatureMaxEval, e);
     return e;
   };
-  return {"hcubature_box", "tolerance", "libcubature hcubature, bounding box x indicator",
+  return {"hcubature_box",
+          "tolerance",
+          "libcubature hcubature, bounding box x indicator",
           {1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9},
           {1e-4},
           run};

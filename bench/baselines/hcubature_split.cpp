@@ -6,10 +6,10 @@
 // hcubature_split_nested: the same, but the C forms compute Gamma(x*) at every node by their own
 // nested hcubature_split of Gamma at x* (tolerance a tenth of the outer one): the true cost of
 // the C forms for a generic code without fsq's table.
+#include <algorithm>
+
 #include "baselines.hpp"
 #include "hcubature.hpp"
-
-#include <algorithm>
 
 namespace fsq::bench {
 namespace {
@@ -17,7 +17,8 @@ namespace {
 Estimate split(const Problem& p, double tol, std::size_t max_eval) {
   Estimate e;
   const auto patches = p.geometry().patches(p.kinks());
-  const double abs = tol * p.scale() / static_cast<double>(std::max<std::size_t>(patches.size(), 1));
+  const double abs =
+      tol * p.scale() / static_cast<double>(std::max<std::size_t>(patches.size(), 1));
   const double lo[2] = {0.0, 0.0}, hi[2] = {1.0, 1.0};
   for (const Patch& patch : patches) {
     const BoxIntegrand f = [&](const double* uv, double* out) {
@@ -36,7 +37,9 @@ Estimate split(const Problem& p, double tol, std::size_t max_eval) {
 }  // namespace
 
 MethodInfo hcubature_split_method() {
-  return {"hcubature_split", "tolerance", "libcubature hcubature on polar sectors mapped to squares",
+  return {"hcubature_split",
+          "tolerance",
+          "libcubature hcubature on polar sectors mapped to squares",
           {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12, 1e-13},
           {1e-6},
           [](const Problem& p, double tol) { return split(p, tol, kHcubatureMaxEval); }};
@@ -59,7 +62,8 @@ MethodInfo hcubature_split_nested_method() {
     e.evaluations += inner_evaluations;
     return e;
   };
-  MethodInfo m{"hcubature_split_nested", "tolerance",
+  MethodInfo m{"hcubature_split_nested",
+               "tolerance",
                "hcubature on polar sectors; C forms: every Gamma(x*) by its own nested hcubature",
                {1e-2, 1e-3, 1e-4, 1e-5, 1e-6},
                {1e-2},

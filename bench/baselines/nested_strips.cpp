@@ -57,8 +57,14 @@ Estimate nested_strips(const Problem& problem, const OneDRule& rule, double tol,
 
 MethodInfo nested_strips_method(const std::string& name, const std::string& description,
                                 std::vector<double> tolerances, OneDRule rule, double floor) {
-  return {name, "tolerance", description, std::move(tolerances), {1e-6},
-          [rule = std::move(rule), floor](const Problem& p, double tol) { return nested_strips(p, rule, tol, floor); }};
+  return {name,
+          "tolerance",
+          description,
+          std::move(tolerances),
+          {1e-6},
+          [rule = std::move(rule), floor](const Problem& p, double tol) {
+            return nested_strips(p, rule, tol, floor);
+          }};
 }
 
 }  // namespace fsq::bench

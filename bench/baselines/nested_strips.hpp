@@ -22,11 +22,12 @@ struct OneDResult {
 };
 
 /// A 1-D rule: integrate f over [a, b] to relative tolerance rel and absolute tolerance abs.
-using OneDRule = std::function<OneDResult(const std::function<double(double)>& f, double a, double b,
-                                          double rel, double abs)>;
+using OneDRule = std::function<OneDResult(const std::function<double(double)>& f, double a,
+                                          double b, double rel, double abs)>;
 
 /// floor: the smallest relative tolerance the rule accepts (GSL: 50 eps).
-Estimate nested_strips(const Problem& problem, const OneDRule& rule, double tol, double floor = 0.0);
+Estimate nested_strips(const Problem& problem, const OneDRule& rule, double tol,
+                       double floor = 0.0);
 
 /// A baseline that runs nested_strips with `rule` over the given tolerances (quick mode: 1e-6).
 MethodInfo nested_strips_method(const std::string& name, const std::string& description,

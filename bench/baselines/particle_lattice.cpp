@@ -34,7 +34,8 @@ struct Lattice {
     const auto hi_k = static_cast<long>(std::ceil((c[1] + delta - origin[1]) / dx));
     for (long k = lo_k; k <= hi_k; ++k)
       for (long i = lo_i; i <= hi_i; ++i) {
-        const double x = origin[0] + static_cast<double>(i) * dx, y = origin[1] + static_cast<double>(k) * dx;
+        const double x = origin[0] + static_cast<double>(i) * dx,
+                     y = origin[1] + static_cast<double>(k) * dx;
         const double ex = x - c[0], ey = y - c[1];
         if (ex * ex + ey * ey < delta * delta && g.fluid(x, y)) out.push_back({x, y});
       }
@@ -65,7 +66,8 @@ Lattice lattice(const Problem& p, double h_over_dx) {
 }
 
 /// The Gamma_j of the particles around p's point on this lattice (built on first use).
-GammaCache& gamma_cache(const Problem& p, const Lattice& lat, const std::vector<std::array<double, 2>>& particles) {
+GammaCache& gamma_cache(const Problem& p, const Lattice& lat,
+                        const std::vector<std::array<double, 2>>& particles) {
   static thread_local std::vector<GammaCache> caches;  // a few points and spacings
   const auto x = p.geometry().point();
   const double h = std::visit([](const auto& k) { return k.h(); }, p.kernel());
@@ -96,7 +98,8 @@ Estimate lattice_sum(const Problem& p, double h_over_dx) {
   }
   double out[2];
   for (std::size_t j = 0; j < particles.size(); ++j) {
-    p.volume_with(particles[j][0], particles[j][1], cform ? found->gamma_j[j] : 1.0, cform ? found->gamma_x : 1.0, out);
+    p.volume_with(particles[j][0], particles[j][1], cform ? found->gamma_j[j] : 1.0,
+                  cform ? found->gamma_x : 1.0, out);
     for (int c = 0; c < p.components(); ++c) e.value[c] += out[c] * v;
   }
   e.evaluations += static_cast<long>(particles.size());
@@ -118,10 +121,9 @@ Estimate lattice_sum(const Problem& p, double h_over_dx) {
 }  // namespace
 
 MethodInfo particle_lattice_method() {
-  MethodInfo m{"particle_lattice", "h/dx", "particle summation on a square lattice, volumes dx^2",
-               {1.33, 2, 4, 8, 16, 32},
-               {1.33, 4},
-               lattice_sum};
+  MethodInfo m{
+      "particle_lattice",      "h/dx",    "particle summation on a square lattice, volumes dx^2",
+      {1.33, 2, 4, 8, 16, 32}, {1.33, 4}, lattice_sum};
   m.own_gamma_star = true;
   m.prepare = [](const Problem& p, double h_over_dx) {
     if (!needs_gamma_star(p.quantity())) return;

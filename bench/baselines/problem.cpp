@@ -9,12 +9,18 @@ namespace fsq::bench {
 
 std::string quantity_name(Quantity q) {
   switch (q) {
-    case Quantity::Gamma: return "Gamma";
-    case Quantity::gradGamma: return "gradGamma";
-    case Quantity::gradp_B: return "gradp_B";
-    case Quantity::gradp_C: return "gradp_C";
-    case Quantity::divu_full: return "divu_full";
-    case Quantity::divu_C: return "divu_C";
+    case Quantity::Gamma:
+      return "Gamma";
+    case Quantity::gradGamma:
+      return "gradGamma";
+    case Quantity::gradp_B:
+      return "gradp_B";
+    case Quantity::gradp_C:
+      return "gradp_C";
+    case Quantity::divu_full:
+      return "divu_full";
+    case Quantity::divu_C:
+      return "divu_C";
   }
   throw std::logic_error("unknown quantity");
 }
@@ -208,7 +214,8 @@ std::optional<SurfacePiece> DiscGeometry::surface() const {
   const double half = std::acos(std::clamp(cos_half, -1.0, 1.0));
   const auto c = c_;
   const double R = R_;
-  return SurfacePiece{theta_x - half, theta_x + half, [c, R](double t, double* xs, double* n, double* speed) {
+  return SurfacePiece{theta_x - half, theta_x + half,
+                      [c, R](double t, double* xs, double* n, double* speed) {
                         n[0] = std::cos(t);
                         n[1] = std::sin(t);
                         xs[0] = c[0] + R * n[0];
@@ -220,7 +227,8 @@ std::optional<SurfacePiece> DiscGeometry::surface() const {
 // ---------------------------------------------------------------------------------------------
 // The wave
 // ---------------------------------------------------------------------------------------------
-WaveGeometry::WaveGeometry(std::array<double, 2> x, double delta, double amplitude, double wavenumber, double phase)
+WaveGeometry::WaveGeometry(std::array<double, 2> x, double delta, double amplitude,
+                           double wavenumber, double phase)
     : x_(x), delta_(delta), A_(amplitude), k_(wavenumber), phi_(phase) {
   // g(x*) = |(x*, wave(x*)) - x|^2 - delta^2 on [x - delta, x + delta]: sign changes on a fine
   // sampling, then bisection to the last bit
@@ -267,7 +275,8 @@ std::array<double, 2> WaveGeometry::strip(double xs) const {
 std::optional<SurfacePiece> WaveGeometry::surface() const {
   if (crossings_.size() < 2) return std::nullopt;  // the wave misses the support (or is tangent)
   const double A = A_, k = k_, phi = phi_;
-  return SurfacePiece{crossings_.front(), crossings_.back(), [A, k, phi](double t, double* xs, double* n, double* speed) {
+  return SurfacePiece{crossings_.front(), crossings_.back(),
+                      [A, k, phi](double t, double* xs, double* n, double* speed) {
                         const double slope = A * k * std::cos(k * t + phi);
                         *speed = std::sqrt(1 + slope * slope);
                         xs[0] = t;
@@ -282,7 +291,11 @@ std::optional<SurfacePiece> WaveGeometry::surface() const {
 // ---------------------------------------------------------------------------------------------
 Problem::Problem(Quantity q, const AnyKernel& kernel, const Fields& fields,
                  std::shared_ptr<const Geometry> geometry, GammaStar gamma_star)
-    : q_(q), kernel_(kernel), fields_(fields), geo_(std::move(geometry)), gamma_star_(std::move(gamma_star)) {
+    : q_(q),
+      kernel_(kernel),
+      fields_(fields),
+      geo_(std::move(geometry)),
+      gamma_star_(std::move(gamma_star)) {
   if (needs_gamma_star(q_) && !gamma_star_)
     throw std::invalid_argument("a C form needs a Gamma(x*) provider");
   std::visit(
@@ -303,7 +316,8 @@ void Problem::volume(double xs, double ys, double* out) const {
   volume_with(xs, ys, need ? gamma_star_(xs, ys) : 1.0, gamma_x_, out);
 }
 
-void Problem::volume_with(double xs, double ys, double gamma_star, double gamma_x, double* out) const {
+void Problem::volume_with(double xs, double ys, double gamma_star, double gamma_x,
+                          double* out) const {
   out[0] = 0.0;
   if (components() == 2) out[1] = 0.0;
   if (!geo_->inside(xs, ys)) return;
@@ -353,7 +367,9 @@ void Problem::surface(const double* xs, const double* normal, double* out) const
   const double dx = x[0] - xs[0], dy = x[1] - xs[1];
   const double r = std::sqrt(dx * dx + dy * dy);
   const double w = std::visit([r](const auto& k) { return k.W(r); }, kernel_);
-  out[0] = ((fields_.u(xs[0], xs[1]) - u0_) * normal[0] + (fields_.v(xs[0], xs[1]) - v0_) * normal[1]) * w;
+  out[0] =
+      ((fields_.u(xs[0], xs[1]) - u0_) * normal[0] + (fields_.v(xs[0], xs[1]) - v0_) * normal[1]) *
+      w;
 }
 
 std::vector<double> Problem::kinks() const {
@@ -363,14 +379,18 @@ std::vector<double> Problem::kinks() const {
 double Problem::scale() const {
   const auto x = geo_->point();
   switch (q_) {
-    case Quantity::Gamma: return 1.0;
-    case Quantity::gradGamma: return 1.0 / h_;
+    case Quantity::Gamma:
+      return 1.0;
+    case Quantity::gradGamma:
+      return 1.0 / h_;
     case Quantity::gradp_B:
-    case Quantity::gradp_C: return fields_.p.shifted(x[0], x[1]).abs_bound(delta_) / h_;
+    case Quantity::gradp_C:
+      return fields_.p.shifted(x[0], x[1]).abs_bound(delta_) / h_;
     case Quantity::divu_full:
     case Quantity::divu_C:
       return std::max(fields_.u.shifted(x[0], x[1]).abs_bound(delta_),
-                      fields_.v.shifted(x[0], x[1]).abs_bound(delta_)) / h_;
+                      fields_.v.shifted(x[0], x[1]).abs_bound(delta_)) /
+             h_;
   }
   return 1.0;
 }

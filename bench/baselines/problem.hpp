@@ -29,18 +29,18 @@
 #include <string>
 #include <vector>
 
-#include "fsq/kernels/kernel.hpp"
 #include "fsq/fields/polynomial.hpp"
+#include "fsq/kernels/kernel.hpp"
 
 namespace fsq::bench {
 
 enum class Quantity { Gamma, gradGamma, gradp_B, gradp_C, divu_full, divu_C };
-inline constexpr std::array<Quantity, 6> kQuantities = {Quantity::Gamma,   Quantity::gradGamma,
-                                                        Quantity::gradp_B, Quantity::gradp_C,
+inline constexpr std::array<Quantity, 6> kQuantities = {Quantity::Gamma,     Quantity::gradGamma,
+                                                        Quantity::gradp_B,   Quantity::gradp_C,
                                                         Quantity::divu_full, Quantity::divu_C};
 std::string quantity_name(Quantity q);
-int components(Quantity q);          ///< 1 (scalar) or 2 (vector)
-bool needs_gamma_star(Quantity q);   ///< the C forms
+int components(Quantity q);         ///< 1 (scalar) or 2 (vector)
+bool needs_gamma_star(Quantity q);  ///< the C forms
 
 struct Box {
   double x0, x1, y0, y1;
@@ -123,7 +123,8 @@ class DiscGeometry final : public Geometry {
   double support() const override { return delta_; }
   bool fluid(double xs, double ys) const override;
   Box box() const override;
-  /// The support's and the disc's lowest and highest points and the heights where the circles cross.
+  /// The support's and the disc's lowest and highest points and the heights where the circles
+  /// cross.
   std::vector<double> strip_breaks(const std::vector<double>& kinks) const override;
   std::array<double, 2> strip(double y) const override;
   /// The arc of the disc inside the support, t the polar angle about the centre.
@@ -147,7 +148,8 @@ class DiscGeometry final : public Geometry {
 /// by sampling and bracketing; a tangency is not resolved, which the study's points avoid).
 class WaveGeometry final : public Geometry {
  public:
-  WaveGeometry(std::array<double, 2> x, double delta, double amplitude, double wavenumber, double phase);
+  WaveGeometry(std::array<double, 2> x, double delta, double amplitude, double wavenumber,
+               double phase);
   std::array<double, 2> point() const override { return x_; }
   double support() const override { return delta_; }
   bool fluid(double xs, double ys) const override { return ys <= wave(xs); }
@@ -180,8 +182,8 @@ struct Fields {
 /// One quantity at one point.
 class Problem {
  public:
-  Problem(Quantity q, const AnyKernel& kernel, const Fields& fields, std::shared_ptr<const Geometry> geometry,
-          GammaStar gamma_star = {});
+  Problem(Quantity q, const AnyKernel& kernel, const Fields& fields,
+          std::shared_ptr<const Geometry> geometry, GammaStar gamma_star = {});
   Quantity quantity() const { return q_; }
   int components() const { return bench::components(q_); }
   const Geometry& geometry() const { return *geo_; }
@@ -190,7 +192,8 @@ class Problem {
   const Fields& fields() const { return fields_; }
   /// Volume integrand at x* (zero outside Omega*), components() values.
   void volume(double xs, double ys, double* out) const;
-  /// The same with Gamma(x*) and Gamma(x) given (the lattice supplies its discrete Gamma_j, Gamma_i).
+  /// The same with Gamma(x*) and Gamma(x) given (the lattice supplies its discrete Gamma_j,
+  /// Gamma_i).
   void volume_with(double xs, double ys, double gamma_star, double gamma_x, double* out) const;
   /// Surface integrand at x* with normal n (only div u full has one).
   bool has_surface() const { return q_ == Quantity::divu_full && geo_->surface().has_value(); }
@@ -199,7 +202,8 @@ class Problem {
   double gamma_x() const { return gamma_x_; }
   /// Levels where the integrand is not smooth (Gamma(x*) kinks for the C forms).
   std::vector<double> kinks() const;
-  /// Natural scale of the quantity (1, 1/h, P/h, U/h as in tests/reference/flat_reference.test.cpp).
+  /// Natural scale of the quantity (1, 1/h, P/h, U/h as in
+  /// tests/reference/flat_reference.test.cpp).
   double scale() const;
 
  private:

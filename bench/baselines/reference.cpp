@@ -12,7 +12,8 @@ namespace fsq::bench {
 Reference::Reference(const std::string& path) {
   std::ifstream in(path);
   if (!in)
-    throw std::invalid_argument("cannot read the reference '" + path + "' (run from the repository root, or --reference)");
+    throw std::invalid_argument("cannot read the reference '" + path +
+                                "' (run from the repository root, or --reference)");
   std::string line;
   std::map<std::string, std::size_t> column;  // from the header: both CSV layouts have these names
   while (std::getline(in, line)) {
@@ -23,11 +24,14 @@ Reference::Reference(const std::string& path) {
     if (column.empty()) {
       for (std::size_t i = 0; i < f.size(); ++i) column[f[i]] = i;
       for (const char* c : {"fields", "x", "y", "quantity", "component", "value"})
-        if (!column.count(c)) throw std::invalid_argument("the reference '" + path + "' has no column " + c);
+        if (!column.count(c))
+          throw std::invalid_argument("the reference '" + path + "' has no column " + c);
       continue;
     }
-    if (f.size() < column.size() || f[column["fields"]] == "linear") continue;  // the study's fields: quadratic
-    auto& v = values_[{std::stod(f[column["x"]]), std::stod(f[column["y"]]), f[column["quantity"]]}];
+    if (f.size() < column.size() || f[column["fields"]] == "linear")
+      continue;  // the study's fields: quadratic
+    auto& v =
+        values_[{std::stod(f[column["x"]]), std::stod(f[column["y"]]), f[column["quantity"]]}];
     v[f[column["component"]] == "y" ? 1 : 0] = std::stod(f[column["value"]]);
   }
   if (values_.empty()) throw std::invalid_argument("no values in the reference '" + path + "'");
@@ -36,12 +40,13 @@ Reference::Reference(const std::string& path) {
 std::array<double, 2> Reference::at(std::array<double, 2> x, Quantity q) const {
   const auto it = values_.find({x[0], x[1], quantity_name(q)});
   if (it == values_.end())
-    throw std::invalid_argument("no reference value for " + quantity_name(q) + " at (" + std::to_string(x[0]) + ", " +
-                                std::to_string(x[1]) + ")");
+    throw std::invalid_argument("no reference value for " + quantity_name(q) + " at (" +
+                                std::to_string(x[0]) + ", " + std::to_string(x[1]) + ")");
   return it->second;
 }
 
-double true_error(const std::array<double, 2>& value, const std::array<double, 2>& ref, int components, double scale) {
+double true_error(const std::array<double, 2>& value, const std::array<double, 2>& ref,
+                  int components, double scale) {
   double err = 0, size = scale;
   for (int c = 0; c < components; ++c) {
     err = std::max(err, std::abs(value[c] - ref[c]));

@@ -27,6 +27,7 @@ class Reference {
 
 /// The study's error: max_c |value_c - ref_c| / max(|ref|_inf, scale), the scale being the
 /// quantity's natural size (Problem::scale); 1e300 for a value that is not finite.
-double true_error(const std::array<double, 2>& value, const std::array<double, 2>& ref, int components, double scale);
+double true_error(const std::array<double, 2>& value, const std::array<double, 2>& ref,
+                  int components, double scale);
 
 }  // namespace fsq::bench

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "fsq/oracle/oracle.hpp"
 #include "fsq/moments/gamma_table.hpp"
+#include "fsq/oracle/oracle.hpp"
 #include "problem.hpp"
 
 namespace fsq::bench::study {
@@ -47,8 +47,9 @@ inline constexpr bool kWaveCForms = true;
 /// wave's C forms when kWaveCForms).
 bool has_quantity(const std::string& geometry, Quantity q);
 /// A scene of the study's kernel, surface and fields at these points, for these scene quantities.
-nlohmann::json scene_json(const std::vector<std::array<double, 2>>& points, const nlohmann::json& quantities,
-                          double tolerance, const std::string& geometry = "flat");
+nlohmann::json scene_json(const std::vector<std::array<double, 2>>& points,
+                          const nlohmann::json& quantities, double tolerance,
+                          const std::string& geometry = "flat");
 /// The scene quantity that computes q ("Gamma", "gradGamma_volume", "gradp:B", ...).
 const char* scene_quantity(Quantity q);
 /// q's value in an oracle result; *estimate gets fsq's error estimate.
@@ -71,7 +72,8 @@ GammaStar wave_gamma_star();
 /// kWaveCSettings): the nested strips to 1e-6 or 1e-8, hcubature_split to 1e-9, VEGAS at 10^3-10^4
 /// calls, the lattice unchanged; none for hcubature_box and hcubature_split_nested (10^6 nodes, or
 /// a nested Gamma(x*) a node: far beyond the budget).
-std::vector<double> settings(const MethodInfo& m, const std::string& geometry, Quantity q, bool quick);
+std::vector<double> settings(const MethodInfo& m, const std::string& geometry, Quantity q,
+                             bool quick);
 /// The problem of q on `geometry` at depth d/h; a C form on the drop needs drop_table.
 Problem curved_problem(Quantity q, const std::string& geometry, double d_over_h,
                        const GammaTable* drop_table = nullptr);

@@ -3,11 +3,11 @@
 // square block of 10^4 and 10^5 particles in a tank. Rates are per CPU second of the main
 // thread: run with OMP_NUM_THREADS=1 for per-core figures (a busy machine then still measures
 // the work, not the wait): OMP_NUM_THREADS=1 fsq_sph_bench --benchmark_counters_tabular=true
-#include "fsq/sph/solver.hpp"
-
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+
+#include "fsq/sph/solver.hpp"
 
 namespace {
 
@@ -15,14 +15,13 @@ using namespace fsq::sph;
 
 Scene block_scene(long n) {
   const double side = std::sqrt(double(n)), dx = 1.0 / side;
-  nlohmann::json j = {
-      {"dx", dx},
-      {"fluid",
-       {{"blocks", {{{"shape", "rectangle"}, {"min", {0, 0}}, {"max", {1, 1}}}}},
-        {"initial", {{"type", "hydrostatic"}}}}},
-      {"walls", {{"left", 0}, {"right", 2}, {"bottom", 0}}},
-      {"viscosity", {{"alpha", 0.02}}},
-      {"density_diffusion", {{"delta", 0.1}}}};
+  nlohmann::json j = {{"dx", dx},
+                      {"fluid",
+                       {{"blocks", {{{"shape", "rectangle"}, {"min", {0, 0}}, {"max", {1, 1}}}}},
+                        {"initial", {{"type", "hydrostatic"}}}}},
+                      {"walls", {{"left", 0}, {"right", 2}, {"bottom", 0}}},
+                      {"viscosity", {{"alpha", 0.02}}},
+                      {"density_diffusion", {{"delta", 0.1}}}};
   return parse_scene(j);
 }
 
@@ -76,8 +75,8 @@ void BM_Rk4Step(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(solver.step(1.0));
   st.counters["particle_steps_per_s"] = benchmark::Counter(
       double(st.iterations()) * double(solver.state().size()), benchmark::Counter::kIsRate);
-  st.counters["pairs_per_s"] = benchmark::Counter(double(solver.pair_interactions() - pairs0),
-                                                  benchmark::Counter::kIsRate);
+  st.counters["pairs_per_s"] =
+      benchmark::Counter(double(solver.pair_interactions() - pairs0), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Rk4Step)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 

@@ -1,6 +1,6 @@
-// The catalogue of bad inputs, tests/cli/bad_inputs/ (README there): every NN_name.json, run through
-// the real `fsq eval`, must exit with code 1, print nothing on standard output and exactly the one
-// line of NN_name.expected on standard error (the message names the field and the problem).
+// The catalogue of bad inputs, tests/cli/bad_inputs/ (README there): every NN_name.json, run
+// through the real `fsq eval`, must exit with code 1, print nothing on standard output and exactly
+// the one line of NN_name.expected on standard error (the message names the field and the problem).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,7 +16,8 @@ namespace fs = std::filesystem;
 
 std::vector<fs::path> catalogue() {
   std::vector<fs::path> cases;
-  for (const auto& entry : fs::directory_iterator(fs::path(FSQ_SOURCE_DIR) / "tests" / "cli" / "bad_inputs"))
+  for (const auto& entry :
+       fs::directory_iterator(fs::path(FSQ_SOURCE_DIR) / "tests" / "cli" / "bad_inputs"))
     if (entry.path().extension() == ".json") cases.push_back(entry.path());
   std::sort(cases.begin(), cases.end());
   return cases;
@@ -54,7 +55,8 @@ TEST(BadInputs, MissingSceneFileAndBadOptionsExitOne) {
   const auto option = fsq_test::run_fsq_args({"eval", "--no-such-option", "x.json"}, "bad_input");
   EXPECT_EQ(option.exit.code, 1) << option.err;
   const std::string scene = std::string(FSQ_SOURCE_DIR) + "/scenes/flat_quadratic.json";
-  const auto dir = fsq_test::run_fsq_args({"eval", scene, "-o", "/nonexistent/out.json"}, "bad_input");
+  const auto dir =
+      fsq_test::run_fsq_args({"eval", scene, "-o", "/nonexistent/out.json"}, "bad_input");
   EXPECT_EQ(dir.exit.code, 1);
   EXPECT_NE(dir.err.find("cannot write '/nonexistent/out.json.tmp'"), std::string::npos) << dir.err;
   EXPECT_TRUE(dir.out.empty());

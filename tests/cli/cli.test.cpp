@@ -1,14 +1,14 @@
 // The command-line contract of `fsq eval` (docs/cli.md): JSON output of the documented
 // shape, exit code 0 ok / 1 bad input (one line naming the field) / 2 accuracy not reached.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace {
 
@@ -20,7 +20,8 @@ struct CliRun {
 CliRun run_fsq(const std::string& scene_text) {
   // one file name per process and call: ctest runs the tests of this file in parallel processes
   static int calls = 0;
-  const std::string stem = ::testing::TempDir() + "/fsq_cli_" + std::to_string(getpid()) + "_" + std::to_string(calls++);
+  const std::string stem =
+      ::testing::TempDir() + "/fsq_cli_" + std::to_string(getpid()) + "_" + std::to_string(calls++);
   const std::string scene = stem + "_scene.json", err = stem + "_err.txt";
   std::ofstream(scene) << scene_text;
   const std::string cmd = std::string(FSQ_BINARY) + " eval " + scene + " 2>" + err;
@@ -84,21 +85,29 @@ TEST(Cli, BadInputIsOneLineNamingTheFieldAndExitCodeOne) {
       {R"js({"kernel": {"type": "quintic", "h": 1}, "points": [[0,0]]})js", "kernel.type"},
       {R"js({"kernel": {"type": "gaussian", "h": -1}, "points": [[0,0]]})js", "kernel.h"},
       {R"js({"kernel": {"type": "gaussian", "h": 1, "b": 0}, "points": [[0,0]]})js", "kernel.b"},
-      {R"js({"kernel": {"type": "gaussian", "h": 1, "b": 40}, "points": [[0,0]]})js", "kernel.b: b = 40 is outside [1, 10]"},
+      {R"js({"kernel": {"type": "gaussian", "h": 1, "b": 40}, "points": [[0,0]]})js",
+       "kernel.b: b = 40 is outside [1, 10]"},
       {R"js({"kernel": {"type": "gaussian", "h": 1}, "points": [[0, 0.1]]})js", "points[0]"},
-      {R"js({"kernel": {"type": "gaussian", "h": 1}, "points": [[0, 0]], "p": "-y*(1 + x"})js", "column 10"},
-      {R"js({"kernel": {"type": "gaussian", "h": 1}, "points": [[0, 0]], "quantities": ["curl"]})js", "quantities[0]"},
-      {R"js({"kernel": {"type": "gaussian", "h": 1}, "points": [[0, 0]], "quantities": ["gradp:Q"]})js", "unknown form 'Q'"},
-      {R"js({"kernel": {"type": "gaussian", "h": 1}, "surface": {"type": "torus"}, "points": [[0, 0]]})js", "surface.type"},
-      {R"js({"kernel": {"type": "gaussian", "h": 1}, "points": [[0, 0]], "tolerance": 1e-18})js", "what can be reached"},
+      {R"js({"kernel": {"type": "gaussian", "h": 1}, "points": [[0, 0]], "p": "-y*(1 + x"})js",
+       "column 10"},
+      {R"js({"kernel": {"type": "gaussian", "h": 1}, "points": [[0, 0]], "quantities": ["curl"]})js",
+       "quantities[0]"},
+      {R"js({"kernel": {"type": "gaussian", "h": 1}, "points": [[0, 0]], "quantities": ["gradp:Q"]})js",
+       "unknown form 'Q'"},
+      {R"js({"kernel": {"type": "gaussian", "h": 1}, "surface": {"type": "torus"}, "points": [[0, 0]]})js",
+       "surface.type"},
+      {R"js({"kernel": {"type": "gaussian", "h": 1}, "points": [[0, 0]], "tolerance": 1e-18})js",
+       "what can be reached"},
       {R"js({"kernel": {"type": "gaussian", "h": 1}, "points": []})js", "points"},
       {R"js({"kernel": {"type": "gaussian", "h": 1}, "points": [[0, "a"]]})js", "points[0][1]"},
-      {R"js({"kernel": {"type": "wendland_c2", "h": 1, "b": 3}, "points": [[0, 0]]})js", "kernel.b"},
+      {R"js({"kernel": {"type": "wendland_c2", "h": 1, "b": 3}, "points": [[0, 0]]})js",
+       "kernel.b"},
   };
   for (const auto& [scene, needle] : cases) {
     const CliRun r = run_fsq(scene);
     EXPECT_EQ(r.code, 1) << scene;
-    EXPECT_NE(r.err.find(needle), std::string::npos) << "stderr '" << r.err << "' lacks '" << needle << "'";
+    EXPECT_NE(r.err.find(needle), std::string::npos)
+        << "stderr '" << r.err << "' lacks '" << needle << "'";
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_TRUE(r.out.empty()) << "no partial output on bad input";
   }

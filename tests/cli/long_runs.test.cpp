@@ -59,8 +59,8 @@ TEST(LongRuns, StreamedOutputIsExactlyTheDumpOfTheWholeDocument) {
   // The streamed text must be json.dump(1) of {"points": [...], "summary": {...}}, byte for byte
   // (nlohmann prints doubles to round trip exactly).
   for (const char* name : {"flat_quadratic.json", "flat_sweep_wendland.json"}) {
-    const auto r = fsq_test::run_fsq_args(
-        {"eval", std::string(FSQ_SOURCE_DIR) + "/scenes/" + name}, "stream");
+    const auto r =
+        fsq_test::run_fsq_args({"eval", std::string(FSQ_SOURCE_DIR) + "/scenes/" + name}, "stream");
     ASSERT_TRUE(r.exit.code == 0 || r.exit.code == 2) << name << ": " << r.err;  // 2: printed too
     EXPECT_EQ(r.out, json::parse(r.out).dump(1) + "\n") << name;
   }
@@ -82,11 +82,13 @@ TEST(LongRuns, OutputFileHoldsWhatStandardOutputWouldAndNoTemporaryIsLeft) {
 TEST(LongRuns, InterruptedRunLeavesThePreviousFileAndNoTemporary) {
   // 10^7 points of every quantity would take hours: the run is interrupted once the temporary
   // holds output, and must exit 130 with FILE untouched and FILE.tmp removed.
-  const std::string scene = write_scene("fsq_interrupt.json", sweep_scene(10'000'000, {"Gamma", "gradp"}));
+  const std::string scene =
+      write_scene("fsq_interrupt.json", sweep_scene(10'000'000, {"Gamma", "gradp"}));
   const std::string file = temp("fsq_interrupted.json"), tmp = file + ".tmp";
   std::ofstream(file) << "previous\n";
   fs::remove(tmp);
-  const pid_t pid = fsq_test::spawn_fsq({"eval", scene, "-o", file}, temp("interrupt.out"), temp("interrupt.err"));
+  const pid_t pid = fsq_test::spawn_fsq({"eval", scene, "-o", file}, temp("interrupt.out"),
+                                        temp("interrupt.err"));
   ASSERT_GT(pid, 0);
   // wait (a bounded poll, not a timing assertion) until points are being written
   for (int i = 0; i < 6000 && !(fs::exists(tmp) && fs::file_size(tmp) > 1000); ++i)
@@ -110,8 +112,10 @@ TEST(LongRuns, PeakMemoryDoesNotGrowWithTheNumberOfPoints) {
   long rss[2] = {0, 0};
   const long long n[2] = {10'000, 100'000};
   for (int k = 0; k < 2; ++k) {
-    const std::string scene = write_scene("fsq_memory.json", sweep_scene(n[k], {"Gamma", "gradGamma"}));
-    const auto r = fsq_test::run_fsq_args({"eval", scene, "-o", temp("fsq_memory_out.json")}, "memory", env);
+    const std::string scene =
+        write_scene("fsq_memory.json", sweep_scene(n[k], {"Gamma", "gradGamma"}));
+    const auto r =
+        fsq_test::run_fsq_args({"eval", scene, "-o", temp("fsq_memory_out.json")}, "memory", env);
     ASSERT_EQ(r.exit.code, 0) << r.err;
     rss[k] = r.exit.max_rss_kb;
   }
@@ -129,13 +133,15 @@ TEST(LongRuns, UnreachableToleranceExitsTwoAndSaysWhatWasReached) {
                       {"quantities", {"gradp:C"}},
                       {"tolerance", 1e-15}};
   const std::string file = temp("fsq_not_reached.json");
-  const auto r = fsq_test::run_fsq_args({"eval", write_scene("fsq_tol.json", scene), "-o", file}, "tol");
+  const auto r =
+      fsq_test::run_fsq_args({"eval", write_scene("fsq_tol.json", scene), "-o", file}, "tol");
   EXPECT_EQ(r.exit.code, 2) << r.err;
   const json out = json::parse(fsq_test::read_text(file));  // the values reached are kept
   const double worst = out["summary"]["worst_relative_error_estimate"].get<double>();
   EXPECT_GT(worst, 1e-15);
-  EXPECT_EQ(r.err, "fsq eval: requested tolerance 1e-15 not reached: worst relative error estimate " +
-                       fsq::format_number("%.3g", worst) + "\n");
+  EXPECT_EQ(r.err,
+            "fsq eval: requested tolerance 1e-15 not reached: worst relative error estimate " +
+                fsq::format_number("%.3g", worst) + "\n");
 }
 
 TEST(LongRuns, ValuesThatOverflowAreNotReachedNeverSilentlyAccepted) {
@@ -145,7 +151,8 @@ TEST(LongRuns, ValuesThatOverflowAreNotReachedNeverSilentlyAccepted) {
                       {"points", {{1e17, -0.05}}},
                       {"p", "x^19"},
                       {"quantities", {"p"}}};
-  const auto r = fsq_test::run_fsq_args({"eval", write_scene("fsq_overflow.json", scene)}, "overflow");
+  const auto r =
+      fsq_test::run_fsq_args({"eval", write_scene("fsq_overflow.json", scene)}, "overflow");
   EXPECT_EQ(r.exit.code, 2) << r.err;
   EXPECT_NE(r.err.find("not reached"), std::string::npos) << r.err;
 }

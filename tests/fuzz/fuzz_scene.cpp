@@ -2,15 +2,16 @@
 // Any text must either give a valid scene or throw SceneError with one line of printable ASCII:
 // any other exception, a crash, a hang or a sanitizer report is a bug. An accepted scene must
 // satisfy what parse_scene promises (scene.hpp): h and b within their limits, every point finite
-// and in the fluid (not outside it, by locate()), a tolerance in [kMinTolerance, 1), something to compute, finite fields.
+// and in the fluid (not outside it, by locate()), a tolerance in [kMinTolerance, 1), something to
+// compute, finite fields.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <variant>
 
-#include "fsq/oracle/scene.hpp"
 #include "fsq/geometry/surface.hpp"
+#include "fsq/oracle/scene.hpp"
 
 namespace {
 

@@ -34,7 +34,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fsq::ColumnMap map;
     if (text.starts_with("#columns ")) {
       const std::size_t end = text.find('\n');
-      map = fsq::parse_column_map(text.substr(9, end == std::string::npos ? std::string::npos : end - 9));
+      map = fsq::parse_column_map(
+          text.substr(9, end == std::string::npos ? std::string::npos : end - 9));
       text = end == std::string::npos ? std::string() : text.substr(end + 1);
     }
     s = fsq::parse_snapshot_text(text, "fuzz.csv", map);
@@ -45,7 +46,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::size_t n = s.size();
   check(n > 0);
   for (const auto* c : {&s.y, &s.volume, &s.p, &s.u, &s.v, &s.x}) check(c->size() == n);
-  for (const auto* c : {&s.gradp_x, &s.gradp_y, &s.divu, &s.gamma}) check(c->empty() || c->size() == n);
+  for (const auto* c : {&s.gradp_x, &s.gradp_y, &s.divu, &s.gamma})
+    check(c->empty() || c->size() == n);
   check(s.gradp_x.size() == s.gradp_y.size());
   check(s.line.size() == n);
   for (std::size_t i = 0; i < n; ++i) {

@@ -3,10 +3,12 @@
 // for the drop and wave rows, bench_curved_gaussian_h0.1_b3.csv) at most 1e-13 for every
 // geometry, quantity and depth d/h in {0, 0.5, 1, 2, 2.99}. The error is
 // max |value - ref| / max(|ref|, natural scale): 1e-13 is the study's goal for fsq (and the
-// flat oracle's tolerance in tests/reference/flat_reference.test.cpp); --quick has fsq's wave C forms at
-// d/h 1 only (the slow ones), all five depths being checked by BenchWaveCForms below. No time is
-// checked, only that the times are positive numbers.
+// flat oracle's tolerance in tests/reference/flat_reference.test.cpp); --quick has fsq's wave C
+// forms at d/h 1 only (the slow ones), all five depths being checked by BenchWaveCForms below. No
+// time is checked, only that the times are positive numbers.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -19,8 +21,6 @@
 #include <set>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "baselines.hpp"
 #include "fsq/oracle/oracle.hpp"
@@ -31,8 +31,8 @@
 namespace {
 
 TEST(BenchCli, QuickJsonHasTheDocumentedShapeAndFsqIsWithin1e13) {
-  const std::string cmd = std::string(FSQ_BINARY) + " bench --quick --json --reference " + FSQ_SOURCE_DIR +
-                          "/reference_data/bench_gaussian_h1_b3.csv 2>/dev/null";
+  const std::string cmd = std::string(FSQ_BINARY) + " bench --quick --json --reference " +
+                          FSQ_SOURCE_DIR + "/reference_data/bench_gaussian_h1_b3.csv 2>/dev/null";
   FILE* pipe = popen(cmd.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::string out;
@@ -43,18 +43,22 @@ TEST(BenchCli, QuickJsonHasTheDocumentedShapeAndFsqIsWithin1e13) {
   const auto j = nlohmann::json::parse(out);
   ASSERT_TRUE(j["rows"].is_array());
   std::set<std::string> methods, fsq_cells;
-  const std::set<std::string> quantities = {"Gamma", "gradGamma", "gradp_B", "gradp_C", "divu_full", "divu_C"};
-  const std::set<std::string> c_forms = {"gradp_C", "divu_C"};  // --quick: on the wave at d/h 1 only
+  const std::set<std::string> quantities = {"Gamma",   "gradGamma", "gradp_B",
+                                            "gradp_C", "divu_full", "divu_C"};
+  const std::set<std::string> c_forms = {"gradp_C",
+                                         "divu_C"};  // --quick: on the wave at d/h 1 only
   const std::set<std::string> geometries = {"flat", "drop", "wave"};
   const std::set<double> depths = {0.0, 0.5, 1.0, 2.0, 2.99};
   for (const auto& r : j["rows"]) {
-    for (const char* key : {"method", "quantity", "geometry", "d_over_h", "error", "seconds_per_eval"})
+    for (const char* key :
+         {"method", "quantity", "geometry", "d_over_h", "error", "seconds_per_eval"})
       ASSERT_TRUE(r.contains(key)) << key << " missing in " << r.dump();
     const std::string m = r["method"], q = r["quantity"], g = r["geometry"];
     const double d = r["d_over_h"], error = r["error"], secs = r["seconds_per_eval"];
     methods.insert(m);
     EXPECT_TRUE(geometries.count(g)) << g;
-    EXPECT_TRUE(g != "wave" || !c_forms.count(q) || (fsq::bench::study::kWaveCForms && (m != "fsq" || d == 1.0)))
+    EXPECT_TRUE(g != "wave" || !c_forms.count(q) ||
+                (fsq::bench::study::kWaveCForms && (m != "fsq" || d == 1.0)))
         << r.dump();
     EXPECT_TRUE(quantities.count(q)) << q;
     EXPECT_TRUE(depths.count(d)) << d;
@@ -67,12 +71,14 @@ TEST(BenchCli, QuickJsonHasTheDocumentedShapeAndFsqIsWithin1e13) {
       fsq_cells.insert(g + ":" + q + "@" + std::to_string(d));
     }
   }
-  const std::size_t wave_quantities = quantities.size() - c_forms.size();  // at every depth, the C forms at one
+  const std::size_t wave_quantities =
+      quantities.size() - c_forms.size();  // at every depth, the C forms at one
   EXPECT_EQ(fsq_cells.size(), (2 * quantities.size() + wave_quantities) * depths.size() +
-                                 (fsq::bench::study::kWaveCForms ? c_forms.size() : 0))
+                                  (fsq::bench::study::kWaveCForms ? c_forms.size() : 0))
       << "fsq at every geometry, quantity and depth";
-  for (const char* m : {"fsq", "hcubature_box", "hcubature_split", "hcubature_split_nested", "gsl_cquad",
-                        "boost_gauss_kronrod", "boost_tanh_sinh", "gsl_vegas", "particle_lattice"})
+  for (const char* m :
+       {"fsq", "hcubature_box", "hcubature_split", "hcubature_split_nested", "gsl_cquad",
+        "boost_gauss_kronrod", "boost_tanh_sinh", "gsl_vegas", "particle_lattice"})
     EXPECT_TRUE(methods.count(m)) << m;
   ASSERT_TRUE(j["scaling"].is_array());
   EXPECT_FALSE(j["scaling"].empty());
@@ -83,32 +89,40 @@ TEST(BenchCli, QuickJsonHasTheDocumentedShapeAndFsqIsWithin1e13) {
 }
 
 TEST(BenchCli, AnUnknownMethodIsBadInput) {
-  const std::string cmd = std::string(FSQ_BINARY) + " bench --quick --methods nope --reference " + FSQ_SOURCE_DIR +
+  const std::string cmd = std::string(FSQ_BINARY) + " bench --quick --methods nope --reference " +
+                          FSQ_SOURCE_DIR +
                           "/reference_data/bench_gaussian_h1_b3.csv 2>/dev/null >/dev/null";
   const int status = std::system(cmd.c_str());
   EXPECT_EQ(WEXITSTATUS(status), 1);
 }
 
 // --merge: a part of the study re-measured, the earlier run's other cells kept. An earlier run of
-// two rows in to_csv()'s format (a flat fsq Gamma row with a made-up time, which the new run replaces, and a drop
-// hcubature_box row, which it keeps as it is) and one sweep; the new run measures fsq's flat Gamma.
+// two rows in to_csv()'s format (a flat fsq Gamma row with a made-up time, which the new run
+// replaces, and a drop hcubature_box row, which it keeps as it is) and one sweep; the new run
+// measures fsq's flat Gamma.
 TEST(BenchCli, MergeKeepsTheEarlierRunsOtherCells) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("fsq_bench_merge_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("fsq_bench_merge_" + std::to_string(::getpid()));
   fs::create_directories(dir / "earlier");
-  const std::string kept = "drop,hcubature_box,Gamma,1,tolerance,9.9999999999999995e-07,1.234500e-05,6.789000e-03,1.000e-06,17,1,none";
+  const std::string kept =
+      "drop,hcubature_box,Gamma,1,tolerance,9.9999999999999995e-07,1.234500e-05,6.789000e-03,1."
+      "000e-06,17,1,none";
   {
     std::ofstream csv(dir / "earlier" / "work_precision.csv");
     csv << "# fsq bench: work-precision rows (load average 1 2 3)\n"
-           "geometry,method,quantity,d_over_h,setting_name,setting,error,seconds_per_eval,error_estimate,evaluations,converged,gamma_star\n"
+           "geometry,method,quantity,d_over_h,setting_name,setting,error,seconds_per_eval,error_"
+           "estimate,evaluations,converged,gamma_star\n"
            "flat,fsq,Gamma,0,tolerance,1e-13,9.000000e-01,4.200000e+01,1.000e-14,1,1,none\n"
         << kept << "\n";
     std::ofstream dat(dir / "earlier" / "cost_growth.dat");
     dat << "# figure 1 thread(s)\n10 1.000000e-04 5.000000e-06\n";
   }
-  const std::string cmd = std::string(FSQ_BINARY) + " bench --geometries flat --methods fsq --quantities Gamma --merge " +
+  const std::string cmd = std::string(FSQ_BINARY) +
+                          " bench --geometries flat --methods fsq --quantities Gamma --merge " +
                           (dir / "earlier").string() + " --out-dir " + (dir / "new").string() +
-                          " --no-render --reference " + FSQ_SOURCE_DIR + "/reference_data/bench_gaussian_h1_b3.csv 2>/dev/null >/dev/null";
+                          " --no-render --reference " + FSQ_SOURCE_DIR +
+                          "/reference_data/bench_gaussian_h1_b3.csv 2>/dev/null >/dev/null";
   ASSERT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0);
   std::ifstream in(dir / "new" / "work_precision.csv");
   ASSERT_TRUE(in);
@@ -117,7 +131,8 @@ TEST(BenchCli, MergeKeepsTheEarlierRunsOtherCells) {
     if (line == kept) ++kept_rows;
     if (line.rfind("flat,fsq,Gamma,", 0) == 0) {
       ++fsq_gamma;
-      EXPECT_EQ(line.find("4.200000e+01"), std::string::npos) << "the earlier fsq row is replaced: " << line;
+      EXPECT_EQ(line.find("4.200000e+01"), std::string::npos)
+          << "the earlier fsq row is replaced: " << line;
     }
   }
   EXPECT_EQ(kept_rows, 1);
@@ -125,7 +140,8 @@ TEST(BenchCli, MergeKeepsTheEarlierRunsOtherCells) {
   std::ifstream dat(dir / "new" / "cost_growth.dat");
   std::stringstream sweeps;
   sweeps << dat.rdbuf();
-  EXPECT_NE(sweeps.str().find("10 1.000000e-04 5.000000e-06"), std::string::npos) << "the earlier sweep kept";
+  EXPECT_NE(sweeps.str().find("10 1.000000e-04 5.000000e-06"), std::string::npos)
+      << "the earlier sweep kept";
   std::ifstream md(dir / "new" / "work_precision.md");
   std::stringstream summary;
   summary << md.rdbuf();
@@ -141,24 +157,30 @@ TEST(BenchCli, MergeKeepsTheEarlierRunsOtherCells) {
 // reference's) and within 1e-13 of max(|reference|, the natural scale), the study's error measure.
 TEST(BenchWaveCForms, FsqAgreesWithTheFloat128ReferenceWithinItsEstimate) {
   namespace study = fsq::bench::study;
-  if (!study::kWaveCForms) GTEST_SKIP() << "the wave's C rows are not yet in bench_curved_gaussian_h0.1_b3.csv";
+  if (!study::kWaveCForms)
+    GTEST_SKIP() << "the wave's C rows are not yet in bench_curved_gaussian_h0.1_b3.csv";
   using fsq::bench::Quantity;
-  const fsq::bench::Reference ref(std::string(FSQ_SOURCE_DIR) + "/reference_data/bench_curved_gaussian_h0.1_b3.csv");
+  const fsq::bench::Reference ref(std::string(FSQ_SOURCE_DIR) +
+                                  "/reference_data/bench_curved_gaussian_h0.1_b3.csv");
   double worst = 0;
   for (double d : study::kDepths) {
     const auto x = study::point("wave", d);
-    const fsq::Scene scene = fsq::parse_scene(study::scene_json({x}, {"gradp:C", "divu:C"}, 1e-13, "wave"));
+    const fsq::Scene scene =
+        fsq::parse_scene(study::scene_json({x}, {"gradp:C", "divu:C"}, 1e-13, "wave"));
     const fsq::PointResult r = fsq::Oracle(scene).evaluate(x);
     for (Quantity q : {Quantity::gradp_C, Quantity::divu_C}) {
       double estimate = 0;
       const auto v = study::fsq_value(r, q, &estimate);
       const auto reference = ref.at(x, q);
       const fsq::bench::Problem p = study::curved_problem(q, "wave", d);
-      const double scale = std::max(p.scale(), std::max(std::abs(reference[0]), std::abs(reference[1])));
+      const double scale =
+          std::max(p.scale(), std::max(std::abs(reference[0]), std::abs(reference[1])));
       for (int c = 0; c < p.components(); ++c) {
         const double err = std::abs(v[std::size_t(c)] - reference[std::size_t(c)]);
-        EXPECT_LE(err, estimate + 1e-20) << "d/h " << d << " " << fsq::bench::quantity_name(q) << " component " << c;
-        EXPECT_LE(err, 1e-13 * scale) << "d/h " << d << " " << fsq::bench::quantity_name(q) << " component " << c;
+        EXPECT_LE(err, estimate + 1e-20)
+            << "d/h " << d << " " << fsq::bench::quantity_name(q) << " component " << c;
+        EXPECT_LE(err, 1e-13 * scale)
+            << "d/h " << d << " " << fsq::bench::quantity_name(q) << " component " << c;
         worst = std::max(worst, err / scale);
       }
     }
@@ -168,14 +190,16 @@ TEST(BenchWaveCForms, FsqAgreesWithTheFloat128ReferenceWithinItsEstimate) {
 
 // The wave's C-form baselines (their Gamma(x*) fsq's support_moments, study::wave_gamma_star)
 // against the float128 reference, through Gauss-Kronrod on vertical strips: their
-// strips are not split on the offset curve, where Gamma(x*) is not smooth: asked 1e-6, Gauss-Kronrod
-// stops ~3e-11 from the reference at d/h 1; checked at 1e-9 of the natural scale.
-// A wrong provider (Gamma(x*) = 1 or at the wrong point) is off by 1e-2 or more.
+// strips are not split on the offset curve, where Gamma(x*) is not smooth: asked 1e-6,
+// Gauss-Kronrod stops ~3e-11 from the reference at d/h 1; checked at 1e-9 of the natural scale. A
+// wrong provider (Gamma(x*) = 1 or at the wrong point) is off by 1e-2 or more.
 TEST(BenchWaveCForms, BaselinesWithFsqGammaStarGiveTheFloat128Reference) {
   namespace study = fsq::bench::study;
-  if (!study::kWaveCForms) GTEST_SKIP() << "the wave's C rows are not yet in bench_curved_gaussian_h0.1_b3.csv";
+  if (!study::kWaveCForms)
+    GTEST_SKIP() << "the wave's C rows are not yet in bench_curved_gaussian_h0.1_b3.csv";
   using fsq::bench::Quantity;
-  const fsq::bench::Reference ref(std::string(FSQ_SOURCE_DIR) + "/reference_data/bench_curved_gaussian_h0.1_b3.csv");
+  const fsq::bench::Reference ref(std::string(FSQ_SOURCE_DIR) +
+                                  "/reference_data/bench_curved_gaussian_h0.1_b3.csv");
   for (double d : {1.0})
     for (Quantity q : {Quantity::gradp_C, Quantity::divu_C}) {
       const fsq::bench::Problem p = study::curved_problem(q, "wave", d);

@@ -22,17 +22,16 @@
 // 10-13) measure the paper's claims with fsq as the instrument.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <cmath>
 #include <cstdio>
-#include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
 #include <vector>
 
-#include "fsq/oracle/oracle.hpp"
 #include "fsq/oracle/oracle.hpp"
 #include "fsq/oracle/scene.hpp"
 
@@ -173,10 +172,13 @@ TEST(PaperClaims, Claim01_GammaIsHalfOnFlatSurface) {
 //   the variation of W across the thin crescent).
 // Drop and cavity of the same circle fill the support between them, Gamma_drop + Gamma_cavity = 1
 // exactly, so Gamma - 1/2 is odd in kappa: Gamma = 1/2 -/+ c (h/R) + O((h/R)^3). The constants:
-//   truncated Gaussian (B1): c = [sqrt(pi)/4 erf(b) - (b/2 + b^3/3) e^{-b^2}] / (pi [1 - (1 + b^2) e^{-b^2}])
-//                            = 0.140805581084349 for b = 3 (untruncated: 1/(4 sqrt(pi)) = 0.141047);
+//   truncated Gaussian (B1): c = [sqrt(pi)/4 erf(b) - (b/2 + b^3/3) e^{-b^2}] / (pi [1 - (1 + b^2)
+//   e^{-b^2}])
+//                            = 0.140805581084349 for b = 3 (untruncated: 1/(4 sqrt(pi)) =
+//                            0.141047);
 //   Wendland C2:  c = (7/(4 pi)) int_0^2 (1 - q/2)^4 (2q + 1) q^2 dq = 1/(3 pi);
-//   cubic spline: c = (10/(7 pi)) [int_0^1 (1 - 3q^2/2 + 3q^3/4) q^2 dq + int_1^2 (2 - q)^3/4 q^2 dq] = 5/(14 pi)
+//   cubic spline: c = (10/(7 pi)) [int_0^1 (1 - 3q^2/2 + 3q^3/4) q^2 dq + int_1^2 (2 - q)^3/4 q^2
+//   dq] = 5/(14 pi)
 // (sympy). Measured: Gamma at the surface point for h = R 2^-k, k = 3..10 (R = 1); the
 // least-squares fit (Gamma - 1/2)/(h/R) = -/+ c + d (h/R)^2 over the eight h gives c.
 double curvature_constant(const std::string& kernel, double b) {
@@ -184,17 +186,20 @@ double curvature_constant(const std::string& kernel, double b) {
   if (kernel == "wendland_c2") return 1.0 / (3.0 * pi);
   if (kernel == "cubic_spline") return 5.0 / (14.0 * pi);
   const double e = std::exp(-b * b);
-  return (std::sqrt(pi) / 4 * std::erf(b) - (b / 2 + b * b * b / 3) * e) / (pi * (1 - (1 + b * b) * e));
+  return (std::sqrt(pi) / 4 * std::erf(b) - (b / 2 + b * b * b / 3) * e) /
+         (pi * (1 - (1 + b * b) * e));
 }
 
 // Gamma at the points x of a scene on the given surface (the general oracle, oracle.hpp).
-std::vector<double> gamma_on(const nlohmann::json& surface, const std::vector<std::array<double, 2>>& xs,
+std::vector<double> gamma_on(const nlohmann::json& surface,
+                             const std::vector<std::array<double, 2>>& xs,
                              const std::string& kernel, double h, double b = 3.0) {
   nlohmann::json k{{"type", kernel}, {"h", h}};
   if (kernel == "gaussian") k["b"] = b;
   nlohmann::json pts = nlohmann::json::array();
   for (const auto& x : xs) pts.push_back({x[0], x[1]});
-  const Scene s = parse_scene({{"kernel", k}, {"surface", surface}, {"points", pts}, {"quantities", {"Gamma"}}});
+  const Scene s = parse_scene(
+      {{"kernel", k}, {"surface", surface}, {"points", pts}, {"quantities", {"Gamma"}}});
   const Oracle oracle(s);
   std::vector<double> g;
   for (const auto& x : s.points) g.push_back(oracle.evaluate(x).gamma->value);
@@ -203,8 +208,10 @@ std::vector<double> gamma_on(const nlohmann::json& surface, const std::vector<st
 
 TEST(PaperClaims, Claim01b_GammaOnCurvedSurfaceTendsToHalf) {
   const double R = 1.0;
-  const nlohmann::json drop{{"type", "disc"}, {"center", {0.0, -R}}, {"radius", R}, {"fluid", "inside"}};
-  const nlohmann::json cavity{{"type", "disc"}, {"center", {0.0, R}}, {"radius", R}, {"fluid", "outside"}};
+  const nlohmann::json drop{
+      {"type", "disc"}, {"center", {0.0, -R}}, {"radius", R}, {"fluid", "inside"}};
+  const nlohmann::json cavity{
+      {"type", "disc"}, {"center", {0.0, R}}, {"radius", R}, {"fluid", "outside"}};
   std::printf("claim 1b: Gamma at the surface point (0, 0) of a disc R = 1, h = R 2^-k\n");
   for (const std::string kernel : {"gaussian", "wendland_c2", "cubic_spline"}) {
     const double c = curvature_constant(kernel, 3.0);
@@ -219,8 +226,9 @@ TEST(PaperClaims, Claim01b_GammaOnCurvedSurfaceTendsToHalf) {
       t.push_back(h / R);
       drop_c.push_back((gd - 0.5) / (h / R));
       cavity_c.push_back((gc - 0.5) / (h / R));
-      std::printf("    k = %2d  Gamma drop %.15f  cavity %.15f  (Gamma - 1/2)/(h/R): %+.12f %+.12f\n", k, gd, gc,
-                  drop_c.back(), cavity_c.back());
+      std::printf(
+          "    k = %2d  Gamma drop %.15f  cavity %.15f  (Gamma - 1/2)/(h/R): %+.12f %+.12f\n", k,
+          gd, gc, drop_c.back(), cavity_c.back());
     }
     // least squares v = a + d t^2 + e t^4: the correction is odd in kappa, so even in t after
     // dividing by t (Eigen's column-pivoting QR)
@@ -236,9 +244,10 @@ TEST(PaperClaims, Claim01b_GammaOnCurvedSurfaceTendsToHalf) {
       return std::array<double, 2>{x(0), x(1)};
     };
     const auto fd = fit(drop_c), fc = fit(cavity_c);
-    std::printf("    fit: drop c = %.12f (d = %+.4f), cavity c = %.12f (d = %+.4f); closed form %.12f; "
-                "|fit - closed form| / c = %.2e, %.2e\n",
-                -fd[0], fd[1], fc[0], fc[1], c, std::abs(-fd[0] - c) / c, std::abs(fc[0] - c) / c);
+    std::printf(
+        "    fit: drop c = %.12f (d = %+.4f), cavity c = %.12f (d = %+.4f); closed form %.12f; "
+        "|fit - closed form| / c = %.2e, %.2e\n",
+        -fd[0], fd[1], fc[0], fc[1], c, std::abs(-fd[0] - c) / c, std::abs(fc[0] - c) / c);
     // Tolerance on c, relative: the oracle's Gamma is good to its tolerance 1e-13 (~1e-15 in
     // fact), which becomes <= 1e-10 in (Gamma - 1/2)/(h/R) at h/R = 2^-10, i.e. ~1e-9 of c, times
     // the fit's amplification (a few); the neglected t^6 term is smaller still (measured: 7e-11
@@ -262,7 +271,9 @@ TEST(PaperClaims, Claim01b_GammaOnCurvedSurfaceTendsToHalf) {
   };
   const double a30 = 30.0 * pi / 180.0;
   const std::vector<Corner> corners{
-      {30.0, {{"type", "polygon"}, {"vertices", {{0.0, 0.0}, {L, 0.0}, {L * std::cos(a30), L * std::sin(a30)}}}}},
+      {30.0,
+       {{"type", "polygon"},
+        {"vertices", {{0.0, 0.0}, {L, 0.0}, {L * std::cos(a30), L * std::sin(a30)}}}}},
       {90.0, {{"type", "polygon"}, {"vertices", {{0.0, 0.0}, {L, 0.0}, {L, L}, {0.0, L}}}}},
       {270.0,
        {{"type", "polygon"}, {"vertices", {{0.0, 0.0}, {-L, L}, {-L, -L}, {L, -L}, {L, L}}}}}};
@@ -275,9 +286,12 @@ TEST(PaperClaims, Claim01b_GammaOnCurvedSurfaceTendsToHalf) {
         worst = std::max(worst, std::abs(g - expected));
         EXPECT_NEAR(g, expected, 1e-14) << corner.degrees << " degrees, " << kernel << " h = " << h;
         if (kernel == "gaussian" && h == 0.1)
-          std::printf("  corner %5.1f deg: Gamma(vertex) = %.16f, alpha/2pi = %.16f\n", corner.degrees, g, expected);
+          std::printf("  corner %5.1f deg: Gamma(vertex) = %.16f, alpha/2pi = %.16f\n",
+                      corner.degrees, g, expected);
       }
-  std::printf("  corners 30, 90, 270 deg x 3 kernels x h = 0.01, 0.1, 1: max |Gamma - alpha/2pi| = %.3g\n", worst);
+  std::printf(
+      "  corners 30, 90, 270 deg x 3 kernels x h = 0.01, 0.1, 1: max |Gamma - alpha/2pi| = %.3g\n",
+      worst);
 }
 
 // Claim 2: <f> = f/2 + O(h) on the surface, and O(h) when f = 0 there (eqs. 12, 13).
@@ -286,7 +300,9 @@ TEST(PaperClaims, Claim01b_GammaOnCurvedSurfaceTendsToHalf) {
 TEST(PaperClaims, Claim02_SmoothedValueIsHalfPlusOh) {
   std::vector<double> e_nonzero, e_zero;
   for (double h : kHs) {
-    e_nonzero.push_back(run({0.0}, h, "1 + x + 2*y + x^2 - x*y + 0.5*y^2", {"x", "-y"}, {"p"}).r[0].p_mean->value - 0.5);
+    e_nonzero.push_back(
+        run({0.0}, h, "1 + x + 2*y + x^2 - x*y + 0.5*y^2", {"x", "-y"}, {"p"}).r[0].p_mean->value -
+        0.5);
     e_zero.push_back(run({0.0}, h, kQuadP, {"x", "-y"}, {"p"}).r[0].p_mean->value);
   }
   std::printf("claim 2: at x = (0,0), h = 0.1, 0.05, 0.025, 0.0125\n");
@@ -308,7 +324,8 @@ TEST(PaperClaims, Claim03_GradGammaVolumeEqualsSurface) {
     for (std::size_t i = 0; i < s.r.size(); ++i) {
       const auto& r = s.r[i];
       for (int c : {0, 1}) {
-        const double d = std::abs(r.grad_gamma->value[std::size_t(c)] - r.grad_gamma_surface->value[std::size_t(c)]);
+        const double d = std::abs(r.grad_gamma->value[std::size_t(c)] -
+                                  r.grad_gamma_surface->value[std::size_t(c)]);
         worst = std::max(worst, d * h);
         EXPECT_LT(d * h, 1e-12);
       }
@@ -342,7 +359,8 @@ TEST(PaperClaims, Claim04_StdOfConstantIsF0GradGamma) {
     const auto& r = s.r[i];
     const auto g = gradp(r, GradientForm::std);
     for (int c : {0, 1})
-      worst = std::max(worst, std::abs(g[std::size_t(c)] - f0 * r.grad_gamma->value[std::size_t(c)]) * h / f0);
+      worst = std::max(
+          worst, std::abs(g[std::size_t(c)] - f0 * r.grad_gamma->value[std::size_t(c)]) * h / f0);
     const double closed = -f0 * chord_integral(s.abs_y[i] / h, 3.0) / h;
     worst_closed =
         std::max({worst_closed, std::abs(g[0]) * h / f0, std::abs(g[1] - closed) * h / f0});
@@ -392,7 +410,8 @@ TEST(PaperClaims, Claim06_RawDivergencePartsGrowLikeOneOverH) {
     const Sweep s = run({0.0}, h, "-y", {"0.3", "1"}, {"gradGamma", "divu:raw"});
     const auto& r = s.r[0];
     const double v = 0.3 * r.grad_gamma->value[0] + 1.0 * r.grad_gamma->value[1];
-    const double su = -(0.3 * r.grad_gamma_surface->value[0] + 1.0 * r.grad_gamma_surface->value[1]);
+    const double su =
+        -(0.3 * r.grad_gamma_surface->value[0] + 1.0 * r.grad_gamma_surface->value[1]);
     vol.push_back(v);
     surf.push_back(su);
     sum.push_back(divu(r, DivergenceForm::raw));
@@ -414,7 +433,8 @@ TEST(PaperClaims, Claim06_RawDivergencePartsGrowLikeOneOverH) {
 // the paper's u = (x^2+xy+y^2, x^2-2xy+y^2) and u = (x + xy + y^2, -y + x^2 + y^2/2) (a linear
 // part too). "O(h)": fitted slope >= 0.95.
 TEST(PaperClaims, Claim07_FullDivergencePartsAreOhAtSurface) {
-  const std::vector<std::array<std::string, 2>> fields{kQuadU, {"x + x*y + y^2", "-y + x^2 + 0.5*y^2"}};
+  const std::vector<std::array<std::string, 2>> fields{kQuadU,
+                                                       {"x + x*y + y^2", "-y + x^2 + 0.5*y^2"}};
   std::printf("claim 7: at x = (0,0)\n");
   for (const auto& u : fields) {
     std::vector<double> vol, surf;
@@ -437,7 +457,9 @@ TEST(PaperClaims, Claim07_FullDivergencePartsAreOhAtSurface) {
 // std over the layer for each h (p = -y: exactly h-independent, it is a function of y/h).
 TEST(PaperClaims, Claim08_BonetLokTendsToHalfButSmallerMeanError) {
   std::vector<double> dev;
-  for (double h : kHs) dev.push_back(gradp(run({0.0}, h, kQuadP, {"x", "-y"}, {"gradp:B"}).r[0], GradientForm::B)[1] + 0.5);
+  for (double h : kHs)
+    dev.push_back(gradp(run({0.0}, h, kQuadP, {"x", "-y"}, {"gradp:B"}).r[0], GradientForm::B)[1] +
+                  0.5);
   std::printf("claim 8: p = -y(1+x+y) at x = (0,0)\n");
   print_series("B_y + 1/2 (-> 0: B -> grad p / 2)", dev);
   EXPECT_NEAR(slope(kHs, dev), 1.0, 0.1);
@@ -447,12 +469,18 @@ TEST(PaperClaims, Claim08_BonetLokTendsToHalfButSmallerMeanError) {
                 "mean(std-ex)", "ratio");
     for (double h : kHs) {
       const Sweep s = run_layer(h, p, {"x", "-y"}, {"gradp:std,B"});
-      const double eb = mean_grad_error(s, GradientForm::B, 1), es = mean_grad_error(s, GradientForm::std, 1);
-      const double sb = layer_mean(s, [&](std::size_t i) { return gradp(s.r[i], GradientForm::B)[1] - s.r[i].gradp_exact[1]; });
-      const double ss = layer_mean(s, [&](std::size_t i) { return gradp(s.r[i], GradientForm::std)[1] - s.r[i].gradp_exact[1]; });
+      const double eb = mean_grad_error(s, GradientForm::B, 1),
+                   es = mean_grad_error(s, GradientForm::std, 1);
+      const double sb = layer_mean(s, [&](std::size_t i) {
+        return gradp(s.r[i], GradientForm::B)[1] - s.r[i].gradp_exact[1];
+      });
+      const double ss = layer_mean(s, [&](std::size_t i) {
+        return gradp(s.r[i], GradientForm::std)[1] - s.r[i].gradp_exact[1];
+      });
       std::printf("  %8.4f %14.6e %14.6e %14.6e %14.6e %8.4f\n", h, eb, es, sb, ss, eb / es);
       EXPECT_LT(eb, es) << "mean |error| of B below std's, h = " << h;
-      EXPECT_LT(std::abs(sb), 0.5 * std::abs(ss)) << "signed mean error of B (oscillates) well below std's";
+      EXPECT_LT(std::abs(sb), 0.5 * std::abs(ss))
+          << "signed mean error of B (oscillates) well below std's";
     }
   }
 }
@@ -466,7 +494,8 @@ TEST(PaperClaims, Claim09_ShepardExactForLinearP) {
       const auto g = gradp(s.r[i], GradientForm::S);
       return std::max(std::abs(g[0]), std::abs(g[1] + 1.7)) / 1.7;
     });
-    std::printf("claim 9: p = -1.7y, h = %g: max |S - grad p| / |grad p| over the layer = %.3g\n", h, worst);
+    std::printf("claim 9: p = -1.7y, h = %g: max |S - grad p| / |grad p| over the layer = %.3g\n",
+                h, worst);
     EXPECT_LT(worst, 1e-12);
   }
 }
@@ -476,16 +505,19 @@ TEST(PaperClaims, Claim09_ShepardExactForLinearP) {
 // coincide in x at x = 0 (p(x) dGamma/dx = 0 by symmetry; tolerance 1e-13 |grad p|).
 TEST(PaperClaims, Claim10_ShepardBestInYWorseInX) {
   const Sweep s = run_layer(0.05, kQuadP, {"x", "-y"}, {"gradp:std,B,S"});
-  const double ys = mean_grad_error(s, GradientForm::std, 1), yb = mean_grad_error(s, GradientForm::B, 1),
+  const double ys = mean_grad_error(s, GradientForm::std, 1),
+               yb = mean_grad_error(s, GradientForm::B, 1),
                yS = mean_grad_error(s, GradientForm::S, 1);
-  const double xs = mean_grad_error(s, GradientForm::std, 0), xS = mean_grad_error(s, GradientForm::S, 0);
+  const double xs = mean_grad_error(s, GradientForm::std, 0),
+               xS = mean_grad_error(s, GradientForm::S, 0);
   const double bx = layer_max(s, [&](std::size_t i) {
     return std::abs(gradp(s.r[i], GradientForm::B)[0] - gradp(s.r[i], GradientForm::std)[0]);
   });
-  std::printf("claim 10: p = -y(1+x+y), h = 0.05, mean |error| over the layer\n"
-              "  dp/dy: std %.6e  B %.6e  S %.6e   (S/std %.4f, S/B %.4f)\n"
-              "  dp/dx: std %.6e  S %.6e   (S/std %.4f)\n  max |B_x - std_x| = %.3g\n",
-              ys, yb, yS, yS / ys, yS / yb, xs, xS, xS / xs, bx);
+  std::printf(
+      "claim 10: p = -y(1+x+y), h = 0.05, mean |error| over the layer\n"
+      "  dp/dy: std %.6e  B %.6e  S %.6e   (S/std %.4f, S/B %.4f)\n"
+      "  dp/dx: std %.6e  S %.6e   (S/std %.4f)\n  max |B_x - std_x| = %.3g\n",
+      ys, yb, yS, yS / ys, yS / yb, xs, xS, xS / xs, bx);
   EXPECT_LT(yS, 0.5 * std::min(ys, yb));
   EXPECT_GT(xS, 1.5 * xs);
   EXPECT_LT(bx, 1e-13);
@@ -504,17 +536,21 @@ TEST(PaperClaims, Claim11_SymmetrisedShepardAgainstBonetLok) {
     double h;
     int comp;
   };
-  for (const Case& c : {Case{"-y", 0.05, 1}, Case{"-y", 0.02, 1}, Case{kQuadP, 0.05, 1}, Case{kQuadP, 0.05, 0}}) {
+  for (const Case& c :
+       {Case{"-y", 0.05, 1}, Case{"-y", 0.02, 1}, Case{kQuadP, 0.05, 1}, Case{kQuadP, 0.05, 0}}) {
     const Sweep s = run_layer(c.h, c.p, {"x", "-y"}, {"gradp:B,C"});
-    const double eb = mean_grad_error(s, GradientForm::B, c.comp), ec = mean_grad_error(s, GradientForm::C, c.comp);
+    const double eb = mean_grad_error(s, GradientForm::B, c.comp),
+                 ec = mean_grad_error(s, GradientForm::C, c.comp);
     auto max_err = [&](GradientForm f) {
       return layer_max(s, [&](std::size_t i) {
-        return std::abs(gradp(s.r[i], f)[std::size_t(c.comp)] - s.r[i].gradp_exact[std::size_t(c.comp)]);
+        return std::abs(gradp(s.r[i], f)[std::size_t(c.comp)] -
+                        s.r[i].gradp_exact[std::size_t(c.comp)]);
       });
     };
     auto rms_err = [&](GradientForm f) {
       return std::sqrt(layer_mean(s, [&](std::size_t i) {
-        const double e = gradp(s.r[i], f)[std::size_t(c.comp)] - s.r[i].gradp_exact[std::size_t(c.comp)];
+        const double e =
+            gradp(s.r[i], f)[std::size_t(c.comp)] - s.r[i].gradp_exact[std::size_t(c.comp)];
         return e * e;
       }));
     };
@@ -530,7 +566,8 @@ TEST(PaperClaims, Claim11_SymmetrisedShepardAgainstBonetLok) {
       EXPECT_LT(mc, 0.5 * mb) << c.p << " h = " << c.h;
       EXPECT_LT(rc, 0.9 * rb) << c.p << " h = " << c.h;
       if (std::string(c.p) == "-y") {
-        EXPECT_GT(ec, 1.05 * eb) << "disagrees with the paper: mean |error| of C above B's for linear p";
+        EXPECT_GT(ec, 1.05 * eb)
+            << "disagrees with the paper: mean |error| of C above B's for linear p";
       } else {
         EXPECT_LT(ec, eb);
       }
@@ -547,11 +584,13 @@ TEST(PaperClaims, Claim12_LinearVelocityFullExactBNot) {
   std::vector<double> max_full, max_b, where;
   for (double h : kHs) {
     const Sweep s = run_layer(h, "-y", {"x", "-y"}, {"divu:full,B"});
-    max_full.push_back(layer_max(s, [&](std::size_t i) { return std::abs(divu(s.r[i], DivergenceForm::full)); }));
+    max_full.push_back(
+        layer_max(s, [&](std::size_t i) { return std::abs(divu(s.r[i], DivergenceForm::full)); }));
     std::size_t arg = 0;
     double m = 0;
     for (std::size_t i = 0; i < s.r.size(); ++i)
-      if (std::abs(divu(s.r[i], DivergenceForm::B)) > m) m = std::abs(divu(s.r[i], DivergenceForm::B)), arg = i;
+      if (std::abs(divu(s.r[i], DivergenceForm::B)) > m)
+        m = std::abs(divu(s.r[i], DivergenceForm::B)), arg = i;
     max_b.push_back(m);
     where.push_back(s.abs_y[arg] / h);
     EXPECT_LT(max_full.back() * h, 1e-12);
@@ -574,13 +613,22 @@ TEST(PaperClaims, Claim13_QuadraticVelocityBothClose) {
   const double h = 0.05;
   const Sweep s = run_layer(h, "-y", kQuadU, {"divu:full,B"});
   const double scale = 3 * 3 * h;
-  const double ef = layer_mean(s, [&](std::size_t i) { return std::abs(divu(s.r[i], DivergenceForm::full) - s.r[i].divu_exact); });
-  const double eb = layer_mean(s, [&](std::size_t i) { return std::abs(divu(s.r[i], DivergenceForm::B) - s.r[i].divu_exact); });
-  const double mf = layer_max(s, [&](std::size_t i) { return std::abs(divu(s.r[i], DivergenceForm::full) - s.r[i].divu_exact); });
-  const double mb = layer_max(s, [&](std::size_t i) { return std::abs(divu(s.r[i], DivergenceForm::B) - s.r[i].divu_exact); });
-  std::printf("claim 13: u quadratic, h = 0.05, relative to max|div u| = %.2f: mean |full - ex| %.4f, "
-              "mean |B - ex| %.4f, max |full - ex| %.4f, max |B - ex| %.4f\n",
-              scale, ef / scale, eb / scale, mf / scale, mb / scale);
+  const double ef = layer_mean(s, [&](std::size_t i) {
+    return std::abs(divu(s.r[i], DivergenceForm::full) - s.r[i].divu_exact);
+  });
+  const double eb = layer_mean(s, [&](std::size_t i) {
+    return std::abs(divu(s.r[i], DivergenceForm::B) - s.r[i].divu_exact);
+  });
+  const double mf = layer_max(s, [&](std::size_t i) {
+    return std::abs(divu(s.r[i], DivergenceForm::full) - s.r[i].divu_exact);
+  });
+  const double mb = layer_max(s, [&](std::size_t i) {
+    return std::abs(divu(s.r[i], DivergenceForm::B) - s.r[i].divu_exact);
+  });
+  std::printf(
+      "claim 13: u quadratic, h = 0.05, relative to max|div u| = %.2f: mean |full - ex| %.4f, "
+      "mean |B - ex| %.4f, max |full - ex| %.4f, max |B - ex| %.4f\n",
+      scale, ef / scale, eb / scale, mf / scale, mb / scale);
   EXPECT_LT(ef / scale, 0.05);
   EXPECT_LT(eb / scale, 0.05);
 }

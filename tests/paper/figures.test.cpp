@@ -1,15 +1,17 @@
-// The figures of the paper (lib/fsq/paper/figures.hpp), regenerated in memory with the fast path and
-// compared with
+// The figures of the paper (lib/fsq/paper/figures.hpp), regenerated in memory with the fast path
+// and compared with
 // 1. the independent reference reference_data/figNN_reference.csv (tools/reference, float128,
 //    nested tanh-sinh on Cartesian strips, no lib/ code; Fig. 3's curved surfaces and corners:
 //    fig03_curved_reference.csv): every curve, >= 201 points each (d = delta
-//    among them), to 1e-12 of the curve's scale. Scale: the curve's largest |reference value| over |y| in
-//    [0, extent]; for a curve that is zero to that precision (the full divergence and div u of
-//    u = (x, -y), Fig. 10) the panel's largest |reference value|. The reference's own error
+//    among them), to 1e-12 of the curve's scale. Scale: the curve's largest |reference value| over
+//    |y| in [0, extent]; for a curve that is zero to that precision (the full divergence and div u
+//    of u = (x, -y), Fig. 10) the panel's largest |reference value|. The reference's own error
 //    estimates must be below 1e-15 of that scale, so that the comparison measures fsq;
 // 2. the committed plot data plots/data/figNN.csv (written by `fsq figures` through the same fast
 //    path: a regression check that the committed pictures' data are current, not an independent
 //    one), to 1e-12 of the panel's largest |value|.
+#include "fsq/paper/figures.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,7 +21,6 @@
 #include <map>
 #include <sstream>
 
-#include "fsq/paper/figures.hpp"
 #include "fsq/oracle/scene.hpp"
 
 namespace fsq::figures {
@@ -51,10 +52,13 @@ std::vector<RefCurve> read_reference(const std::string& text) {
       std::size_t pos = 0;
       while (pos != std::string::npos) {
         const std::size_t bar = rest.find(" | ", pos);
-        const std::string item = rest.substr(pos, bar == std::string::npos ? std::string::npos : bar - pos);
+        const std::string item =
+            rest.substr(pos, bar == std::string::npos ? std::string::npos : bar - pos);
         const std::size_t eq = item.find('=');
-        if (item.rfind("panel ", 0) == 0) c.panel = std::stoi(item.substr(6));
-        else if (eq != std::string::npos) c.meta[item.substr(0, eq)] = item.substr(eq + 1);
+        if (item.rfind("panel ", 0) == 0)
+          c.panel = std::stoi(item.substr(6));
+        else if (eq != std::string::npos)
+          c.meta[item.substr(0, eq)] = item.substr(eq + 1);
         pos = bar == std::string::npos ? bar : bar + 3;
       }
       out.push_back(c);
@@ -75,21 +79,30 @@ std::vector<RefCurve> read_reference(const std::string& text) {
 // The reference's name of what a fast-path curve plots (tools/reference/SPEC.md names).
 std::string reference_quantity(const Curve& c) {
   switch (c.source) {
-    case Source::gamma: return "Gamma";
-    case Source::grad_gamma_y: return "gradGamma";
-    case Source::gradp: return "gradp_" + gradient_form_name(c.gradient_form);
-    case Source::gradp_exact: return "gradp_exact";
-    case Source::divu: return "divu_" + divergence_form_name(c.divergence_form);
-    case Source::divu_exact: return "divu_exact";
+    case Source::gamma:
+      return "Gamma";
+    case Source::grad_gamma_y:
+      return "gradGamma";
+    case Source::gradp:
+      return "gradp_" + gradient_form_name(c.gradient_form);
+    case Source::gradp_exact:
+      return "gradp_exact";
+    case Source::divu:
+      return "divu_" + divergence_form_name(c.divergence_form);
+    case Source::divu_exact:
+      return "divu_exact";
   }
   return "?";
 }
 std::string reference_component(const Curve& c) {
   switch (c.source) {
     case Source::gradp:
-    case Source::gradp_exact: return c.component == 0 ? "x" : "y";
-    case Source::grad_gamma_y: return "y";
-    default: return "0";
+    case Source::gradp_exact:
+      return c.component == 0 ? "x" : "y";
+    case Source::grad_gamma_y:
+      return "y";
+    default:
+      return "0";
   }
 }
 
@@ -99,7 +112,8 @@ TEST_P(FigureIndependentReference, EveryCurveWithin1e12OfItsScale) {
   const int n = GetParam();
   Figure fig = make_figure(n, 3.0);
   evaluate(fig);
-  const std::string path = std::string(FSQ_SOURCE_DIR) + "/reference_data/" + fig.name + "_reference.csv";
+  const std::string path =
+      std::string(FSQ_SOURCE_DIR) + "/reference_data/" + fig.name + "_reference.csv";
   auto ref = read_reference(read_text(path));
   // Fig. 3's lower row (curved surfaces and corners) has its own reference file, from
   // tools/reference/fsq_curved_reference --figure3: its curves follow those of the first.
@@ -121,7 +135,8 @@ TEST_P(FigureIndependentReference, EveryCurveWithin1e12OfItsScale) {
       for (double v : ref[k + j].value) panel_scale = std::max(panel_scale, std::abs(v));
     for (const auto& c : panel.curves) {
       const RefCurve& r = ref[k];
-      const std::string what = "fig " + std::to_string(n) + " curve " + std::to_string(k) + " (" + c.label + ")";
+      const std::string what =
+          "fig " + std::to_string(n) + " curve " + std::to_string(k) + " (" + c.label + ")";
       // The reference curve is the same curve: panel, quantity, component, field, kernel, h, b.
       EXPECT_EQ(r.panel, int(p) + 1) << what;
       EXPECT_EQ(r.meta.at("quantity"), reference_quantity(c)) << what;
@@ -138,7 +153,8 @@ TEST_P(FigureIndependentReference, EveryCurveWithin1e12OfItsScale) {
       // The curve is not smooth at d = delta (Gamma reaches 1 there): that depth is a grid point.
       const double delta = std::stod(r.meta.at("delta"));
       if (delta <= c.abs_y.back()) {
-        EXPECT_NE(std::find(c.abs_y.begin(), c.abs_y.end(), delta), c.abs_y.end()) << what << ": d = delta missing";
+        EXPECT_NE(std::find(c.abs_y.begin(), c.abs_y.end(), delta), c.abs_y.end())
+            << what << ": d = delta missing";
       }
       double scale = 0.0;
       for (double v : r.value) scale = std::max(scale, std::abs(v));
@@ -153,24 +169,29 @@ TEST_P(FigureIndependentReference, EveryCurveWithin1e12OfItsScale) {
           worst = ratio;
           worst_at = c.abs_y[i];
         }
-        EXPECT_LE(ratio, 1.0) << what << " at |y| = " << c.abs_y[i] << ": fsq " << c.value[i] << ", reference "
-                              << r.value[i];
+        EXPECT_LE(ratio, 1.0) << what << " at |y| = " << c.abs_y[i] << ": fsq " << c.value[i]
+                              << ", reference " << r.value[i];
       }
       EXPECT_LE(worst_ref_err, 1e-15) << what << ": reference not precise enough";
-      std::printf("fig %2d curve %zu %-28s %-13s %-34s h=%-5g scale %-9.3g worst |fsq-ref|/(1e-12 scale) %.3g at |y| = %g\n",
-                  n, k, (r.meta.at("quantity") + " " + r.meta.at("component")).c_str(),
-                  r.meta.at("kernel").substr(0, r.meta.at("kernel").find(' ')).c_str(),
-                  (c.surface.empty() ? r.meta.at("field") : c.geometry()).c_str(),
-                  c.h, scale, worst, worst_at);
+      std::printf(
+          "fig %2d curve %zu %-28s %-13s %-34s h=%-5g scale %-9.3g worst |fsq-ref|/(1e-12 scale) "
+          "%.3g at |y| = %g\n",
+          n, k, (r.meta.at("quantity") + " " + r.meta.at("component")).c_str(),
+          r.meta.at("kernel").substr(0, r.meta.at("kernel").find(' ')).c_str(),
+          (c.surface.empty() ? r.meta.at("field") : c.geometry()).c_str(), c.h, scale, worst,
+          worst_at);
       worst_fig = std::max(worst_fig, worst);
       ++k;
     }
   }
-  std::printf("fig %2d: %zu curves, worst |fsq - reference| / (1e-12 x curve scale) = %.3g\n", n, k, worst_fig);
+  std::printf("fig %2d: %zu curves, worst |fsq - reference| / (1e-12 x curve scale) = %.3g\n", n, k,
+              worst_fig);
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, FigureIndependentReference, ::testing::ValuesIn(figure_numbers()),
-                         [](const ::testing::TestParamInfo<int>& p) { return "Fig" + std::to_string(p.param); });
+                         [](const ::testing::TestParamInfo<int>& p) {
+                           return "Fig" + std::to_string(p.param);
+                         });
 
 // A regression check (see the top): the committed plots/data/figNN.csv were written by fsq.
 class FigurePlotDataRegression : public ::testing::TestWithParam<int> {};
@@ -184,7 +205,8 @@ TEST_P(FigurePlotDataRegression, CurvesMatchCommittedCsv) {
   EXPECT_LT(worst, 1e-11) << "worst relative error estimate";
   const std::string path = std::string(FSQ_SOURCE_DIR) + "/plots/data/" + fig.name + ".csv";
   const std::string text = read_text(path);
-  ASSERT_FALSE(text.empty()) << "missing " << path << " (run `fsq figures` from the repository root)";
+  ASSERT_FALSE(text.empty()) << "missing " << path
+                             << " (run `fsq figures` from the repository root)";
   const auto committed = read_csv_curves(text);
   // The regenerated CSV must describe the same curves (same header lines, same order).
   const auto regenerated = read_csv_curves(to_csv(fig, "fsq figure " + std::to_string(n), worst));
@@ -227,7 +249,8 @@ TEST(FigureScripts, EveryBlockPlottedWithLegend) {
     std::size_t blocks = 0;
     for (const auto& p : fig.panels) blocks += p.curves.size() + (p.is_arrow_plot ? 1 : 0);
     for (std::size_t b = 0; b < blocks; ++b)
-      EXPECT_NE(gp.find("data index " + std::to_string(b) + " "), std::string::npos) << "fig " << n << " block " << b;
+      EXPECT_NE(gp.find("data index " + std::to_string(b) + " "), std::string::npos)
+          << "fig " << n << " block " << b;
     EXPECT_EQ(gp.find("data index " + std::to_string(blocks) + " "), std::string::npos);
     EXPECT_NE(gp.find("pngcairo"), std::string::npos);
     EXPECT_NE(gp.find("set terminal svg"), std::string::npos);
@@ -263,7 +286,8 @@ TEST(FigureDefinitions, MatchPaperNotes) {
   EXPECT_EQ(f3.panels[2].curves[1].geometry(), "disc centre (0, -6) R 6 fluid inside");
   EXPECT_EQ(f3.panels[2].curves[2].geometry(), "disc centre (0, 6) R 6 fluid outside");
   EXPECT_EQ(f3.panels[3].curves[1].geometry(), "polygon (0, 0) (-10, -10) (10, -10)");
-  EXPECT_EQ(f3.panels[3].curves[2].geometry(), "polygon (0, 0) (-10, 10) (-10, -10) (10, -10) (10, 10)");
+  EXPECT_EQ(f3.panels[3].curves[2].geometry(),
+            "polygon (0, 0) (-10, 10) (-10, -10) (10, -10) (10, 10)");
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// Table I measured (lib/fsq/paper/table1.hpp): the fits on synthetic sequences with a known order and
-// limit; single e(h) values and limits against closed forms; the test fields' surface
+// Table I measured (lib/fsq/paper/table1.hpp): the fits on synthetic sequences with a known order
+// and limit; single e(h) values and limits against closed forms; the test fields' surface
 // conditions; the table's verdicts against the analysis (theory()), the paper and the committed
 // reference_data/table1.json; `fsq table1` writing both files.
 #include "fsq/paper/table1.hpp"
@@ -101,8 +101,9 @@ TEST(Table1Fit, ErrorsWithinTheQuadratureBoundAreExact) {
   EXPECT_TRUE(f.consistent);
   EXPECT_EQ(f.limit, 0.0);
   EXPECT_THROW(t1::fit_convergence(halving(3), {1, 2, 3}, {0, 0, 0}, 0), std::invalid_argument);
-  EXPECT_THROW(t1::fit_convergence(halving(6), std::vector<double>(6, 1.0), std::vector<double>(6, 0.0), 4),
-               std::invalid_argument);
+  EXPECT_THROW(
+      t1::fit_convergence(halving(6), std::vector<double>(6, 1.0), std::vector<double>(6, 0.0), 4),
+      std::invalid_argument);
 }
 
 // ---- the test fields ----
@@ -128,7 +129,8 @@ TEST(Table1Fields, SatisfyTheSurfaceConditionsWithoutSymmetry) {
     std::vector<std::array<double, 2>> on_surface;
     for (int i = 0; i <= 24; ++i) {
       const double s = -2.0 + i / 6.0, a = i * std::numbers::pi / 12;
-      on_surface.push_back(g == t1::Geometry::flat ? std::array{s, 0.0} : std::array{std::cos(a), std::sin(a)});
+      on_surface.push_back(g == t1::Geometry::flat ? std::array{s, 0.0}
+                                                   : std::array{std::cos(a), std::sin(a)});
     }
     const auto [x0, y0] = pr.x0;
     EXPECT_NEAR(g == t1::Geometry::flat ? y0 : std::hypot(x0, y0) - 1.0, 0.0, 1e-16);
@@ -140,16 +142,19 @@ TEST(Table1Fields, SatisfyTheSurfaceConditionsWithoutSymmetry) {
       for (auto [x, y] : on_surface) EXPECT_NEAR(p(x, y), 0.0, 1e-14) << f.p;
       EXPECT_GT(std::hypot(p.dx()(x0, y0), p.dy()(x0, y0)), 1.0) << f.p;
       // a Hessian that does not vanish at x0: the O(h) term of S is (grad grad p) int xi W / Gamma
-      const double hess = std::abs(p.dx().dx()(x0, y0)) + std::abs(p.dx().dy()(x0, y0)) + std::abs(p.dy().dy()(x0, y0));
+      const double hess = std::abs(p.dx().dx()(x0, y0)) + std::abs(p.dx().dy()(x0, y0)) +
+                          std::abs(p.dy().dy()(x0, y0));
       EXPECT_GT(hess, 0.5) << f.p;
     }
     const Frame fr = frame(g);
     for (const t1::TestField& f : t1::test_fields(t1::Kind::divu, g)) {
       const Polynomial2 u = fsq::parse_polynomial(f.u[0]), v = fsq::parse_polynomial(f.u[1]);
       const Polynomial2 div = u.dx() + v.dy();
-      for (auto [x, y] : on_surface) EXPECT_NEAR(div(x, y), 0.0, 1e-14) << f.label(t1::Kind::divu);  // eq. 8
+      for (auto [x, y] : on_surface)
+        EXPECT_NEAR(div(x, y), 0.0, 1e-14) << f.label(t1::Kind::divu);          // eq. 8
       EXPECT_GT(std::abs(div.dx()(x0, y0)) + std::abs(div.dy()(x0, y0)), 0.5);  // div u != 0 inside
-      // d_t u_t != 0: the limit of div C is d_t u_t (N_tt - N_nn); d_n u_n != 0 drives div B's layer
+      // d_t u_t != 0: the limit of div C is d_t u_t (N_tt - N_nn); d_n u_n != 0 drives div B's
+      // layer
       EXPECT_GT(std::abs(gradient_form(u, v, fr.t, fr.t, pr.x0)), 0.5) << f.label(t1::Kind::divu);
       EXPECT_GT(std::abs(gradient_form(u, v, fr.n, fr.n, pr.x0)), 0.5) << f.label(t1::Kind::divu);
     }
@@ -167,8 +172,8 @@ t1::Options quick() {
 
 TEST(Table1ClosedForm, StandardGradientOfLinearPressureIsHalfOfIt) {
   // eq. (20): std = Gamma grad p, Gamma = 1/2 on a flat surface for every h: e = |grad p|/2 = 1/2
-  const t1::Row r = t1::measure_row({t1::Kind::gradp, fsq::GradientForm::std, {}}, t1::Geometry::flat,
-                                    quick(), {{"-y", {}}});
+  const t1::Row r = t1::measure_row({t1::Kind::gradp, fsq::GradientForm::std, {}},
+                                    t1::Geometry::flat, quick(), {{"-y", {}}});
   ASSERT_TRUE(r.pending.empty());
   for (double e : r.series[0].surface) EXPECT_NEAR(e, 0.5, 1e-14);  // the oracle's 1e-14 of scale
   EXPECT_FALSE(r.surface.consistent);
@@ -200,8 +205,8 @@ double layer_of_B(double dn_un, const t1::Options& o) {
 
 TEST(Table1ClosedForm, BonetLokDivergenceOfLinearVelocityAcrossTheLayer) {
   // Fig. 10, u = (x, -y): 0 on the surface, an h-independent layer error (claim 12)
-  const t1::Row r = t1::measure_row({t1::Kind::divu, {}, fsq::DivergenceForm::B}, t1::Geometry::flat,
-                                    quick(), {{"", {"x", "-y"}}});
+  const t1::Row r = t1::measure_row({t1::Kind::divu, {}, fsq::DivergenceForm::B},
+                                    t1::Geometry::flat, quick(), {{"", {"x", "-y"}}});
   ASSERT_TRUE(r.pending.empty());
   EXPECT_TRUE(r.surface.exact);
   const double expected = layer_of_B(-1.0, quick());
@@ -225,10 +230,10 @@ struct Expected {
 };
 // What the numbers show (reference_data/table1.md), the same on the flat surface and the drop.
 const std::map<std::string, Expected> kExpected = {
-    {"divu:raw", {true, true}},    {"divu:full", {true, true}},   {"divu:B", {true, false}},
-    {"divu:S", {true, true}},      {"divu:C", {false, false}},    {"divu:D", {true, false}},
+    {"divu:raw", {true, true}},     {"divu:full", {true, true}},   {"divu:B", {true, false}},
+    {"divu:S", {true, true}},       {"divu:C", {false, false}},    {"divu:D", {true, false}},
     {"gradp:full", {false, false}}, {"gradp:std", {false, false}}, {"gradp:B", {false, false}},
-    {"gradp:S", {true, true}},     {"gradp:C", {true, false}},    {"gradp:D", {false, false}}};
+    {"gradp:S", {true, true}},      {"gradp:C", {true, false}},    {"gradp:D", {false, false}}};
 // The only rows that may be pending on the drop, should the oracle refuse their forms there: the
 // C and D forms, the ones that need Gamma(x*).
 const std::set<std::string> kMayBePending = {"gradp:C", "gradp:D", "divu:C"};
@@ -303,32 +308,38 @@ TEST(Table1, VerdictsOrdersAndLimits) {
     for (const char* form : {"gradp:full", "gradp:std", "gradp:B"}) {
       const t1::Row& r = *find(t, form, g);
       for (const t1::Series& s : r.series)  // -> |grad p|/2: Gamma -> 1/2 (eqs. 13, 20)
-        EXPECT_NEAR(s.surface_fit.limit, norm_grad(s.field.p, pr.x0) / 2, 1e-6 * norm_grad(s.field.p, pr.x0)) << form;
+        EXPECT_NEAR(s.surface_fit.limit, norm_grad(s.field.p, pr.x0) / 2,
+                    1e-6 * norm_grad(s.field.p, pr.x0))
+            << form;
     }
     // full = std when p = 0 on the surface (its surface term vanishes), at every depth; the
     // oracle's values to ~1e-13 of |grad p| ~ 6
     for (std::size_t i = 0; i < 2; ++i)
       for (std::size_t k = 0; k < t.options.h().size(); ++k)
-        EXPECT_NEAR(find(t, "gradp:full", g)->series[i].layer[k], find(t, "gradp:std", g)->series[i].layer[k], 1e-11);
+        EXPECT_NEAR(find(t, "gradp:full", g)->series[i].layer[k],
+                    find(t, "gradp:std", g)->series[i].layer[k], 1e-11);
     // div B across the layer: |d_n u_n(x0)| max_s s (h int W dxi)(s) as h -> 0 (the chord term)
     const Frame fr = frame(g);
     for (const t1::Series& s : find(t, "divu:B", g)->series) {
-      const Polynomial2 u = fsq::parse_polynomial(s.field.u[0]), v = fsq::parse_polynomial(s.field.u[1]);
+      const Polynomial2 u = fsq::parse_polynomial(s.field.u[0]),
+                        v = fsq::parse_polynomial(s.field.u[1]);
       const double expected = layer_of_B(gradient_form(u, v, fr.n, fr.n, pr.x0), t.options);
       EXPECT_NEAR(s.layer_fit.limit, expected, 1e-5 * expected) << t1::geometry_name(g);
     }
     // C = S on the surface (eq. 40, p(x0) = 0): the same errors at every h, to the oracle's
     // accuracy plus C - S = p(x0) int grad W / Gamma(x*): x0 on the drop is a double, so p(x0) is
-    // up to |grad p| eps |x0| (a few eps), and |int grad W / Gamma| <= 3 int |grad W| = 3 sqrt(pi) / h
-    // (Gamma(x*) >= 1/2 - O(h/R) > 1/3 in the support; the Gaussian's int |grad W| = sqrt(pi) / h)
+    // up to |grad p| eps |x0| (a few eps), and |int grad W / Gamma| <= 3 int |grad W| = 3 sqrt(pi)
+    // / h (Gamma(x*) >= 1/2 - O(h/R) > 1/3 in the support; the Gaussian's int |grad W| = sqrt(pi) /
+    // h)
     const t1::Row *c = find(t, "gradp:C", g), *sh = find(t, "gradp:S", g);
     ASSERT_TRUE(c->pending.empty()) << t1::geometry_name(g);
     for (std::size_t i = 0; i < 2; ++i)
       for (std::size_t k = 0; k < t.options.h().size(); ++k) {
-        const double p_x0 = 4 * std::numeric_limits<double>::epsilon() * std::hypot(pr.x0[0], pr.x0[1]) *
-                            norm_grad(c->series[i].field.p, pr.x0);
+        const double p_x0 = 4 * std::numeric_limits<double>::epsilon() *
+                            std::hypot(pr.x0[0], pr.x0[1]) * norm_grad(c->series[i].field.p, pr.x0);
         const double tolerance = 1e-12 + p_x0 * 3 * std::sqrt(std::numbers::pi) / t.options.h()[k];
-        EXPECT_NEAR(c->series[i].surface[k], sh->series[i].surface[k], tolerance) << t1::geometry_name(g);
+        EXPECT_NEAR(c->series[i].surface[k], sh->series[i].surface[k], tolerance)
+            << t1::geometry_name(g);
       }
   }
   // D's limit is |1 - N_nn| |grad p|, div C's |N_tt - N_nn| |d_t u_t|: one constant of the
@@ -339,11 +350,13 @@ TEST(Table1, VerdictsOrdersAndLimits) {
     const Frame fr = frame(g);
     const t1::Row* d = find(t, "gradp:D", g);
     ASSERT_TRUE(d->pending.empty()) << t1::geometry_name(g);
-    for (const t1::Series& s : d->series) d_ratio.push_back(s.surface_fit.limit / norm_grad(s.field.p, pr.x0));
+    for (const t1::Series& s : d->series)
+      d_ratio.push_back(s.surface_fit.limit / norm_grad(s.field.p, pr.x0));
     const t1::Row* c = find(t, "divu:C", g);
     ASSERT_TRUE(c->pending.empty()) << t1::geometry_name(g);
     for (const t1::Series& s : c->series) {
-      const Polynomial2 u = fsq::parse_polynomial(s.field.u[0]), v = fsq::parse_polynomial(s.field.u[1]);
+      const Polynomial2 u = fsq::parse_polynomial(s.field.u[0]),
+                        v = fsq::parse_polynomial(s.field.u[1]);
       c_ratio.push_back(s.surface_fit.limit / std::abs(gradient_form(u, v, fr.t, fr.t, pr.x0)));
     }
   }
@@ -362,11 +375,14 @@ TEST(Table1, CommittedTableRegression) {
   ASSERT_EQ(reference()["rows"].size(), mine["rows"].size());
   for (std::size_t i = 0; i < mine["rows"].size(); ++i) {
     const json &a = mine["rows"][i], &b = reference()["rows"][i];
-    const std::string where = a["form"].get<std::string>() + " on " + a["geometry"].get<std::string>();
+    const std::string where =
+        a["form"].get<std::string>() + " on " + a["geometry"].get<std::string>();
     ASSERT_EQ(a["form"], b["form"]);
     ASSERT_EQ(a["geometry"], b["geometry"]);
     ASSERT_EQ(a.contains("pending"), b.contains("pending"))
-        << where << ": the oracle's C/D support changed; regenerate reference_data/table1.{md,json} with `fsq table1`";
+        << where
+        << ": the oracle's C/D support changed; regenerate reference_data/table1.{md,json} with "
+           "`fsq table1`";
     EXPECT_EQ(a["paper"], b["paper"]) << where;
     if (a.contains("pending")) continue;
     for (const char* part : {"surface", "layer"}) {
@@ -390,7 +406,8 @@ TEST(Table1Cli, WritesMarkdownAndJson) {
     ASSERT_TRUE(row.contains("form") && row.contains("geometry") && row.contains("paper"));
     if (row.contains("pending")) continue;
     for (const char* part : {"surface", "layer"})
-      ASSERT_TRUE(row[part].contains("consistent") && row[part].contains("order") && row[part].contains("limit_error"));
+      ASSERT_TRUE(row[part].contains("consistent") && row[part].contains("order") &&
+                  row[part].contains("limit_error"));
   }
   const std::string md = fsq_test::read_text((dir / "table1.md").string());
   EXPECT_NE(md.find("| gradp:C | flat | Yes | Yes |"), std::string::npos) << md;

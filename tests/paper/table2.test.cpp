@@ -1,5 +1,7 @@
 // Table II (docs/paper.md#table-ii): the domain integrator against closed forms, and `fsq table2`
 // against the paper's verdicts and against the committed reference_data/table2.json.
+#include "fsq/paper/table2.hpp"
+
 #include <gtest/gtest.h>
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
@@ -9,10 +11,9 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "fsq/oracle/oracle.hpp"
 #include "fsq/paper/detail/domain_integral.hpp"
 #include "fsq/paper/detail/exchanged_forms.hpp"
-#include "fsq/oracle/oracle.hpp"
-#include "fsq/paper/table2.hpp"
 #include "support/subprocess.hpp"
 
 namespace {
@@ -20,25 +21,29 @@ namespace {
 using nlohmann::json;
 using Vec2 = std::array<double, 2>;
 constexpr double kPi = std::numbers::pi;
-constexpr double kDelta = 0.3;            // the table's support: Gaussian h = 0.1, b = 3
-constexpr double kL = 1.2, kH = 0.9;      // the table's rectangle
+constexpr double kDelta = 0.3;        // the table's support: Gaussian h = 0.1, b = 3
+constexpr double kL = 1.2, kH = 0.9;  // the table's rectangle
 constexpr double kEps = 2.220446049250313e-16;
 
-double integrate(const fsq::DomainRule& rule, const std::function<double(Vec2)>& f, double* error = nullptr,
-                 int threads = 0) {
+double integrate(const fsq::DomainRule& rule, const std::function<double(Vec2)>& f,
+                 double* error = nullptr, int threads = 0) {
   const auto I = fsq::integrate_domain(
-      rule, 1, [&](Vec2 x, std::span<double> v, std::span<double> e) {
+      rule, 1,
+      [&](Vec2 x, std::span<double> v, std::span<double> e) {
         v[0] = f(x);
         e[0] = 0.0;
-      }, threads);
+      },
+      threads);
   if (error != nullptr) *error = I.error[0];
   return I.value[0];
 }
 
-// int_0^{2 pi} cos^i sin^j = 2 Gamma((i+1)/2) Gamma((j+1)/2) / Gamma((i+j+2)/2), i and j even; else 0
+// int_0^{2 pi} cos^i sin^j = 2 Gamma((i+1)/2) Gamma((j+1)/2) / Gamma((i+j+2)/2), i and j even; else
+// 0
 double trig_moment(int i, int j) {
   if (i % 2 != 0 || j % 2 != 0) return 0.0;
-  return 2.0 * std::tgamma((i + 1) / 2.0) * std::tgamma((j + 1) / 2.0) / std::tgamma((i + j + 2) / 2.0);
+  return 2.0 * std::tgamma((i + 1) / 2.0) * std::tgamma((j + 1) / 2.0) /
+         std::tgamma((i + j + 2) / 2.0);
 }
 
 // Polynomials to degree 8: every rule is exact up to round-off (the coarse rule too, so the
@@ -51,10 +56,12 @@ TEST(DomainIntegral, PolynomialsOverDiscAndRectangle) {
       auto mono = [=](Vec2 x) { return std::pow(x[0], i) * std::pow(x[1], j); };
       double e = 0.0;
       const double exact_disc = trig_moment(i, j) / (i + j + 2);  // R = 1
-      EXPECT_NEAR(integrate(disc, mono, &e), exact_disc, 20 * kEps * kPi) << "x^" << i << " y^" << j;
+      EXPECT_NEAR(integrate(disc, mono, &e), exact_disc, 20 * kEps * kPi)
+          << "x^" << i << " y^" << j;
       EXPECT_LE(e, 1e-14) << "disc x^" << i << " y^" << j;
       const double exact_rect = std::pow(kL, i + 1) / (i + 1) * std::pow(kH, j + 1) / (j + 1);
-      EXPECT_NEAR(integrate(rect, mono, &e), exact_rect, 20 * kEps * kL * kH) << "x^" << i << " y^" << j;
+      EXPECT_NEAR(integrate(rect, mono, &e), exact_rect, 20 * kEps * kL * kH)
+          << "x^" << i << " y^" << j;
       EXPECT_LE(e, 1e-14) << "rectangle x^" << i << " y^" << j;
     }
 }
@@ -67,7 +74,8 @@ TEST(DomainIntegral, HalfIntegerPowersAtDistanceDelta) {
   for (double k : {1.5, 2.5, 3.5}) {
     auto f = [&](Vec2 x) { return std::pow(std::max(d - (R - std::hypot(x[0], x[1])), 0.0), k); };
     // 2 pi int_0^delta s^k (s + R - delta) ds
-    const double exact = 2 * kPi * (std::pow(d, k + 2) / (k + 2) + (R - d) * std::pow(d, k + 1) / (k + 1));
+    const double exact =
+        2 * kPi * (std::pow(d, k + 2) / (k + 2) + (R - d) * std::pow(d, k + 1) / (k + 1));
     double e = 0.0;
     const double got = integrate(disc, f, &e);
     EXPECT_NEAR(got, exact, 1e-14 * exact) << "k = " << k;
@@ -83,8 +91,9 @@ TEST(DomainIntegral, HalfIntegerPowersAtDistanceDelta) {
       for (const Vec2& v : vertices) s += plus(d - std::hypot(x[0] - v[0], x[1] - v[1]));
       return s + plus(d - x[0]) * plus(d - x[1]) * (1 + x[0] * x[1]);
     };
-    const double side = std::pow(d, k + 1) / (k + 1);              // int_0^delta (delta - t)^k
-    const double corner = (kPi / 2) * std::pow(d, k + 2) / ((k + 1) * (k + 2));  // (pi/2) delta^(k+2) B(2, k+1)
+    const double side = std::pow(d, k + 1) / (k + 1);  // int_0^delta (delta - t)^k
+    const double corner =
+        (kPi / 2) * std::pow(d, k + 2) / ((k + 1) * (k + 2));  // (pi/2) delta^(k+2) B(2, k+1)
     // int_0^d int_0^d (d-x)^k (d-y)^k (1 + x y) = side^2 + (int_0^d x (d-x)^k)^2
     const double first = std::pow(d, k + 2) / ((k + 1) * (k + 2));
     const double exact = 2 * (kL + kH) * side + 4 * corner + side * side + first * first;
@@ -106,7 +115,8 @@ template <class F>
 double radial(F&& f) {
   double s = 0.0;
   for (int k = 0; k < 4; ++k)
-    s += boost::math::quadrature::gauss_kronrod<double, 61>::integrate(f, kDelta * k / 4, kDelta * (k + 1) / 4, 0, 1e-16);
+    s += boost::math::quadrature::gauss_kronrod<double, 61>::integrate(
+        f, kDelta * k / 4, kDelta * (k + 1) / 4, 0, 1e-16);
   return s;
 }
 
@@ -126,8 +136,11 @@ TEST(DomainIntegral, GammaOverTheDomainAgainstOverlapAreas) {
   const double h = 0.1, b = 3.0, R = 1.0;
   {
     const auto oracle = gamma_oracle({{"type", "disc"}, {"center", {0, 0}}, {"radius", R}});
-    auto lens = [&](double s) { return 2 * R * R * std::acos(s / (2 * R)) - s / 2 * std::sqrt(4 * R * R - s * s); };
-    const double exact = radial([&](double s) { return gaussian_w(s, h, b) * lens(s) * 2 * kPi * s; });
+    auto lens = [&](double s) {
+      return 2 * R * R * std::acos(s / (2 * R)) - s / 2 * std::sqrt(4 * R * R - s * s);
+    };
+    const double exact =
+        radial([&](double s) { return gaussian_w(s, h, b) * lens(s) * 2 * kPi * s; });
     const auto rule = fsq::disc_rule({0.0, 0.0}, R, kDelta);
     auto gamma = [&](Vec2 x) { return oracle.evaluate(x).gamma->value; };
     double e = 0.0;
@@ -137,15 +150,17 @@ TEST(DomainIntegral, GammaOverTheDomainAgainstOverlapAreas) {
     EXPECT_EQ(integrate(rule, gamma, nullptr, 1), got) << "depends on the number of threads";
   }
   {
-    const auto oracle =
-        gamma_oracle({{"type", "polygon"}, {"vertices", {{0.0, 0.0}, {kL, 0.0}, {kL, kH}, {0.0, kH}}}});
+    const auto oracle = gamma_oracle(
+        {{"type", "polygon"}, {"vertices", {{0.0, 0.0}, {kL, 0.0}, {kL, kH}, {0.0, kH}}}});
     const double m1 = 2 * kPi * radial([&](double r) { return r * gaussian_w(r, h, b); });
     const double m2 = radial([&](double r) { return r * r * gaussian_w(r, h, b); });
     const double m3 = radial([&](double r) { return r * r * r * gaussian_w(r, h, b); });
     // int W(s) (L - |s_x|)(H - |s_y|) ds, int |cos| = 4, int |cos sin| = 2 over the circle
     const double exact = kL * kH * m1 - 4 * (kL + kH) * m2 + 2 * m3;
     double e = 0.0;
-    const double got = integrate(fsq::rectangle_rule(kL, kH, kDelta), [&](Vec2 x) { return oracle.evaluate(x).gamma->value; }, &e);
+    const double got = integrate(
+        fsq::rectangle_rule(kL, kH, kDelta),
+        [&](Vec2 x) { return oracle.evaluate(x).gamma->value; }, &e);
     EXPECT_NEAR(got, exact, 1e-13 * exact);
     EXPECT_GE(e, std::abs(got - exact));
   }
@@ -182,23 +197,25 @@ TEST(ExchangedForms, EqualTheNestedIntegralsOnADrop) {
   const Polynomial2 q = Polynomial2::constant(1.0) + X - Y * Y * Y;
   const fsq::ExchangedForms forms(s.kernel, s.surface, s.p, s.u, s.v, {g}, q);
   const auto rule = fsq::disc_rule(c, R, kDelta, 41, 32);
-  const auto nested = fsq::integrate_domain(rule, 3, [&](Vec2 x, std::span<double> v, std::span<double> e) {
-    const fsq::PointResult r = oracle.evaluate(x);
-    const double gx = g.x(x[0], x[1]), gy = g.y(x[0], x[1]), qx = q(x[0], x[1]);
-    for (const auto& [form, G] : r.gradp) {
-      const std::size_t k = form == fsq::GradientForm::C ? 0 : 1;
-      v[k] = gx * G.value[0] + gy * G.value[1];
-      e[k] = (std::abs(gx) + std::abs(gy)) * G.error;
-    }
-    v[2] = qx * r.divu.front().second.value;
-    e[2] = std::abs(qx) * r.divu.front().second.error;
-  });
-  const auto exchanged = fsq::integrate_domain(rule, 3, [&](Vec2 x, std::span<double> v, std::span<double> e) {
-    const fsq::ExchangedValues r = forms(x);
-    v[0] = r.grad_C[0].value, e[0] = r.grad_C[0].error;
-    v[1] = r.grad_D[0].value, e[1] = r.grad_D[0].error;
-    v[2] = r.div_C.value, e[2] = r.div_C.error;
-  });
+  const auto nested =
+      fsq::integrate_domain(rule, 3, [&](Vec2 x, std::span<double> v, std::span<double> e) {
+        const fsq::PointResult r = oracle.evaluate(x);
+        const double gx = g.x(x[0], x[1]), gy = g.y(x[0], x[1]), qx = q(x[0], x[1]);
+        for (const auto& [form, G] : r.gradp) {
+          const std::size_t k = form == fsq::GradientForm::C ? 0 : 1;
+          v[k] = gx * G.value[0] + gy * G.value[1];
+          e[k] = (std::abs(gx) + std::abs(gy)) * G.error;
+        }
+        v[2] = qx * r.divu.front().second.value;
+        e[2] = std::abs(qx) * r.divu.front().second.error;
+      });
+  const auto exchanged =
+      fsq::integrate_domain(rule, 3, [&](Vec2 x, std::span<double> v, std::span<double> e) {
+        const fsq::ExchangedValues r = forms(x);
+        v[0] = r.grad_C[0].value, e[0] = r.grad_C[0].error;
+        v[1] = r.grad_D[0].value, e[1] = r.grad_D[0].error;
+        v[2] = r.div_C.value, e[2] = r.div_C.error;
+      });
   const char* names[] = {"g.<grad p>^C", "g.<grad p>^D", "q <div u>^C"};
   for (std::size_t k = 0; k < 3; ++k) {
     const double diff = std::abs(exchanged.value[k] - nested.value[k]);
@@ -231,12 +248,14 @@ bool oracle_has_c_and_d(const json& surface) {
 
 // Two measured numbers agree within twice their summed estimates (plus 1e-14 of the value):
 // the same computation on another compiler may take other adaptive panels in the oracle.
-void expect_same_measure(const json& now, const json& ref, const char* key, const std::string& where) {
+void expect_same_measure(const json& now, const json& ref, const char* key,
+                         const std::string& where) {
   const double a = now[key].get<double>(), b = ref[key].get<double>();
   const std::string err = std::string(key) + "_error";
   const double tol = 2 * (now[err].get<double>() + ref[err].get<double>()) + 1e-14 * std::abs(b);
   EXPECT_NEAR(a, b, tol) << where << " " << key
-                         << ": reference_data/table2.json is stale? regenerate it with `fsq table2` (docs/paper.md#table-ii)";
+                         << ": reference_data/table2.json is stale? regenerate it with `fsq "
+                            "table2` (docs/paper.md#table-ii)";
 }
 
 // One run of `fsq table2 --json --out-dir DIR` per process (the two tests below share it): the
@@ -290,7 +309,8 @@ TEST(Table2, VerdictsMatchThePaper) {
       EXPECT_EQ(r["consistent"], paper["consistent"]) << where;
     }
     if (r["pending"].get<bool>()) {
-      EXPECT_TRUE(r["pvw"].is_null() && r["pvw_residual"].is_null()) << where << ": a pending row has no number";
+      EXPECT_TRUE(r["pvw"].is_null() && r["pvw_residual"].is_null())
+          << where << ": a pending row has no number";
       continue;
     }
     EXPECT_EQ(r["pvw"], paper["pvw"])
@@ -299,7 +319,9 @@ TEST(Table2, VerdictsMatchThePaper) {
         << where << " momenta " << r["momentum_linear"] << ", " << r["momentum_angular"];
     EXPECT_EQ(r["no_surface_terms"], paper["no_surface_terms"])
         << where << " surface terms " << r["surface_terms"];
-    EXPECT_EQ(r["surface_integral_in_definition"].get<bool>(), div == "full" || div == "S" || grad == "full") << where;
+    EXPECT_EQ(r["surface_integral_in_definition"].get<bool>(),
+              div == "full" || div == "S" || grad == "full")
+        << where;
   }
 
   // The exchanged order against the nested C/D integrals on the disc, where both are computed: an
@@ -324,15 +346,18 @@ TEST(Table2, VerdictsMatchThePaper) {
 TEST(Table2, CommittedTableRegression) {
   const json& now = table2_run();
   ASSERT_TRUE(now.is_object()) << "fsq table2 failed";
-  const json ref = json::parse(fsq_test::read_text(std::string(FSQ_SOURCE_DIR) + "/reference_data/table2.json"));
+  const json ref =
+      json::parse(fsq_test::read_text(std::string(FSQ_SOURCE_DIR) + "/reference_data/table2.json"));
   ASSERT_EQ(ref["rows"].size(), now["rows"].size());
   for (std::size_t i = 0; i < ref["rows"].size(); ++i) {
     const json &a = now["rows"][i], &b = ref["rows"][i];
-    const std::string where = b["div"].get<std::string>() + "," + b["grad"].get<std::string>() + " " +
-                              b["domain"].get<std::string>();
-    for (const char* key : {"div", "grad", "domain", "pending", "consistent", "pvw", "momenta", "no_surface_terms"})
+    const std::string where = b["div"].get<std::string>() + "," + b["grad"].get<std::string>() +
+                              " " + b["domain"].get<std::string>();
+    for (const char* key :
+         {"div", "grad", "domain", "pending", "consistent", "pvw", "momenta", "no_surface_terms"})
       EXPECT_EQ(a[key], b[key]) << where << " " << key
-                                << ": reference_data/table2.json is stale? regenerate it with `fsq table2` (docs/paper.md#table-ii)";
+                                << ": reference_data/table2.json is stale? regenerate it with `fsq "
+                                   "table2` (docs/paper.md#table-ii)";
     if (a["pending"].get<bool>() || b["pending"].get<bool>()) continue;
     for (const char* key : {"pvw_residual", "momentum_linear", "momentum_angular", "surface_terms"})
       expect_same_measure(a, b, key, where);

@@ -1,9 +1,11 @@
 // fsq crosscheck: the snapshot reader, the particle sums, the cross-check, the study.
 //
-// References: the bad-snapshot catalogue (tests/particles/bad_snapshots/, exact messages); the particle sums
-// against an independent long-double brute-force loop with the Gaussian written out here (not
-// kernel.cpp, not the cell list, not the solver's coefficients); the oracle column against
-// Oracle::evaluate; the convergence order against the theory of the lattice midpoint rule.
+// References: the bad-snapshot catalogue (tests/particles/bad_snapshots/, exact messages); the
+// particle sums against an independent long-double brute-force loop with the Gaussian written out
+// here (not kernel.cpp, not the cell list, not the solver's coefficients); the oracle column
+// against Oracle::evaluate; the convergence order against the theory of the lattice midpoint rule.
+#include "fsq/particles/crosscheck.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,7 +17,6 @@
 #include <string>
 #include <vector>
 
-#include "fsq/particles/crosscheck.hpp"
 #include "fsq/particles/particle_sum.hpp"
 #include "fsq/particles/snapshot.hpp"
 #include "support/subprocess.hpp"
@@ -38,7 +39,8 @@ const fs::path kSource = FSQ_SOURCE_DIR;
 TEST(Snapshot, ReadsTheSolversFormatWithVolumeFromMassAndDensity) {
   // fsq-sph's write_snapshot_csv header (lib/sph/fsq/sph/output.cpp)
   const auto s = fsq::parse_snapshot_text(
-      "x,y,u,v,rho,p,m,gamma\n0.025,-0.025,1,2,1000,9564.75,2.5,0.99\n0.075,-0.025,0,0,1250,1,2.5,0.5\n",
+      "x,y,u,v,rho,p,m,gamma\n0.025,-0.025,1,2,1000,9564.75,2.5,0.99\n0.075,-0.025,0,0,1250,1,2.5,"
+      "0.5\n",
       "solver.csv");
   ASSERT_EQ(s.size(), 2u);
   EXPECT_TRUE(s.volume_from_mass);
@@ -56,7 +58,8 @@ TEST(Snapshot, ReadsTheSolversFormatWithVolumeFromMassAndDensity) {
 
 TEST(Snapshot, QuotesCrlfSpacesAndAVolumeColumn) {
   const auto s = fsq::parse_snapshot_text(
-      "\"x\" , \"y\",volume,p,u,v,gradp_x,gradp_y,divu,extra\r\n 1e-3 ,+2,0.5,3,4,5,6,7,8,abc\r\n\r\n",
+      "\"x\" , \"y\",volume,p,u,v,gradp_x,gradp_y,divu,extra\r\n 1e-3 "
+      ",+2,0.5,3,4,5,6,7,8,abc\r\n\r\n",
       "q.csv");
   ASSERT_EQ(s.size(), 1u);
   EXPECT_FALSE(s.volume_from_mass);
@@ -68,8 +71,8 @@ TEST(Snapshot, QuotesCrlfSpacesAndAVolumeColumn) {
   EXPECT_EQ(s.ignored[0], "extra");
 }
 
-// Every case of tests/particles/bad_snapshots/ (README there): read (with NN.columns as the mapping when
-// present) and checked against scene.json; the SnapshotError must be exactly NN.expected.
+// Every case of tests/particles/bad_snapshots/ (README there): read (with NN.columns as the mapping
+// when present) and checked against scene.json; the SnapshotError must be exactly NN.expected.
 TEST(Snapshot, BadSnapshotCatalogue) {
   const fs::path dir = kSource / "tests" / "particles" / "bad_snapshots";
   const std::string scene = slurp(dir / "scene.json");
@@ -89,7 +92,8 @@ TEST(Snapshot, BadSnapshotCatalogue) {
     std::string map = fs::exists(columns) ? slurp(columns) : "";
     if (!map.empty()) map.pop_back();
     try {
-      const auto s = fsq::parse_snapshot_text(slurp(c), c.filename().string(), fsq::parse_column_map(map));
+      const auto s =
+          fsq::parse_snapshot_text(slurp(c), c.filename().string(), fsq::parse_column_map(map));
       fsq::crosscheck_scene(scene, s);
       ADD_FAILURE() << "accepted";
     } catch (const fsq::SnapshotError& e) {
@@ -101,8 +105,10 @@ TEST(Snapshot, BadSnapshotCatalogue) {
 
 // The import example: a ParaView CSV export of DualSPHysics 2-D data (x-z plane).
 TEST(Snapshot, DualSPHysicsParaViewExportWithAColumnMapping) {
-  const auto map = fsq::parse_column_map("x=Points:0,y=Points:2,p=Press,rho=Rhop,mass=Mass,u=Vel:0,v=Vel:2");
-  const auto s = fsq::read_snapshot((kSource / "tests/particles/data/dualsphysics_paraview.csv").string(), map);
+  const auto map =
+      fsq::parse_column_map("x=Points:0,y=Points:2,p=Press,rho=Rhop,mass=Mass,u=Vel:0,v=Vel:2");
+  const auto s = fsq::read_snapshot(
+      (kSource / "tests/particles/data/dualsphysics_paraview.csv").string(), map);
   ASSERT_EQ(s.size(), 96u);
   EXPECT_TRUE(s.volume_from_mass);
   EXPECT_EQ(s.x[13], 0.015);
@@ -112,11 +118,12 @@ TEST(Snapshot, DualSPHysicsParaViewExportWithAColumnMapping) {
   EXPECT_DOUBLE_EQ(s.volume[0], 0.1 / 1000.00779);
   EXPECT_EQ(s.ignored, (std::vector<std::string>{"Idp", "Vel:1", "Type", "Points:1"}));
   // without the mapping the file does not read: its columns are not fsq's names
-  EXPECT_THROW(fsq::read_snapshot((kSource / "tests/particles/data/dualsphysics_paraview.csv").string()),
-               fsq::SnapshotError);
+  EXPECT_THROW(
+      fsq::read_snapshot((kSource / "tests/particles/data/dualsphysics_paraview.csv").string()),
+      fsq::SnapshotError);
   // and the cross-check runs on it: the continuous column is the oracle's
-  const fsq::Scene scene =
-      fsq::crosscheck_scene(slurp(kSource / "tests/particles/data/dualsphysics_paraview.scene.json"), s);
+  const fsq::Scene scene = fsq::crosscheck_scene(
+      slurp(kSource / "tests/particles/data/dualsphysics_paraview.scene.json"), s);
   const auto c = fsq::run_crosscheck(s, scene);
   EXPECT_TRUE(c.converged);
   const fsq::Oracle oracle(scene);
@@ -125,16 +132,22 @@ TEST(Snapshot, DualSPHysicsParaViewExportWithAColumnMapping) {
   EXPECT_EQ(c.columns[0].continuous[40], r.gamma->value);
 }
 
-// ---- particle sums against a brute-force long-double loop -----------------------------------------
+// ---- particle sums against a brute-force long-double loop
+// -----------------------------------------
 
 /// The paper's truncated Gaussian (eq. B1) and (dW/dr)/r, written out in long double.
 struct BruteGaussian {
   long double h, b;
   long double norm() const {
-    return 1.0L / (3.14159265358979323846264338327950288L * h * h * (1 - (1 + b * b) * std::exp(-b * b)));
+    return 1.0L /
+           (3.14159265358979323846264338327950288L * h * h * (1 - (1 + b * b) * std::exp(-b * b)));
   }
-  long double W(long double r) const { return r < b * h ? (std::exp(-r * r / (h * h)) - std::exp(-b * b)) * norm() : 0; }
-  long double F(long double r) const { return r < b * h ? -2 / (h * h) * std::exp(-r * r / (h * h)) * norm() : 0; }
+  long double W(long double r) const {
+    return r < b * h ? (std::exp(-r * r / (h * h)) - std::exp(-b * b)) * norm() : 0;
+  }
+  long double F(long double r) const {
+    return r < b * h ? -2 / (h * h) * std::exp(-r * r / (h * h)) * norm() : 0;
+  }
 };
 
 struct Lattice {
@@ -179,7 +192,8 @@ TEST(ParticleSum, EveryFormEqualsABruteForceLongDoubleLoop) {
   auto brute_gamma = [&](std::size_t i) {
     long double s = 0;
     for (std::size_t j = 0; j < f.size(); ++j)
-      s += K.W(std::hypot((long double)f.x[i] - f.x[j], (long double)f.y[i] - f.y[j])) * f.volume[j];
+      s +=
+          K.W(std::hypot((long double)f.x[i] - f.x[j], (long double)f.y[i] - f.y[j])) * f.volume[j];
     return s;
   };
   std::vector<std::size_t> probes;
@@ -199,9 +213,11 @@ TEST(ParticleSum, EveryFormEqualsABruteForceLongDoubleLoop) {
       const long double gj = brute_gamma(j), pi = f.p[i], pj = f.p[j];
       pm += pj * W;
       gg[0] += F * dx, gg[1] += F * dy;
-      const long double c[5] = {pj, pj + pi, pj / gi, pj / gi + pi / gj, pj / gj + pi / gi};  // std B S C D
+      const long double c[5] = {pj, pj + pi, pj / gi, pj / gi + pi / gj,
+                                pj / gj + pi / gi};  // std B S C D
       for (int k = 0; k < 5; ++k) g[k][0] += c[k] * F * dx, g[k][1] += c[k] * F * dy;
-      const long double du = ((long double)f.u[j] - f.u[i]) * dx + ((long double)f.v[j] - f.v[i]) * dy;
+      const long double du =
+          ((long double)f.u[j] - f.u[i]) * dx + ((long double)f.v[j] - f.v[i]) * dy;
       const long double w[3] = {1, 1 / gj, 1 / gi};  // B C D
       for (int k = 0; k < 3; ++k) d[k] += w[k] * F * du;
     }
@@ -213,7 +229,8 @@ TEST(ParticleSum, EveryFormEqualsABruteForceLongDoubleLoop) {
     EXPECT_NEAR(pv.p_mean, double(pm), tol);
     for (int c = 0; c < 2; ++c) EXPECT_NEAR(pv.grad_gamma[c], double(gg[c]), tol * scale_g);
     for (int k = 0; k < 5; ++k)
-      for (int c = 0; c < 2; ++c) EXPECT_NEAR(pv.gradp[k].second[c], double(g[k][c]), tol * scale_g) << k;
+      for (int c = 0; c < 2; ++c)
+        EXPECT_NEAR(pv.gradp[k].second[c], double(g[k][c]), tol * scale_g) << k;
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(pv.divu[k].second, double(d[k]), tol * scale_g) << k;
     EXPECT_EQ(sums.gamma_at(i), pv.gamma);
   }
@@ -263,8 +280,13 @@ TEST(Crosscheck, OracleColumnIsOracleEvaluateAndTheSplitAddsUpIdentity) {
   near.source = s.source;
   for (std::size_t i = 0; i < s.size(); ++i)
     if (std::abs(s.x[i]) < 0.02 && s.y[i] > -0.25) {
-      for (auto [to, from] : {std::pair{&near.x, &s.x}, {&near.y, &s.y}, {&near.volume, &s.volume},
-                              {&near.p, &s.p}, {&near.u, &s.u}, {&near.v, &s.v}, {&near.gamma, &s.gamma}})
+      for (auto [to, from] : {std::pair{&near.x, &s.x},
+                              {&near.y, &s.y},
+                              {&near.volume, &s.volume},
+                              {&near.p, &s.p},
+                              {&near.u, &s.u},
+                              {&near.v, &s.v},
+                              {&near.gamma, &s.gamma}})
         to->push_back((*from)[i]);
       near.line.push_back(s.line[i]);
     }
@@ -278,8 +300,8 @@ TEST(Crosscheck, OracleColumnIsOracleEvaluateAndTheSplitAddsUpIdentity) {
   fsq::Scene oscene = scene;
   oscene.request = fsq::oracle_request(scene.request);
   const fsq::Oracle oracle(oscene);
-  const fsq::ParticleSummation sums(fsq::ParticleField{near.x, near.y, near.volume, near.p, near.u, near.v},
-                                    scene.kernel);
+  const fsq::ParticleSummation sums(
+      fsq::ParticleField{near.x, near.y, near.volume, near.p, near.u, near.v}, scene.kernel);
   for (std::size_t i = 0; i < near.size(); ++i) {
     const auto r = oracle.evaluate({near.x[i], near.y[i]});
     const auto pv = sums.at_particle(i, fsq::particle_request(scene.request));
@@ -291,7 +313,8 @@ TEST(Crosscheck, OracleColumnIsOracleEvaluateAndTheSplitAddsUpIdentity) {
       // the split: particle - exact = smoothing + discretisation, to the rounding of two sums
       const double sm = col.continuous[i] - col.exact[i], di = col.particle[i] - col.continuous[i];
       EXPECT_NEAR(col.particle[i] - col.exact[i], sm + di,
-                  4e-16 * (std::abs(col.particle[i]) + std::abs(col.exact[i]) + std::abs(col.continuous[i])));
+                  4e-16 * (std::abs(col.particle[i]) + std::abs(col.exact[i]) +
+                           std::abs(col.continuous[i])));
     }
     // named values against the PointResult itself
     EXPECT_EQ(c.columns[0].continuous[i], r.gamma->value);
@@ -300,7 +323,8 @@ TEST(Crosscheck, OracleColumnIsOracleEvaluateAndTheSplitAddsUpIdentity) {
   // full = std (particles) + the oracle's surface term; on a flat surface with p = 0 there that
   // term vanishes, so full and std agree to the quadrature of a zero
   const auto col = [&](const std::string& n) {
-    return *std::find_if(c.columns.begin(), c.columns.end(), [&](const auto& cc) { return cc.spec.name == n; });
+    return *std::find_if(c.columns.begin(), c.columns.end(),
+                         [&](const auto& cc) { return cc.spec.name == n; });
   };
   for (std::size_t i = 0; i < near.size(); ++i)
     EXPECT_NEAR(col("gradp_full_y").particle[i], col("gradp_std_y").particle[i], 1e-12);
@@ -309,7 +333,7 @@ TEST(Crosscheck, OracleColumnIsOracleEvaluateAndTheSplitAddsUpIdentity) {
   const auto summary = fsq::summarise(c);
   std::size_t counted = 0;
   for (const auto& band : summary[0].bands) counted += band.count;
-  EXPECT_EQ(counted, near.size());  // every particle is in one band
+  EXPECT_EQ(counted, near.size());         // every particle is in one band
   EXPECT_EQ(summary[0].bands.size(), 7u);  // [0, 0.5h) ... [2.5h, 3h), beyond delta = 3h
 }
 
@@ -317,10 +341,12 @@ TEST(Crosscheck, AParticleOutsideTheFluidIsAnErrorNamingIt) {
   fsq::Snapshot s = lattice_snapshot(0.05);
   s.y[3] = 1e-3;
   try {
-    fsq::crosscheck_scene(R"({"kernel": {"type": "gaussian", "h": 0.05}, "quantities": ["Gamma"]})", s);
+    fsq::crosscheck_scene(R"({"kernel": {"type": "gaussian", "h": 0.05}, "quantities": ["Gamma"]})",
+                          s);
     ADD_FAILURE() << "accepted";
   } catch (const fsq::SnapshotError& e) {
-    EXPECT_NE(std::string(e.what()).find("lattice:5: particle 4 at"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("lattice:5: particle 4 at"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -330,11 +356,12 @@ TEST(Crosscheck, DiscretisationErrorOfTheSurfaceLayerIsSecondOrder) {
   // Theory: the lattice is a product midpoint rule whose top row lies dx/2 under the surface, so
   // the boundary costs O(dx^2) (Euler-Maclaurin: the midpoint rule's endpoint term); the kernel's
   // kink (W) or jump (grad W, the truncated Gaussian has W'(delta) != 0) on the support circle adds
-  // an erratic O(dx^{3/2})-like lattice-point term of small amplitude. Measured over h/dx = 2, 4, 8:
-  // 1.9 - 2.1 for Gamma, grad p (std, B, S, C, D) and div u (B, C, D) in the layer
+  // an erratic O(dx^{3/2})-like lattice-point term of small amplitude. Measured over h/dx = 2, 4,
+  // 8: 1.9 - 2.1 for Gamma, grad p (std, B, S, C, D) and div u (B, C, D) in the layer
   // (docs/crosscheck.md). The asserted window [1.6, 2.5] says "second order" and fails for first
   // order or a wrong form.
-  const fsq::Scene scene = fsq::parse_scene_text(R"J({"kernel": {"type": "gaussian", "h": 0.05, "b": 3},
+  const fsq::Scene scene =
+      fsq::parse_scene_text(R"J({"kernel": {"type": "gaussian", "h": 0.05, "b": 3},
     "surface": {"type": "flat"}, "points": [[0.0185, -0.0125], [0.0185, -0.0375], [0.0185, -0.075]],
     "p": "-y*(1 + x + y)", "u": ["x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"],
     "quantities": ["Gamma", "gradp:std,B,S,C,D", "divu:B,C,D"]})J");
@@ -350,14 +377,16 @@ TEST(Crosscheck, DiscretisationErrorOfTheSurfaceLayerIsSecondOrder) {
   EXPECT_EQ(r.limit[0], fsq::Oracle(scene).evaluate(scene.points[0]).gamma->value);  // the limit
 }
 
-// ---- the command ---------------------------------------------------------------------------------
+// ---- the command
+// ---------------------------------------------------------------------------------
 
 TEST(CrosscheckCli, ExitCodesOutputsAndOneLineErrors) {
   const std::string dir = (kSource / "tests/particles/bad_snapshots").string();
   const auto bad = fsq_test::run_fsq_args(
       {"crosscheck", dir + "/09_text_in_number.csv", dir + "/scene.json"}, "crosscheck_bad");
   EXPECT_EQ(bad.exit.code, 1);
-  EXPECT_EQ(bad.err, "fsq crosscheck: " + dir + "/09_text_in_number.csv:3:19: column 'p': '0.02abc' is not a number\n");
+  EXPECT_EQ(bad.err, "fsq crosscheck: " + dir +
+                         "/09_text_in_number.csv:3:19: column 'p': '0.02abc' is not a number\n");
   EXPECT_TRUE(bad.out.empty());
   const std::string csv = fsq_test::temp_path("crosscheck_dualsphysics.csv");
   const auto ok = fsq_test::run_fsq_args(
@@ -373,7 +402,8 @@ TEST(CrosscheckCli, ExitCodesOutputsAndOneLineErrors) {
   EXPECT_EQ(counted, 96u);
   const std::string table = fsq_test::read_text(csv);
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 97);  // header + every particle
-  const auto missing = fsq_test::run_fsq_args({"crosscheck", "/nonexistent.csv", dir + "/scene.json"}, "crosscheck_missing");
+  const auto missing = fsq_test::run_fsq_args(
+      {"crosscheck", "/nonexistent.csv", dir + "/scene.json"}, "crosscheck_missing");
   EXPECT_EQ(missing.exit.code, 1);
   EXPECT_EQ(missing.err, "fsq crosscheck: /nonexistent.csv: cannot read the snapshot file\n");
 }

@@ -40,7 +40,8 @@ class CurvedReference : public ::testing::TestWithParam<std::string> {};
 const std::map<std::string, std::string> kKnownGaps = {};
 
 TEST_P(CurvedReference, EveryValueWithinToleranceAndEveryEstimateHonest) {
-  if (const auto gap = kKnownGaps.find(GetParam()); gap != kKnownGaps.end()) GTEST_SKIP() << gap->second;
+  if (const auto gap = kKnownGaps.find(GetParam()); gap != kKnownGaps.end())
+    GTEST_SKIP() << gap->second;
   const auto rows = reference::read_rows(kData / GetParam());
   ASSERT_GT(rows.size(), 20u) << GetParam();
   const auto cases = surfaces();

@@ -1,14 +1,14 @@
 // The fsq-sph program itself (FSQ_BINARY is fsq-sph here): a run that ends draws the progress
 // bar to 100 % and writes the series and the snapshots; --quiet silences the bar; a run that
 // blows up stops with exit code 3 and the reason, and still writes its last snapshot.
-#include "support/subprocess.hpp"
-
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
+
+#include "support/subprocess.hpp"
 
 namespace {
 
@@ -27,8 +27,8 @@ std::string scene_copy(const std::string& name, const json& patch, const std::st
 TEST(App, RunDrawsTheProgressBarAndWritesItsOutput) {
   const std::string out = fsq_test::temp_path("hydro_out");
   // Delta x = 0.1 of the 1 x 1 m tank: 100 particles, 0.05 s.
-  const std::string sc = scene_copy("hydrostatic.json", {{"dx", 0.1}, {"time", {{"end", 0.05}}}},
-                                    "hydro");
+  const std::string sc =
+      scene_copy("hydrostatic.json", {{"dx", 0.1}, {"time", {{"end", 0.05}}}}, "hydro");
   const auto r = fsq_test::run_fsq_args({sc, "--out", out}, "hydro");
   ASSERT_TRUE(r.exit.exited);
   EXPECT_EQ(r.exit.code, 0) << r.err;

@@ -1,11 +1,8 @@
 // Validation flows at CI size (each a few seconds on 2 cores); bigger runs are documented in
 // docs/solver.md. Every test states its reference and its tolerance, and prints the measured
 // numbers (docs/solver.md quotes them).
-#include "fsq/sph/elliptical_drop.hpp"
-#include "fsq/sph/linear_sloshing.hpp"
-#include "fsq/sph/validation.hpp"
-
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,8 +10,11 @@
 #include <fstream>
 #include <map>
 #include <numbers>
-#include <omp.h>
 #include <sstream>
+
+#include "fsq/sph/elliptical_drop.hpp"
+#include "fsq/sph/linear_sloshing.hpp"
+#include "fsq/sph/validation.hpp"
 
 namespace fsq::sph {
 namespace {
@@ -36,14 +36,16 @@ Recording run(Solver& s, double t_end) {
 // ---- elliptical drop (Monaghan 1994) ---------------------------------------------------------
 
 double drop_error(const std::string& formulation, double dx, double h_over_dx) {
-  const Scene sc = scene("elliptical_drop.json", {{"dx", dx},
-                                                  {"formulation", formulation},
-                                                  {"kernel", {{"h_over_dx", h_over_dx}}}});
+  const Scene sc =
+      scene("elliptical_drop.json",
+            {{"dx", dx}, {"formulation", formulation}, {"kernel", {{"h_over_dx", h_over_dx}}}});
   const DropHistory h = drop_history(sc, {0.0076});
   EXPECT_FALSE(h.failure) << *h.failure;
-  std::printf("elliptical drop %s dx = %g h/dx = %g: a = %.6f (ODE %.6f), b = %.6f (ODE %.6f), error %.3e\n",
-              formulation.c_str(), dx, h_over_dx, h.a.back(), h.a_ode.back(), h.b.back(),
-              1 / h.a_ode.back(), h.error);
+  std::printf(
+      "elliptical drop %s dx = %g h/dx = %g: a = %.6f (ODE %.6f), b = %.6f (ODE %.6f), error "
+      "%.3e\n",
+      formulation.c_str(), dx, h_over_dx, h.a.back(), h.a_ode.back(), h.b.back(),
+      1 / h.a_ode.back(), h.error);
   return h.error;
 }
 
@@ -92,7 +94,8 @@ TEST(TableII, DriftsOnTheEllipticalDrop) {
   for (const TableIIRow& row : table_ii()) {
     if (!row.pair) {
       EXPECT_THROW((void)parse_formulation(std::string(row.div) + "," + row.grad),
-                   std::invalid_argument) << row.div << "," << row.grad;
+                   std::invalid_argument)
+          << row.div << "," << row.grad;
       continue;
     }
     const Scene sc = scene("elliptical_drop.json", {{"dx", 0.1}, {"formulation", row.pair}});
@@ -100,11 +103,12 @@ TEST(TableII, DriftsOnTheEllipticalDrop) {
     half.cfl = sc.cfl / 2;
     const Drift d = drop_drift(sc), dh = drop_drift(half);
     const DriftVerdict v = drift_verdict(d, dh);
-    std::printf("%-6s momentum %.2e angular %.2e (dt/2 %.2e) energy %+.2e (dt/2 %+.2e) %s | "
-                "measured: momenta %s energy %s | Table II: momenta %s PVW %s\n", row.pair,
-                d.momentum, d.angular, dh.angular, d.energy, dh.energy,
-                d.failure ? d.failure->c_str() : "", v.momenta ? "Yes" : "No",
-                v.energy ? "Yes" : "No", row.momenta, row.pvw);
+    std::printf(
+        "%-6s momentum %.2e angular %.2e (dt/2 %.2e) energy %+.2e (dt/2 %+.2e) %s | "
+        "measured: momenta %s energy %s | Table II: momenta %s PVW %s\n",
+        row.pair, d.momentum, d.angular, dh.angular, d.energy, dh.energy,
+        d.failure ? d.failure->c_str() : "", v.momenta ? "Yes" : "No", v.energy ? "Yes" : "No",
+        row.momenta, row.pvw);
     EXPECT_EQ(v.momenta ? "Yes" : "No", std::string(row.momenta)) << row.pair;
     EXPECT_EQ(v.energy ? "Yes" : "No", std::string(row.pvw)) << row.pair;
   }
@@ -134,8 +138,10 @@ TEST(TableII, CommittedDriftVerdictsRegression) {
 // round-off (1e-13), energy to its time-discretisation error (measured -9.5e-4, tolerance
 // 2e-3), and a semi-axis close to RK4's (measured 0.49 % from the ODE; tolerance 1.5 %).
 TEST(EllipticalDrop, SymplecticIntegrator) {
-  const Scene sc = scene("elliptical_drop.json",
-                         {{"dx", 0.1}, {"formulation", "B,B"}, {"time", {{"integrator", "symplectic"}, {"cfl", 0.25}}}});
+  const Scene sc =
+      scene("elliptical_drop.json", {{"dx", 0.1},
+                                     {"formulation", "B,B"},
+                                     {"time", {{"integrator", "symplectic"}, {"cfl", 0.25}}}});
   Solver s(sc);
   const State s0 = s.state();
   const Diagnostics d0 = s.diagnostics();
@@ -145,7 +151,8 @@ TEST(EllipticalDrop, SymplecticIntegrator) {
   const auto ab = fitted_semi_axes(s0, s.state());
   const double pu = (s.mass() * (s0.u.square() + s0.v.square()).sqrt()).sum();
   std::printf("symplectic drop: a = %.6f (ODE %.6f), energy drift %.3e, momentum drift %.3e\n",
-              ab[0], a, d1.energy() / d0.energy() - 1, std::hypot(d1.px - d0.px, d1.py - d0.py) / pu);
+              ab[0], a, d1.energy() / d0.energy() - 1,
+              std::hypot(d1.px - d0.px, d1.py - d0.py) / pu);
   EXPECT_LT(std::hypot(d1.px - d0.px, d1.py - d0.py) / pu, 1e-13);
   EXPECT_LT(std::abs(d1.energy() / d0.energy() - 1), 2e-3);
   EXPECT_NEAR(ab[0] / a, 1.0, 0.015);
@@ -157,17 +164,18 @@ TEST(EllipticalDrop, SymplecticIntegrator) {
 // crossings). Reference: p = rho0 g (H - y). Tolerances from the measured numbers
 // (docs/solver.md).
 TEST(Hydrostatic, PressureAfterSettling) {
-  const Scene sc = scene("hydrostatic.json", {{"walls", {{"right", 1.0}}},
-                                              {"output", {{"probes", {{0.5, 0.5}}}}},
-                                              {"time", {{"end", 1.0}}},
-                                              {"fluid", {{"blocks", {{{"shape", "rectangle"},
-                                                                      {"min", {0, 0}},
-                                                                      {"max", {1, 1}}}}}}}});
+  const Scene sc = scene(
+      "hydrostatic.json",
+      {{"walls", {{"right", 1.0}}},
+       {"output", {{"probes", {{0.5, 0.5}}}}},
+       {"time", {{"end", 1.0}}},
+       {"fluid", {{"blocks", {{{"shape", "rectangle"}, {"min", {0, 0}}, {"max", {1, 1}}}}}}}});
   const HydrostaticResult r = hydrostatic(sc);
   ASSERT_FALSE(r.recording.failure) << *r.recording.failure;
-  std::printf("hydrostatic: rms |p - rho g (H - y)| / (rho g H) = %.3e, max|u| / sqrt(gH) = %.3e, "
-              "bottom force / weight = %.5f\n", r.rms_pressure_error, r.spurious_speed,
-              r.bottom_force);
+  std::printf(
+      "hydrostatic: rms |p - rho g (H - y)| / (rho g H) = %.3e, max|u| / sqrt(gH) = %.3e, "
+      "bottom force / weight = %.5f\n",
+      r.rms_pressure_error, r.spurious_speed, r.bottom_force);
   EXPECT_LT(r.rms_pressure_error, 0.03);
   EXPECT_LT(r.spurious_speed, 0.02);
   EXPECT_NEAR(r.bottom_force, 1.0, 0.02);  // the walls carry the weight
@@ -236,9 +244,10 @@ TEST(DamBreak, FrontAgainstMartinMoyce) {
   const Point &p0 = fit.front(), &p1 = fit.back();
   const double speed_exp = (p1.value - p0.value) / (p1.T - p0.T);
   const double speed_sph = (interpolate(sph, p1.T) - interpolate(sph, p0.T)) / (p1.T - p0.T);
-  std::printf("dam break: front error for T >= 1: max %.3e relative, lead %.3f..%.3f a; "
-              "speed dZ/dT sph %.4f, experiment %.4f\n", worst, lead_min, lead_max, speed_sph,
-              speed_exp);
+  std::printf(
+      "dam break: front error for T >= 1: max %.3e relative, lead %.3f..%.3f a; "
+      "speed dZ/dT sph %.4f, experiment %.4f\n",
+      worst, lead_min, lead_max, speed_sph, speed_exp);
   EXPECT_GT(lead_min, 0.0);
   EXPECT_LT(lead_max, 0.5);
   EXPECT_NEAR(speed_sph / speed_exp, 1.0, 0.07);
@@ -270,21 +279,22 @@ TEST(StandingWave, PeriodAgainstLinearTheory) {
 // periods), is fitted by c + a cos(w t) + b sin(w t) and w compared with linear theory
 // omega_1^2 = g k_1 tanh(k_1 H), k_1 = pi/L (omega_1 = 5.3165 rad/s, T_1 = 1.1818 s).
 // Measured at dx = H/10 (200 particles): omega = 5.2793 rad/s, 0.70 % low (period 1.1902 s, the
-// same resolution error as the standing wave at this dx); dx = H/20 via scenes/sph/sloshing_burst.json
-// is in docs/solver.md. Tolerance 2 %: about three times the H/10 resolution error, and tight
-// enough to tell the finite-depth dispersion relation from its limits (deep water sqrt(g k_1) is
-// 4.4 % higher, shallow water k_1 sqrt(g H) 31 % higher, the second mode 47 % higher). The
-// burst must excite the mode (range > 5 mm) and keep it linear (range < 0.1 H each way; measured
-// 0.4823..0.5181 m, i.e. about 1.8 cm amplitude against H = 0.5 m). The horizontal force of the
-// fluid on the walls (wall_fx, about +-100 N per metre of span) is fitted the same way: measured
-// 5.2830 rad/s, 0.63 % low; same tolerance.
+// same resolution error as the standing wave at this dx); dx = H/20 via
+// scenes/sph/sloshing_burst.json is in docs/solver.md. Tolerance 2 %: about three times the H/10
+// resolution error, and tight enough to tell the finite-depth dispersion relation from its limits
+// (deep water sqrt(g k_1) is 4.4 % higher, shallow water k_1 sqrt(g H) 31 % higher, the second mode
+// 47 % higher). The burst must excite the mode (range > 5 mm) and keep it linear (range < 0.1 H
+// each way; measured 0.4823..0.5181 m, i.e. about 1.8 cm amplitude against H = 0.5 m). The
+// horizontal force of the fluid on the walls (wall_fx, about +-100 N per metre of span) is fitted
+// the same way: measured 5.2830 rad/s, 0.63 % low; same tolerance.
 TEST(Sloshing, WallElevationFrequencyAgainstLinearTheory) {
   const double H = 0.5, w1 = RectangularTank{1.0, H, 9.81}.omega(1);
-  const Scene sc = scene("sloshing.json",
-                         {{"dx", 0.05},
-                          {"tank_motion", {{"amplitude", 0.005}, {"omega", w1},
-                                           {"duration", 2 * std::numbers::pi / w1}}},
-                          {"output", {{"probes", json::array()}}}});
+  const Scene sc =
+      scene("sloshing.json",
+            {{"dx", 0.05},
+             {"tank_motion",
+              {{"amplitude", 0.005}, {"omega", w1}, {"duration", 2 * std::numbers::pi / w1}}},
+             {"output", {{"probes", json::array()}}}});
   Solver s(sc);
   const double t_free = 2 * std::numbers::pi / w1 + 0.02, t_end = t_free + 2.5;
   std::vector<double> t, eta, fx;
@@ -297,23 +307,23 @@ TEST(Sloshing, WallElevationFrequencyAgainstLinearTheory) {
   ASSERT_GT(t.size(), 100u);
   const double w = fitted_frequency(t, eta, 0.7 * w1, 1.3 * w1);
   const auto [lo, hi] = std::minmax_element(eta.begin(), eta.end());
-  std::printf("sloshing dx = %g: wall elevation frequency %.4f rad/s (period %.4f s), linear "
-              "theory %.4f rad/s (%.4f s), error %.3e; wall elevation range %.4f..%.4f m\n",
-              sc.dx, w, 2 * std::numbers::pi / w, w1, 2 * std::numbers::pi / w1, w / w1 - 1, *lo,
-              *hi);
+  std::printf(
+      "sloshing dx = %g: wall elevation frequency %.4f rad/s (period %.4f s), linear "
+      "theory %.4f rad/s (%.4f s), error %.3e; wall elevation range %.4f..%.4f m\n",
+      sc.dx, w, 2 * std::numbers::pi / w, w1, 2 * std::numbers::pi / w1, w / w1 - 1, *lo, *hi);
   const double wf = fitted_frequency(t, fx, 0.7 * w1, 1.3 * w1);
   std::printf("sloshing dx = %g: horizontal wall force frequency %.4f rad/s, error %.3e\n", sc.dx,
               wf, wf / w1 - 1);
   EXPECT_NEAR(w / w1, 1.0, 0.02);
   EXPECT_NEAR(wf / w1, 1.0, 0.02);
-  EXPECT_GT(*hi - *lo, 0.005);     // the burst did excite the mode
+  EXPECT_GT(*hi - *lo, 0.005);        // the burst did excite the mode
   EXPECT_LT(*hi - *lo, 2 * 0.1 * H);  // and it stays small (linear regime)
 }
 
 // The "forced_sway" start: flat, hydrostatic, with the steady-state velocity of the sway at t = 0,
-// whose horizontal momentum is rho0 int u dA = (F_hat - rho0 L H X w^2) / w (eq. 6, dP/dt = -F - M a_T;
-// linear_sloshing.test.cpp checks the identity by quadrature). Here rho0 sum_i V_i u_i, V_i = dx^2
-// (a midpoint rule over the dx-cells; sum_i m_i u_i would be 0.4 % higher, the hydrostatic
+// whose horizontal momentum is rho0 int u dA = (F_hat - rho0 L H X w^2) / w (eq. 6, dP/dt = -F - M
+// a_T; linear_sloshing.test.cpp checks the identity by quadrature). Here rho0 sum_i V_i u_i, V_i =
+// dx^2 (a midpoint rule over the dx-cells; sum_i m_i u_i would be 0.4 % higher, the hydrostatic
 // compression of the Tait fluid) against it at dx = H/10 and H/20: measured 4e-6 and 5e-7
 // (O(dx^2)); tolerance 1e-4.
 TEST(Sloshing, ForcedSwayStartsOnTheLinearSteadyState) {
@@ -350,20 +360,20 @@ TEST(Sloshing, ForcedSwayAgainstLinearTheory) {
   const double w1 = RectangularTank{1.0, 0.5, 9.81}.omega(1);
   for (double ratio : {0.7, 1.3}) {
     const double w = ratio * w1, T = 2 * std::numbers::pi / w, periods = ratio < 1 ? 4 : 6;
-    const Scene sc = scene("sloshing.json",
-                           {{"dx", 0.05},
-                            {"fluid", {{"initial", {{"type", "forced_sway"}}}}},
-                            {"tank_motion", {{"amplitude", 0.005}, {"omega", w}}},
-                            {"time", {{"end", periods * T}}},
-                            {"output", {{"probes", json::array()}}}});
+    const Scene sc = scene("sloshing.json", {{"dx", 0.05},
+                                             {"fluid", {{"initial", {{"type", "forced_sway"}}}}},
+                                             {"tank_motion", {{"amplitude", 0.005}, {"omega", w}}},
+                                             {"time", {{"end", periods * T}}},
+                                             {"output", {{"probes", json::array()}}}});
     const ForcedSwayResult r = forced_sway(sc, T);
     ASSERT_FALSE(r.recording.failure) << *r.recording.failure;
-    std::printf("forced sway %.1f omega_1, dx = H/10: mode 1 %.5e (linear %.5e, error %+.3e, "
-                "quadrature %.2e); mode 3 %.4e (linear %.4e); wall %.5e (linear %.5e, error "
-                "%+.3e); force %.4e N/m (linear %.4e, error %+.3e; beyond rigid: error %+.3e)\n",
-                ratio, r.mode1.s, r.mode1.theory, r.mode1.error(), r.mode1.c, r.mode3.s,
-                r.mode3.theory, r.wall.s, r.wall.theory, r.wall.error(), r.force.s,
-                r.force.theory, r.force.error(), r.sloshing_force_error());
+    std::printf(
+        "forced sway %.1f omega_1, dx = H/10: mode 1 %.5e (linear %.5e, error %+.3e, "
+        "quadrature %.2e); mode 3 %.4e (linear %.4e); wall %.5e (linear %.5e, error "
+        "%+.3e); force %.4e N/m (linear %.4e, error %+.3e; beyond rigid: error %+.3e)\n",
+        ratio, r.mode1.s, r.mode1.theory, r.mode1.error(), r.mode1.c, r.mode3.s, r.mode3.theory,
+        r.wall.s, r.wall.theory, r.wall.error(), r.force.s, r.force.theory, r.force.error(),
+        r.sloshing_force_error());
     EXPECT_NEAR(r.mode1.s / r.mode1.theory, 1.0, 0.04) << ratio;
     EXPECT_LT(std::abs(r.mode1.c), 0.06 * std::abs(r.mode1.s)) << ratio;
     EXPECT_NEAR(r.sloshing_force_error(), 0.0, 0.06) << ratio;

@@ -1,16 +1,17 @@
 // The references of the flow validations, checked against limits and independent computations:
 // linear sloshing of a swaying tank (linear_sloshing.hpp) and the elliptical-drop ODE
 // (elliptical_drop.hpp).
-#include "fsq/sph/elliptical_drop.hpp"
 #include "fsq/sph/linear_sloshing.hpp"
 
-#include <boost/math/quadrature/gauss_kronrod.hpp>
-#include <boost/numeric/odeint.hpp>
 #include <gtest/gtest.h>
 
 #include <array>
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <numbers>
+
+#include "fsq/sph/elliptical_drop.hpp"
 
 namespace fsq::sph {
 namespace {
@@ -80,8 +81,10 @@ TEST(LinearSloshing, SplitSumAgreesWithRawSum) {
       EXPECT_NEAR(fast.eta_amplitude(x), ref, 2e-5 * std::abs(fast.eta_amplitude(0)))
           << ratio << ' ' << x;
     }
-    std::printf("linear sway omega = %.1f omega_1, X = 5 mm: eta(0) = %.6e sin(wt) m, wall force "
-                "%.6e sin(wt) N/m\n", ratio, fast.eta_amplitude(0), fast.force_amplitude(1000));
+    std::printf(
+        "linear sway omega = %.1f omega_1, X = 5 mm: eta(0) = %.6e sin(wt) m, wall force "
+        "%.6e sin(wt) N/m\n",
+        ratio, fast.eta_amplitude(0), fast.force_amplitude(1000));
   }
 }
 
@@ -95,8 +98,8 @@ TEST(LinearSloshing, FromRestAgainstModalOdeIntegration) {
   const LinearSway s(tank, X, w);
   for (int n : {1, 3, 5}) {
     const double k = tank.wavenumber(n), wn = tank.omega(n);
-    const double cn = 2 / tank.L * gk([&](double x) { return (x - tank.L / 2) * std::cos(k * x); },
-                                      0.0, tank.L);
+    const double cn =
+        2 / tank.L * gk([&](double x) { return (x - tank.L / 2) * std::cos(k * x); }, 0.0, tank.L);
     const double kappa = -wn * wn * cn / tank.g;
     using S = std::array<double, 2>;
     S y{0, 0};
@@ -129,9 +132,12 @@ TEST(LinearSloshing, WallForceAgainstMomentumOfTheFlow) {
   for (double ratio : {0.7, 1.3}) {
     const double X = 0.005, w = ratio * w1, rho = 1000;
     const LinearSway s(tank, X, w, 40);
-    const double P = rho * gk([&](double y) {
-      return gk([&](double x) { return s.velocity(x, y, 0)[0]; }, 0.0, tank.L);
-    }, 0.0, tank.H);
+    const double P =
+        rho * gk(
+                  [&](double y) {
+                    return gk([&](double x) { return s.velocity(x, y, 0)[0]; }, 0.0, tank.L);
+                  },
+                  0.0, tank.H);
     const double expected = (s.force_amplitude(rho) - rho * tank.L * tank.H * X * w * w) / w;
     EXPECT_NEAR(P / expected, 1.0, 1e-9) << ratio;
     for (auto [x, y] : {std::array<double, 2>{0.1, 0.45}, {0.8, 0.2}})

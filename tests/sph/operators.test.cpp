@@ -3,16 +3,17 @@
 // (B, C, D), the adjoint (discrete PVW) pairs (B,B), (C,C), (D,D), and what is refused. These
 // hold by construction of the pair coefficients (the tests named ...Identity); the controls
 // (std, S and the non-adjoint pairs violate them by far) show that the checks can fail.
-#include "fsq/sph/formulation.hpp"
-#include "fsq/sph/neighbours.hpp"
 #include "fsq/sph/operators.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <limits>
-#include <omp.h>
 #include <random>
+
+#include "fsq/sph/formulation.hpp"
+#include "fsq/sph/neighbours.hpp"
 
 namespace fsq::sph {
 namespace {
@@ -105,7 +106,8 @@ TEST_F(Fixture, CloudIsNotTrivial) {
 // (grad W_ij = -grad W_ji). Tolerance: 100 eps relative to the sum of |pair terms| (each pair
 // cancels exactly; only the summation order rounds).
 TEST_F(Fixture, AntisymmetricGradientsConserveMomentaIdentity) {
-  for (auto r : {momentum_residual(GradB{}), momentum_residual(GradC{}), momentum_residual(GradD{})}) {
+  for (auto r :
+       {momentum_residual(GradB{}), momentum_residual(GradC{}), momentum_residual(GradD{})}) {
     EXPECT_LT(r[0], 100 * kEps);
     EXPECT_LT(r[1], 100 * kEps);
   }
@@ -168,7 +170,8 @@ TEST_F(Fixture, GradientThreadCountBitIdentity) {
 // The identities hold for every kernel of the library (Wendland C2 and the cubic spline, support
 // 2h, h = 1.33 dx): same tolerances as above.
 TEST(OtherKernels, MomentumAndPVWIdentities) {
-  for (AnyKernel k : {AnyKernel(WendlandC2Kernel(1.33 * 0.05)), AnyKernel(CubicSplineKernel(1.33 * 0.05))}) {
+  for (AnyKernel k :
+       {AnyKernel(WendlandC2Kernel(1.33 * 0.05)), AnyKernel(CubicSplineKernel(1.33 * 0.05))}) {
     Cloud c = random_cloud(0.05, 11);
     const PairList pl = build_pairs(c, k);
     shepard_gamma(pl, c);

@@ -2,7 +2,6 @@
 // back and compared bitwise: they are written with 17 digits), the series CSV has one field per
 // header column, and a state with a NaN or a density far from rho0 is reported with the reason.
 #include "fsq/sph/output.hpp"
-#include "fsq/sph/validation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,14 +12,16 @@
 #include <string>
 #include <vector>
 
+#include "fsq/sph/validation.hpp"
+
 namespace fsq::sph {
 namespace {
 
 /// A small standing wave (Delta x = 0.1: 50 particles and their wall ghosts) after two steps, so
 /// that u, v, rho and p vary.
 Solver small_tank() {
-  Solver s(scene_file(std::string(FSQ_SOURCE_DIR) + "/scenes/sph/standing_wave.json",
-                      {{"dx", 0.1}}));
+  Solver s(
+      scene_file(std::string(FSQ_SOURCE_DIR) + "/scenes/sph/standing_wave.json", {{"dx", 0.1}}));
   s.step(1.0);
   s.step(1.0);
   return s;
@@ -35,8 +36,8 @@ std::vector<std::string> split(const std::string& line, char sep) {
 
 std::filesystem::path temp_dir() {
   const auto dir = std::filesystem::temp_directory_path() /
-                   std::string("fsq_sph_").append(
-                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+                   std::string("fsq_sph_")
+                       .append(::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::filesystem::create_directories(dir);
   return dir;
 }
@@ -58,7 +59,7 @@ TEST(Output, SnapshotCsvHoldsTheCloud) {
     ASSERT_EQ(f.size(), 8u) << line;
     for (int k = 0; k < 8; ++k) EXPECT_EQ(std::stod(f[k]), (*cols[k])[i]) << "row " << i;
   }
-  EXPECT_EQ(i, c.n_fluid);  // fluid rows only, no ghosts
+  EXPECT_EQ(i, c.n_fluid);         // fluid rows only, no ghosts
   EXPECT_GT(c.size(), c.n_fluid);  // there were ghosts to leave out
 }
 

@@ -43,7 +43,8 @@ inline pid_t spawn_fsq(const std::vector<std::string>& args, const std::string& 
   for (char** e = environ; *e != nullptr; ++e) {  // less the variables overridden
     const std::string entry = *e;
     bool overridden = false;
-    for (const auto& o : env) overridden = overridden || entry.starts_with(o.substr(0, o.find('=') + 1));
+    for (const auto& o : env)
+      overridden = overridden || entry.starts_with(o.substr(0, o.find('=') + 1));
     if (!overridden) envp.push_back(*e);
   }
   envp.push_back(nullptr);

@@ -49,9 +49,9 @@ double wave_g_second(const WavePiece& w, double t) {
 std::vector<WaveInterval> wave_partition(const WavePiece& w, double a, double b, double v_bound) {
   const double S = w.speed_bound(), acc = w.acceleration_bound();
   const double M3 = 6 * S * acc + 2 * v_bound * acc * w.k;
-  const std::vector<double> critical = lipschitz_roots([&](double t) { return wave_g_prime(w, t); },
-                                                       [&](double t) { return wave_g_second(w, t); },
-                                                       M3, a, b);
+  const std::vector<double> critical =
+      lipschitz_roots([&](double t) { return wave_g_prime(w, t); },
+                      [&](double t) { return wave_g_second(w, t); }, M3, a, b);
   std::vector<WaveInterval> out;
   double from = a;
   for (double t : critical) {
@@ -96,8 +96,9 @@ void WavePiece::set_anchor(double X, Vec2 x) {
 CurvePoint WavePiece::at(double t) const {
   const double beta = 0.5 * k * t;
   const double sb = std::sin(beta), cb = std::cos(beta);
-  const double cos_mid = cos_anchor * cb - sin_anchor * sb;             // cos(alpha + beta)
-  const double cos_end = cos_mid * cb - (sin_anchor * cb + cos_anchor * sb) * sb;  // cos(alpha + 2 beta)
+  const double cos_mid = cos_anchor * cb - sin_anchor * sb;  // cos(alpha + beta)
+  const double cos_end =
+      cos_mid * cb - (sin_anchor * cb + cos_anchor * sb) * sb;  // cos(alpha + 2 beta)
   const double dy = 2 * A * cos_mid * sb;
   const Vec2 v{anchor[0] + t, anchor[1] + dy};
   const double q = 2 * (anchor[0] * t + anchor[1] * dy) + t * t + dy * dy;

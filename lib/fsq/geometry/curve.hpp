@@ -79,7 +79,7 @@ struct ArcPiece {
 struct WavePiece {
   double A, k, phase, level = 0.0;
   double X_anchor = 0.0;
-  Vec2 anchor{};  ///< gamma(X_anchor) - x
+  Vec2 anchor{};                              ///< gamma(X_anchor) - x
   double cos_anchor = 1.0, sin_anchor = 0.0;  ///< cos, sin of the anchor's phase k X_anchor + phase
   double phase_anchor = 0.0;                  ///< that phase, reduced to [-pi, pi]
   /// Anchors the piece at gamma(X) (X_anchor, anchor and the phase's cos and sin), for centre x.

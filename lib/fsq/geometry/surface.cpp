@@ -353,7 +353,8 @@ Location locate(const Surface& s, Vec2 x, double delta) {
 bool in_fluid(const Surface& s, Vec2 x, double delta) {
   // the cheap test decides outside a band wider than the snapping distance and its own rounding
   const double band = 4 * snap_distance(x, length_scale(s), delta);
-  if (std::holds_alternative<FlatSurface>(s)) return x[1] <= 0 || locate(s, x, delta).kind != Location::Kind::outside;
+  if (std::holds_alternative<FlatSurface>(s))
+    return x[1] <= 0 || locate(s, x, delta).kind != Location::Kind::outside;
   if (const auto* w = std::get_if<WaveSurface>(&s)) {
     // the vertical gap bounds the distance from above and, over sqrt(1 + (A k)^2), from below
     const double gap = x[1] - wave_height(*w, x[0]);
@@ -408,8 +409,8 @@ std::vector<CurvePiece> pieces_near(const Surface& s, Vec2 x, double delta, cons
   }
   if (const auto* w = std::get_if<WaveSurface>(&s)) {
     const bool known = where.wave && where.wave->x == x && where.wave->reach >= delta;
-    WaveLocal local = known ? WaveLocal{wave_window(where.wave->piece, x, delta), 0.0}
-                            : wave_local(*w, x, delta);
+    WaveLocal local =
+        known ? WaveLocal{wave_window(where.wave->piece, x, delta), 0.0} : wave_local(*w, x, delta);
     if (on) {
       auto& wp = std::get<WavePiece>(local.piece.shape);
       wp.anchor = {0.0, 0.0};

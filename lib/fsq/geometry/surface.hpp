@@ -90,7 +90,8 @@ struct Location {
 Location locate(const Surface& s, Vec2 x, double delta);
 
 /// Whether x is in the fluid or on its boundary, exactly as locate() decides, but at the cost of a
-/// comparison where that decides it (a wave's height, a disc's distance): for sweeps of 10^7 points.
+/// comparison where that decides it (a wave's height, a disc's distance): for sweeps of 10^7
+/// points.
 bool in_fluid(const Surface& s, Vec2 x, double delta);
 
 /// Whether the fluid is convex (flat, a drop, a convex polygon): then a segment between two points

@@ -125,8 +125,10 @@ double GaussianKernel::W_gap(double r, double gap) const {
 
 void GaussianKernel::radial_moments_to_edge(RadialWeight weight, double gap, int n_max,
                                             double* out) const {
-  if (weight == RadialWeight::value) radial_tails(gap, n_max, -1, out, nullptr);
-  else radial_tails(gap, -1, n_max, nullptr, out);
+  if (weight == RadialWeight::value)
+    radial_tails(gap, n_max, -1, out, nullptr);
+  else
+    radial_tails(gap, -1, n_max, nullptr, out);
 }
 
 void GaussianKernel::radial_tails(double gap, int n_value, int n_gradient, double* value,
@@ -283,7 +285,8 @@ double PiecewisePolynomialKernel::w(int k, double q) const {
 
 double PiecewisePolynomialKernel::w_prime(int k, double q) const {
   const bool left = q - q_breaks_[k] <= q_breaks_[k + 1] - q;
-  return horner_derivative(left ? left_[k] : right_[k], q - (left ? q_breaks_[k] : q_breaks_[k + 1]));
+  return horner_derivative(left ? left_[k] : right_[k],
+                           q - (left ? q_breaks_[k] : q_breaks_[k + 1]));
 }
 
 double PiecewisePolynomialKernel::w_prime_over_q(int k, double q) const {
@@ -384,8 +387,8 @@ void PiecewisePolynomialKernel::radial_moments(RadialWeight weight, double rho1,
     // gradient weight r^{n+1} w'(q)/q = r^n w'(q) h): the 20-point rule is exact.
     for_each_gauss20_node(a, b, [&](double r, double wt) {
       const double q = r / h_;
-      const double kr = weight == RadialWeight::value ? c_ * w(k, q)
-                                                      : c_ * w_prime_over_q(k, q) / (h_ * h_);
+      const double kr =
+          weight == RadialWeight::value ? c_ * w(k, q) : c_ * w_prime_over_q(k, q) / (h_ * h_);
       double term = wt * r * kr;
       for (int n = 0; n <= n_max; ++n, term *= r) out[n] += term;
     });
@@ -402,9 +405,9 @@ WendlandC2Kernel::WendlandC2Kernel(double h)
 
 CubicSplineKernel::CubicSplineKernel(double h)
     // (2 - q)^3 / 4 = 2 - 3 q + 3/2 q^2 - 1/4 q^3
-    : PiecewisePolynomialKernel(h, 2, {0.0, 1.0, 2.0},
-                                {{{1.0, 0.0, -1.5, 0.75, 0.0, 0.0, 0.0},
-                                  {2.0, -3.0, 1.5, -0.25, 0.0, 0.0, 0.0}}}) {}
+    : PiecewisePolynomialKernel(
+          h, 2, {0.0, 1.0, 2.0},
+          {{{1.0, 0.0, -1.5, 0.75, 0.0, 0.0, 0.0}, {2.0, -3.0, 1.5, -0.25, 0.0, 0.0, 0.0}}}) {}
 
 AnyKernel make_kernel(const std::string& type, double h, double b) {
   if (type == "gaussian") return GaussianKernel(h, b);

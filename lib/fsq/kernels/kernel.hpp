@@ -52,15 +52,16 @@ class GaussianKernel {
   double tail() const { return tail_; }  ///< e^{-b^2}
 
   double W(double r) const;
-  double dW(double r) const;          ///< dW/dr
-  double dW_over_r(double r) const;   ///< (dW/dr)/r, finite at r = 0
+  double dW(double r) const;         ///< dW/dr
+  double dW_over_r(double r) const;  ///< (dW/dr)/r, finite at r = 0
   /// W(r) given also gap = delta - r to full relative accuracy (r itself may be rounded): near
   /// the support edge W ~ gap, and r alone would leave it with a relative error eps r / gap.
   double W_gap(double r, double gap) const;
   /// Interior radii where the kernel is not analytic: none for the Gaussian.
   std::span<const double> breakpoints() const { return {}; }
   void radial_moments(RadialWeight weight, double rho1, double rho2, int n_max, double* out) const;
-  /// out[n] = int_{delta - gap}^{delta} r^{n+1} K(r) dr, accurate relative to its size for small gap.
+  /// out[n] = int_{delta - gap}^{delta} r^{n+1} K(r) dr, accurate relative to its size for small
+  /// gap.
   void radial_moments_to_edge(RadialWeight weight, double gap, int n_max, double* out) const;
   /// Both weights at once (n_value or n_gradient < 0: that one is not wanted): the nodes near
   /// the edge share one exponential.
@@ -79,7 +80,8 @@ class GaussianKernel {
 
  private:
   void gaussian_radial_moments(double rho, int n_max, double* g) const;
-  void closed_form_moments(RadialWeight weight, double rho1, double rho2, int n_max, double* out) const;
+  void closed_form_moments(RadialWeight weight, double rho1, double rho2, int n_max,
+                           double* out) const;
   double h_, b_, delta_, c_, tail_;  // tail_ = exp(-b^2)
   /// int_rho^delta r^{n+1} e^{-r^2/h^2} dr (the kernel's Gaussian part, no truncation constant)
   /// to full relative accuracy for rho <= delta - h or rho <= delta / 2 (gaussian_tails in .cpp).
@@ -112,7 +114,8 @@ class PiecewisePolynomialKernel {
   std::span<const double> breakpoints() const { return {breaks_.data() + 1, size_t(pieces_ - 1)}; }
   void radial_moments(RadialWeight weight, double rho1, double rho2, int n_max, double* out) const;
   void radial_moments_to_edge(RadialWeight weight, double gap, int n_max, double* out) const;
-  void radial_tails(double gap, int n_value, int n_gradient, double* value, double* gradient) const {
+  void radial_tails(double gap, int n_value, int n_gradient, double* value,
+                    double* gradient) const {
     if (n_value >= 0) radial_moments_to_edge(RadialWeight::value, gap, n_value, value);
     if (n_gradient >= 0) radial_moments_to_edge(RadialWeight::gradient, gap, n_gradient, gradient);
   }

@@ -1,11 +1,11 @@
 #include "fsq/moments/chord_moments.hpp"
 
 #include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <type_traits>
-#include <cmath>
-#include <numbers>
-#include <limits>
 #include <vector>
 
 #include "fsq/numerics/gauss_kronrod.hpp"
@@ -293,7 +293,8 @@ int polynomial_chord_adaptive(const PiecewisePolynomialKernel& k, RadialWeight w
   auto integrand = [&](double xi, double* f) {
     const double s = (c - xi) * (c + xi);  // delta^2 - r^2, accurate near the chord's ends
     const double r = std::sqrt(delta * delta - s), gap = s / (delta + r);
-    const double kr = 2.0 * (weight == RadialWeight::value ? k.W_gap(r, gap) : k.dW_over_r_gap(r, gap));
+    const double kr =
+        2.0 * (weight == RadialWeight::value ? k.W_gap(r, gap) : k.dW_over_r_gap(r, gap));
     double p = 1.0;
     for (int q = 0; q < n_even; ++q, p *= xi * xi) f[q] = kr * p;
   };
@@ -310,15 +311,18 @@ namespace {
 int polynomial_chord(const PiecewisePolynomialKernel& k, RadialWeight weight, double eta, double c,
                      int i_max, double* value, double* error) {
   // Near the top of the disc the kernel is a small difference of O(1) monomials: there the
-  // adaptive rule on the edge-accurate kernel keeps the relative accuracy; elsewhere the closed form.
-  if (std::abs(eta) > 0.75 * k.support()) return polynomial_chord_adaptive(k, weight, eta, c, i_max, value, error);
+  // adaptive rule on the edge-accurate kernel keeps the relative accuracy; elsewhere the closed
+  // form.
+  if (std::abs(eta) > 0.75 * k.support())
+    return polynomial_chord_adaptive(k, weight, eta, c, i_max, value, error);
   zero(i_max, value, error);
   if (!(c > 0)) return 0;
   polynomial_chord_closed(k, weight, eta, c, i_max, value, error);
   // The binomial sums cancel for some chords (terms 10^3 times their sum): where the closed
   // form's round-off bound exceeds 1e-14 of a moment, the adaptive rule gives it to full accuracy.
   for (int i = 0; i <= i_max; i += 2)
-    if (error[i] > 1e-14 * std::abs(value[i])) return polynomial_chord_adaptive(k, weight, eta, c, i_max, value, error);
+    if (error[i] > 1e-14 * std::abs(value[i]))
+      return polynomial_chord_adaptive(k, weight, eta, c, i_max, value, error);
   return 1;
 }
 

@@ -23,8 +23,9 @@ constexpr double kPi = std::numbers::pi;
 // xi^i eta^j = sum_ab P_ab xi'^a eta'^b and J_ij = sum_ab P_ab J'_ab. The error: sum |P_ab| times
 // the local errors, plus the sum's rounding, 2 (i + j + 2) eps sum |P_ab J'_ab|.
 std::pair<std::vector<double>, std::vector<double>> rotate_moments(
-    double c, double s, int order, std::span<const MomentIndex> local, std::span<const double> value,
-    std::span<const double> error, std::span<const MomentIndex> global) {
+    double c, double s, int order, std::span<const MomentIndex> local,
+    std::span<const double> value, std::span<const double> error,
+    std::span<const MomentIndex> global) {
   const int m = order + 1;
   std::vector<double> local_value(m * m, 0.0), local_error(m * m, 0.0);
   for (std::size_t q = 0; q < local.size(); ++q) {
@@ -98,11 +99,11 @@ std::vector<double> sigma_cuts(const K& k, const GammaTable& table, const DiscVi
   auto add = [&](double sigma) {
     if (sigma > lo && sigma < hi) cuts.push_back(sigma);
   };
-  add(0.0);                // s = D: x* = x on the circle
-  add(delta - 2 * D);      // s = delta - D: the circle inside the support
+  add(0.0);            // s = D: x* = x on the circle
+  add(delta - 2 * D);  // s = delta - D: the circle inside the support
   for (double r : k.breakpoints()) {
-    add(r);                                  // s = D + r
-    add(D >= r ? -r : r - 2 * D);            // s = |D - r|
+    add(r);                        // s = D + r
+    add(D >= r ? -r : r - 2 * D);  // s = |D - r|
   }
   for (double b : table.breakpoints()) add(v.fluid_inside ? v.g - b : b - v.g);
   std::sort(cuts.begin(), cuts.end());
@@ -157,11 +158,12 @@ struct ArcMoments {
       // x* - x in the local frame: xi' = s cos theta - D without cancellation, eta' = s sin theta;
       // the arc's halves +-theta give 2 xi'^i eta'^j (j even)
       const double xr = sigma - 2 * s * half * half, yr = s * st;
-      for (std::size_t q = 0; q < nl; ++q) f[q] = 2 * w * ipow(xr, local[q].i) * ipow(yr, local[q].j);
+      for (std::size_t q = 0; q < nl; ++q)
+        f[q] = 2 * w * ipow(xr, local[q].i) * ipow(yr, local[q].j);
     };
     // G20-K41: one panel resolves the arc (the Gaussian in theta spans at most b widths)
-    const VectorIntegral r =
-        integrate_gauss_kronrod<41>(arc, std::span<const double>(breaks.data(), n_breaks), nl, rel_tol);
+    const VectorIntegral r = integrate_gauss_kronrod<41>(
+        arc, std::span<const double>(breaks.data(), n_breaks), nl, rel_tol);
     out.evaluations += r.evaluations;
     out.converged = out.converged && r.converged;
     // W'/r <= 0 for every fsq kernel: |xi^i eta^j W'/r| <= reach^{i+j} |W'/r|, so each
@@ -170,15 +172,15 @@ struct ArcMoments {
     for (std::size_t q = 0; q < nl; ++q) {
       m[q] = r.value[q];
       if (scale > 0)
-        inner_ratio = std::max(inner_ratio,
-                               r.error[q] / (std::pow(reach, local[q].i + local[q].j) * scale));
+        inner_ratio =
+            std::max(inner_ratio, r.error[q] / (std::pow(reach, local[q].i + local[q].j) * scale));
     }
   }
 };
 
 /// J'_ab in the local frame with its error, and the table error's two weights:
-/// int_band |W'/r| / Gamma*^2 and int_band |W'/r| phi (1 + phi) (the table error e + rho (1 - Gamma)
-/// moves phi by (e + rho (1 - Gamma)) / Gamma^2 <= e (1 + phi)^2 + rho phi (1 + phi)).
+/// int_band |W'/r| / Gamma*^2 and int_band |W'/r| phi (1 + phi) (the table error e + rho (1 -
+/// Gamma) moves phi by (e + rho (1 - Gamma)) / Gamma^2 <= e (1 + phi)^2 + rho phi (1 + phi)).
 struct LocalBand {
   std::vector<double> value, error;
   double table_weight = 0.0, table_relative_weight = 0.0;
@@ -189,7 +191,8 @@ struct LocalBand {
 template <RadialKernel K>
 LocalBand band_integral(const K& k, const GammaTable& table, const DiscView& v,
                         std::span<const MomentIndex> local, double lo, double hi,
-                        const MomentTable& mu_dW, int order, double rel_tol, InverseGammaMoments& out) {
+                        const MomentTable& mu_dW, int order, double rel_tol,
+                        InverseGammaMoments& out) {
   const std::size_t nl = local.size();
   LocalBand band(nl);
   const std::vector<double> cuts = sigma_cuts(k, table, v, lo, hi);
@@ -219,7 +222,8 @@ LocalBand band_integral(const K& k, const GammaTable& table, const DiscView& v,
       f[nl + 1] = jac * s * std::abs(m[0]) * phi * (1 + phi);
     };
     const double range[] = {0.0, kPi};
-    const auto r = integrate_gauss_kronrod<21>(integrand, range, nl + 2, rel_tol, kBandMaxPanels, abs_tol);
+    const auto r =
+        integrate_gauss_kronrod<21>(integrand, range, nl + 2, rel_tol, kBandMaxPanels, abs_tol);
     out.converged = out.converged && r.converged;
     for (std::size_t q = 0; q < nl; ++q) {
       band.value[q] += r.value[q];
@@ -229,7 +233,8 @@ LocalBand band_integral(const K& k, const GammaTable& table, const DiscView& v,
     band.table_relative_weight += r.value[nl + 1] + r.error[nl + 1];
   }
   for (std::size_t q = 0; q < nl; ++q)
-    band.error[q] += inner.inner_ratio * std::pow(v.reach, local[q].i + local[q].j) * std::abs(band.value[0]);
+    band.error[q] +=
+        inner.inner_ratio * std::pow(v.reach, local[q].i + local[q].j) * std::abs(band.value[0]);
   return band;
 }
 
@@ -323,7 +328,8 @@ std::pair<double, double> radial_integral(const K& k, const DiscSurface& disc, d
     std::sort(cuts.begin(), cuts.end());
     auto integrand = [&](double u, double* f) {
       const double r = a + (b - a) * 0.5 * (1 - std::cos(u));
-      const double gap = (delta - b) + (b - a) * 0.5 * (1 + std::cos(u));  // delta - r, accurate near delta
+      const double gap =
+          (delta - b) + (b - a) * 0.5 * (1 + std::cos(u));  // delta - r, accurate near delta
       const double jac = 0.5 * (b - a) * std::sin(u);
       CircleAngles omega{2 * kPi, 0.0};
       if (!full) {
@@ -334,8 +340,8 @@ std::pair<double, double> radial_integral(const K& k, const DiscSurface& disc, d
       f[1] = std::abs(f[0]) * (r / k.h()) * (r / k.h());
     };
     const double not_chased[] = {0.0, std::numeric_limits<double>::infinity()};
-    const VectorIntegral v =
-        integrate_gauss_kronrod<21>(integrand, cuts, 2, kSampleTolerance, kSampleMaxPanels, not_chased);
+    const VectorIntegral v = integrate_gauss_kronrod<21>(integrand, cuts, 2, kSampleTolerance,
+                                                         kSampleMaxPanels, not_chased);
     sum += v.value[0];
     error += v.error[0];
     l1 += v.l1[0];
@@ -371,7 +377,8 @@ std::pair<double, double> disc_gamma_complement(const AnyKernel& kernel, const D
 }
 
 std::vector<double> disc_gamma_breakpoints(const AnyKernel& kernel, const DiscSurface& disc) {
-  const double delta = std::visit([](const auto& k) { return k.support(); }, kernel), R = disc.radius;
+  const double delta = std::visit([](const auto&k) { return k.support(); }, kernel),
+               R = disc.radius;
   std::vector<double> radii{delta}, out;
   std::visit(
       [&](const auto& k) {

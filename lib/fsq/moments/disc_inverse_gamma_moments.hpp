@@ -10,7 +10,8 @@
 // coordinates about the centre, x* = c + s (cos psi, sin psi), psi = beta + theta with beta the
 // direction of x - c:
 //
-//   J_ij = int_band phi(s) s M_ij(s) ds,  M_ij(s) = int_{|theta| < theta_m(s)} xi^i eta^j W'/r dtheta,
+//   J_ij = int_band phi(s) s M_ij(s) ds,  M_ij(s) = int_{|theta| < theta_m(s)} xi^i eta^j W'/r
+//   dtheta,
 //
 // the arc of the circle of radius s inside the support, cos theta_m = (s^2 + D^2 - delta^2)/(2 s D)
 // (D = |x - c|; the whole circle when s + D <= delta). M_ij(s) has square-root behaviour where the
@@ -34,26 +35,28 @@
 //
 // A disc smaller than the support (R < delta): phi is nonzero on the whole drop (0 <= s < R) or on
 // R < s < R + delta, and Gamma(depth) has further non-smooth depths, where the circle of radius
-// rho about x* (rho = delta or a kernel breakpoint) holds the whole drop (rho = 2R - D) or the whole
-// cavity (rho = 2R + D): disc_gamma_breakpoints(). There omega(r) of disc_gamma_complement() becomes
-// 2 pi (drop) or 0 (cavity) beyond r = 2R - D (D + 2R), split there; the table (disc_gamma_table())
-// takes those depths as extra breakpoints with the cosine map at both panel ends (gamma_table.hpp),
-// and the outer integral below is split at them as at the flat ones. The support may then hold the
-// whole drop (|x - c| + R <= delta): the circles s about c lie wholly in it (theta_m = pi).
+// rho about x* (rho = delta or a kernel breakpoint) holds the whole drop (rho = 2R - D) or the
+// whole cavity (rho = 2R + D): disc_gamma_breakpoints(). There omega(r) of disc_gamma_complement()
+// becomes 2 pi (drop) or 0 (cavity) beyond r = 2R - D (D + 2R), split there; the table
+// (disc_gamma_table()) takes those depths as extra breakpoints with the cosine map at both panel
+// ends (gamma_table.hpp), and the outer integral below is split at them as at the flat ones. The
+// support may then hold the whole drop (|x - c| + R <= delta): the circles s about c lie wholly in
+// it (theta_m = pi).
 #pragma once
 
+#include "fsq/geometry/surface.hpp"
 #include "fsq/moments/gamma_table.hpp"
 #include "fsq/moments/inverse_gamma_moments.hpp"
-#include "fsq/geometry/surface.hpp"
 
 namespace fsq {
 
-/// 1 - Gamma at depth D in [0, delta] below a disc's surface (D <= R for a drop), by the radial integral
+/// 1 - Gamma at depth D in [0, delta] below a disc's surface (D <= R for a drop), by the radial
+/// integral
 ///   1 - Gamma = int_D^delta r W(r) omega(r) dr,
 /// omega(r) the angle of the circle of radius r about x that lies outside the fluid:
-/// 4 asin sqrt(w/2), w = (r - D)(r - D + 2R)/(2 s r) for a drop (s = R - D), w = (r - D)(2R + D - r)/
-/// (2 s r) for a cavity (s = R + D), factored so that w is accurate as r -> D; r = D + (delta - D)
-/// (1 - cos u)/2 makes the square root at r = D analytic. Returns {1 - Gamma, error estimate}:
+/// 4 asin sqrt(w/2), w = (r - D)(r - D + 2R)/(2 s r) for a drop (s = R - D), w = (r - D)(2R + D -
+/// r)/ (2 s r) for a cavity (s = R + D), factored so that w is accurate as r -> D; r = D + (delta -
+/// D) (1 - cos u)/2 makes the square root at r = D analytic. Returns {1 - Gamma, error estimate}:
 /// the adaptive rule's, plus the kernel's rounding ((8 + 4 b^2) eps for the Gaussian) relative to
 /// the value. This is the sampler of the disc's GammaTable: accurate relative to 1 - Gamma itself.
 std::pair<double, double> disc_gamma_complement(const AnyKernel& kernel, const DiscSurface& disc,

@@ -138,7 +138,8 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel_any, const Gamma
     };
     const double range[] = {0.0, std::numbers::pi};
     // smooth on each piece after the substitution: the G20-K41 rule needs the fewest nodes
-    const auto r = integrate_gauss_kronrod<41, true>(integrand, range, m, rel_tol, kBandMaxPanels, abs_tol);
+    const auto r =
+        integrate_gauss_kronrod<41, true>(integrand, range, m, rel_tol, kBandMaxPanels, abs_tol);
     // J is needed only to the accuracy of nu = mu + J: a band far thinner than the support (a
     // point near depth 2 delta) may stop at the panel limit on its own round-off and still be
     // well within that (judged below, once J is summed)
@@ -166,7 +167,8 @@ InverseGammaMoments inverse_gamma_moments(const AnyKernel& kernel, const GammaTa
                                           double depth, const MomentTable& mu_dW, int order,
                                           double rel_tol) {
   return std::visit(
-      [&](const auto& k) { return compute(k, kernel, table, depth, mu_dW, order, rel_tol); }, kernel);
+      [&](const auto& k) { return compute(k, kernel, table, depth, mu_dW, order, rel_tol); },
+      kernel);
 }
 
 }  // namespace fsq

@@ -1,15 +1,15 @@
 #include "fsq/moments/flat_moments.hpp"
 
-#include <boost/math/special_functions/beta.hpp>
 #include <array>
+#include <boost/math/special_functions/beta.hpp>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <numbers>
 #include <stdexcept>
 
-#include "fsq/numerics/chebyshev_series.hpp"
 #include "fsq/moments/chord_moments.hpp"
+#include "fsq/numerics/chebyshev_series.hpp"
 #include "fsq/numerics/gauss_kronrod.hpp"
 
 namespace fsq {
@@ -113,7 +113,9 @@ class GaussianCapTable {
   /// the general path forms at every call).
   double full() const { return full_; }
   bool ok() const { return series_.ok(); }
-  bool matches(const GaussianKernel& k) const { return k.h() == h_ && k.b() == b_ && k.support() == delta_; }
+  bool matches(const GaussianKernel& k) const {
+    return k.h() == h_ && k.b() == b_ && k.support() == delta_;
+  }
   double error() const { return series_.error(); }
   /// Whether the series is as good as gaussian_cap at this tolerance would promise at its worst
   /// (rel_tol x the largest L1 norm + the samples' rounding estimate, which gaussian_cap adds too).
@@ -161,7 +163,8 @@ VectorIntegral polar_cap(const PiecewisePolynomialKernel& k, double d, FlatMomen
   std::sort(cuts.begin(), cuts.end());
   auto integrand = [&](double tau, double* f) {
     // sin, cos of theta0 + tau by the addition theorem: accurate when theta is near pi/2
-    const double st = std::sin(tau), ct = std::cos(tau), sh = std::sin(tau / 2), ch = std::cos(tau / 2);
+    const double st = std::sin(tau), ct = std::cos(tau), sh = std::sin(tau / 2),
+                 ch = std::cos(tau / 2);
     const double s = sin0 * ct + cos0 * st, c = cos0 * ct - sin0 * st;
     const double gap = 2 * delta * (cos0 * ch - sin0 * sh) * sh / s;
     double rw[kMaxRadialOrder + 1], rd[kMaxRadialOrder + 1];
@@ -177,8 +180,10 @@ VectorIntegral polar_cap(const PiecewisePolynomialKernel& k, double d, FlatMomen
 }
 
 template <RadialKernel K>
-FlatMoments flat_moments_for(const K& k, double d, FlatMomentOrders orders, double rel_tol, bool use_series) {
-  if (!(d >= 0.0) || !std::isfinite(d)) throw std::invalid_argument("depth must be >= 0 and finite");
+FlatMoments flat_moments_for(const K& k, double d, FlatMomentOrders orders, double rel_tol,
+                             bool use_series) {
+  if (!(d >= 0.0) || !std::isfinite(d))
+    throw std::invalid_argument("depth must be >= 0 and finite");
   const double delta = k.support();
   FlatMoments out;
   out.depth = d;
@@ -194,7 +199,8 @@ FlatMoments flat_moments_for(const K& k, double d, FlatMomentOrders orders, doub
       if (table.serves(rel_tol)) {
         const double full = table.full();
         const double cap = d < delta ? table.at_depth(d) : 0.0;
-        const double e = (d < delta ? table.error() : 0.0) + 4 * kEps * (std::abs(full) + std::abs(cap));
+        const double e =
+            (d < delta ? table.error() : 0.0) + 4 * kEps * (std::abs(full) + std::abs(cap));
         out.W.set(0, 0, full - cap, e);
         out.evaluations = 1;
         return out;
@@ -253,7 +259,8 @@ double full_circle_trig_moment(int i, int j) {
   static const auto table = [] {
     std::array<std::array<double, kN>, kN> t{};
     for (int a = 0; a < kN; a += 2)
-      for (int b = 0; b < kN; b += 2) t[a][b] = 2.0 * boost::math::beta((a + 1) / 2.0, (b + 1) / 2.0);
+      for (int b = 0; b < kN; b += 2)
+        t[a][b] = 2.0 * boost::math::beta((a + 1) / 2.0, (b + 1) / 2.0);
     return t;
   }();
   if (i < kN && j < kN) return table[i][j];
@@ -290,12 +297,13 @@ std::pair<double, double> flat_gamma_complement(const AnyKernel& kernel, double 
 
 FlatMoments flat_moments(const AnyKernel& kernel, double depth, FlatMomentOrders orders,
                          double rel_tol) {
-  return std::visit([&](const auto& k) { return flat_moments_for(k, depth, orders, rel_tol, true); },
-                    kernel);
+  return std::visit(
+      [&](const auto& k) { return flat_moments_for(k, depth, orders, rel_tol, true); }, kernel);
 }
 
 FlatMoments flat_moments(const AnyKernel& kernel, double depth, FlatMomentOrders orders) {
-  return std::visit([&](const auto& k) { return flat_moments_for(k, depth, orders, 1e-14, false); }, kernel);
+  return std::visit([&](const auto& k) { return flat_moments_for(k, depth, orders, 1e-14, false); },
+                    kernel);
 }
 
 }  // namespace fsq

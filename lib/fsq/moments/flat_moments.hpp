@@ -57,10 +57,10 @@ struct FlatMomentOrders {
 };
 
 struct FlatMoments {
-  double depth = 0.0;   ///< d = -y >= 0
+  double depth = 0.0;  ///< d = -y >= 0
   MomentTable W, dW;
   std::vector<double> chord, chord_error;  ///< sigma_i and its estimate
-  int evaluations = 0;  ///< integrand evaluations used (radial-moment sets)
+  int evaluations = 0;                     ///< integrand evaluations used (radial-moment sets)
   bool converged = true;
 };
 
@@ -68,7 +68,8 @@ struct FlatMoments {
 /// each moment's L1 norm. A Gaussian request for mu^W_00 alone (orders {0, -1, -1}: Gamma) is
 /// answered from a Chebyshev series of the cap (flat_moments.cpp, GaussianCapTable), whose error
 /// estimate is absolute (~1e-14) rather than relative to the cap.
-FlatMoments flat_moments(const AnyKernel& kernel, double depth, FlatMomentOrders orders, double rel_tol);
+FlatMoments flat_moments(const AnyKernel& kernel, double depth, FlatMomentOrders orders,
+                         double rel_tol);
 /// The same at rel_tol = 1e-14 by the adaptive rule only, never the series: what a table of
 /// Gamma(depth) samples (gamma_table.cpp), whose relative error near the support edge must stay
 /// relative to 1 - Gamma (a series' absolute bound would swamp it there).

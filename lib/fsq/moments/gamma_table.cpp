@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "fsq/numerics/chebyshev_series.hpp"
 #include "fsq/moments/flat_moments.hpp"
+#include "fsq/numerics/chebyshev_series.hpp"
 
 namespace fsq {
 namespace {
@@ -36,8 +36,8 @@ struct GammaTable::Panel {
   double d_left;          // D = d_left + (d_right - d_left)(1 - cos t)/2, t in [0, pi]
   bool cosine;
   gsl_cheb_series* series;  // the absolute form: 1 - Gamma (null in the relative form)
-  std::size_t used_order;  // coefficients beyond it are below 1e-18 of the largest: not evaluated
-  LogSeries log;           // the relative form
+  std::size_t used_order;   // coefficients beyond it are below 1e-18 of the largest: not evaluated
+  LogSeries log;            // the relative form
 };
 
 namespace {
@@ -220,7 +220,8 @@ void GammaTable::build(const AnyKernel& kernel, const DepthGamma& gamma_at_depth
     for (int q = 0; q <= order; ++q) largest = std::max(largest, std::abs(coeffs[q]));
     while (panel.used_order > 1 && std::abs(coeffs[panel.used_order]) < 1e-18 * largest)
       --panel.used_order;
-    // A posteriori check (of the truncated series, as evaluated) at the midpoints between Chebyshev nodes' images (2 order points).
+    // A posteriori check (of the truncated series, as evaluated) at the midpoints between Chebyshev
+    // nodes' images (2 order points).
     double max_diff = 0.0;
     const int checks = 2 * order;
     for (int q = 0; q < checks; ++q) {
@@ -251,7 +252,8 @@ void GammaTable::build(const AnyKernel& kernel, const DepthGamma& gamma_at_depth
   for (const auto& [c, e] : all_samples) {
     if (!(c > 0)) continue;
     const double rho = e / c, candidate = excess_over(rho);
-    if (candidate + rho / 4 < excess + relative_error_ / 4) excess = candidate, relative_error_ = rho;
+    if (candidate + rho / 4 < excess + relative_error_ / 4)
+      excess = candidate, relative_error_ = rho;
   }
   error_ += excess;
 }
@@ -441,8 +443,9 @@ double GammaTable::stored_value(double depth) const {
       if (p.cosine) {
         // u = 2 asin sqrt((D - a)/(b - a)), from the nearer end (accurate there)
         const double width = p.d_right - p.d_left, below = std::max(depth - p.d_left, 0.0);
-        const double u = below <= 0.5 * width ? 2 * std::asin(std::sqrt(below / width))
-                                              : M_PI - 2 * std::asin(std::sqrt((p.d_right - depth) / width));
+        const double u = below <= 0.5 * width
+                             ? 2 * std::asin(std::sqrt(below / width))
+                             : M_PI - 2 * std::asin(std::sqrt((p.d_right - depth) / width));
         return evaluate(p.series, p.used_order, std::clamp(u, 0.0, M_PI));
       }
       const double t = std::sqrt(std::max(p.d_right - depth, 0.0));

@@ -89,8 +89,8 @@ class GammaTable {
   struct Panel;
   std::vector<Panel> panels_;
   std::vector<double> inner_breaks_;
-  void build(const AnyKernel& kernel, const DepthGamma& gamma_at_depth, const std::vector<double>& extra_breaks,
-             bool cosine_map, int order);
+  void build(const AnyKernel& kernel, const DepthGamma& gamma_at_depth,
+             const std::vector<double>& extra_breaks, bool cosine_map, int order);
   double stored_value(double depth) const;
   void set_breaks(const AnyKernel& kernel, const std::vector<double>& extra_breaks);
   std::vector<double> panel_ends(const AnyKernel& kernel) const;

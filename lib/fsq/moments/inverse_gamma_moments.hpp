@@ -11,10 +11,10 @@
 // detail/polar_band_moments.hpp); all assemble nu here.
 #pragma once
 
-#include "fsq/moments/flat_moments.hpp"
-
 #include <span>
 #include <vector>
+
+#include "fsq/moments/flat_moments.hpp"
 
 namespace fsq {
 
@@ -38,9 +38,10 @@ struct MomentIndex {
 /// accuracy of nu = mu + J, rel_tol delta^{i+j} |mu_00|, here split into `shares` equal parts
 /// (pieces, and whatever else the error passes through); `extra` further components (error
 /// weights, whose estimates are added to them) get no limit. Where phi is small its rounding is
-/// all the relative precision the integrand has: J's own L1 norm would be chased to the panel limit.
-std::vector<double> band_tolerances(std::span<const MomentIndex> comps, double rel_tol, double delta,
-                                    double mu00, double shares, std::size_t extra);
+/// all the relative precision the integrand has: J's own L1 norm would be chased to the panel
+/// limit.
+std::vector<double> band_tolerances(std::span<const MomentIndex> comps, double rel_tol,
+                                    double delta, double mu00, double shares, std::size_t extra);
 
 /// Fills nu_ij = mu^dW_ij + J_ij for the listed (i, j) with the error: mu's, J's, Gamma(x*)'s
 /// through phi, delta^{i+j} gamma_error (a bound on int_band |W'/r| |d phi|: for a table with
@@ -49,6 +50,7 @@ std::vector<double> band_tolerances(std::span<const MomentIndex> comps, double r
 /// magnitudes.
 void assemble_inverse_gamma_moments(MomentTable& nu, const MomentTable& mu_dW,
                                     std::span<const MomentIndex> comps, std::span<const double> J,
-                                    std::span<const double> J_error, double delta, double gamma_error);
+                                    std::span<const double> J_error, double delta,
+                                    double gamma_error);
 
 }  // namespace fsq

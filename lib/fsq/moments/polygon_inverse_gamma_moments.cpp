@@ -83,7 +83,8 @@ void ray_crossings(Vec2 x, Vec2 e, const Circle& c, double t_max, std::vector<do
 // int_rho^delta r W dr = A [h^2/2 (e^{-rho^2/h^2} - E) - E (delta^2 - rho^2)/2]. On a side at
 // signed distance c (x* on its fluid side: c > 0), with s along it from the foot of x* and
 // phi = atan(s/|c|), rho = |c| sec phi and dtheta = sign(c) dphi, so that
-//   int e^{-c^2 sec^2 phi / h^2} dphi = int e^{-(c/h)^2 (1 + a^2)} da / (1 + a^2) = 2 pi [T(sqrt2 |c|/h, a)]
+//   int e^{-c^2 sec^2 phi / h^2} dphi = int e^{-(c/h)^2 (1 + a^2)} da / (1 + a^2) = 2 pi [T(sqrt2
+//   |c|/h, a)]
 // (Owen's T function, Boost) between a = s1/|c| and s2/|c|, and int sec^2 phi dphi = (s2 - s1)/|c|:
 //   side = sign(c) A [pi h^2 dT - E/2 ((h^2 + delta^2) dphi - |c| (s2 - s1))].
 // Owen's T runs in double (Boost's default promotes a double argument to long double, several
@@ -110,9 +111,11 @@ PolygonGammaComplement gaussian_polygon_complement(const GaussianKernel& k,
     const double s1 = std::max(side.s0 - foot, -half), s2 = std::min(side.s1 - foot, half);
     if (!(s2 > s1)) continue;
     const double a1 = s1 / ac, a2 = s2 / ac;
-    const double dT = boost::math::owens_t(hT * ac, a2, OwensPolicy()) - boost::math::owens_t(hT * ac, a1, OwensPolicy());
+    const double dT = boost::math::owens_t(hT * ac, a2, OwensPolicy()) -
+                      boost::math::owens_t(hT * ac, a1, OwensPolicy());
     const double dphi = std::atan(a2) - std::atan(a1);
-    const double t1 = kPi * h * h * dT, t2 = 0.5 * E * (h * h + delta * delta) * dphi, t3 = 0.5 * E * ac * (s2 - s1);
+    const double t1 = kPi * h * h * dT, t2 = 0.5 * E * (h * h + delta * delta) * dphi,
+                 t3 = 0.5 * E * ac * (s2 - s1);
     sum += std::copysign(A * (t1 - t2 + t3), c);
     magnitude += A * (std::abs(t1) + std::abs(t2) + std::abs(t3));
     owens += A * kPi * h * h * 2 * kOwensTAbs;
@@ -174,11 +177,13 @@ std::vector<double> angular_events(Loci& loci, const std::vector<double>& radii,
   const auto& segments = loci.segments;
   auto& event_points = loci.event_points;
   for (std::size_t a = 0; a < segments.size(); ++a) {
-    for (std::size_t b = a + 1; b < segments.size(); ++b) intersect(segments[a], segments[b], event_points);
+    for (std::size_t b = a + 1; b < segments.size(); ++b)
+      intersect(segments[a], segments[b], event_points);
     for (const Circle& c : all_circles) intersect(segments[a], c, event_points);
   }
   for (std::size_t a = 0; a < all_circles.size(); ++a)
-    for (std::size_t b = a + 1; b < all_circles.size(); ++b) intersect(all_circles[a], all_circles[b], event_points);
+    for (std::size_t b = a + 1; b < all_circles.size(); ++b)
+      intersect(all_circles[a], all_circles[b], event_points);
   std::vector<double> events;
   const double near = 1e-14 * delta;
   for (Vec2 p : event_points) {
@@ -264,16 +269,18 @@ PolygonGammaComplement polygon_gamma_complement(const GaussianKernel& kernel,
   return gaussian_polygon_complement(kernel, frame.sides(), p);
 }
 
-PolygonGammaComplement polygon_gamma_complement(const GaussianKernel& kernel, const PolygonSurface& polygon, Vec2 x) {
+PolygonGammaComplement polygon_gamma_complement(const GaussianKernel& kernel,
+                                                const PolygonSurface& polygon, Vec2 x) {
   return gaussian_polygon_complement(
       kernel, PolygonFrame(polygon.vertices, x, 2 * kernel.support()).sides(), {0.0, 0.0});
 }
 
-InverseGammaMoments polygon_inverse_gamma_moments(const AnyKernel& kernel, const PolygonSurface& polygon,
-                                                  Vec2 x, const MomentTable& mu_dW, int order,
+InverseGammaMoments polygon_inverse_gamma_moments(const AnyKernel& kernel,
+                                                  const PolygonSurface& polygon, Vec2 x,
+                                                  const MomentTable& mu_dW, int order,
                                                   double rel_tol) {
-  return std::visit([&](const auto& k) { return compute(k, kernel, polygon, x, mu_dW, order, rel_tol); },
-                    kernel);
+  return std::visit(
+      [&](const auto& k) { return compute(k, kernel, polygon, x, mu_dW, order, rel_tol); }, kernel);
 }
 
 }  // namespace fsq

@@ -3,7 +3,8 @@
 // serves, unlike under the flat surface (flat_inverse_gamma_moments.hpp) or a disc
 // (disc_inverse_gamma_moments.hpp):
 //
-//   nu_ij = mu^dW_ij + J_ij,  J_ij = int_{Omega*} xi^i eta^j W'(r)/r phi(x*) dA,  phi = 1/Gamma - 1,
+//   nu_ij = mu^dW_ij + J_ij,  J_ij = int_{Omega*} xi^i eta^j W'(r)/r phi(x*) dA,  phi = 1/Gamma -
+//   1,
 //
 // phi nonzero only in the band of the x* within delta of a side. In polar coordinates about x,
 //
@@ -39,11 +40,11 @@
 // (docs/performance.md). An oracle, not a fast path.
 #pragma once
 
-#include "fsq/moments/inverse_gamma_moments.hpp"
-#include "fsq/kernels/kernel.hpp"
-#include "fsq/geometry/surface.hpp"
-
 #include <utility>
+
+#include "fsq/geometry/surface.hpp"
+#include "fsq/kernels/kernel.hpp"
+#include "fsq/moments/inverse_gamma_moments.hpp"
 
 namespace fsq {
 
@@ -55,7 +56,8 @@ namespace fsq {
 struct PolygonGammaComplement {
   double value = 0.0, error = 0.0, magnitude = 0.0;
 };
-PolygonGammaComplement polygon_gamma_complement(const GaussianKernel& kernel, const PolygonSurface& polygon, Vec2 x);
+PolygonGammaComplement polygon_gamma_complement(const GaussianKernel& kernel,
+                                                const PolygonSurface& polygon, Vec2 x);
 /// The same at p, an offset from the frame's centre (polygon_frame.hpp; its sides within delta of
 /// p must lie within its reach).
 PolygonGammaComplement polygon_gamma_complement(const GaussianKernel& kernel,
@@ -63,8 +65,9 @@ PolygonGammaComplement polygon_gamma_complement(const GaussianKernel& kernel,
 
 /// nu_ij, i + j <= order, for a centre x in the polygon's fluid (or on its boundary), given
 /// mu^dW at x to that order (from support_moments).
-InverseGammaMoments polygon_inverse_gamma_moments(const AnyKernel& kernel, const PolygonSurface& polygon,
-                                                  Vec2 x, const MomentTable& mu_dW, int order,
+InverseGammaMoments polygon_inverse_gamma_moments(const AnyKernel& kernel,
+                                                  const PolygonSurface& polygon, Vec2 x,
+                                                  const MomentTable& mu_dW, int order,
                                                   double rel_tol = 1e-14);
 
 }  // namespace fsq

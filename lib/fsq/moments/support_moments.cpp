@@ -9,9 +9,9 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "fsq/kernels/detail/gaussian_tail_table.hpp"
 #include "fsq/moments/detail/curved_gamma.hpp"
 #include "fsq/numerics/gauss_kronrod.hpp"
-#include "fsq/kernels/detail/gaussian_tail_table.hpp"
 
 namespace fsq {
 namespace {
@@ -245,15 +245,15 @@ std::vector<double> tail_allowance(const K& kernel, const Location& where, Momen
   const double d = std::min(where.distance, kernel.support());
   if (where.kind != Location::Kind::inside || !(d > 0) || intervals == 0) return allowance;
   std::size_t c = 0;
-  for (const auto& [weight, n] : {std::pair{RadialWeight::value, orders.W},
-                                  std::pair{RadialWeight::gradient, orders.dW}}) {
+  for (const auto& [weight, n] :
+       {std::pair{RadialWeight::value, orders.W}, std::pair{RadialWeight::gradient, orders.dW}}) {
     if (n < 0) continue;
     double radial[kMaxRadialOrder + 1];
     kernel.radial_moments(weight, 0.0, d, n, radial);
     for (int i = 0; i <= n; ++i)
       for (int j = 0; i + j <= n; ++j)
-        allowance[c++] = rel_tol * std::abs(radial[i + j]) * 2 * std::beta(0.5 * (i + 1), 0.5 * (j + 1)) /
-                         double(intervals);
+        allowance[c++] = rel_tol * std::abs(radial[i + j]) * 2 *
+                         std::beta(0.5 * (i + 1), 0.5 * (j + 1)) / double(intervals);
   }
   return allowance;
 }
@@ -400,7 +400,8 @@ const GaussianTailTable* tail_table_for([[maybe_unused]] const K& kernel,
                                         [[maybe_unused]] MomentOrders orders) {
   if constexpr (std::is_same_v<K, GaussianKernel>) {
     if (!pieces.empty() && std::max(orders.W, orders.dW) >= 0) {
-      const GaussianTailTable& t = GaussianTailTable::of(kernel, orders.W, orders.dW, orders.surface >= 0);
+      const GaussianTailTable& t =
+          GaussianTailTable::of(kernel, orders.W, orders.dW, orders.surface >= 0);
       if (t.ok()) return &t;
     }
   }
@@ -447,11 +448,11 @@ struct ConeDecomposition {
         const auto [t, dt] = plan.map(u);
         integrand.eval(t, dt, o);
       };
-      const VectorIntegral r =
-          plan.w > 0
-              ? integrate_gauss_kronrod<41>(in_u, plan.breaks, m, rel_tol, kIntervalMaxPanels, allowance)
-              : integrate_gauss_kronrod<41>(integrand, plan.breaks, m, rel_tol, kIntervalMaxPanels,
-                                            allowance);
+      const VectorIntegral r = plan.w > 0
+                                   ? integrate_gauss_kronrod<41>(in_u, plan.breaks, m, rel_tol,
+                                                                 kIntervalMaxPanels, allowance)
+                                   : integrate_gauss_kronrod<41>(integrand, plan.breaks, m, rel_tol,
+                                                                 kIntervalMaxPanels, allowance);
       out.evaluations += r.evaluations;
       out.converged = out.converged && r.converged;
       for (std::size_t c = 0; c < m; ++c) {
@@ -474,7 +475,8 @@ struct ConeDecomposition {
     const RadialMoments edge = radial_moments_to(kernel, (1 - kEdgeGap) * delta, orders);
     double growth = 1.0;
     for (int k = 0; k <= orders.W; ++k) growth = std::max(growth, std::abs(full.W[k] / edge.W[k]));
-    for (int k = 0; k <= orders.dW; ++k) growth = std::max(growth, std::abs(full.dW[k] / edge.dW[k]));
+    for (int k = 0; k <= orders.dW; ++k)
+      growth = std::max(growth, std::abs(full.dW[k] / edge.dW[k]));
     return std::max(kernel.inner_rounding(), rounding * (growth - 1) + kEps * growth);
   }
 };
@@ -501,7 +503,8 @@ struct ErrorTerms {
   double geometry_of(int n) const { return direct ? (n + 2) * geometry / delta : geometry_factor; }
   double graze_bound(double weight_max, bool area) const {
     if (!(graze > 0)) return 0.0;
-    return (area ? 2 * std::numbers::pi * delta * graze : 2 * std::numbers::pi * delta) * weight_max;
+    return (area ? 2 * std::numbers::pi * delta * graze : 2 * std::numbers::pi * delta) *
+           weight_max;
   }
 };
 
@@ -565,7 +568,8 @@ void fill_surface(SupportMoments& out, int ns, std::size_t offset, std::size_t s
   for (int i = 0; i <= ns; ++i) {
     for (int j = 0; i + j <= ns; ++j) {
       const std::size_t cx = offset + std::size_t(idx(i, j)), cy = cx + size;
-      const double fx = e.snap * (i + j + 2 * b * b + 2) / delta + e.node_rounding + e.geometry_factor;
+      const double fx =
+          e.snap * (i + j + 2 * b * b + 2) / delta + e.node_rounding + e.geometry_factor;
       const double missed = e.graze_bound(e.W_graze, false) * std::pow(delta, i + j);
       out.surface_x.set(i, j, sums.sum[cx], sums.err[cx] + fx * sums.l1[cx] + missed);
       out.surface_y.set(i, j, sums.sum[cy], sums.err[cy] + fx * sums.l1[cy] + missed);
@@ -599,8 +603,8 @@ SupportMoments integrate(const K& kernel, Location where, const std::vector<Curv
   const IntervalSums sums = cone.integrate_intervals(intervals, allowance, m, rel_tol, out);
   const ErrorTerms e = error_terms(cone, out.location, pieces, geometry, table_error);
   fill_volume(out.W, RadialWeight::value, orders.W, 0, cone.full.W, cone.form.angular, sums, e);
-  fill_volume(out.dW, RadialWeight::gradient, orders.dW, size_W, cone.full.dW, cone.form.angular, sums,
-              e);
+  fill_volume(out.dW, RadialWeight::gradient, orders.dW, size_W, cone.full.dW, cone.form.angular,
+              sums, e);
   fill_surface(out, orders.surface, size_W + size_d, size_s, sums, e);
   return out;
 }
@@ -698,7 +702,10 @@ MomentTable sector_trig_moments(int n, Vec2 from, Vec2 to, double alpha) {
       // each bracket is a difference of two products of i + j unit-vector components, each
       // correct to ~eps: (i + j + 2) eps apiece, divided by total, plus the carried error of
       // the lower order times (total - 1) / total <= 1
-      const double carried = total < 2 ? 0.0 : j >= 2 ? t.error(i, j - 2) : i >= 2 ? t.error(i - 2, j) : 0.0;
+      const double carried = total < 2 ? 0.0
+                             : j >= 2  ? t.error(i, j - 2)
+                             : i >= 2  ? t.error(i - 2, j)
+                                       : 0.0;
       t.set(i, j, v, total == 0 ? 2 * kEps * alpha : 2 * (total + 2) * kEps / total + carried);
     }
   }

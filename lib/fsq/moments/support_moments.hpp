@@ -34,9 +34,9 @@
 
 #include <memory>
 
-#include "fsq/moments/flat_moments.hpp"
-#include "fsq/kernels/kernel.hpp"
 #include "fsq/geometry/surface.hpp"
+#include "fsq/kernels/kernel.hpp"
+#include "fsq/moments/flat_moments.hpp"
 
 namespace fsq {
 

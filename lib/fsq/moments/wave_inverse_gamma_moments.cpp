@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "fsq/numerics/exact_offsets.hpp"
 #include "fsq/moments/detail/polar_band_moments.hpp"
 #include "fsq/moments/support_moments.hpp"
+#include "fsq/numerics/exact_offsets.hpp"
 
 namespace fsq {
 namespace {
@@ -46,7 +46,9 @@ struct Wave {
   // bounds: |q| <= 1 + rho p k, |q'| <= rho k^2 (p + 3 p^3), |q''| <= rho k^3 (p + 12 p^3 + 15 p^5)
   double q_bound(double rho) const { return 1 + rho * p * k; }
   double dq_bound(double rho) const { return rho * k * k * (p + 3 * p * p * p); }
-  double ddq_bound(double rho) const { return rho * k * k * k * (p + 12 * p * p * p + 15 * std::pow(p, 5)); }
+  double ddq_bound(double rho) const {
+    return rho * k * k * k * (p + 12 * p * p * p + 15 * std::pow(p, 5));
+  }
 };
 
 /// The angular events about x: the points whose directions split the angle, and directions
@@ -75,7 +77,8 @@ void surface_events(const Wave& wave, Vec2 x, double delta, const std::vector<do
   auto dF = [&](double X) { return (X - x0) * wave.at(X).y2; };
   // (A = 0: a straight surface, tangent to no ray but its own line's through x)
   if (p == 0 && std::abs(x1 - wave.level) <= near) ev.line_through_x(0.0);
-  for (double X : p == 0 ? std::vector<double>{} : lipschitz_roots(F, dF, p * kw + reach * p * kw * kw, a, b)) {
+  for (double X : p == 0 ? std::vector<double>{}
+                         : lipschitz_roots(F, dF, p * kw + reach * p * kw * kw, a, b)) {
     const Vec2 P{X, wave.at(X).y};
     if (norm(sub(P, x)) <= near) ev.line_through_x(wave.at(X).y1);  // x on the surface
     ev.points.push_back(P);
@@ -102,7 +105,8 @@ void cusp_events(const Wave& wave, double rho, double a, double b, Events& ev) {
   const double kw = wave.k;
   auto q = [&](double X) { return wave.q(X, rho); };
   auto dq = [&](double X) { return wave.dq(X, rho); };
-  for (double X : lipschitz_roots(q, dq, wave.ddq_bound(rho), a, b)) ev.points.push_back(wave.offset(X, rho));
+  for (double X : lipschitz_roots(q, dq, wave.ddq_bound(rho), a, b))
+    ev.points.push_back(wave.offset(X, rho));
   const double dqb = wave.dq_bound(rho);
   const double period = 2 * kPi / kw;
   const double crest_phase = wave.A > 0 ? kPi / 2 : -kPi / 2;
@@ -111,7 +115,8 @@ void cusp_events(const Wave& wave, double rho, double a, double b, Events& ev) {
     const double Xc = (2 * kPi * m + crest_phase - wave.phase) / kw;
     if (Xc > b + rho) break;
     auto G = [&](double X) { return wave.offset(X, rho)[0] - Xc; };
-    for (double X : lipschitz_roots(G, q, dqb, Xc - std::min(rho, period / 2), Xc + std::min(rho, period / 2)))
+    for (double X :
+         lipschitz_roots(G, q, dqb, Xc - std::min(rho, period / 2), Xc + std::min(rho, period / 2)))
       ev.points.push_back(wave.offset(X, rho));
   }
 }
@@ -133,12 +138,14 @@ void offset_events(const Wave& wave, double rho, Vec2 x, double delta,
   };
   auto dF = [&](double X) { return (wave.offset(X, rho)[0] - x0) * wave.at(X).y2; };
   if (p == 0 && std::abs(x1 - wave.level + rho) <= near) ev.line_through_x(0.0);
-  for (double X : p == 0 ? std::vector<double>{} : lipschitz_roots(F, dF, qb * p * kw + cx_reach * p * kw * kw, a, b)) {
+  for (double X : p == 0 ? std::vector<double>{}
+                         : lipschitz_roots(F, dF, qb * p * kw + cx_reach * p * kw * kw, a, b)) {
     const Vec2 c = wave.offset(X, rho);
     if (norm(sub(c, x)) <= near) ev.line_through_x(wave.at(X).y1);  // x on the offset
     ev.points.push_back(c);
   }
-  // intersections with the circles about x: H = |c - x|^2 - r^2, H' = 2 q ((c_x - x0) + (c_y - x1) y')
+  // intersections with the circles about x: H = |c - x|^2 - r^2, H' = 2 q ((c_x - x0) + (c_y - x1)
+  // y')
   for (double r : circle_radii) {
     auto H = [&](double X) {
       const Vec2 c = wave.offset(X, rho);
@@ -148,7 +155,8 @@ void offset_events(const Wave& wave, double rho, Vec2 x, double delta,
       const Vec2 c = wave.offset(X, rho);
       return 2 * wave.q(X, rho) * ((c[0] - x0) + (c[1] - x1) * wave.at(X).y1);
     };
-    const double M = 2 * dqb * (cx_reach + cy_reach * p) + 2 * qb * (qb * (1 + p * p) + cy_reach * p * kw);
+    const double M =
+        2 * dqb * (cx_reach + cy_reach * p) + 2 * qb * (qb * (1 + p * p) + cy_reach * p * kw);
     for (double X : lipschitz_roots(H, dH, M, a, b)) ev.points.push_back(wave.offset(X, rho));
   }
   if (rho * p * kw > 1) cusp_events(wave, rho, a, b, ev);  // else q > 0: no cusps, no swallowtails
@@ -220,7 +228,8 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const WaveSurfa
   const Surface surface = wave_surface;
   const Wave wave{wave_surface.amplitude, wave_surface.wavenumber, wave_surface.phase,
                   wave_surface.level, std::abs(wave_surface.amplitude) * wave_surface.wavenumber};
-  if (!(wave.p < 1)) throw std::invalid_argument("wave_inverse_gamma_moments: needs steepness |A| k < 1");
+  if (!(wave.p < 1))
+    throw std::invalid_argument("wave_inverse_gamma_moments: needs steepness |A| k < 1");
   std::vector<double> radii{delta};
   for (double r : k.breakpoints()) radii.push_back(r);
   const std::vector<double>& circle_radii = radii;  // the circles about x: r = delta and r = r_k
@@ -241,17 +250,23 @@ InverseGammaMoments compute(const K& k, const AnyKernel& kernel, const WaveSurfa
     out.converged = out.converged && g.converged;
     return GammaStar::from_gamma(g.W.value(0, 0), g.W.error(0, 0));
   };
-  band.crossings = [&](Vec2 e, std::vector<double>& cuts) { ray_crossings(wave, radii, x, delta, e, cuts); };
-  band.in_band = [&](Vec2 mid) { return in_fluid(surface, mid, delta) && locate(surface, mid, delta).distance < delta; };
+  band.crossings = [&](Vec2 e, std::vector<double>& cuts) {
+    ray_crossings(wave, radii, x, delta, e, cuts);
+  };
+  band.in_band = [&](Vec2 mid) {
+    return in_fluid(surface, mid, delta) && locate(surface, mid, delta).distance < delta;
+  };
   polar_band_moments(k, x, events, band, mu_dW, order, rel_tol, out);
   return out;
 }
 
 }  // namespace
 
-InverseGammaMoments wave_inverse_gamma_moments(const AnyKernel& kernel, const WaveSurface& wave, Vec2 x,
-                                               const MomentTable& mu_dW, int order, double rel_tol) {
-  return std::visit([&](const auto& k) { return compute(k, kernel, wave, x, mu_dW, order, rel_tol); }, kernel);
+InverseGammaMoments wave_inverse_gamma_moments(const AnyKernel& kernel, const WaveSurface& wave,
+                                               Vec2 x, const MomentTable& mu_dW, int order,
+                                               double rel_tol) {
+  return std::visit(
+      [&](const auto& k) { return compute(k, kernel, wave, x, mu_dW, order, rel_tol); }, kernel);
 }
 
 }  // namespace fsq

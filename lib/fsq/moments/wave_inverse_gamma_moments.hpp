@@ -2,8 +2,8 @@
 // y = A sin(k X + phase), fluid below: the curved counterpart of polygon_inverse_gamma_moments.hpp,
 // whose polar-about-x method it follows:
 //
-//   nu_ij = mu^dW_ij + J_ij,  J_ij = int dtheta cos^i sin^j int_{ray in Omega*} r^{i+j} W'(r) phi dr,
-//   phi = 1/Gamma(x*) - 1, x* = x + r e_theta, Gamma(x*) by the adaptive cone decomposition
+//   nu_ij = mu^dW_ij + J_ij,  J_ij = int dtheta cos^i sin^j int_{ray in Omega*} r^{i+j} W'(r) phi
+//   dr, phi = 1/Gamma(x*) - 1, x* = x + r e_theta, Gamma(x*) by the adaptive cone decomposition
 //   (support_moments.hpp) at every radial node.
 //
 // Where the integrand is not smooth. Gamma(x*) is analytic except where the circle of radius rho
@@ -41,17 +41,17 @@
 // the moment's accuracy, not their own (support_moments.cpp).
 #pragma once
 
-#include "fsq/moments/inverse_gamma_moments.hpp"
-#include "fsq/kernels/kernel.hpp"
 #include "fsq/geometry/surface.hpp"
-
+#include "fsq/kernels/kernel.hpp"
+#include "fsq/moments/inverse_gamma_moments.hpp"
 #include "fsq/numerics/lipschitz_roots.hpp"
 
 namespace fsq {
 
 /// nu_ij, i + j <= order, for a centre x in the fluid under the wave (or on it), given mu^dW at x
 /// to that order (from support_moments). Needs steepness |A| k < 1.
-InverseGammaMoments wave_inverse_gamma_moments(const AnyKernel& kernel, const WaveSurface& wave, Vec2 x,
-                                               const MomentTable& mu_dW, int order, double rel_tol = 1e-14);
+InverseGammaMoments wave_inverse_gamma_moments(const AnyKernel& kernel, const WaveSurface& wave,
+                                               Vec2 x, const MomentTable& mu_dW, int order,
+                                               double rel_tol = 1e-14);
 
 }  // namespace fsq

@@ -43,7 +43,7 @@ ChebyshevSeries::ChebyshevSeries(const Sampler& f, double converged_below, int m
     for (int j = 0; j < 4 * n; ++j) {
       const double sj = (j + 0.37) / (4 * n);
       double e = 0.0;
-      worst = std::max(worst, std::abs((*this)(sj) - f(sj, &e)));
+      worst = std::max(worst, std::abs((*this)(sj)-f(sj, &e)));
       sample_error = std::max(sample_error, e);
     }
     error_ = 2 * worst + sample_error + 2 * tail + kEps * (8 * total + powers);

@@ -165,7 +165,8 @@ VectorIntegral integrate_gauss_kronrod(F&& f, std::span<const double> breaks, st
       double badness = 0.0;
       for (std::size_t c = 0; c < m; ++c) {
         const double a = allowed(c);
-        if (err[c] - 4 * eps * l1[c] > a) badness = std::max(badness, panels[k].error[c] / (a + 1e-300));
+        if (err[c] - 4 * eps * l1[c] > a)
+          badness = std::max(badness, panels[k].error[c] / (a + 1e-300));
       }
       if (badness > worst_badness) {
         worst_badness = badness;

@@ -11,8 +11,9 @@ namespace {
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 }  // namespace
 
-std::vector<double> lipschitz_roots(const std::function<double(double)>& F, const std::function<double(double)>& dF,
-                                    double M, double a, double b) {
+std::vector<double> lipschitz_roots(const std::function<double(double)>& F,
+                                    const std::function<double(double)>& dF, double M, double a,
+                                    double b) {
   std::vector<double> out;
   if (!(b > a)) return out;
   const double floor_width = 1e-13 * (b - a);
@@ -33,7 +34,8 @@ std::vector<double> lipschitz_roots(const std::function<double(double)>& F, cons
         const auto tol = [](double lo, double hi) {
           return std::abs(hi - lo) <= 2 * kEps * std::max(std::abs(lo), std::abs(hi));
         };
-        const auto [lo, hi] = boost::math::tools::toms748_solve(F, it.a, it.b, it.fa, it.fb, tol, iterations);
+        const auto [lo, hi] =
+            boost::math::tools::toms748_solve(F, it.a, it.b, it.fa, it.fb, tol, iterations);
         out.push_back(0.5 * (lo + hi));
       }
       continue;

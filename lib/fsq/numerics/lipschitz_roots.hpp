@@ -14,7 +14,8 @@ namespace fsq {
 /// its length holds no root; the others are bisected down to 1e-13 (b - a), where a possible
 /// touching root (F reaching 0 without changing sign) is listed at the interval's middle. No
 /// root is missed, however close two of them are. In increasing order.
-std::vector<double> lipschitz_roots(const std::function<double(double)>& F, const std::function<double(double)>& dF,
-                                    double M, double a, double b);
+std::vector<double> lipschitz_roots(const std::function<double(double)>& F,
+                                    const std::function<double(double)>& dF, double M, double a,
+                                    double b);
 
 }  // namespace fsq

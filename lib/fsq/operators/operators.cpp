@@ -131,11 +131,16 @@ VectorEstimate gradient_surface(const PointMoments& m, const Polynomial2& f) {
 VectorEstimate pressure_gradient(GradientForm form, const PointMoments& m, const Polynomial2& p) {
   const double p0 = p.coeff(0, 0);  // p(x)
   switch (form) {
-    case GradientForm::std: return gradient_volume(m, p);
-    case GradientForm::surface: return gradient_surface(m, p);
-    case GradientForm::full: return sum(gradient_volume(m, p), gradient_surface(m, p));
-    case GradientForm::B: return sum(gradient_volume(m, p), grad_gamma_volume(m), p0);
-    case GradientForm::S: return quotient(gradient_volume(m, p), gamma_value(m));
+    case GradientForm::std:
+      return gradient_volume(m, p);
+    case GradientForm::surface:
+      return gradient_surface(m, p);
+    case GradientForm::full:
+      return sum(gradient_volume(m, p), gradient_surface(m, p));
+    case GradientForm::B:
+      return sum(gradient_volume(m, p), grad_gamma_volume(m), p0);
+    case GradientForm::S:
+      return quotient(gradient_volume(m, p), gamma_value(m));
     case GradientForm::C: {
       const auto shepard = quotient(gradient_volume(m, p), gamma_value(m));
       return sum(shepard, gradient_volume(m, Polynomial2::constant(1.0), true), p0);
@@ -148,26 +153,34 @@ VectorEstimate pressure_gradient(GradientForm form, const PointMoments& m, const
   throw std::logic_error("unknown gradient form");
 }
 
-ScalarEstimate velocity_divergence(DivergenceForm form, const PointMoments& m,
-                                   const Polynomial2& u, const Polynomial2& v) {
+ScalarEstimate velocity_divergence(DivergenceForm form, const PointMoments& m, const Polynomial2& u,
+                                   const Polynomial2& v) {
   // div = d/dx of the u part + d/dy of the v part: each with its own component's error
   auto divergence_volume = [&](const Polynomial2& fu, const Polynomial2& fv, bool inverse_gamma) {
     return sum(gradient_volume_component(m, fu, 0, inverse_gamma),
                gradient_volume_component(m, fv, 1, inverse_gamma));
   };
-  auto divergence_surface = [&](const Polynomial2& fu, const Polynomial2& fv) {  // u*.n* = u n_x + v n_y
+  auto divergence_surface = [&](const Polynomial2& fu,
+                                const Polynomial2& fv) {  // u*.n* = u n_x + v n_y
     return sum(gradient_surface_component(m, fu, 0), gradient_surface_component(m, fv, 1));
   };
   const Polynomial2 du = without_constant(u), dv = without_constant(v);  // u* - u(x)
   switch (form) {
-    case DivergenceForm::raw: return sum(divergence_volume(u, v, false), divergence_surface(u, v));
-    case DivergenceForm::surface: return divergence_surface(du, dv);
-    case DivergenceForm::B: return divergence_volume(du, dv, false);
-    case DivergenceForm::full: return sum(divergence_volume(du, dv, false), divergence_surface(du, dv));
+    case DivergenceForm::raw:
+      return sum(divergence_volume(u, v, false), divergence_surface(u, v));
+    case DivergenceForm::surface:
+      return divergence_surface(du, dv);
+    case DivergenceForm::B:
+      return divergence_volume(du, dv, false);
+    case DivergenceForm::full:
+      return sum(divergence_volume(du, dv, false), divergence_surface(du, dv));
     case DivergenceForm::S:
-      return quotient(sum(divergence_volume(du, dv, false), divergence_surface(du, dv)), gamma_value(m));
-    case DivergenceForm::C: return divergence_volume(du, dv, true);
-    case DivergenceForm::D: return quotient(divergence_volume(du, dv, false), gamma_value(m));
+      return quotient(sum(divergence_volume(du, dv, false), divergence_surface(du, dv)),
+                      gamma_value(m));
+    case DivergenceForm::C:
+      return divergence_volume(du, dv, true);
+    case DivergenceForm::D:
+      return quotient(divergence_volume(du, dv, false), gamma_value(m));
   }
   throw std::logic_error("unknown divergence form");
 }

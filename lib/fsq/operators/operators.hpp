@@ -2,8 +2,9 @@
 // combinations of the moments of the truncated support, for polynomial fields.
 //
 // In local coordinates xi = x* - x a field is f(x + xi) = sum f_ij xi^i eta^j (Polynomial2::
-// shifted), grad W = -W'(r)/r (xi, eta), and with mu = mu^dW, nu = the 1/Gamma(x*)-weighted mu and s^x, s^y the free-surface moments
-// (support_moments.hpp; on a flat surface s^x = 0 and s^y_ij = d^j sigma_i, the chord moments):
+// shifted), grad W = -W'(r)/r (xi, eta), and with mu = mu^dW, nu = the 1/Gamma(x*)-weighted mu and
+// s^x, s^y the free-surface moments (support_moments.hpp; on a flat surface s^x = 0 and s^y_ij =
+// d^j sigma_i, the chord moments):
 //
 //   int f* grad W dV*         = -sum f_ij (mu_{i+1,j}, mu_{i,j+1})               (volume part)
 //   int_{dOmega*} f* W n* dS* = sum f_ij (s^x_ij, s^y_ij)                         (surface part)
@@ -24,8 +25,8 @@
 #include <limits>
 #include <optional>
 
-#include "fsq/moments/flat_moments.hpp"
 #include "fsq/fields/polynomial.hpp"
+#include "fsq/moments/flat_moments.hpp"
 
 namespace fsq {
 
@@ -45,7 +46,9 @@ struct Accumulator {
     error += std::abs(c) * e;
     magnitude += std::abs(c * m);
   }
-  double total_error() const { return error + 4 * std::numeric_limits<double>::epsilon() * magnitude; }
+  double total_error() const {
+    return error + 4 * std::numeric_limits<double>::epsilon() * magnitude;
+  }
   ScalarEstimate estimate() const { return {value, total_error()}; }
 };
 
@@ -55,16 +58,16 @@ ScalarEstimate quotient(const ScalarEstimate& a, const ScalarEstimate& g);
 /// The moments of one point (flat_moments.hpp or support_moments.hpp); tables a requested
 /// quantity does not need may be null.
 struct PointMoments {
-  const MomentTable* W = nullptr;          ///< mu^W
-  const MomentTable* dW = nullptr;         ///< mu^dW
-  const MomentTable* surface_x = nullptr;  ///< int xi^i eta^j W n*_x dS* over the free surface
-  const MomentTable* surface_y = nullptr;  ///< the same with n*_y
+  const MomentTable* W = nullptr;              ///< mu^W
+  const MomentTable* dW = nullptr;             ///< mu^dW
+  const MomentTable* surface_x = nullptr;      ///< int xi^i eta^j W n*_x dS* over the free surface
+  const MomentTable* surface_y = nullptr;      ///< the same with n*_y
   const MomentTable* inverse_gamma = nullptr;  ///< nu, needed by C and D
 };
 
-ScalarEstimate gamma_value(const PointMoments& m);                       // eq. (10)
-VectorEstimate grad_gamma_volume(const PointMoments& m);                 // eq. (16), volume
-VectorEstimate grad_gamma_surface(const PointMoments& m);                // eq. (16), surface
+ScalarEstimate gamma_value(const PointMoments& m);         // eq. (10)
+VectorEstimate grad_gamma_volume(const PointMoments& m);   // eq. (16), volume
+VectorEstimate grad_gamma_surface(const PointMoments& m);  // eq. (16), surface
 ScalarEstimate smoothed_value(const PointMoments& m, const Polynomial2& f_local);  // eq. (9)
 
 /// int f* grad W dV* (weighted by 1/Gamma(x*) when inverse_gamma), f in local coordinates.

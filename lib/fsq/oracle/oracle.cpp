@@ -29,8 +29,8 @@ constexpr double kMinFieldScale = 1e-300;
 // infinite value would pass with a relative error 0.
 void judge(PointResult& out, double value, double error, double scale) {
   const bool finite = std::isfinite(value) && std::isfinite(error) && std::isfinite(scale);
-  out.worst_relative = std::max(out.worst_relative,
-                                finite ? error / std::max(std::abs(value), scale) : HUGE_VAL);
+  out.worst_relative =
+      std::max(out.worst_relative, finite ? error / std::max(std::abs(value), scale) : HUGE_VAL);
 }
 
 void judge(PointResult& out, const VectorEstimate& e, double scale) {
@@ -39,12 +39,15 @@ void judge(PointResult& out, const VectorEstimate& e, double scale) {
 
 }  // namespace
 
-Oracle::Oracle(const Scene& scene) : scene_(scene), flat_(std::holds_alternative<FlatSurface>(scene.surface)) {
+Oracle::Oracle(const Scene& scene)
+    : scene_(scene), flat_(std::holds_alternative<FlatSurface>(scene.surface)) {
   const Request& r = scene_.request;
   const int dp = scene_.p.degree(), du = std::max(scene_.u.degree(), scene_.v.degree());
   const bool any_grad = !r.gradp.empty(), any_div = !r.divu.empty();
-  orders_.W = std::max(r.p_mean ? dp : -1, (r.gamma || r.needs_inverse_gamma() || any_grad || any_div) ? 0 : -1);
-  // every gradient and divergence form needs mu^dW to degree + 1; gradGamma and B, C, D need order 1
+  orders_.W = std::max(r.p_mean ? dp : -1,
+                       (r.gamma || r.needs_inverse_gamma() || any_grad || any_div) ? 0 : -1);
+  // every gradient and divergence form needs mu^dW to degree + 1; gradGamma and B, C, D need order
+  // 1
   int od = (r.grad_gamma || any_grad || any_div) ? 1 : -1;
   if (any_grad) od = std::max(od, dp + 1);
   if (any_div) od = std::max(od, du + 1);
@@ -87,7 +90,8 @@ PointMoments Oracle::flat_point_moments(double depth, Moments& m, PointResult& o
   out.evaluations += m.flat->evaluations;
   out.converged = m.flat->converged;
   if (table_) {
-    m.nu = inverse_gamma_moments(scene_.kernel, *table_, depth, m.flat->dW, inverse_gamma_order_, rel_tol_);
+    m.nu = inverse_gamma_moments(scene_.kernel, *table_, depth, m.flat->dW, inverse_gamma_order_,
+                                 rel_tol_);
     out.evaluations += m.nu->evaluations;
     out.converged = out.converged && m.nu->converged;
   }
@@ -102,22 +106,26 @@ PointMoments Oracle::flat_point_moments(double depth, Moments& m, PointResult& o
       }
     }
   }
-  return {&m.flat->W, &m.flat->dW, &m.flat_surface_x, &m.flat_surface_y, m.nu ? &m.nu->nu : nullptr};
+  return {&m.flat->W, &m.flat->dW, &m.flat_surface_x, &m.flat_surface_y,
+          m.nu ? &m.nu->nu : nullptr};
 }
 
-PointMoments Oracle::general_point_moments(std::array<double, 2> x, Moments& m, PointResult& out) const {
+PointMoments Oracle::general_point_moments(std::array<double, 2> x, Moments& m,
+                                           PointResult& out) const {
   m.general = support_moments(scene_.kernel, scene_.surface, x, support_orders_, rel_tol_);
   out.evaluations += m.general->evaluations;
   out.converged = m.general->converged;
   if (table_) {
-    m.nu = disc_inverse_gamma_moments(scene_.kernel, *table_, std::get<DiscSurface>(scene_.surface), x,
-                                      m.general->dW, inverse_gamma_order_, rel_tol_);
+    m.nu = disc_inverse_gamma_moments(scene_.kernel, *table_, std::get<DiscSurface>(scene_.surface),
+                                      x, m.general->dW, inverse_gamma_order_, rel_tol_);
   } else if (const auto* polygon = std::get_if<PolygonSurface>(&scene_.surface);
              polygon != nullptr && inverse_gamma_order_ >= 0) {
-    m.nu = polygon_inverse_gamma_moments(scene_.kernel, *polygon, x, m.general->dW, inverse_gamma_order_, rel_tol_);
+    m.nu = polygon_inverse_gamma_moments(scene_.kernel, *polygon, x, m.general->dW,
+                                         inverse_gamma_order_, rel_tol_);
   } else if (const auto* wave = std::get_if<WaveSurface>(&scene_.surface);
              wave != nullptr && inverse_gamma_order_ >= 0) {
-    m.nu = wave_inverse_gamma_moments(scene_.kernel, *wave, x, m.general->dW, inverse_gamma_order_, rel_tol_);
+    m.nu = wave_inverse_gamma_moments(scene_.kernel, *wave, x, m.general->dW, inverse_gamma_order_,
+                                      rel_tol_);
   }
   if (m.nu) {
     out.evaluations += m.nu->evaluations;
@@ -132,13 +140,14 @@ PointResult Oracle::evaluate(std::array<double, 2> x) const {
   out.x = x;
   // the moments, by the flat closed forms or the cone decomposition
   Moments moments;
-  const PointMoments m = flat_ ? flat_point_moments(-x[1], moments, out)
-                               : general_point_moments(x, moments, out);
+  const PointMoments m =
+      flat_ ? flat_point_moments(-x[1], moments, out) : general_point_moments(x, moments, out);
   evaluate_forms(x, m, out);
   return out;
 }
 
-void Oracle::evaluate_forms(std::array<double, 2> x, const PointMoments& m, PointResult& out) const {
+void Oracle::evaluate_forms(std::array<double, 2> x, const PointMoments& m,
+                            PointResult& out) const {
   const Request& req = scene_.request;
   const double h = scene_.h;
   const double delta = std::visit([](const auto& k) { return k.support(); }, scene_.kernel);
@@ -184,7 +193,9 @@ void Oracle::evaluate_forms(std::array<double, 2> x, const PointMoments& m, Poin
 
 nlohmann::json to_json(const PointResult& r) {
   using nlohmann::json;
-  auto scalar = [](const ScalarEstimate& e) { return json{{"value", e.value}, {"error", e.error}}; };
+  auto scalar = [](const ScalarEstimate& e) {
+    return json{{"value", e.value}, {"error", e.error}};
+  };
   auto vector = [](const VectorEstimate& e) {
     return json{{"value", {e.value[0], e.value[1]}}, {"error", e.error}};
   };

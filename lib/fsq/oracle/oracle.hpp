@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "fsq/moments/gamma_table.hpp"
+#include "fsq/moments/support_moments.hpp"
 #include "fsq/operators/operators.hpp"
 #include "fsq/oracle/scene.hpp"
-#include "fsq/moments/support_moments.hpp"
 
 namespace fsq {
 
@@ -29,8 +29,8 @@ struct PointResult {
   std::array<double, 2> gradp_exact{};
   std::vector<std::pair<GradientForm, VectorEstimate>> gradp;
   std::vector<std::pair<DivergenceForm, ScalarEstimate>> divu;
-  bool converged = true;          ///< every adaptive quadrature met its tolerance
-  double worst_relative = 0.0;    ///< max over values of error / max(|value|, natural scale)
+  bool converged = true;        ///< every adaptive quadrature met its tolerance
+  double worst_relative = 0.0;  ///< max over values of error / max(|value|, natural scale)
   int evaluations = 0;
 };
 

@@ -4,8 +4,8 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -88,9 +88,11 @@ void check_keys(const json& j, const std::string& where, std::initializer_list<c
     bool known = false;
     for (const char* key : keys) known = known || k == key;
     if (known) continue;
-    std::string hint;  // an unknown key is an error: a typo silently ignored would change the result
+    std::string
+        hint;  // an unknown key is an error: a typo silently ignored would change the result
     for (const char* key : keys)
-      if (hint.empty() && k.size() < 64 && edit_distance(k, key) <= 2) hint = std::string(" (did you mean '") + key + "'?)";
+      if (hint.empty() && k.size() < 64 && edit_distance(k, key) <= 2)
+        hint = std::string(" (did you mean '") + key + "'?)";
     std::string names;
     for (const char* key : keys) names.append(names.empty() ? "" : ", ").append(key);
     fail(where.empty() ? shown(k) : where + "." + shown(k),
@@ -112,9 +114,13 @@ const std::pair<const char*, GradientForm> kGradientForms[] = {
     {"B", GradientForm::B},       {"S", GradientForm::S},     {"C", GradientForm::C},
     {"D", GradientForm::D}};
 const std::pair<const char*, DivergenceForm> kDivergenceForms[] = {
-    {"raw", DivergenceForm::raw}, {"full", DivergenceForm::full},
-    {"surface", DivergenceForm::surface}, {"B", DivergenceForm::B},
-    {"S", DivergenceForm::S},     {"C", DivergenceForm::C},  {"D", DivergenceForm::D}};
+    {"raw", DivergenceForm::raw},
+    {"full", DivergenceForm::full},
+    {"surface", DivergenceForm::surface},
+    {"B", DivergenceForm::B},
+    {"S", DivergenceForm::S},
+    {"C", DivergenceForm::C},
+    {"D", DivergenceForm::D}};
 
 template <class Form, std::size_t N>
 void parse_forms(const std::string& list, const std::pair<const char*, Form> (&table)[N],
@@ -228,7 +234,8 @@ Surface parse_surface(const json& surf) {
   const std::string type = st->get<std::string>();
   auto required = [&](const char* key) -> const json& {
     const json* v = member(surf, key);
-    if (v == nullptr) fail(std::string("surface.") + key, "missing (a " + type + " surface needs it)");
+    if (v == nullptr)
+      fail(std::string("surface.") + key, "missing (a " + type + " surface needs it)");
     return *v;
   };
   if (type == "flat") {
@@ -255,7 +262,8 @@ Surface parse_surface(const json& surf) {
     PolygonSurface p;
     for (std::size_t i = 0; i < v.size(); ++i)
       p.vertices.push_back(point(v[i], "surface.vertices[" + std::to_string(i) + "]"));
-    if (const std::string problem = polygon_problem(p); !problem.empty()) fail("surface.vertices", problem);
+    if (const std::string problem = polygon_problem(p); !problem.empty())
+      fail("surface.vertices", problem);
     return p;
   }
   if (type == "wave") {
@@ -268,14 +276,16 @@ Surface parse_surface(const json& surf) {
     if (const json* level = member(surf, "level")) w.level = number(*level, "surface.level");
     return w;
   }
-  fail("surface.type", "unknown surface '" + shown(type) + "' (expected flat, disc, polygon or wave)");
+  fail("surface.type",
+       "unknown surface '" + shown(type) + "' (expected flat, disc, polygon or wave)");
 }
 
 namespace {
 
 // The kernel: its type, h and b, each within the range where fsq's estimates hold.
 void parse_kernel(const json* k, Scene& s) {
-  if (k == nullptr) fail("kernel", "missing (e.g. {\"type\": \"gaussian\", \"h\": 0.05, \"b\": 3})");
+  if (k == nullptr)
+    fail("kernel", "missing (e.g. {\"type\": \"gaussian\", \"h\": 0.05, \"b\": 3})");
   if (!k->is_object()) fail("kernel", "expected an object");
   check_keys(*k, "kernel", {"type", "h", "b"});
   const json* type = member(*k, "type");
@@ -304,9 +314,9 @@ void parse_kernel(const json* k, Scene& s) {
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();  // "kernel b = ..." or "unknown kernel type ..."
     fail(what.find("type") != std::string::npos ? "kernel.type"
-         : what.starts_with("kernel b")          ? "kernel.b"
-         : what.starts_with("kernel h")          ? "kernel.h"
-                                                 : "kernel",
+         : what.starts_with("kernel b")         ? "kernel.b"
+         : what.starts_with("kernel h")         ? "kernel.h"
+                                                : "kernel",
          what);
   }
 }
@@ -320,21 +330,24 @@ void check_wave(const WaveSurface& w, double h) {
                                   " is above " + shown(kMaxWaveSteepness) +
                                   " (a real wave breaks at A k ~ 0.45)");
   if (!(w.wavenumber * h <= 2 * std::numbers::pi))
-    fail("surface.wavenumber", "the wavelength 2 pi / k = " + shown(2 * std::numbers::pi / w.wavenumber) +
-                                   " is shorter than the kernel's h = " + shown(h) +
-                                   ": no kernel resolves it");
+    fail("surface.wavenumber",
+         "the wavelength 2 pi / k = " + shown(2 * std::numbers::pi / w.wavenumber) +
+             " is shorter than the kernel's h = " + shown(h) + ": no kernel resolves it");
 }
 
 // "sweep": {"x": x, "y": [from, to], "n": n} or {"from": [x, y], "to": [x, y], "n": n}.
 Sweep parse_sweep(const json& sweep) {
   if (!sweep.is_object())
-    fail("sweep", "expected {\"x\": x, \"y\": [from, to], \"n\": n} or {\"from\": [x, y], \"to\": [x, y], \"n\": n}");
+    fail("sweep",
+         "expected {\"x\": x, \"y\": [from, to], \"n\": n} or {\"from\": [x, y], \"to\": [x, y], "
+         "\"n\": n}");
   check_keys(sweep, "sweep", {"x", "y", "from", "to", "n"});
   const json* sn = member(sweep, "n");
   if (sn == nullptr) fail("sweep.n", "missing");
   // parsed text gives unsigned integers, a json built in C++ signed ones: both are accepted
-  const bool positive = sn->is_number_unsigned() ? sn->get<std::uint64_t>() >= 1
-                                                 : sn->is_number_integer() && sn->get<std::int64_t>() >= 1;
+  const bool positive = sn->is_number_unsigned()
+                            ? sn->get<std::uint64_t>() >= 1
+                            : sn->is_number_integer() && sn->get<std::int64_t>() >= 1;
   if (!positive) fail("sweep.n", "expected a positive integer, got " + shown(sn->dump()));
   if (sn->get<std::uint64_t>() > std::uint64_t(kMaxSweepPoints))
     fail("sweep.n", "at most " + shown_power_of_ten(kMaxSweepPoints) +
@@ -378,7 +391,8 @@ void parse_points(const json* pts, const json* sweep, Scene& s) {
 void check_in_fluid(const Scene& s, bool listed, double delta) {
   const std::size_t n = s.point_count();
   const bool ends_only = !listed && convex_fluid(s.surface) &&
-                        in_fluid(s.surface, s.point(0), delta) && in_fluid(s.surface, s.point(n - 1), delta);
+                         in_fluid(s.surface, s.point(0), delta) &&
+                         in_fluid(s.surface, s.point(n - 1), delta);
   const bool flat = std::holds_alternative<FlatSurface>(s.surface);
   for (std::size_t i = 0; i < n; i = (ends_only && i + 1 < n) ? n - 1 : i + 1) {
     const auto x = s.point(i);
@@ -389,13 +403,15 @@ void check_in_fluid(const Scene& s, bool listed, double delta) {
     if (flat) {
       const bool vertical = !listed && s.sweep->from[0] == s.sweep->to[0];  // its y range is wrong
       fail(vertical ? "sweep.y" : field,
-           "y = " + shown(x[1]) + " is above the free surface y = 0: the point is outside the fluid");
+           "y = " + shown(x[1]) +
+               " is above the free surface y = 0: the point is outside the fluid");
     }
-    const std::string side = convex_fluid(s.surface) || !std::holds_alternative<DiscSurface>(s.surface)
-                                 ? "outside the " + surface_name(s.surface)
-                                 : std::string("inside the cavity");
-    fail(field, "(" + g17(x[0]) + ", " + g17(x[1]) + ") is outside the fluid (" + side + ", distance " +
-                    g17(where.distance) + ")");
+    const std::string side =
+        convex_fluid(s.surface) || !std::holds_alternative<DiscSurface>(s.surface)
+            ? "outside the " + surface_name(s.surface)
+            : std::string("inside the cavity");
+    fail(field, "(" + g17(x[0]) + ", " + g17(x[1]) + ") is outside the fluid (" + side +
+                    ", distance " + g17(where.distance) + ")");
   }
 }
 
@@ -437,8 +453,9 @@ void parse_tolerance(const json& t, Scene& s) {
 
 Scene parse_scene(const json& j) {
   if (!j.is_object()) fail("(top level)", "expected a JSON object");
-  check_keys(j, "", {"kernel", "surface", "points", "sweep", "p", "u", "quantities", "tolerance",
-                     "description"});
+  check_keys(
+      j, "",
+      {"kernel", "surface", "points", "sweep", "p", "u", "quantities", "tolerance", "description"});
   Scene s;
   parse_kernel(member(j, "kernel"), s);
   const double delta = std::visit([](const auto& kk) { return kk.support(); }, s.kernel);
@@ -474,15 +491,18 @@ Scene parse_scene_text(const std::string& text) {
   std::vector<Level> open;
   const auto check_duplicates = [&open](int, json::parse_event_t event, json& parsed) {
     using E = json::parse_event_t;
-    if (event == E::object_start || event == E::array_start) open.push_back({{}, {}, event == E::array_start});
+    if (event == E::object_start || event == E::array_start)
+      open.push_back({{}, {}, event == E::array_start});
     if (event == E::object_end || event == E::array_end) open.pop_back();
     if (event == E::key && !open.empty()) {
       open.back().key = parsed.get<std::string>();
       if (!open.back().keys.insert(open.back().key).second) {
         std::string path;
         for (const Level& l : open) {
-          if (l.array) path += "[]";
-          else path.append(path.empty() ? "" : ".").append(shown(l.key));
+          if (l.array)
+            path += "[]";
+          else
+            path.append(path.empty() ? "" : ".").append(shown(l.key));
         }
         fail(path, "duplicate key (JSON keeps only the last: give it once)");
       }
@@ -498,8 +518,9 @@ Scene parse_scene_text(const std::string& text) {
     while (at > 0 && std::isalpha(static_cast<unsigned char>(text[at - 1]))) --at;
     const std::string word = text.substr(at, 3);
     const bool non_finite = word == "NaN" || word == "nan" || word == "Inf" || word == "inf";
-    throw SceneError("scene: malformed JSON: " + shown(e.what(), 400) +
-                     (non_finite ? " (JSON has no NaN or Infinity: every number must be finite)" : ""));
+    throw SceneError(
+        "scene: malformed JSON: " + shown(e.what(), 400) +
+        (non_finite ? " (JSON has no NaN or Infinity: every number must be finite)" : ""));
   } catch (const json::exception& e) {  // e.g. out_of_range 406: a number beyond double's range
     throw SceneError("scene: malformed JSON: " + shown(e.what(), 400) +
                      " (every number must be finite and within the range of double)");

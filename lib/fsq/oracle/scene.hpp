@@ -1,15 +1,18 @@
 // A scene: what a user asks fsq to compute (docs/scenes.md), read from JSON and validated.
 //
 //   {"kernel": {"type": "gaussian", "h": 0.05, "b": 3},     // or wendland_c2 / cubic_spline
-//    "surface": {"type": "flat"},                             // or disc, polygon, wave (surface.hpp)
-//    "points": [[0, -0.02], [0, -0.05]],                      // or "sweep": {"x": 0, "y": [-0.15, 0], "n": 31}
-//                                                             //  or {"from": [x, y], "to": [x, y], "n": 31}
+//    "surface": {"type": "flat"},                             // or disc, polygon, wave
+//    (surface.hpp) "points": [[0, -0.02], [0, -0.05]],                      // or "sweep": {"x": 0,
+//    "y": [-0.15, 0], "n": 31}
+//                                                             //  or {"from": [x, y], "to": [x, y],
+//                                                             "n": 31}
 //    "p": "-y*(1 + x + y)", "u": ["x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"],
 //    "quantities": ["Gamma", "gradGamma", "p", "gradp:std,B,S,C,D", "divu:full,B,C"],
 //    "tolerance": 1e-13}
 //
 // Defaults: b = 3, p = "-y", u = ["x", "-y"], every quantity, tolerance kDefaultTolerance (1e-13).
-// Every problem is reported as a SceneError whose message names the field ("kernel.h", "points[2]").
+// Every problem is reported as a SceneError whose message names the field ("kernel.h",
+// "points[2]").
 #pragma once
 
 #include <array>
@@ -20,10 +23,10 @@
 #include <string>
 #include <vector>
 
-#include "fsq/kernels/kernel.hpp"
-#include "fsq/operators/operators.hpp"
 #include "fsq/fields/polynomial.hpp"
 #include "fsq/geometry/surface.hpp"
+#include "fsq/kernels/kernel.hpp"
+#include "fsq/operators/operators.hpp"
 
 namespace fsq {
 

@@ -7,7 +7,8 @@
 
 namespace fsq {
 
-std::vector<PointResult> evaluate_points(const Oracle& oracle, std::span<const std::array<double, 2>> points,
+std::vector<PointResult> evaluate_points(const Oracle& oracle,
+                                         std::span<const std::array<double, 2>> points,
                                          int threads) {
   std::vector<PointResult> results(points.size());
   const int n_threads = threads > 0 ? threads : omp_get_max_threads();

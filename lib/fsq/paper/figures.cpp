@@ -23,19 +23,27 @@ namespace {
 // A parameter in a legend, a title or a CSV header: %g's shortest text (0.05, 6, 1e-05).
 constexpr const char* kLabel = "%g";
 
-std::string figure_name(int number) { return (number < 10 ? "fig0" : "fig") + std::to_string(number); }
+std::string figure_name(int number) {
+  return (number < 10 ? "fig0" : "fig") + std::to_string(number);
+}
 
 }  // namespace
 
 std::string Curve::quantity() const {
   const char* comp = component == 0 ? "x" : "y";
   switch (source) {
-    case Source::gamma: return "Gamma";
-    case Source::grad_gamma_y: return "gradGamma (volume form), y component";
-    case Source::gradp: return "gradp:" + gradient_form_name(gradient_form) + ", " + comp + " component";
-    case Source::gradp_exact: return std::string("gradp:analytic, ") + comp + " component";
-    case Source::divu: return "divu:" + divergence_form_name(divergence_form);
-    case Source::divu_exact: return "divu:analytic";
+    case Source::gamma:
+      return "Gamma";
+    case Source::grad_gamma_y:
+      return "gradGamma (volume form), y component";
+    case Source::gradp:
+      return "gradp:" + gradient_form_name(gradient_form) + ", " + comp + " component";
+    case Source::gradp_exact:
+      return std::string("gradp:analytic, ") + comp + " component";
+    case Source::divu:
+      return "divu:" + divergence_form_name(divergence_form);
+    case Source::divu_exact:
+      return "divu:analytic";
   }
   return "?";
 }
@@ -43,10 +51,13 @@ std::string Curve::quantity() const {
 std::string Curve::field() const {
   switch (source) {
     case Source::gradp:
-    case Source::gradp_exact: return "p = " + p;
+    case Source::gradp_exact:
+      return "p = " + p;
     case Source::divu:
-    case Source::divu_exact: return "u = (" + u[0] + ", " + u[1] + ")";
-    default: return "-";
+    case Source::divu_exact:
+      return "u = (" + u[0] + ", " + u[1] + ")";
+    default:
+      return "-";
   }
 }
 
@@ -80,11 +91,15 @@ namespace {
 // bisector) into the fluid. Radius 2 delta (a moderate curvature, kappa delta = 1/2); the
 // polygons' far sides lie beyond the support of every point (d <= 3h, delta = 3h: 10 > 2 x 3).
 std::string disc_json(double cy, double radius, bool inside) {
-  return nlohmann::json{{"type", "disc"}, {"center", {0.0, cy}}, {"radius", radius},
+  return nlohmann::json{{"type", "disc"},
+                        {"center", {0.0, cy}},
+                        {"radius", radius},
                         {"fluid", inside ? "inside" : "outside"}}
       .dump();
 }
-std::string gaussian_label_of(double b) { return "Gaussian (B1), b = " + format_number(kLabel, b) + ", h = 1"; }
+std::string gaussian_label_of(double b) {
+  return "Gaussian (B1), b = " + format_number(kLabel, b) + ", h = 1";
+}
 std::string polygon_json(const std::vector<std::array<double, 2>>& vertices) {
   return nlohmann::json{{"type", "polygon"}, {"vertices", vertices}}.dump();
 }
@@ -138,21 +153,23 @@ std::array<Panel, 2> curved_row(Curve flat, double b) {
   // the corners' far sides: 10 h for b <= 3, (10/3) delta beyond (then always > d + delta)
   const double far = std::max(10.0, 10.0 * b / 3.0);
   Panel curved, corner;
-  curved.title =
-      "Γ inside a drop, outside a cavity (normal to the circle), R = 2δ = " + format_number(kLabel, radius) + "h";
+  curved.title = "Γ inside a drop, outside a cavity (normal to the circle), R = 2δ = " +
+                 format_number(kLabel, radius) + "h";
   curved.xlabel = "distance d from the surface / h";
   curved.ylabel = "Γ";
-  curved.curves = {flat,
-                   gaussian_on("drop, Γ(0) ≈ 1/2 − 0.141 h/R", disc_json(-radius, radius, true), "dashed"),
-                   gaussian_on("cavity, Γ(0) ≈ 1/2 + 0.141 h/R", disc_json(radius, radius, false),
-                               "dotted")};
+  curved.curves = {
+      flat, gaussian_on("drop, Γ(0) ≈ 1/2 − 0.141 h/R", disc_json(-radius, radius, true), "dashed"),
+      gaussian_on("cavity, Γ(0) ≈ 1/2 + 0.141 h/R", disc_json(radius, radius, false), "dotted")};
   corner.title = "Γ along the bisector of a corner";
   corner.xlabel = "distance s from the vertex / h";
   corner.ylabel = "Γ";
-  corner.curves = {flat,
-                   gaussian_on("90° corner, Γ(vertex) = 1/4", polygon_json({{0, 0}, {-far, -far}, {far, -far}}), "dashed"),
-                   gaussian_on("270° corner, Γ(vertex) = 3/4",
-                               polygon_json({{0, 0}, {-far, far}, {-far, -far}, {far, -far}, {far, far}}), "dotted")};
+  corner.curves = {
+      flat,
+      gaussian_on("90° corner, Γ(vertex) = 1/4", polygon_json({{0, 0}, {-far, -far}, {far, -far}}),
+                  "dashed"),
+      gaussian_on("270° corner, Γ(vertex) = 3/4",
+                  polygon_json({{0, 0}, {-far, far}, {-far, -far}, {far, -far}, {far, far}}),
+                  "dotted")};
   curved.key_position = corner.key_position = "bottom right";
   corner.ytic_step = 0.25;  // the vertex values 1/4 and 3/4 on tics
   return {curved, corner};
@@ -162,8 +179,8 @@ Figure figure3(double b) {
   Figure f;
   f.number = 3;
   f.name = figure_name(3);
-  f.caption = "Γ(x) near a flat, a curved and a cornered free surface (h = 1; lower row: " + gaussian_label_of(b) +
-              ")";
+  f.caption = "Γ(x) near a flat, a curved and a cornered free surface (h = 1; lower row: " +
+              gaussian_label_of(b) + ")";
   f.points = 241;  // |y|/h = 3 i / 240: the cubic spline's q = 1 (d = h) and d = 2h, 3h on the grid
   f.rows = 2;
   const auto [left, right] = flat_row(b);
@@ -178,9 +195,10 @@ Figure figure3(double b) {
 
 constexpr double kH1 = 0.05, kH2 = 0.02;
 
-const char* kLinearP = "-y";                  // p = -c0 y, c0 = 1 (Figs. 6, 8)
-const char* kQuadraticP = "-y*(1 + x + y)";   // p = -c0 y (1 + c1 x + c2 y), c0 = c1 = c2 = 1 (Figs. 7, 9)
-const std::array<std::string, 2> kLinearU{"x", "-y"};                                // Fig. 10
+const char* kLinearP = "-y";  // p = -c0 y, c0 = 1 (Figs. 6, 8)
+const char* kQuadraticP =
+    "-y*(1 + x + y)";  // p = -c0 y (1 + c1 x + c2 y), c0 = c1 = c2 = 1 (Figs. 7, 9)
+const std::array<std::string, 2> kLinearU{"x", "-y"};                                  // Fig. 10
 const std::array<std::string, 2> kQuadraticU{"x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"};  // Fig. 11
 
 /// The operator a figure plots: the pressure gradient (Figs. 6-9) or the velocity divergence.
@@ -194,9 +212,15 @@ struct CurveRow {
   double h = kH1;
   const char* style = "solid";
 };
-CurveRow analytic(double h = kH1) { return {true, GradientForm::std, DivergenceForm::full, h, "solid"}; }
-CurveRow form(GradientForm f, double h, const char* style) { return {false, f, DivergenceForm::full, h, style}; }
-CurveRow form(DivergenceForm f, double h, const char* style) { return {false, GradientForm::std, f, h, style}; }
+CurveRow analytic(double h = kH1) {
+  return {true, GradientForm::std, DivergenceForm::full, h, "solid"};
+}
+CurveRow form(GradientForm f, double h, const char* style) {
+  return {false, f, DivergenceForm::full, h, style};
+}
+CurveRow form(DivergenceForm f, double h, const char* style) {
+  return {false, GradientForm::std, f, h, style};
+}
 
 struct PanelRow {
   std::string title;
@@ -220,18 +244,22 @@ const std::vector<FigureRow>& appendix_figures() {
   using D = DivergenceForm;
   static const std::vector<FigureRow> rows{
       {.number = 6,
-       .caption = "p = -y: the standard gradient halves at the surface; Bonet-Lok oscillates around the exact value",
+       .caption = "p = -y: the standard gradient halves at the surface; Bonet-Lok oscillates "
+                  "around the exact value",
        .plot = Plot::gradp,
        .p = kLinearP,
        .panels = {{"p = -y, standard formula",
                    {analytic(), form(G::std, kH1, "dashed"), form(G::std, kH2, "dotted")}},
-                  {"p = -y, h = 0.05", {analytic(), form(G::B, kH1, "dashdot"), form(G::std, kH1, "dashed")}}}},
+                  {"p = -y, h = 0.05",
+                   {analytic(), form(G::B, kH1, "dashdot"), form(G::std, kH1, "dashed")}}}},
       {.number = 7,
-       .caption = "p = -y(1 + x + y), h = 0.05: Shepard is best in y, worse than the standard formula in x",
+       .caption = "p = -y(1 + x + y), h = 0.05: Shepard is best in y, worse than the standard "
+                  "formula in x",
        .plot = Plot::gradp,
        .p = kQuadraticP,
        .panels = {{"p = -y(1 + x + y), h = 0.05, y derivative",
-                   {analytic(), form(G::std, kH1, "dashed"), form(G::B, kH1, "dashdot"), form(G::S, kH1, "dotted")}},
+                   {analytic(), form(G::std, kH1, "dashed"), form(G::B, kH1, "dashdot"),
+                    form(G::S, kH1, "dotted")}},
                   {.title = "p = -y(1 + x + y), h = 0.05, x derivative",
                    .curves = {analytic(), form(G::std, kH1, "dashed"), form(G::S, kH1, "dotted")},
                    .component = 0,
@@ -240,8 +268,10 @@ const std::vector<FigureRow>& appendix_figures() {
        .caption = "linear p = -y: symmetrised Shepard (C) against Bonet-Lok (B), h = 0.05 and 0.02",
        .plot = Plot::gradp,
        .p = kLinearP,
-       .panels = {{"p = -y, h = 0.05", {analytic(kH1), form(G::B, kH1, "dashdot"), form(G::C, kH1, "longdash")}},
-                  {"p = -y, h = 0.02", {analytic(kH2), form(G::B, kH2, "dashdot"), form(G::C, kH2, "longdash")}}}},
+       .panels = {{"p = -y, h = 0.05",
+                   {analytic(kH1), form(G::B, kH1, "dashdot"), form(G::C, kH1, "longdash")}},
+                  {"p = -y, h = 0.02",
+                   {analytic(kH2), form(G::B, kH2, "dashdot"), form(G::C, kH2, "longdash")}}}},
       {.number = 9,
        .caption = "quadratic p = -y(1 + x + y), h = 0.05: C against B, y and x derivatives",
        .plot = Plot::gradp,
@@ -253,7 +283,8 @@ const std::vector<FigureRow>& appendix_figures() {
                    .component = 0,
                    .key_position = "top left"}}},
       {.number = 10,
-       .caption = "u = (x, -y): the full divergence is exact; without surface terms (B) it is not, for any h",
+       .caption = "u = (x, -y): the full divergence is exact; without surface terms (B) it is not, "
+                  "for any h",
        .plot = Plot::divu,
        .u = kLinearU,
        .panels = {{"u = (x, -y)",
@@ -261,7 +292,8 @@ const std::vector<FigureRow>& appendix_figures() {
                     form(D::B, kH1, "dashdot"), form(D::B, kH2, "dotted")}}},
        .arrows_title = "u = (x, -y) near the free surface y = 0"},
       {.number = 11,
-       .caption = "u = (x^2+xy+y^2, x^2-2xy+y^2), h = 0.05: full and B divergences are both close to div u = 3y",
+       .caption = "u = (x^2+xy+y^2, x^2-2xy+y^2), h = 0.05: full and B divergences are both close "
+                  "to div u = 3y",
        .plot = Plot::divu,
        .u = kQuadraticU,
        .panels = {{"u = (x^2+xy+y^2, x^2-2xy+y^2), h = 0.05",
@@ -276,7 +308,8 @@ std::string legend(Plot plot, const CurveRow& r) {
   if (r.analytic) return "analytic";
   const bool standard = plot == Plot::gradp ? r.gradient_form == GradientForm::std
                                             : r.divergence_form == DivergenceForm::full;
-  std::string label = plot == Plot::gradp ? "⟨∇p⟩" : "⟨div {/:Bold u}⟩";  // appends: GCC 12's false -Wrestrict
+  std::string label =
+      plot == Plot::gradp ? "⟨∇p⟩" : "⟨div {/:Bold u}⟩";  // appends: GCC 12's false -Wrestrict
   if (!standard)
     label.append("^").append(plot == Plot::gradp ? gradient_form_name(r.gradient_form)
                                                  : divergence_form_name(r.divergence_form));
@@ -347,15 +380,13 @@ Figure make_figure(int n, double b) {
 
 namespace {
 
-double support_of(const Curve& c) {
-  return c.kernel == "gaussian" ? c.b * c.h : 2.0 * c.h;
-}
+double support_of(const Curve& c) { return c.kernel == "gaussian" ? c.b * c.h : 2.0 * c.h; }
 
 double curve_extent(const Curve& c) { return c.y_extent > 0 ? c.y_extent : support_of(c); }
 
 // One oracle sweep: every curve with the same kernel, h, b, fields and extent.
-using GroupKey =
-    std::tuple<std::string, double, double, std::string, std::string, std::string, double, std::string>;
+using GroupKey = std::tuple<std::string, double, double, std::string, std::string, std::string,
+                            double, std::string>;
 GroupKey key_of(const Curve& c) {
   return {c.kernel, c.h, c.b, c.p, c.u[0], c.u[1], curve_extent(c), c.surface};
 }
@@ -391,7 +422,8 @@ nlohmann::json quantities_of(const std::vector<Curve*>& curves) {
 }
 
 // The scene of a group: its kernel, fields and surface at the points x = (0, -|y|).
-Scene group_scene(const Curve& c0, const std::vector<double>& abs_y, const nlohmann::json& quantities) {
+Scene group_scene(const Curve& c0, const std::vector<double>& abs_y,
+                  const nlohmann::json& quantities) {
   nlohmann::json points = nlohmann::json::array();
   for (double d : abs_y) points.push_back({0.0, -d});
   nlohmann::json scene = {{"kernel", {{"type", c0.kernel}, {"h", c0.h}}},
@@ -408,10 +440,14 @@ Scene group_scene(const Curve& c0, const std::vector<double>& abs_y, const nlohm
 std::pair<double, double> value_and_error(const Curve& c, const PointResult& r) {
   const auto k = std::size_t(c.component);
   switch (c.source) {
-    case Source::gamma: return {r.gamma->value, r.gamma->error};
-    case Source::grad_gamma_y: return {r.grad_gamma->value[1], r.grad_gamma->error};
-    case Source::gradp_exact: return {r.gradp_exact[k], 0.0};
-    case Source::divu_exact: return {r.divu_exact, 0.0};
+    case Source::gamma:
+      return {r.gamma->value, r.gamma->error};
+    case Source::grad_gamma_y:
+      return {r.grad_gamma->value[1], r.grad_gamma->error};
+    case Source::gradp_exact:
+      return {r.gradp_exact[k], 0.0};
+    case Source::divu_exact:
+      return {r.divu_exact, 0.0};
     case Source::gradp:
       for (const auto& [form, est] : r.gradp)
         if (form == c.gradient_form) return {est.value[k], est.error};
@@ -435,7 +471,8 @@ void evaluate_group(const std::vector<Curve*>& curves, int n) {
     c->abs_y = abs_y;
     c->value.assign(abs_y.size(), 0.0);
     c->error.assign(abs_y.size(), 0.0);
-    for (std::size_t i = 0; i < abs_y.size(); ++i) std::tie(c->value[i], c->error[i]) = value_and_error(*c, results[i]);
+    for (std::size_t i = 0; i < abs_y.size(); ++i)
+      std::tie(c->value[i], c->error[i]) = value_and_error(*c, results[i]);
   }
 }
 
@@ -479,9 +516,9 @@ double evaluate(Figure& fig, int n) {
 namespace {
 
 std::string kernel_text(const Curve& c) {
-  return c.kernel == "gaussian"
-             ? "gaussian (B1), h=" + format_number(kLabel, c.h) + ", b=" + format_number(kLabel, c.b)
-             : c.kernel + ", h=" + format_number(kLabel, c.h) + ", support 2h";
+  return c.kernel == "gaussian" ? "gaussian (B1), h=" + format_number(kLabel, c.h) +
+                                      ", b=" + format_number(kLabel, c.b)
+                                : c.kernel + ", h=" + format_number(kLabel, c.h) + ", support 2h";
 }
 
 // Arrow scale: the longest arrow spans 0.9 of the smaller grid cell.
@@ -500,25 +537,30 @@ bool has_curved_surface(const Figure& fig) {
 }
 
 // The '#' lines before the blocks: the figure, where its points lie, how they were computed.
-void write_csv_header(std::ostream& o, const Figure& fig, const std::string& command, double worst_relative) {
+void write_csv_header(std::ostream& o, const Figure& fig, const std::string& command,
+                      double worst_relative) {
   const bool curved = has_curved_surface(fig);
-  o << "# fsq " << fig.name << ": Colagrossi, Antuono & Le Touze, Phys. Rev. E 79, 056701 (2009), Fig. "
-    << fig.number << "\n";
+  o << "# fsq " << fig.name
+    << ": Colagrossi, Antuono & Le Touze, Phys. Rev. E 79, 056701 (2009), Fig. " << fig.number
+    << "\n";
   o << "# " << fig.caption << "\n";
   o << "# geometry: flat free surface y = 0, fluid y <= 0, points x = (0, y), abscissa |y|";
   if (curved)
     o << "; a curve with a surface= field: that surface (scene JSON), placed so that (0, 0) is its "
-         "surface point or corner vertex and x = (0, -|y|) runs along the inward normal or bisector";
+         "surface point or corner vertex and x = (0, -|y|) runs along the inward normal or "
+         "bisector";
   o << "\n";
   o << "# command: " << command << "\n";
   o << "# precision: fsq's oracle (the flat surface's closed forms"
     << (curved ? "; the cone decomposition for a curve with a surface=" : "")
-    << "; scene tolerance " << format_number(kLabel, Scene{}.tolerance)  // group_scene keeps the default
+    << "; scene tolerance "
+    << format_number(kLabel, Scene{}.tolerance)  // group_scene keeps the default
     << "); worst error estimate " << g17(worst_relative)
     << " relative to each panel's largest |value|. The data the pictures plot, NOT an independent "
-       "reference: that is reference_data/" << fig.name << "_reference.csv"
-    << (curved ? " and " + fig.name + "_curved_reference.csv" : "")
-    << " (float128, tools/reference), which tests/paper/figures.test.cpp compares with these curves.\n";
+       "reference: that is reference_data/"
+    << fig.name << "_reference.csv" << (curved ? " and " + fig.name + "_curved_reference.csv" : "")
+    << " (float128, tools/reference), which tests/paper/figures.test.cpp compares with these "
+       "curves.\n";
   o << "# layout: one block per curve ('# curve k' then rows abs_y,value,error_estimate), blocks "
        "separated by two blank lines (gnuplot index k); arrow sketches follow as x,y,ux,uy,dx,dy\n";
 }
@@ -549,8 +591,8 @@ std::string to_csv(const Figure& fig, const std::string& command, double worst_r
       << panel.arrows.u[1] << ") | dx,dy = u scaled by " << g17(s) << " for plotting\n";
     o << "x,y,ux,uy,dx,dy\n";
     for (const auto& r : panel.arrows.arrows)
-      o << g17(r[0]) << ',' << g17(r[1]) << ',' << g17(r[2]) << ',' << g17(r[3]) << ',' << g17(s * r[2])
-        << ',' << g17(s * r[3]) << '\n';
+      o << g17(r[0]) << ',' << g17(r[1]) << ',' << g17(r[2]) << ',' << g17(r[3]) << ','
+        << g17(s * r[2]) << ',' << g17(s * r[3]) << '\n';
   }
   return o.str();
 }
@@ -560,11 +602,11 @@ namespace {
 // The paper's line styles (solid, dashed, dash-dotted, dotted), with one colour per form so that
 // a form looks the same in every panel; the smaller h of a two-h figure gets a darker shade.
 std::string style_spec(const Curve& c, int index_in_panel) {
-  const std::string dt = c.style == "dashed"    ? "dt (12,6)"
-                         : c.style == "dotted"  ? "dt (2,4)"
-                         : c.style == "dashdot" ? "dt (12,5,2,5)"
+  const std::string dt = c.style == "dashed"     ? "dt (12,6)"
+                         : c.style == "dotted"   ? "dt (2,4)"
+                         : c.style == "dashdot"  ? "dt (12,5,2,5)"
                          : c.style == "longdash" ? "dt (24,7)"
-                                                : "dt solid";
+                                                 : "dt solid";
   const bool analytic = c.source == Source::gradp_exact || c.source == Source::divu_exact;
   if (analytic)  // wide and dark grey underneath, so that a form on top of it (Fig. 10) shows
     return "lc rgb '#505050' lw 5 " + dt;
@@ -572,11 +614,20 @@ std::string style_spec(const Curve& c, int index_in_panel) {
   std::string colour;
   if (c.source == Source::gradp) {
     switch (c.gradient_form) {
-      case GradientForm::std: colour = fine ? "#7f0000" : "#d62728"; break;
-      case GradientForm::B: colour = fine ? "#08306b" : "#1f77b4"; break;
-      case GradientForm::S: colour = "#2ca02c"; break;
-      case GradientForm::C: colour = fine ? "#4a1486" : "#9467bd"; break;
-      default: colour = "#ff7f0e";
+      case GradientForm::std:
+        colour = fine ? "#7f0000" : "#d62728";
+        break;
+      case GradientForm::B:
+        colour = fine ? "#08306b" : "#1f77b4";
+        break;
+      case GradientForm::S:
+        colour = "#2ca02c";
+        break;
+      case GradientForm::C:
+        colour = fine ? "#4a1486" : "#9467bd";
+        break;
+      default:
+        colour = "#ff7f0e";
     }
   } else if (c.source == Source::divu) {
     colour = c.divergence_form == DivergenceForm::full ? (fine ? "#7f0000" : "#d62728")
@@ -616,8 +667,7 @@ void write_curve_panel(std::ostream& o, const Panel& panel, int& curve_index) {
     if (i) o << ", \\\n       ";
     const bool analytic = c.source == Source::gradp_exact || c.source == Source::divu_exact;
     o << "data index " << curve_index++ << " skip 1 using 1:2 with lines "
-      << style_spec(c, analytic ? 0 : computed++)
-      << " title " << quote(c.label);
+      << style_spec(c, analytic ? 0 : computed++) << " title " << quote(c.label);
   }
   o << "\n";
 }
@@ -635,9 +685,11 @@ void write_arrow_panel(std::ostream& o, const ArrowField& a, int& arrow_index) {
     << ",0 nohead lw 2.5 lc rgb '#1f4e79' front\n";
   o << "  set label 1 'free surface y = 0' at " << g17(-w) << "," << g17(0.45 * my)
     << " tc rgb '#1f4e79' front\n";
-  o << "  set label 2 'fluid' at " << g17(0.7 * w) << "," << g17(-d - 0.6 * my) << " tc rgb '#1f4e79' front\n";
+  o << "  set label 2 'fluid' at " << g17(0.7 * w) << "," << g17(-d - 0.6 * my)
+    << " tc rgb '#1f4e79' front\n";
   o << "  plot data index " << arrow_index++
-    << " skip 1 using ($1-$5/2):($2-$6/2):5:6 with vectors head filled size screen 0.008,25 lw 1.6 lc rgb '#c0392b' notitle\n";
+    << " skip 1 using ($1-$5/2):($2-$6/2):5:6 with vectors head filled size screen 0.008,25 lw 1.6 "
+       "lc rgb '#c0392b' notitle\n";
 }
 
 // The script's head: where it reads and writes, and the multiplot of the figure's panels.
@@ -645,8 +697,8 @@ void write_gnuplot_head(std::ostream& o, const Figure& fig) {
   o << "# " << fig.name << ".gp: Colagrossi et al. (2009), Fig. " << fig.number << ".\n";
   o << "# Written by `fsq figure " << fig.number
     << "` from lib/fsq/paper/figures.cpp (edit there, not here).\n";
-  o << "# Run from plots/: gnuplot " << fig.name << ".gp   (or gnuplot -e \"datadir='...'; outdir='...'\" "
-    << fig.name << ".gp)\n";
+  o << "# Run from plots/: gnuplot " << fig.name
+    << ".gp   (or gnuplot -e \"datadir='...'; outdir='...'\" " << fig.name << ".gp)\n";
   // reset: a script's picture must not depend on the scripts run before it in the same gnuplot
   o << "reset\n";
   o << "if (!exists(\"datadir\")) datadir = 'data'\n";
@@ -654,9 +706,11 @@ void write_gnuplot_head(std::ostream& o, const Figure& fig) {
   o << "data = datadir.'/" << fig.name << ".csv'\n";
   o << "set encoding utf8\n";
   o << "do for [fmt in \"png svg\"] {\n";
-  const int rows = std::max(fig.rows, 1), cols = int(fig.panels.size() + std::size_t(rows) - 1) / rows;
+  const int rows = std::max(fig.rows, 1),
+            cols = int(fig.panels.size() + std::size_t(rows) - 1) / rows;
   const std::string size = "1500," + std::to_string(rows == 1 ? 600 : 560 * rows);
-  o << "  if (fmt eq \"png\") { set terminal pngcairo size " << size << " enhanced font 'DejaVu Sans,14' }"
+  o << "  if (fmt eq \"png\") { set terminal pngcairo size " << size
+    << " enhanced font 'DejaVu Sans,14' }"
     << " else { set terminal svg size " << size << " enhanced font 'DejaVu Sans,14' }\n";
   o << "  set output outdir.'/" << fig.name << ".'.fmt\n";
   o << "  set multiplot layout " << rows << "," << cols << " title "
@@ -680,8 +734,10 @@ std::string to_gnuplot(const Figure& fig) {
     o << "  set xlabel " << quote(panel.xlabel) << "\n  set ylabel " << quote(panel.ylabel) << "\n";
     o << "  set grid lc rgb '#dddddd'\n  set border lw 1.2\n  set autoscale y\n";
     if (any_ytic_step) {
-      if (panel.ytic_step > 0) o << "  set ytics " << g17(panel.ytic_step) << "\n";
-      else o << "  set ytics autofreq\n";
+      if (panel.ytic_step > 0)
+        o << "  set ytics " << g17(panel.ytic_step) << "\n";
+      else
+        o << "  set ytics autofreq\n";
     }
     if (panel.is_arrow_plot)
       write_arrow_panel(o, panel.arrows, arrow_index);

@@ -21,25 +21,25 @@ namespace fsq::figures {
 
 /// What a curve plots at each abscissa.
 enum class Source {
-  gamma,             ///< Gamma(x), eq. (10)
-  grad_gamma_y,      ///< d Gamma / dy as a volume integral, eq. (16)
-  gradp,             ///< a pressure-gradient form, component `component`
-  gradp_exact,       ///< the analytic gradient of p, component `component`
-  divu,              ///< a velocity-divergence form
-  divu_exact,        ///< the analytic div u
+  gamma,         ///< Gamma(x), eq. (10)
+  grad_gamma_y,  ///< d Gamma / dy as a volume integral, eq. (16)
+  gradp,         ///< a pressure-gradient form, component `component`
+  gradp_exact,   ///< the analytic gradient of p, component `component`
+  divu,          ///< a velocity-divergence form
+  divu_exact,    ///< the analytic div u
 };
 
 struct Curve {
-  std::string label;         ///< legend, gnuplot enhanced text, paper notation
+  std::string label;  ///< legend, gnuplot enhanced text, paper notation
   Source source = Source::gamma;
   GradientForm gradient_form = GradientForm::std;
   DivergenceForm divergence_form = DivergenceForm::full;
-  int component = 1;          ///< 0: x, 1: y (gradients)
+  int component = 1;  ///< 0: x, 1: y (gradients)
   std::string kernel = "gaussian";
   double h = 0.05, b = 3.0;
-  std::string p = "-y";                       ///< the pressure field (scene syntax)
-  std::array<std::string, 2> u{"x", "-y"};    ///< the velocity field (scene syntax)
-  double y_extent = 0.0;  ///< |y| runs over [0, y_extent]; 0 means the kernel support delta
+  std::string p = "-y";                     ///< the pressure field (scene syntax)
+  std::array<std::string, 2> u{"x", "-y"};  ///< the velocity field (scene syntax)
+  double y_extent = 0.0;        ///< |y| runs over [0, y_extent]; 0 means the kernel support delta
   std::string style = "solid";  ///< solid, dashed, dashdot, longdash, dotted
   /// The scene's "surface" object (scene.hpp) as JSON text; empty: the flat surface y = 0.
   std::string surface;
@@ -68,7 +68,7 @@ struct Panel {
   bool is_arrow_plot = false;
   ArrowField arrows;
   std::string key_position = "top right";  ///< gnuplot `set key` position
-  double ytic_step = 0.0;  ///< distance between y tics; 0: gnuplot's choice
+  double ytic_step = 0.0;                  ///< distance between y tics; 0: gnuplot's choice
 };
 
 /// Abscissae per curve: |y| in steps of delta / 200, as in the float128 reference curves of

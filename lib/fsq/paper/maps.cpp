@@ -91,8 +91,8 @@ std::string to_csv(const MapSpec& spec, const MapGrid& grid) {
   o << "# how: fsq's cone decomposition (lib/fsq/moments/support_moments.hpp) at every grid point, "
        "tolerance 1e-14\n";
   o << "# command: fsq maps\n";
-  o << "# precision: largest error estimate over the map " << format_number("%.1e", grid.worst_error)
-    << " (absolute)\n";
+  o << "# precision: largest error estimate over the map "
+    << format_number("%.1e", grid.worst_error) << " (absolute)\n";
   o << "x,y,Gamma,abs_gradGamma\n";
   const int n = spec.n;
   for (int j = 0; j < n; ++j) {
@@ -112,7 +112,8 @@ std::string to_csv(const MapSpec& spec, const MapGrid& grid) {
 
 std::string to_gnuplot(const MapSpec& spec, const std::string& data_dir) {
   std::ostringstream o;
-  o << "# " << spec.name << ".gp, written by `fsq maps` from lib/fsq/paper/maps.cpp (edit there).\n";
+  o << "# " << spec.name
+    << ".gp, written by `fsq maps` from lib/fsq/paper/maps.cpp (edit there).\n";
   o << "# Run from its folder: gnuplot " << spec.name
     << ".gp   (or gnuplot -e \"datadir='...'; outdir='...'\" " << spec.name << ".gp)\n";
   o << "if (!exists(\"datadir\")) datadir = '" << data_dir << "'\n";

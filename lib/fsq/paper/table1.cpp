@@ -11,9 +11,9 @@
 #include <string_view>
 
 #include "fsq/fields/expression.hpp"
+#include "fsq/fields/polynomial.hpp"
 #include "fsq/numerics/format.hpp"
 #include "fsq/oracle/oracle.hpp"
-#include "fsq/fields/polynomial.hpp"
 #include "fsq/oracle/scene.hpp"
 
 namespace fsq::table1 {
@@ -53,7 +53,8 @@ std::array<double, 2> point_error(const Form& f, const PointResult& r) {
 }
 
 // The scene of one form, one field, one h: the points x0 + s h n_in, s = 0, step, ..., b.
-Scene make_scene(const Form& f, const Probe& pr, const TestField& field, double h, const Options& opt) {
+Scene make_scene(const Form& f, const Probe& pr, const TestField& field, double h,
+                 const Options& opt) {
   nlohmann::json pts = nlohmann::json::array();
   const int n = int(std::lround(opt.b / opt.layer_step));
   for (int j = 0; j <= n; ++j) {
@@ -64,8 +65,10 @@ Scene make_scene(const Form& f, const Probe& pr, const TestField& field, double 
                       {"surface", nlohmann::json::parse(pr.surface_json)},
                       {"points", pts},
                       {"quantities", {f.name()}}};
-  if (f.kind == Kind::gradp) j["p"] = field.p;
-  else j["u"] = {field.u[0], field.u[1]};
+  if (f.kind == Kind::gradp)
+    j["p"] = field.p;
+  else
+    j["u"] = {field.u[0], field.u[1]};
   return parse_scene(j);
 }
 
@@ -78,7 +81,8 @@ double field_scale(Kind k, const Probe& pr, const TestField& field) {
   }
   const Polynomial2 u = parse_polynomial(field.u[0]), v = parse_polynomial(field.u[1]);
   const double tx = pr.inward[1], ty = -pr.inward[0];
-  return std::abs(tx * tx * u.dx()(x, y) + tx * ty * (v.dx()(x, y) + u.dy()(x, y)) + ty * ty * v.dy()(x, y));
+  return std::abs(tx * tx * u.dx()(x, y) + tx * ty * (v.dx()(x, y) + u.dy()(x, y)) +
+                  ty * ty * v.dy()(x, y));
 }
 
 Series measure_series(const Form& f, const Probe& pr, const TestField& field, const Options& opt) {
@@ -131,7 +135,8 @@ Fit combine(const std::vector<Series>& series, Fit Series::*which) {
 void richardson(const std::vector<double>& e, const std::vector<double>& estimate, std::size_t K,
                 double& q, double& limit) {
   const double d1 = e[K - 2] - e[K - 1], d2 = e[K - 1] - e[K];
-  const double noise = 4 * (estimate[K - 1] + estimate[K]) + 4 * std::numeric_limits<double>::epsilon() * e[K];
+  const double noise =
+      4 * (estimate[K - 1] + estimate[K]) + 4 * std::numeric_limits<double>::epsilon() * e[K];
   q = kNaN;
   limit = e[K];  // constant, growing or oscillating: no extrapolation
   if (std::abs(d2) <= noise || !(d1 / d2 > 1.0)) {
@@ -143,13 +148,19 @@ void richardson(const std::vector<double>& e, const std::vector<double>& estimat
 }
 
 // A number, or null for NaN (what dump() would write; kept null in memory too).
-nlohmann::json number_or_null(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
+nlohmann::json number_or_null(double v) {
+  return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v);
+}
 
 nlohmann::json fit_json(const Fit& f) {
-  return {{"consistent", f.consistent}, {"order", number_or_null(f.consistent ? f.order : kNaN)},
-          {"limit_error", f.limit},     {"fitted_slope", number_or_null(f.order)},
-          {"approach_order", number_or_null(f.approach_order)}, {"limit_uncertainty", f.limit_uncertainty},
-          {"exact", f.exact},           {"fit_levels", {f.from, f.to}}};
+  return {{"consistent", f.consistent},
+          {"order", number_or_null(f.consistent ? f.order : kNaN)},
+          {"limit_error", f.limit},
+          {"fitted_slope", number_or_null(f.order)},
+          {"approach_order", number_or_null(f.approach_order)},
+          {"limit_uncertainty", f.limit_uncertainty},
+          {"exact", f.exact},
+          {"fit_levels", {f.from, f.to}}};
 }
 
 std::string verdict_text(const Fit& f) {
@@ -168,7 +179,8 @@ WorstBound worst_bound(const Table& t) {
   auto consider = [&w](double bound, double e, const Row& r, const char* part, std::size_t k) {
     if (bound / e <= w.ratio) return;
     w.ratio = bound / e;
-    w.where = r.form.name() + ", " + geometry_name(r.geometry) + ", " + part + ", k = " + std::to_string(k);
+    w.where = r.form.name() + ", " + geometry_name(r.geometry) + ", " + part +
+              ", k = " + std::to_string(k);
   };
   for (const Row& r : t.rows)
     for (const Series& s : r.series)
@@ -185,7 +197,6 @@ std::string Form::name() const {
   return kind == Kind::gradp ? "gradp:" + gradient_form_name(gradient)
                              : "divu:" + divergence_form_name(divergence);
 }
-
 
 std::string geometry_name(Geometry g) { return g == Geometry::flat ? "flat" : "drop"; }
 
@@ -236,7 +247,8 @@ std::vector<double> Options::h() const {
 Fit fit_convergence(const std::vector<double>& h, const std::vector<double>& e,
                     const std::vector<double>& estimate, int fit_from) {
   const std::size_t n = e.size();
-  if (n < 4 || h.size() != n || estimate.size() != n || fit_from < 0 || std::size_t(fit_from) + 3 > n)
+  if (n < 4 || h.size() != n || estimate.size() != n || fit_from < 0 ||
+      std::size_t(fit_from) + 3 > n)
     throw std::invalid_argument("fit_convergence: needs >= 4 levels and >= 3 in the fitted range");
   Fit f;
   f.from = fit_from;
@@ -278,32 +290,47 @@ const std::vector<FormFacts>& facts() {
   const std::string table = "Table I";
   static const std::vector<FormFacts> all = {
       {divu(DivergenceForm::raw),
-       {true, true, 1.0, "= ⟨div u⟩ by parts (21) = Γ div u + ∇div u·∫ξW = O(h): div u = O(h) within δ of ∂Ω_F"},
+       {true, true, 1.0,
+        "= ⟨div u⟩ by parts (21) = Γ div u + ∇div u·∫ξW = O(h): div u = O(h) within δ of ∂Ω_F"},
        {true, "§III C: \"Eq. (21) converges\""}},
-      {divu(DivergenceForm::full), {true, true, 1.0, "= raw exactly (22 subtracts u(x)·0): O(h) at every depth (23)"},
+      {divu(DivergenceForm::full),
+       {true, true, 1.0, "= raw exactly (22 subtracts u(x)·0): O(h) at every depth (23)"},
        {true, table}},
       {divu(DivergenceForm::B),
-       {true, false, 1.0, "= full − ∫(u*−u)·n*W dS* (29): the chord term is O(h) on the surface, d ∂_n u_n·O(1/h) = O(1) in the layer (Fig. 10)"},
+       {true, false, 1.0,
+        "= full − ∫(u*−u)·n*W dS* (29): the chord term is O(h) on the surface, d ∂_n u_n·O(1/h) = "
+        "O(1) in the layer (Fig. 10)"},
        {true, table}},
-      {divu(DivergenceForm::S), {true, true, 1.0, "= full/Γ (38): O(h) at every depth"}, {true, table}},
+      {divu(DivergenceForm::S),
+       {true, true, 1.0, "= full/Γ (38): O(h) at every depth"},
+       {true, table}},
       {divu(DivergenceForm::C),
-       {false, false, 1.0, "→ Σ ∂_k u_l N_kl = ∂_t u_t (N_tt − N_nn) since div u = 0 (43): O(1)"}, {false, table}},
+       {false, false, 1.0, "→ Σ ∂_k u_l N_kl = ∂_t u_t (N_tt − N_nn) since div u = 0 (43): O(1)"},
+       {false, table}},
       {divu(DivergenceForm::D), {true, false, 1.0, "= B/Γ (44): as B"}, {true, table}},
       {gradp(GradientForm::full),
-       {false, false, 1.0, "p = 0 on ∂Ω_F: the surface term of (15) vanishes, full = ⟨∇p⟩ = Γ∇p + O(h) → ∇p/2 (13, 20)"},
+       {false, false, 1.0,
+        "p = 0 on ∂Ω_F: the surface term of (15) vanishes, full = ⟨∇p⟩ = Γ∇p + O(h) → ∇p/2 (13, "
+        "20)"},
        {false, table}},
       {gradp(GradientForm::std),
-       {false, false, 1.0, "= full when p = 0 on ∂Ω_F (its surface term is ∫p*Wn* = 0): → ∇p/2 (17, 20)"},
+       {false, false, 1.0,
+        "= full when p = 0 on ∂Ω_F (its surface term is ∫p*Wn* = 0): → ∇p/2 (17, 20)"},
        {false, "§III C: \"Eqs. (15) and (17) will do the same\""}},
       {gradp(GradientForm::B),
-       {false, false, 1.0, "= std + p(x)∇Γ (31): = std on the surface (p(x) = 0); in the layer p(x)∇Γ = O(h)·O(1/h)"},
+       {false, false, 1.0,
+        "= std + p(x)∇Γ (31): = std on the surface (p(x) = 0); in the layer p(x)∇Γ = O(h)·O(1/h)"},
        {false, table}},
-      {gradp(GradientForm::S), {true, true, 1.0, "= ⟨∇p⟩/Γ (37) = ∇p + (∇∇p)∫ξW/Γ = ∇p + O(h) at every depth"},
+      {gradp(GradientForm::S),
+       {true, true, 1.0, "= ⟨∇p⟩/Γ (37) = ∇p + (∇∇p)∫ξW/Γ = ∇p + O(h) at every depth"},
        {true, table}},
       {gradp(GradientForm::C),
-       {true, false, 1.0, "= S + p(x)∫∇W/Γ(x*) (40): = S on the surface; in the layer p(x) = O(h), ∫∇W/Γ(x*) = O(1/h)"},
+       {true, false, 1.0,
+        "= S + p(x)∫∇W/Γ(x*) (40): = S on the surface; in the layer p(x) = O(h), ∫∇W/Γ(x*) = "
+        "O(1/h)"},
        {true, table}},
-      {gradp(GradientForm::D), {false, false, 1.0, "→ Nᵀ∇p, N_kl = ∫ξ_k ∂_lW/Γ(x*) ≠ δ_kl (44): O(1)"},
+      {gradp(GradientForm::D),
+       {false, false, 1.0, "→ Nᵀ∇p, N_kl = ∫ξ_k ∂_lW/Γ(x*) ≠ δ_kl (44): O(1)"},
        {false, table}}};
   return all;
 }
@@ -359,21 +386,30 @@ nlohmann::json to_json(const Table& t) {
   json probes = json::object();
   for (Geometry g : {Geometry::flat, Geometry::drop}) {
     const Probe pr = probe(g);
-    probes[geometry_name(g)] = {{"surface", json::parse(pr.surface_json)}, {"x0", pr.x0}, {"inward", pr.inward}};
+    probes[geometry_name(g)] = {
+        {"surface", json::parse(pr.surface_json)}, {"x0", pr.x0}, {"inward", pr.inward}};
   }
-  json out = {{"options", {{"kernel", "gaussian"}, {"b", o.b}, {"h0", o.h0}, {"levels", o.levels},
-                           {"h", o.h()}, {"layer_step", o.layer_step}, {"fit_from", o.fit_from},
-                           {"probes", probes}}},
+  json out = {{"options",
+               {{"kernel", "gaussian"},
+                {"b", o.b},
+                {"h0", o.h0},
+                {"levels", o.levels},
+                {"h", o.h()},
+                {"layer_step", o.layer_step},
+                {"fit_from", o.fit_from},
+                {"probes", probes}}},
               {"worst_bound_ratio", worst_bound(t).ratio},
               {"rows", json::array()}};
   for (const Row& r : t.rows) {
     const Prediction th = theory(r.form);
     const PaperVerdict pv = paper(r.form);
-    json row = {{"form", r.form.name()},
-                {"geometry", geometry_name(r.geometry)},
-                {"paper", pv.consistent},
-                {"paper_source", pv.source},
-                {"theory", {{"surface", th.surface}, {"layer", th.layer}, {"order", th.order}, {"why", th.why}}}};
+    json row = {
+        {"form", r.form.name()},
+        {"geometry", geometry_name(r.geometry)},
+        {"paper", pv.consistent},
+        {"paper_source", pv.source},
+        {"theory",
+         {{"surface", th.surface}, {"layer", th.layer}, {"order", th.order}, {"why", th.why}}}};
     if (!r.pending.empty()) {
       row["pending"] = "C/D on curved surfaces";
       row["pending_reason"] = r.pending;
@@ -405,16 +441,24 @@ std::string to_markdown(const Table& t, const std::string& command) {
   const std::vector<double> h = o.h();
   std::ostringstream md;
   md << "# Table I, measured\n\n"
-     << "Made by `" << command << "` (lib/fsq/paper/table1.hpp). Gaussian kernel (B1), b = " << number(o.b)
-     << ", h = " << number(o.h0) << "·2^−k, k = 0…" << o.levels - 1 << " (h_min = " << number(h.back())
-     << "). Surface: e(h) = |form − exact| at a point x0 on ∂Ω_F (Euclidean norm of the error vector "
-        "for ∇p). Layer: E(h) = max of the same over |y|/h = 0, " << number(o.layer_step) << ", …, "
-     << number(o.b) << " along the inward normal. Order: least-squares slope of log e on log h, k = "
-     << o.fit_from << "…" << o.levels - 1 << ". Limit: Richardson's e_inf on the last three levels "
-        "(e = e_inf + C h^q; for a consistent form it is the O(h_min^2) remainder, or round-off). Consistent: e_inf < e(h_min)/10. Flat: y = 0, x0 = (0.5, 0); drop: unit "
-        "disc, fluid inside, x0 = (cos 0.6, sin 0.6). Two test fields per row (below), each with p = 0 "
+     << "Made by `" << command
+     << "` (lib/fsq/paper/table1.hpp). Gaussian kernel (B1), b = " << number(o.b)
+     << ", h = " << number(o.h0) << "·2^−k, k = 0…" << o.levels - 1
+     << " (h_min = " << number(h.back())
+     << "). Surface: e(h) = |form − exact| at a point x0 on ∂Ω_F (Euclidean norm of the error "
+        "vector "
+        "for ∇p). Layer: E(h) = max of the same over |y|/h = 0, "
+     << number(o.layer_step) << ", …, " << number(o.b)
+     << " along the inward normal. Order: least-squares slope of log e on log h, k = " << o.fit_from
+     << "…" << o.levels - 1
+     << ". Limit: Richardson's e_inf on the last three levels "
+        "(e = e_inf + C h^q; for a consistent form it is the O(h_min^2) remainder, or round-off). "
+        "Consistent: e_inf < e(h_min)/10. Flat: y = 0, x0 = (0.5, 0); drop: unit "
+        "disc, fluid inside, x0 = (cos 0.6, sin 0.6). Two test fields per row (below), each with p "
+        "= 0 "
         "or div u = 0 on the surface; the row's order is the smaller, its limit the larger.\n\n";
-  md << "| form | geometry | paper | surface | order | e(h→0) | layer | order | E(h→0) | theory (surface, layer) |\n"
+  md << "| form | geometry | paper | surface | order | e(h→0) | layer | order | E(h→0) | theory "
+        "(surface, layer) |\n"
      << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& r : t.rows) {
     const Prediction th = theory(r.form);
@@ -427,8 +471,10 @@ std::string to_markdown(const Table& t, const std::string& command) {
       continue;
     }
     auto cells = [&](const Fit& f, bool beside_paper) {
-      md << verdict_text(f) << (!beside_paper || f.consistent == pv.consistent ? "" : " **≠ paper**")
-         << " | " << (f.consistent ? number(f.order, "%.2f") : "–") << " | " << number(f.limit, "%.2e") << " | ";
+      md << verdict_text(f)
+         << (!beside_paper || f.consistent == pv.consistent ? "" : " **≠ paper**") << " | "
+         << (f.consistent ? number(f.order, "%.2f") : "–") << " | " << number(f.limit, "%.2e")
+         << " | ";
     };
     cells(r.surface, true);
     cells(r.layer, false);
@@ -438,22 +484,26 @@ std::string to_markdown(const Table& t, const std::string& command) {
   md << "\nEvery error comes with the oracle's bound on it: the largest bound is "
      << number(100 * wb.ratio, "%.2g") << " % of its error (" << wb.where
      << "); rows marked exact have errors within 100x their bound.\n";
-  md << "\nThe paper's Table I is about the surface (x on ∂Ω_F, h → 0); the layer columns are fsq's. "
+  md << "\nThe paper's Table I is about the surface (x on ∂Ω_F, h → 0); the layer columns are "
+        "fsq's. "
         "\"(text)\": a form Table I leaves out, with the verdict of the paper's text.\n\n";
   md << "## Per field\n\n"
      << "Scale: |∇p(x0)| for ∇p, |∂_t u_t(x0)| = |∂_n u_n(x0)| for div u; the theory's limits are "
-        "multiples of it (table1.hpp). Slope: of log e on log h, k = " << o.fit_from << "…" << o.levels - 1
-     << " (≈ 0 for an inconsistent form).\n\n"
-     << "| form | geometry | field | e(h0) | e(h_min) | slope | e_inf | e_inf/scale | E(h0) | E(h_min) | worst \\|y\\|/h | E_inf | E_inf/scale |\n"
+        "multiples of it (table1.hpp). Slope: of log e on log h, k = "
+     << o.fit_from << "…" << o.levels - 1 << " (≈ 0 for an inconsistent form).\n\n"
+     << "| form | geometry | field | e(h0) | e(h_min) | slope | e_inf | e_inf/scale | E(h0) | "
+        "E(h_min) | worst \\|y\\|/h | E_inf | E_inf/scale |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& r : t.rows)
     for (const Series& s : r.series)
-      md << "| " << r.form.name() << " | " << geometry_name(r.geometry) << " | `" << s.field.label(r.form.kind)
-         << "` | " << number(s.surface.front()) << " | " << number(s.surface.back()) << " | "
-         << number(s.surface_fit.order, "%.3f") << " | " << number(s.surface_fit.limit, "%.2e") << " | "
-         << number(s.surface_fit.limit / s.scale, "%.4f") << " | " << number(s.layer.front()) << " | "
-         << number(s.layer.back()) << " | " << number(s.layer_worst_s.back(), "%.2f") << " | "
-         << number(s.layer_fit.limit, "%.2e") << " | " << number(s.layer_fit.limit / s.scale, "%.4f") << " |\n";
+      md << "| " << r.form.name() << " | " << geometry_name(r.geometry) << " | `"
+         << s.field.label(r.form.kind) << "` | " << number(s.surface.front()) << " | "
+         << number(s.surface.back()) << " | " << number(s.surface_fit.order, "%.3f") << " | "
+         << number(s.surface_fit.limit, "%.2e") << " | "
+         << number(s.surface_fit.limit / s.scale, "%.4f") << " | " << number(s.layer.front())
+         << " | " << number(s.layer.back()) << " | " << number(s.layer_worst_s.back(), "%.2f")
+         << " | " << number(s.layer_fit.limit, "%.2e") << " | "
+         << number(s.layer_fit.limit / s.scale, "%.4f") << " |\n";
   md << "\n## Theory (the predicted verdicts; every consistent form O(h), order 1)\n\n";
   for (const Form& f : forms()) md << "- `" << f.name() << "`: " << theory(f).why << "\n";
   return md.str();

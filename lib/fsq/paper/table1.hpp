@@ -38,8 +38,8 @@
 #include <string>
 #include <vector>
 
-#include "fsq/operators/operators.hpp"
 #include "fsq/geometry/surface.hpp"
+#include "fsq/operators/operators.hpp"
 
 namespace fsq::table1 {
 
@@ -79,22 +79,22 @@ struct TestField {
 std::vector<TestField> test_fields(Kind k, Geometry g);
 
 struct Options {
-  double h0 = 0.1;     ///< the coarsest h
-  int levels = 11;     ///< h_k = h0 2^-k, k = 0 .. levels - 1 (k = 11, 12 on the drop: the
-                       ///< bound of divu:raw, whose parts cancel as 1/h, nears its error)
-  double b = 3.0;      ///< Gaussian support ratio δ/h (the paper's kernel, eq. B1)
+  double h0 = 0.1;           ///< the coarsest h
+  int levels = 11;           ///< h_k = h0 2^-k, k = 0 .. levels - 1 (k = 11, 12 on the drop: the
+                             ///< bound of divu:raw, whose parts cancel as 1/h, nears its error)
+  double b = 3.0;            ///< Gaussian support ratio δ/h (the paper's kernel, eq. B1)
   double layer_step = 0.05;  ///< s = |y|/h sampled on 0, step, ..., b
-  int fit_from = 4;    ///< the asymptotic levels k >= fit_from enter the order fit
+  int fit_from = 4;          ///< the asymptotic levels k >= fit_from enter the order fit
   std::vector<double> h() const;
 };
 
 /// What a sequence e(h_k) does as h -> 0.
 struct Fit {
   bool consistent = false;
-  bool exact = false;           ///< every error within 100x the oracle's estimate
-  double order = 0.0;           ///< least-squares slope of log e vs log h over k = from .. to
-  double approach_order = 0.0;  ///< Richardson's q (NaN when e is constant to round-off)
-  double limit = 0.0;           ///< Richardson's e_inf (0 when exact)
+  bool exact = false;              ///< every error within 100x the oracle's estimate
+  double order = 0.0;              ///< least-squares slope of log e vs log h over k = from .. to
+  double approach_order = 0.0;     ///< Richardson's q (NaN when e is constant to round-off)
+  double limit = 0.0;              ///< Richardson's e_inf (0 when exact)
   double limit_uncertainty = 0.0;  ///< |e_inf(last three) - e_inf(the three before)|
   int from = 0, to = 0;
 };
@@ -133,8 +133,8 @@ PaperVerdict paper(const Form& f);
 struct Row {
   Form form;
   Geometry geometry = Geometry::flat;
-  std::string pending;          ///< non-empty: the oracle refuses the form here (its message)
-  std::vector<Series> series;   ///< one per test field
+  std::string pending;         ///< non-empty: the oracle refuses the form here (its message)
+  std::vector<Series> series;  ///< one per test field
   /// Over the fields: consistent if consistent for every field; order the smallest, limit the
   /// largest.
   Fit surface, layer;

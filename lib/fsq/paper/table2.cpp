@@ -7,10 +7,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "fsq/paper/detail/domain_integral.hpp"
-#include "fsq/paper/detail/exchanged_forms.hpp"
 #include "fsq/numerics/format.hpp"
 #include "fsq/oracle/oracle.hpp"
+#include "fsq/paper/detail/domain_integral.hpp"
+#include "fsq/paper/detail/exchanged_forms.hpp"
 
 namespace fsq {
 
@@ -19,10 +19,11 @@ namespace {
 using nlohmann::json;
 
 // The forms the pairs use, in one order for the integrand's layout.
-constexpr std::array<GradientForm, 5> kGrad{GradientForm::full, GradientForm::S, GradientForm::B, GradientForm::C,
-                                            GradientForm::D};
-constexpr std::array<DivergenceForm, 5> kDiv{DivergenceForm::full, DivergenceForm::S, DivergenceForm::B,
-                                             DivergenceForm::C, DivergenceForm::D};
+constexpr std::array<GradientForm, 5> kGrad{GradientForm::full, GradientForm::S, GradientForm::B,
+                                            GradientForm::C, GradientForm::D};
+constexpr std::array<DivergenceForm, 5> kDiv{DivergenceForm::full, DivergenceForm::S,
+                                             DivergenceForm::B, DivergenceForm::C,
+                                             DivergenceForm::D};
 constexpr std::array<const char*, 5> kNames{"full", "S", "B", "C", "D"};
 
 // Table I of the paper (consistency close to the free surface), in kNames order.
@@ -57,7 +58,8 @@ struct DomainCase {
   DomainRule rule;
 };
 
-Scene make_scene(const Table2Config& c, const DomainCase& d, std::span<const char* const> quantities) {
+Scene make_scene(const Table2Config& c, const DomainCase& d,
+                 std::span<const char* const> quantities) {
   json j{{"kernel", {{"type", "gaussian"}, {"h", c.h}, {"b", c.b}}},
          {"surface", d.surface},
          {"points", json::array({json::array({d.centre[0], d.centre[1]})})},
@@ -85,16 +87,21 @@ std::string signed_term(double c, const char* term) {
 std::vector<DomainCase> domain_cases(const Table2Config& c) {
   const double delta = c.b * c.h;
   std::string asym = "(1";
-  asym.append(signed_term(c.a, "x")).append(signed_term(c.b_y, "y")).append(signed_term(c.c_xy, "x*y")).append(")");
+  asym.append(signed_term(c.a, "x"))
+      .append(signed_term(c.b_y, "y"))
+      .append(signed_term(c.c_xy, "x*y"))
+      .append(")");
   std::vector<DomainCase> out;
   {
     DomainCase d;
     d.info.name = "disc";
-    d.info.description = "disc of radius " + number_text(c.radius) + " about the origin, fluid inside";
+    d.info.description =
+        "disc of radius " + number_text(c.radius) + " about the origin, fluid inside";
     const std::string r2 = number_text(c.radius * c.radius);
     d.info.p = "(" + r2;
     d.info.p.append(" - x^2 - y^2)*").append(asym);
-    d.surface = {{"type", "disc"}, {"center", {0.0, 0.0}}, {"radius", c.radius}, {"fluid", "inside"}};
+    d.surface = {
+        {"type", "disc"}, {"center", {0.0, 0.0}}, {"radius", c.radius}, {"fluid", "inside"}};
     d.box = {-c.radius, c.radius, -c.radius, c.radius};
     d.rule = disc_rule({0.0, 0.0}, c.radius, delta, c.kronrod, c.angles);
     out.push_back(std::move(d));
@@ -107,8 +114,9 @@ std::vector<DomainCase> domain_cases(const Table2Config& c) {
     d.info.description.append("] x [0, ").append(H).append("], every side free");
     d.info.p = "x*(" + L;
     d.info.p.append(" - x)*y*(").append(H).append(" - y)*").append(asym);
-    d.surface = {{"type", "polygon"},
-                 {"vertices", {{0.0, 0.0}, {c.length, 0.0}, {c.length, c.height}, {0.0, c.height}}}};
+    d.surface = {
+        {"type", "polygon"},
+        {"vertices", {{0.0, 0.0}, {c.length, 0.0}, {c.length, c.height}, {0.0, c.height}}}};
     d.centre = {c.length / 2, c.height / 2};
     d.box = {0.0, c.length, 0.0, c.height};
     d.rule = rectangle_rule(c.length, c.height, delta, c.kronrod);
@@ -130,8 +138,8 @@ const ScalarEstimate* find(const PointResult& r, DivergenceForm f) {
 }
 
 // The integrand of every Table II integral at x (layout above).
-void integrand(const Oracle& oracle, std::array<double, 2> centre, std::array<double, 2> x, std::span<double> v,
-               std::span<double> e) {
+void integrand(const Oracle& oracle, std::array<double, 2> centre, std::array<double, 2> x,
+               std::span<double> v, std::span<double> e) {
   const PointResult r = oracle.evaluate(x);
   const Scene& s = oracle.scene();
   const double p = s.p(x[0], x[1]);
@@ -144,11 +152,15 @@ void integrand(const Oracle& oracle, std::array<double, 2> centre, std::array<do
     if (G == nullptr) continue;  // not asked (pending): zeros
     const auto& gv = G->value;
     const double norm = std::hypot(gv[0], gv[1]);
-    const double values[kPerGrad] = {w[0] * gv[0] + w[1] * gv[1], gv[0], gv[1], rel[0] * gv[1] - rel[1] * gv[0],
-                                     norm, rel_norm * norm};
+    const double values[kPerGrad] = {w[0] * gv[0] + w[1] * gv[1],     gv[0], gv[1],
+                                     rel[0] * gv[1] - rel[1] * gv[0], norm,  rel_norm * norm};
     // |G| - |G~| <= |G - G~| <= sqrt 2 max component error
-    const double errors[kPerGrad] = {w1 * G->error, G->error, G->error, rel1 * G->error,
-                                     std::sqrt(2.0) * G->error, rel_norm * std::sqrt(2.0) * G->error};
+    const double errors[kPerGrad] = {w1 * G->error,
+                                     G->error,
+                                     G->error,
+                                     rel1 * G->error,
+                                     std::sqrt(2.0) * G->error,
+                                     rel_norm * std::sqrt(2.0) * G->error};
     for (std::size_t k = 0; k < kPerGrad; ++k) {
       v[grad_slot(g, k)] = values[k];
       e[grad_slot(g, k)] = errors[k];
@@ -168,7 +180,8 @@ void integrand(const Oracle& oracle, std::array<double, 2> centre, std::array<do
   e[kDivSurface] = std::abs(p) * ds->error;
   const double gamma = r.gamma->value;
   v[kDivSurfaceShepard] = p * ds->value / gamma;
-  e[kDivSurfaceShepard] = std::abs(p) * (ds->error + std::abs(ds->value) * r.gamma->error / gamma) / gamma;
+  e[kDivSurfaceShepard] =
+      std::abs(p) * (ds->error + std::abs(ds->value) * r.gamma->error / gamma) / gamma;
 }
 
 constexpr std::size_t index_of(GradientForm f) {
@@ -193,7 +206,8 @@ double gradient_bound(const Polynomial2& p, const std::array<double, 4>& box) {
       const double x = x0 + (x1 - x0) * i / n, y = y0 + (y1 - y0) * j / n;
       largest = std::max(largest, std::hypot(px(x, y), py(x, y)));
     }
-  const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1), radius = 0.5 * std::hypot(x1 - x0, y1 - y0);
+  const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1),
+               radius = 0.5 * std::hypot(x1 - x0, y1 - y0);
   auto bound = [&](const Polynomial2& f) { return f.shifted(cx, cy).abs_bound(radius); };
   const double hxx = bound(px.dx()), hxy = bound(px.dy()), hyy = bound(py.dy());
   const double hessian = std::sqrt(hxx * hxx + 2 * hxy * hxy + hyy * hyy);
@@ -213,7 +227,8 @@ std::vector<VectorWeight> table2_weights(const Scene& s, const DomainCase& d) {
   for (double x : {x0, x1})
     for (double y : {y0, y1}) rho = std::max(rho, std::hypot(x - d.centre[0], y - d.centre[1]));
   const double M = gradient_bound(s.p, d.box);
-  const Polynomial2 px = s.p.dx() * (1.0 / M), py = s.p.dy() * (1.0 / M), r2 = (X * X + Y * Y) * (1.0 / rho);
+  const Polynomial2 px = s.p.dx() * (1.0 / M), py = s.p.dy() * (1.0 / M),
+                    r2 = (X * X + Y * Y) * (1.0 / rho);
   return {{s.u, s.v},
           {Polynomial2::constant(1.0), Polynomial2{}},
           {Polynomial2{}, Polynomial2::constant(1.0)},
@@ -242,13 +257,14 @@ struct Consistency {
   bool value;
   std::string source;
 };
-Consistency table1_consistency(const json& table1, const std::string& form, const std::vector<std::string>& geometries,
-                               bool paper) {
+Consistency table1_consistency(const json& table1, const std::string& form,
+                               const std::vector<std::string>& geometries, bool paper) {
   if (table1.is_object() && table1.contains("rows"))
     for (const auto& geometry : geometries)
       for (const auto& row : table1["rows"])
-        if (row.value("form", "") == form && row.value("geometry", "") == geometry && row.contains("surface") &&
-            row["surface"].contains("consistent") && row["surface"]["consistent"].is_boolean())
+        if (row.value("form", "") == form && row.value("geometry", "") == geometry &&
+            row.contains("surface") && row["surface"].contains("consistent") &&
+            row["surface"]["consistent"].is_boolean())
           return {row["surface"]["consistent"].get<bool>(), "table1.json (" + geometry + ")"};
   return {paper, "paper Table I"};
 }
@@ -260,7 +276,8 @@ json load_table1(const std::string& path) {
   return json::parse(in, nullptr, /*allow_exceptions=*/false);
 }
 
-Measured ratio(double numerator, double numerator_error, double denominator, double denominator_error) {
+Measured ratio(double numerator, double numerator_error, double denominator,
+               double denominator_error) {
   const double v = std::abs(numerator) / denominator;
   return {v, (numerator_error + v * denominator_error) / denominator};
 }
@@ -273,16 +290,21 @@ Table2Row measure_row(const Table2Pair& pair, const DomainCase& d, const DomainI
   row.domain = d.info.name;
   row.paper = pair.paper;
   const std::size_t f = form_index(pair.div), g = form_index(pair.grad);
-  const std::vector<std::string> geometries =
-      d.info.name == "disc" ? std::vector<std::string>{"drop", "disc", "flat"} : std::vector<std::string>{"flat"};
-  const Consistency cd = table1_consistency(table1, std::string("divu:") + pair.div, geometries, kPaperDivConsistent[f]);
-  const Consistency cg = table1_consistency(table1, std::string("gradp:") + pair.grad, geometries, kPaperGradConsistent[g]);
+  const std::vector<std::string> geometries = d.info.name == "disc"
+                                                  ? std::vector<std::string>{"drop", "disc", "flat"}
+                                                  : std::vector<std::string>{"flat"};
+  const Consistency cd = table1_consistency(table1, std::string("divu:") + pair.div, geometries,
+                                            kPaperDivConsistent[f]);
+  const Consistency cg = table1_consistency(table1, std::string("gradp:") + pair.grad, geometries,
+                                            kPaperGradConsistent[g]);
   row.consistent = cd.value && cg.value;
   row.consistency_source = cd.source == cg.source ? cd.source : cd.source + ", " + cg.source;
-  row.surface_integral_in_definition =
-      kDiv[f] == DivergenceForm::full || kDiv[f] == DivergenceForm::S || kGrad[g] == GradientForm::full;
+  row.surface_integral_in_definition = kDiv[f] == DivergenceForm::full ||
+                                       kDiv[f] == DivergenceForm::S ||
+                                       kGrad[g] == GradientForm::full;
   const auto needs_gamma_star = [](std::size_t i, bool grad) {
-    return grad ? (kGrad[i] == GradientForm::C || kGrad[i] == GradientForm::D) : kDiv[i] == DivergenceForm::C;
+    return grad ? (kGrad[i] == GradientForm::C || kGrad[i] == GradientForm::D)
+                : kDiv[i] == DivergenceForm::C;
   };
   const bool gamma_star = needs_gamma_star(f, false) || needs_gamma_star(g, true);
   if (gamma_star && !refusal.empty()) {
@@ -298,10 +320,12 @@ Table2Row measure_row(const Table2Pair& pair, const DomainCase& d, const DomainI
   row.pvw_grad_term = {val[grad_slot(g, 0)], err[grad_slot(g, 0)]};
   const double scale = std::abs(row.pvw_div_term.value) + std::abs(row.pvw_grad_term.value);
   const double scale_error = row.pvw_div_term.error + row.pvw_grad_term.error;
-  row.pvw_residual = ratio(row.pvw_div_term.value + row.pvw_grad_term.value, scale_error, scale, scale_error);
+  row.pvw_residual =
+      ratio(row.pvw_div_term.value + row.pvw_grad_term.value, scale_error, scale, scale_error);
   const double gx = val[grad_slot(g, 1)], gy = val[grad_slot(g, 2)];
   const double g_error = std::max(err[grad_slot(g, 1)], err[grad_slot(g, 2)]);
-  row.momentum_linear = ratio(std::hypot(gx, gy), std::sqrt(2.0) * g_error, val[grad_slot(g, 4)], err[grad_slot(g, 4)]);
+  row.momentum_linear = ratio(std::hypot(gx, gy), std::sqrt(2.0) * g_error, val[grad_slot(g, 4)],
+                              err[grad_slot(g, 4)]);
   row.momentum_angular =
       ratio(val[grad_slot(g, 3)], err[grad_slot(g, 3)], val[grad_slot(g, 5)], err[grad_slot(g, 5)]);
   // the pair's surface integrals, as a share of the PVW terms
@@ -379,7 +403,8 @@ Table2 compute_table2(const Table2Config& config) {
   for (const DomainCase& d : domain_cases(config)) {
     Table2Domain info = d.info;
     const Scene base = make_scene(config, d, kQuantitiesBase);
-    const ExchangedForms forms(base.kernel, base.surface, base.p, base.u, base.v, table2_weights(base, d), base.p);
+    const ExchangedForms forms(base.kernel, base.surface, base.p, base.u, base.v,
+                               table2_weights(base, d), base.p);
     auto exchanged_only = [&](std::array<double, 2> x, std::span<double> v, std::span<double> e) {
       exchanged_integrand(forms, x, v, e);
     };
@@ -402,7 +427,9 @@ Table2 compute_table2(const Table2Config& config) {
     const bool exchanged = info.cd_method == "exchanged";
     auto progress = [&](const std::string& what) -> DomainProgress {
       if (!config.progress) return {};
-      return [&config, what](std::size_t done, std::size_t total) { config.progress(what, done, total); };
+      return [&config, what](std::size_t done, std::size_t total) {
+        config.progress(what, done, total);
+      };
     };
     const DomainIntegral I = integrate_domain(
         d.rule, kComponents,
@@ -412,8 +439,9 @@ Table2 compute_table2(const Table2Config& config) {
         },
         config.threads, progress(d.info.name));
     if (!exchanged && refusal.empty())
-      info.exchange_check = compare_exchanged(
-          I, integrate_domain(d.rule, kComponents, exchanged_only, config.threads, progress(d.info.name + ", exchanged")));
+      info.exchange_check =
+          compare_exchanged(I, integrate_domain(d.rule, kComponents, exchanged_only, config.threads,
+                                                progress(d.info.name + ", exchanged")));
     out.domains.push_back(info);
     for (const Table2Pair& pair : table2_pairs())
       out.rows.push_back(measure_row(pair, d, I, refusal, table1, exchanged));
@@ -458,8 +486,9 @@ json to_json(const Table2& t) {
       j["momentum_linear_error"] = r.momentum_linear.error;
       j["momentum_angular"] = r.momentum_angular.value;
       j["momentum_angular_error"] = r.momentum_angular.error;
-      j["momentum_scale"] = r.momentum_scale_lower_bound ? "lower bound: int <grad p>.grad p dV / max |grad p|"
-                                                         : "int |<grad p>| dV";
+      j["momentum_scale"] = r.momentum_scale_lower_bound
+                                ? "lower bound: int <grad p>.grad p dV / max |grad p|"
+                                : "int |<grad p>| dV";
       j["momenta"] = optional_bool(r.momenta);
       j["surface_terms"] = r.surface_terms.value;
       j["surface_terms_error"] = r.surface_terms.error;
@@ -469,19 +498,25 @@ json to_json(const Table2& t) {
   }
   json domains = json::array();
   for (const auto& d : t.domains) {
-    json j{{"name", d.name}, {"description", d.description}, {"p", d.p}, {"nodes", d.nodes}, {"cd_method", d.cd_method}};
+    json j{{"name", d.name},
+           {"description", d.description},
+           {"p", d.p},
+           {"nodes", d.nodes},
+           {"cd_method", d.cd_method}};
     if (d.exchange_check)
-      j["exchange_check"] = {
-          {"ratio", d.exchange_check->ratio}, {"relative", d.exchange_check->relative}, {"worst", d.exchange_check->worst}};
+      j["exchange_check"] = {{"ratio", d.exchange_check->ratio},
+                             {"relative", d.exchange_check->relative},
+                             {"worst", d.exchange_check->worst}};
     domains.push_back(j);
   }
   const Table2Config& c = t.config;
-  return {{"rows", rows},
-          {"domains", domains},
-          {"kernel", {{"type", "gaussian"}, {"h", c.h}, {"b", c.b}, {"delta", c.b * c.h}}},
-          {"dw", {c.dw[0], c.dw[1]}},
-          {"rule", {{"kronrod", c.kronrod}, {"angles", c.angles}}},
-          {"thresholds", {{"satisfied_below", kSatisfiedBelow}, {"violated_above", kViolatedAbove}}}};
+  return {
+      {"rows", rows},
+      {"domains", domains},
+      {"kernel", {{"type", "gaussian"}, {"h", c.h}, {"b", c.b}, {"delta", c.b * c.h}}},
+      {"dw", {c.dw[0], c.dw[1]}},
+      {"rule", {{"kronrod", c.kronrod}, {"angles", c.angles}}},
+      {"thresholds", {{"satisfied_below", kSatisfiedBelow}, {"violated_above", kViolatedAbove}}}};
 }
 
 namespace {
@@ -507,46 +542,64 @@ std::string to_markdown(const Table2& t) {
     << "Gaussian kernel, h = " << c.h << ", b = " << c.b << " (delta = " << c.b * c.h << "). "
     << "dw = (" << c.dw[0] << ", " << c.dw[1] << ").\n\n";
   for (const auto& d : t.domains)
-    o << "- " << d.name << ": " << d.description << "; p = " << d.p << "; " << d.nodes << " quadrature nodes; C and D "
-      << (d.cd_method == "nested" ? "nested (the oracle's forms at every node)" : "by the exchanged order (*)") << "\n";
-  o << "\nPVW residual: |int p <div dw> + int dw.<grad p>| / (|int p <div dw>| + |int dw.<grad p>|) (eq. 28); "
-       "momenta: |int <grad p>| / int |<grad p>| and |int (x - xc) x <grad p>| / int |x - xc| |<grad p>|; "
-       "surface: the share of the pair's surface integrals in the PVW terms. Verdict Yes when value + "
-       "estimate <= 1e-10, No when value - estimate >= 1e-4; the paper's verdict in brackets where it differs.\n\n"
-    << "| div u | grad p | domain | consistent | PVW residual | PVW | linear momentum | angular momentum | "
+    o << "- " << d.name << ": " << d.description << "; p = " << d.p << "; " << d.nodes
+      << " quadrature nodes; C and D "
+      << (d.cd_method == "nested" ? "nested (the oracle's forms at every node)"
+                                  : "by the exchanged order (*)")
+      << "\n";
+  o << "\nPVW residual: |int p <div dw> + int dw.<grad p>| / (|int p <div dw>| + |int dw.<grad "
+       "p>|) (eq. 28); "
+       "momenta: |int <grad p>| / int |<grad p>| and |int (x - xc) x <grad p>| / int |x - xc| "
+       "|<grad p>|; "
+       "surface: the share of the pair's surface integrals in the PVW terms. Verdict Yes when "
+       "value + "
+       "estimate <= 1e-10, No when value - estimate >= 1e-4; the paper's verdict in brackets where "
+       "it differs.\n\n"
+    << "| div u | grad p | domain | consistent | PVW residual | PVW | linear momentum | angular "
+       "momentum | "
        "momenta | surface terms | no surface terms |\n"
     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Table2Row& r : t.rows) {
-    o << "| " << r.div << " | " << r.grad << " | " << r.domain << (r.method == "exchanged" ? " (*)" : "") << " | "
+    o << "| " << r.div << " | " << r.grad << " | " << r.domain
+      << (r.method == "exchanged" ? " (*)" : "") << " | "
       << measured_cell(r.consistent, r.paper.consistent) << " | ";
     if (r.pending) {
-      o << "pending | pending (paper: " << yes_no(r.paper.pvw) << ") | pending | pending | pending (paper: "
-        << yes_no(r.paper.momenta) << ") | pending | pending (paper: " << yes_no(r.paper.no_surface_terms) << ") |\n";
+      o << "pending | pending (paper: " << yes_no(r.paper.pvw)
+        << ") | pending | pending | pending (paper: " << yes_no(r.paper.momenta)
+        << ") | pending | pending (paper: " << yes_no(r.paper.no_surface_terms) << ") |\n";
       continue;
     }
-    o << format_number(kRatio, r.pvw_residual.value) << " ± " << format_number(kRatio, r.pvw_residual.error)
-      << " | " << measured_cell(r.pvw, r.paper.pvw) << " | " << format_number(kRatio, r.momentum_linear.value)
-      << " | " << format_number(kRatio, r.momentum_angular.value) << " | "
-      << measured_cell(r.momenta, r.paper.momenta) << " | " << format_number(kRatio, r.surface_terms.value) << " | "
+    o << format_number(kRatio, r.pvw_residual.value) << " ± "
+      << format_number(kRatio, r.pvw_residual.error) << " | " << measured_cell(r.pvw, r.paper.pvw)
+      << " | " << format_number(kRatio, r.momentum_linear.value) << " | "
+      << format_number(kRatio, r.momentum_angular.value) << " | "
+      << measured_cell(r.momenta, r.paper.momenta) << " | "
+      << format_number(kRatio, r.surface_terms.value) << " | "
       << measured_cell(r.no_surface_terms, r.paper.no_surface_terms) << " |\n";
   }
   o << "\nConsistency: " << (t.rows.empty() ? std::string("-") : t.rows.front().consistency_source)
     << " (a pair is consistent when both its forms are).\n";
   for (const auto& d : t.domains)
     if (d.exchange_check)
-      o << "\nThe exchanged order against the nested C/D integrals on the " << d.name << ": largest difference "
-        << format_number(kRatio, d.exchange_check->ratio) << " of their summed estimates ("
-        << d.exchange_check->worst << "), "
+      o << "\nThe exchanged order against the nested C/D integrals on the " << d.name
+        << ": largest difference " << format_number(kRatio, d.exchange_check->ratio)
+        << " of their summed estimates (" << d.exchange_check->worst << "), "
         << format_number(kRatio, d.exchange_check->relative) << " of the integrand's L1 norm.\n";
   for (const auto& d : t.domains)
     if (d.cd_method == "exchanged") {
       o << "\n(*) On the " << d.name
-        << ", C and D by exchanging the order of integration (exchanged_forms.hpp): int g(x) . int f(x*) "
-           "grad W(x - x*) / Gamma(x*) dV* dV = - int f(x*) / Gamma(x*) <div g>^std(x*) dV*, which needs Gamma at "
-           "one point a node (the nested form needs 10^4-10^5 near a corner). That exchange is also the paper's "
-           "proof of the identities: the PVW residuals of (C, C), (D, D) and the momenta of C and D cancel node by "
-           "node here, so they show round-off by construction; measured are the violated identities and the "
-           "sizes. The momenta's denominators are lower bounds (int <grad p>.grad p dV / max |grad p|), so their "
+        << ", C and D by exchanging the order of integration (exchanged_forms.hpp): int g(x) . int "
+           "f(x*) "
+           "grad W(x - x*) / Gamma(x*) dV* dV = - int f(x*) / Gamma(x*) <div g>^std(x*) dV*, which "
+           "needs Gamma at "
+           "one point a node (the nested form needs 10^4-10^5 near a corner). That exchange is "
+           "also the paper's "
+           "proof of the identities: the PVW residuals of (C, C), (D, D) and the momenta of C and "
+           "D cancel node by "
+           "node here, so they show round-off by construction; measured are the violated "
+           "identities and the "
+           "sizes. The momenta's denominators are lower bounds (int <grad p>.grad p dV / max |grad "
+           "p|), so their "
            "ratios are upper bounds.\n";
       break;
     }
@@ -554,8 +607,8 @@ std::string to_markdown(const Table2& t) {
   for (const Table2Row& r : t.rows)
     if (r.pending && r.domain != last_domain) {
       last_domain = r.domain;
-      o << "\nPending on the " << r.domain << ": these forms are not computed there (\"" << r.pending_reason
-        << "\").\n";
+      o << "\nPending on the " << r.domain << ": these forms are not computed there (\""
+        << r.pending_reason << "\").\n";
     }
   return o.str();
 }

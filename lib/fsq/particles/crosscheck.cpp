@@ -44,7 +44,8 @@ std::vector<ColumnSpec> columns_for(const Request& r, std::vector<std::string>* 
   const char* xy[2] = {"_x", "_y"};
   if (r.gamma) out.push_back({K::gamma, 0, {}, {}, "Gamma"});
   if (r.grad_gamma)
-    for (int c = 0; c < 2; ++c) out.push_back({K::grad_gamma, c, {}, {}, std::string("gradGamma") + xy[c]});
+    for (int c = 0; c < 2; ++c)
+      out.push_back({K::grad_gamma, c, {}, {}, std::string("gradGamma") + xy[c]});
   if (r.p_mean) out.push_back({K::p_mean, 0, {}, {}, "p"});
   for (auto f : r.gradp) {
     if (f == GradientForm::surface) {
@@ -88,11 +89,16 @@ Request particle_request(const Request& r) {
 double continuous_value(const ColumnSpec& c, const PointResult& r) {
   using K = ColumnSpec::Kind;
   switch (c.kind) {
-    case K::gamma: return r.gamma->value;
-    case K::grad_gamma: return r.grad_gamma->value[c.component];
-    case K::p_mean: return r.p_mean->value;
-    case K::gradp: return form_value(r.gradp, c.gradient).value[c.component];
-    case K::divu: return form_value(r.divu, c.divergence).value;
+    case K::gamma:
+      return r.gamma->value;
+    case K::grad_gamma:
+      return r.grad_gamma->value[c.component];
+    case K::p_mean:
+      return r.p_mean->value;
+    case K::gradp:
+      return form_value(r.gradp, c.gradient).value[c.component];
+    case K::divu:
+      return form_value(r.divu, c.divergence).value;
   }
   return 0.0;
 }
@@ -100,11 +106,16 @@ double continuous_value(const ColumnSpec& c, const PointResult& r) {
 double continuous_error(const ColumnSpec& c, const PointResult& r) {
   using K = ColumnSpec::Kind;
   switch (c.kind) {
-    case K::gamma: return r.gamma->error;
-    case K::grad_gamma: return r.grad_gamma->error;
-    case K::p_mean: return r.p_mean->error;
-    case K::gradp: return form_value(r.gradp, c.gradient).error;
-    case K::divu: return form_value(r.divu, c.divergence).error;
+    case K::gamma:
+      return r.gamma->error;
+    case K::grad_gamma:
+      return r.grad_gamma->error;
+    case K::p_mean:
+      return r.p_mean->error;
+    case K::gradp:
+      return form_value(r.gradp, c.gradient).error;
+    case K::divu:
+      return form_value(r.divu, c.divergence).error;
   }
   return 0.0;
 }
@@ -112,11 +123,16 @@ double continuous_error(const ColumnSpec& c, const PointResult& r) {
 double exact_value(const ColumnSpec& c, const PointResult& r) {
   using K = ColumnSpec::Kind;
   switch (c.kind) {
-    case K::gamma: return 1.0;
-    case K::grad_gamma: return 0.0;
-    case K::p_mean: return r.p_exact;
-    case K::gradp: return r.gradp_exact[c.component];
-    case K::divu: return r.divu_exact;
+    case K::gamma:
+      return 1.0;
+    case K::grad_gamma:
+      return 0.0;
+    case K::p_mean:
+      return r.p_exact;
+    case K::gradp:
+      return r.gradp_exact[c.component];
+    case K::divu:
+      return r.divu_exact;
   }
   return 0.0;
 }
@@ -124,9 +140,12 @@ double exact_value(const ColumnSpec& c, const PointResult& r) {
 double particle_value(const ColumnSpec& c, const ParticleValues& pv, const PointResult& r) {
   using K = ColumnSpec::Kind;
   switch (c.kind) {
-    case K::gamma: return pv.gamma;
-    case K::grad_gamma: return pv.grad_gamma[c.component];
-    case K::p_mean: return pv.p_mean;
+    case K::gamma:
+      return pv.gamma;
+    case K::grad_gamma:
+      return pv.grad_gamma[c.component];
+    case K::p_mean:
+      return pv.p_mean;
     case K::gradp:
       if (c.gradient == GradientForm::full)  // volume part from particles, surface part exact
         return form_value(pv.gradp, GradientForm::std)[c.component] +
@@ -152,7 +171,8 @@ Scene crosscheck_scene(const std::string& scene_text, const Snapshot& snapshot) 
   }
   if (j.is_object() && !j.contains("points") && !j.contains("sweep")) {
     // the particles are the points: give parse_scene one of them (in the fluid)
-    const Surface surface = j.contains("surface") ? parse_surface(j["surface"]) : Surface{FlatSurface{}};
+    const Surface surface =
+        j.contains("surface") ? parse_surface(j["surface"]) : Surface{FlatSurface{}};
     std::size_t first = snapshot.size();
     for (std::size_t i = 0; i < snapshot.size() && first == snapshot.size(); ++i)
       if (in_fluid(surface, {snapshot.x[i], snapshot.y[i]}, 0.0)) first = i;
@@ -160,7 +180,8 @@ Scene crosscheck_scene(const std::string& scene_text, const Snapshot& snapshot) 
     j["points"] = json::array({json::array({snapshot.x[first], snapshot.y[first]})});
   }
   Scene scene = parse_scene(j);
-  check_in_fluid(snapshot, scene.surface, std::visit([](const auto& k) { return k.support(); }, scene.kernel));
+  check_in_fluid(snapshot, scene.surface,
+                 std::visit([](const auto& k) { return k.support(); }, scene.kernel));
   return scene;
 }
 
@@ -239,7 +260,8 @@ std::vector<ColumnSummary> summarise(const Crosscheck& c, const std::optional<Re
       st.discretisation_max = std::max(st.discretisation_max, std::abs(di));
       st.smoothing_rms += sm * sm;
       st.discretisation_rms += di * di;
-      if (!col.code.empty()) st.code_max = std::max(st.code_max, std::abs(col.code[i] - col.continuous[i]));
+      if (!col.code.empty())
+        st.code_max = std::max(st.code_max, std::abs(col.code[i] - col.continuous[i]));
     }
     for (auto& st : s.bands)
       if (st.count > 0) {
@@ -266,16 +288,17 @@ std::string summary_markdown(const Crosscheck& c, const std::vector<ColumnSummar
      << ", delta = " << c.delta << " (depth = distance to the surface, in h)\n";
   for (const auto& n : c.notes) md << "note: " << n << "\n";
   for (const auto& s : summary) {
-    md << "\n### " << s.name << "\n\n| depth/h | n | smoothing max | smoothing rms | discretisation max | "
+    md << "\n### " << s.name
+       << "\n\n| depth/h | n | smoothing max | smoothing rms | discretisation max | "
           "discretisation rms |"
        << (s.has_code ? " code − continuous max |" : "") << "\n|---|---|---|---|---|---|"
        << (s.has_code ? "---|" : "") << "\n";
     for (const auto& b : s.bands) {
       if (b.count == 0) continue;
-      md << "| " << band_label(b) << " | " << b.count << " | " << format_number(kCell, b.smoothing_max)
-         << " | " << format_number(kCell, b.smoothing_rms) << " | "
-         << format_number(kCell, b.discretisation_max) << " | " << format_number(kCell, b.discretisation_rms)
-         << " |";
+      md << "| " << band_label(b) << " | " << b.count << " | "
+         << format_number(kCell, b.smoothing_max) << " | " << format_number(kCell, b.smoothing_rms)
+         << " | " << format_number(kCell, b.discretisation_max) << " | "
+         << format_number(kCell, b.discretisation_rms) << " |";
       if (s.has_code) md << " " << format_number(kCell, b.code_max) << " |";
       md << "\n";
     }
@@ -284,8 +307,13 @@ std::string summary_markdown(const Crosscheck& c, const std::vector<ColumnSummar
 }
 
 json summary_json(const Crosscheck& c, const std::vector<ColumnSummary>& summary) {
-  json j{{"snapshot", c.source}, {"particles", c.depth.size()}, {"h", c.h}, {"delta", c.delta},
-         {"notes", c.notes}, {"oracle_converged", c.converged}, {"columns", json::array()}};
+  json j{{"snapshot", c.source},
+         {"particles", c.depth.size()},
+         {"h", c.h},
+         {"delta", c.delta},
+         {"notes", c.notes},
+         {"oracle_converged", c.converged},
+         {"columns", json::array()}};
   for (const auto& s : summary) {
     json bands = json::array();
     for (const auto& b : s.bands) {
@@ -324,7 +352,8 @@ void write_crosscheck_csv(std::ostream& out, const Crosscheck& c) {
   }
 }
 
-void write_error_blocks(std::ostream& out, const Crosscheck& c, const std::optional<Region>& region) {
+void write_error_blocks(std::ostream& out, const Crosscheck& c,
+                        const std::optional<Region>& region) {
   out.precision(6);
   for (std::size_t k = 0; k < c.columns.size(); ++k) {
     const auto& col = c.columns[k];
@@ -332,7 +361,7 @@ void write_error_blocks(std::ostream& out, const Crosscheck& c, const std::optio
     for (std::size_t i = 0; i < c.x.size(); ++i)
       if (!region || region->contains(c.x[i], c.y[i]))
         out << c.depth[i] / c.h << ' ' << std::abs(col.continuous[i] - col.exact[i]) << ' '
-          << std::abs(col.particle[i] - col.continuous[i]) << '\n';
+            << std::abs(col.particle[i] - col.continuous[i]) << '\n';
     out << "\n\n";
   }
 }
@@ -359,8 +388,10 @@ StudyResult convergence_study(const std::string& name, const Scene& scene,
   for (double ratio : ratios) {
     const double dx = scene.h / ratio, margin = 2 * delta + 2 * dx;
     ParticleField f;
-    const long i0 = std::lround(std::floor((lo[0] - margin) / dx)), i1 = std::lround(std::ceil((hi[0] + margin) / dx));
-    const long j0 = std::lround(std::floor((lo[1] - margin) / dx)), j1 = std::lround(std::ceil((hi[1] + margin) / dx));
+    const long i0 = std::lround(std::floor((lo[0] - margin) / dx)),
+               i1 = std::lround(std::ceil((hi[0] + margin) / dx));
+    const long j0 = std::lround(std::floor((lo[1] - margin) / dx)),
+               j1 = std::lround(std::ceil((hi[1] + margin) / dx));
     for (long j = j0; j <= j1; ++j)
       for (long i = i0; i <= i1; ++i) {
         const Vec2d x{dx * double(i), dx * (double(j) + 0.5)};
@@ -397,7 +428,8 @@ double fitted_order(const std::vector<StudyRow>& rows, std::size_t column, doubl
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   int n = 0;
   for (const auto& r : rows) {
-    if (r.h_over_dx < 2 || !(r.error[column] > floor)) continue;  // 1.33: before the asymptotic range
+    if (r.h_over_dx < 2 || !(r.error[column] > floor))
+      continue;  // 1.33: before the asymptotic range
     const double lx = std::log(1.0 / r.h_over_dx), ly = std::log(r.error[column]);
     sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly, ++n;
   }
@@ -423,7 +455,8 @@ json to_json(const StudyResult& r) {
 std::string study_markdown(const std::vector<StudyResult>& results) {
   std::ostringstream md;
   for (const auto& r : results) {
-    md << "\n### " << r.name << ": max |particle − continuous| over the probes\n\n| column | continuous (probe 1) |";
+    md << "\n### " << r.name
+       << ": max |particle − continuous| over the probes\n\n| column | continuous (probe 1) |";
     for (const auto& row : r.rows) md << " h/Δx = " << format_number(kCell, row.h_over_dx) << " |";
     md << " order |\n|---|---|";
     for (std::size_t k = 0; k < r.rows.size(); ++k) md << "---|";
@@ -431,7 +464,8 @@ std::string study_markdown(const std::vector<StudyResult>& results) {
     for (std::size_t c = 0; c < r.columns.size(); ++c) {
       md << "| " << r.columns[c] << " | " << format_number(kCell, r.limit[c]) << " |";
       for (const auto& row : r.rows) md << " " << format_number(kCell, row.error[c]) << " |";
-      md << " " << (std::isnan(r.order[c]) ? std::string("–") : format_number(kCell, r.order[c])) << " |\n";
+      md << " " << (std::isnan(r.order[c]) ? std::string("–") : format_number(kCell, r.order[c]))
+         << " |\n";
     }
   }
   return md.str();

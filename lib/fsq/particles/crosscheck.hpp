@@ -29,8 +29,8 @@
 #include <vector>
 
 #include "fsq/oracle/oracle.hpp"
-#include "fsq/particles/particle_sum.hpp"
 #include "fsq/oracle/scene.hpp"
+#include "fsq/particles/particle_sum.hpp"
 #include "fsq/particles/snapshot.hpp"
 
 namespace fsq {
@@ -103,7 +103,8 @@ nlohmann::json summary_json(const Crosscheck& c, const std::vector<ColumnSummary
 /// NAME_smoothing, NAME_discretisation[, NAME_code].
 void write_crosscheck_csv(std::ostream& out, const Crosscheck& c);
 /// Blocks (gnuplot index k, one per column): depth_h, |smoothing|, |discretisation|.
-void write_error_blocks(std::ostream& out, const Crosscheck& c, const std::optional<Region>& region = {});
+void write_error_blocks(std::ostream& out, const Crosscheck& c,
+                        const std::optional<Region>& region = {});
 
 // ---- convergence study ------------------------------------------------------------------------
 
@@ -122,7 +123,8 @@ struct StudyResult {
 
 /// Square lattice (dx i, dx (j + 1/2)) of the scene's fluid around the probes; error at probes.
 StudyResult convergence_study(const std::string& name, const Scene& scene,
-                              const std::vector<Vec2d>& probes, const std::vector<double>& h_over_dx);
+                              const std::vector<Vec2d>& probes,
+                              const std::vector<double>& h_over_dx);
 /// Least-squares slope of log |e| against log dx/h over the rows with e above `floor`.
 double fitted_order(const std::vector<StudyRow>& rows, std::size_t column, double floor);
 nlohmann::json to_json(const StudyResult& r);

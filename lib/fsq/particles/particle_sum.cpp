@@ -25,20 +25,30 @@ namespace {
 
 sph::GradForm solver_form(GradientForm f) {
   switch (f) {
-    case GradientForm::std: return sph::GradStd{};
-    case GradientForm::B: return sph::GradB{};
-    case GradientForm::S: return sph::GradS{};
-    case GradientForm::C: return sph::GradC{};
-    case GradientForm::D: return sph::GradD{};
-    default: throw std::logic_error("particle_sum: not a particle gradient form");
+    case GradientForm::std:
+      return sph::GradStd{};
+    case GradientForm::B:
+      return sph::GradB{};
+    case GradientForm::S:
+      return sph::GradS{};
+    case GradientForm::C:
+      return sph::GradC{};
+    case GradientForm::D:
+      return sph::GradD{};
+    default:
+      throw std::logic_error("particle_sum: not a particle gradient form");
   }
 }
 sph::DivForm solver_form(DivergenceForm f) {
   switch (f) {
-    case DivergenceForm::B: return sph::DivB{};
-    case DivergenceForm::C: return sph::DivC{};
-    case DivergenceForm::D: return sph::DivD{};
-    default: throw std::logic_error("particle_sum: not a particle divergence form");
+    case DivergenceForm::B:
+      return sph::DivB{};
+    case DivergenceForm::C:
+      return sph::DivC{};
+    case DivergenceForm::D:
+      return sph::DivD{};
+    default:
+      throw std::logic_error("particle_sum: not a particle divergence form");
   }
 }
 
@@ -48,7 +58,8 @@ bool needs_neighbour_gamma(DivergenceForm f) { return f == DivergenceForm::C; }
 }  // namespace
 
 ParticleSummation::ParticleSummation(ParticleField particles, const AnyKernel& kernel)
-    : particles_(std::move(particles)), kernel_(kernel),
+    : particles_(std::move(particles)),
+      kernel_(kernel),
       gamma_(particles_.size(), std::numeric_limits<double>::quiet_NaN()) {
   const Eigen::Index n = static_cast<Eigen::Index>(particles_.size());
   const Eigen::Map<const sph::Array> x(particles_.x.data(), n), y(particles_.y.data(), n);
@@ -109,7 +120,8 @@ ParticleValues ParticleSummation::at_point(Vec2d x, double p_i, Vec2d u_i,
           const double dx = x[0] - P.x[j], dy = x[1] - P.y[j];
           const double r2 = dx * dx + dy * dy;
           if (!(r2 < d2)) return;
-          const double r = std::sqrt(r2), W = k.W(r) * P.volume[j], F = k.dW_over_r(r) * P.volume[j];
+          const double r = std::sqrt(r2), W = k.W(r) * P.volume[j],
+                       F = k.dW_over_r(r) * P.volume[j];
           out.gamma += W;
           out.p_mean += P.p[j] * W;
           out.grad_gamma[0] += F * dx;
@@ -132,7 +144,8 @@ ParticleValues ParticleSummation::at_point(Vec2d x, double p_i, Vec2d u_i,
           }
           const double du = (P.u[j] - u_i[0]) * dx + (P.v[j] - u_i[1]) * dy;
           for (std::size_t a = 0; a < div_forms.size(); ++a) {
-            const double w = std::visit([&](const auto& form) { return form.weight(s); }, div_forms[a]);
+            const double w =
+                std::visit([&](const auto& form) { return form.weight(s); }, div_forms[a]);
             out.divu[a].second += w * F * du;
           }
         });

@@ -42,7 +42,7 @@ struct ParticleField {
 struct ParticleValues {
   double gamma = 0.0, p_mean = 0.0;
   Vec2d grad_gamma{};
-  std::vector<std::pair<GradientForm, Vec2d>> gradp;  ///< std, B, S, C, D as requested
+  std::vector<std::pair<GradientForm, Vec2d>> gradp;    ///< std, B, S, C, D as requested
   std::vector<std::pair<DivergenceForm, double>> divu;  ///< B, C, D as requested
 };
 

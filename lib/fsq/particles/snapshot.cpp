@@ -23,12 +23,18 @@ struct Field {
 
 const std::vector<Field>& fields() {
   static const std::vector<Field> f = {
-      {"x", {"x"}, true},          {"y", {"y"}, true},
+      {"x", {"x"}, true},
+      {"y", {"y"}, true},
       {"volume", {"volume", "V"}, false},
-      {"mass", {"mass", "m"}, false}, {"rho", {"rho", "density"}, false},
-      {"p", {"p", "pressure"}, true}, {"u", {"u"}, true}, {"v", {"v"}, true},
-      {"gradp_x", {"gradp_x"}, false}, {"gradp_y", {"gradp_y"}, false},
-      {"divu", {"divu"}, false},     {"gamma", {"gamma", "Gamma"}, false},
+      {"mass", {"mass", "m"}, false},
+      {"rho", {"rho", "density"}, false},
+      {"p", {"p", "pressure"}, true},
+      {"u", {"u"}, true},
+      {"v", {"v"}, true},
+      {"gradp_x", {"gradp_x"}, false},
+      {"gradp_y", {"gradp_y"}, false},
+      {"divu", {"divu"}, false},
+      {"gamma", {"gamma", "Gamma"}, false},
   };
   return f;
 }
@@ -160,7 +166,8 @@ ColumnMap parse_column_map(const std::string& text) {
     bool known = false;
     for (const auto& f : fields()) known = known || field == f.name;
     if (!known)
-      fail("--columns", "unknown field '" + printable(field) + "' (expected one of " + field_list() + ")");
+      fail("--columns",
+           "unknown field '" + printable(field) + "' (expected one of " + field_list() + ")");
     if (!map.emplace(field, header).second)
       fail("--columns", "field '" + printable(field) + "' given twice");
   }
@@ -181,7 +188,8 @@ std::vector<std::string> split_lines(const std::string& text) {
     lines.push_back(std::move(l));
     start = end + 1;
   }
-  while (!lines.empty() && lines.back().find_first_not_of(" \t") == std::string::npos) lines.pop_back();
+  while (!lines.empty() && lines.back().find_first_not_of(" \t") == std::string::npos)
+    lines.pop_back();
   return lines;
 }
 
@@ -189,7 +197,8 @@ std::vector<std::string> split_lines(const std::string& text) {
 void check_header(const std::vector<Cell>& header, const std::string& source) {
   for (std::size_t a = 0; a < header.size(); ++a) {
     if (header[a].text.empty())
-      fail(at(source, 1, header[a].column), "empty column name (column " + std::to_string(a + 1) + ")");
+      fail(at(source, 1, header[a].column),
+           "empty column name (column " + std::to_string(a + 1) + ")");
     for (std::size_t b = 0; b < a; ++b)
       if (header[a].text == header[b].text)
         fail(at(source, 1, header[a].column), "duplicate column '" + printable(header[a].text) +
@@ -237,8 +246,8 @@ ColumnIndex index_columns(const std::vector<Cell>& header, const ColumnMap& colu
       index.of[f.name] = col;
       index.used[col] = true;
     } else if (f.required) {
-      fail(at(source, 1), std::string("missing column '") + f.name + "' (header: " +
-                              printable(header_line) + ")");
+      fail(at(source, 1),
+           std::string("missing column '") + f.name + "' (header: " + printable(header_line) + ")");
     }
   }
   return index;
@@ -253,11 +262,12 @@ std::map<std::string, std::vector<double>> read_rows(const std::vector<std::stri
   std::map<std::string, std::vector<double>> values;
   for (std::size_t l = 1; l < lines.size(); ++l) {
     const std::string where = at(source, l + 1);
-    if (lines[l].find_first_not_of(" \t") == std::string::npos) fail(where, "blank line among the particles");
+    if (lines[l].find_first_not_of(" \t") == std::string::npos)
+      fail(where, "blank line among the particles");
     const std::vector<Cell> row = split(lines[l], where);
     if (row.size() != header.size())
-      fail(where, std::to_string(row.size()) + " fields, the header has " +
-                      std::to_string(header.size()));
+      fail(where,
+           std::to_string(row.size()) + " fields, the header has " + std::to_string(header.size()));
     for (const auto& [name, col] : index)
       values[name].push_back(number(row[col], where, header[col].text));
     line.push_back(l + 1);
@@ -293,8 +303,11 @@ void assign_values(Snapshot& s, std::map<std::string, std::vector<double>>& valu
                                           " is not a positive finite volume");
     }
   }
-  for (auto [name, target] : std::array<std::pair<const char*, std::vector<double>*>, 4>{
-           {{"gradp_x", &s.gradp_x}, {"gradp_y", &s.gradp_y}, {"divu", &s.divu}, {"gamma", &s.gamma}}})
+  for (auto [name, target] :
+       std::array<std::pair<const char*, std::vector<double>*>, 4>{{{"gradp_x", &s.gradp_x},
+                                                                    {"gradp_y", &s.gradp_y},
+                                                                    {"divu", &s.divu},
+                                                                    {"gamma", &s.gamma}}})
     if (index.count(name)) *target = std::move(values[name]);
 }
 
@@ -305,7 +318,8 @@ Snapshot parse_snapshot_text(const std::string& text, const std::string& source,
   Snapshot s;
   s.source = source;
   const std::vector<std::string> lines = split_lines(text);
-  if (lines.empty()) fail(at(source, 1), "empty file: expected a header line (" + field_list() + ")");
+  if (lines.empty())
+    fail(at(source, 1), "empty file: expected a header line (" + field_list() + ")");
   const std::vector<Cell> header = split(lines[0], at(source, 1));
   check_header(header, source);
   ColumnIndex index = index_columns(header, columns, source, lines[0]);
@@ -317,7 +331,8 @@ Snapshot parse_snapshot_text(const std::string& text, const std::string& source,
   s.volume_from_mass = !has_volume;
   if (has_volume) {  // mass and density are then not read: say so
     for (const char* f : {"mass", "rho"})
-      if (auto it = index.of.find(f); it != index.of.end()) index.used[it->second] = false, index.of.erase(it);
+      if (auto it = index.of.find(f); it != index.of.end())
+        index.used[it->second] = false, index.of.erase(it);
   }
   for (std::size_t a = 0; a < header.size(); ++a)
     if (!index.used[a]) s.ignored.push_back(header[a].text);
@@ -339,10 +354,10 @@ void check_in_fluid(const Snapshot& s, const Surface& surface, double delta) {
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (in_fluid(surface, {s.x[i], s.y[i]}, delta)) continue;
     const Location loc = locate(surface, {s.x[i], s.y[i]}, delta);
-    fail(at(s.source, s.line[i]), "particle " + std::to_string(i + 1) + " at (" + g17(s.x[i]) + ", " +
-                                      g17(s.y[i]) + ") is outside the fluid of the scene's " +
-                                      surface_name(surface) + " surface (distance " +
-                                      format_number("%.3g", loc.distance) + " from it)");
+    fail(at(s.source, s.line[i]),
+         "particle " + std::to_string(i + 1) + " at (" + g17(s.x[i]) + ", " + g17(s.y[i]) +
+             ") is outside the fluid of the scene's " + surface_name(surface) +
+             " surface (distance " + format_number("%.3g", loc.distance) + " from it)");
   }
 }
 

@@ -49,8 +49,8 @@ struct Snapshot {
   std::vector<double> x, y, volume, p, u, v;
   /// The code's own values, empty when the snapshot has no such column.
   std::vector<double> gradp_x, gradp_y, divu, gamma;
-  std::vector<std::size_t> line;  ///< the file line of each particle
-  bool volume_from_mass = false;  ///< V = m / rho (no volume column)
+  std::vector<std::size_t> line;     ///< the file line of each particle
+  bool volume_from_mass = false;     ///< V = m / rho (no volume column)
   std::vector<std::string> ignored;  ///< header names not read
   std::size_t size() const { return x.size(); }
 };

@@ -15,7 +15,7 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 std::vector<AnyKernel> all_kernels(double h) {
   return {GaussianKernel(h, 3.0), GaussianKernel(h, 2.0), GaussianKernel(h, 4.0),
-          GaussianKernel(h, 1.0), WendlandC2Kernel(h), CubicSplineKernel(h)};
+          GaussianKernel(h, 1.0), WendlandC2Kernel(h),    CubicSplineKernel(h)};
 }
 
 // Reference: adaptive Gauss-Kronrod (Boost) of the kernel itself, split at its breakpoints.
@@ -43,8 +43,8 @@ TEST(Kernel, UnitMassOverTheFullDiscForEveryKernelAndH) {
       std::visit(
           [&](const auto& k) {
             const double mass = 2 * std::numbers::pi *
-                                reference_radial(k, [&](double r) { return r * k.W(r); }, 0.0,
-                                                 k.support());
+                                reference_radial(
+                                    k, [&](double r) { return r * k.W(r); }, 0.0, k.support());
             EXPECT_NEAR(mass, 1.0, 20 * kEps) << k.name() << " h=" << h;
             double m[1];
             k.radial_moments(RadialWeight::value, 0.0, k.support(), 0, m);
@@ -161,10 +161,11 @@ TEST(Kernel, RadialMomentsMatchAnIndependentAdaptiveRule) {
                          (weight == RadialWeight::value ? k.W(r) : k.dW_over_r(r));
                 };
                 const double ref = reference_radial(k, f, a, b);
-                const double l1 = reference_radial(k, [&](double r) { return std::abs(f(r)); }, a, b);
+                const double l1 = reference_radial(
+                    k, [&](double r) { return std::abs(f(r)); }, a, b);
                 const double fmax = std::max(std::abs(f(a)), std::abs(f(b)));
-                EXPECT_NEAR(m[n], ref, 1e-14 * l1 + 4 * kEps * d * fmax) << k.name() << " n=" << n << " [" << a << ","
-                                                   << b << "]";
+                EXPECT_NEAR(m[n], ref, 1e-14 * l1 + 4 * kEps * d * fmax)
+                    << k.name() << " n=" << n << " [" << a << "," << b << "]";
               }
             }
           }
@@ -252,8 +253,9 @@ TEST(ChordMoments, PolynomialKernelsMatchAnIndependentRuleOnTheirClosedForms) {
               EXPECT_NEAR(value[i], ref, 1e-13 * scale) << where;
               if (error[i] > 0 && std::abs(value[i] - ref) / error[i] > worst_ratio) {
                 worst_ratio = std::abs(value[i] - ref) / error[i];
-                worst_at = where + (weight == RadialWeight::value ? " W" : " W'/r") + ": |difference| " +
-                           format_number("%.2g", std::abs(value[i] - ref) / scale) + " of the scale";
+                worst_at =
+                    where + (weight == RadialWeight::value ? " W" : " W'/r") + ": |difference| " +
+                    format_number("%.2g", std::abs(value[i] - ref) / scale) + " of the scale";
               }
             }
           }

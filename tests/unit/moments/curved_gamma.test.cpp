@@ -22,7 +22,8 @@ TEST(CurvedGamma, EveryGammaRowAloneWithinToleranceAndEstimateHonest) {
   {
     std::ifstream in(kData / "curved_cases.json");
     ASSERT_TRUE(in) << "reference_data/curved_cases.json missing";
-    for (const auto& c : nlohmann::json::parse(in)) cases[c.at("case").get<std::string>()] = c.at("surface");
+    for (const auto& c : nlohmann::json::parse(in))
+      cases[c.at("case").get<std::string>()] = c.at("surface");
   }
   int rows = 0, fast = 0;
   for (const auto& e : std::filesystem::directory_iterator(kData)) {
@@ -35,10 +36,12 @@ TEST(CurvedGamma, EveryGammaRowAloneWithinToleranceAndEstimateHonest) {
       const PointResult p = Oracle(scene).evaluate(scene.points[0]);
       ASSERT_TRUE(p.gamma.has_value());
       const double true_error = std::abs(p.gamma->value - r.value);
-      const std::string where = name + " " + r.case_name + " " + r.kernel + " h=" + std::to_string(r.h) +
-                                " (" + std::to_string(r.x) + ", " + std::to_string(r.y) + ")";
+      const std::string where = name + " " + r.case_name + " " + r.kernel +
+                                " h=" + std::to_string(r.h) + " (" + std::to_string(r.x) + ", " +
+                                std::to_string(r.y) + ")";
       EXPECT_LE(true_error, 1e-13 * std::abs(r.value) + 1e-14) << where;
-      EXPECT_GE(p.gamma->error + 1e-300, true_error - r.error) << "estimate below the true error: " << where;
+      EXPECT_GE(p.gamma->error + 1e-300, true_error - r.error)
+          << "estimate below the true error: " << where;
       ++rows;
       fast += p.evaluations == 1;  // the fast paths count one evaluation, the quadrature hundreds
     }
@@ -52,13 +55,16 @@ TEST(CurvedGamma, EveryGammaRowAloneWithinToleranceAndEstimateHonest) {
 
 TEST(CurvedGamma, AgreesWithTheConeDecompositionBelowEachSurface) {
   const double c = std::cos(0.7), s = std::sin(0.7);
-  const nlohmann::json block = {{"type", "polygon"}, {"vertices", {{-1, -1}, {1, -1}, {1, 0}, {-1, 0}}}};
+  const nlohmann::json block = {{"type", "polygon"},
+                                {"vertices", {{-1, -1}, {1, -1}, {1, 0}, {-1, 0}}}};
   struct Case {
     nlohmann::json surface;
     std::array<double, 2> s0, n;
   };
   const std::vector<Case> cases = {
-      {{{"type", "disc"}, {"center", {0, 0}}, {"radius", 1}, {"fluid", "inside"}}, {c, s}, {-c, -s}},
+      {{{"type", "disc"}, {"center", {0, 0}}, {"radius", 1}, {"fluid", "inside"}},
+       {c, s},
+       {-c, -s}},
       {{{"type", "disc"}, {"center", {0, 0}}, {"radius", 1}, {"fluid", "outside"}}, {c, s}, {c, s}},
       {block, {0.01, 0}, {0, -1}},
       {block, {1, 0}, {-M_SQRT1_2, -M_SQRT1_2}}};

@@ -19,9 +19,9 @@
 #include <vector>
 
 #include "fsq/moments/disc_inverse_gamma_moments.hpp"
+#include "fsq/moments/support_moments.hpp"
 #include "fsq/oracle/oracle.hpp"
 #include "fsq/oracle/scene.hpp"
-#include "fsq/moments/support_moments.hpp"
 #include "support/reference_compare.hpp"
 
 namespace {
@@ -48,9 +48,10 @@ TEST(DiscGamma, RadialIntegralAndTableAgreeWithTheConeDecomposition) {
   // R < delta: a drop whose support circle holds it all below depth 2R - delta = 0.05, a drop
   // smaller than half the support (always), a cavity whose support passes it all beyond depth
   // delta - 2R = 0.07
-  for (const DiscSurface disc : {DiscSurface{{0.0, -1.0}, 1.0, true}, DiscSurface{{0.3, 0.2}, 0.4, false},
-                                 DiscSurface{{0.1, -0.2}, 0.1, true}, DiscSurface{{0.0, 0.0}, 0.06, true},
-                                 DiscSurface{{0.2, 0.1}, 0.04, false}}) {
+  for (const DiscSurface disc :
+       {DiscSurface{{0.0, -1.0}, 1.0, true}, DiscSurface{{0.3, 0.2}, 0.4, false},
+        DiscSurface{{0.1, -0.2}, 0.1, true}, DiscSurface{{0.0, 0.0}, 0.06, true},
+        DiscSurface{{0.2, 0.1}, 0.04, false}}) {
     const fsq::GammaTable table = disc_table(disc);
     const double depth_end = disc.fluid_inside ? std::min(disc.radius, kDelta) : kDelta;
     double worst = 0.0, worst_radial = 0.0;
@@ -88,14 +89,16 @@ TEST(DiscGamma, RadialIntegralAndTableAgreeWithTheConeDecomposition) {
 // same map on each piece between the radii where an arc appears or closes, and
 // phi(x*) = 1/Gamma - 1 from the radial integral disc_gamma_complement (no table).
 // For R < delta phi(s) is also not smooth at the radii s_c of disc_gamma_breakpoints(): the
-// direction intervals are split where x* crosses them, and r where those circles' arcs appear or close.
+// direction intervals are split where x* crosses them, and r where those circles' arcs appear or
+// close.
 double polar_J(const DiscSurface& disc, fsq::Vec2 x, int i, int j, double* error) {
   using boost::math::quadrature::gauss;
   using boost::math::quadrature::gauss_kronrod;
   const double R = disc.radius, lo = disc.fluid_inside ? std::max(R - kDelta, 0.0) : R;
   const double hi = disc.fluid_inside ? R : R + kDelta;
   std::vector<double> s_cuts;
-  for (double d : fsq::disc_gamma_breakpoints(kKernel, disc)) s_cuts.push_back(disc.fluid_inside ? R - d : R + d);
+  for (double d : fsq::disc_gamma_breakpoints(kKernel, disc))
+    s_cuts.push_back(disc.fluid_inside ? R - d : R + d);
   const fsq::GaussianKernel& k = std::get<fsq::GaussianKernel>(kKernel);
   const double ox = x[0] - disc.centre[0], oy = x[1] - disc.centre[1];
   const double D = std::hypot(ox, oy), beta = std::atan2(oy, ox);
@@ -169,35 +172,38 @@ void check_band_moments(const DiscSurface& drop, std::initializer_list<fsq::Vec2
       double ref_error = 0.0;
       const double ref = polar_J(drop, x, i, j, &ref_error);
       const double diff = std::abs(fast.nu.value(i, j) - ref);
-      std::printf("  J_%d%d: fsq %.16g +- %.2g, reference %.16g +- %.2g\n", i, j, fast.nu.value(i, j),
-                  fast.nu.error(i, j), ref, ref_error);
+      std::printf("  J_%d%d: fsq %.16g +- %.2g, reference %.16g +- %.2g\n", i, j,
+                  fast.nu.value(i, j), fast.nu.error(i, j), ref, ref_error);
       std::fflush(stdout);
       // 1e-13 of the moment's size (delta^{i+j} |J_00|)
       EXPECT_LE(diff, 1e-13 * scale * std::pow(kDelta, i + j))
-          << "x = (" << x[0] << ", " << x[1] << ") J_" << i << j << " fsq " << fast.nu.value(i, j) << " reference " << ref;
+          << "x = (" << x[0] << ", " << x[1] << ") J_" << i << j << " fsq " << fast.nu.value(i, j)
+          << " reference " << ref;
       // the estimate covers the difference (less the reference's own estimate)
       EXPECT_GE(fast.nu.error(i, j) + ref_error, diff) << "J_" << i << j;
       worst = std::max(worst, diff / (scale * std::pow(kDelta, i + j)));
     }
   }
-  std::printf("band moments J_ij vs polar about x with Gamma(x*) from its radial integral: worst |diff| / (delta^(i+j) |J_00|) = %.2g\n", worst);
+  std::printf(
+      "band moments J_ij vs polar about x with Gamma(x*) from its radial integral: worst |diff| / "
+      "(delta^(i+j) |J_00|) = %.2g\n",
+      worst);
 }
 
 TEST(DiscInverseGamma, BandMomentsAgreeWithPolarCoordinatesAboutTheCentreX) {
-  check_band_moments({{0.0, -1.0}, 1.0, true}, {fsq::Vec2{0.0, 0.0}, fsq::Vec2{0.0, -0.06}, fsq::Vec2{0.31, -0.11}});
+  check_band_moments({{0.0, -1.0}, 1.0, true},
+                     {fsq::Vec2{0.0, 0.0}, fsq::Vec2{0.0, -0.06}, fsq::Vec2{0.31, -0.11}});
 }
 
 // R < delta: phi on the whole drop, Gamma with the depth 2R - delta = 0.05 where x*'s support holds
 // the drop; at (0.12, -0.21) the support of x holds the whole drop too (|x - c| + R <= delta).
 TEST(DiscInverseGamma, BandMomentsOnADropSmallerThanTheSupport) {
-  check_band_moments({{0.1, -0.2}, 0.1, true},
-                     {fsq::Vec2{0.17, -0.23}, fsq::Vec2{0.12, -0.21}});
+  check_band_moments({{0.1, -0.2}, 0.1, true}, {fsq::Vec2{0.17, -0.23}, fsq::Vec2{0.12, -0.21}});
 }
 
 // a cavity of R = 0.04: x*'s support passes the whole cavity beyond depth delta - 2R = 0.07
 TEST(DiscInverseGamma, BandMomentsNearACavitySmallerThanTheSupport) {
-  check_band_moments({{0.2, 0.1}, 0.04, false},
-                     {fsq::Vec2{0.31, 0.13}});
+  check_band_moments({{0.2, 0.1}, 0.04, false}, {fsq::Vec2{0.31, 0.13}});
 }
 
 // The Oracle's C and D forms on a drop (disc_inverse_gamma_moments.hpp through the Oracle)
@@ -244,13 +250,15 @@ TEST(DiscInverseGamma, OracleGivesCAndDOnADropToTheRequestedToleranceConsistency
 // and D there: the truth is fsq's own estimate (converged, within the requested 1e-11), a
 // consistency check; the band moments of such discs are held to an independent rule above.
 TEST(DiscInverseGamma, OracleGivesCAndDOnDiscsSmallerThanTheSupportConsistency) {
-  for (const char* surface_and_kernel :
-       {R"("kernel": {"type": "gaussian", "h": 0.05, "b": 3}, "surface": {"type": "disc", "center": [0, 0], "radius": 0.1, "fluid": "inside"})",
-        R"("kernel": {"type": "cubic_spline", "h": 0.05}, "surface": {"type": "disc", "center": [0, 0], "radius": 0.07, "fluid": "inside"})",
-        R"("kernel": {"type": "gaussian", "h": 0.05, "b": 3}, "surface": {"type": "disc", "center": [0, 0], "radius": 0.04, "fluid": "outside"})"}) {
+  for (
+      const char* surface_and_kernel :
+      {R"("kernel": {"type": "gaussian", "h": 0.05, "b": 3}, "surface": {"type": "disc", "center": [0, 0], "radius": 0.1, "fluid": "inside"})",
+       R"("kernel": {"type": "cubic_spline", "h": 0.05}, "surface": {"type": "disc", "center": [0, 0], "radius": 0.07, "fluid": "inside"})",
+       R"("kernel": {"type": "gaussian", "h": 0.05, "b": 3}, "surface": {"type": "disc", "center": [0, 0], "radius": 0.04, "fluid": "outside"})"}) {
     std::string text = "{";
     text.append(surface_and_kernel);
-    text.append(R"(, "points": [[0, 0.05], [0.03, -0.05], [0.06, 0.03]], "p": "1 + x + x*y", "u": ["x^2 + y", "x*y"],
+    text.append(
+        R"(, "points": [[0, 0.05], [0.03, -0.05], [0.06, 0.03]], "p": "1 + x + x*y", "u": ["x^2 + y", "x*y"],
       "tolerance": 1e-11, "quantities": ["gradp:C,D", "divu:C"]})");
     const fsq::Scene scene = fsq::parse_scene_text(text);
     const fsq::Oracle oracle(scene);

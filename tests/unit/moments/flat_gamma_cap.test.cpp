@@ -42,7 +42,8 @@ TEST(FlatGammaCap, SeriesAgreesWithTheAdaptivePathConsistency) {
       ASSERT_EQ(fast.evaluations, 1) << "h " << h << " b " << b << " d " << d;
       ASSERT_GT(slow.evaluations, 1) << "h " << h << " b " << b << " d " << d;
       const double diff = std::abs(fast.W.value(0, 0) - slow.W.value(0, 0));
-      EXPECT_LE(diff, fast.W.error(0, 0) + slow.W.error(0, 0)) << "h " << h << " b " << b << " d " << d;
+      EXPECT_LE(diff, fast.W.error(0, 0) + slow.W.error(0, 0))
+          << "h " << h << " b " << b << " d " << d;
       EXPECT_LE(diff, 2e-15) << "h " << h << " b " << b << " d " << d;
       EXPECT_LT(fast.W.error(0, 0), 5e-14) << "the series' bound stays near the samples' rounding";
       worst = std::max(worst, diff);
@@ -54,8 +55,9 @@ TEST(FlatGammaCap, SeriesAgreesWithTheAdaptivePathConsistency) {
 TEST(FlatGammaCap, GammaOnlySceneMatchesTheFloat128References) {
   const std::string dir = std::string(FSQ_SOURCE_DIR) + "/reference_data/";
   int checked = 0;
-  for (const char* file : {"flat_gaussian_h1_b3.csv", "flat_gaussian_h1_b2.csv", "flat_gaussian_h1_b4.csv",
-                           "flat_gaussian_h0.05_b3.csv", "bench_gaussian_h1_b3.csv"}) {
+  for (const char* file :
+       {"flat_gaussian_h1_b3.csv", "flat_gaussian_h1_b2.csv", "flat_gaussian_h1_b4.csv",
+        "flat_gaussian_h0.05_b3.csv", "bench_gaussian_h1_b3.csv"}) {
     std::ifstream in(dir + file);
     ASSERT_TRUE(in) << file;
     std::string line;
@@ -65,7 +67,8 @@ TEST(FlatGammaCap, GammaOnlySceneMatchesTheFloat128References) {
       std::vector<std::string> f;
       for (std::string item; std::getline(ss, item, ',');) f.push_back(item);
       if (f.size() < 11 || f[7] != "Gamma" || f[0] != "gaussian") continue;
-      const double h = std::stod(f[1]), b = std::stod(f[2]), x = std::stod(f[4]), y = std::stod(f[5]);
+      const double h = std::stod(f[1]), b = std::stod(f[2]), x = std::stod(f[4]),
+                   y = std::stod(f[5]);
       const double ref = std::stod(f[9]);
       const nlohmann::json scene{{"kernel", {{"type", "gaussian"}, {"h", h}, {"b", b}}},
                                  {"points", {{x, y}}},

@@ -14,21 +14,21 @@
 #include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/special_functions/owens_t.hpp>
 #include <boost/multiprecision/float128.hpp>
-#include <nlohmann/json.hpp>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
 #include <vector>
 
+#include "fsq/moments/flat_inverse_gamma_moments.hpp"
 #include "fsq/moments/flat_moments.hpp"
 #include "fsq/moments/gamma_table.hpp"
-#include "fsq/moments/flat_inverse_gamma_moments.hpp"
-#include "fsq/oracle/oracle.hpp"
 #include "fsq/moments/polygon_inverse_gamma_moments.hpp"
-#include "fsq/oracle/scene.hpp"
 #include "fsq/moments/support_moments.hpp"
+#include "fsq/oracle/oracle.hpp"
+#include "fsq/oracle/scene.hpp"
 
 namespace {
 
@@ -92,7 +92,8 @@ TEST(PolygonGammaComplement, AgreesWithTheConeDecompositionNearCorners) {
         int evaluations = 0;
         const double gamma = cone_gamma(*p, x, &e_cone, &evaluations);
         near_a_side += evaluations > 1;
-        const auto [complement, e_closed, magnitude] = fsq::polygon_gamma_complement(gaussian(), *p, x);
+        const auto [complement, e_closed, magnitude] =
+            fsq::polygon_gamma_complement(gaussian(), *p, x);
         const double diff = std::abs((1 - complement) - gamma);
         EXPECT_LE(diff, e_cone + e_closed + 4e-16) << "x = (" << px << ", " << py << ")";
         // and, whatever the bounds say, within 1e-14 (Gamma is of size 1; the cone
@@ -110,8 +111,8 @@ TEST(PolygonGammaComplement, AgreesWithTheConeDecompositionNearCorners) {
 }
 
 // nu_ij - mu_ij = J_ij for order 3 at x from fsq's polygon path.
-std::vector<double> polygon_J(const PolygonSurface& p, Vec2 x, int order, std::vector<double>* error,
-                              double* mu00) {
+std::vector<double> polygon_J(const PolygonSurface& p, Vec2 x, int order,
+                              std::vector<double>* error, double* mu00) {
   const auto m = fsq::support_moments(kKernel, p, x, {0, order, -1}, 1e-14);
   const auto nu = fsq::polygon_inverse_gamma_moments(kKernel, p, x, m.dW, order, 1e-14);
   EXPECT_TRUE(nu.converged);
@@ -143,16 +144,20 @@ TEST(PolygonInverseGamma, NearOneSideOfABigSquareIsTheFlatSurface) {
         const double flat_J = nu.nu.value(i, j) - flat.dW.value(i, j);
         const double diff = std::abs(J[q] - flat_J);
         const double scale = std::pow(kDelta, i + j) * mu00;
-        // the two estimates bound the difference (plus the subtraction of mu: 4 eps mu00 delta^{i+j})
-        EXPECT_LE(diff, err[q] + nu.nu.error(i, j) + 4e-16 * scale) << "depth " << depth << " J_" << i << j;
+        // the two estimates bound the difference (plus the subtraction of mu: 4 eps mu00
+        // delta^{i+j})
+        EXPECT_LE(diff, err[q] + nu.nu.error(i, j) + 4e-16 * scale)
+            << "depth " << depth << " J_" << i << j;
         // and the accuracy asked of nu, 1e-13 of delta^{i+j} |mu_00|, by both estimates
         EXPECT_LE(err[q], 1e-13 * scale) << "depth " << depth << " J_" << i << j;
         EXPECT_LE(nu.nu.error(i, j), 1e-13 * scale) << "depth " << depth << " J_" << i << j;
         worst = std::max(worst, diff / scale);
       }
   }
-  std::printf("J_ij near a side of a large square vs the flat surface: worst |diff| / (delta^(i+j) |mu_00|) = %.2g\n",
-              worst);
+  std::printf(
+      "J_ij near a side of a large square vs the flat surface: worst |diff| / (delta^(i+j) "
+      "|mu_00|) = %.2g\n",
+      worst);
 }
 
 // The other kernels take Gamma(x*) from the cone decomposition and have loci at their breakpoint
@@ -172,7 +177,8 @@ TEST(PolygonInverseGamma, CubicSplineNearASideIsTheFlatSurface) {
   for (int i = 0; i <= 2; ++i)
     for (int j = 0; i + j <= 2; ++j) {
       const double scale = std::pow(support, i + j) * mu00;
-      EXPECT_LE(std::abs(nu.nu.value(i, j) - ref.nu.value(i, j)), nu.nu.error(i, j) + ref.nu.error(i, j) + 4e-16 * scale)
+      EXPECT_LE(std::abs(nu.nu.value(i, j) - ref.nu.value(i, j)),
+                nu.nu.error(i, j) + ref.nu.error(i, j) + 4e-16 * scale)
           << "nu_" << i << j;
       // both estimates within the accuracy asked, 1e-13 of delta^{i+j} |mu_00|
       EXPECT_LE(nu.nu.error(i, j), 1e-13 * scale) << "nu_" << i << j;
@@ -207,7 +213,8 @@ std::array<double, 3> reference_J(const PolygonSurface& p, Vec2 x) {
   for (double Y : {0.0, -kDelta, kDelta}) {  // the support circle meets the horizontal loci
     const double dy = Y - x[1];
     if (std::abs(dy) < kDelta)
-      for (double sgn : {-1.0, 1.0}) xs.push_back(x[0] + sgn * std::sqrt(kDelta * kDelta - dy * dy));
+      for (double sgn : {-1.0, 1.0})
+        xs.push_back(x[0] + sgn * std::sqrt(kDelta * kDelta - dy * dy));
   }
   const double D = std::hypot(x[0], x[1]);  // and the vertex circle (both of radius delta)
   if (D > 0 && D < 2 * kDelta) {
@@ -250,7 +257,8 @@ TEST(PolygonInverseGamma, NearAConvexAndAReflexCornerAgainstCartesianGaussLegend
     Vec2 x;
     const char* name;
   };
-  for (const Case& c : {Case{&kSquare, {-0.7, -1.1}, "convex corner"}, Case{&kL, {0.8, -0.6}, "reflex corner"}}) {
+  for (const Case& c :
+       {Case{&kSquare, {-0.7, -1.1}, "convex corner"}, Case{&kL, {0.8, -0.6}, "reflex corner"}}) {
     std::vector<double> err;
     double mu00 = 0.0;
     const auto J = polygon_J(*c.p, c.x, 1, &err, &mu00);
@@ -258,8 +266,8 @@ TEST(PolygonInverseGamma, NearAConvexAndAReflexCornerAgainstCartesianGaussLegend
     for (std::size_t q = 0; q < 3; ++q) {
       const double scale = (q == 0 ? 1.0 : kDelta) * mu00;
       const double ref_error = std::abs(fine[q] - coarse[q]), diff = std::abs(J[q] - fine[q]);
-      std::printf("%s J[%zu]: fsq %.16g +- %.1e, reference %.16g (30 vs 40 nodes: %.1e)\n", c.name, q, J[q],
-                  err[q], fine[q], ref_error);
+      std::printf("%s J[%zu]: fsq %.16g +- %.1e, reference %.16g (30 vs 40 nodes: %.1e)\n", c.name,
+                  q, J[q], err[q], fine[q], ref_error);
       // the reference converged (its two rules agree to 1e-13 of the scale), and fsq is within
       // its estimate plus the reference's difference (and rounding)
       EXPECT_LE(ref_error, 1e-13 * scale) << c.name << " component " << q;
@@ -269,7 +277,10 @@ TEST(PolygonInverseGamma, NearAConvexAndAReflexCornerAgainstCartesianGaussLegend
       worst = std::max(worst, diff / scale);
     }
   }
-  std::printf("J_ij near corners vs Cartesian Gauss-Legendre: worst |diff| / (delta^(i+j) |mu_00|) = %.2g\n", worst);
+  std::printf(
+      "J_ij near corners vs Cartesian Gauss-Legendre: worst |diff| / (delta^(i+j) |mu_00|) = "
+      "%.2g\n",
+      worst);
 }
 
 // The Oracle's C and D forms in the big square equal the flat surface's (eqs. 40, 44): two
@@ -283,7 +294,8 @@ TEST(PolygonInverseGamma, OracleFormsInASquareAreTheFlatOnes) {
                                {"u", {"x^2 + x*y + y^2", "x^2 - 2*x*y + y^2"}},
                                {"quantities", {"gradp:C,D", "divu:C"}}};
   nlohmann::json square = base;
-  square["surface"] = {{"type", "polygon"}, {"vertices", {{-50, -100}, {50, -100}, {50, 0}, {-50, 0}}}};
+  square["surface"] = {{"type", "polygon"},
+                       {"vertices", {{-50, -100}, {50, -100}, {50, 0}, {-50, 0}}}};
   const fsq::Oracle flat(fsq::parse_scene(base)), poly(fsq::parse_scene(square));
   for (const auto& x : fsq::parse_scene(base).points) {
     const auto a = poly.evaluate(x), b = flat.evaluate(x);

@@ -6,9 +6,10 @@
 //    A k = 0.4 (k = 10, wave.json's and wave_cd.json's wave): delta A k^2 = 1.2, a point whose
 //    support holds the swallowtail below a crest. J_ij against Cartesian coordinates, vertical
 //    lines X = x0 + xi (the surface meets each once, at the graph, the offsets where c_x = X),
-//    split exactly in eta at those crossings and in xi at the cusps, the crests' verticals (the swallowtails' crossings), the intersections with the
-//    circle r = delta and xi = +-delta; Boost's adaptive Gauss-Kronrod in xi, a 30-point Gauss rule
-//    in eta, both after the cosine map, and Gamma(x*) from support_moments;
+//    split exactly in eta at those crossings and in xi at the cusps, the crests' verticals (the
+//    swallowtails' crossings), the intersections with the circle r = delta and xi = +-delta;
+//    Boost's adaptive Gauss-Kronrod in xi, a 30-point Gauss rule in eta, both after the cosine map,
+//    and Gamma(x*) from support_moments;
 //  - the Oracle's C and D forms under the sharp-crested wave against the float128 reference of
 //    group bench (reference_compare.hpp), and at two more points (a steep wave, the sharp one)
 //    the requested accuracy reached by fsq's own estimate (a consistency check).
@@ -22,13 +23,13 @@
 #include <numbers>
 #include <vector>
 
+#include "fsq/moments/flat_inverse_gamma_moments.hpp"
 #include "fsq/moments/flat_moments.hpp"
 #include "fsq/moments/gamma_table.hpp"
-#include "fsq/moments/flat_inverse_gamma_moments.hpp"
-#include "fsq/oracle/oracle.hpp"
-#include "fsq/oracle/scene.hpp"
 #include "fsq/moments/support_moments.hpp"
 #include "fsq/moments/wave_inverse_gamma_moments.hpp"
+#include "fsq/oracle/oracle.hpp"
+#include "fsq/oracle/scene.hpp"
 #include "support/reference_compare.hpp"
 
 namespace {
@@ -39,7 +40,8 @@ TEST(LipschitzRoots, FindsCloseAndTouchingRoots) {
   // (X - 0.3)(X - 0.3 - 1e-9) sin(20 X) on [0, 1]: the close pair and the sine's roots j pi / 20
   auto F = [](double X) { return (X - 0.3) * (X - 0.3 - 1e-9) * std::sin(20 * X); };
   auto dF = [](double X) {
-    return (2 * X - 0.6 - 1e-9) * std::sin(20 * X) + 20 * (X - 0.3) * (X - 0.3 - 1e-9) * std::cos(20 * X);
+    return (2 * X - 0.6 - 1e-9) * std::sin(20 * X) +
+           20 * (X - 0.3) * (X - 0.3 - 1e-9) * std::cos(20 * X);
   };
   // |F''| <= 2 + 2 * 20 * 2 * 1 + 400 * 1 (|X - 0.3| <= 1)
   const auto roots = fsq::lipschitz_roots(F, dF, 2 + 80 + 400, 0.0, 1.0);
@@ -69,20 +71,23 @@ TEST(WaveInverseGamma, FlatWaveAgreesWithTheFlatPath) {
     const auto mu = fsq::support_moments(kKernel, flat_wave, x, {0, 3, -1}, 1e-14);
     const auto t0 = std::chrono::steady_clock::now();
     const auto wave = fsq::wave_inverse_gamma_moments(kKernel, flat_wave, x, mu.dW, 3, 1e-13);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto flat_mu = fsq::flat_moments(kKernel, depth, {0, 3, -1}, 1e-14);
     const auto flat = fsq::inverse_gamma_moments(kKernel, table, depth, flat_mu.dW, 3, 1e-14);
-    std::printf("depth %g: nu_00 wave %.16g +- %.2g, flat %.16g +- %.2g (%.2f s, %d evaluations)\n", depth,
-                wave.nu.value(0, 0), wave.nu.error(0, 0), flat.nu.value(0, 0), flat.nu.error(0, 0), seconds,
-                wave.evaluations);
+    std::printf("depth %g: nu_00 wave %.16g +- %.2g, flat %.16g +- %.2g (%.2f s, %d evaluations)\n",
+                depth, wave.nu.value(0, 0), wave.nu.error(0, 0), flat.nu.value(0, 0),
+                flat.nu.error(0, 0), seconds, wave.evaluations);
     EXPECT_TRUE(wave.converged);
     for (int i = 0; i <= 3; ++i)
       for (int j = 0; i + j <= 3; ++j) {
         // nu (the moments mu^dW from two algorithms too: the cone decomposition and closed forms)
         const double diff = std::abs(wave.nu.value(i, j) - flat.nu.value(i, j));
         // the estimates cover the difference, and it is at most 1e-12 of delta^{i+j} |nu_00|
-        EXPECT_LE(diff, wave.nu.error(i, j) + flat.nu.error(i, j)) << "depth " << depth << " nu_" << i << j;
-        EXPECT_LE(diff, 1e-12 * std::pow(kDelta, i + j) * std::abs(flat.nu.value(0, 0))) << "nu_" << i << j;
+        EXPECT_LE(diff, wave.nu.error(i, j) + flat.nu.error(i, j))
+            << "depth " << depth << " nu_" << i << j;
+        EXPECT_LE(diff, 1e-12 * std::pow(kDelta, i + j) * std::abs(flat.nu.value(0, 0)))
+            << "nu_" << i << j;
       }
   }
 }
@@ -112,7 +117,10 @@ double cartesian_J(const fsq::WaveSurface& s, fsq::Vec2 x, int i, int j, double*
         double l = a, r = b, fl = fa;
         for (int it = 0; it < 100; ++it) {
           const double c = 0.5 * (l + r), fc = f(c);
-          if ((fc < 0) == (fl < 0)) l = c, fl = fc; else r = c;
+          if ((fc < 0) == (fl < 0))
+            l = c, fl = fc;
+          else
+            r = c;
         }
         out.push_back(0.5 * (l + r));
       }
@@ -130,9 +138,12 @@ double cartesian_J(const fsq::WaveSurface& s, fsq::Vec2 x, int i, int j, double*
   };
   if (kDelta * p * k > 1)
     for (double X : roots(q)) add_xi(offset(X)[0] - x[0]);  // cusps
-  for (int m = -20; m <= 20; ++m) add_xi((2 * kPi * m + (A > 0 ? kPi / 2 : -kPi / 2) - ph) / k - x[0]);  // crests
-  for (double X : roots([&](double X) { return std::hypot(X - x[0], Y(X) - x[1]) - kDelta; })) add_xi(X - x[0]);
-  for (double X : roots([&](double X) { return std::hypot(offset(X)[0] - x[0], offset(X)[1] - x[1]) - kDelta; }))
+  for (int m = -20; m <= 20; ++m)
+    add_xi((2 * kPi * m + (A > 0 ? kPi / 2 : -kPi / 2) - ph) / k - x[0]);  // crests
+  for (double X : roots([&](double X) { return std::hypot(X - x[0], Y(X) - x[1]) - kDelta; }))
+    add_xi(X - x[0]);
+  for (double X : roots(
+           [&](double X) { return std::hypot(offset(X)[0] - x[0], offset(X)[1] - x[1]) - kDelta; }))
     add_xi(offset(X)[0] - x[0]);
   std::sort(xi_cuts.begin(), xi_cuts.end());
   auto column = [&](double xi) {
@@ -155,7 +166,8 @@ double cartesian_J(const fsq::WaveSurface& s, fsq::Vec2 x, int i, int j, double*
         const double gamma = g.W.value(0, 0);
         if (!(gamma < 1)) return 0.0;
         const double r = std::hypot(xi, eta);
-        return 0.5 * (b - a) * std::sin(u) * std::pow(xi, i) * std::pow(eta, j) * kernel.dW_over_r(r) * (1 / gamma - 1);
+        return 0.5 * (b - a) * std::sin(u) * std::pow(xi, i) * std::pow(eta, j) *
+               kernel.dW_over_r(r) * (1 / gamma - 1);
       };
       sum += gauss<double, 30>::integrate(f, 0.0, kPi);
     }
@@ -166,7 +178,9 @@ double cartesian_J(const fsq::WaveSurface& s, fsq::Vec2 x, int i, int j, double*
   for (std::size_t c = 0; c + 1 < xi_cuts.size(); ++c) {
     const double a = xi_cuts[c], b = xi_cuts[c + 1];
     if (!(b > a)) continue;
-    auto mapped = [&](double u) { return 0.5 * (b - a) * std::sin(u) * column(a + (b - a) * 0.5 * (1 - std::cos(u))); };
+    auto mapped = [&](double u) {
+      return 0.5 * (b - a) * std::sin(u) * column(a + (b - a) * 0.5 * (1 - std::cos(u)));
+    };
     double e = 0.0;
     total += gauss_kronrod<double, 31>::integrate(mapped, 0.0, kPi, 5, 1e-12, &e);
     *error += e;
@@ -178,33 +192,39 @@ TEST(WaveInverseGamma, BandMomentsAgreeWithVerticalLines) {
   double worst = 0.0;
   const fsq::WaveSurface gentle{0.01, 10.0, 0.3}, steep{0.08, 5.0, 0.3}, sharp{0.04, 10.0, 0.3};
   // sharp: the crest at X = (pi/2 - 0.3)/10 = 0.127, its swallowtail about y = A - delta = -0.26
-  const std::pair<fsq::WaveSurface, fsq::Vec2> cases[] = {
-      {gentle, {0.2, -0.06}}, {gentle, {0.05, -0.2}}, {steep, {0.2, -0.06}},
-      {steep, {0.05, -0.2}},  {sharp, {0.13, -0.1}}};
+  const std::pair<fsq::WaveSurface, fsq::Vec2> cases[] = {{gentle, {0.2, -0.06}},
+                                                          {gentle, {0.05, -0.2}},
+                                                          {steep, {0.2, -0.06}},
+                                                          {steep, {0.05, -0.2}},
+                                                          {sharp, {0.13, -0.1}}};
   for (const auto& [s, x] : cases) {
     const auto mu = fsq::support_moments(kKernel, s, x, {0, 2, -1}, 1e-14);
     const auto t0 = std::chrono::steady_clock::now();
     const auto fast = fsq::wave_inverse_gamma_moments(kKernel, s, x, mu.dW, 2, 1e-13);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_TRUE(fast.converged);
     const double scale = std::abs(fast.nu.value(0, 0));  // |nu_00|: J's accuracy is relative to it
-    std::printf("A k = %g, delta A k^2 = %g, x = (%g, %g): %.2f s, %d evaluations\n", s.amplitude * s.wavenumber,
-                kDelta * s.amplitude * s.wavenumber * s.wavenumber, x[0], x[1], seconds, fast.evaluations);
+    std::printf("A k = %g, delta A k^2 = %g, x = (%g, %g): %.2f s, %d evaluations\n",
+                s.amplitude * s.wavenumber, kDelta * s.amplitude * s.wavenumber * s.wavenumber,
+                x[0], x[1], seconds, fast.evaluations);
     for (auto [i, j] : {std::pair{0, 0}, std::pair{1, 0}, std::pair{0, 1}, std::pair{1, 1}}) {
       double ref_error = 0.0;
       const double ref = cartesian_J(s, x, i, j, &ref_error);
       const double J = fast.nu.value(i, j) - mu.dW.value(i, j);
       const double diff = std::abs(J - ref);
-      std::printf("  J_%d%d: fsq %.16g +- %.2g, reference %.16g +- %.2g\n", i, j, J, fast.nu.error(i, j), ref,
-                  ref_error);
+      std::printf("  J_%d%d: fsq %.16g +- %.2g, reference %.16g +- %.2g\n", i, j, J,
+                  fast.nu.error(i, j), ref, ref_error);
       std::fflush(stdout);
       EXPECT_GE(fast.nu.error(i, j) + ref_error, diff) << "J_" << i << j;
-      // 1e-11 of the moment's size (delta^{i+j} |nu_00|): the requested 1e-13 and the reference's rules
+      // 1e-11 of the moment's size (delta^{i+j} |nu_00|): the requested 1e-13 and the reference's
+      // rules
       EXPECT_LE(diff, 1e-11 * scale * std::pow(kDelta, i + j)) << "J_" << i << j;
       worst = std::max(worst, diff / (scale * std::pow(kDelta, i + j)));
     }
   }
-  std::printf("wave band moments vs vertical lines: worst |diff| / (delta^(i+j) |nu_00|) = %.2g\n", worst);
+  std::printf("wave band moments vs vertical lines: worst |diff| / (delta^(i+j) |nu_00|) = %.2g\n",
+              worst);
 }
 
 // The Oracle's C and D forms under the sharp-crested wave (delta A k^2 = 1.2, wave.json's)

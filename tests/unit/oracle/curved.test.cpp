@@ -15,14 +15,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <map>
 #include <numbers>
+#include <sstream>
 
 #include "fsq/moments/flat_moments.hpp"
-#include "fsq/paper/maps.hpp"
-#include "fsq/oracle/oracle.hpp"
 #include "fsq/moments/support_moments.hpp"
+#include "fsq/oracle/oracle.hpp"
+#include "fsq/paper/maps.hpp"
 
 namespace fsq {
 namespace {
@@ -466,7 +466,8 @@ TEST(Scenes, EveryExampleSceneMeetsItsToleranceByItsOwnEstimateConsistency) {
   // accuracy evidence (the estimates are held to independent references elsewhere). Sweep
   // scenes count too (their points are made on the fly: point(i), not points).
   int scenes = 0, points = 0;
-  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(FSQ_SOURCE_DIR) / "scenes")) {
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::filesystem::path(FSQ_SOURCE_DIR) / "scenes")) {
     if (e.path().extension() != ".json") continue;
     std::ifstream in(e.path());
     std::stringstream text;

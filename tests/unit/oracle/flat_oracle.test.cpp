@@ -1,7 +1,8 @@
 // Closed forms and claims that the flat-surface oracle must reproduce exactly (docs/conventions.md,
 // docs/method.md).
 // Tolerances are small multiples of eps = 2.2e-16 relative to the natural scale of the value
-// (1 for Gamma, 1/h for gradients of Gamma, P/h for field gradients, P = max |field| on the support).
+// (1 for Gamma, 1/h for gradients of Gamma, P/h for field gradients, P = max |field| on the
+// support).
 #include <gtest/gtest.h>
 
 #include <boost/math/quadrature/gauss.hpp>
@@ -13,8 +14,8 @@
 #include <tuple>
 
 #include "fsq/moments/flat_moments.hpp"
-#include "fsq/oracle/oracle.hpp"
 #include "fsq/moments/gamma_table.hpp"
+#include "fsq/oracle/oracle.hpp"
 #include "fsq/oracle/scene.hpp"
 #include "support/reference_compare.hpp"
 
@@ -24,11 +25,16 @@ namespace {
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 std::vector<std::pair<std::string, double>> kernel_configs() {
-  return {{"gaussian", 3.0}, {"gaussian", 2.0}, {"gaussian", 4.0}, {"wendland_c2", 0}, {"cubic_spline", 0}};
+  return {{"gaussian", 3.0},
+          {"gaussian", 2.0},
+          {"gaussian", 4.0},
+          {"wendland_c2", 0},
+          {"cubic_spline", 0}};
 }
 
-Scene make_scene(const std::string& kernel, double b, double h, std::vector<std::array<double, 2>> pts,
-                 const std::string& p = "-y", std::array<std::string, 2> u = {"x", "-y"}) {
+Scene make_scene(const std::string& kernel, double b, double h,
+                 std::vector<std::array<double, 2>> pts, const std::string& p = "-y",
+                 std::array<std::string, 2> u = {"x", "-y"}) {
   nlohmann::json k{{"type", kernel}, {"h", h}};
   if (kernel == "gaussian") k["b"] = b;
   nlohmann::json points = nlohmann::json::array();
@@ -82,7 +88,8 @@ TEST(FlatSurfaceOracle, GammaIsExactlyOneHalfOnTheSurfaceForEveryKernelAndH) {
       const auto s = make_scene(kernel, b, h, {{0.0, 0.0}});
       const auto r = Oracle(s).evaluate(s.points[0]);
       // exact in exact arithmetic; in double the Gaussian's exponents (~b^2) carry b^2 eps
-      EXPECT_NEAR(r.gamma->value, 0.5, (8 + 4 * b * b) * kEps) << kernel << " b=" << b << " h=" << h;
+      EXPECT_NEAR(r.gamma->value, 0.5, (8 + 4 * b * b) * kEps)
+          << kernel << " b=" << b << " h=" << h;
     }
   }
 }
@@ -199,7 +206,8 @@ TEST(FlatSurfaceOracle, SpectralConvergenceOfTheCapRule) {
     const double exact = cap_at.at(d);
     auto rule = [&](auto tag) {
       using G = decltype(tag);
-      return G::integrate([&](double u) { return gaussian_gamma_cap_integrand(k, d, u); }, 0.0, 1.0);
+      return G::integrate([&](double u) { return gaussian_gamma_cap_integrand(k, d, u); }, 0.0,
+                          1.0);
     };
     const double e10 = std::abs(rule(boost::math::quadrature::gauss<double, 10>()) - exact);
     const double e20 = std::abs(rule(boost::math::quadrature::gauss<double, 20>()) - exact);

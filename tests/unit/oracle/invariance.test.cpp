@@ -17,10 +17,10 @@
 #include <string>
 #include <vector>
 
+#include "fsq/geometry/polygon_frame.hpp"
 #include "fsq/numerics/exact_offsets.hpp"
 #include "fsq/numerics/format.hpp"
 #include "fsq/oracle/oracle.hpp"
-#include "fsq/geometry/polygon_frame.hpp"
 #include "fsq/oracle/scene.hpp"
 
 namespace fsq {
@@ -30,7 +30,8 @@ using nlohmann::json;
 
 /// p and u of the reference files (quadratic), moved with the scene by (tx, ty).
 json translated_fields(json scene, double tx, double ty) {
-  const std::string x = "(x - " + g17(tx) + ")", y = "(y - " + g17(ty) + ")";  // 17 digits: the same doubles
+  const std::string x = "(x - " + g17(tx) + ")",
+                    y = "(y - " + g17(ty) + ")";  // 17 digits: the same doubles
   scene["p"] = "-" + y + "*(1 + " + x + " + " + y + ")";
   scene["u"] = {x + "^2 + " + x + "*" + y + " + " + y + "^2",
                 x + "^2 - 2*" + x + "*" + y + " + " + y + "^2"};

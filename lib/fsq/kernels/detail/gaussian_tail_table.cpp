@@ -1,12 +1,11 @@
 #include "fsq/kernels/detail/gaussian_tail_table.hpp"
 
 #include <algorithm>
+#include <boost/math/quadrature/gauss.hpp>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <numbers>
-
-#include <boost/math/quadrature/gauss.hpp>
 
 #include "fsq/numerics/chebyshev_series.hpp"
 
@@ -24,13 +23,16 @@ constexpr int kMaxDegree = 40;  // (the largest D tried)
 /// intervals between consecutive gaps (each much shorter than h, where the entire integrand is a
 /// polynomial to far below that precision), accumulated from the edge g = 0 inwards. W is the
 /// kernel's own, c e^{-b^2} expm1((delta - r)(delta + r)/h^2) with its double constants.
-std::vector<long double> GaussianTailTable::exact(const GaussianKernel& k, std::vector<double> gs) const {
+std::vector<long double> GaussianTailTable::exact(const GaussianKernel& k,
+                                                  std::vector<double> gs) const {
   using G = boost::math::quadrature::gauss<long double, 20>;
   const auto F = std::size_t(functions_);
   std::vector<std::size_t> order(gs.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return gs[a] < gs[b]; });
-  const long double delta = delta_, h2 = (long double)(h_) * h_, c = k.normalisation(), tail = k.tail();
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return gs[a] < gs[b]; });
+  const long double delta = delta_, h2 = (long double)(h_)*h_, c = k.normalisation(),
+                    tail = k.tail();
   const long double cw = c * tail, cg = -2 * c * tail / h2;
   std::vector<long double> acc(F, 0.0L);
   std::vector<long double> out(gs.size() * F);
@@ -64,9 +66,15 @@ std::vector<long double> GaussianTailTable::exact(const GaussianKernel& k, std::
   return out;
 }
 
-GaussianTailTable::GaussianTailTable(const GaussianKernel& k, int n_value, int n_gradient, bool weight)
-    : h_(k.h()), b_(k.b()), delta_(k.support()), n_value_(n_value), n_gradient_(n_gradient),
-      weight_(weight), functions_(std::max(n_value, -1) + 1 + std::max(n_gradient, -1) + 1 + int(weight)) {
+GaussianTailTable::GaussianTailTable(const GaussianKernel& k, int n_value, int n_gradient,
+                                     bool weight)
+    : h_(k.h()),
+      b_(k.b()),
+      delta_(k.support()),
+      n_value_(n_value),
+      n_gradient_(n_gradient),
+      weight_(weight),
+      functions_(std::max(n_value, -1) + 1 + std::max(n_gradient, -1) + 1 + int(weight)) {
   if (functions_ == 0 || n_value > kMaxRadialOrder || n_gradient > kMaxRadialOrder) return;
   // the exponent (delta^2 - r^2)/h^2 moves by at most 2 b^2 / P across a panel
   panels_ = std::max(4, int(std::ceil(2 * b_ * b_ / 1.5)));
@@ -95,8 +103,10 @@ GaussianTailTable::GaussianTailTable(const GaussianKernel& k, int n_value, int n
       std::vector<long double> cl(uD * F, 0.0L);
       for (int m = 0; m < D; ++m)
         for (int j = 0; j < D; ++j) {
-          const long double w = (m == 0 ? 1.0L : 2.0L) / D * std::cos(m * std::numbers::pi_v<long double> * (j + 0.5L) / D);
-          for (std::size_t q = 0; q < F; ++q) cl[std::size_t(m) * F + q] += w * f[(base + std::size_t(j)) * F + q];
+          const long double w = (m == 0 ? 1.0L : 2.0L) / D *
+                                std::cos(m * std::numbers::pi_v<long double> * (j + 0.5L) / D);
+          for (std::size_t q = 0; q < F; ++q)
+            cl[std::size_t(m) * F + q] += w * f[(base + std::size_t(j)) * F + q];
         }
       for (std::size_t i = 0; i < cl.size(); ++i) c[i] = double(cl[i]);
       std::vector<double> smallest(F, HUGE_VAL), deviation(F, 0.0);
@@ -109,7 +119,8 @@ GaussianTailTable::GaussianTailTable(const GaussianKernel& k, int n_value, int n
           const int n = int(q) - (n_value_ + 1);
           const double approx = weight_ && q + 1 == F ? w / g : n < 0 ? v[q] / (g * g) : d[n] / g;
           smallest[q] = std::min(smallest[q], std::abs(exact_q));
-          if (j >= uD) deviation[q] = std::max(deviation[q], std::abs(approx - exact_q) / std::abs(exact_q));
+          if (j >= uD)
+            deviation[q] = std::max(deviation[q], std::abs(approx - exact_q) / std::abs(exact_q));
         }
       }
       for (std::size_t q = 0; q < F; ++q) {
@@ -123,7 +134,8 @@ GaussianTailTable::GaussianTailTable(const GaussianKernel& k, int n_value, int n
           if (m >= 3 * D / 4) tail += a;
         }
         worst_deviation = std::max(worst_deviation, deviation[q]);
-        bound = std::max(bound, 2 * deviation[q] + (2 * tail + kEps * (8 * total + powers)) / smallest[q]);
+        bound = std::max(bound,
+                         2 * deviation[q] + (2 * tail + kEps * (8 * total + powers)) / smallest[q]);
       }
     }
     relative_error_ = bound;
@@ -175,7 +187,7 @@ void GaussianTailTable::tails(double gap, double* value, double* gradient, doubl
 }
 
 const GaussianTailTable& GaussianTailTable::of(const GaussianKernel& k, int n_value, int n_gradient,
-                                              bool weight) {
+                                               bool weight) {
   static thread_local std::vector<std::unique_ptr<GaussianTailTable>> cache;
   for (const auto& t : cache)
     if (t->matches(k, n_value, n_gradient, weight)) return *t;

@@ -47,7 +47,8 @@ class GaussianTailTable {
   int degree() const { return degree_; }
   int panels() const { return panels_; }
   /// As GaussianKernel::radial_tails(gap, n_value, n_gradient, value, gradient).
-  /// With a weight table (has_weight()) and weight != nullptr, also *weight = W_gap(delta - gap, gap).
+  /// With a weight table (has_weight()) and weight != nullptr, also *weight = W_gap(delta - gap,
+  /// gap).
   void tails(double gap, double* value, double* gradient, double* weight = nullptr) const;
 
   /// The table of this kernel and orders (built on first use; one cache per thread).

@@ -5,10 +5,10 @@
 #include <memory>
 #include <vector>
 
-#include "fsq/numerics/chebyshev_series.hpp"
 #include "fsq/moments/disc_inverse_gamma_moments.hpp"
 #include "fsq/moments/flat_moments.hpp"
 #include "fsq/moments/polygon_inverse_gamma_moments.hpp"
+#include "fsq/numerics/chebyshev_series.hpp"
 
 namespace fsq {
 namespace {
@@ -75,7 +75,7 @@ std::optional<std::pair<double, double>> curved_gamma(const GaussianKernel& kern
   double full[1];
   k->radial_moments(RadialWeight::value, 0.0, delta, 0, full);
   const double disc_value = full_circle_trig_moment(0, 0) * full[0];  // the full support: 1
-  const double slope = 2 * delta * k->W(0.0);                           // bounds |dGamma/dd|
+  const double slope = 2 * delta * k->W(0.0);                         // bounds |dGamma/dd|
   if (const auto* disc = std::get_if<DiscSurface>(&surface)) {
     if (!(disc->radius >= delta)) return std::nullopt;
     const double d = where.distance;
@@ -83,9 +83,9 @@ std::optional<std::pair<double, double>> curved_gamma(const GaussianKernel& kern
     const DiscGammaSeries& series = disc_gamma_series(*k, *disc);
     if (!series.serves(rel_tol)) return std::nullopt;
     const double complement = series.at_depth(d);
-    return std::pair{disc_value - complement, series.error() +
-                                                  4 * kEps * (disc_value + std::abs(complement)) +
-                                                  2 * kEps * d * slope};
+    return std::pair{
+        disc_value - complement,
+        series.error() + 4 * kEps * (disc_value + std::abs(complement)) + 2 * kEps * d * slope};
   }
   if (std::holds_alternative<PolygonSurface>(surface) && where.polygon) {
     const auto [complement, error, magnitude] =
@@ -99,8 +99,9 @@ std::optional<std::pair<double, double>> curved_gamma(const GaussianKernel& kern
     // of its size: the cone decomposition's geometry term (support_moments.cpp).
     const double geometry = 4 * kEps * delta;
     const double geometry_factor = 4 * geometry / std::max(delta - where.distance, geometry);
-    return std::pair{disc_value - complement,
-                     error + 4 * kEps * (disc_value + std::abs(complement)) + geometry_factor * magnitude};
+    return std::pair{
+        disc_value - complement,
+        error + 4 * kEps * (disc_value + std::abs(complement)) + geometry_factor * magnitude};
   }
   return std::nullopt;
 }

@@ -20,8 +20,8 @@
 #include <optional>
 #include <utility>
 
-#include "fsq/kernels/kernel.hpp"
 #include "fsq/geometry/surface.hpp"
+#include "fsq/kernels/kernel.hpp"
 
 namespace fsq {
 

@@ -26,10 +26,10 @@
 #include <utility>
 #include <vector>
 
-#include "fsq/numerics/gauss_kronrod.hpp"
-#include "fsq/moments/inverse_gamma_moments.hpp"
-#include "fsq/kernels/kernel.hpp"
 #include "fsq/geometry/surface.hpp"
+#include "fsq/kernels/kernel.hpp"
+#include "fsq/moments/inverse_gamma_moments.hpp"
+#include "fsq/numerics/gauss_kronrod.hpp"
 
 namespace fsq {
 
@@ -68,7 +68,8 @@ struct PolarRay {
   double mu00, rel_tol;
   InverseGammaMoments& out;
   std::vector<double> radial = std::vector<double>(2 * nr + 1);
-  std::vector<double> radial_abs_tol = std::vector<double>(nr + 1, std::numeric_limits<double>::infinity());
+  std::vector<double> radial_abs_tol =
+      std::vector<double>(nr + 1, std::numeric_limits<double>::infinity());
 
   void operator()(double theta) {
     constexpr double kPi = std::numbers::pi;
@@ -81,16 +82,19 @@ struct PolarRay {
     std::sort(cuts.begin(), cuts.end());
     // the ray's radial integrals, which the angle integrates over 2 pi, share its tolerance
     for (std::size_t n = 0; n < nr; ++n)
-      radial_abs_tol[n] = rel_tol * std::pow(delta, double(n)) * mu00 / (2 * kPi * double(cuts.size()));
+      radial_abs_tol[n] =
+          rel_tol * std::pow(delta, double(n)) * mu00 / (2 * kPi * double(cuts.size()));
     for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
       const double alpha = cuts[c], beta = cuts[c + 1];
       if (!(beta > alpha)) continue;
-      if (!band.in_band({x[0] + 0.5 * (alpha + beta) * e[0], x[1] + 0.5 * (alpha + beta) * e[1]})) continue;
+      if (!band.in_band({x[0] + 0.5 * (alpha + beta) * e[0], x[1] + 0.5 * (alpha + beta) * e[1]}))
+        continue;
       piece(e, alpha, beta);
     }
   }
 
-  /// The radial piece [alpha, beta] of the ray x + t e, after t = alpha + (beta - alpha)(1 - cos u)/2.
+  /// The radial piece [alpha, beta] of the ray x + t e, after t = alpha + (beta - alpha)(1 - cos
+  /// u)/2.
   void piece(Vec2 e, double alpha, double beta) {
     constexpr double kPi = std::numbers::pi;
     auto integrand = [&](double u, double* f) {
@@ -104,8 +108,8 @@ struct PolarRay {
       f[nr] = std::abs(w) * complement_error / (gamma * gamma);
     };
     const double range[] = {0.0, kPi};
-    const VectorIntegral r =
-        integrate_gauss_kronrod<41>(integrand, range, nr + 1, rel_tol, kBandMaxPanels, radial_abs_tol);
+    const VectorIntegral r = integrate_gauss_kronrod<41>(integrand, range, nr + 1, rel_tol,
+                                                         kBandMaxPanels, radial_abs_tol);
     out.evaluations += r.evaluations;
     out.converged = out.converged && r.converged;
     for (std::size_t n = 0; n < nr; ++n) {
@@ -119,8 +123,9 @@ struct PolarRay {
 /// Adds J's evaluations to out and assembles out.nu = mu^dW + J (order `order`) from the sorted
 /// angular events (spanning 2 pi).
 template <RadialKernel K>
-void polar_band_moments(const K& k, Vec2 x, const std::vector<double>& events, const PolarBand& band,
-                        const MomentTable& mu_dW, int order, double rel_tol, InverseGammaMoments& out) {
+void polar_band_moments(const K& k, Vec2 x, const std::vector<double>& events,
+                        const PolarBand& band, const MomentTable& mu_dW, int order, double rel_tol,
+                        InverseGammaMoments& out) {
   constexpr double kPi = std::numbers::pi;
   const double delta = k.support();
   std::vector<MomentIndex> comps;
@@ -135,7 +140,8 @@ void polar_band_moments(const K& k, Vec2 x, const std::vector<double>& events, c
   const std::size_t na = nc + 1 + nr;
   std::vector<double> j_value(nc, 0.0), j_error(nc, 0.0), radial_error(nr, 0.0);
   double gamma_error_weight = 0.0;
-  const std::vector<double> abs_tol = band_tolerances(comps, rel_tol, delta, mu00, double(events.size()), 1 + nr);
+  const std::vector<double> abs_tol =
+      band_tolerances(comps, rel_tol, delta, mu00, double(events.size()), 1 + nr);
   for (std::size_t p = 0; p + 1 < events.size(); ++p) {
     const double alpha = events[p], beta = events[p + 1];
     if (!(beta > alpha)) continue;
@@ -145,21 +151,25 @@ void polar_band_moments(const K& k, Vec2 x, const std::vector<double>& events, c
       ray(theta);
       const double c = std::cos(theta), s = std::sin(theta);
       for (std::size_t q = 0; q < nc; ++q)
-        f[q] = jac * ipow(c, comps[q].i) * ipow(s, comps[q].j) * radial[std::size_t(comps[q].i + comps[q].j)];
+        f[q] = jac * ipow(c, comps[q].i) * ipow(s, comps[q].j) *
+               radial[std::size_t(comps[q].i + comps[q].j)];
       for (std::size_t n = 0; n <= nr; ++n) f[nc + n] = jac * radial[nr + n];
     };
     const double range[] = {0.0, kPi};
-    const VectorIntegral r = integrate_gauss_kronrod<41>(integrand, range, na, rel_tol, kBandMaxPanels, abs_tol);
+    const VectorIntegral r =
+        integrate_gauss_kronrod<41>(integrand, range, na, rel_tol, kBandMaxPanels, abs_tol);
     out.converged = out.converged && r.converged;
     for (std::size_t q = 0; q < nc; ++q) {
       j_value[q] += r.value[q];
       j_error[q] += r.error[q];
     }
     gamma_error_weight += r.value[nc] + r.error[nc];
-    for (std::size_t n = 0; n < nr; ++n) radial_error[n] += r.value[nc + 1 + n] + r.error[nc + 1 + n];
+    for (std::size_t n = 0; n < nr; ++n)
+      radial_error[n] += r.value[nc + 1 + n] + r.error[nc + 1 + n];
   }
   // the radial rules' errors, integrated over the angle (|cos^i sin^j| <= 1)
-  for (std::size_t q = 0; q < nc; ++q) j_error[q] += radial_error[std::size_t(comps[q].i + comps[q].j)];
+  for (std::size_t q = 0; q < nc; ++q)
+    j_error[q] += radial_error[std::size_t(comps[q].i + comps[q].j)];
   assemble_inverse_gamma_moments(out.nu, mu_dW, comps, j_value, j_error, delta, gamma_error_weight);
 }
 

@@ -37,18 +37,21 @@ std::vector<Node1> cos_mapped_rule() {
     const double jacobian = (kPi / 4.0) * std::sin(kPi * u);  // dt/ds
     out.push_back({sine * sine, wk * jacobian, wg * jacobian});
   };
-  for (int i = detail::KronrodRule<N>::kHalf - 1; i >= 1; --i) add(-rule.x[i], rule.wk[i], rule.wg[i]);
+  for (int i = detail::KronrodRule<N>::kHalf - 1; i >= 1; --i)
+    add(-rule.x[i], rule.wk[i], rule.wg[i]);
   add(0.0, rule.wk[0], rule.wg[0]);
   for (int i = 1; i < detail::KronrodRule<N>::kHalf; ++i) add(rule.x[i], rule.wk[i], rule.wg[i]);
   return out;
 }
 
 const std::vector<Node1>& rule_1d(int kronrod) {
-  static const std::vector<Node1> k21 = cos_mapped_rule<21>(), k41 = cos_mapped_rule<41>(), k61 = cos_mapped_rule<61>();
+  static const std::vector<Node1> k21 = cos_mapped_rule<21>(), k41 = cos_mapped_rule<41>(),
+                                  k61 = cos_mapped_rule<61>();
   if (kronrod == 21) return k21;
   if (kronrod == 41) return k41;
   if (kronrod == 61) return k61;
-  throw std::invalid_argument("domain rule: kronrod must be 21, 41 or 61, got " + std::to_string(kronrod));
+  throw std::invalid_argument("domain rule: kronrod must be 21, 41 or 61, got " +
+                              std::to_string(kronrod));
 }
 
 /// The tensor rule on the unit square mapped by map(t1, t2) -> {x, y, jacobian}.
@@ -123,10 +126,11 @@ void DomainRule::append(const DomainRule& other) {
   coarse.insert(coarse.end(), other.coarse.begin(), other.coarse.end());
 }
 
-DomainRule disc_rule(std::array<double, 2> centre, double radius, double delta, int kronrod, int angles) {
+DomainRule disc_rule(std::array<double, 2> centre, double radius, double delta, int kronrod,
+                     int angles) {
   if (!(delta > 0) || !(radius > delta))
-    throw std::invalid_argument("disc rule: needs 0 < delta < radius (got delta " + std::to_string(delta) +
-                                ", radius " + std::to_string(radius) + ")");
+    throw std::invalid_argument("disc rule: needs 0 < delta < radius (got delta " +
+                                std::to_string(delta) + ", radius " + std::to_string(radius) + ")");
   if (angles < 4 || angles % 2 != 0)
     throw std::invalid_argument("disc rule: angles must be even and at least 4");
   std::vector<double> breaks{0.0};
@@ -155,8 +159,8 @@ DomainRule rectangle_rule(double length, double height, double delta, int kronro
   if (!(delta > 0) || !(length >= 2.0 * delta) || !(height >= 2.0 * delta))
     throw std::invalid_argument("rectangle rule: needs sides of at least 2 delta");
   const double L = length, H = height, d = delta;
-  DomainRule out = cell(d, L - d, d, H - d, kronrod);   // the core: the support inside
-  out.append(cell(d, L - d, 0.0, d, kronrod));          // the four side strips
+  DomainRule out = cell(d, L - d, d, H - d, kronrod);  // the core: the support inside
+  out.append(cell(d, L - d, 0.0, d, kronrod));         // the four side strips
   out.append(cell(d, L - d, H - d, H, kronrod));
   out.append(cell(0.0, d, d, H - d, kronrod));
   out.append(cell(L - d, L, d, H - d, kronrod));
@@ -167,8 +171,8 @@ DomainRule rectangle_rule(double length, double height, double delta, int kronro
   return out;
 }
 
-DomainIntegral integrate_domain(const DomainRule& rule, std::size_t m, const DomainIntegrand& f, int threads,
-                                const DomainProgress& progress) {
+DomainIntegral integrate_domain(const DomainRule& rule, std::size_t m, const DomainIntegrand& f,
+                                int threads, const DomainProgress& progress) {
   const std::size_t n = rule.size();
   std::vector<double> values(n * m, 0.0), errors(n * m, 0.0);
   const int n_threads = threads > 0 ? threads : omp_get_max_threads();
@@ -180,7 +184,8 @@ DomainIntegral integrate_domain(const DomainRule& rule, std::size_t m, const Dom
   for (long i = 0; i < static_cast<long>(n); ++i) {
     const auto k = static_cast<std::size_t>(i);
     try {
-      f(rule.nodes[k], std::span<double>(values).subspan(k * m, m), std::span<double>(errors).subspan(k * m, m));
+      f(rule.nodes[k], std::span<double>(values).subspan(k * m, m),
+        std::span<double>(errors).subspan(k * m, m));
     } catch (...) {
       const std::lock_guard<std::mutex> lock(failure_mutex);
       if (!failure) failure = std::current_exception();
@@ -215,7 +220,8 @@ DomainIntegral integrate_domain(const DomainRule& rule, std::size_t m, const Dom
   constexpr double eps = std::numeric_limits<double>::epsilon();
   for (std::size_t c = 0; c < m; ++c) {
     out.value.push_back(fine[c].value());
-    out.error[c] = std::abs(out.value[c] - coarse[c].value()) + propagated[c] + 4.0 * eps * out.l1[c];
+    out.error[c] =
+        std::abs(out.value[c] - coarse[c].value()) + propagated[c] + 4.0 * eps * out.l1[c];
   }
   return out;
 }

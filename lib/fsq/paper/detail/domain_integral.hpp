@@ -15,14 +15,14 @@
 //     the trapezoid rule in the angle (periodic: exponential convergence; at fixed r the forms of a
 //     polynomial field are trigonometric polynomials in the angle).
 //   rectangle [0, L] x [0, H], L, H >= 2 delta: cells split at delta from each side; in each corner
-//     square [0, delta]^2 the quarter disc about the vertex (polar about the vertex) and the rest of
-//     the square (polar about the vertex too, r from delta to the square's side, the angle split
+//     square [0, delta]^2 the quarter disc about the vertex (polar about the vertex) and the rest
+//     of the square (polar about the vertex too, r from delta to the square's side, the angle split
 //     at the diagonal).
 //
-// Every rule carries an embedded coarse rule (Gauss G10 in the Kronrod K21, G20 in K41 or G30 in K61, per
-// direction; half the angles): the error estimate is |fine - coarse| (the coarse rule's error, a
-// pessimistic bound for the fine value that is returned) + sum |w| e(x) (the propagated pointwise
-// estimates) + 4 eps sum |w f| (round-off).
+// Every rule carries an embedded coarse rule (Gauss G10 in the Kronrod K21, G20 in K41 or G30 in
+// K61, per direction; half the angles): the error estimate is |fine - coarse| (the coarse rule's
+// error, a pessimistic bound for the fine value that is returned) + sum |w| e(x) (the propagated
+// pointwise estimates) + 4 eps sum |w f| (round-off).
 #pragma once
 
 #include <array>
@@ -44,7 +44,8 @@ struct DomainRule {
 };
 
 /// kronrod: the points of the Kronrod rule per direction (21, 41 or 61).
-DomainRule disc_rule(std::array<double, 2> centre, double radius, double delta, int kronrod = 61, int angles = 64);
+DomainRule disc_rule(std::array<double, 2> centre, double radius, double delta, int kronrod = 61,
+                     int angles = 64);
 DomainRule rectangle_rule(double length, double height, double delta, int kronrod = 61);
 
 /// The result of a vector integral over a domain: per component.
@@ -54,7 +55,8 @@ struct DomainIntegral {
 };
 
 /// f(x, value, error) writes the m components of the integrand at x and a bound on their errors.
-using DomainIntegrand = std::function<void(std::array<double, 2> x, std::span<double> value, std::span<double> error)>;
+using DomainIntegrand =
+    std::function<void(std::array<double, 2> x, std::span<double> value, std::span<double> error)>;
 
 /// Told (from one thread, at most once a second, and at the end) how many nodes are done.
 using DomainProgress = std::function<void(std::size_t done, std::size_t total)>;
@@ -62,7 +64,7 @@ using DomainProgress = std::function<void(std::size_t done, std::size_t total)>;
 /// The m-component integral of f by the rule. The nodes are evaluated in parallel (OpenMP,
 /// threads <= 0: its default) and summed in node order, so the result does not depend on the
 /// number of threads. An exception thrown by f is rethrown after the loop.
-DomainIntegral integrate_domain(const DomainRule& rule, std::size_t m, const DomainIntegrand& f, int threads = 0,
-                                const DomainProgress& progress = {});
+DomainIntegral integrate_domain(const DomainRule& rule, std::size_t m, const DomainIntegrand& f,
+                                int threads = 0, const DomainProgress& progress = {});
 
 }  // namespace fsq

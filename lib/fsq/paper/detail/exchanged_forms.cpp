@@ -6,11 +6,20 @@
 #include "fsq/moments/support_moments.hpp"
 
 namespace fsq {
-ExchangedForms::ExchangedForms(const AnyKernel& kernel, const Surface& surface, const Polynomial2& p,
-                               const Polynomial2& u, const Polynomial2& v, std::vector<VectorWeight> weights,
-                               const Polynomial2& q, double rel_tol)
-    : kernel_(kernel), surface_(surface), p_(p), u_(u), v_(v), q_(q), qu_(q * u), qv_(q * v),
-      weights_(std::move(weights)), rel_tol_(rel_tol) {
+ExchangedForms::ExchangedForms(const AnyKernel& kernel, const Surface& surface,
+                               const Polynomial2& p, const Polynomial2& u, const Polynomial2& v,
+                               std::vector<VectorWeight> weights, const Polynomial2& q,
+                               double rel_tol)
+    : kernel_(kernel),
+      surface_(surface),
+      p_(p),
+      u_(u),
+      v_(v),
+      q_(q),
+      qu_(q * u),
+      qv_(q * v),
+      weights_(std::move(weights)),
+      rel_tol_(rel_tol) {
   int degree = std::max({p_.degree(), q_.degree(), qu_.degree(), qv_.degree()});
   for (const VectorWeight& g : weights_) {
     p_weights_.push_back({p_ * g.x, p_ * g.y});
@@ -20,7 +29,8 @@ ExchangedForms::ExchangedForms(const AnyKernel& kernel, const Surface& surface, 
 }
 
 ExchangedValues ExchangedForms::operator()(Vec2 y) const {
-  const SupportMoments s = support_moments(kernel_, surface_, y, MomentOrders{0, order_, -1}, rel_tol_);
+  const SupportMoments s =
+      support_moments(kernel_, surface_, y, MomentOrders{0, order_, -1}, rel_tol_);
   const PointMoments m{&s.W, &s.dW, nullptr, nullptr, nullptr};
   const ScalarEstimate gamma = gamma_value(m);
   // <grad f>^std(y) and <div g>^std(y) for global polynomials

@@ -5,7 +5,8 @@
 // are J_f(x) = int_Omega f(x*) grad_x W(x - x*) / Gamma(x*) dV*, with f = 1, p or u. Against a
 // polynomial weight g over the domain (Fubini: the integrand is bounded on Omega x Omega),
 //
-//   int_Omega g(x) . J_f(x) dV = int_Omega f(x*) / Gamma(x*) [int_Omega g(x) . grad_x W(x - x*) dV] dV*
+//   int_Omega g(x) . J_f(x) dV = int_Omega f(x*) / Gamma(x*) [int_Omega g(x) . grad_x W(x - x*) dV]
+//   dV*
 //                              = - int_Omega f(x*) / Gamma(x*) <div g>^std(x*) dV*,
 //
 // because grad_x W(x - x*) = - grad_y W(y - x) at y = x*, and <div g>^std(y) = int g(y') .
@@ -14,8 +15,8 @@
 // <grad f>^std(y) = int f(y') grad_y W(y - y') dV' and everything else evaluated at y:
 //
 //   int g . <grad p>^C dV:  [g . <grad p>^std - <div (p g)>^std] / Gamma
-//   int g . <grad p>^D dV:  [p g . gradGamma - p <div g>^std] / Gamma         (gradGamma = <grad 1>^std)
-//   int q <div u>^C dV:     [<div (q u)>^std - u . <grad q>^std] / Gamma
+//   int g . <grad p>^D dV:  [p g . gradGamma - p <div g>^std] / Gamma         (gradGamma = <grad
+//   1>^std) int q <div u>^C dV:     [<div (q u)>^std - u . <grad q>^std] / Gamma
 //
 // The exchanged integrand needs Gamma and the moments at one point: it is smooth between the
 // loci of Gamma itself (distance delta from the surface, circles of radius delta about the
@@ -36,10 +37,10 @@
 
 #include <vector>
 
-#include "fsq/kernels/kernel.hpp"
-#include "fsq/operators/operators.hpp"
 #include "fsq/fields/polynomial.hpp"
 #include "fsq/geometry/surface.hpp"
+#include "fsq/kernels/kernel.hpp"
+#include "fsq/operators/operators.hpp"
 
 namespace fsq {
 
@@ -51,7 +52,7 @@ struct VectorWeight {
 /// The exchanged integrands at one node y, one per weight (and the divergence's one weight).
 struct ExchangedValues {
   std::vector<ScalarEstimate> grad_C, grad_D;  ///< of g_k . <grad p>^C, g_k . <grad p>^D
-  ScalarEstimate div_C;                         ///< of q <div u>^C
+  ScalarEstimate div_C;                        ///< of q <div u>^C
 };
 
 /// The integrands of int g_k . <grad p>^C,D dV and int q <div u>^C dV over the fluid, with the
@@ -59,9 +60,9 @@ struct ExchangedValues {
 /// loci (domain_integral.hpp).
 class ExchangedForms {
  public:
-  ExchangedForms(const AnyKernel& kernel, const Surface& surface, const Polynomial2& p, const Polynomial2& u,
-                 const Polynomial2& v, std::vector<VectorWeight> weights, const Polynomial2& q,
-                 double rel_tol = 1e-14);
+  ExchangedForms(const AnyKernel& kernel, const Surface& surface, const Polynomial2& p,
+                 const Polynomial2& u, const Polynomial2& v, std::vector<VectorWeight> weights,
+                 const Polynomial2& q, double rel_tol = 1e-14);
   ExchangedValues operator()(Vec2 y) const;
 
  private:
@@ -69,7 +70,7 @@ class ExchangedForms {
   Surface surface_;
   Polynomial2 p_, u_, v_, q_, qu_, qv_;
   std::vector<VectorWeight> weights_, p_weights_;  // g_k and p g_k
-  int order_ = 1;                                   // of mu^dW: the highest degree + 1
+  int order_ = 1;                                  // of mu^dW: the highest degree + 1
   double rel_tol_;
 };
 

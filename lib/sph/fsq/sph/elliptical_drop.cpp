@@ -1,8 +1,7 @@
 #include "fsq/sph/elliptical_drop.hpp"
 
-#include <boost/numeric/odeint.hpp>
-
 #include <array>
+#include <boost/numeric/odeint.hpp>
 
 namespace fsq::sph {
 

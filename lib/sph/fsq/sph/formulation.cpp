@@ -20,7 +20,8 @@ DivForm parse_div(const std::string& s) {
   if (s == "S" || s == "full" || s == "raw")
     throw std::invalid_argument("formulation: div " + s +
                                 " needs the free-surface integral (eqs. 21, 23, 38), which a "
-                                "particle code cannot evaluate; " + kAvailable);
+                                "particle code cannot evaluate; " +
+                                kAvailable);
   throw std::invalid_argument("formulation: unknown div form '" + s + "'; " + kAvailable);
 }
 
@@ -33,7 +34,8 @@ GradForm parse_grad(const std::string& s) {
   if (s == "full")
     throw std::invalid_argument(
         "formulation: grad full needs the free-surface integral (eq. 15); use grad std for the "
-        "same volume integral without it; " + std::string(kAvailable));
+        "same volume integral without it; " +
+        std::string(kAvailable));
   throw std::invalid_argument("formulation: unknown grad form '" + s + "'; " + kAvailable);
 }
 

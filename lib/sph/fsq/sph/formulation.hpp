@@ -17,9 +17,9 @@
 // too; table_row() says whether a pair is one of Table II's.
 #pragma once
 
-#include "fsq/sph/operators.hpp"
-
 #include <string>
+
+#include "fsq/sph/operators.hpp"
 
 namespace fsq::sph {
 

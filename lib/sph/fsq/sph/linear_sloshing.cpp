@@ -9,7 +9,8 @@ namespace {
 
 /// cosh(k y) / cosh(k H) and sinh(k y) / cosh(k H) for 0 <= y <= H without overflow.
 std::array<double, 2> depth_factors(double k, double y, double H) {
-  const double decay = std::exp(k * (y - H)), e2y = std::exp(-2 * k * y), e2H = std::exp(-2 * k * H);
+  const double decay = std::exp(k * (y - H)), e2y = std::exp(-2 * k * y),
+               e2H = std::exp(-2 * k * H);
   return {decay * (1 + e2y) / (1 + e2H), decay * (1 - e2y) / (1 + e2H)};
 }
 
@@ -37,7 +38,9 @@ LinearSway::LinearSway(RectangularTank tank, double X, double omega, int modes)
   }
 }
 
-double LinearSway::modal_amplitude(int n) const { return ahat_.at(static_cast<std::size_t>(n / 2)); }
+double LinearSway::modal_amplitude(int n) const {
+  return ahat_.at(static_cast<std::size_t>(n / 2));
+}
 
 double LinearSway::modal_from_rest(int n, double t) const {
   const double wn = omega_n_.at(static_cast<std::size_t>(n / 2));

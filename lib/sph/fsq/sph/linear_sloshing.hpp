@@ -17,7 +17,8 @@
 //           = -4 / (L k_n^2)  (n odd; 0 for n even).                                   (2)
 // Kinematic: A_n' = k_n tanh(k_n H) beta_n; dynamic: beta_n' = -g A_n - c_n a_T. Hence each odd
 // mode is a forced oscillator (even modes are not excited):
-//   A_n'' + omega_n^2 A_n = kappa_n a_T(t),  kappa_n = -omega_n^2 c_n / g = 4 tanh(k_n H) / (L k_n). (3)
+//   A_n'' + omega_n^2 A_n = kappa_n a_T(t),  kappa_n = -omega_n^2 c_n / g = 4 tanh(k_n H) / (L
+//   k_n). (3)
 // Steady state (the particular solution, no damping):
 //   A_n(t) = Ahat_n sin(omega t),  Ahat_n = -kappa_n X omega^2 / (omega_n^2 - omega^2);    (4)
 // from rest (A_n = A_n' = 0 at t = 0) the free oscillation is added:

@@ -2,17 +2,18 @@
 //
 // Rows are the fluid particles i < n_fluid; the entries of a row are every other point j of the
 // cloud (fluid or ghost) with |x_i - x_j| < support, in a fixed order (the 3 x 3 cells row by
-// row, ascending index within a cell): deterministic and independent of the thread count. For each pair the kernel is evaluated once:
+// row, ascending index within a cell): deterministic and independent of the thread count. For each
+// pair the kernel is evaluated once:
 //   W_ij = W(r_ij),  F_ij = W'(r_ij) / r_ij,  so that  grad_i W_ij = F_ij (x_i - x_j).
 // W_ij = W_ji and F_ij = F_ji exactly (r^2 is computed symmetrically), which makes the
 // antisymmetric forms conserve momentum to round-off.
 #pragma once
 
-#include "fsq/kernels/kernel.hpp"
-#include "fsq/sph/particles.hpp"
-
 #include <cstdint>
 #include <vector>
+
+#include "fsq/kernels/kernel.hpp"
+#include "fsq/sph/particles.hpp"
 
 namespace fsq::sph {
 

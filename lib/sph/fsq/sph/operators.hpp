@@ -11,10 +11,10 @@
 // div "S" (eq. 38, which is [full]/Gamma).
 #pragma once
 
-#include "fsq/sph/neighbours.hpp"
-
 #include <string_view>
 #include <variant>
+
+#include "fsq/sph/neighbours.hpp"
 
 namespace fsq::sph {
 

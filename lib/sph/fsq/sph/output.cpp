@@ -21,7 +21,8 @@ void vtp_array(std::ofstream& out, const char* name, const Array& a, Eigen::Inde
 }  // namespace
 
 SeriesWriter::SeriesWriter(const std::string& path, std::size_t probes) : out_(open(path)) {
-  out_ << "t,dt,mass,px,py,angular,kinetic,potential,internal,energy,wall_fx,wall_fy,max_speed,eta_left,eta_right,x_front";
+  out_ << "t,dt,mass,px,py,angular,kinetic,potential,internal,energy,wall_fx,wall_fy,max_speed,eta_"
+          "left,eta_right,x_front";
   for (std::size_t k = 0; k < probes; ++k) out_ << ",p_probe" << k;
   out_ << '\n';
 }
@@ -60,7 +61,8 @@ void write_snapshot_vtp(const std::string& path, const Cloud& c, double t) {
   out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
   for (Eigen::Index i = 0; i < n; ++i) out << i + 1 << (i + 1 < n ? ' ' : '\n');
   out << "</DataArray>\n</Verts>\n<PointData Scalars=\"p\">\n";
-  out << "<DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  out << "<DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" "
+         "format=\"ascii\">\n";
   for (Eigen::Index i = 0; i < n; ++i) out << c.u[i] << ' ' << c.v[i] << " 0\n";
   out << "</DataArray>\n";
   vtp_array(out, "p", c.p, n);

@@ -2,10 +2,10 @@
 // and VTK PolyData (.vtp, ASCII, for ParaView).
 #pragma once
 
-#include "fsq/sph/solver.hpp"
-
 #include <fstream>
 #include <string>
+
+#include "fsq/sph/solver.hpp"
 
 namespace fsq::sph {
 

@@ -17,7 +17,10 @@ struct State {
   Array x, y, u, v, rho;
 
   explicit State(Eigen::Index n = 0)
-      : x(Array::Zero(n)), y(Array::Zero(n)), u(Array::Zero(n)), v(Array::Zero(n)),
+      : x(Array::Zero(n)),
+        y(Array::Zero(n)),
+        u(Array::Zero(n)),
+        v(Array::Zero(n)),
         rho(Array::Zero(n)) {}
   Eigen::Index size() const { return x.size(); }
 };

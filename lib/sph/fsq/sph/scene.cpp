@@ -119,8 +119,10 @@ void parse_fluid(const json& root, Scene& s) {
   s.eos.c0 = number(e, "c0", "fluid.eos.c0", 10.0 * std::sqrt(g * fluid_height(s)), true);
   const json& in = object(f, "initial", "fluid.initial");
   const std::string it = text(in, "type", "fluid.initial.type", "rest");
-  if (it == "rest") s.initial.type = Initial::Type::rest;
-  else if (it == "hydrostatic") s.initial.type = Initial::Type::hydrostatic;
+  if (it == "rest")
+    s.initial.type = Initial::Type::rest;
+  else if (it == "hydrostatic")
+    s.initial.type = Initial::Type::hydrostatic;
   else if (it == "elliptical_drop") {
     s.initial.type = Initial::Type::elliptical_drop;
     s.initial.A = number(in, "A", "fluid.initial.A", 0);
@@ -137,8 +139,9 @@ void parse_fluid(const json& root, Scene& s) {
     if (s.blocks.size() != 1 || s.blocks[0].shape != Block::Shape::rectangle)
       bad("fluid.initial.type", "forced_sway needs exactly one rectangle block");
   } else {
-    bad("fluid.initial.type", "expected \"rest\", \"hydrostatic\", \"elliptical_drop\", "
-                              "\"standing_wave\" or \"forced_sway\"");
+    bad("fluid.initial.type",
+        "expected \"rest\", \"hydrostatic\", \"elliptical_drop\", "
+        "\"standing_wave\" or \"forced_sway\"");
   }
 }
 
@@ -147,11 +150,16 @@ void parse_walls(const json& root, Scene& s) {
   for (const auto& [key, value] : w.items()) {
     if (!value.is_number()) bad("walls." + key, "expected a number (wall position)");
     const double c = value.get<double>();
-    if (key == "left") s.walls.left = c;
-    else if (key == "right") s.walls.right = c;
-    else if (key == "bottom") s.walls.bottom = c;
-    else if (key == "top") s.walls.top = c;
-    else bad("walls." + key, "unknown wall; expected left, right, bottom or top");
+    if (key == "left")
+      s.walls.left = c;
+    else if (key == "right")
+      s.walls.right = c;
+    else if (key == "bottom")
+      s.walls.bottom = c;
+    else if (key == "top")
+      s.walls.top = c;
+    else
+      bad("walls." + key, "unknown wall; expected left, right, bottom or top");
   }
   // A particle sees one wall per axis (walls.hpp): the tank must be wider than two supports.
   const double support = std::visit([](const auto& k) { return k.support(); }, s.kernel());
@@ -165,9 +173,12 @@ void parse_time(const json& root, Scene& s) {
   const json& t = object(root, "time", "time");
   s.t_end = number(t, "end", "time.end", 1.0, true);
   const std::string in = text(t, "integrator", "time.integrator", "rk4");
-  if (in == "rk4") s.integrator = Integrator::rk4;
-  else if (in == "symplectic") s.integrator = Integrator::symplectic;
-  else bad("time.integrator", "expected \"rk4\" or \"symplectic\", got \"" + in + "\"");
+  if (in == "rk4")
+    s.integrator = Integrator::rk4;
+  else if (in == "symplectic")
+    s.integrator = Integrator::symplectic;
+  else
+    bad("time.integrator", "expected \"rk4\" or \"symplectic\", got \"" + in + "\"");
   s.cfl = number(t, "cfl", "time.cfl", s.integrator == Integrator::rk4 ? 0.5 : 0.25, true);
 }
 
@@ -181,9 +192,12 @@ void parse_output(const json& root, Scene& s) {
     s.output.csv = s.output.vtp = false;
     for (const json& x : *f) {
       const std::string v = x.is_string() ? x.get<std::string>() : "";
-      if (v == "csv") s.output.csv = true;
-      else if (v == "vtp") s.output.vtp = true;
-      else bad("output.formats", "expected \"csv\" or \"vtp\" entries");
+      if (v == "csv")
+        s.output.csv = true;
+      else if (v == "vtp")
+        s.output.vtp = true;
+      else
+        bad("output.formats", "expected \"csv\" or \"vtp\" entries");
     }
   }
   if (const json* p = find(o, "probes")) {
@@ -202,9 +216,9 @@ double TankMotion::acceleration(double t) const {
 
 Scene parse_scene(const json& root) {
   if (!root.is_object()) throw SceneError("scene: expected a JSON object at the top level");
-  static const char* known[] = {"name", "kernel", "formulation", "dx", "fluid", "walls", "gravity",
-                                "tank_motion", "viscosity", "density_diffusion", "time", "output",
-                                "description"};
+  static const char* known[] = {"name",  "kernel",  "formulation", "dx",        "fluid",
+                                "walls", "gravity", "tank_motion", "viscosity", "density_diffusion",
+                                "time",  "output",  "description"};
   for (const auto& [key, value] : root.items())
     if (std::find(std::begin(known), std::end(known), key) == std::end(known))
       bad(key, "unknown field");
@@ -223,8 +237,8 @@ Scene parse_scene(const json& root) {
   const json& tm = object(root, "tank_motion", "tank_motion");
   s.tank.amplitude = number(tm, "amplitude", "tank_motion.amplitude", 0);
   s.tank.omega = number(tm, "omega", "tank_motion.omega", 0);
-  s.tank.duration = number(tm, "duration", "tank_motion.duration",
-                           std::numeric_limits<double>::infinity());
+  s.tank.duration =
+      number(tm, "duration", "tank_motion.duration", std::numeric_limits<double>::infinity());
   if (!(s.tank.duration > 0)) bad("tank_motion.duration", "must be positive");
   if (s.initial.type == Initial::Type::forced_sway &&
       !(s.tank.omega > 0 && s.tank.amplitude != 0 && std::isinf(s.tank.duration)))

@@ -12,18 +12,17 @@
 //               "formats": ["csv", "vtp"], "probes": [[4, 0.1]]}}
 #pragma once
 
+#include <array>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
 #include "fsq/kernels/kernel.hpp"
 #include "fsq/sph/eos.hpp"
 #include "fsq/sph/formulation.hpp"
 #include "fsq/sph/walls.hpp"
-
-#include <nlohmann/json.hpp>
-
-#include <array>
-#include <limits>
-#include <stdexcept>
-#include <string>
-#include <vector>
 
 namespace fsq::sph {
 
@@ -40,7 +39,13 @@ struct Block {
 };
 
 struct Initial {
-  enum class Type { rest, hydrostatic, elliptical_drop, standing_wave, forced_sway } type = Type::rest;
+  enum class Type {
+    rest,
+    hydrostatic,
+    elliptical_drop,
+    standing_wave,
+    forced_sway
+  } type = Type::rest;
   double A = 0;  ///< elliptical drop: u = (-A x, A y) about the disc centre
   /// standing wave in one rectangular block [x0, x0 + L] x [y0, y0 + H], hydrostatic pressure
   /// plus the linear mode n at its zero crossing (flat surface, peak velocity):

@@ -1,12 +1,12 @@
 #include "fsq/sph/solver.hpp"
 
-#include "fsq/sph/linear_sloshing.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <sstream>
+
+#include "fsq/sph/linear_sloshing.hpp"
 
 namespace fsq::sph {
 namespace {
@@ -18,11 +18,11 @@ struct ForceParams {
 
 /// Per-row sums of the force loop.
 struct RowSums {
-  double gx = 0, gy = 0;    // G_i(p)
-  double div = 0;           // D_i(u)
-  double ax = 0, ay = 0;    // artificial viscosity acceleration
-  double drho = 0;          // delta-SPH term
-  double wx = 0, wy = 0;    // acceleration due to ghosts (wall force on particle / m_i)
+  double gx = 0, gy = 0;  // G_i(p)
+  double div = 0;         // D_i(u)
+  double ax = 0, ay = 0;  // artificial viscosity acceleration
+  double drho = 0;        // delta-SPH term
+  double wx = 0, wy = 0;  // acceleration due to ghosts (wall force on particle / m_i)
 };
 
 /// Monaghan (1992) viscosity, alpha term: -m_j Pi_ij grad W_ij, Pi_ij = -alpha c0 mu_ij / rho_ij,
@@ -93,7 +93,8 @@ void force_loop(const PairList& pl, const Cloud& c, const ForceParams& fp, Evalu
 void fill_block(const Scene& sc, const Block& b, std::vector<std::array<double, 2>>& pts) {
   const double dx = sc.dx;
   if (b.shape == Block::Shape::rectangle) {
-    const long nx = std::lround((b.max[0] - b.min[0]) / dx), ny = std::lround((b.max[1] - b.min[1]) / dx);
+    const long nx = std::lround((b.max[0] - b.min[0]) / dx),
+               ny = std::lround((b.max[1] - b.min[1]) / dx);
     for (long j = 0; j < ny; ++j)
       for (long i = 0; i < nx; ++i)
         pts.push_back({b.min[0] + (double(i) + 0.5) * dx, b.min[1] + (double(j) + 0.5) * dx});
@@ -111,7 +112,8 @@ void fill_block(const Scene& sc, const Block& b, std::vector<std::array<double, 
 void standing_wave_velocity(const Scene& sc, double g, State& s, Eigen::Index i) {
   const Block& b = sc.blocks[0];
   const double L = b.max[0] - b.min[0], H = b.max[1] - b.min[1];
-  const double k = sc.initial.mode * std::numbers::pi / L, omega = std::sqrt(g * k * std::tanh(k * H));
+  const double k = sc.initial.mode * std::numbers::pi / L,
+               omega = std::sqrt(g * k * std::tanh(k * H));
   const double x = s.x[i] - b.min[0], y = s.y[i] - b.min[1], c = sc.initial.amplitude * omega;
   s.u[i] = -c * std::sin(k * x) * std::cosh(k * y) / std::sinh(k * H);
   s.v[i] = c * std::cos(k * x) * std::sinh(k * y) / std::sinh(k * H);
@@ -210,7 +212,7 @@ Evaluation Solver::evaluate(const State& s, double t) const {
 Evaluation Solver::forces(const PairList& pl, const Cloud& c, double t) const {
   const auto f = body_force(t);
   const ForceParams fp{scene_.h(), scene_.eos.c0, scene_.eos.rho0, scene_.alpha, scene_.delta,
-                       f[0], f[1]};
+                       f[0],       f[1]};
   Evaluation ev;
   ev.rates = Rates(c.n_fluid);
   ev.pairs = pl.pairs();
@@ -282,8 +284,10 @@ void Solver::kick_drift_kick(double dt) {
 
 double Solver::step(double dt_max) {
   const double dt = std::min(stable_dt(), dt_max);
-  if (scene_.integrator == Integrator::rk4) rk4(dt);
-  else kick_drift_kick(dt);
+  if (scene_.integrator == Integrator::rk4)
+    rk4(dt);
+  else
+    kick_drift_kick(dt);
   t_ += dt;
   ++steps_;
   return dt;
@@ -352,7 +356,8 @@ Diagnostics Solver::diagnostics() {
       double num = 0, den = 0;
       for (Eigen::Index j = 0; j < c.size(); ++j) {
         const double w = std::visit(
-            [&](const auto& k) { return k.W(std::hypot(pr[0] - c.x[j], pr[1] - c.y[j])); }, kernel_);
+            [&](const auto& k) { return k.W(std::hypot(pr[0] - c.x[j], pr[1] - c.y[j])); },
+            kernel_);
         num += c.p[j] * w * c.V[j];
         den += w * c.V[j];
       }

@@ -9,19 +9,19 @@
 // Leapfrog needs cfl <= about 0.4 with the default kernel (c0 dt k_max < 2); RK4 runs at 0.5.
 #pragma once
 
-#include "fsq/sph/neighbours.hpp"
-#include "fsq/sph/scene.hpp"
-
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "fsq/sph/neighbours.hpp"
+#include "fsq/sph/scene.hpp"
 
 namespace fsq::sph {
 
 /// Integral quantities of the fluid at one time (all per unit depth).
 struct Diagnostics {
   double t = 0, dt = 0;
-  double mass = 0, px = 0, py = 0, angular = 0;   ///< sum m, sum m u, sum m (x v - y u)
+  double mass = 0, px = 0, py = 0, angular = 0;     ///< sum m, sum m u, sum m (x v - y u)
   double kinetic = 0, potential = 0, internal = 0;  ///< sum m|u|^2/2, -sum m g.x, sum m e(rho)
   double wall_fx = 0, wall_fy = 0;                  ///< force of the fluid on the walls
   double max_speed = 0;

@@ -1,16 +1,15 @@
 #include "fsq/sph/validation.hpp"
 
-#include "fsq/sph/elliptical_drop.hpp"
-#include "fsq/sph/linear_sloshing.hpp"
-
 #include <Eigen/Dense>
 #include <boost/math/tools/minima.hpp>
-
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <random>
 #include <stdexcept>
+
+#include "fsq/sph/elliptical_drop.hpp"
+#include "fsq/sph/linear_sloshing.hpp"
 
 namespace fsq::sph {
 
@@ -107,7 +106,8 @@ double fitted_frequency(const std::vector<double>& t, const std::vector<double>&
   return boost::math::tools::brent_find_minima(residual, best - step, best + step, 40).first;
 }
 
-// ---- elliptical drop -----------------------------------------------------------------------------
+// ---- elliptical drop
+// -----------------------------------------------------------------------------
 
 std::array<double, 2> fitted_semi_axes(const State& s0, const State& s) {
   return {(s.x * s0.x).sum() / s0.x.square().sum(), (s.y * s0.y).sum() / s0.y.square().sum()};
@@ -206,7 +206,8 @@ DriftVerdict drift_verdict(const Drift& d, const Drift& half) {
   return v;
 }
 
-// ---- hydrostatic tank ----------------------------------------------------------------------------
+// ---- hydrostatic tank
+// ----------------------------------------------------------------------------
 
 HydrostaticResult hydrostatic(const Scene& sc, double every) {
   Solver s(sc);
@@ -218,8 +219,7 @@ HydrostaticResult hydrostatic(const Scene& sc, double every) {
   const double g = std::hypot(sc.gravity[0], sc.gravity[1]), rg = sc.eos.rho0 * g;
   const Cloud& c = r.final_cloud;
   double sq = 0;
-  for (Eigen::Index i = 0; i < c.n_fluid; ++i)
-    sq += std::pow(c.p[i] - rg * (b.max[1] - c.y[i]), 2);
+  for (Eigen::Index i = 0; i < c.n_fluid; ++i) sq += std::pow(c.p[i] - rg * (b.max[1] - c.y[i]), 2);
   r.rms_pressure_error = std::sqrt(sq / double(c.n_fluid)) / (rg * r.H);
   const Diagnostics& d = r.recording.series.back();
   r.spurious_speed = d.max_speed / std::sqrt(g * r.H);
@@ -228,7 +228,8 @@ HydrostaticResult hydrostatic(const Scene& sc, double every) {
   return r;
 }
 
-// ---- standing wave and sloshing ------------------------------------------------------------------
+// ---- standing wave and sloshing
+// ------------------------------------------------------------------
 
 double standing_wave_period(const Recording& r) {
   std::vector<double> zeros;

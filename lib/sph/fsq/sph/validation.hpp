@@ -4,15 +4,14 @@
 // drift file reference_data/sph/table2_drift.*). docs/solver.md quotes the measured numbers.
 #pragma once
 
-#include "fsq/sph/solver.hpp"
-
-#include <nlohmann/json.hpp>
-
 #include <array>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "fsq/sph/solver.hpp"
 
 namespace fsq::sph {
 
@@ -47,7 +46,8 @@ HarmonicFit fit_harmonics(const std::vector<double>& t, const std::vector<double
 double fitted_frequency(const std::vector<double>& t, const std::vector<double>& y, double w0,
                         double w1, const std::vector<double>& fixed = {}, bool trend = false);
 
-// ---- elliptical drop -----------------------------------------------------------------------------
+// ---- elliptical drop
+// -----------------------------------------------------------------------------
 
 /// Semi-axes of the SPH drop as the least-squares linear map x -> alpha x0, y -> beta y0 of the
 /// particles (the exact flow is linear, so every material point obeys it).
@@ -97,7 +97,8 @@ struct DriftVerdict {
 };
 DriftVerdict drift_verdict(const Drift& d, const Drift& half);
 
-// ---- hydrostatic tank ----------------------------------------------------------------------------
+// ---- hydrostatic tank
+// ----------------------------------------------------------------------------
 
 struct HydrostaticResult {
   double rms_pressure_error = 0;  ///< rms |p - rho0 g (H - y)| / (rho0 g H) over the particles, end
@@ -111,7 +112,8 @@ struct HydrostaticResult {
 /// A tank of one rectangular block at rest (initial hydrostatic), run to the scene's end.
 HydrostaticResult hydrostatic(const Scene& scene, double every = 0);
 
-// ---- standing wave and sloshing ------------------------------------------------------------------
+// ---- standing wave and sloshing
+// ------------------------------------------------------------------
 
 /// Period of the standing-wave scene from the zero crossings of the horizontal momentum px (the
 /// mode's px is proportional to cos(omega t)); 0 if fewer than three crossings.
@@ -133,8 +135,8 @@ double standing_wave_period(const Recording& r);
 ///    that depends on the flow is force - rigid, rigid = rho L H X w^2 (the force on a frozen
 ///    fluid), which is the better-conditioned comparison when the two nearly cancel (w > w_1).
 struct Response {
-  double theory = 0;      ///< linear steady state: theory sin(w t)
-  double s = 0, c = 0;    ///< SPH forced part
+  double theory = 0;                ///< linear steady state: theory sin(w t)
+  double s = 0, c = 0;              ///< SPH forced part
   double free = 0, free_omega = 0;  ///< amplitude and frequency of the fitted free part
   double error() const { return s / theory - 1; }
 };

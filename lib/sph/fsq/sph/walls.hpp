@@ -9,10 +9,10 @@
 // defect in the first layer). rho_g follows from the equation of state, V_g = m / rho_g.
 #pragma once
 
+#include <optional>
+
 #include "fsq/sph/eos.hpp"
 #include "fsq/sph/particles.hpp"
-
-#include <optional>
 
 namespace fsq::sph {
 
