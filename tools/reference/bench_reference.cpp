@@ -1,11 +1,12 @@
-// fsq_bench_reference: float128 reference values for the work-precision study (issue 6) at the
+// fsq_bench_reference: float128 reference values for the work-precision study (bench/) at the
 // depths the study asks for, d/h in {0, 0.5, 1, 2, 2.99}, Gaussian kernel h = 1, b = 3, point
 // x0 = 0.3 h, the "quadratic" field set of tools/reference/SPEC.md.
 //
 // tools/reference/fsq_flat_reference only computes its own 13 depth ratios d/delta; these
 // depths are not among them, hence this small generator. Like that one it shares no code with
-// lib/ (no fsq header): own kernel, own fields, float128 (113-bit) nested Boost tanh_sinh over
-// Cartesian strips (outer eta = y* - y0, inner xi = x* - x0). It differs in how Gamma(x*) is
+// lib/ (no fsq header): own kernel, own fields (those of float128_common.hpp, shared with the
+// other generators), float128 (113-bit) nested Boost tanh_sinh over Cartesian strips
+// (outer eta = y* - y0, inner xi = x* - x0). It differs in how Gamma(x*) is
 // found: for the Gaussian the inner (xi) integral of W along a chord has a closed form,
 //   int_{-a}^{a} W dxi = C [h sqrt(pi) exp(-eta^2/h^2) erf(a/h) - 2 a exp(-b^2)],  a^2 = delta^2 - eta^2,
 // so Gamma(D) = 1 - int_D^delta (that) d eta is a 1-D tanh-sinh integral of erf. With --depths
@@ -17,32 +18,22 @@
 // interval length x the largest inner estimate (+ 4 x L1 x Gamma(x*) error for the C forms).
 //
 // Quantities (SPEC.md definitions): Gamma, gradGamma, gradp_B, gradp_C, divu_full, divu_C.
-#include <boost/math/quadrature/tanh_sinh.hpp>
 #include <boost/math/special_functions/erf.hpp>
-#include <boost/math/special_functions/gamma.hpp>
-#include <boost/multiprecision/float128.hpp>
 #include <omp.h>
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
 
-extern "C" {
-#include <quadmath.h>
-}
+#include "float128_common.hpp"
 
 namespace {
 
-using R = boost::multiprecision::float128;
-using boost::math::quadrature::tanh_sinh;
-
-const R kPi = boost::math::constants::pi<R>();
+using namespace fsq_reference;
 
 struct Options {
   std::vector<std::string> depths{"0", "0.5", "1", "2", "2.99"};  // d/h, as text (exact in the CSV)
@@ -51,35 +42,14 @@ struct Options {
 };
 Options g_opt;
 
-/// The truncated Gaussian of eq. (B1) with delta = b h rounded to double, b^2 := delta^2/h^2.
-struct Gaussian {
-  R h, delta, h2, tail, C;
-  explicit Gaussian(double hd, double bd) {
-    h = R(hd);
-    delta = R(bd * hd);  // the support radius as a double-precision code holds it
-    h2 = h * h;
-    const R b2 = delta * delta / h2;
-    tail = exp(-b2);
-    C = 1 / (kPi * h2 * boost::math::gamma_p(R(2), b2));  // 1 - (1 + b^2) e^{-b^2} = P(2, b^2)
-  }
-  /// W from s = delta^2 - r^2 >= 0 given accurately: exp(-r^2/h^2) - e^{-b^2} = e^{-b^2} expm1(s/h^2).
-  R W(const R& s) const { return C * tail * expm1(s / h2); }
-  /// W'(r)/r = -2 C/h^2 exp(-r^2/h^2)
-  R G(const R& r2) const { return -2 * C / h2 * exp(-r2 / h2); }
-  /// int_{-a}^{a} W(sqrt(xi^2 + eta^2)) dxi for a^2 = delta^2 - eta^2 (closed form, see the header).
-  R chord(const R& eta, const R& a) const {
-    return C * (h * sqrt(kPi) * exp(-eta * eta / h2) * boost::math::erf(a / h) - 2 * a * tail);
-  }
-};
+/// The Gaussian's int_{-a}^{a} W(sqrt(xi^2 + eta^2)) dxi for a^2 = delta^2 - eta^2 (closed form,
+/// see the header).
+R chord(const Kernel& K, const R& eta, const R& a) {
+  return K.C * (K.h * sqrt(kPi) * exp(-eta * eta / K.h2) * boost::math::erf(a / K.h) - 2 * a * K.eb2);
+}
 
-/// The "quadratic" field set of SPEC.md.
-R p_field(const R& x, const R& y) { return -y * (1 + x + y); }
-R u_field(const R& x, const R& y) { return x * x + x * y + y * y; }
-R v_field(const R& x, const R& y) { return x * x - 2 * x * y + y * y; }
-
-struct Res {
-  R val = 0, err = 0, l1 = 0;
-};
+/// The field set of this file: the "quadratic" one of SPEC.md.
+constexpr FType kFields = FType::Quadratic;
 
 struct Quads {
   tanh_sinh<R> outer{12, R("1e-40")}, inner{12, R("1e-40")}, gamma{12, R("1e-40")};
@@ -89,33 +59,15 @@ Quads& quads() {
   return q;
 }
 
-/// Boost 1.74: integrate() needs a non-const object; its error estimate is that of the integral
-/// mapped to [-1, 1] (the value and L1 norm are scaled by (b - a)/2, the estimate is not).
-Res ts(tanh_sinh<R>& q, const std::function<R(R, R)>& f, const R& a, const R& b, const R& tol) {
-  Res r;
-  if (!(b > a)) return r;
-  r.val = q.integrate(f, a, b, tol, &r.err, &r.l1);
-  r.err *= (b - a) / 2;
-  return r;
-}
-
-/// Distance-accurate X^2 - x^2 for x in [a, b] inside [-X, X]: tanh-sinh passes c = a - x (< 0)
-/// on the left half and c = b - x (> 0) on the right half of [a, b].
-R gap2(const R& x, const R& c, const R& a, const R& b, const R& X) {
-  if (c > 0 && b == X) return c * (X + x);
-  if (c < 0 && a == -X) return (-c) * (X - x);
-  return (X - x) * (X + x);
-}
-
 /// Gamma at depth D >= 0 of the flat surface: 1 - int_D^delta chord(eta) d eta (1 for D >= delta).
-Res gamma_at_depth(const Gaussian& K, const R& D) {
+Res gamma_at_depth(const Kernel& K, const R& D) {
   if (D >= K.delta) return {R(1), R(0), R(1)};
   const R lo = D, hi = K.delta;
   auto f = [&](R eta, R c) -> R {
     const R a2 = gap2(eta, c, lo, hi, K.delta);
-    return a2 > 0 ? K.chord(eta, sqrt(a2)) : R(0);
+    return a2 > 0 ? chord(K, eta, sqrt(a2)) : R(0);
   };
-  Res r = ts(quads().gamma, f, lo, hi, g_opt.tol_gamma);
+  Res r = ts_integrate(quads().gamma, f, lo, hi, g_opt.tol_gamma);
   r.val = 1 - r.val;
   return r;
 }
@@ -128,7 +80,7 @@ struct Point {
 /// int_{Omega*} f(xi, eta, s, gstar) over strips eta in [-delta, min(d, delta)], split at the
 /// given eta; gstar = Gamma(x*) (constant along a strip for the flat surface) when with_gamma.
 template <class F>
-Res strips(const Gaussian& K, const Point& P, F&& f, bool with_gamma, R* gamma_err) {
+Res strips(const Kernel& K, const Point& P, F&& f, bool with_gamma, R* gamma_err) {
   std::vector<R> ends{-K.delta};
   const R top = std::min(P.d, K.delta);
   // Gamma(x*) = 1 below y* = -delta (eta = d - delta): not smooth across that line
@@ -149,11 +101,11 @@ Res strips(const Gaussian& K, const Point& P, F&& f, bool with_gamma, R* gamma_e
         *gamma_err = std::max(*gamma_err, g.err);
       }
       auto in = [&](R xi, R ci) -> R { return f(xi, eta, gap2(xi, ci, -X, X, X), gstar); };
-      const Res r = ts(quads().inner, in, -X, X, g_opt.tol_inner);
+      const Res r = ts_integrate(quads().inner, in, -X, X, g_opt.tol_inner);
       inner_err = std::max(inner_err, r.err);
       return r.val;
     };
-    const Res r = ts(quads().outer, outer, a_o, b_o, g_opt.tol_outer);
+    const Res r = ts_integrate(quads().outer, outer, a_o, b_o, g_opt.tol_outer);
     total.val += r.val;
     total.err += r.err + (b_o - a_o) * inner_err;
     total.l1 += r.l1;
@@ -163,11 +115,11 @@ Res strips(const Gaussian& K, const Point& P, F&& f, bool with_gamma, R* gamma_e
 
 /// The free-surface piece eta = d, xi in [-a, a]: int f(xi, s) dxi (zero when d >= delta).
 template <class F>
-Res surface(const Gaussian& K, const Point& P, F&& f) {
+Res surface(const Kernel& K, const Point& P, F&& f) {
   if (!(P.d < K.delta)) return {};
   const R a = sqrt((K.delta - P.d) * (K.delta + P.d));
   auto g = [&](R xi, R c) -> R { return f(xi, gap2(xi, c, -a, a, a)); };
-  return ts(quads().inner, g, -a, a, g_opt.tol_inner);
+  return ts_integrate(quads().inner, g, -a, a, g_opt.tol_inner);
 }
 
 struct Row {
@@ -181,54 +133,55 @@ struct Task {
   std::string quantity, component;
 };
 
-Row compute(const Gaussian& K, const Point& P, const Task& t, const R& gamma_x, const R& gamma_x_err) {
+Row compute(const Kernel& K, const Point& P, const Task& t, const R& gamma_x, const R& gamma_x_err) {
   const int c = t.component == "y" ? 1 : 0;
-  const R p0 = p_field(P.x0, P.y0), u0 = u_field(P.x0, P.y0), v0 = v_field(P.x0, P.y0);
+  const R p0 = field_p(kFields, P.x0, P.y0);
+  R u0, v0;
+  field_u(kFields, P.x0, P.y0, u0, v0);
   // grad W = G (x - x*) = G (-xi, -eta)
-  auto gradW = [&](const R& xi, const R& eta) {
-    const R g = K.G(xi * xi + eta * eta);
+  auto gradW = [&](const R& xi, const R& eta, const R& s) {
+    const R g = K.G(xi * xi + eta * eta, s);
     return std::array<R, 2>{-g * xi, -g * eta};
   };
   R gerr = 0;
   Res r;
   const std::string& q = t.quantity;
   if (q == "Gamma") {
-    r = strips(K, P, [&](R, R, R s, R) { return K.W(s); }, false, &gerr);
+    r = strips(K, P, [&](R xi, R eta, R s, R) { return K.W(xi * xi + eta * eta, s); }, false, &gerr);
   } else if (q == "gradGamma") {
-    r = strips(K, P, [&](R xi, R eta, R, R) { return gradW(xi, eta)[c]; }, false, &gerr);
+    r = strips(K, P, [&](R xi, R eta, R s, R) { return gradW(xi, eta, s)[c]; }, false, &gerr);
   } else if (q == "gradp_B") {
-    r = strips(K, P, [&](R xi, R eta, R, R) {
-      return (p_field(P.x0 + xi, P.y0 + eta) + p0) * gradW(xi, eta)[c];
+    r = strips(K, P, [&](R xi, R eta, R s, R) {
+      return (field_p(kFields, P.x0 + xi, P.y0 + eta) + p0) * gradW(xi, eta, s)[c];
     }, false, &gerr);
   } else if (q == "gradp_C") {
-    r = strips(K, P, [&](R xi, R eta, R, R gs) {
-      return (p_field(P.x0 + xi, P.y0 + eta) / gamma_x + p0 / gs) * gradW(xi, eta)[c];
+    r = strips(K, P, [&](R xi, R eta, R s, R gs) {
+      return (field_p(kFields, P.x0 + xi, P.y0 + eta) / gamma_x + p0 / gs) * gradW(xi, eta, s)[c];
     }, true, &gerr);
     // first order in the error of Gamma(x): |int p* gradW| / Gamma^2 <= L1 / Gamma
     r.err += 4 * r.l1 * (gerr + gamma_x_err / gamma_x);
   } else if (q == "divu_full" || q == "divu_C") {
     const bool cform = q == "divu_C";
-    r = strips(K, P, [&](R xi, R eta, R, R gs) {
-      const auto g = gradW(xi, eta);
-      const R x = P.x0 + xi, y = P.y0 + eta;
-      return ((u_field(x, y) - u0) * g[0] + (v_field(x, y) - v0) * g[1]) / gs;
+    r = strips(K, P, [&](R xi, R eta, R s, R gs) {
+      const auto g = gradW(xi, eta, s);
+      R u, v;
+      field_u(kFields, P.x0 + xi, P.y0 + eta, u, v);
+      return ((u - u0) * g[0] + (v - v0) * g[1]) / gs;
     }, cform, &gerr);
     if (cform) {
       r.err += 4 * r.l1 * gerr;
     } else {  // + int_fs (u* - u).n* W dS*, n* = (0, 1) on y* = 0
-      const Res s = surface(K, P, [&](R xi, R s2) { return (v_field(P.x0 + xi, R(0)) - v0) * K.W(s2); });
+      const Res s = surface(K, P, [&](R xi, R s2) {
+        R u, v;
+        field_u(kFields, P.x0 + xi, R(0), u, v);
+        return (v - v0) * K.W(xi * xi + P.d * P.d, s2);
+      });
       r.val += s.val;
       r.err += s.err;
     }
   }
   const bool field = q != "Gamma" && q != "gradGamma";
-  return {field ? "quadratic" : "none", q, t.component, r.val, r.err};
-}
-
-std::string fmt(const R& v, const char* f) {
-  char buf[128];
-  quadmath_snprintf(buf, sizeof buf, f, v.backend().value());
-  return buf;
+  return {field ? field_name(kFields) : "none", q, t.component, r.val, r.err};
 }
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -240,10 +193,8 @@ std::vector<std::string> split_list(const std::string& s) {
   return out;
 }
 
-int run(const std::string& command) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const double h = 1.0, b = 3.0;
-  const Gaussian K(h, b);
+// The study's points x = (0.3 h, -d) at the depths of --depths, as the doubles fsq receives.
+std::vector<Point> study_points(double h) {
   std::vector<Point> pts;
   for (const auto& s : g_opt.depths) {
     Point P;
@@ -253,11 +204,58 @@ int run(const std::string& command) {
     P.y0 = P.d > 0 ? R(-P.d) : R(0);  // no "-0" in the CSV
     pts.push_back(P);
   }
+  return pts;
+}
+
+// Gamma(D) at the working tolerance against a tighter one at 9 depths: the largest difference.
+R gamma_calibration(const Kernel& K) {
+  R gamma_cal = 0;
+  for (const char* f : {"0", "0.01", "0.5", "1", "2", "2.5", "2.9", "2.99", "2.999999"}) {
+    const R D = R(f);
+    const R a = gamma_at_depth(K, D).val;
+    const R saved = g_opt.tol_gamma;
+    g_opt.tol_gamma = R("1e-30");
+    const R tight = gamma_at_depth(K, D).val;
+    g_opt.tol_gamma = saved;
+    gamma_cal = std::max(gamma_cal, R(abs(a - tight)));
+  }
+  return gamma_cal;
+}
+
+void write_csv(const std::string& command, const Kernel& K, const std::vector<Point>& pts,
+               const std::vector<Task>& tasks, const std::vector<Row>& rows, const R& gamma_cal, double secs) {
+  R worst = 0;
+  for (const Row& r : rows) worst = std::max(worst, r.error);
+  std::printf("# what: float128 reference for the work-precision study (issue 6), kernel gaussian h=1 b=3, x0 = 0.3 h, quadratic fields\n");
+  std::printf("# how: Cartesian strips (outer eta = y*-y0, inner xi = x*-x0), nested Boost tanh_sinh in boost::multiprecision::float128, "
+              "split at the support ends, eta = d, and (C forms) at -y* = delta; Gamma(x*) = 1 - int_D^delta of the closed-form chord "
+              "integral (erf), 1-D tanh_sinh; tolerances outer %s inner %s Gamma(x*) %s; independent of lib/ (tools/reference/BENCH.md); "
+              "run time %.0f s on %d threads\n",
+              fmt(g_opt.tol_outer, "%.0Qe").c_str(), fmt(g_opt.tol_inner, "%.0Qe").c_str(),
+              fmt(g_opt.tol_gamma, "%.0Qe").c_str(), secs, g_opt.threads);
+  std::printf("# command: %s > reference_data/bench_gaussian_h1_b3.csv\n", command.c_str());
+  std::printf("# precision: largest error estimate over the file %s (absolute); Gamma(D) at 1e-26 vs 1e-30 differs by at most %s at 9 depths\n",
+              fmt(worst, "%.2Qe").c_str(), fmt(gamma_cal, "%.2Qe").c_str());
+  std::printf("kernel,h,b,fields,x,y,d_over_delta,quantity,component,value,error\n");
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const Point& P = pts[tasks[k].point];
+    const Row& r = rows[k];
+    std::printf("gaussian,1,3,%s,%s,%s,%s,%s,%s,%s,%s\n", r.fields.c_str(), fmt(P.x0, "%.19Qg").c_str(),
+                fmt(P.y0, "%.20Qg").c_str(), fmt(P.d / K.delta, "%.19Qg").c_str(), r.quantity.c_str(),
+                r.component.c_str(), csv_value(r.value).c_str(), csv_error(r.error).c_str());
+  }
+}
+
+int run(const std::string& command) {
+  const double t0 = now_s();
+  const double h = 1.0, b = 3.0;
+  const Kernel K = Kernel::gaussian(h, b);
+  const std::vector<Point> pts = study_points(h);
   // Gamma(x) at each point, needed inside gradp_C (its error enters that row's estimate)
   std::vector<Res> gamma_x(pts.size());
   for (std::size_t i = 0; i < pts.size(); ++i) {
     R unused = 0;
-    gamma_x[i] = strips(K, pts[i], [&](R, R, R s, R) { return K.W(s); }, false, &unused);
+    gamma_x[i] = strips(K, pts[i], [&](R xi, R eta, R s, R) { return K.W(xi * xi + eta * eta, s); }, false, &unused);
   }
   std::vector<Task> tasks;
   const std::vector<std::pair<std::string, std::vector<std::string>>> quantities = {
@@ -275,37 +273,8 @@ int run(const std::string& command) {
                  t.component.c_str());
   }
   // calibration of Gamma(D): the same at a tighter tolerance (the estimate used is the larger)
-  R gamma_cal = 0;
-  for (const char* f : {"0", "0.01", "0.5", "1", "2", "2.5", "2.9", "2.99", "2.999999"}) {
-    const R D = R(f);
-    const R a = gamma_at_depth(K, D).val;
-    const R saved = g_opt.tol_gamma;
-    g_opt.tol_gamma = R("1e-30");
-    const R tight = gamma_at_depth(K, D).val;
-    g_opt.tol_gamma = saved;
-    gamma_cal = std::max(gamma_cal, R(abs(a - tight)));
-  }
-  R worst = 0;
-  for (const Row& r : rows) worst = std::max(worst, r.error);
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("# what: float128 reference for the work-precision study (issue 6), kernel gaussian h=1 b=3, x0 = 0.3 h, quadratic fields\n");
-  std::printf("# how: Cartesian strips (outer eta = y*-y0, inner xi = x*-x0), nested Boost tanh_sinh in boost::multiprecision::float128, "
-              "split at the support ends, eta = d, and (C forms) at -y* = delta; Gamma(x*) = 1 - int_D^delta of the closed-form chord "
-              "integral (erf), 1-D tanh_sinh; tolerances outer %s inner %s Gamma(x*) %s; independent of lib/ (tools/reference/BENCH.md); "
-              "run time %.0f s on %d threads\n",
-              fmt(g_opt.tol_outer, "%.0Qe").c_str(), fmt(g_opt.tol_inner, "%.0Qe").c_str(),
-              fmt(g_opt.tol_gamma, "%.0Qe").c_str(), secs, g_opt.threads);
-  std::printf("# command: %s > reference_data/bench_gaussian_h1_b3.csv\n", command.c_str());
-  std::printf("# precision: largest error estimate over the file %s (absolute); Gamma(D) at 1e-26 vs 1e-30 differs by at most %s at 9 depths\n",
-              fmt(worst, "%.2Qe").c_str(), fmt(gamma_cal, "%.2Qe").c_str());
-  std::printf("kernel,h,b,fields,x,y,d_over_delta,quantity,component,value,error\n");
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    const Point& P = pts[tasks[k].point];
-    const Row& r = rows[k];
-    std::printf("gaussian,1,3,%s,%s,%s,%s,%s,%s,%s,%s\n", r.fields.c_str(), fmt(P.x0, "%.19Qg").c_str(),
-                fmt(P.y0, "%.20Qg").c_str(), fmt(P.d / K.delta, "%.19Qg").c_str(), r.quantity.c_str(),
-                r.component.c_str(), fmt(r.value, "%.19Qe").c_str(), fmt(r.error, "%.1Qe").c_str());
-  }
+  const R gamma_cal = gamma_calibration(K);
+  write_csv(command, K, pts, tasks, rows, gamma_cal, now_s() - t0);
   return 0;
 }
 

@@ -20,18 +20,14 @@
 // relative estimates, pessimistic: |I_k - I_{k-1}|).
 //
 // Deliberately no fsq header and no fsq code: own kernels, own fields, own geometry, own algorithm,
-// own precision.  (The kernel and field formulas repeat those of flat_reference.cpp on purpose:
-// both files are stand-alone.)
+// own precision (the kernels, fields and quadrature helpers it shares with the other generators
+// are in float128_common.hpp).
 
 #include <omp.h>
 
 #include <algorithm>
 #include <array>
-#include <boost/math/quadrature/tanh_sinh.hpp>
-#include <boost/math/special_functions/gamma.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
-#include <boost/multiprecision/float128.hpp>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -49,22 +45,12 @@
 #include <unordered_map>
 #include <vector>
 
-extern "C" {
-#include <quadmath.h>
-}
+#include "float128_common.hpp"
 
 namespace {
 
-using R = boost::multiprecision::float128;
-using boost::math::quadrature::tanh_sinh;
+using namespace fsq_reference;
 
-const R kPi = boost::math::constants::pi<R>();
-
-std::string fmt(const R& v, const char* f) {
-  char buf[128];
-  quadmath_snprintf(buf, sizeof buf, f, v.backend().value());
-  return buf;
-}
 std::string fmt17(double v) {  // a double with 17 significant digits (round-trips)
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.17g", v);
@@ -77,132 +63,6 @@ std::string shortest(double v) {  // the shortest decimal that parses back to v
     if (std::strtod(buf, nullptr) == v) break;
   }
   return buf;
-}
-double now_s() {
-  using namespace std::chrono;
-  return duration<double>(steady_clock::now().time_since_epoch()).count();
-}
-
-// ------------------------------------------------------------------------------------------
-// Kernels (h = smoothing length, q = r/h, delta = support radius)
-// ------------------------------------------------------------------------------------------
-enum class KType { Gaussian, Wendland, Cubic };
-const char* kernel_name(KType t) {
-  switch (t) {
-    case KType::Gaussian: return "gaussian";
-    case KType::Wendland: return "wendland_c2";
-    case KType::Cubic: return "cubic_spline";
-  }
-  return "?";
-}
-
-struct Kernel {
-  KType type{};
-  R h, delta, C;  // C: normalisation constant in front of the shape function
-  R h2, eb2;      // h^2, exp(-delta^2/h^2) (Gaussian)
-
-  // The support radius as fsq (double precision) holds it: delta = double(b h).
-  static Kernel make(KType t, double h, double b) {
-    Kernel k;
-    k.type = t;
-    k.h = h;
-    k.h2 = k.h * k.h;
-    switch (t) {
-      case KType::Gaussian: {
-        k.delta = R(b * h);  // the double product, as fsq forms it
-        const R bb = k.delta * k.delta / k.h2;  // b^2 := delta^2/h^2 with that delta (eq. B1)
-        k.eb2 = exp(-bb);
-        // 1 - (1 + b^2) e^{-b^2} = P(2, b^2), regularised lower incomplete gamma (no cancellation)
-        k.C = 1 / (kPi * k.h2 * boost::math::gamma_p(R(2), bb));
-        break;
-      }
-      case KType::Wendland:
-        k.delta = R(2 * h);
-        k.C = R(7) / (4 * kPi * k.h2);
-        break;
-      case KType::Cubic:
-        k.delta = R(2 * h);
-        k.C = R(10) / (7 * kPi * k.h2);
-        break;
-    }
-    return k;
-  }
-
-  // W as a function of r^2 and s = delta^2 - r^2 >= 0 (s supplied accurately by the caller near
-  // the support circle, where the Gaussian's exp(-r^2/h^2) - exp(-b^2) would cancel).  No cut-off:
-  // callers integrate inside the support by construction.
-  R W(const R& r2, const R& s) const {
-    switch (type) {
-      case KType::Gaussian:
-        return C * eb2 * expm1(s / h2);  // exp(-r^2/h^2) - exp(-b^2) = e^{-b^2} expm1(s/h^2)
-      case KType::Wendland: {
-        const R r = sqrt(r2);
-        const R t = s / (delta * (delta + r));  // 1 - q/2
-        const R t2 = t * t;
-        return C * t2 * t2 * (2 * r / h + 1);
-      }
-      case KType::Cubic: {
-        const R r = sqrt(r2);
-        const R q = r / h;
-        if (q < 1) return C * (1 - R(1.5) * q * q + R(0.75) * q * q * q);
-        const R t = s / (h * (delta + r));  // 2 - q
-        return C * R(0.25) * t * t * t;
-      }
-    }
-    return 0;
-  }
-  // G = W'(r)/r, so that gradW = G (x - x*) = G (-xi, -eta)
-  R G(const R& r2, const R& s) const {
-    switch (type) {
-      case KType::Gaussian:
-        return -2 * C / h2 * exp(-r2 / h2);
-      case KType::Wendland: {
-        const R t = s / (delta * (delta + sqrt(r2)));
-        return -5 * C / h2 * t * t * t;
-      }
-      case KType::Cubic: {
-        const R r = sqrt(r2);
-        const R q = r / h;
-        if (q < 1) return C / h2 * (-3 + R(2.25) * q);
-        const R t = s / (h * (delta + r));
-        return -R(0.75) * C * t * t / (h2 * q);
-      }
-    }
-    return 0;
-  }
-  bool inner_circle() const { return type == KType::Cubic; }  // the q = 1 circle
-  bool odd_powers() const { return type != KType::Gaussian; }  // not analytic at r = 0
-};
-
-// ------------------------------------------------------------------------------------------
-// Fields (global coordinates)
-// ------------------------------------------------------------------------------------------
-enum class FType { Linear, Quadratic };
-const char* field_name(FType f) { return f == FType::Linear ? "linear" : "quadratic"; }
-R field_p(FType f, const R& x, const R& y) {
-  return f == FType::Linear ? R(-y) : R(-y * (1 + x + y));
-}
-void field_u(FType f, const R& x, const R& y, R& ux, R& uy) {
-  if (f == FType::Linear) {
-    ux = x;
-    uy = -y;
-  } else {
-    ux = x * x + x * y + y * y;
-    uy = x * x - 2 * x * y + y * y;
-  }
-}
-// analytic grad p and div u (only for the integration-by-parts self-checks)
-void field_gradp(FType f, const R& x, const R& y, R& px, R& py) {
-  if (f == FType::Linear) {
-    px = 0;
-    py = -1;
-  } else {
-    px = -y;
-    py = -1 - x - 2 * y;
-  }
-}
-R field_divu(FType f, const R& x, const R& y) {
-  return f == FType::Linear ? R(0) : R((2 * x + y) + (-2 * x + 2 * y));
 }
 
 // ------------------------------------------------------------------------------------------
@@ -237,8 +97,8 @@ struct Group {
 // Quadrature
 // ------------------------------------------------------------------------------------------
 struct Tol {
-  // relative tolerances (Boost stops when |I_k - I_{k-1}| <= tol * L1).  Going from 1e-22/1e-24
-  // to these changed the values by < 2e-34 and costs ~1.5x.
+  // relative tolerances (Boost stops when |I_k - I_{k-1}| <= tol * L1); the estimate is the
+  // difference of the last two levels, so the true error is far below it (CURVED_SPEC.md).
   R outer = R("1e-25");
   R inner = R("1e-27");
   std::size_t max_levels = 12;
@@ -273,33 +133,6 @@ struct Quads {
 Quads& quads() {
   static thread_local Quads q;
   return q;
-}
-
-struct Res {
-  R val = 0, err = 0, l1 = 0;
-};
-Res operator+(const Res& a, const Res& b) { return {a.val + b.val, a.err + b.err, a.l1 + b.l1}; }
-Res operator-(const Res& a) { return {-a.val, a.err, a.l1}; }
-
-// Boost tanh_sinh with a two-argument functor f(x, c): c = a - x (< 0) on the left half of [a, b],
-// c = b - x (> 0) on the right half.  Non-const reference: with GCC 12 / Boost 1.74, integrate()
-// through a const tanh_sinh& fails to compile.
-template <class F>
-R ts_integrate(tanh_sinh<R>& q, F&& f, const R& a, const R& b, const R& tol, R* err, R* l1) {
-  const R v = q.integrate(f, a, b, tol, err, l1);
-  // Boost 1.74 scales value and L1 by (b - a)/2 but not the error estimate: rescale it.
-  if (err) *err *= (b - a) / 2;
-  return v;
-}
-
-// lo, the points strictly inside (lo, hi) (sorted, duplicates dropped), hi
-std::vector<R> sorted_inside(std::vector<R> pts, const R& lo, const R& hi) {
-  std::vector<R> out{lo};
-  std::sort(pts.begin(), pts.end());
-  for (const R& p : pts)
-    if (p > lo && p < hi && p != out.back()) out.push_back(p);
-  out.push_back(hi);
-  return out;
 }
 
 // One piece [a, b] of a 1-D integral of f(x, c).  A piece narrower than `tiny` (ends that coincide
@@ -563,85 +396,91 @@ struct Geometry {
   // ∂Omega ∩ B_delta(x) as parametrised pieces, split where the kernel is not smooth along them.
   std::vector<Piece> pieces(const Kernel& K) const {
     std::vector<Piece> out;
-    const R delta = K.delta;
     switch (type) {
-      case SType::Disc: {
-        const R t0 = disc_half_angle(delta);
-        if (t0 < 0) break;
-        const R half = t0 > kPi ? kPi : t0;  // full circle: theta in [theta_x - pi, theta_x + pi]
-        Piece p;
-        p.a = theta_x - half;
-        p.b = theta_x + half;
-        if (K.odd_powers()) p.splits.push_back(theta_x);  // the point of the circle nearest to x
-        if (K.inner_circle()) {
-          const R th = disc_half_angle(K.h);
-          if (th >= 0 && th <= kPi) {
-            p.splits.push_back(theta_x - th);
-            p.splits.push_back(theta_x + th);
-          }
-        }
-        const R sgn = inside ? 1 : -1;  // outward normal of Omega
-        const R ccx = cx, ccy = cy, rr = rad;
-        p.at = [ccx, ccy, rr, sgn](const R& t, R& xi, R& eta, R& nx, R& ny) {
-          const R c = cos(t), s = sin(t);
-          xi = ccx + rr * c;
-          eta = ccy + rr * s;
-          nx = sgn * rr * c;
-          ny = sgn * rr * s;
-        };
-        out.push_back(p);
-        break;
-      }
-      case SType::Polygon:
-        for (std::size_t i = 0; i < v.size(); ++i) {
-          const auto P = v[i];
-          const auto Q = v[(i + 1) % v.size()];
-          const auto ts = edge_circle(P, Q, delta);
-          if (ts.empty()) continue;
-          Piece p;
-          p.a = std::max(R(0), ts[0]);
-          p.b = std::min(R(1), ts[1]);
-          if (!(p.b > p.a)) continue;
-          const R dx = Q[0] - P[0], dy = Q[1] - P[1];
-          if (K.odd_powers()) p.splits.push_back(-(P[0] * dx + P[1] * dy) / (dx * dx + dy * dy));  // foot
-          if (K.inner_circle())
-            for (const R& t : edge_circle(P, Q, K.h)) p.splits.push_back(t);
-          p.at = [P, dx, dy](const R& t, R& xi, R& eta, R& nx, R& ny) {
-            xi = P[0] + t * dx;
-            eta = P[1] + t * dy;
-            nx = dy;  // counter-clockwise: outward normal = direction turned clockwise
-            ny = -dx;
-          };
-          out.push_back(p);
-        }
-        break;
-      case SType::Wave: {
-        const auto roots = wave_roots(delta);
-        const auto cuts = sorted_inside(roots, -delta, delta);
-        std::vector<R> splits;
-        if (K.odd_powers()) splits.push_back(R(0));
-        if (K.inner_circle())
-          for (const R& t : wave_roots(K.h)) splits.push_back(t);
-        for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
-          const R m = (cuts[i] + cuts[i + 1]) / 2;
-          const R e = wave_eta(m);
-          if (!(e * e + m * m < delta * delta)) continue;  // this stretch lies outside the support
-          Piece p;
-          p.a = cuts[i];
-          p.b = cuts[i + 1];
-          p.splits = splits;
-          p.at = [g = *this](const R& t, R& xi, R& eta, R& nx, R& ny) {
-            xi = t;
-            eta = g.wave_eta(t);
-            nx = -g.wave_slope(t);  // n dS = (-y', 1) dx
-            ny = 1;
-          };
-          out.push_back(p);
-        }
-        break;
-      }
+      case SType::Disc: disc_pieces(K, out); break;
+      case SType::Polygon: polygon_pieces(K, out); break;
+      case SType::Wave: wave_pieces(K, out); break;
     }
     return out;
+  }
+  // The disc's arc inside the support, theta about theta_x.
+  void disc_pieces(const Kernel& K, std::vector<Piece>& out) const {
+    const R delta = K.delta;
+    const R t0 = disc_half_angle(delta);
+    if (t0 < 0) return;
+    const R half = t0 > kPi ? kPi : t0;  // full circle: theta in [theta_x - pi, theta_x + pi]
+    Piece p;
+    p.a = theta_x - half;
+    p.b = theta_x + half;
+    if (K.odd_powers()) p.splits.push_back(theta_x);  // the point of the circle nearest to x
+    if (K.inner_circle()) {
+      const R th = disc_half_angle(K.h);
+      if (th >= 0 && th <= kPi) {
+        p.splits.push_back(theta_x - th);
+        p.splits.push_back(theta_x + th);
+      }
+    }
+    const R sgn = inside ? 1 : -1;  // outward normal of Omega
+    const R ccx = cx, ccy = cy, rr = rad;
+    p.at = [ccx, ccy, rr, sgn](const R& t, R& xi, R& eta, R& nx, R& ny) {
+      const R c = cos(t), s = sin(t);
+      xi = ccx + rr * c;
+      eta = ccy + rr * s;
+      nx = sgn * rr * c;
+      ny = sgn * rr * s;
+    };
+    out.push_back(p);
+  }
+  // Every edge's part inside the support, t in [0, 1] along the edge.
+  void polygon_pieces(const Kernel& K, std::vector<Piece>& out) const {
+    const R delta = K.delta;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const auto P = v[i];
+      const auto Q = v[(i + 1) % v.size()];
+      const auto ts = edge_circle(P, Q, delta);
+      if (ts.empty()) continue;
+      Piece p;
+      p.a = std::max(R(0), ts[0]);
+      p.b = std::min(R(1), ts[1]);
+      if (!(p.b > p.a)) continue;
+      const R dx = Q[0] - P[0], dy = Q[1] - P[1];
+      if (K.odd_powers()) p.splits.push_back(-(P[0] * dx + P[1] * dy) / (dx * dx + dy * dy));  // foot
+      if (K.inner_circle())
+        for (const R& t : edge_circle(P, Q, K.h)) p.splits.push_back(t);
+      p.at = [P, dx, dy](const R& t, R& xi, R& eta, R& nx, R& ny) {
+        xi = P[0] + t * dx;
+        eta = P[1] + t * dy;
+        nx = dy;  // counter-clockwise: outward normal = direction turned clockwise
+        ny = -dx;
+      };
+      out.push_back(p);
+    }
+  }
+  // The stretches of the wave between its crossings with the support circle that lie inside it.
+  void wave_pieces(const Kernel& K, std::vector<Piece>& out) const {
+    const R delta = K.delta;
+    const auto roots = wave_roots(delta);
+    const auto cuts = sorted_inside(roots, -delta, delta);
+    std::vector<R> splits;
+    if (K.odd_powers()) splits.push_back(R(0));
+    if (K.inner_circle())
+      for (const R& t : wave_roots(K.h)) splits.push_back(t);
+    for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+      const R m = (cuts[i] + cuts[i + 1]) / 2;
+      const R e = wave_eta(m);
+      if (!(e * e + m * m < delta * delta)) continue;  // this stretch lies outside the support
+      Piece p;
+      p.a = cuts[i];
+      p.b = cuts[i + 1];
+      p.splits = splits;
+      p.at = [g = *this](const R& t, R& xi, R& eta, R& nx, R& ny) {
+        xi = t;
+        eta = g.wave_eta(t);
+        nx = -g.wave_slope(t);  // n dS = (-y', 1) dx
+        ny = 1;
+      };
+      out.push_back(p);
+    }
   }
 };
 
@@ -908,8 +747,8 @@ struct Setup {
   // row: also an inner split at the circle's centre row eta = cy on every chord, where a chord just
   // outside the circle passes closest to it: there Gamma(x*) ~ (dist + eta^2/2rk)^{5/2} is nearly
   // singular, and unsplit the inner tanh-sinh runs to its last level at the outer nodes next to
-  // the circle's extreme abscissae (a drop smaller than the support: inner estimates 6e-22, 190 s
-  // a field set at its centre). The R >= delta drops of group bench are written without it.
+  // the circle's extreme abscissae (a drop smaller than the support). The R >= delta drops of
+  // group bench are written without it.
   R kink = -1;
   bool kink_row = false;
   void add_kink_circle(const R& rk, bool row = false) {
@@ -1089,24 +928,10 @@ struct ChebyshevFit {  // a Chebyshev series on [lo, hi] from values at the firs
     hi = b;
     std::vector<R> v(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) v[std::size_t(i)] = f(node(i, n));
-    coef.assign(std::size_t(n), R(0));
-    for (int j = 0; j < n; ++j) {
-      R sum = 0;
-      for (int i = 0; i < n; ++i) sum += v[std::size_t(i)] * cos(kPi * j * (i + R(0.5)) / n);
-      coef[std::size_t(j)] = 2 * sum / n;
-    }
+    coef = chebyshev_coefficients(v);
   }
-  R node(int i, int n) const { return lo + (hi - lo) * (1 + cos(kPi * (i + R(0.5)) / n)) / 2; }
-  R operator()(const R& t) const {  // Clenshaw
-    const R x = (2 * t - lo - hi) / (hi - lo);
-    R b1 = 0, b2 = 0;
-    for (std::size_t j = coef.size() - 1; j >= 1; --j) {
-      const R b0 = 2 * x * b1 - b2 + coef[j];
-      b2 = b1;
-      b1 = b0;
-    }
-    return x * b1 - b2 + coef[0] / 2;
-  }
+  R node(int i, int n) const { return lo + (hi - lo) * (1 + chebyshev_node(i, n)) / 2; }
+  R operator()(const R& t) const { return chebyshev_sum(coef, (2 * t - lo - hi) / (hi - lo)); }
 };
 
 struct DiscGammaStar {
@@ -1129,17 +954,12 @@ struct DiscGammaStar {
     std::vector<R> f(n_terms);
     R direct_err = 0;
     for (int i = 0; i < n_terms; ++i) {  // Chebyshev nodes of the first kind in t
-      const R t = tmax * (1 + cos(kPi * (i + R(0.5)) / n_terms)) / 2;
+      const R t = tmax * (1 + chebyshev_node(i, n_terms)) / 2;
       const auto [v, e] = complement(quad, K.delta - t * t);
       f[std::size_t(i)] = v;
       direct_err = std::max(direct_err, e);
     }
-    coef.assign(n_terms, R(0));
-    for (int j = 0; j < n_terms; ++j) {
-      R sum = 0;
-      for (int i = 0; i < n_terms; ++i) sum += f[std::size_t(i)] * cos(kPi * j * (i + R(0.5)) / n_terms);
-      coef[std::size_t(j)] = 2 * sum / n_terms;
-    }
+    coef = chebyshev_coefficients(f);
     for (int i = 0; i < n_check; ++i) {  // other depths: the midpoints of an equispaced t grid
       const R t = tmax * (i + R(0.5)) / n_check;
       const auto [v, e] = complement(quad, K.delta - t * t);
@@ -1164,17 +984,8 @@ struct DiscGammaStar {
     const R v = ts_integrate(quad, f, D, delta, g_tol.inner, &err, &l1);
     return {v, err + 4 * std::numeric_limits<R>::epsilon() * abs(v)};
   }
-  // the Chebyshev series at t (Clenshaw)
-  R series(const R& t) const {
-    const R x = 2 * t / tmax - 1;
-    R b1 = 0, b2 = 0;
-    for (int j = n_terms - 1; j >= 1; --j) {
-      const R b0 = 2 * x * b1 - b2 + coef[std::size_t(j)];
-      b2 = b1;
-      b1 = b0;
-    }
-    return x * b1 - b2 + coef[0] / 2;
-  }
+  // the Chebyshev series at t
+  R series(const R& t) const { return chebyshev_sum(coef, 2 * t / tmax - 1); }
   // the depth of x* = x + (xi, eta) (< 0: outside the drop)
   R depth(const R& xi, const R& eta) const {
     const R u = xi - cx, v = eta - cy;
@@ -1444,7 +1255,7 @@ struct WaveGammaStar {
 // quadratic, so none is missed): between them the crossings are linear in t and the chord's
 // structure is fixed, so the integrand is analytic inside each piece and the midpoint tells whether
 // it has a dry part. Exactly 1 when no side meets the circle and no vertex lies inside it.
-// Precision: long double for cost (~10^5-10^6 nodes a point; float128 costs ~30x), every 256th
+// Precision: long double for cost (~10^5-10^6 nodes a point; float128 is far slower), every 256th
 // new node also in float128 (tolerance `tol`; the largest difference is written to the header),
 // or float128 at every node (--cd-gamma-f128, the validation runs). Memoised by node, like the
 // wave.
@@ -1527,9 +1338,8 @@ struct PolygonGammaStar {
     using std::abs, std::exp, std::sqrt;
     // long double: at most 8 levels. A node next to a locus sees a sliver of dry support along
     // the circle, whose closed form cancels to ~1e-16 relative, so it never meets 1e-17 of its own
-    // (tiny) size: 8 levels leave it an estimate of ~1e-26, kept in max_err (at the corner 34 000
-    // of 280 000 pieces stop there; with 10 levels at 1e-18, 14 000 ran to level 10, a third of
-    // all the columns).
+    // (tiny) size: 8 levels leave it an estimate of ~1e-26, kept in max_err, where more levels
+    // would only multiply the cost of the columns next to a locus.
     static thread_local tanh_sinh<T> quad(
         std::is_same_v<T, R> ? g_tol.max_levels : 8,
         std::is_same_v<T, R> ? T(g_tol.min_complement) : T(1e-18L));
@@ -1745,12 +1555,7 @@ std::vector<Row> compute_fields(const Setup& S, FType f) {
 // Append the forms divided by Gamma(x) (eqs. 37, 38, 44) and put the rows in the flat files' order
 // (the C forms and gradp_D where computed: compute_c_forms).
 std::vector<Row> finish_rows(const std::vector<Row>& rows, const Res& gam) {
-  auto quot = [&](const Res& a) {  // a / Gamma(x), error propagated
-    Res r;
-    r.val = a.val / gam.val;
-    r.err = a.err / gam.val + abs(a.val) * gam.err / (gam.val * gam.val);
-    return r;
-  };
+  auto quot = [&](const Res& a) { return over_gamma(a, gam); };
   auto find = [&](const std::string& fn, const std::string& q, const std::string& c) -> const Res& {
     for (const Row& r : rows)
       if (r.fields == fn && r.quantity == q && r.component == c) return r.r;
@@ -1829,33 +1634,34 @@ CaseDef radial_case(const std::string& name, const KernelDef& k, const SurfaceDe
   return c;
 }
 
-std::vector<Group> all_groups() {
-  const SurfaceDef drop = disc(0.1, -0.2, 1, true);
+// The drop of most disc groups (and of group bench): centre (0.1, -0.2), R = 1, fluid inside.
+const SurfaceDef kDrop = disc(0.1, -0.2, 1, true);
+
+// Discs: the drop and the cavity with every kernel, tiny and large h, small and large b; discs
+// smaller than the support.
+void add_disc_groups(std::vector<Group>& G) {
   const SurfaceDef cavity = disc(0.1, -0.2, 1, false);
   const std::vector<double> s10 = {0, 1e-12, 1e-6, 0.01, 0.25, 0.5, 0.9, 0.99, 1, 1.25};
   const std::vector<double> s4 = {0, 0.25, 0.5, 0.99};
   const KernelDef g01 = gaussian(0.1);
-  const double d01 = g01.delta();
-  std::vector<Group> G;
-
   G.push_back({"drop", "disc centre (0.1,-0.2) R=1 fluid inside, points c+(R-s delta)(cos .7, sin .7)",
-               {radial_case("drop", g01, drop, 0.7, s10)}});
+               {radial_case("drop", g01, kDrop, 0.7, s10)}});
   G.push_back({"cavity", "disc centre (0.1,-0.2) R=1 fluid outside, points c+(R+s delta)(cos .7, sin .7)",
                {radial_case("cavity", g01, cavity, 0.7, s10)}});
   G.push_back({"drop_wendland", "the drop with wendland_c2 h=0.15",
-               {radial_case("drop_wendland", {KType::Wendland, 0.15, 2}, drop, 0.7, s4)}});
+               {radial_case("drop_wendland", {KType::Wendland, 0.15, 2}, kDrop, 0.7, s4)}});
   G.push_back({"drop_cubic", "the drop with cubic_spline h=0.15",
-               {radial_case("drop_cubic", {KType::Cubic, 0.15, 2}, drop, 0.7, s4)}});
+               {radial_case("drop_cubic", {KType::Cubic, 0.15, 2}, kDrop, 0.7, s4)}});
   G.push_back({"drop_tiny_h", "the drop with gaussian b=3, h=1e-6 and h=1e-3",
-               {radial_case("drop_tiny_h_1e-6", gaussian(1e-6), drop, 0.7, {0, 0.5}),
-                radial_case("drop_tiny_h_1e-3", gaussian(1e-3), drop, 0.7, {0, 0.5})}});
+               {radial_case("drop_tiny_h_1e-6", gaussian(1e-6), kDrop, 0.7, {0, 0.5}),
+                radial_case("drop_tiny_h_1e-3", gaussian(1e-3), kDrop, 0.7, {0, 0.5})}});
   G.push_back({"drop_b1", "the drop with gaussian h=0.1 b=1",
-               {radial_case("drop_b1", gaussian(0.1, 1), drop, 0.7, {0, 0.5, 0.99})}});
+               {radial_case("drop_b1", gaussian(0.1, 1), kDrop, 0.7, {0, 0.5, 0.99})}});
   G.push_back({"drop_b8", "the drop with gaussian h=0.1 b=8",
-               {radial_case("drop_b8", gaussian(0.1, 8), drop, 0.7, {0, 0.5, 0.99})}});
+               {radial_case("drop_b8", gaussian(0.1, 8), kDrop, 0.7, {0, 0.5, 0.99})}});
   {
     const double a = 0.7;
-    CaseDef c{"drop_h1", gaussian(1), drop, {}};
+    CaseDef c{"drop_h1", gaussian(1), kDrop, {}};
     for (double t : {0.0, 0.5, 1.0}) c.points.push_back({0.1 + t * std::cos(a), -0.2 + t * std::sin(a)});
     G.push_back({"drop_h1", "the drop with gaussian h=1 b=3 (support covers the whole drop)", {c}});
   }
@@ -1865,6 +1671,13 @@ std::vector<Group> all_groups() {
                          {0.19 * std::cos(1.0), 0.19 * std::sin(1.0)}}},
                 CaseDef{"tiny_drop", g01, disc(0, 0, 0.05, true),
                         {{0, 0}, {0.01, -0.02}, {0.05 * std::cos(2.0), 0.05 * std::sin(2.0)}}}}});
+}
+
+// Polygons: a square's vertex, diagonal and edge; wedges of 5 and 355 degrees; slabs thinner than
+// 2 delta.
+void add_polygon_groups(std::vector<Group>& G) {
+  const KernelDef g01 = gaussian(0.1);
+  const double d01 = g01.delta();
   {
     CaseDef c{"square", g01, rectangle(-1, 1, -1, 1), {{1, 1}}};
     for (double t : {1e-9, 0.1, 0.5, 1.0, 1.5}) {
@@ -1889,6 +1702,11 @@ std::vector<Group> all_groups() {
                {CaseDef{"slab_thin", g01, rectangle(-3, 3, -0.02, 0), {{0.1, -0.01}, {0.1, 0}, {0.1, -0.02}, {0.1, -0.005}}}}});
   G.push_back({"slab", "polygon rectangle [-3,3]x[-0.4,0] (thinner than 2 delta), gaussian h=0.1 b=3",
                {CaseDef{"slab", g01, rectangle(-3, 3, -0.4, 0), {{0.1, -0.2}, {0.1, -0.05}, {0.1, 0}, {0.1, -0.4}}}}});
+}
+
+// Waves: y = 0.04 sin(10 x + 0.3) with two h and a point with four crossings; a wave far taller
+// than the support.
+void add_wave_groups(std::vector<Group>& G) {
   {
     const double A = 0.04, k = 10, phi = 0.3;
     auto ys = [&](double x) { return A * std::sin(k * x + phi); };
@@ -1901,7 +1719,7 @@ std::vector<Group> all_groups() {
                     {{xs, ys(xs)}, {xs, ys(xs) - 0.5 * d}, {xc, ys(xc)}, {xc, ys(xc) - 0.1 * d}, {xt, ys(xt)},
                      {xt, ys(xt) - d}}});
     }
-    // Added (not in the brief): with A << delta the points above cross the support circle only
+    // With A << delta the points above cross the support circle only
     // twice; 1.002 delta below the crest the support's top arc grazes the crest and the wave dips
     // into the disc in two caps: four crossings (xi = +-0.046, +-0.118).
     {
@@ -1929,13 +1747,17 @@ std::vector<Group> all_groups() {
                    wave(A, k, phi),
                    {{xs, ys(xs) - 0.2 * d}, {xs, ys(xs) - 0.7 * d}, {xs, ys(xs)}}}}});
   }
+}
+
+// The work-precision study's curved points (group bench).
+void add_bench_group(std::vector<Group>& G) {
   {
-    // The work-precision study's curved points (issue 6, bench/): gaussian h 0.1 b 3 at depths
+    // The work-precision study's curved points (bench/): gaussian h 0.1 b 3 at depths
     // d/h in {0, 0.5, 1, 2, 2.99}: the drop along the angle 0.7 (radius R - d), the wave below
     // x = 0.2 (vertical distance d). Written with --out to a scratch directory and kept as
     // reference_data/bench_curved_gaussian_h0.1_b3.csv (tools/reference/BENCH.md).
     const double A = 0.04, k = 10, phi = 0.3, h = 0.1, a = 0.7, xw = 0.2;
-    CaseDef dc{"bench_drop", gaussian(h), drop, {}, true}, wc{"bench_wave", gaussian(h), wave(A, k, phi), {}, true};
+    CaseDef dc{"bench_drop", gaussian(h), kDrop, {}, true}, wc{"bench_wave", gaussian(h), wave(A, k, phi), {}, true};
     for (double dh : {0.0, 0.5, 1.0, 2.0, 2.99}) {
       const double r = 1 - dh * h;
       dc.points.push_back({0.1 + r * std::cos(a), -0.2 + r * std::sin(a)});
@@ -1943,6 +1765,12 @@ std::vector<Group> all_groups() {
     }
     G.push_back({"bench", "work-precision study (issue 6): drop and wave points at d/h 0, 0.5, 1, 2, 2.99", {dc, wc}});
   }
+}
+
+// The C and D forms off the flat surface (groups cd_*).
+void add_cd_groups(std::vector<Group>& G) {
+  const KernelDef g01 = gaussian(0.1);
+  const double d01 = g01.delta();
   {
     // The C and D forms off the flat surface (gradp_C, gradp_D, divu_C, Gamma(x*) at every node),
     // gaussian h 0.1 b 3: a 90 degree corner (the square's (1, 1)), a 270 degree one (an L's
@@ -2007,6 +1835,16 @@ std::vector<Group> all_groups() {
                  "h=0.1 b=3",
                  {big}});
   }
+}
+
+// Every group, in the order of --list, --all and curved_cases.json.
+std::vector<Group> all_groups() {
+  std::vector<Group> G;
+  add_disc_groups(G);
+  add_polygon_groups(G);
+  add_wave_groups(G);
+  add_bench_group(G);
+  add_cd_groups(G);
   return G;
 }
 
@@ -2067,141 +1905,252 @@ std::string g_out_dir = "reference_data";
 int g_only_point = -1;  // development aid
 std::string g_only_case;  // development aid
 
-struct PointResult {
+// What one task (a point's geometry, linear or quadratic rows) adds to its group's file: its rows
+// and, with the C forms, the checks of Gamma(x*) that the header reports.
+struct TaskResult {
   std::vector<Row> rows;
+  R drop_check = 0, table_check = 0;  // a drop: table - strip Gamma(x) at x; the table's own check
+  R line_check = 0, line_err = 0;     // a wave or a polygon: vertical lines - strip Gamma(x) at x; estimate
+  R line_spot = 0;                    // the largest |long double - float128| Gamma(x*) of the spot checks
+  long line_nodes = 0, line_spots = 0;
 };
 
-// One group: tasks = (point, {geometry, linear, quadratic}), OpenMP over tasks.
-int run_group(const Group& grp, int threads) {
-  const double t0 = now_s();
-  struct Task {
-    int ci, pi, kind;  // kind 0: geometry, 1: linear, 2: quadratic
-  };
-  std::vector<Task> tasks;
-  for (int ci = 0; ci < static_cast<int>(grp.cases.size()); ++ci)
-    for (int pi = 0; pi < static_cast<int>(grp.cases[ci].points.size()); ++pi)
-      if ((g_only_point < 0 || pi == g_only_point) && (g_only_case.empty() || grp.cases[ci].name == g_only_case))
-        for (int kind = 0; kind < 3; ++kind) tasks.push_back({ci, pi, kind});
-  const int nt = static_cast<int>(tasks.size());
-  std::vector<std::vector<Row>> res(nt);
-  std::vector<double> secs(nt);
-  std::vector<R> gamma_star_check(nt, R(0)), table_check(nt, R(0));  // c_forms: table - strips at x, table - direct
-  std::vector<R> wave_check(nt, R(0)), wave_gamma_err(nt, R(0));  // wave c_forms: vertical lines - strips at x, estimate
-  std::vector<long> wave_nodes(nt, 0), wave_spots(nt, 0);
-  std::vector<R> wave_spot(nt, R(0));  // the largest |long double - float128| Gamma(x*) of the spot checks
-  std::fprintf(stderr, "[%s] %d tasks on %d threads\n", grp.name.c_str(), nt, threads);
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (int t = 0; t < nt; ++t) {
-    const double ts = now_s();
-    const Task& T = tasks[t];
-    const CaseDef& c = grp.cases[T.ci];
-    const Setup S(c.kernel, c.surface, c.points[T.pi][0], c.points[T.pi][1]);
-    res[t] = T.kind == 0 ? compute_geo(S) : compute_fields(S, T.kind == 1 ? FType::Linear : FType::Quadratic);
-    if (c.c_forms && c.surface.type == SType::Wave) {
-      if (S.K.type != KType::Gaussian) throw std::logic_error("the wave's c_forms need the Gaussian (erf columns)");
-      Setup SC = S;
-      SC.add_wave_offset();
-      SC.tol_outer = g_wave_c_tol.outer;
-      SC.tol_inner = g_wave_c_tol.inner;
-      const WaveGammaStar gs(SC.K, SC.G, g_wave_c_tol.gamma, g_wave_c_tol.gamma_ld);
-      if (T.kind == 0) {
-        wave_check[t] = gs.at(R(0), R(0)) - res[t][0].r.val;
-      } else if (T.kind == 1) {  // both fields here, sharing the memoised Gamma(x*)
-        for (FType f : {FType::Linear, FType::Quadratic}) {
-          const auto cf = compute_c_forms(SC, gs, f);
-          res[t].insert(res[t].end(), cf.begin(), cf.end());
-        }
-        wave_gamma_err[t] = gs.max_err;
-        wave_spot[t] = gs.spot_diff;
-        wave_spots[t] = gs.spots;
-        wave_nodes[t] = static_cast<long>(gs.memo.size());
-        std::fprintf(stderr,
-                     "  wave C forms: %zu Gamma(x*) nodes, largest estimate %s, smallest Gamma %s, "
-                     "%ld spot checks within "
-                     "%s (the legacy piece rule at those nodes: within %s)\n",
-                     gs.memo.size(), fmt(gs.max_err, "%.1Qe").c_str(),
-                     fmt(gs.min_gamma, "%.6Qf").c_str(), gs.spots,
-                     fmt(gs.spot_diff, "%.1Qe").c_str(), fmt(gs.legacy_spot_diff, "%.1Qe").c_str());
-      }
-    } else if (c.c_forms && c.surface.type == SType::Polygon) {
-      if (S.K.type != KType::Gaussian)
-        throw std::logic_error("a polygon's c_forms need the Gaussian (erf columns)");
-      Setup SC = S;
-      SC.add_polygon_loci();
-      SC.tol_outer = g_cd_tol.outer;
-      SC.tol_inner = g_cd_tol.inner;
-      const PolygonGammaStar gs(SC.K, SC.G, g_cd_tol.gamma, g_cd_tol.gamma_ld, g_cd_tol.all_f128);
-      if (T.kind == 0) {
-        wave_check[t] = gs.at(R(0), R(0)) - res[t][0].r.val;
-      } else if (T.kind == 1) {  // both fields here, sharing the memoised Gamma(x*)
-        for (FType f : {FType::Linear, FType::Quadratic}) {
-          const auto cf = compute_c_forms(SC, gs, f);
-          res[t].insert(res[t].end(), cf.begin(), cf.end());
-        }
-        wave_gamma_err[t] = gs.max_err;
-        wave_spot[t] = gs.spot_diff;
-        wave_spots[t] = gs.spots;
-        wave_nodes[t] = static_cast<long>(gs.memo.size());
-        if (g_debug) {
-          std::fprintf(stderr,
-                       "  polygon C forms: %zu Gamma(x*) nodes (%.1f s), largest estimate %s, "
-                       "smallest Gamma %s, %ld spot checks within %s; levels:",
-                       gs.memo.size(), gs.seconds, fmt(gs.max_err, "%.1Qe").c_str(),
-                       fmt(gs.min_gamma, "%.6Qf").c_str(), gs.spots,
-                       fmt(gs.spot_diff, "%.1Qe").c_str());
-          for (std::size_t l = 0; l < gs.level_count.size(); ++l)
-            if (gs.level_count[l]) std::fprintf(stderr, " %zu:%ld", l, gs.level_count[l]);
-          std::fprintf(stderr, "\n");
-        }
-      }
-    } else if (c.c_forms) {
-      if (c.surface.type != SType::Disc || !c.surface.inside)
-        throw std::logic_error("c_forms needs a drop, a polygon or a wave");
-      Setup SC = S;
-      const DiscGammaStar gs(SC.K, SC.G);
-      if (!gs.small) {
-        SC.add_kink_circle(SC.G.rad - SC.K.delta);
-      } else if (gs.rho_k <
-                 SC.G.rad) {  // R < delta: x*'s support holds the whole drop inside rho_k
-        SC.add_kink_circle(gs.rho_k, true);
-      }
-      table_check[t] = gs.check_diff;
-      if (T.kind == 0) {  // the points inside the drop (the table's domain)
-        if (gs.depth(R(0), R(0)) >= 0) gamma_star_check[t] = gs.at(R(0), R(0)) - res[t][0].r.val;
-      } else {
-        const auto cf = compute_c_forms(SC, gs, T.kind == 1 ? FType::Linear : FType::Quadratic);
-        res[t].insert(res[t].end(), cf.begin(), cf.end());
-      }
-    }
-    secs[t] = now_s() - ts;
-    std::fprintf(stderr, "[%s]   %s point %d %s done in %.1f s (%.1f s)\n", grp.name.c_str(), c.name.c_str(), T.pi,
-                 T.kind == 0 ? "geometry" : (T.kind == 1 ? "linear" : "quadratic"), secs[t], now_s() - t0);
-  }
-  const double elapsed = now_s() - t0;
+struct GroupTask {
+  int ci, pi, kind;  // kind 0: geometry, 1: linear, 2: quadratic
+};
 
-  // assemble per point
-  struct Out {
-    const CaseDef* c;
-    int pi;
-    Row row;
-  };
-  std::vector<Out> out;
-  R maxerr = 0, max_eq16 = 0, max_gamma_star = 0, max_table = 0;
-  for (const R& g : gamma_star_check) max_gamma_star = std::max(max_gamma_star, R(abs(g)));
-  for (const R& g : table_check) max_table = std::max(max_table, g);
-  for (int t = 0; t < nt; t += 3) {
-    std::vector<Row> all = res[t];
-    all.insert(all.end(), res[t + 1].begin(), res[t + 1].end());
-    all.insert(all.end(), res[t + 2].begin(), res[t + 2].end());
-    const Res gam = res[t][0].r;
+// Gamma(x*) by vertical lines (a wave or a polygon): the geometry task checks it at x against the
+// strip Gamma(x); the linear task computes the C forms of both field sets, which share its memo.
+template <class LineStar>
+void line_star_c_forms(const Setup& SC, const LineStar& gs, int kind, TaskResult& r) {
+  if (kind == 0) {
+    r.line_check = gs.at(R(0), R(0)) - r.rows[0].r.val;
+  } else if (kind == 1) {
+    for (FType f : {FType::Linear, FType::Quadratic}) {
+      const auto cf = compute_c_forms(SC, gs, f);
+      r.rows.insert(r.rows.end(), cf.begin(), cf.end());
+    }
+    r.line_err = gs.max_err;
+    r.line_spot = gs.spot_diff;
+    r.line_spots = gs.spots;
+    r.line_nodes = static_cast<long>(gs.memo.size());
+  }
+}
+
+void wave_c_forms(const Setup& S, int kind, TaskResult& r) {
+  if (S.K.type != KType::Gaussian) throw std::logic_error("the wave's c_forms need the Gaussian (erf columns)");
+  Setup SC = S;
+  SC.add_wave_offset();
+  SC.tol_outer = g_wave_c_tol.outer;
+  SC.tol_inner = g_wave_c_tol.inner;
+  const WaveGammaStar gs(SC.K, SC.G, g_wave_c_tol.gamma, g_wave_c_tol.gamma_ld);
+  line_star_c_forms(SC, gs, kind, r);
+  if (kind == 1)
+    std::fprintf(stderr,
+                 "  wave C forms: %zu Gamma(x*) nodes, largest estimate %s, smallest Gamma %s, "
+                 "%ld spot checks within "
+                 "%s (the legacy piece rule at those nodes: within %s)\n",
+                 gs.memo.size(), fmt(gs.max_err, "%.1Qe").c_str(),
+                 fmt(gs.min_gamma, "%.6Qf").c_str(), gs.spots,
+                 fmt(gs.spot_diff, "%.1Qe").c_str(), fmt(gs.legacy_spot_diff, "%.1Qe").c_str());
+}
+
+void polygon_c_forms(const Setup& S, int kind, TaskResult& r) {
+  if (S.K.type != KType::Gaussian)
+    throw std::logic_error("a polygon's c_forms need the Gaussian (erf columns)");
+  Setup SC = S;
+  SC.add_polygon_loci();
+  SC.tol_outer = g_cd_tol.outer;
+  SC.tol_inner = g_cd_tol.inner;
+  const PolygonGammaStar gs(SC.K, SC.G, g_cd_tol.gamma, g_cd_tol.gamma_ld, g_cd_tol.all_f128);
+  line_star_c_forms(SC, gs, kind, r);
+  if (kind == 1 && g_debug) {
+    std::fprintf(stderr,
+                 "  polygon C forms: %zu Gamma(x*) nodes (%.1f s), largest estimate %s, "
+                 "smallest Gamma %s, %ld spot checks within %s; levels:",
+                 gs.memo.size(), gs.seconds, fmt(gs.max_err, "%.1Qe").c_str(),
+                 fmt(gs.min_gamma, "%.6Qf").c_str(), gs.spots,
+                 fmt(gs.spot_diff, "%.1Qe").c_str());
+    for (std::size_t l = 0; l < gs.level_count.size(); ++l)
+      if (gs.level_count[l]) std::fprintf(stderr, " %zu:%ld", l, gs.level_count[l]);
+    std::fprintf(stderr, "\n");
+  }
+}
+
+// A drop's C forms, Gamma(x*) from DiscGammaStar's table, on a Setup split on its kink circle.
+void drop_c_forms(const Setup& S, const CaseDef& c, int kind, TaskResult& r) {
+  if (c.surface.type != SType::Disc || !c.surface.inside)
+    throw std::logic_error("c_forms needs a drop, a polygon or a wave");
+  Setup SC = S;
+  const DiscGammaStar gs(SC.K, SC.G);
+  if (!gs.small) {
+    SC.add_kink_circle(SC.G.rad - SC.K.delta);
+  } else if (gs.rho_k < SC.G.rad) {  // R < delta: x*'s support holds the whole drop inside rho_k
+    SC.add_kink_circle(gs.rho_k, true);
+  }
+  r.table_check = gs.check_diff;
+  if (kind == 0) {  // the points inside the drop (the table's domain)
+    if (gs.depth(R(0), R(0)) >= 0) r.drop_check = gs.at(R(0), R(0)) - r.rows[0].r.val;
+  } else {
+    const auto cf = compute_c_forms(SC, gs, kind == 1 ? FType::Linear : FType::Quadratic);
+    r.rows.insert(r.rows.end(), cf.begin(), cf.end());
+  }
+}
+
+TaskResult run_task(const Group& grp, const GroupTask& T) {
+  const CaseDef& c = grp.cases[T.ci];
+  const Setup S(c.kernel, c.surface, c.points[T.pi][0], c.points[T.pi][1]);
+  TaskResult r;
+  r.rows = T.kind == 0 ? compute_geo(S) : compute_fields(S, T.kind == 1 ? FType::Linear : FType::Quadratic);
+  if (!c.c_forms) return r;
+  if (c.surface.type == SType::Wave)
+    wave_c_forms(S, T.kind, r);
+  else if (c.surface.type == SType::Polygon)
+    polygon_c_forms(S, T.kind, r);
+  else
+    drop_c_forms(S, c, T.kind, r);
+  return r;
+}
+
+bool any_c_forms(const Group& grp, SType type) {
+  return std::any_of(grp.cases.begin(), grp.cases.end(),
+                     [type](const CaseDef& c) { return c.c_forms && c.surface.type == type; });
+}
+
+// The header line of the drops' Gamma(x*) checks (the table against the radial integral and
+// against the strip Gamma(x)), when the group has drops with the C forms.
+void write_drop_star_check(std::FILE* fp, const Group& grp, const std::vector<TaskResult>& res) {
+  R max_star = 0, max_table = 0;
+  for (const TaskResult& r : res) max_star = std::max(max_star, R(abs(r.drop_check)));
+  for (const TaskResult& r : res) max_table = std::max(max_table, r.table_check);
+  const bool any_small = std::any_of(grp.cases.begin(), grp.cases.end(), [](const CaseDef& c) {
+    return c.c_forms && c.surface.type == SType::Disc && c.surface.radius < c.kernel.delta();
+  });
+  const bool any_disc_c = any_c_forms(grp, SType::Disc);
+  if (any_small)
+    std::fprintf(
+        fp,
+        "# gamma_star check: the C forms (gradp_C, gradp_D, divu_C) take Gamma(x*) from %d-term "
+        "Chebyshev "
+        "series of the 1-D radial integral (DiscGammaStar, CURVED_SPEC.md): for a drop smaller "
+        "than the "
+        "support (R < delta) two series, in rho = |x* - c| where x*'s support holds the whole drop "
+        "(rho <= delta - R) and in sqrt(rho - (delta - R)) beyond (the nested integrals split on "
+        "that "
+        "kink circle), for R >= delta one in sqrt(delta - depth); against that integral at %d "
+        "other "
+        "points of each series they differ by at most %s; at every point of those cases inside the "
+        "drop "
+        "(as rounded to double) they differ from the 2-D strip Gamma(x) above by at most %s\n",
+        DiscGammaStar::n_terms, DiscGammaStar::n_check, fmt(max_table, "%.2Qe").c_str(),
+        fmt(max_star, "%.2Qe").c_str());
+  else if (any_disc_c)
+    std::fprintf(fp,
+                 "# gamma_star check: the C forms (gradp_C, gradp_D, divu_C; cases with them only) take Gamma(x*) "
+                 "from a %d-term Chebyshev series in sqrt(delta - depth) of the 1-D radial integral of 1 - Gamma "
+                 "(DiscGammaStar, CURVED_SPEC.md); against that integral at %d other depths it differs by at most "
+                 "%s; at every point of those cases inside the drop (as rounded to double) it differs from the 2-D strip "
+                 "Gamma(x) above by at most %s\n",
+                 DiscGammaStar::n_terms, DiscGammaStar::n_check, fmt(max_table, "%.2Qe").c_str(),
+                 fmt(max_star, "%.2Qe").c_str());
+}
+
+// The Gamma(x*) checks of the tasks with vertical lines, summed up for the header.
+struct LineStarSummary {
+  R check = 0, err = 0, spot = 0;
+  long nodes = 0, spots = 0;
+};
+LineStarSummary summarise_line_stars(const std::vector<TaskResult>& res) {
+  LineStarSummary s;
+  for (const TaskResult& r : res) {
+    s.check = std::max(s.check, R(abs(r.line_check)));
+    s.err = std::max(s.err, r.line_err);
+    s.spot = std::max(s.spot, r.line_spot);
+    s.nodes += r.line_nodes;
+    s.spots += r.line_spots;
+  }
+  return s;
+}
+
+void write_wave_star_check(std::FILE* fp, const LineStarSummary& s) {
+  std::fprintf(fp,
+               "# wave gamma_star check: the wave's C forms take Gamma(x*) at every node from a 1-D tanh-sinh "
+               "in long double (tolerance %.0Le; float128 cost 30x more) of closed-form erf columns over the dry "
+               "part of x*'s support (WaveGammaStar, CURVED_SPEC.md), %ld distinct nodes; their nested integrals in "
+               "float128 at tolerances outer %s inner %s, split on the lower offset curve (its cusps, the crests' "
+               "verticals, its crossings with the support circle); largest Gamma(x*) estimate %s; at %ld nodes "
+               "(every 256th) the same algorithm in float128 (tolerance %s) differs by at most %s; at every point of "
+               "those cases Gamma(x*) differs from the 2-D strip Gamma(x) above by at most %s\n",
+               g_wave_c_tol.gamma_ld, s.nodes, fmt(g_wave_c_tol.outer, "%.0Qe").c_str(),
+               fmt(g_wave_c_tol.inner, "%.0Qe").c_str(), fmt(s.err, "%.1Qe").c_str(), s.spots,
+               fmt(g_wave_c_tol.gamma, "%.0Qe").c_str(), fmt(s.spot, "%.1Qe").c_str(), fmt(s.check, "%.2Qe").c_str());
+}
+
+void write_polygon_star_check(std::FILE* fp, const LineStarSummary& s) {
+  if (g_cd_tol.all_f128)
+    std::fprintf(
+        fp,
+        "# polygon gamma_star check: the C forms take Gamma(x*) at every node from a 1-D "
+        "tanh-sinh in "
+        "float128 (tolerance %s) of closed-form erf columns over the dry part of x*'s support "
+        "(PolygonGammaStar, CURVED_SPEC.md), %ld distinct nodes; ",
+        fmt(g_cd_tol.gamma, "%.0Qe").c_str(), s.nodes);
+  else
+    std::fprintf(fp,
+                 "# polygon gamma_star check: the C forms take Gamma(x*) at every node from a "
+                 "1-D tanh-sinh in "
+                 "long double (tolerance %.0Le) of closed-form erf columns over the dry part of "
+                 "x*'s support "
+                 "(PolygonGammaStar, CURVED_SPEC.md), %ld distinct nodes; at %ld nodes (every "
+                 "256th) the same "
+                 "algorithm in float128 (tolerance %s) differs by at most %s; ",
+                 g_cd_tol.gamma_ld, s.nodes, s.spots, fmt(g_cd_tol.gamma, "%.0Qe").c_str(),
+                 fmt(s.spot, "%.1Qe").c_str());
+  std::fprintf(fp,
+               "their nested integrals in float128 at tolerances outer %s inner %s, split on the "
+               "loci where "
+               "Gamma(x*) is not smooth (the sides moved by delta, the circles of radius delta "
+               "about the vertices: "
+               "their ends, extreme abscissae, crossings with each other, the sides and the "
+               "support circle; "
+               "PolygonLoci); largest Gamma(x*) estimate %s; at every point of those cases "
+               "Gamma(x*) differs from "
+               "the 2-D strip Gamma(x) above by at most %s\n",
+               fmt(g_cd_tol.outer, "%.0Qe").c_str(), fmt(g_cd_tol.inner, "%.0Qe").c_str(),
+               fmt(s.err, "%.1Qe").c_str(), fmt(s.check, "%.2Qe").c_str());
+}
+
+// A point's row of the group's file.
+struct GroupRow {
+  const CaseDef* c;
+  int pi;
+  Row row;
+};
+
+// Every point's rows in the files' order (finish_rows), their largest error estimate and the
+// largest difference of the two forms of gradGamma (eq. 16).
+std::vector<GroupRow> group_rows(const Group& grp, const std::vector<GroupTask>& tasks,
+                                 const std::vector<TaskResult>& res, R& maxerr, R& max_eq16) {
+  std::vector<GroupRow> out;
+  for (std::size_t t = 0; t < tasks.size(); t += 3) {  // a point's geometry, linear, quadratic tasks
+    std::vector<Row> all = res[t].rows;
+    all.insert(all.end(), res[t + 1].rows.begin(), res[t + 1].rows.end());
+    all.insert(all.end(), res[t + 2].rows.begin(), res[t + 2].rows.end());
+    const Res gam = res[t].rows[0].r;
     for (const Row& r : finish_rows(all, gam)) {
       out.push_back({&grp.cases[tasks[t].ci], tasks[t].pi, r});
       maxerr = std::max(maxerr, r.r.err);
     }
-    // eq. (16): volume and surface forms of gradGamma
-    for (int c = 0; c < 2; ++c) max_eq16 = std::max(max_eq16, R(abs(res[t][1 + c].r.val - res[t][3 + c].r.val)));
+    const std::vector<Row>& geo = res[t].rows;
+    for (int c = 0; c < 2; ++c) max_eq16 = std::max(max_eq16, R(abs(geo[1 + c].r.val - geo[3 + c].r.val)));
   }
+  return out;
+}
 
+int write_group(const Group& grp, int threads, const std::vector<GroupTask>& tasks,
+                const std::vector<TaskResult>& res, double elapsed) {
+  R maxerr = 0, max_eq16 = 0;
+  const std::vector<GroupRow> out = group_rows(grp, tasks, res, maxerr, max_eq16);
   const std::string path = g_out_dir + "/curved_" + grp.name + ".csv";
   std::FILE* fp = std::fopen(path.c_str(), "w");
   if (!fp) {
@@ -2226,121 +2175,46 @@ int run_group(const Group& grp, int threads) {
                "+ piece length x largest inner estimate, summed over pieces; pessimistic: |I_k - I_{k-1}|); largest "
                "|gradGamma - gradGamma_surface| (eq. 16, two independent integrals) %s\n",
                fmt(maxerr, "%.2Qe").c_str(), fmt(max_eq16, "%.2Qe").c_str());
-  const bool any_small = std::any_of(grp.cases.begin(), grp.cases.end(), [](const CaseDef& c) {
-    return c.c_forms && c.surface.type == SType::Disc && c.surface.radius < c.kernel.delta();
-  });
-  const bool any_disc_c = std::any_of(grp.cases.begin(), grp.cases.end(), [](const CaseDef& c) {
-    return c.c_forms && c.surface.type == SType::Disc;
-  });
-  if (any_small)
-    std::fprintf(
-        fp,
-        "# gamma_star check: the C forms (gradp_C, gradp_D, divu_C) take Gamma(x*) from %d-term "
-        "Chebyshev "
-        "series of the 1-D radial integral (DiscGammaStar, CURVED_SPEC.md): for a drop smaller "
-        "than the "
-        "support (R < delta) two series, in rho = |x* - c| where x*'s support holds the whole drop "
-        "(rho <= delta - R) and in sqrt(rho - (delta - R)) beyond (the nested integrals split on "
-        "that "
-        "kink circle), for R >= delta one in sqrt(delta - depth); against that integral at %d "
-        "other "
-        "points of each series they differ by at most %s; at every point of those cases inside the "
-        "drop "
-        "(as rounded to double) they differ from the 2-D strip Gamma(x) above by at most %s\n",
-        DiscGammaStar::n_terms, DiscGammaStar::n_check, fmt(max_table, "%.2Qe").c_str(),
-        fmt(max_gamma_star, "%.2Qe").c_str());
-  else if (any_disc_c)
-    std::fprintf(fp,
-                 "# gamma_star check: the C forms (gradp_C, gradp_D, divu_C; cases with them only) take Gamma(x*) "
-                 "from a %d-term Chebyshev series in sqrt(delta - depth) of the 1-D radial integral of 1 - Gamma "
-                 "(DiscGammaStar, CURVED_SPEC.md); against that integral at %d other depths it differs by at most "
-                 "%s; at every point of those cases inside the drop (as rounded to double) it differs from the 2-D strip "
-                 "Gamma(x) above by at most %s\n",
-                 DiscGammaStar::n_terms, DiscGammaStar::n_check, fmt(max_table, "%.2Qe").c_str(),
-                 fmt(max_gamma_star, "%.2Qe").c_str());
-  const bool any_wave_c = std::any_of(grp.cases.begin(), grp.cases.end(),
-                                      [](const CaseDef& c) { return c.c_forms && c.surface.type == SType::Wave; });
-  if (any_wave_c) {
-    R wc = 0, we = 0, ws = 0;
-    long nodes = 0, spots = 0;
-    for (int t = 0; t < nt; ++t) {
-      wc = std::max(wc, R(abs(wave_check[t])));
-      we = std::max(we, wave_gamma_err[t]);
-      ws = std::max(ws, wave_spot[t]);
-      nodes += wave_nodes[t];
-      spots += wave_spots[t];
-    }
-    std::fprintf(fp,
-                 "# wave gamma_star check: the wave's C forms take Gamma(x*) at every node from a 1-D tanh-sinh "
-                 "in long double (tolerance %.0Le; float128 cost 30x more) of closed-form erf columns over the dry "
-                 "part of x*'s support (WaveGammaStar, CURVED_SPEC.md), %ld distinct nodes; their nested integrals in "
-                 "float128 at tolerances outer %s inner %s, split on the lower offset curve (its cusps, the crests' "
-                 "verticals, its crossings with the support circle); largest Gamma(x*) estimate %s; at %ld nodes "
-                 "(every 256th) the same algorithm in float128 (tolerance %s) differs by at most %s; at every point of "
-                 "those cases Gamma(x*) differs from the 2-D strip Gamma(x) above by at most %s\n",
-                 g_wave_c_tol.gamma_ld, nodes, fmt(g_wave_c_tol.outer, "%.0Qe").c_str(),
-                 fmt(g_wave_c_tol.inner, "%.0Qe").c_str(), fmt(we, "%.1Qe").c_str(), spots,
-                 fmt(g_wave_c_tol.gamma, "%.0Qe").c_str(), fmt(ws, "%.1Qe").c_str(), fmt(wc, "%.2Qe").c_str());
-  }
-  const bool any_poly_c = std::any_of(grp.cases.begin(), grp.cases.end(), [](const CaseDef& c) {
-    return c.c_forms && c.surface.type == SType::Polygon;
-  });
-  if (any_poly_c) {
-    R pc = 0, pe = 0, ps = 0;
-    long nodes = 0, spots = 0;
-    for (int t = 0; t < nt; ++t) {
-      pc = std::max(pc, R(abs(wave_check[t])));
-      pe = std::max(pe, wave_gamma_err[t]);
-      ps = std::max(ps, wave_spot[t]);
-      nodes += wave_nodes[t];
-      spots += wave_spots[t];
-    }
-    if (g_cd_tol.all_f128)
-      std::fprintf(
-          fp,
-          "# polygon gamma_star check: the C forms take Gamma(x*) at every node from a 1-D "
-          "tanh-sinh in "
-          "float128 (tolerance %s) of closed-form erf columns over the dry part of x*'s support "
-          "(PolygonGammaStar, CURVED_SPEC.md), %ld distinct nodes; ",
-          fmt(g_cd_tol.gamma, "%.0Qe").c_str(), nodes);
-    else
-      std::fprintf(fp,
-                   "# polygon gamma_star check: the C forms take Gamma(x*) at every node from a "
-                   "1-D tanh-sinh in "
-                   "long double (tolerance %.0Le) of closed-form erf columns over the dry part of "
-                   "x*'s support "
-                   "(PolygonGammaStar, CURVED_SPEC.md), %ld distinct nodes; at %ld nodes (every "
-                   "256th) the same "
-                   "algorithm in float128 (tolerance %s) differs by at most %s; ",
-                   g_cd_tol.gamma_ld, nodes, spots, fmt(g_cd_tol.gamma, "%.0Qe").c_str(),
-                   fmt(ps, "%.1Qe").c_str());
-    std::fprintf(fp,
-                 "their nested integrals in float128 at tolerances outer %s inner %s, split on the "
-                 "loci where "
-                 "Gamma(x*) is not smooth (the sides moved by delta, the circles of radius delta "
-                 "about the vertices: "
-                 "their ends, extreme abscissae, crossings with each other, the sides and the "
-                 "support circle; "
-                 "PolygonLoci); largest Gamma(x*) estimate %s; at every point of those cases "
-                 "Gamma(x*) differs from "
-                 "the 2-D strip Gamma(x) above by at most %s\n",
-                 fmt(g_cd_tol.outer, "%.0Qe").c_str(), fmt(g_cd_tol.inner, "%.0Qe").c_str(),
-                 fmt(pe, "%.1Qe").c_str(), fmt(pc, "%.2Qe").c_str());
-  }
+  write_drop_star_check(fp, grp, res);
+  if (any_c_forms(grp, SType::Wave)) write_wave_star_check(fp, summarise_line_stars(res));
+  if (any_c_forms(grp, SType::Polygon)) write_polygon_star_check(fp, summarise_line_stars(res));
   std::fprintf(fp, "# run time: %.0f s wall on %d threads (2-core shared machine, Release, GCC 12)\n", elapsed, threads);
   std::fprintf(fp, "case,kernel,h,b,fields,x,y,quantity,component,value,error\n");
-  for (const Out& o : out) {
+  for (const GroupRow& o : out) {
     const KernelDef& k = o.c->kernel;
     const double bcol = k.type == KType::Gaussian ? k.b : 2.0;
     std::fprintf(fp, "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n", o.c->name.c_str(), kernel_name(k.type), shortest(k.h).c_str(),
                  shortest(bcol).c_str(), o.row.fields.c_str(), fmt17(o.c->points[o.pi][0]).c_str(),
                  fmt17(o.c->points[o.pi][1]).c_str(), o.row.quantity.c_str(), o.row.component.c_str(),
-                 fmt(o.row.r.val == 0 ? R(0) : o.row.r.val, "%.19Qe").c_str(), fmt(o.row.r.err, "%.1Qe").c_str());
+                 csv_value(o.row.r.val == 0 ? R(0) : o.row.r.val).c_str(), csv_error(o.row.r.err).c_str());
   }
   std::fclose(fp);
   std::fprintf(stderr, "[%s] wrote %s: %.1f s, max error estimate %s, max |eq. 16 difference| %s\n", grp.name.c_str(),
                path.c_str(), elapsed, fmt(maxerr, "%.2Qe").c_str(), fmt(max_eq16, "%.2Qe").c_str());
   return 0;
+}
+
+// One group: tasks = (point, {geometry, linear, quadratic}), OpenMP over tasks.
+int run_group(const Group& grp, int threads) {
+  const double t0 = now_s();
+  std::vector<GroupTask> tasks;
+  for (int ci = 0; ci < static_cast<int>(grp.cases.size()); ++ci)
+    for (int pi = 0; pi < static_cast<int>(grp.cases[ci].points.size()); ++pi)
+      if ((g_only_point < 0 || pi == g_only_point) && (g_only_case.empty() || grp.cases[ci].name == g_only_case))
+        for (int kind = 0; kind < 3; ++kind) tasks.push_back({ci, pi, kind});
+  const int nt = static_cast<int>(tasks.size());
+  std::vector<TaskResult> res(nt);
+  std::fprintf(stderr, "[%s] %d tasks on %d threads\n", grp.name.c_str(), nt, threads);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (int t = 0; t < nt; ++t) {
+    const double ts = now_s();
+    const GroupTask& T = tasks[t];
+    res[t] = run_task(grp, T);
+    std::fprintf(stderr, "[%s]   %s point %d %s done in %.1f s (%.1f s)\n", grp.name.c_str(),
+                 grp.cases[T.ci].name.c_str(), T.pi, T.kind == 0 ? "geometry" : (T.kind == 1 ? "linear" : "quadratic"),
+                 now_s() - ts, now_s() - t0);
+  }
+  return write_group(grp, threads, tasks, res, now_s() - t0);
 }
 
 int write_json(const std::vector<Group>& groups) {
@@ -2356,7 +2230,7 @@ int write_json(const std::vector<Group>& groups) {
 }
 
 // ------------------------------------------------------------------------------------------
-// Fig. 3, lower row (issue 3): Gamma of the Gaussian (h = 1, b = 3) at x = (0, -d), d = 3 i/(n-1),
+// Fig. 3, lower row: Gamma of the Gaussian (h = 1, b = 3) at x = (0, -d), d = 3 i/(n-1),
 // near a drop and a cavity of radius 2 delta = 6 (surface point (0, 0), inward normal -y) and
 // along the bisector (-y) of 90 and 270 degree corners with their vertex at (0, 0); the flat
 // curve as a square [-1000, 1000] x [-1000, 0] (its other sides are beyond every support, so
@@ -2403,36 +2277,12 @@ std::vector<Fig3Curve> fig3_curves() {
           {4, geometry_words(c270), c270}};
 }
 
-int run_fig3(int points, int threads) {
-  const double t0 = now_s();
-  const KernelDef k = gaussian(1.0, 3.0);
-  const double extent = 3.0;  // fsq: max(b, 2) h
-  const auto curves = fig3_curves();
-  std::vector<double> abs_y(static_cast<std::size_t>(points));
-  for (int i = 0; i < points; ++i) abs_y[std::size_t(i)] = extent * double(i) / double(points - 1);
-  struct Task {
-    int c, i;
-  };
-  std::vector<Task> tasks;
-  for (int c = 0; c < static_cast<int>(curves.size()); ++c)
-    if (curves[std::size_t(c)].same_as < 0)
-      for (int i = 0; i < points; ++i) tasks.push_back({c, i});
-  const int nt = static_cast<int>(tasks.size());
-  std::vector<Res> res(std::size_t(curves.size() * std::size_t(points)));
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (int t = 0; t < nt; ++t) {
-    const Task& T = tasks[std::size_t(t)];
-    const Setup S(k, curves[std::size_t(T.c)].surface, 0.0, -abs_y[std::size_t(T.i)]);
-    res[std::size_t(T.c * points + T.i)] =
-        S.volume([&](const R& xi, const R& eta, const R& s) { return S.W(xi, eta, s); });
-  }
-  for (std::size_t c = 0; c < curves.size(); ++c)
-    if (curves[c].same_as >= 0)
-      for (int i = 0; i < points; ++i)
-        res[c * std::size_t(points) + std::size_t(i)] = res[std::size_t(curves[c].same_as * points + i)];
+// fig03_curved_reference.csv: the header, one '# curve k' line per curve, the rows.
+int write_fig3(const std::vector<Fig3Curve>& curves, const std::vector<double>& abs_y,
+               const std::vector<Res>& res, double extent, double elapsed, int threads) {
+  const int points = static_cast<int>(abs_y.size());
   R maxerr = 0;
   for (const Res& r : res) maxerr = std::max(maxerr, r.err);
-  const double elapsed = now_s() - t0;
   const std::string path = g_out_dir + "/fig03_curved_reference.csv";
   std::FILE* fp = std::fopen(path.c_str(), "w");
   if (!fp) {
@@ -2470,13 +2320,52 @@ int run_fig3(int points, int threads) {
   for (std::size_t c = 0; c < curves.size(); ++c)
     for (int i = 0; i < points; ++i) {
       const Res& r = res[c * std::size_t(points) + std::size_t(i)];
-      std::fprintf(fp, "%zu,%s,%s,%s\n", c, fmt17(abs_y[std::size_t(i)]).c_str(), fmt(r.val, "%.19Qe").c_str(),
-                   fmt(r.err, "%.1Qe").c_str());
+      std::fprintf(fp, "%zu,%s,%s,%s\n", c, fmt17(abs_y[std::size_t(i)]).c_str(), csv_value(r.val).c_str(),
+                   csv_error(r.err).c_str());
     }
   std::fclose(fp);
   std::fprintf(stderr, "wrote %s: %d points x %zu curves, %.1f s, max error estimate %s\n", path.c_str(), points,
                curves.size(), elapsed, fmt(maxerr, "%.2Qe").c_str());
   return 0;
+}
+
+// Gamma at every point of every curve (a curve with same_as copies an earlier one).
+std::vector<Res> fig3_values(const KernelDef& k, const std::vector<Fig3Curve>& curves,
+                             const std::vector<double>& abs_y, int threads) {
+  const int points = static_cast<int>(abs_y.size());
+  struct Task {
+    int c, i;
+  };
+  std::vector<Task> tasks;
+  for (int c = 0; c < static_cast<int>(curves.size()); ++c)
+    if (curves[std::size_t(c)].same_as < 0)
+      for (int i = 0; i < points; ++i) tasks.push_back({c, i});
+  const int nt = static_cast<int>(tasks.size());
+  std::vector<Res> res(std::size_t(curves.size() * std::size_t(points)));
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (int t = 0; t < nt; ++t) {
+    const Task& T = tasks[std::size_t(t)];
+    const Setup S(k, curves[std::size_t(T.c)].surface, 0.0, -abs_y[std::size_t(T.i)]);
+    res[std::size_t(T.c * points + T.i)] =
+        S.volume([&](const R& xi, const R& eta, const R& s) { return S.W(xi, eta, s); });
+  }
+  for (std::size_t c = 0; c < curves.size(); ++c)
+    if (curves[c].same_as >= 0)
+      for (int i = 0; i < points; ++i)
+        res[c * std::size_t(points) + std::size_t(i)] = res[std::size_t(curves[c].same_as * points + i)];
+  return res;
+}
+
+int run_fig3(int points, int threads) {
+  const double t0 = now_s();
+  const KernelDef k = gaussian(1.0, 3.0);
+  const double extent = 3.0;  // fsq: max(b, 2) h
+  const auto curves = fig3_curves();
+  std::vector<double> abs_y(static_cast<std::size_t>(points));
+  for (int i = 0; i < points; ++i) abs_y[std::size_t(i)] = extent * double(i) / double(points - 1);
+  const std::vector<Res> res = fig3_values(k, curves, abs_y, threads);
+  const double elapsed = now_s() - t0;
+  return write_fig3(curves, abs_y, res, extent, elapsed, threads);
 }
 
 // ------------------------------------------------------------------------------------------
@@ -2492,20 +2381,20 @@ struct Check {
 };
 
 // (1) a huge square with its top side on y = 0 against the flat reference file
-void check_flat(const std::string& flat_csv, Check& chk) {
-  std::printf("(1) polygon [-1000,1000]x[-1000,0] vs %s (gaussian h=1 b=3)\n", flat_csv.c_str());
-  std::ifstream in(flat_csv);
-  if (!in) {
-    std::printf("  cannot read %s\n", flat_csv.c_str());
-    chk.worst = 1;
-    return;
-  }
-  struct FlatRow {
-    std::string fields, quantity, component;
-    R value, error;
-  };
-  std::map<std::string, std::vector<FlatRow>> by_depth;  // d_over_delta -> rows
+// A flat reference file's rows by depth (its d_over_delta column) and the point of each depth.
+struct FlatRow {
+  std::string fields, quantity, component;
+  R value, error;
+};
+struct FlatFile {
+  std::map<std::string, std::vector<FlatRow>> by_depth;
   std::map<std::string, std::array<double, 2>> point;
+};
+bool read_flat_csv(const std::string& path, FlatFile& flat) {
+  std::ifstream in(path);
+  if (!in) return false;
+  auto& by_depth = flat.by_depth;
+  auto& point = flat.point;
   std::string line;
   bool header = false;
   while (std::getline(in, line)) {
@@ -2520,9 +2409,20 @@ void check_flat(const std::string& flat_csv, Check& chk) {
     by_depth[f[6]].push_back({f[3], f[7], f[8], R(f[9]), R(f[10])});
     point[f[6]] = {std::strtod(f[4].c_str(), nullptr), std::strtod(f[5].c_str(), nullptr)};
   }
+  return true;
+}
+
+void check_flat(const std::string& flat_csv, Check& chk) {
+  std::printf("(1) polygon [-1000,1000]x[-1000,0] vs %s (gaussian h=1 b=3)\n", flat_csv.c_str());
+  FlatFile flat;
+  if (!read_flat_csv(flat_csv, flat)) {
+    std::printf("  cannot read %s\n", flat_csv.c_str());
+    chk.worst = 1;
+    return;
+  }
   const SurfaceDef sq = rectangle(-1000, 1000, -1000, 0);
   for (const char* dep : {"0", "0.01", "0.5", "0.99", "1.25"}) {
-    const auto& p = point.at(dep);
+    const auto& p = flat.point.at(dep);
     const Setup S(gaussian(1), sq, p[0], p[1]);
     std::vector<Row> rows = compute_geo(S);
     for (FType f : {FType::Linear, FType::Quadratic}) {
@@ -2535,7 +2435,7 @@ void check_flat(const std::string& flat_csv, Check& chk) {
     R worst = 0, worst_est = 0, worst_units = 0, worst_zero = 0;
     std::string worst_q, worst_uq;
     int n = 0;
-    for (const FlatRow& fr : by_depth.at(dep))
+    for (const FlatRow& fr : flat.by_depth.at(dep))
       for (const Row& r : rows)
         if (r.fields == fr.fields && r.quantity == fr.quantity && r.component == fr.component) {
           ++n;
@@ -2638,15 +2538,15 @@ void check_identities(const std::vector<Group>& groups, int threads, Check& chk1
     using V = const R&;
     const Res wpx = S.volume([&](V xi, V eta, V s) {
       R px, py;
-      field_gradp(f, S.x0 + xi, S.y0 + eta, px, py);
+      field_grad_p(f, S.x0 + xi, S.y0 + eta, px, py);
       return px * S.W(xi, eta, s);
     });
     const Res wpy = S.volume([&](V xi, V eta, V s) {
       R px, py;
-      field_gradp(f, S.x0 + xi, S.y0 + eta, px, py);
+      field_grad_p(f, S.x0 + xi, S.y0 + eta, px, py);
       return py * S.W(xi, eta, s);
     });
-    const Res wdu = S.volume([&](V xi, V eta, V s) { return field_divu(f, S.x0 + xi, S.y0 + eta) * S.W(xi, eta, s); });
+    const Res wdu = S.volume([&](V xi, V eta, V s) { return field_div_u(f, S.x0 + xi, S.y0 + eta) * S.W(xi, eta, s); });
     const Res fx = get("gradp_full", "x"), fy = get("gradp_full", "y"), dr = get("divu_raw", "0");
     o2[j] = {fx.val - wpx.val, fy.val - wpy.val, dr.val - wdu.val, fx.err + wpx.err, fy.err + wpy.err, dr.err + wdu.err};
   }
@@ -2693,6 +2593,78 @@ int selfcheck(const std::vector<Group>& groups, int threads, const std::string& 
   return 0;
 }
 
+// n pseudo-random double points x* within delta of the point (px, py) of S that lie in the fluid
+// (xorshift64*, seeded by the point's index pi).
+std::vector<std::array<double, 2>> nearby_fluid_points(const Setup& S, double px, double py, double d,
+                                                       std::size_t pi, int n) {
+  unsigned long long state = 0x9E3779B97F4A7C15ull + pi;
+  auto uniform = [&]() {  // in [-1, 1)
+    state ^= state >> 12;
+    state ^= state << 25;
+    state ^= state >> 27;
+    return double((state * 0x2545F4914F6CDD1Dull) >> 11) / double(1ull << 52) - 1;
+  };
+  std::vector<std::array<double, 2>> out;
+  std::vector<Iv> ivs;
+  while (static_cast<int>(out.size()) < n) {
+    const double u = uniform(), v = uniform();
+    if (u * u + v * v >= 1) continue;
+    const double qx = px + d * u, qy = py + d * v;
+    ivs.clear();
+    S.G.section(R(qx) - S.x0, R(2), ivs);  // x* in the fluid: on a fluid interval of its vertical line
+    const R e = R(qy) - S.y0;
+    if (std::any_of(ivs.begin(), ivs.end(), [&](const Iv& iv) { return iv.lo < e && e < iv.hi; }))
+      out.push_back({qx, qy});
+  }
+  return out;
+}
+
+// gamma_check at point pi of case c: the largest |Gamma(x*) - strip Gamma| over its n points.
+R gamma_check_point(const CaseDef& c, std::size_t pi, int n) {
+  const double px = c.points[pi][0], py = c.points[pi][1], d = c.kernel.delta();
+  const Setup S(c.kernel, c.surface, px, py);
+  std::unique_ptr<PolygonGammaStar> pg;
+  std::unique_ptr<DiscGammaStar> dg;
+  if (c.surface.type == SType::Polygon)
+    pg = std::make_unique<PolygonGammaStar>(S.K, S.G, g_cd_tol.gamma, g_cd_tol.gamma_ld, g_cd_tol.all_f128);
+  else
+    dg = std::make_unique<DiscGammaStar>(S.K, S.G);
+  R worst_pt = 0, worst_ld = 0;
+  double t_ld = 0, t_128 = 0;
+  for (const auto& [qx, qy] : nearby_fluid_points(S, px, py, d, pi, n)) {
+    const Setup Q(c.kernel, c.surface, qx, qy);
+    const R strip = Q.volume([&](const R& xi, const R& eta, const R& s) { return Q.W(xi, eta, s); }).val;
+    const R xi = R(qx) - S.x0, eta = R(qy) - S.y0;
+    R g;
+    double t0 = now_s();
+    if (pg) {
+      const auto ld = pg->gamma_t<long double>(to_t<long double>(xi), to_t<long double>(eta), g_cd_tol.gamma_ld);
+      t_ld += now_s() - t0;
+      t0 = now_s();
+      g = pg->gamma_t<R>(xi, eta, g_cd_tol.gamma).first;
+      worst_ld = std::max(worst_ld, R(abs(R(ld.first) - strip)));
+    } else {
+      g = dg->at(xi, eta);
+    }
+    t_128 += now_s() - t0;
+    worst_pt = std::max(worst_pt, R(abs(g - strip)));
+  }
+  if (pg)
+    std::printf(
+        "%s point %zu: %d nodes, largest |Gamma* - strip Gamma| %s (float128), %s (long "
+        "double); "
+        "%.1f us a node (float128), %.1f us (long double)\n",
+        c.name.c_str(), pi, n, fmt(worst_pt, "%.2Qe").c_str(), fmt(worst_ld, "%.2Qe").c_str(),
+        1e6 * t_128 / n, 1e6 * t_ld / n);
+  else
+    std::printf(
+        "%s point %zu: %d nodes, largest |Gamma* - strip Gamma| %s (float128 table), %.1f us a "
+        "node\n",
+        c.name.c_str(), pi, n, fmt(worst_pt, "%.2Qe").c_str(), 1e6 * t_128 / n);
+  std::fflush(stdout);
+  return std::max(worst_pt, worst_ld);
+}
+
 // Gamma(x*) of the C forms (PolygonGammaStar, DiscGammaStar) against the 2-D strip Gamma
 // (Setup::volume, an independent algorithm) at n pseudo-random double points x* within delta of
 // each point of the group's c_forms cases (polygons and drops), with the time a node costs.
@@ -2700,76 +2672,8 @@ int gamma_check(const Group& grp, int n) {
   R worst = 0;
   for (const CaseDef& c : grp.cases) {
     if (!c.c_forms || c.surface.type == SType::Wave) continue;
-    for (std::size_t pi = 0; pi < c.points.size(); ++pi) {
-      if (g_only_point >= 0 && static_cast<int>(pi) != g_only_point) continue;
-      const double px = c.points[pi][0], py = c.points[pi][1], d = c.kernel.delta();
-      const Setup S(c.kernel, c.surface, px, py);
-      std::unique_ptr<PolygonGammaStar> pg;
-      std::unique_ptr<DiscGammaStar> dg;
-      if (c.surface.type == SType::Polygon)
-        pg = std::make_unique<PolygonGammaStar>(S.K, S.G, g_cd_tol.gamma, g_cd_tol.gamma_ld,
-                                                g_cd_tol.all_f128);
-      else
-        dg = std::make_unique<DiscGammaStar>(S.K, S.G);
-      unsigned long long state = 0x9E3779B97F4A7C15ull + pi;
-      auto uniform = [&]() {  // xorshift64*, in [-1, 1)
-        state ^= state >> 12;
-        state ^= state << 25;
-        state ^= state >> 27;
-        return double((state * 0x2545F4914F6CDD1Dull) >> 11) / double(1ull << 52) - 1;
-      };
-      R worst_pt = 0, worst_ld = 0;
-      double t_ld = 0, t_128 = 0;
-      int done = 0;
-      std::vector<Iv> ivs;
-      while (done < n) {
-        const double u = uniform(), v = uniform();
-        if (u * u + v * v >= 1) continue;
-        const double qx = px + d * u, qy = py + d * v;
-        ivs.clear();
-        S.G.section(R(qx) - S.x0, R(2),
-                    ivs);  // x* in the fluid: on a fluid interval of its vertical line
-        const R e = R(qy) - S.y0;
-        if (!std::any_of(ivs.begin(), ivs.end(),
-                         [&](const Iv& iv) { return iv.lo < e && e < iv.hi; }))
-          continue;
-        ++done;
-        const Setup Q(c.kernel, c.surface, qx, qy);
-        const R strip =
-            Q.volume([&](const R& xi, const R& eta, const R& s) { return Q.W(xi, eta, s); }).val;
-        const R xi = R(qx) - S.x0, eta = R(qy) - S.y0;
-        R g;
-        if (pg) {
-          double t0 = now_s();
-          const auto ld = pg->gamma_t<long double>(to_t<long double>(xi), to_t<long double>(eta),
-                                                   g_cd_tol.gamma_ld);
-          t_ld += now_s() - t0;
-          t0 = now_s();
-          g = pg->gamma_t<R>(xi, eta, g_cd_tol.gamma).first;
-          t_128 += now_s() - t0;
-          worst_ld = std::max(worst_ld, R(abs(R(ld.first) - strip)));
-        } else {
-          const double t0 = now_s();
-          g = dg->at(xi, eta);
-          t_128 += now_s() - t0;
-        }
-        worst_pt = std::max(worst_pt, R(abs(g - strip)));
-      }
-      if (pg)
-        std::printf(
-            "%s point %zu: %d nodes, largest |Gamma* - strip Gamma| %s (float128), %s (long "
-            "double); "
-            "%.1f us a node (float128), %.1f us (long double)\n",
-            c.name.c_str(), pi, n, fmt(worst_pt, "%.2Qe").c_str(), fmt(worst_ld, "%.2Qe").c_str(),
-            1e6 * t_128 / n, 1e6 * t_ld / n);
-      else
-        std::printf(
-            "%s point %zu: %d nodes, largest |Gamma* - strip Gamma| %s (float128 table), %.1f us a "
-            "node\n",
-            c.name.c_str(), pi, n, fmt(worst_pt, "%.2Qe").c_str(), 1e6 * t_128 / n);
-      std::fflush(stdout);
-      worst = std::max(worst, std::max(worst_pt, worst_ld));
-    }
+    for (std::size_t pi = 0; pi < c.points.size(); ++pi)
+      if (g_only_point < 0 || static_cast<int>(pi) == g_only_point) worst = std::max(worst, gamma_check_point(c, pi, n));
   }
   std::printf("largest difference %s\n", fmt(worst, "%.2Qe").c_str());
   return 0;
@@ -2928,9 +2832,9 @@ void usage() {
                "DIR defaults to reference_data (run from the repository root)\n");
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// The command line: what to run and with which options (the tolerances and development aids
+// go straight into the globals they set).
+struct Cli {
   std::string group, flat_csv = "reference_data/flat_gaussian_h1_b3.csv", probe_case;
   int threads = 1;
   bool all = false, list = false, check = false, json = false, quick = false, fig3 = false;
@@ -2938,6 +2842,10 @@ int main(int argc, char** argv) {
   bool wave_scan_mode = false;
   std::string wave_probe_xi;
   std::string wave_probe_eta;
+};
+
+// -1 when the command line is complete, else the exit code (0 after --help, 2 on an error).
+int parse_cli(int argc, char** argv, Cli& cli) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -2952,16 +2860,16 @@ int main(int argc, char** argv) {
     if (a == "--wave-c-tol" || a == "--cd-tol")
       for (int j = 0; j < 4 && i + j < argc; ++j) g_extra_args.append(" ").append(argv[i + j]);
     if (a == "--cd-gamma-f128" || a == "--wave-legacy-pieces") g_extra_args.append(" ").append(a);
-    if (a == "--group") group = next();
-    else if (a == "--all") all = true;
-    else if (a == "--json") json = true;
-    else if (a == "--list") list = true;
-    else if (a == "--figure3") fig3 = true;
-    else if (a == "--points") fig3_points = std::atoi(next().c_str());
-    else if (a == "--selfcheck") check = true;
-    else if (a == "--quick") quick = true;
-    else if (a == "--flat") flat_csv = next();
-    else if (a == "--threads") threads = std::atoi(next().c_str());
+    if (a == "--group") cli.group = next();
+    else if (a == "--all") cli.all = true;
+    else if (a == "--json") cli.json = true;
+    else if (a == "--list") cli.list = true;
+    else if (a == "--figure3") cli.fig3 = true;
+    else if (a == "--points") cli.fig3_points = std::atoi(next().c_str());
+    else if (a == "--selfcheck") cli.check = true;
+    else if (a == "--quick") cli.quick = true;
+    else if (a == "--flat") cli.flat_csv = next();
+    else if (a == "--threads") cli.threads = std::atoi(next().c_str());
     else if (a == "--out") g_out_dir = next();
     else if (a == "--tol-outer") g_tol.outer = R(next());
     else if (a == "--tol-inner") g_tol.inner = R(next());
@@ -2979,16 +2887,16 @@ int main(int argc, char** argv) {
     } else if (a == "--cd-gamma-f128")
       g_cd_tol.all_f128 = true;  // validation
     else if (a == "--gamma-check")
-      gamma_check_n = std::atoi(next().c_str());
+      cli.gamma_check_n = std::atoi(next().c_str());
     else if (a == "--wave-legacy-pieces")
       g_wave_legacy_pieces = true;
     else if (a == "--wave-scan")
-      wave_scan_mode = true;
+      cli.wave_scan_mode = true;
     else if (a == "--wave-probe") {
-      wave_probe_xi = next();
-      wave_probe_eta = next();
+      cli.wave_probe_xi = next();
+      cli.wave_probe_eta = next();
     } else if (a == "--probe")
-      probe_case = next();
+      cli.probe_case = next();
     else if (a == "-h" || a == "--help") {
       usage();
       return 0;
@@ -2997,35 +2905,51 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (threads < 1) threads = 1;
+  return -1;
+}
+
+void list_groups(const std::vector<Group>& groups) {
+  for (const Group& g : groups) {
+    std::size_t n = 0;
+    for (const CaseDef& c : g.cases) n += c.points.size();
+    std::printf("%-14s %2zu points  %s\n", g.name.c_str(), n, g.what.c_str());
+  }
+}
+
+int run(Cli cli) {
+  if (cli.threads < 1) cli.threads = 1;
   const auto groups = all_groups();
-  if (list) {
-    for (const Group& g : groups) {
-      std::size_t n = 0;
-      for (const CaseDef& c : g.cases) n += c.points.size();
-      std::printf("%-14s %2zu points  %s\n", g.name.c_str(), n, g.what.c_str());
-    }
+  if (cli.list) {
+    list_groups(groups);
     return 0;
   }
-  if (check) return selfcheck(groups, threads, flat_csv, quick);
-  if (fig3) return run_fig3(std::max(fig3_points, 2), threads);
-  if (!probe_case.empty()) return probe(groups, probe_case, std::max(g_only_point, 0));
-  if (wave_scan_mode)
+  if (cli.check) return selfcheck(groups, cli.threads, cli.flat_csv, cli.quick);
+  if (cli.fig3) return run_fig3(std::max(cli.fig3_points, 2), cli.threads);
+  if (!cli.probe_case.empty()) return probe(groups, cli.probe_case, std::max(g_only_point, 0));
+  if (cli.wave_scan_mode)
     return wave_scan(groups, g_only_case.empty() ? "bench_wave" : g_only_case,
                      std::max(g_only_point, 0));
-  if (!wave_probe_xi.empty())
+  if (!cli.wave_probe_xi.empty())
     return wave_probe(groups, g_only_case.empty() ? "bench_wave" : g_only_case,
-                      std::max(g_only_point, 0), R(wave_probe_xi), R(wave_probe_eta));
-  if (json) return write_json(groups);
-  if (all) {
+                      std::max(g_only_point, 0), R(cli.wave_probe_xi), R(cli.wave_probe_eta));
+  if (cli.json) return write_json(groups);
+  if (cli.all) {
     int rc = write_json(groups);
-    for (const Group& g : groups) rc |= run_group(g, threads);
+    for (const Group& g : groups) rc |= run_group(g, cli.threads);
     return rc;
   }
   for (const Group& g : groups)
-    if (g.name == group)
-      return gamma_check_n > 0 ? gamma_check(g, gamma_check_n) : run_group(g, threads);
-  std::fprintf(stderr, "unknown group '%s' (use --list)\n", group.c_str());
+    if (g.name == cli.group)
+      return cli.gamma_check_n > 0 ? gamma_check(g, cli.gamma_check_n) : run_group(g, cli.threads);
+  std::fprintf(stderr, "unknown group '%s' (use --list)\n", cli.group.c_str());
   usage();
   return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Cli cli;
+  const int rc = parse_cli(argc, argv, cli);
+  return rc >= 0 ? rc : run(cli);
 }

@@ -5,16 +5,13 @@
 // in boost::multiprecision::float128 over Cartesian strips (outer eta = y* - y0, inner
 // xi = x* - x0), split at every locus where the integrand is not smooth.
 //
-// Deliberately no fsq header and no fsq code: own kernels, own fields, own algorithm, own precision.
+// Deliberately no fsq header and no fsq code: own kernels, own fields, own algorithm, own precision
+// (the kernels, fields and quadrature helpers it shares with the other generators are in
+// float128_common.hpp).
 
 #include <omp.h>
 
 #include <algorithm>
-#include <boost/math/quadrature/tanh_sinh.hpp>
-#include <boost/math/special_functions/chebyshev.hpp>
-#include <boost/math/special_functions/gamma.hpp>
-#include <boost/multiprecision/float128.hpp>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -25,156 +22,11 @@
 #include <string>
 #include <vector>
 
-extern "C" {
-#include <quadmath.h>
-}
+#include "float128_common.hpp"
 
 namespace {
 
-using R = boost::multiprecision::float128;
-using boost::math::quadrature::tanh_sinh;
-
-const R kPi = boost::math::constants::pi<R>();
-
-// ------------------------------------------------------------------------------------------
-// Kernels
-// ------------------------------------------------------------------------------------------
-enum class KType { Gaussian, Wendland, Cubic };
-
-struct Kernel {
-  KType type{};
-  R h, b, delta, C;  // C: normalisation constant in front of the shape function
-  R h2, eb2;         // h^2, exp(-b^2) (Gaussian)
-
-  static Kernel gaussian(const R& h, const R& b) {
-    Kernel k;
-    k.type = KType::Gaussian;
-    k.h = h;
-    k.b = b;
-    // The support radius as fsq (and any double-precision code) holds it: delta = b h rounded to
-    // double. Near d = delta the values are sensitive to its last bit (h = 0.05: 3 h is not exact).
-    k.delta = R(static_cast<double>(b * h));
-    k.h2 = h * h;
-    // eq. (B1) with that delta: b^2 := delta^2 / h^2 (exact in float128 from the doubles)
-    const R bb = k.delta * k.delta / k.h2;
-    k.eb2 = exp(-bb);
-    // 1 - (1 + b^2) e^{-b^2} = P(2, b^2), regularised lower incomplete gamma (no cancellation)
-    const R P = boost::math::gamma_p(R(2), bb);
-    k.C = 1 / (kPi * k.h2 * P);
-    return k;
-  }
-  static Kernel wendland(const R& h) {
-    Kernel k;
-    k.type = KType::Wendland;
-    k.h = h;
-    k.b = 2;
-    k.delta = 2 * h;
-    k.h2 = h * h;
-    k.C = R(7) / (4 * kPi * k.h2);
-    return k;
-  }
-  static Kernel cubic(const R& h) {
-    Kernel k;
-    k.type = KType::Cubic;
-    k.h = h;
-    k.b = 2;
-    k.delta = 2 * h;
-    k.h2 = h * h;
-    k.C = R(10) / (7 * kPi * k.h2);
-    return k;
-  }
-
-  // W as a function of r^2.  No cut-off at r = delta: every caller integrates inside the support
-  // by construction, and a cut-off would turn round-off at the support circle (xi^2 + eta^2
-  // rounding to >= delta^2) into a spurious jump of the integrand (G(delta) != 0 for the Gaussian).
-  R W(const R& r2, const R& s) const {
-    // s = delta^2 - r^2 >= 0, supplied accurately by the caller (no cancellation at the support circle)
-    switch (type) {
-      case KType::Gaussian:
-        // exp(-r^2/h^2) - exp(-b^2) = exp(-b^2) expm1(s/h^2)
-        return C * eb2 * expm1(s / h2);
-      case KType::Wendland: {
-        const R r = sqrt(r2);
-        const R q = r / h;
-        const R t = s / (delta * (delta + r));  // 1 - q/2 = (delta - r)/delta
-        const R t2 = t * t;
-        return C * t2 * t2 * (2 * q + 1);
-      }
-      case KType::Cubic: {
-        const R r = sqrt(r2);
-        const R q = r / h;
-        if (q < 1) return C * (1 - R(1.5) * q * q + R(0.75) * q * q * q);
-        const R t = s / (h * (delta + r));  // 2 - q = (delta - r)/h
-        return C * R(0.25) * t * t * t;
-      }
-    }
-    return 0;
-  }
-  // G = W'(r) / r; grad W = G * (x - x*) = G * (-xi, -eta)
-  R G(const R& r2, const R& s) const {
-    switch (type) {
-      case KType::Gaussian:
-        return -2 * C / h2 * exp(-r2 / h2);
-      case KType::Wendland: {
-        const R r = sqrt(r2);
-        const R t = s / (delta * (delta + r));
-        return -5 * C / h2 * t * t * t;
-      }
-      case KType::Cubic: {
-        const R r = sqrt(r2);
-        const R q = r / h;
-        if (q < 1) return C / h2 * (-3 + R(2.25) * q);
-        const R t = s / (h * (delta + r));
-        return -R(0.75) * C * t * t / (h2 * q);
-      }
-    }
-    return 0;
-  }
-  bool has_inner_circle() const { return type == KType::Cubic; }  // the q = 1 circle
-  bool odd_powers() const { return type != KType::Gaussian; }
-};
-
-// ------------------------------------------------------------------------------------------
-// Fields
-// ------------------------------------------------------------------------------------------
-enum class FType { Linear, Quadratic, Cubic, CubicP };
-const char* field_name(FType f) {
-  switch (f) {
-    case FType::Linear: return "linear";
-    case FType::Quadratic: return "quadratic";
-    case FType::Cubic: return "cubic";
-    case FType::CubicP:
-      return "cubic_p";
-  }
-  return "?";
-}
-R field_p(FType f, const R& x, const R& y) {
-  switch (f) {
-    case FType::Linear: return -y;
-    case FType::Quadratic: return -y * (1 + x + y);
-    case FType::Cubic: return -y * (1 + x * x - 2 * x * y + y * y);
-    case FType::CubicP:
-      return x * x * x - y * y * y + x * y * y;
-  }
-  return 0;
-}
-void field_u(FType f, const R& x, const R& y, R& ux, R& uy) {
-  switch (f) {
-    case FType::Linear:
-      ux = x;
-      uy = -y;
-      return;
-    case FType::Quadratic:
-    case FType::CubicP:  // the quadratic set's u with a cubic p
-      ux = x * x + x * y + y * y;
-      uy = x * x - 2 * x * y + y * y;
-      return;
-    case FType::Cubic:
-      ux = x * x * x - y * y * x;
-      uy = y * y * y - 3 * x * x * y + x * y;
-      return;
-  }
-}
+using namespace fsq_reference;
 
 // ------------------------------------------------------------------------------------------
 // Quadrature
@@ -214,51 +66,17 @@ Quads& quads() {
   return q;
 }
 
-struct Res {
-  R val = 0, err = 0, l1 = 0;
-};
-
-std::string fmt(const R& v, const char* f);
-
-// Single entry point to Boost's tanh_sinh.  Note: with GCC 12 and Boost 1.74, calling integrate()
-// through a *const* tanh_sinh reference fails overload resolution (hard error), hence non-const refs.
-R ts_integrate(tanh_sinh<R>& q, const std::function<R(R, R)>& f, const R& a, const R& b, const R& tol, R* err,
-               R* l1) {
-  // two-argument functor: f(x, c), c = a - x (< 0) on the left half, b - x (> 0) on the right half
-  const R v = q.integrate(f, a, b, tol, err, l1);
-  // Boost 1.74 scales the result and the L1 norm by (b - a)/2 but returns the error estimate of
-  // the integral mapped to [-1, 1]: rescale it so that it is an absolute error estimate.
-  if (err) *err *= (b - a) / 2;
-  return v;
-}
-
-std::vector<R> sorted_inside(std::vector<R> pts, const R& lo, const R& hi) {
-  std::vector<R> out{lo};
-  std::sort(pts.begin(), pts.end());
-  for (const R& p : pts)
-    if (p > lo && p < hi && p != out.back()) out.push_back(p);
-  out.push_back(hi);
-  return out;
-}
-
 // 1-D tanh-sinh over [lo, hi] (a sub-range of [-X, X]) split at the given points; f(x, s) receives
 // s = X^2 - x^2, computed from the tanh-sinh endpoint complement near x = +-X (full relative accuracy).
 template <class F>
 Res integrate_1d(tanh_sinh<R>& q, F&& f, const R& lo, const R& hi, const std::vector<R>& splits, const R& tol,
-                 const R& X, const R& X2) {
+                 const R& X) {
   Res r;
   if (!(hi > lo)) return r;
   const auto pts = sorted_inside(splits, lo, hi);
   for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
     const R a = pts[i], b = pts[i + 1];
-    auto fx = [&](R x, R c) -> R {
-      R s;
-      if (c > 0 && b == X) s = c * (X + x);          // c = X - x
-      else if (c < 0 && a == -X) s = (-c) * (X - x);  // -c = x + X
-      else s = (X - abs(x)) * (X + abs(x));
-      (void)X2;
-      return f(x, s);
-    };
+    auto fx = [&](R x, R c) -> R { return f(x, gap2(x, c, a, b, X)); };
     R err = 0, l1 = 0;
     const R v = ts_integrate(q, fx, a, b, tol, &err, &l1);
     if (std::getenv("FSQ_REF_DEBUG") && err > R("1e-20"))
@@ -277,7 +95,7 @@ std::vector<R> inner_splits(const Kernel& K, const R& eta) {
   // kernel centre: odd powers of r for the polynomial kernels (the Gaussian is analytic in r^2,
   // its integrands are entire in xi, no split needed)
   if (K.odd_powers()) s.push_back(R(0));
-  if (K.has_inner_circle() && abs(eta) < K.h) {
+  if (K.inner_circle() && abs(eta) < K.h) {
     const R c = sqrt((K.h - eta) * (K.h + eta));
     s.push_back(-c);
     s.push_back(c);
@@ -306,7 +124,7 @@ Res integrate_strips(const Kernel& K, const R& lo, const R& hi, F&& f, const std
                      tanh_sinh<R>& qo, tanh_sinh<R>& qi, const R& tol_o, const R& tol_i, bool xi_even) {
   std::vector<R> es = extra_eta;
   if (K.odd_powers()) es.push_back(R(0));  // kernel-centre row (log terms in the strip integral)
-  if (K.has_inner_circle()) {
+  if (K.inner_circle()) {
     es.push_back(-K.h);
     es.push_back(K.h);
   }
@@ -317,19 +135,16 @@ Res integrate_strips(const Kernel& K, const R& lo, const R& hi, F&& f, const std
     const R a_o = pts[i], b_o = pts[i + 1];
     auto F_eta = [&](R eta, R c) -> R {
       // X^2 = delta^2 - eta^2, from the complement when the outer end is at -delta or +delta
-      R X2;
-      if (c < 0 && a_o == -K.delta) X2 = (-c) * (K.delta - eta);
-      else if (c > 0 && b_o == K.delta) X2 = c * (K.delta + eta);
-      else X2 = (K.delta - eta) * (K.delta + eta);
+      const R X2 = gap2(eta, c, a_o, b_o, K.delta);
       if (!(X2 > 0)) return R(0);
       const R X = sqrt(X2);
       auto g = [&](const R& xi, const R& s) -> R { return f(xi, eta, s); };
       if (xi_even) {
-        const Res in = integrate_1d(qi, g, R(0), X, inner_splits(K, eta), tol_i, X, X2);
+        const Res in = integrate_1d(qi, g, R(0), X, inner_splits(K, eta), tol_i, X);
         if (2 * in.err > max_inner_err) max_inner_err = 2 * in.err;
         return 2 * in.val;
       }
-      const Res in = integrate_1d(qi, g, -X, X, inner_splits(K, eta), tol_i, X, X2);
+      const Res in = integrate_1d(qi, g, -X, X, inner_splits(K, eta), tol_i, X);
       if (in.err > max_inner_err) max_inner_err = in.err;
       return in.val;
     };
@@ -349,9 +164,8 @@ Res integrate_strips(const Kernel& K, const R& lo, const R& hi, F&& f, const std
 template <class F>
 Res integrate_chord(const Kernel& K, const R& d, F&& f) {
   if (!(d < K.delta)) return Res{};
-  const R a2 = (K.delta - d) * (K.delta + d);
-  const R a = sqrt(a2);
-  return integrate_1d(quads().inner, f, -a, a, inner_splits(K, d), g_tol.inner, a, a2);
+  const R a = sqrt((K.delta - d) * (K.delta + d));
+  return integrate_1d(quads().inner, f, -a, a, inner_splits(K, d), g_tol.inner, a);
 }
 
 // ------------------------------------------------------------------------------------------
@@ -454,13 +268,13 @@ struct Config {
 
 std::vector<Config> all_configs() {
   std::vector<Config> c;
-  c.push_back({"gaussian_h1_b2", "gaussian", "gaussian h=1 b=2", Kernel::gaussian(R(1), R(2)), "1", "2"});
-  c.push_back({"gaussian_h1_b3", "gaussian", "gaussian h=1 b=3", Kernel::gaussian(R(1), R(3)), "1", "3"});
-  c.push_back({"gaussian_h1_b4", "gaussian", "gaussian h=1 b=4", Kernel::gaussian(R(1), R(4)), "1", "4"});
-  c.push_back({"gaussian_h0.05_b3", "gaussian", "gaussian h=0.05 b=3", Kernel::gaussian(R(0.05), R(3)),
+  c.push_back({"gaussian_h1_b2", "gaussian", "gaussian h=1 b=2", Kernel::gaussian(1, 2), "1", "2"});
+  c.push_back({"gaussian_h1_b3", "gaussian", "gaussian h=1 b=3", Kernel::gaussian(1, 3), "1", "3"});
+  c.push_back({"gaussian_h1_b4", "gaussian", "gaussian h=1 b=4", Kernel::gaussian(1, 4), "1", "4"});
+  c.push_back({"gaussian_h0.05_b3", "gaussian", "gaussian h=0.05 b=3", Kernel::gaussian(0.05, 3),
                "0.05", "3"});
-  c.push_back({"wendland_c2_h1", "wendland_c2", "wendland_c2 h=1 (delta=2h)", Kernel::wendland(R(1)), "1", "2"});
-  c.push_back({"cubic_spline_h1", "cubic_spline", "cubic_spline h=1 (delta=2h)", Kernel::cubic(R(1)), "1", "2"});
+  c.push_back({"wendland_c2_h1", "wendland_c2", "wendland_c2 h=1 (delta=2h)", Kernel::wendland(1), "1", "2"});
+  c.push_back({"cubic_spline_h1", "cubic_spline", "cubic_spline h=1 (delta=2h)", Kernel::cubic(1), "1", "2"});
   return c;
 }
 
@@ -474,12 +288,6 @@ R parse_ratio(const std::string& s) {
 std::string ratio_print(const std::string& s) {
   if (s == "1-1e-9") return "0.999999999";
   return s;
-}
-
-std::string fmt(const R& v, const char* f) {
-  char buf[128];
-  quadmath_snprintf(buf, sizeof buf, f, v.backend().value());
-  return buf;
 }
 
 // Field-independent quantities at one depth.
@@ -529,7 +337,7 @@ class PointIntegrals {
     field_u(f, x0_, y0_, u0x_, u0y_);
     // Outer split points where Gamma(x*) changes regime: depth -y* = delta (and h, cubic spline).
     gsplits_.push_back(d - K.delta);
-    if (K.has_inner_circle()) gsplits_.push_back(d - K.h);
+    if (K.inner_circle()) gsplits_.push_back(d - K.h);
   }
 
   // comp: 0 = x, 1 = y; grad W = G * (-xi, -eta)
@@ -586,18 +394,7 @@ class PointIntegrals {
     return vol_gstar([&](const R& xi, const R& eta, const R& s) { return udotgradW(xi, eta, s, true) / Gstar(eta); });
   }
   // a / Gamma(x), with Gamma(x)'s error propagated
-  Res over_gamma(const Res& a) const {
-    Res r;
-    r.val = a.val / gam0_.val;
-    r.err = a.err / gam0_.val + abs(a.val) * gam0_.err / (gam0_.val * gam0_.val);
-    return r;
-  }
-  static Res sum(const Res& a, const Res& b) {
-    Res r;
-    r.val = a.val + b.val;
-    r.err = a.err + b.err;
-    return r;
-  }
+  Res over_gamma(const Res& a) const { return fsq_reference::over_gamma(a, gam0_); }
 
  private:
   static const R& along(int comp, const R& xi, const R& eta) { return comp == 0 ? xi : eta; }
@@ -659,8 +456,8 @@ std::vector<Row> compute_fields(const Kernel& K, const DepthCase& c, FType f, co
   add("gradp_std", "y", stdy);
   add("gradp_surface", "x", surfx);
   add("gradp_surface", "y", surfy);
-  add("gradp_full", "x", PointIntegrals::sum(stdx, surfx));
-  add("gradp_full", "y", PointIntegrals::sum(stdy, surfy));
+  add("gradp_full", "x", stdx + surfx);
+  add("gradp_full", "y", stdy + surfy);
   add("gradp_B", "x", I.gradp_B(0));
   add("gradp_B", "y", I.gradp_B(1));
   add("gradp_S", "x", I.over_gamma(stdx));
@@ -672,11 +469,11 @@ std::vector<Row> compute_fields(const Kernel& K, const DepthCase& c, FType f, co
     add("gradp_D", "x", I.gradp_D(0));
     add("gradp_D", "y", I.gradp_D(1));
   }
-  add("divu_raw", "0", PointIntegrals::sum(I.divu_raw_volume(), I.divu_raw_surface()));
+  add("divu_raw", "0", I.divu_raw_volume() + I.divu_raw_surface());
   const Res dsurf = I.divu_surface(), divB = I.divu_B();
   add("divu_surface", "0", dsurf);
   add("divu_B", "0", divB);
-  const Res full = PointIntegrals::sum(divB, dsurf);
+  const Res full = divB + dsurf;
   add("divu_full", "0", full);
   add("divu_S", "0", I.over_gamma(full));
   if (!g_skip_cd) add("divu_C", "0", I.divu_C());
@@ -684,14 +481,8 @@ std::vector<Row> compute_fields(const Kernel& K, const DepthCase& c, FType f, co
   return rows;
 }
 
-double now_s() {
-  using namespace std::chrono;
-  return duration<double>(steady_clock::now().time_since_epoch()).count();
-}
-
-int run_config(const Config& cfg, int threads) {
-  const double t0 = now_s();
-  const Kernel& K = cfg.K;
+// The 13 depth ratios of a configuration (or the one of --only-depth), each point as a double.
+std::vector<DepthCase> depth_cases(const Kernel& K) {
   std::vector<DepthCase> cases;
   for (const auto& s : kRatios) {
     if (!g_only_depth.empty() && s != g_only_depth) continue;
@@ -705,6 +496,65 @@ int run_config(const Config& cfg, int threads) {
     c.y0 = -c.d;
     cases.push_back(c);
   }
+  return cases;
+}
+
+// The field-independent rows of a point, in the files' order.
+std::vector<Row> geo_rows(const Geo& g) {
+  return {{"none", "Gamma", "0", g.gamma.val, g.gamma.err},
+          {"none", "gradGamma", "x", g.ggx.val, g.ggx.err},
+          {"none", "gradGamma", "y", g.ggy.val, g.ggy.err},
+          {"none", "gradGamma_surface", "x", R(0), R(0)},
+          {"none", "gradGamma_surface", "y", g.ggs_y.val, g.ggs_y.err}};
+}
+
+// A row of a configuration's file: the depth it belongs to and its value.
+struct ConfigRow {
+  int di;
+  Row r;
+};
+
+void write_config(const Config& cfg, const std::vector<DepthCase>& cases, const std::vector<ConfigRow>& out,
+                  const GammaStar& gs, const R& maxerr, double elapsed, int threads) {
+  const Kernel& K = cfg.K;
+  std::printf("# what: flat free-surface reference values for fsq (issue 2), kernel %s\n", cfg.label.c_str());
+  std::printf(
+      "# how: Cartesian strips (outer eta = y*-y0, inner xi = x*-x0), nested Boost tanh_sinh in "
+      "boost::multiprecision::float128, split at %s, eta=d (surface)%s, and at the Gamma(x*) "
+      "regime changes -y*=delta%s; tolerances outer %s inner %s, Gamma(x*) outer %s inner %s; "
+      "independent of lib/ (tools/reference/SPEC.md); point x=0.3h, y=-d; b column = delta/h; run time %.0f s "
+      "on %d threads\n",
+      K.odd_powers() ? "the kernel centre xi=0 and eta=0 (odd powers of r)"
+                     : "the support ends only (W analytic in r^2: no kernel-centre split)",
+      K.inner_circle() ? ", eta=+-h and xi=+-sqrt(h^2-eta^2) (q=1 circle)" : "",
+      K.inner_circle() ? " and -y*=h" : "", fmt(g_tol.outer, "%.0Qe").c_str(), fmt(g_tol.inner, "%.0Qe").c_str(),
+      fmt(gs.tol_o, "%.0Qe").c_str(), fmt(gs.tol_i, "%.0Qe").c_str(), elapsed, threads);
+  std::printf(
+      "# command: build/release/tools/reference/fsq_flat_reference --config %s%s > reference_data/flat_%s.csv\n",
+      cfg.name.c_str(), g_extra_args.c_str(), cfg.name.c_str());
+  std::printf(
+      "# precision: largest error estimate over the file %s (absolute; per value: outer tanh-sinh estimate + "
+      "interval length x largest inner estimate, + 4 x L1 x Gamma(x*) error for C/D; the Gamma(x*) error %s is "
+      "10x the largest difference to a tight 1e-27/1e-29 recomputation and to the direct-form strip integral at 10 depths; "
+      "Gamma(x*) = 1 - strips over eta in [D, delta]; %ld Gamma(x*) "
+      "evaluations, largest own tanh-sinh estimate %s; estimates are pessimistic: |I_k - I_{k-1}|)\n",
+      fmt(maxerr, "%.2Qe").c_str(), fmt(gs.calib_err, "%.1Qe").c_str(), gs.computed,
+      fmt(gs.max_err, "%.1Qe").c_str());
+  std::printf("kernel,h,b,fields,x,y,d_over_delta,quantity,component,value,error\n");
+  for (const ConfigRow& o : out) {
+    const DepthCase& c = cases[o.di];
+    std::printf("%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n", cfg.kernel_name.c_str(), cfg.h_str.c_str(), cfg.b_str.c_str(),
+                o.r.fields.c_str(), fmt(c.x0, "%.20Qg").c_str(), fmt(c.y0 == 0 ? R(0) : c.y0, "%.20Qg").c_str(),
+                ratio_print(c.ratio_str).c_str(), o.r.quantity.c_str(), o.r.component.c_str(),
+                csv_value(o.r.value).c_str(), csv_error(o.r.error).c_str());
+  }
+  std::fflush(stdout);
+}
+
+int run_config(const Config& cfg, int threads) {
+  const double t0 = now_s();
+  const Kernel& K = cfg.K;
+  const std::vector<DepthCase> cases = depth_cases(K);
   const int nd = static_cast<int>(cases.size());
   std::vector<Geo> geo(nd);
   std::fprintf(stderr, "[%s] phase 1: Gamma, gradGamma at %d depths (%d threads)\n", cfg.name.c_str(), nd, threads);
@@ -729,57 +579,16 @@ int run_config(const Config& cfg, int threads) {
                  cases[di].ratio_str.c_str(), now_s() - t0);
   }
 
-  // assemble
-  struct Out {
-    int di;
-    Row r;
-  };
-  std::vector<Out> out;
+  std::vector<ConfigRow> out;
   for (int i = 0; i < nd; ++i) {
-    out.push_back({i, {"none", "Gamma", "0", geo[i].gamma.val, geo[i].gamma.err}});
-    out.push_back({i, {"none", "gradGamma", "x", geo[i].ggx.val, geo[i].ggx.err}});
-    out.push_back({i, {"none", "gradGamma", "y", geo[i].ggy.val, geo[i].ggy.err}});
-    out.push_back({i, {"none", "gradGamma_surface", "x", R(0), R(0)}});
-    out.push_back({i, {"none", "gradGamma_surface", "y", geo[i].ggs_y.val, geo[i].ggs_y.err}});
+    for (const Row& r : geo_rows(geo[i])) out.push_back({i, r});
     for (int fi = 0; fi < 3; ++fi)
       for (const Row& r : frows[fi * nd + i]) out.push_back({i, r});
   }
   R maxerr = 0;
   for (const auto& o : out) maxerr = std::max(maxerr, o.r.error);
   const double elapsed = now_s() - t0;
-
-  std::printf("# what: flat free-surface reference values for fsq (issue 2), kernel %s\n", cfg.label.c_str());
-  std::printf(
-      "# how: Cartesian strips (outer eta = y*-y0, inner xi = x*-x0), nested Boost tanh_sinh in "
-      "boost::multiprecision::float128, split at %s, eta=d (surface)%s, and at the Gamma(x*) "
-      "regime changes -y*=delta%s; tolerances outer %s inner %s, Gamma(x*) outer %s inner %s; "
-      "independent of lib/ (tools/reference/SPEC.md); point x=0.3h, y=-d; b column = delta/h; run time %.0f s "
-      "on %d threads\n",
-      K.odd_powers() ? "the kernel centre xi=0 and eta=0 (odd powers of r)"
-                     : "the support ends only (W analytic in r^2: no kernel-centre split)",
-      K.has_inner_circle() ? ", eta=+-h and xi=+-sqrt(h^2-eta^2) (q=1 circle)" : "",
-      K.has_inner_circle() ? " and -y*=h" : "", fmt(g_tol.outer, "%.0Qe").c_str(), fmt(g_tol.inner, "%.0Qe").c_str(),
-      fmt(gs.tol_o, "%.0Qe").c_str(), fmt(gs.tol_i, "%.0Qe").c_str(), elapsed, threads);
-  std::printf(
-      "# command: build/release/tools/reference/fsq_flat_reference --config %s%s > reference_data/flat_%s.csv\n",
-      cfg.name.c_str(), g_extra_args.c_str(), cfg.name.c_str());
-  std::printf(
-      "# precision: largest error estimate over the file %s (absolute; per value: outer tanh-sinh estimate + "
-      "interval length x largest inner estimate, + 4 x L1 x Gamma(x*) error for C/D; the Gamma(x*) error %s is "
-      "10x the largest difference to a tight 1e-27/1e-29 recomputation and to the direct-form strip integral at 10 depths; "
-      "Gamma(x*) = 1 - strips over eta in [D, delta]; %ld Gamma(x*) "
-      "evaluations, largest own tanh-sinh estimate %s; estimates are pessimistic: |I_k - I_{k-1}|)\n",
-      fmt(maxerr, "%.2Qe").c_str(), fmt(gs.calib_err, "%.1Qe").c_str(), gs.computed,
-      fmt(gs.max_err, "%.1Qe").c_str());
-  std::printf("kernel,h,b,fields,x,y,d_over_delta,quantity,component,value,error\n");
-  for (const auto& o : out) {
-    const DepthCase& c = cases[o.di];
-    std::printf("%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n", cfg.kernel_name.c_str(), cfg.h_str.c_str(), cfg.b_str.c_str(),
-                o.r.fields.c_str(), fmt(c.x0, "%.20Qg").c_str(), fmt(c.y0 == 0 ? R(0) : c.y0, "%.20Qg").c_str(),
-                ratio_print(c.ratio_str).c_str(), o.r.quantity.c_str(), o.r.component.c_str(),
-                fmt(o.r.value, "%.19Qe").c_str(), fmt(o.r.error, "%.1Qe").c_str());
-  }
-  std::fflush(stdout);
+  write_config(cfg, cases, out, gs, maxerr, elapsed, threads);
   std::fprintf(stderr, "[%s] done in %.1f s; max error estimate %s; Gamma(x*) evaluations %ld (memo hits %ld)\n",
                cfg.name.c_str(), elapsed, fmt(maxerr, "%.2Qe").c_str(), gs.computed, gs.hits);
   return 0;
@@ -800,11 +609,13 @@ struct CaseList {
   std::vector<PointCase> cases;
 };
 
-// sharp_cd: points where fsq's C and D estimates were 100-1000x their true errors: the Gaussian
-// with b = 4 near the surface with a cubic p, and with b = 6 at depth 0.98 delta (where
-// 1 - Gamma(x*) is ~1e-15 over much of the support), plus b = 6 at two other depths.
+// sharp_cd: points where an error bound that holds over all depths overestimates the C and D
+// errors most (tests/reference/flat_reference.test.cpp holds fsq's estimates there within 100x of
+// the true errors): the Gaussian with b = 4 near the surface with a cubic p, and with b = 6 at
+// depth 0.98 delta (where 1 - Gamma(x*) is ~1e-15 over much of the support), plus b = 6 at two
+// other depths.
 std::vector<CaseList> all_case_lists() {
-  const Kernel b4 = Kernel::gaussian(R(0.1), R(4)), b6 = Kernel::gaussian(R(0.01), R(6));
+  const Kernel b4 = Kernel::gaussian(0.1, 4), b6 = Kernel::gaussian(0.01, 6);
   const FType Q = FType::Quadratic, P = FType::CubicP;
   CaseList sharp{
       "sharp_cd", "sharpness of the C and D estimates: gaussian h=0.1 b=4 and h=0.01 b=6", {}};
@@ -891,15 +702,10 @@ int run_case_list(const CaseList& list, int threads) {
       std::printf("%s,%s,%s,%s,%.17g,%.17g,%.17g,%s,%s,%s,%s\n", pc.kernel_name.c_str(),
                   pc.h_str.c_str(), pc.b_str.c_str(), r.fields.c_str(), pc.x0,
                   pc.y0 == 0 ? 0.0 : pc.y0, double(R(-pc.y0) / pc.K.delta), r.quantity.c_str(),
-                  r.component.c_str(), fmt(r.value, "%.19Qe").c_str(),
-                  fmt(r.error, "%.1Qe").c_str());
+                  r.component.c_str(), csv_value(r.value).c_str(),
+                  csv_error(r.error).c_str());
     };
-    const Geo& g = rows[c].geo;
-    print({"none", "Gamma", "0", g.gamma.val, g.gamma.err});
-    print({"none", "gradGamma", "x", g.ggx.val, g.ggx.err});
-    print({"none", "gradGamma", "y", g.ggy.val, g.ggy.err});
-    print({"none", "gradGamma_surface", "x", R(0), R(0)});
-    print({"none", "gradGamma_surface", "y", g.ggs_y.val, g.ggs_y.err});
+    for (const Row& r : geo_rows(rows[c].geo)) print(r);
     for (const auto& f : rows[c].fields)
       for (const Row& r : f) print(r);
   }
@@ -910,7 +716,7 @@ int run_case_list(const CaseList& list, int threads) {
 }
 
 // ------------------------------------------------------------------------------------------
-// Figure mode (issue 3): the flat-surface curves of the paper's Fig. 3 and Figs. 6-11
+// Figure mode: the flat-surface curves of the paper's Fig. 3 and Figs. 6-11
 // ------------------------------------------------------------------------------------------
 // Gamma(D) at depth D as a Chebyshev series in t = sqrt(delta - D), for the Gaussian.
 // The C curves need Gamma(x*) at every outer node of every C integral at 201 points: as a nested
@@ -933,7 +739,7 @@ struct GammaDepthTable {
   R one_minus_gamma(const R& D) const {
     if (D >= delta) return R(0);
     const R t = sqrt(delta - D);
-    return boost::math::chebyshev_clenshaw_recurrence(c.data(), c.size(), 2 * t / sqrt_delta - 1);
+    return chebyshev_sum(c, 2 * t / sqrt_delta - 1);
   }
   R operator()(const R& D) const { return D >= delta ? R(1) : 1 - one_minus_gamma(D); }
 
@@ -944,18 +750,12 @@ struct GammaDepthTable {
     std::vector<R> g(n), est(n);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (int j = 0; j < n; ++j) {
-      const R x = cos(kPi * (j + R(0.5)) / n);
-      const R t = sqrt_delta * (x + 1) / 2;
+      const R t = sqrt_delta * (chebyshev_node(j, n) + 1) / 2;
       const Res r = gs.cap(delta - t * t, R("1e-27"), R("1e-29"));
       g[j] = r.val;
       est[j] = r.err;
     }
-    c.assign(n, R(0));
-    for (int k = 0; k < n; ++k) {
-      R s = 0;
-      for (int j = 0; j < n; ++j) s += g[j] * cos(kPi * k * (j + R(0.5)) / n);
-      c[k] = 2 * s / n;
-    }
+    c = chebyshev_coefficients(g);
     for (const R& e : est) node_est = std::max(node_est, e);
     // Check depths: between the nodes, near the surface, next to D = delta (the regime change).
     std::vector<R> fr;
@@ -972,38 +772,6 @@ struct GammaDepthTable {
     bound = std::max(R(10) * std::max(check_diff, node_est), R("1e-32"));
   }
 };
-
-// Exact derivatives of the SPEC fields (the "analytic" curves).
-void field_grad_p(FType f, const R& x, const R& y, R& px, R& py) {
-  switch (f) {
-    case FType::Linear:  // p = -y
-      px = 0;
-      py = -1;
-      return;
-    case FType::Quadratic:  // p = -y - x y - y^2
-      px = -y;
-      py = -1 - x - 2 * y;
-      return;
-    case FType::Cubic:  // p = -y - x^2 y + 2 x y^2 - y^3
-      px = -2 * x * y + 2 * y * y;
-      py = -1 - x * x + 4 * x * y - 3 * y * y;
-      return;
-    case FType::CubicP:  // p = x^3 - y^3 + x y^2
-      px = 3 * x * x + y * y;
-      py = -3 * y * y + 2 * x * y;
-      return;
-  }
-}
-R field_div_u(FType f, const R& x, const R& y) {
-  switch (f) {
-    case FType::Linear: return R(0);                        // 1 - 1
-    case FType::Quadratic: return 2 * x + y + (-2 * x + 2 * y);  // = 3 y
-    case FType::Cubic: return 3 * x * x - y * y + 3 * y * y - 3 * x * x + x;  // = 2 y^2 + x
-    case FType::CubicP:
-      return 3 * y;  // the quadratic set's u
-  }
-  return 0;
-}
 
 // One curve of a figure: quantity (SPEC name, or gradp_exact / divu_exact), component, field set,
 // kernel, and the abscissae |y| = extent * i / 200 at x = (0, -|y|) (the doubles fsq computes).
@@ -1022,9 +790,9 @@ int g_figure_points = 0;  // --figure-points N: every curve at N points (develop
 int figure_points(const FigCurve& c) { return g_figure_points > 0 ? g_figure_points : c.points; }
 
 Kernel figure_kernel(const FigCurve& c) {
-  if (c.kernel == "wendland_c2") return Kernel::wendland(R(c.h));
-  if (c.kernel == "cubic_spline") return Kernel::cubic(R(c.h));
-  return Kernel::gaussian(R(c.h), R(c.b));
+  if (c.kernel == "wendland_c2") return Kernel::wendland(c.h);
+  if (c.kernel == "cubic_spline") return Kernel::cubic(c.h);
+  return Kernel::gaussian(c.h, c.b);
 }
 double figure_extent(const FigCurve& c) {
   if (c.extent > 0) return c.extent;
@@ -1040,7 +808,7 @@ std::string figure_field_text(const FigCurve& c) {
 
 const std::vector<int> kFigureNumbers = {3, 6, 7, 8, 9, 10, 11};
 
-// PAPER_NOTES §4 (Appendix B of the paper), b = 3. The arrow sketches of Figs. 10 and 11 (right
+// The paper's Appendix B (docs/paper.md#figures), b = 3. The arrow sketches of Figs. 10 and 11 (right
 // panels) are the field itself, not integrals: no reference.
 std::vector<FigCurve> figure_curves(int n, double b) {
   auto gp = [b](int panel, const char* q, const char* comp, FType f, double h) {
@@ -1136,7 +904,7 @@ std::map<std::string, Res> figure_point(const FigGroup& g, const Kernel& K, cons
   if (needs(g, "divu_full:0") || needs(g, "divu_B:0")) {
     const Res divB = I.divu_B();
     if (needs(g, "divu_B:0")) out["divu_B:0"] = divB;
-    if (needs(g, "divu_full:0")) out["divu_full:0"] = PointIntegrals::sum(divB, I.divu_surface());
+    if (needs(g, "divu_full:0")) out["divu_full:0"] = divB + I.divu_surface();
   }
   return out;
 }
@@ -1224,36 +992,17 @@ void write_figure(std::FILE* out, int n, double b, const std::vector<FigCurve>& 
     const FigGroup& g = groups.at(group_key(curves[k]));
     for (std::size_t i = 0; i < g.abs_y.size(); ++i) {
       const Res& r = g.values[i].at(value_key(curves[k]));
-      std::fprintf(out, "%zu,%.17g,%s,%s\n", k, g.abs_y[i], fmt(r.val, "%.19Qe").c_str(), fmt(r.err, "%.1Qe").c_str());
+      std::fprintf(out, "%zu,%.17g,%s,%s\n", k, g.abs_y[i], csv_value(r.val).c_str(), csv_error(r.err).c_str());
     }
   }
   std::fflush(out);
 }
 
-// --figure N (to stdout) or --figures DIR (DIR/figNN_reference.csv for all).
-int run_figures(const std::vector<int>& numbers, const std::string& out_dir, double b, int threads) {
-  const double t0 = now_s();
-  std::map<int, std::vector<FigCurve>> curves;
-  std::map<std::string, FigGroup> groups;
-  for (int n : numbers) {
-    curves[n] = figure_curves(n, b);
-    for (const auto& c : curves[n]) {
-      FigGroup& g = groups[group_key(c)];
-      g.proto = c;
-      g.need.push_back(value_key(c));
-    }
-  }
-  for (auto& [key, g] : groups) {
-    std::sort(g.need.begin(), g.need.end());
-    g.need.erase(std::unique(g.need.begin(), g.need.end()), g.need.end());
-    const double extent = figure_extent(g.proto);
-    const int np = figure_points(g.proto);
-    for (int i = 0; i < np; ++i) g.abs_y.push_back(extent * double(i) / double(np - 1));
-    g.values.resize(g.abs_y.size());
-  }
-  // The Gamma(x*) tables (one per Gaussian kernel with a C curve).
+// The Gamma(x*) tables, one per Gaussian kernel with a C curve (keyed by its group).
+std::map<std::string, GammaDepthTable> gamma_tables(const std::map<std::string, FigGroup>& groups, int threads,
+                                                    double t0) {
   std::map<std::string, GammaDepthTable> tables;
-  for (auto& [key, g] : groups) {
+  for (const auto& [key, g] : groups) {
     if (!needs_prefix(g, "gradp_C")) continue;
     std::fprintf(stderr, "[figures] Gamma(x*) table for %s\n", key.c_str());
     tables.emplace(key, GammaDepthTable(figure_kernel(g.proto), threads));
@@ -1264,7 +1013,12 @@ int run_figures(const std::vector<int>& numbers, const std::string& out_dir, dou
                  fmt(abs(t.c.back()), "%.1Qe").c_str(), fmt(t.check_diff, "%.1Qe").c_str(),
                  fmt(t.bound, "%.1Qe").c_str(), now_s() - t0);
   }
-  // Tasks: (group, point), the costliest groups first.
+  return tables;
+}
+
+// Every group's values at every point: tasks (group, point), the costliest groups first.
+void compute_figure_groups(std::map<std::string, FigGroup>& groups,
+                           const std::map<std::string, GammaDepthTable>& tables, int threads, double t0) {
   struct Task {
     FigGroup* g;
     const GammaDepthTable* table;
@@ -1293,14 +1047,19 @@ int run_figures(const std::vector<int>& numbers, const std::string& out_dir, dou
     if (++done % 50 == 0 || done == long(tasks.size()))
       std::fprintf(stderr, "[figures]   %ld / %zu points (%.0f s)\n", done, tasks.size(), now_s() - t0);
   }
-  const double seconds = now_s() - t0;
+}
+
+// Writes each figure's CSV, to stdout (--figure N) or to out_dir (--figures DIR).
+int write_figures(const std::vector<int>& numbers, const std::string& out_dir, double b,
+                  const std::map<int, std::vector<FigCurve>>& curves, const std::map<std::string, FigGroup>& groups,
+                  const std::map<std::string, GammaDepthTable>& tables, double seconds, int threads) {
   for (int n : numbers) {
     char name[64];
     std::snprintf(name, sizeof name, "fig%02d_reference.csv", n);
     std::string command = "build/release/tools/reference/fsq_flat_reference";
     if (out_dir.empty()) {
       command.append(" --figure ").append(std::to_string(n)).append(g_extra_args).append(" > reference_data/").append(name);
-      write_figure(stdout, n, b, curves[n], groups, tables, command, seconds, threads);
+      write_figure(stdout, n, b, curves.at(n), groups, tables, command, seconds, threads);
     } else {
       command.append(" --figures ").append(out_dir).append(g_extra_args);
       command.append(" (writes every figNN_reference.csv; --figure ").append(std::to_string(n));
@@ -1311,11 +1070,40 @@ int run_figures(const std::vector<int>& numbers, const std::string& out_dir, dou
         std::fprintf(stderr, "cannot write %s\n", path.c_str());
         return 1;
       }
-      write_figure(f, n, b, curves[n], groups, tables, command, seconds, threads);
+      write_figure(f, n, b, curves.at(n), groups, tables, command, seconds, threads);
       std::fclose(f);
       std::fprintf(stderr, "[figures] wrote %s\n", path.c_str());
     }
   }
+  return 0;
+}
+
+// --figure N (to stdout) or --figures DIR (DIR/figNN_reference.csv for all).
+int run_figures(const std::vector<int>& numbers, const std::string& out_dir, double b, int threads) {
+  const double t0 = now_s();
+  std::map<int, std::vector<FigCurve>> curves;
+  std::map<std::string, FigGroup> groups;
+  for (int n : numbers) {
+    curves[n] = figure_curves(n, b);
+    for (const auto& c : curves[n]) {
+      FigGroup& g = groups[group_key(c)];
+      g.proto = c;
+      g.need.push_back(value_key(c));
+    }
+  }
+  for (auto& [key, g] : groups) {
+    std::sort(g.need.begin(), g.need.end());
+    g.need.erase(std::unique(g.need.begin(), g.need.end()), g.need.end());
+    const double extent = figure_extent(g.proto);
+    const int np = figure_points(g.proto);
+    for (int i = 0; i < np; ++i) g.abs_y.push_back(extent * double(i) / double(np - 1));
+    g.values.resize(g.abs_y.size());
+  }
+  const auto tables = gamma_tables(groups, threads, t0);
+  compute_figure_groups(groups, tables, threads, t0);
+  const double seconds = now_s() - t0;
+  const int rc = write_figures(numbers, out_dir, b, curves, groups, tables, seconds, threads);
+  if (rc != 0) return rc;
   std::fprintf(stderr, "[figures] done in %.1f s\n", seconds);
   return 0;
 }
@@ -1344,7 +1132,7 @@ int selfcheck(int threads) {
     const R P2 = -expm1(-b2) - b2 * exp(-b2);
     pr("gaussian b=3: gamma_p(2,9) - (-expm1(-9) - 9 e^-9)", P1 - P2, R(0));
   }
-  const Kernel K = Kernel::gaussian(R(1), R(3));
+  const Kernel K = Kernel::gaussian(1, 3);
   auto w = [&](const R& xi, const R& eta, const R& s) { return K.W(xi * xi + eta * eta, s); };
   auto gx = [&](const R& xi, const R& eta, const R& s) { return -K.G(xi * xi + eta * eta, s) * xi; };
   auto gy = [&](const R& xi, const R& eta, const R& s) { return -K.G(xi * xi + eta * eta, s) * eta; };
@@ -1431,13 +1219,17 @@ void usage() {
       "options: --tol-outer X --tol-inner X --tol-gouter X --tol-ginner X --max-levels N\n");
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// The command line: what to run (the tolerances and development aids go straight into the
+// globals they set).
+struct Cli {
   std::string config, figures_dir, case_list;
   std::vector<int> figures;
   int threads = 2;
   bool list = false, check = false, probe = false;
+};
+
+// -1 when the command line is complete, else the exit code (0 after --help, 2 on an error).
+int parse_cli(int argc, char** argv, Cli& cli) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -1450,18 +1242,18 @@ int main(int argc, char** argv) {
     if (a == "--skip-cd") g_extra_args += " --skip-cd";
     if (a.rfind("--tol-", 0) == 0 || a == "--max-levels" || a == "--min-complement")
       g_extra_args += " " + a + " " + std::string(i + 1 < argc ? argv[i + 1] : "");
-    if (a == "--config") config = next();
+    if (a == "--config") cli.config = next();
     else if (a == "--cases")
-      case_list = next();
-    else if (a == "--threads") threads = std::atoi(next().c_str());
-    else if (a == "--figure") figures.push_back(std::atoi(next().c_str()));
-    else if (a == "--figures") figures_dir = next();
+      cli.case_list = next();
+    else if (a == "--threads") cli.threads = std::atoi(next().c_str());
+    else if (a == "--figure") cli.figures.push_back(std::atoi(next().c_str()));
+    else if (a == "--figures") cli.figures_dir = next();
     else if (a == "--figure-points") {
       g_figure_points = std::max(2, std::atoi(next().c_str()));
       g_extra_args += " --figure-points " + std::to_string(g_figure_points);
-    } else if (a == "--list") list = true;
-    else if (a == "--selfcheck") check = true;
-    else if (a == "--probe") probe = true;
+    } else if (a == "--list") cli.list = true;
+    else if (a == "--selfcheck") cli.check = true;
+    else if (a == "--probe") cli.probe = true;
     else if (a == "--tol-outer") g_tol.outer = R(next());
     else if (a == "--tol-inner") g_tol.inner = R(next());
     else if (a == "--tol-gouter") g_tol.g_outer = R(next());
@@ -1479,37 +1271,51 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (threads < 1) threads = 1;
+  return -1;
+}
+
+int run_figure_mode(Cli cli) {
+  if (!cli.figures_dir.empty() && cli.figures.empty()) cli.figures = kFigureNumbers;
+  if (cli.figures_dir.empty() && cli.figures.size() != 1) {
+    std::fprintf(stderr, "--figure N writes one figure to stdout; use --figures DIR for several\n");
+    return 2;
+  }
+  try {
+    return run_figures(cli.figures, cli.figures_dir, 3.0, cli.threads);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fsq_flat_reference: %s\n", e.what());
+    return 2;
+  }
+}
+
+int run(Cli cli) {
+  if (cli.threads < 1) cli.threads = 1;
   const auto cfgs = all_configs();
-  if (list) {
+  if (cli.list) {
     for (const auto& c : cfgs) std::printf("%s\n", c.name.c_str());
     for (const auto& c : all_case_lists()) std::printf("--cases %s\n", c.name.c_str());
     return 0;
   }
   for (const auto& c : all_case_lists())
-    if (!case_list.empty() && c.name == case_list) return run_case_list(c, threads);
-  if (!case_list.empty()) {
-    std::fprintf(stderr, "unknown case list '%s' (use --list)\n", case_list.c_str());
+    if (!cli.case_list.empty() && c.name == cli.case_list) return run_case_list(c, cli.threads);
+  if (!cli.case_list.empty()) {
+    std::fprintf(stderr, "unknown case list '%s' (use --list)\n", cli.case_list.c_str());
     return 2;
   }
-  if (check) return selfcheck(threads);
-  if (probe) return probe_main();
-  if (!figures_dir.empty() || !figures.empty()) {
-    if (!figures_dir.empty() && figures.empty()) figures = kFigureNumbers;
-    if (figures_dir.empty() && figures.size() != 1) {
-      std::fprintf(stderr, "--figure N writes one figure to stdout; use --figures DIR for several\n");
-      return 2;
-    }
-    try {
-      return run_figures(figures, figures_dir, 3.0, threads);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "fsq_flat_reference: %s\n", e.what());
-      return 2;
-    }
-  }
+  if (cli.check) return selfcheck(cli.threads);
+  if (cli.probe) return probe_main();
+  if (!cli.figures_dir.empty() || !cli.figures.empty()) return run_figure_mode(cli);
   for (const auto& c : cfgs)
-    if (c.name == config) return run_config(c, threads);
-  std::fprintf(stderr, "unknown config '%s' (use --list)\n", config.c_str());
+    if (c.name == cli.config) return run_config(c, cli.threads);
+  std::fprintf(stderr, "unknown config '%s' (use --list)\n", cli.config.c_str());
   usage();
   return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Cli cli;
+  const int rc = parse_cli(argc, argv, cli);
+  return rc >= 0 ? rc : run(cli);
 }
