@@ -8,7 +8,8 @@
 // other generators), float128 (113-bit) nested Boost tanh_sinh over Cartesian strips
 // (outer eta = y* - y0, inner xi = x* - x0). It differs in how Gamma(x*) is
 // found: for the Gaussian the inner (xi) integral of W along a chord has a closed form,
-//   int_{-a}^{a} W dxi = C [h sqrt(pi) exp(-eta^2/h^2) erf(a/h) - 2 a exp(-b^2)],  a^2 = delta^2 - eta^2,
+//   int_{-a}^{a} W dxi = C [h sqrt(pi) exp(-eta^2/h^2) erf(a/h) - 2 a exp(-b^2)],  a^2 = delta^2 -
+//   eta^2,
 // so Gamma(D) = 1 - int_D^delta (that) d eta is a 1-D tanh-sinh integral of erf. With --depths
 // the caller may add the d/h = 0.3, 0.75, 1.5, 2.97 of fsq_flat_reference's d/delta = 0.1, 0.25,
 // 0.5, 0.99 to compare both generators (tools/reference/BENCH.md gives the agreement).
@@ -18,11 +19,11 @@
 // interval length x the largest inner estimate (+ 4 x L1 x Gamma(x*) error for the C forms).
 //
 // Quantities (SPEC.md definitions): Gamma, gradGamma, gradp_B, gradp_C, divu_full, divu_C.
-#include <boost/math/special_functions/erf.hpp>
 #include <omp.h>
 
 #include <algorithm>
 #include <array>
+#include <boost/math/special_functions/erf.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -45,7 +46,8 @@ Options g_opt;
 /// The Gaussian's int_{-a}^{a} W(sqrt(xi^2 + eta^2)) dxi for a^2 = delta^2 - eta^2 (closed form,
 /// see the header).
 R chord(const Kernel& K, const R& eta, const R& a) {
-  return K.C * (K.h * sqrt(kPi) * exp(-eta * eta / K.h2) * boost::math::erf(a / K.h) - 2 * a * K.eb2);
+  return K.C *
+         (K.h * sqrt(kPi) * exp(-eta * eta / K.h2) * boost::math::erf(a / K.h) - 2 * a * K.eb2);
 }
 
 /// The field set of this file: the "quadratic" one of SPEC.md.
@@ -133,7 +135,8 @@ struct Task {
   std::string quantity, component;
 };
 
-Row compute(const Kernel& K, const Point& P, const Task& t, const R& gamma_x, const R& gamma_x_err) {
+Row compute(const Kernel& K, const Point& P, const Task& t, const R& gamma_x,
+            const R& gamma_x_err) {
   const int c = t.component == "y" ? 1 : 0;
   const R p0 = field_p(kFields, P.x0, P.y0);
   R u0, v0;
@@ -147,27 +150,39 @@ Row compute(const Kernel& K, const Point& P, const Task& t, const R& gamma_x, co
   Res r;
   const std::string& q = t.quantity;
   if (q == "Gamma") {
-    r = strips(K, P, [&](R xi, R eta, R s, R) { return K.W(xi * xi + eta * eta, s); }, false, &gerr);
+    r = strips(
+        K, P, [&](R xi, R eta, R s, R) { return K.W(xi * xi + eta * eta, s); }, false, &gerr);
   } else if (q == "gradGamma") {
-    r = strips(K, P, [&](R xi, R eta, R s, R) { return gradW(xi, eta, s)[c]; }, false, &gerr);
+    r = strips(
+        K, P, [&](R xi, R eta, R s, R) { return gradW(xi, eta, s)[c]; }, false, &gerr);
   } else if (q == "gradp_B") {
-    r = strips(K, P, [&](R xi, R eta, R s, R) {
-      return (field_p(kFields, P.x0 + xi, P.y0 + eta) + p0) * gradW(xi, eta, s)[c];
-    }, false, &gerr);
+    r = strips(
+        K, P,
+        [&](R xi, R eta, R s, R) {
+          return (field_p(kFields, P.x0 + xi, P.y0 + eta) + p0) * gradW(xi, eta, s)[c];
+        },
+        false, &gerr);
   } else if (q == "gradp_C") {
-    r = strips(K, P, [&](R xi, R eta, R s, R gs) {
-      return (field_p(kFields, P.x0 + xi, P.y0 + eta) / gamma_x + p0 / gs) * gradW(xi, eta, s)[c];
-    }, true, &gerr);
+    r = strips(
+        K, P,
+        [&](R xi, R eta, R s, R gs) {
+          return (field_p(kFields, P.x0 + xi, P.y0 + eta) / gamma_x + p0 / gs) *
+                 gradW(xi, eta, s)[c];
+        },
+        true, &gerr);
     // first order in the error of Gamma(x): |int p* gradW| / Gamma^2 <= L1 / Gamma
     r.err += 4 * r.l1 * (gerr + gamma_x_err / gamma_x);
   } else if (q == "divu_full" || q == "divu_C") {
     const bool cform = q == "divu_C";
-    r = strips(K, P, [&](R xi, R eta, R s, R gs) {
-      const auto g = gradW(xi, eta, s);
-      R u, v;
-      field_u(kFields, P.x0 + xi, P.y0 + eta, u, v);
-      return ((u - u0) * g[0] + (v - v0) * g[1]) / gs;
-    }, cform, &gerr);
+    r = strips(
+        K, P,
+        [&](R xi, R eta, R s, R gs) {
+          const auto g = gradW(xi, eta, s);
+          R u, v;
+          field_u(kFields, P.x0 + xi, P.y0 + eta, u, v);
+          return ((u - u0) * g[0] + (v - v0) * g[1]) / gs;
+        },
+        cform, &gerr);
     if (cform) {
       r.err += 4 * r.l1 * gerr;
     } else {  // + int_fs (u* - u).n* W dS*, n* = (0, 1) on y* = 0
@@ -223,26 +238,36 @@ R gamma_calibration(const Kernel& K) {
 }
 
 void write_csv(const std::string& command, const Kernel& K, const std::vector<Point>& pts,
-               const std::vector<Task>& tasks, const std::vector<Row>& rows, const R& gamma_cal, double secs) {
+               const std::vector<Task>& tasks, const std::vector<Row>& rows, const R& gamma_cal,
+               double secs) {
   R worst = 0;
   for (const Row& r : rows) worst = std::max(worst, r.error);
-  std::printf("# what: float128 reference for the work-precision study (issue 6), kernel gaussian h=1 b=3, x0 = 0.3 h, quadratic fields\n");
-  std::printf("# how: Cartesian strips (outer eta = y*-y0, inner xi = x*-x0), nested Boost tanh_sinh in boost::multiprecision::float128, "
-              "split at the support ends, eta = d, and (C forms) at -y* = delta; Gamma(x*) = 1 - int_D^delta of the closed-form chord "
-              "integral (erf), 1-D tanh_sinh; tolerances outer %s inner %s Gamma(x*) %s; independent of lib/ (tools/reference/BENCH.md); "
-              "run time %.0f s on %d threads\n",
-              fmt(g_opt.tol_outer, "%.0Qe").c_str(), fmt(g_opt.tol_inner, "%.0Qe").c_str(),
-              fmt(g_opt.tol_gamma, "%.0Qe").c_str(), secs, g_opt.threads);
+  std::printf(
+      "# what: float128 reference for the work-precision study, kernel gaussian h=1 b=3, x0 = 0.3 "
+      "h, quadratic fields\n");
+  std::printf(
+      "# how: Cartesian strips (outer eta = y*-y0, inner xi = x*-x0), nested Boost tanh_sinh in "
+      "boost::multiprecision::float128, "
+      "split at the support ends, eta = d, and (C forms) at -y* = delta; Gamma(x*) = 1 - "
+      "int_D^delta of the closed-form chord "
+      "integral (erf), 1-D tanh_sinh; tolerances outer %s inner %s Gamma(x*) %s; independent of "
+      "lib/ (tools/reference/BENCH.md); "
+      "run time %.0f s on %d threads\n",
+      fmt(g_opt.tol_outer, "%.0Qe").c_str(), fmt(g_opt.tol_inner, "%.0Qe").c_str(),
+      fmt(g_opt.tol_gamma, "%.0Qe").c_str(), secs, g_opt.threads);
   std::printf("# command: %s > reference_data/bench_gaussian_h1_b3.csv\n", command.c_str());
-  std::printf("# precision: largest error estimate over the file %s (absolute); Gamma(D) at 1e-26 vs 1e-30 differs by at most %s at 9 depths\n",
-              fmt(worst, "%.2Qe").c_str(), fmt(gamma_cal, "%.2Qe").c_str());
+  std::printf(
+      "# precision: largest error estimate over the file %s (absolute); Gamma(D) at 1e-26 vs 1e-30 "
+      "differs by at most %s at 9 depths\n",
+      fmt(worst, "%.2Qe").c_str(), fmt(gamma_cal, "%.2Qe").c_str());
   std::printf("kernel,h,b,fields,x,y,d_over_delta,quantity,component,value,error\n");
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const Point& P = pts[tasks[k].point];
     const Row& r = rows[k];
-    std::printf("gaussian,1,3,%s,%s,%s,%s,%s,%s,%s,%s\n", r.fields.c_str(), fmt(P.x0, "%.19Qg").c_str(),
-                fmt(P.y0, "%.20Qg").c_str(), fmt(P.d / K.delta, "%.19Qg").c_str(), r.quantity.c_str(),
-                r.component.c_str(), csv_value(r.value).c_str(), csv_error(r.error).c_str());
+    std::printf("gaussian,1,3,%s,%s,%s,%s,%s,%s,%s,%s\n", r.fields.c_str(),
+                fmt(P.x0, "%.19Qg").c_str(), fmt(P.y0, "%.20Qg").c_str(),
+                fmt(P.d / K.delta, "%.19Qg").c_str(), r.quantity.c_str(), r.component.c_str(),
+                csv_value(r.value).c_str(), csv_error(r.error).c_str());
   }
 }
 
@@ -255,12 +280,14 @@ int run(const std::string& command) {
   std::vector<Res> gamma_x(pts.size());
   for (std::size_t i = 0; i < pts.size(); ++i) {
     R unused = 0;
-    gamma_x[i] = strips(K, pts[i], [&](R xi, R eta, R s, R) { return K.W(xi * xi + eta * eta, s); }, false, &unused);
+    gamma_x[i] = strips(
+        K, pts[i], [&](R xi, R eta, R s, R) { return K.W(xi * xi + eta * eta, s); }, false,
+        &unused);
   }
   std::vector<Task> tasks;
   const std::vector<std::pair<std::string, std::vector<std::string>>> quantities = {
-      {"Gamma", {"0"}}, {"gradGamma", {"x", "y"}}, {"gradp_B", {"x", "y"}},
-      {"gradp_C", {"x", "y"}}, {"divu_full", {"0"}}, {"divu_C", {"0"}}};
+      {"Gamma", {"0"}},        {"gradGamma", {"x", "y"}}, {"gradp_B", {"x", "y"}},
+      {"gradp_C", {"x", "y"}}, {"divu_full", {"0"}},      {"divu_C", {"0"}}};
   for (int i = 0; i < static_cast<int>(pts.size()); ++i)
     for (const auto& [q, comps] : quantities)
       for (const auto& c : comps) tasks.push_back({i, q, c});
@@ -279,10 +306,12 @@ int run(const std::string& command) {
 }
 
 void usage() {
-  std::fprintf(stderr,
-               "usage: fsq_bench_reference [--depths 0,0.5,1,2,2.99] [--threads N] [--tol-outer X]\n"
-               "                           [--tol-inner X] [--tol-gamma X] > reference_data/bench_gaussian_h1_b3.csv\n"
-               "  depths are d/h (Gaussian h = 1, b = 3, x0 = 0.3 h, quadratic fields)\n");
+  std::fprintf(
+      stderr,
+      "usage: fsq_bench_reference [--depths 0,0.5,1,2,2.99] [--threads N] [--tol-outer X]\n"
+      "                           [--tol-inner X] [--tol-gamma X] > "
+      "reference_data/bench_gaussian_h1_b3.csv\n"
+      "  depths are d/h (Gaussian h = 1, b = 3, x0 = 0.3 h, quadratic fields)\n");
 }
 
 }  // namespace
@@ -301,11 +330,16 @@ int main(int argc, char** argv) {
     }
     const std::string v = argv[++i];
     command.append(" ").append(a).append(" ").append(v);
-    if (a == "--depths") g_opt.depths = split_list(v);
-    else if (a == "--threads") g_opt.threads = std::max(1, std::atoi(v.c_str()));
-    else if (a == "--tol-outer") g_opt.tol_outer = R(v);
-    else if (a == "--tol-inner") g_opt.tol_inner = R(v);
-    else if (a == "--tol-gamma") g_opt.tol_gamma = R(v);
+    if (a == "--depths")
+      g_opt.depths = split_list(v);
+    else if (a == "--threads")
+      g_opt.threads = std::max(1, std::atoi(v.c_str()));
+    else if (a == "--tol-outer")
+      g_opt.tol_outer = R(v);
+    else if (a == "--tol-inner")
+      g_opt.tol_inner = R(v);
+    else if (a == "--tol-gamma")
+      g_opt.tol_gamma = R(v);
     else {
       usage();
       return 2;

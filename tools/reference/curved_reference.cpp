@@ -71,10 +71,10 @@ std::string shortest(double v) {  // the shortest decimal that parses back to v
 enum class SType { Disc, Polygon, Wave };
 struct SurfaceDef {
   SType type{};
-  double cx = 0, cy = 0, radius = 0;  // disc
-  bool inside = true;                 // disc: fluid inside
+  double cx = 0, cy = 0, radius = 0;            // disc
+  bool inside = true;                           // disc: fluid inside
   std::vector<std::array<double, 2>> vertices;  // polygon, counter-clockwise, fluid inside
-  double A = 0, k = 0, phi = 0;       // wave y = A sin(k x + phi), fluid below
+  double A = 0, k = 0, phi = 0;                 // wave y = A sin(k x + phi), fluid below
 };
 struct KernelDef {
   KType type{};
@@ -86,7 +86,8 @@ struct CaseDef {
   KernelDef kernel;
   SurfaceDef surface;
   std::vector<std::array<double, 2>> points;
-  bool c_forms = false;  // also gradp_C, gradp_D, divu_C (a drop with R >= delta, DiscGammaStar; a Gaussian under a wave, WaveGammaStar)
+  bool c_forms = false;  // also gradp_C, gradp_D, divu_C (a drop with R >= delta, DiscGammaStar; a
+                         // Gaussian under a wave, WaveGammaStar)
 };
 struct Group {
   std::string name, what;
@@ -123,12 +124,15 @@ struct CdTol {
   bool all_f128 = false;
 };
 CdTol g_cd_tol;
-const bool g_debug = std::getenv("FSQ_REF_DEBUG") != nullptr;  // development aid: trace the outer pieces
+const bool g_debug =
+    std::getenv("FSQ_REF_DEBUG") != nullptr;  // development aid: trace the outer pieces
 bool g_probe = false;  // development aid (--wave-probe): trace one Gamma(x*) of the wave
 
 struct Quads {
   tanh_sinh<R> outer, inner;
-  Quads() : outer(g_tol.max_levels, g_tol.min_complement), inner(g_tol.max_levels, g_tol.min_complement) {}
+  Quads()
+      : outer(g_tol.max_levels, g_tol.min_complement),
+        inner(g_tol.max_levels, g_tol.min_complement) {}
 };
 Quads& quads() {
   static thread_local Quads q;
@@ -164,7 +168,8 @@ Res integrate_pieces(tanh_sinh<R>& q, F&& f, const R& lo, const R& hi, const std
   const auto pts = sorted_inside(splits, lo, hi);
   for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
     const R a = pts[i], b = pts[i + 1];
-    r = r + ts_piece(q, [&](const R& x, const R& c) { return f(x, c, a, b); }, a, b, tol, tiny);
+    r = r + ts_piece(
+                q, [&](const R& x, const R& c) { return f(x, c, a, b); }, a, b, tol, tiny);
   }
   return r;
 }
@@ -172,13 +177,13 @@ Res integrate_pieces(tanh_sinh<R>& q, F&& f, const R& lo, const R& hi, const std
 // The roots of a smooth g in [lo, hi] given g' and a bound M >= |g''| there, and the points where
 // a root cannot be separated at 1e-30 scale (tangencies).  Cannot miss a root: on a piece
 // [m - w, m + w] the bound proves either monotonicity (|g'(m)| > M w: at most one root, found by
-// bracketing) or the absence of roots (|g(m)| > |g'(m)| w + M w^2/2); otherwise the piece is halved.
-// Starts from 32 pieces (the bound is global, so this only saves levels).
-// T: the number type (R; long double for WaveGammaStar), `bits` its bracketing accuracy, `sep`
-// the relative separation below which a root pair counts as a tangency.
+// bracketing) or the absence of roots (|g(m)| > |g'(m)| w + M w^2/2); otherwise the piece is
+// halved. Starts from 32 pieces (the bound is global, so this only saves levels). T: the number
+// type (R; long double for WaveGammaStar), `bits` its bracketing accuracy, `sep` the relative
+// separation below which a root pair counts as a tangency.
 template <class T, class G, class GP>
-std::vector<T> bound_roots_t(G&& g, GP&& gp, const T& M, const T& lo, const T& hi, const T& scale, int bits,
-                             const T& sep) {
+std::vector<T> bound_roots_t(G&& g, GP&& gp, const T& M, const T& lo, const T& hi, const T& scale,
+                             int bits, const T& sep) {
   using std::abs;
   std::vector<T> roots;
   std::function<void(const T&, const T&)> rec = [&](const T& a, const T& b) {
@@ -190,8 +195,8 @@ std::vector<T> bound_roots_t(G&& g, GP&& gp, const T& M, const T& lo, const T& h
       if (gb == 0) roots.push_back(b);
       if ((ga < 0 && gb > 0) || (ga > 0 && gb < 0)) {
         boost::uintmax_t it = 400;
-        const auto br =
-            boost::math::tools::toms748_solve(g, a, b, ga, gb, boost::math::tools::eps_tolerance<T>(bits), it);
+        const auto br = boost::math::tools::toms748_solve(
+            g, a, b, ga, gb, boost::math::tools::eps_tolerance<T>(bits), it);
         roots.push_back((br.first + br.second) / 2);
       }
       return;
@@ -297,7 +302,8 @@ struct Geometry {
         for (std::size_t i = 0; i < n; ++i) {
           const auto& P = v[i];
           const auto& Q = v[(i + 1) % n];
-          if ((P[0] <= xi) != (Q[0] <= xi)) ys.push_back(P[1] + (xi - P[0]) * (Q[1] - P[1]) / (Q[0] - P[0]));
+          if ((P[0] <= xi) != (Q[0] <= xi))
+            ys.push_back(P[1] + (xi - P[0]) * (Q[1] - P[1]) / (Q[0] - P[0]));
         }
         std::sort(ys.begin(), ys.end());
         for (std::size_t i = 0; i + 1 < ys.size(); i += 2) clip(ys[i], ys[i + 1]);
@@ -313,8 +319,9 @@ struct Geometry {
 
   // Disc: half-angle theta_rho of the arc of the disc circle inside |x* - x| < rho (around
   // theta_x): sin^2(theta_rho/2) = (rho^2 - (R - D)^2) / (4 R D), without cancellation.
-  // Returns -1: no intersection, circle outside (or enclosing) the rho-disc; 4 (> pi): circle inside.
-  // `radius` other than the disc's: the same for a concentric circle (the C forms' Gamma(x*) kink).
+  // Returns -1: no intersection, circle outside (or enclosing) the rho-disc; 4 (> pi): circle
+  // inside. `radius` other than the disc's: the same for a concentric circle (the C forms'
+  // Gamma(x*) kink).
   R disc_half_angle(const R& rho) const { return disc_half_angle(rho, rad); }
   R disc_half_angle(const R& rho, const R& radius) const {
     if (D == 0) return radius < rho ? R(4) : R(-1);
@@ -366,7 +373,8 @@ struct Geometry {
   }
 
   // Roots t of |P + t (Q - P)|^2 = rho^2 (none, or two, ascending; stable quadratic formula).
-  static std::vector<R> edge_circle(const std::array<R, 2>& P, const std::array<R, 2>& Q, const R& rho) {
+  static std::vector<R> edge_circle(const std::array<R, 2>& P, const std::array<R, 2>& Q,
+                                    const R& rho) {
     const R dx = Q[0] - P[0], dy = Q[1] - P[1];
     const R a = dx * dx + dy * dy;
     const R bh = P[0] * dx + P[1] * dy;  // half of the linear coefficient
@@ -397,9 +405,15 @@ struct Geometry {
   std::vector<Piece> pieces(const Kernel& K) const {
     std::vector<Piece> out;
     switch (type) {
-      case SType::Disc: disc_pieces(K, out); break;
-      case SType::Polygon: polygon_pieces(K, out); break;
-      case SType::Wave: wave_pieces(K, out); break;
+      case SType::Disc:
+        disc_pieces(K, out);
+        break;
+      case SType::Polygon:
+        polygon_pieces(K, out);
+        break;
+      case SType::Wave:
+        wave_pieces(K, out);
+        break;
     }
     return out;
   }
@@ -444,7 +458,8 @@ struct Geometry {
       p.b = std::min(R(1), ts[1]);
       if (!(p.b > p.a)) continue;
       const R dx = Q[0] - P[0], dy = Q[1] - P[1];
-      if (K.odd_powers()) p.splits.push_back(-(P[0] * dx + P[1] * dy) / (dx * dx + dy * dy));  // foot
+      if (K.odd_powers())
+        p.splits.push_back(-(P[0] * dx + P[1] * dy) / (dx * dx + dy * dy));  // foot
       if (K.inner_circle())
         for (const R& t : edge_circle(P, Q, K.h)) p.splits.push_back(t);
       p.at = [P, dx, dy](const R& t, R& xi, R& eta, R& nx, R& ny) {
@@ -491,9 +506,9 @@ struct Geometry {
 // Below sharp crests (delta A k^2 > 1) X' changes sign: two cusps (X' = 0) and a swallowtail
 // crossing itself on the crest's vertical (the sine is even about it). Roots by bound_roots, with
 // rigorous bounds from a_n = |A| k^n >= |y^(n)|:
-//   cusps, f = w^3 + delta y'' (the sign of X'): |f''| <= 3 a1^2 a2^2 + 3 wmax (a2^2 + a1 a3) + delta a4;
-//   X(t) = xi: |X''| = delta |y'''/w^3 - 3 y' y''^2/w^5| <= delta (a3 + 3 a1 a2^2);
-//   X^2 + Y^2 = delta^2: |g''| = 2 |X'^2 + X X'' + Y'^2 + Y Y''|, Y'' = y'' X' + y' X''.
+//   cusps, f = w^3 + delta y'' (the sign of X'): |f''| <= 3 a1^2 a2^2 + 3 wmax (a2^2 + a1 a3) +
+//   delta a4; X(t) = xi: |X''| = delta |y'''/w^3 - 3 y' y''^2/w^5| <= delta (a3 + 3 a1 a2^2); X^2 +
+//   Y^2 = delta^2: |g''| = 2 |X'^2 + X X'' + Y'^2 + Y Y''|, Y'' = y'' X' + y' X''.
 // Offset points with |X| <= delta come from |t| <= delta (1 + a1) (|X - t| <= delta a1).
 struct WaveOffset {
   Geometry G;
@@ -847,12 +862,19 @@ struct Setup {
       };
       long n = 0;
       const double t0 = g_debug ? now_s() : 0;
-      const Res piece = ts_piece(q.outer, [&](const R& xi, const R& c) { ++n; return F_xi(xi, c); }, a_o, b_o,
-                                 tol_outer, tiny);
+      const Res piece = ts_piece(
+          q.outer,
+          [&](const R& xi, const R& c) {
+            ++n;
+            return F_xi(xi, c);
+          },
+          a_o, b_o, tol_outer, tiny);
       if (g_debug)
-        std::fprintf(stderr, "  outer [%s, %s]: %ld nodes, err %s, l1 %s, max inner err %s, %.2f s\n",
-                     fmt(a_o, "%.8Qg").c_str(), fmt(b_o, "%.8Qg").c_str(), n, fmt(piece.err, "%.2Qe").c_str(),
-                     fmt(piece.l1, "%.2Qe").c_str(), fmt(max_inner, "%.2Qe").c_str(), now_s() - t0);
+        std::fprintf(stderr,
+                     "  outer [%s, %s]: %ld nodes, err %s, l1 %s, max inner err %s, %.2f s\n",
+                     fmt(a_o, "%.8Qg").c_str(), fmt(b_o, "%.8Qg").c_str(), n,
+                     fmt(piece.err, "%.2Qe").c_str(), fmt(piece.l1, "%.2Qe").c_str(),
+                     fmt(max_inner, "%.2Qe").c_str(), now_s() - t0);
       total.val += piece.val;
       total.err += piece.err + (b_o - a_o) * max_inner;
       total.l1 += piece.l1;
@@ -945,7 +967,8 @@ struct DiscGammaStar {
   R rho_k = -1;
   ChebyshevFit inner, outer;
 
-  DiscGammaStar(const Kernel& k, const Geometry& g) : K(k), cx(g.cx), cy(g.cy), rad(g.rad), tmax(sqrt(k.delta)) {
+  DiscGammaStar(const Kernel& k, const Geometry& g)
+      : K(k), cx(g.cx), cy(g.cy), rad(g.rad), tmax(sqrt(k.delta)) {
     tanh_sinh<R> quad(g_tol.max_levels, g_tol.min_complement);
     if (rad < K.delta) {
       build_small(quad);
@@ -975,7 +998,7 @@ struct DiscGammaStar {
     const R delta = K.delta, rho = rad - D;
     auto f = [&](const R& r, const R& c) -> R {
       const R rmD = c < 0 ? R(-c) : R((delta - D) - c);  // r - D
-      const R dmr = c > 0 ? c : R((delta - D) + c);       // delta - r
+      const R dmr = c > 0 ? c : R((delta - D) + c);      // delta - r
       const R w = rmD * (r + rho + rad) / (2 * rho * r);
       const R half = w / 2 < 1 ? R(w / 2) : R(1);
       return r * K.W(r * r, dmr * (delta + r)) * 4 * asin(sqrt(half));
@@ -1105,13 +1128,15 @@ struct WaveGammaStar {
       unsigned long long w[4];
       std::memcpy(w, &k.xi.backend().value(), 16);
       std::memcpy(w + 2, &k.eta.backend().value(), 16);
-      return std::hash<unsigned long long>()(w[0] ^ (w[1] * 0x9E3779B97F4A7C15ull) ^ (w[2] * 0xC2B2AE3D27D4EB4Full) ^
+      return std::hash<unsigned long long>()(w[0] ^ (w[1] * 0x9E3779B97F4A7C15ull) ^
+                                             (w[2] * 0xC2B2AE3D27D4EB4Full) ^
                                              (w[3] * 0x165667B19E3779F9ull));
     }
   };
   mutable std::unordered_map<Key, R, Hash> memo;
 
-  WaveGammaStar(const Kernel& k, const Geometry& g, const R& t, long double t_ld) : K(k), G(g), tol(t), tol_ld(t_ld) {}
+  WaveGammaStar(const Kernel& k, const Geometry& g, const R& t, long double t_ld)
+      : K(k), G(g), tol(t), tol_ld(t_ld) {}
 
   // Gamma at x* = x + (xi, eta): long double, every 256th new node also in float128 (spot check)
   R at(const R& xi, const R& eta) const {
@@ -1159,7 +1184,8 @@ struct WaveGammaStar {
       return e * e + (t - delta) * (t + delta);
     };
     auto gp = [&](L t) { return 2 * eta_s(t) * slope(t) + 2 * t; };
-    const L M = 2 * (A * A * k * k + (std::abs(A) + std::abs(Y)) * std::abs(A) * k * k + 1);  // as wave_roots
+    const L M = 2 * (A * A * k * k + (std::abs(A) + std::abs(Y)) * std::abs(A) * k * k +
+                     1);  // as wave_roots
     const auto roots = bound_roots_t<L>(g, gp, M, -delta, delta, delta, 62, 1e-15L);
     if (g_probe) {
       std::fprintf(stderr, "  at_ld: X %.21Le Y %.21Le, %zu roots:", X, Y, roots.size());
@@ -1183,7 +1209,8 @@ struct WaveGammaStar {
         const L Yc = std::sqrt(Y2), e = eta_s(t);
         const L lo = e > -Yc ? e : -Yc;
         if (!(Yc > lo)) return 0;
-        return C * (std::exp(-t * t / h2) * half_root_pi_h * (std::erf(Yc / h) - std::erf(lo / h)) - eb2 * (Yc - lo));
+        return C * (std::exp(-t * t / h2) * half_root_pi_h * (std::erf(Yc / h) - std::erf(lo / h)) -
+                    eb2 * (Yc - lo));
       };
       L e = 0, l1 = 0;
       std::size_t lv = 0;
@@ -1219,14 +1246,16 @@ struct WaveGammaStar {
       const R m = (a + b) / 2;
       if (legacy && !(gs.wave_eta(m) < sqrt((delta - m) * (delta + m)))) continue;
       auto column = [&](const R& t, const R& c) -> R {
-        const R dm = c > 0 ? R((delta - b) + c) : R((delta - a) + c);  // delta - t (as in Setup::volume)
+        const R dm =
+            c > 0 ? R((delta - b) + c) : R((delta - a) + c);  // delta - t (as in Setup::volume)
         const R dp = c > 0 ? R((delta + b) - c) : R((delta + a) - c);  // delta + t
         const R Y2 = dm * dp;
         if (!(Y2 > 0)) return R(0);
         const R Y = sqrt(Y2), e = gs.wave_eta(t);
         const R lo = e > -Y ? e : R(-Y);  // the dry part [max(eta_s, -Y), Y] of the chord
         if (!(Y > lo)) return R(0);
-        return K.C * (exp(-t * t / K.h2) * half_root_pi_h * (erf_(Y / h) - erf_(lo / h)) - K.eb2 * (Y - lo));
+        return K.C * (exp(-t * t / K.h2) * half_root_pi_h * (erf_(Y / h) - erf_(lo / h)) -
+                      K.eb2 * (Y - lo));
       };
       R e = 0, l1 = 0;
       const R piece = ts_integrate(quad, column, a, b, tol, &e, &l1);
@@ -1436,8 +1465,10 @@ struct Row {
 // Field-independent quantities: Gamma (eq. 10), gradGamma volume and surface (eq. 16).
 std::vector<Row> compute_geo(const Setup& S) {
   const Res gam = S.volume([&](const R& xi, const R& eta, const R& s) { return S.W(xi, eta, s); });
-  const Res ggx = S.volume([&](const R& xi, const R& eta, const R& s) { return -S.G_(xi, eta, s) * xi; });
-  const Res ggy = S.volume([&](const R& xi, const R& eta, const R& s) { return -S.G_(xi, eta, s) * eta; });
+  const Res ggx =
+      S.volume([&](const R& xi, const R& eta, const R& s) { return -S.G_(xi, eta, s) * xi; });
+  const Res ggy =
+      S.volume([&](const R& xi, const R& eta, const R& s) { return -S.G_(xi, eta, s) * eta; });
   // gradGamma_surface = - ∫ W n* dS*
   const Res gsx = -S.surface([&](const R& xi, const R& eta, const R& nx, const R&, const R& s) {
     return S.W(xi, eta, s) * nx;
@@ -1445,8 +1476,10 @@ std::vector<Row> compute_geo(const Setup& S) {
   const Res gsy = -S.surface([&](const R& xi, const R& eta, const R&, const R& ny, const R& s) {
     return S.W(xi, eta, s) * ny;
   });
-  return {{"none", "Gamma", "0", gam},           {"none", "gradGamma", "x", ggx},
-          {"none", "gradGamma", "y", ggy},       {"none", "gradGamma_surface", "x", gsx},
+  return {{"none", "Gamma", "0", gam},
+          {"none", "gradGamma", "x", ggx},
+          {"none", "gradGamma", "y", ggy},
+          {"none", "gradGamma_surface", "x", gsx},
           {"none", "gradGamma_surface", "y", gsy}};
 }
 
@@ -1492,8 +1525,10 @@ std::vector<Row> compute_c_forms(const Setup& S, const GammaStar& gs, FType f) {
   });
   out.push_back({fn, "divu_C", "0", with_gamma_error(dc)});
   if (g_debug)
-    std::fprintf(stderr, "  C forms (%s): Gamma(x*) table bound %s (check %s), Gamma at the surface %s\n", fn.c_str(),
-                 fmt(gs.max_err, "%.1Qe").c_str(), fmt(gs.check_diff, "%.1Qe").c_str(), fmt(gs.min_gamma, "%.6Qf").c_str());
+    std::fprintf(stderr,
+                 "  C forms (%s): Gamma(x*) table bound %s (check %s), Gamma at the surface %s\n",
+                 fn.c_str(), fmt(gs.max_err, "%.1Qe").c_str(), fmt(gs.check_diff, "%.1Qe").c_str(),
+                 fmt(gs.min_gamma, "%.6Qf").c_str());
   return out;
 }
 
@@ -1527,15 +1562,20 @@ std::vector<Row> compute_fields(const Setup& S, FType f) {
   const Res pmean = S.volume([&](V xi, V eta, V s) { return P(xi, eta) * S.W(xi, eta, s); });
   const Res stdx = S.volume([&](V xi, V eta, V s) { return -P(xi, eta) * S.G_(xi, eta, s) * xi; });
   const Res stdy = S.volume([&](V xi, V eta, V s) { return -P(xi, eta) * S.G_(xi, eta, s) * eta; });
-  const Res surfx = S.surface([&](V xi, V eta, V nx, V, V s) { return P(xi, eta) * S.W(xi, eta, s) * nx; });
-  const Res surfy = S.surface([&](V xi, V eta, V, V ny, V s) { return P(xi, eta) * S.W(xi, eta, s) * ny; });
-  const Res Bx = S.volume([&](V xi, V eta, V s) { return -(P(xi, eta) + p0) * S.G_(xi, eta, s) * xi; });
-  const Res By = S.volume([&](V xi, V eta, V s) { return -(P(xi, eta) + p0) * S.G_(xi, eta, s) * eta; });
+  const Res surfx =
+      S.surface([&](V xi, V eta, V nx, V, V s) { return P(xi, eta) * S.W(xi, eta, s) * nx; });
+  const Res surfy =
+      S.surface([&](V xi, V eta, V, V ny, V s) { return P(xi, eta) * S.W(xi, eta, s) * ny; });
+  const Res Bx =
+      S.volume([&](V xi, V eta, V s) { return -(P(xi, eta) + p0) * S.G_(xi, eta, s) * xi; });
+  const Res By =
+      S.volume([&](V xi, V eta, V s) { return -(P(xi, eta) + p0) * S.G_(xi, eta, s) * eta; });
   const Res raw_vol = S.volume([&](V xi, V eta, V s) { return udotgradW(xi, eta, s, false); });
-  const Res raw_surf =
-      S.surface([&](V xi, V eta, V nx, V ny, V s) { return udotn(xi, eta, nx, ny, false) * S.W(xi, eta, s); });
-  const Res dsurf =
-      S.surface([&](V xi, V eta, V nx, V ny, V s) { return udotn(xi, eta, nx, ny, true) * S.W(xi, eta, s); });
+  const Res raw_surf = S.surface([&](V xi, V eta, V nx, V ny, V s) {
+    return udotn(xi, eta, nx, ny, false) * S.W(xi, eta, s);
+  });
+  const Res dsurf = S.surface(
+      [&](V xi, V eta, V nx, V ny, V s) { return udotn(xi, eta, nx, ny, true) * S.W(xi, eta, s); });
   const Res divB = S.volume([&](V xi, V eta, V s) { return udotgradW(xi, eta, s, true); });
   return {{fn, "p_mean", "0", pmean},
           {fn, "gradp_std", "x", stdx},
@@ -1566,7 +1606,9 @@ std::vector<Row> finish_rows(const std::vector<Row>& rows, const Res& gam) {
     if (r.fields == "none") out.push_back(r);
   for (FType f : {FType::Linear, FType::Quadratic}) {
     const std::string fn = field_name(f);
-    auto put = [&](const std::string& q, const std::string& c) { out.push_back({fn, q, c, find(fn, q, c)}); };
+    auto put = [&](const std::string& q, const std::string& c) {
+      out.push_back({fn, q, c, find(fn, q, c)});
+    };
     put("p_mean", "0");
     for (const char* q : {"gradp_std", "gradp_surface", "gradp_full", "gradp_B"}) {
       put(q, "x");
@@ -1574,7 +1616,8 @@ std::vector<Row> finish_rows(const std::vector<Row>& rows, const Res& gam) {
     }
     out.push_back({fn, "gradp_S", "x", quot(find(fn, "gradp_std", "x"))});
     out.push_back({fn, "gradp_S", "y", quot(find(fn, "gradp_std", "y"))});
-    const bool c_forms = std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.quantity == "divu_C"; });
+    const bool c_forms =
+        std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.quantity == "divu_C"; });
     if (c_forms)
       for (const char* q : {"gradp_C", "gradp_D"}) {
         put(q, "x");
@@ -1644,32 +1687,47 @@ void add_disc_groups(std::vector<Group>& G) {
   const std::vector<double> s10 = {0, 1e-12, 1e-6, 0.01, 0.25, 0.5, 0.9, 0.99, 1, 1.25};
   const std::vector<double> s4 = {0, 0.25, 0.5, 0.99};
   const KernelDef g01 = gaussian(0.1);
-  G.push_back({"drop", "disc centre (0.1,-0.2) R=1 fluid inside, points c+(R-s delta)(cos .7, sin .7)",
+  G.push_back({"drop",
+               "disc centre (0.1,-0.2) R=1 fluid inside, points c+(R-s delta)(cos .7, sin .7)",
                {radial_case("drop", g01, kDrop, 0.7, s10)}});
-  G.push_back({"cavity", "disc centre (0.1,-0.2) R=1 fluid outside, points c+(R+s delta)(cos .7, sin .7)",
+  G.push_back({"cavity",
+               "disc centre (0.1,-0.2) R=1 fluid outside, points c+(R+s delta)(cos .7, sin .7)",
                {radial_case("cavity", g01, cavity, 0.7, s10)}});
-  G.push_back({"drop_wendland", "the drop with wendland_c2 h=0.15",
+  G.push_back({"drop_wendland",
+               "the drop with wendland_c2 h=0.15",
                {radial_case("drop_wendland", {KType::Wendland, 0.15, 2}, kDrop, 0.7, s4)}});
-  G.push_back({"drop_cubic", "the drop with cubic_spline h=0.15",
+  G.push_back({"drop_cubic",
+               "the drop with cubic_spline h=0.15",
                {radial_case("drop_cubic", {KType::Cubic, 0.15, 2}, kDrop, 0.7, s4)}});
-  G.push_back({"drop_tiny_h", "the drop with gaussian b=3, h=1e-6 and h=1e-3",
+  G.push_back({"drop_tiny_h",
+               "the drop with gaussian b=3, h=1e-6 and h=1e-3",
                {radial_case("drop_tiny_h_1e-6", gaussian(1e-6), kDrop, 0.7, {0, 0.5}),
                 radial_case("drop_tiny_h_1e-3", gaussian(1e-3), kDrop, 0.7, {0, 0.5})}});
-  G.push_back({"drop_b1", "the drop with gaussian h=0.1 b=1",
+  G.push_back({"drop_b1",
+               "the drop with gaussian h=0.1 b=1",
                {radial_case("drop_b1", gaussian(0.1, 1), kDrop, 0.7, {0, 0.5, 0.99})}});
-  G.push_back({"drop_b8", "the drop with gaussian h=0.1 b=8",
+  G.push_back({"drop_b8",
+               "the drop with gaussian h=0.1 b=8",
                {radial_case("drop_b8", gaussian(0.1, 8), kDrop, 0.7, {0, 0.5, 0.99})}});
   {
     const double a = 0.7;
     CaseDef c{"drop_h1", gaussian(1), kDrop, {}};
-    for (double t : {0.0, 0.5, 1.0}) c.points.push_back({0.1 + t * std::cos(a), -0.2 + t * std::sin(a)});
+    for (double t : {0.0, 0.5, 1.0})
+      c.points.push_back({0.1 + t * std::cos(a), -0.2 + t * std::sin(a)});
     G.push_back({"drop_h1", "the drop with gaussian h=1 b=3 (support covers the whole drop)", {c}});
   }
-  G.push_back({"small_drop", "discs smaller than the support: centre (0,0) R=0.2 and R=0.05, gaussian h=0.1 b=3",
-               {CaseDef{"small_drop", g01, disc(0, 0, 0.2, true),
-                        {{0, 0}, {0.05, 0.03}, {0.2 * std::cos(1.0), 0.2 * std::sin(1.0)},
+  G.push_back({"small_drop",
+               "discs smaller than the support: centre (0,0) R=0.2 and R=0.05, gaussian h=0.1 b=3",
+               {CaseDef{"small_drop",
+                        g01,
+                        disc(0, 0, 0.2, true),
+                        {{0, 0},
+                         {0.05, 0.03},
+                         {0.2 * std::cos(1.0), 0.2 * std::sin(1.0)},
                          {0.19 * std::cos(1.0), 0.19 * std::sin(1.0)}}},
-                CaseDef{"tiny_drop", g01, disc(0, 0, 0.05, true),
+                CaseDef{"tiny_drop",
+                        g01,
+                        disc(0, 0, 0.05, true),
                         {{0, 0}, {0.01, -0.02}, {0.05 * std::cos(2.0), 0.05 * std::sin(2.0)}}}}});
 }
 
@@ -1687,21 +1745,42 @@ void add_polygon_groups(std::vector<Group>& G) {
     c.points.push_back({0, 1});
     c.points.push_back({0, 1 - 0.5 * d01});
     c.points.push_back({1 - 0.3 * d01, 1 - 0.8 * d01});
-    G.push_back({"square", "polygon square [-1,1]^2, gaussian h=0.1 b=3: vertex, diagonal, edge", {c}});
+    G.push_back(
+        {"square", "polygon square [-1,1]^2, gaussian h=0.1 b=3: vertex, diagonal, edge", {c}});
   }
   {
     const double t = 5 * std::tan(2.5 * kDeg);
-    G.push_back({"wedge5", "polygon (0,0),(5,-5 tan 2.5deg),(5,5 tan 2.5deg): interior angle 5 deg at the origin",
-                 {CaseDef{"wedge5", g01, polygon({{0, 0}, {5, -t}, {5, t}}),
-                          {{0, 0}, {0.01 * d01, 0}, {0.5 * d01, 0}, {0.5 * d01, 0.01 * d01}}}}});
-    G.push_back({"wedge355", "polygon with interior angle 355 deg at the origin (square [-5,5]^2 minus a 5 deg wedge)",
-                 {CaseDef{"wedge355", g01, polygon({{0, 0}, {5, t}, {5, 5}, {-5, 5}, {-5, -5}, {5, -5}, {5, -t}}),
-                          {{0, 0}, {-0.01 * d01, 0}, {-0.5 * d01, 0}, {0.5 * d01, 0.1 * d01}, {0.5 * d01, -0.1 * d01}}}}});
+    G.push_back(
+        {"wedge5",
+         "polygon (0,0),(5,-5 tan 2.5deg),(5,5 tan 2.5deg): interior angle 5 deg at the origin",
+         {CaseDef{"wedge5",
+                  g01,
+                  polygon({{0, 0}, {5, -t}, {5, t}}),
+                  {{0, 0}, {0.01 * d01, 0}, {0.5 * d01, 0}, {0.5 * d01, 0.01 * d01}}}}});
+    G.push_back(
+        {"wedge355",
+         "polygon with interior angle 355 deg at the origin (square [-5,5]^2 minus a 5 deg wedge)",
+         {CaseDef{"wedge355",
+                  g01,
+                  polygon({{0, 0}, {5, t}, {5, 5}, {-5, 5}, {-5, -5}, {5, -5}, {5, -t}}),
+                  {{0, 0},
+                   {-0.01 * d01, 0},
+                   {-0.5 * d01, 0},
+                   {0.5 * d01, 0.1 * d01},
+                   {0.5 * d01, -0.1 * d01}}}}});
   }
-  G.push_back({"slab_thin", "polygon rectangle [-3,3]x[-0.02,0] (thickness 0.2 h), gaussian h=0.1 b=3",
-               {CaseDef{"slab_thin", g01, rectangle(-3, 3, -0.02, 0), {{0.1, -0.01}, {0.1, 0}, {0.1, -0.02}, {0.1, -0.005}}}}});
-  G.push_back({"slab", "polygon rectangle [-3,3]x[-0.4,0] (thinner than 2 delta), gaussian h=0.1 b=3",
-               {CaseDef{"slab", g01, rectangle(-3, 3, -0.4, 0), {{0.1, -0.2}, {0.1, -0.05}, {0.1, 0}, {0.1, -0.4}}}}});
+  G.push_back({"slab_thin",
+               "polygon rectangle [-3,3]x[-0.02,0] (thickness 0.2 h), gaussian h=0.1 b=3",
+               {CaseDef{"slab_thin",
+                        g01,
+                        rectangle(-3, 3, -0.02, 0),
+                        {{0.1, -0.01}, {0.1, 0}, {0.1, -0.02}, {0.1, -0.005}}}}});
+  G.push_back({"slab",
+               "polygon rectangle [-3,3]x[-0.4,0] (thinner than 2 delta), gaussian h=0.1 b=3",
+               {CaseDef{"slab",
+                        g01,
+                        rectangle(-3, 3, -0.4, 0),
+                        {{0.1, -0.2}, {0.1, -0.05}, {0.1, 0}, {0.1, -0.4}}}}});
 }
 
 // Waves: y = 0.04 sin(10 x + 0.3) with two h and a point with four crossings; a wave far taller
@@ -1714,9 +1793,16 @@ void add_wave_groups(std::vector<Group>& G) {
     for (double h : {0.1, 0.02}) {
       const KernelDef kd = gaussian(h);
       const double d = kd.delta();
-      const double xs = 0.2, xc = (std::numbers::pi / 2 - phi) / k, xt = (3 * std::numbers::pi / 2 - phi) / k;
-      cs.push_back({h == 0.1 ? "wave_h0.1" : "wave_h0.02", kd, wave(A, k, phi),
-                    {{xs, ys(xs)}, {xs, ys(xs) - 0.5 * d}, {xc, ys(xc)}, {xc, ys(xc) - 0.1 * d}, {xt, ys(xt)},
+      const double xs = 0.2, xc = (std::numbers::pi / 2 - phi) / k,
+                   xt = (3 * std::numbers::pi / 2 - phi) / k;
+      cs.push_back({h == 0.1 ? "wave_h0.1" : "wave_h0.02",
+                    kd,
+                    wave(A, k, phi),
+                    {{xs, ys(xs)},
+                     {xs, ys(xs) - 0.5 * d},
+                     {xc, ys(xc)},
+                     {xc, ys(xc) - 0.1 * d},
+                     {xt, ys(xt)},
                      {xt, ys(xt) - d}}});
     }
     // With A << delta the points above cross the support circle only
@@ -1725,10 +1811,12 @@ void add_wave_groups(std::vector<Group>& G) {
     {
       const KernelDef kd = gaussian(0.1);
       const double xc = (std::numbers::pi / 2 - phi) / k;
-      cs.push_back({"wave_h0.1_4crossings", kd, wave(A, k, phi), {{xc, ys(xc) - 1.002 * kd.delta()}}});
+      cs.push_back(
+          {"wave_h0.1_4crossings", kd, wave(A, k, phi), {{xc, ys(xc) - 1.002 * kd.delta()}}});
     }
     G.push_back({"wave",
-                 "wave y = 0.04 sin(10 x + 0.3) fluid below, gaussian b=3 h=0.1 and h=0.02 (+ one point with four "
+                 "wave y = 0.04 sin(10 x + 0.3) fluid below, gaussian b=3 h=0.1 and h=0.02 (+ one "
+                 "point with four "
                  "crossings)",
                  cs});
   }
@@ -1757,13 +1845,16 @@ void add_bench_group(std::vector<Group>& G) {
     // x = 0.2 (vertical distance d). Written with --out to a scratch directory and kept as
     // reference_data/bench_curved_gaussian_h0.1_b3.csv (tools/reference/BENCH.md).
     const double A = 0.04, k = 10, phi = 0.3, h = 0.1, a = 0.7, xw = 0.2;
-    CaseDef dc{"bench_drop", gaussian(h), kDrop, {}, true}, wc{"bench_wave", gaussian(h), wave(A, k, phi), {}, true};
+    CaseDef dc{"bench_drop", gaussian(h), kDrop, {}, true},
+        wc{"bench_wave", gaussian(h), wave(A, k, phi), {}, true};
     for (double dh : {0.0, 0.5, 1.0, 2.0, 2.99}) {
       const double r = 1 - dh * h;
       dc.points.push_back({0.1 + r * std::cos(a), -0.2 + r * std::sin(a)});
       wc.points.push_back({xw, A * std::sin(k * xw + phi) - dh * h});
     }
-    G.push_back({"bench", "work-precision study (issue 6): drop and wave points at d/h 0, 0.5, 1, 2, 2.99", {dc, wc}});
+    G.push_back({"bench",
+                 "work-precision study: drop and wave points at d/h 0, 0.5, 1, 2, 2.99",
+                 {dc, wc}});
   }
 }
 
@@ -1861,7 +1952,10 @@ std::string surface_json(const SurfaceDef& s) {
   std::string j;
   switch (s.type) {
     case SType::Disc:
-      j.append("{\"type\": \"disc\", \"center\": [").append(fmt17(s.cx)).append(", ").append(fmt17(s.cy));
+      j.append("{\"type\": \"disc\", \"center\": [")
+          .append(fmt17(s.cx))
+          .append(", ")
+          .append(fmt17(s.cy));
       j.append("], \"radius\": ").append(fmt17(s.radius)).append(", \"fluid\": \"");
       j.append(s.inside ? "inside" : "outside").append("\"}");
       break;
@@ -1869,12 +1963,18 @@ std::string surface_json(const SurfaceDef& s) {
       j.append("{\"type\": \"polygon\", \"vertices\": [");
       for (std::size_t i = 0; i < s.vertices.size(); ++i) {
         if (i) j.append(", ");
-        j.append("[").append(fmt17(s.vertices[i][0])).append(", ").append(fmt17(s.vertices[i][1])).append("]");
+        j.append("[")
+            .append(fmt17(s.vertices[i][0]))
+            .append(", ")
+            .append(fmt17(s.vertices[i][1]))
+            .append("]");
       }
       j.append("]}");
       break;
     case SType::Wave:
-      j.append("{\"type\": \"wave\", \"amplitude\": ").append(fmt17(s.A)).append(", \"wavenumber\": ");
+      j.append("{\"type\": \"wave\", \"amplitude\": ")
+          .append(fmt17(s.A))
+          .append(", \"wavenumber\": ");
       j.append(fmt17(s.k)).append(", \"phase\": ").append(fmt17(s.phi)).append("}");
       break;
   }
@@ -1887,13 +1987,21 @@ std::string cases_json(const std::vector<Group>& groups) {
     for (const CaseDef& c : g.cases) {
       if (!first) j.append(",\n");
       first = false;
-      j.append("  {\"case\": \"").append(c.name).append("\", \"group\": \"").append(g.name).append("\",\n");
+      j.append("  {\"case\": \"")
+          .append(c.name)
+          .append("\", \"group\": \"")
+          .append(g.name)
+          .append("\",\n");
       j.append("   \"kernel\": ").append(kernel_json(c.kernel)).append(",\n");
       j.append("   \"surface\": ").append(surface_json(c.surface)).append(",\n");
       j.append("   \"points\": [");
       for (std::size_t i = 0; i < c.points.size(); ++i) {
         if (i) j.append(", ");
-        j.append("[").append(fmt17(c.points[i][0])).append(", ").append(fmt17(c.points[i][1])).append("]");
+        j.append("[")
+            .append(fmt17(c.points[i][0]))
+            .append(", ")
+            .append(fmt17(c.points[i][1]))
+            .append("]");
       }
       j.append("]}");
     }
@@ -1902,7 +2010,7 @@ std::string cases_json(const std::vector<Group>& groups) {
 
 std::string g_extra_args;  // non-default options, echoed in the "# command:" header line
 std::string g_out_dir = "reference_data";
-int g_only_point = -1;  // development aid
+int g_only_point = -1;    // development aid
 std::string g_only_case;  // development aid
 
 // What one task (a point's geometry, linear or quadratic rows) adds to its group's file: its rows
@@ -1910,8 +2018,9 @@ std::string g_only_case;  // development aid
 struct TaskResult {
   std::vector<Row> rows;
   R drop_check = 0, table_check = 0;  // a drop: table - strip Gamma(x) at x; the table's own check
-  R line_check = 0, line_err = 0;     // a wave or a polygon: vertical lines - strip Gamma(x) at x; estimate
-  R line_spot = 0;                    // the largest |long double - float128| Gamma(x*) of the spot checks
+  R line_check = 0,
+    line_err = 0;   // a wave or a polygon: vertical lines - strip Gamma(x) at x; estimate
+  R line_spot = 0;  // the largest |long double - float128| Gamma(x*) of the spot checks
   long line_nodes = 0, line_spots = 0;
 };
 
@@ -1938,7 +2047,8 @@ void line_star_c_forms(const Setup& SC, const LineStar& gs, int kind, TaskResult
 }
 
 void wave_c_forms(const Setup& S, int kind, TaskResult& r) {
-  if (S.K.type != KType::Gaussian) throw std::logic_error("the wave's c_forms need the Gaussian (erf columns)");
+  if (S.K.type != KType::Gaussian)
+    throw std::logic_error("the wave's c_forms need the Gaussian (erf columns)");
   Setup SC = S;
   SC.add_wave_offset();
   SC.tol_outer = g_wave_c_tol.outer;
@@ -1951,8 +2061,8 @@ void wave_c_forms(const Setup& S, int kind, TaskResult& r) {
                  "%ld spot checks within "
                  "%s (the legacy piece rule at those nodes: within %s)\n",
                  gs.memo.size(), fmt(gs.max_err, "%.1Qe").c_str(),
-                 fmt(gs.min_gamma, "%.6Qf").c_str(), gs.spots,
-                 fmt(gs.spot_diff, "%.1Qe").c_str(), fmt(gs.legacy_spot_diff, "%.1Qe").c_str());
+                 fmt(gs.min_gamma, "%.6Qf").c_str(), gs.spots, fmt(gs.spot_diff, "%.1Qe").c_str(),
+                 fmt(gs.legacy_spot_diff, "%.1Qe").c_str());
 }
 
 void polygon_c_forms(const Setup& S, int kind, TaskResult& r) {
@@ -1969,8 +2079,7 @@ void polygon_c_forms(const Setup& S, int kind, TaskResult& r) {
                  "  polygon C forms: %zu Gamma(x*) nodes (%.1f s), largest estimate %s, "
                  "smallest Gamma %s, %ld spot checks within %s; levels:",
                  gs.memo.size(), gs.seconds, fmt(gs.max_err, "%.1Qe").c_str(),
-                 fmt(gs.min_gamma, "%.6Qf").c_str(), gs.spots,
-                 fmt(gs.spot_diff, "%.1Qe").c_str());
+                 fmt(gs.min_gamma, "%.6Qf").c_str(), gs.spots, fmt(gs.spot_diff, "%.1Qe").c_str());
     for (std::size_t l = 0; l < gs.level_count.size(); ++l)
       if (gs.level_count[l]) std::fprintf(stderr, " %zu:%ld", l, gs.level_count[l]);
     std::fprintf(stderr, "\n");
@@ -2001,7 +2110,8 @@ TaskResult run_task(const Group& grp, const GroupTask& T) {
   const CaseDef& c = grp.cases[T.ci];
   const Setup S(c.kernel, c.surface, c.points[T.pi][0], c.points[T.pi][1]);
   TaskResult r;
-  r.rows = T.kind == 0 ? compute_geo(S) : compute_fields(S, T.kind == 1 ? FType::Linear : FType::Quadratic);
+  r.rows = T.kind == 0 ? compute_geo(S)
+                       : compute_fields(S, T.kind == 1 ? FType::Linear : FType::Quadratic);
   if (!c.c_forms) return r;
   if (c.surface.type == SType::Wave)
     wave_c_forms(S, T.kind, r);
@@ -2046,10 +2156,14 @@ void write_drop_star_check(std::FILE* fp, const Group& grp, const std::vector<Ta
         fmt(max_star, "%.2Qe").c_str());
   else if (any_disc_c)
     std::fprintf(fp,
-                 "# gamma_star check: the C forms (gradp_C, gradp_D, divu_C; cases with them only) take Gamma(x*) "
-                 "from a %d-term Chebyshev series in sqrt(delta - depth) of the 1-D radial integral of 1 - Gamma "
-                 "(DiscGammaStar, CURVED_SPEC.md); against that integral at %d other depths it differs by at most "
-                 "%s; at every point of those cases inside the drop (as rounded to double) it differs from the 2-D strip "
+                 "# gamma_star check: the C forms (gradp_C, gradp_D, divu_C; cases with them only) "
+                 "take Gamma(x*) "
+                 "from a %d-term Chebyshev series in sqrt(delta - depth) of the 1-D radial "
+                 "integral of 1 - Gamma "
+                 "(DiscGammaStar, CURVED_SPEC.md); against that integral at %d other depths it "
+                 "differs by at most "
+                 "%s; at every point of those cases inside the drop (as rounded to double) it "
+                 "differs from the 2-D strip "
                  "Gamma(x) above by at most %s\n",
                  DiscGammaStar::n_terms, DiscGammaStar::n_check, fmt(max_table, "%.2Qe").c_str(),
                  fmt(max_star, "%.2Qe").c_str());
@@ -2074,16 +2188,23 @@ LineStarSummary summarise_line_stars(const std::vector<TaskResult>& res) {
 
 void write_wave_star_check(std::FILE* fp, const LineStarSummary& s) {
   std::fprintf(fp,
-               "# wave gamma_star check: the wave's C forms take Gamma(x*) at every node from a 1-D tanh-sinh "
-               "in long double (tolerance %.0Le; float128 cost 30x more) of closed-form erf columns over the dry "
-               "part of x*'s support (WaveGammaStar, CURVED_SPEC.md), %ld distinct nodes; their nested integrals in "
-               "float128 at tolerances outer %s inner %s, split on the lower offset curve (its cusps, the crests' "
-               "verticals, its crossings with the support circle); largest Gamma(x*) estimate %s; at %ld nodes "
-               "(every 256th) the same algorithm in float128 (tolerance %s) differs by at most %s; at every point of "
+               "# wave gamma_star check: the wave's C forms take Gamma(x*) at every node from a "
+               "1-D tanh-sinh "
+               "in long double (tolerance %.0Le; float128 cost 30x more) of closed-form erf "
+               "columns over the dry "
+               "part of x*'s support (WaveGammaStar, CURVED_SPEC.md), %ld distinct nodes; their "
+               "nested integrals in "
+               "float128 at tolerances outer %s inner %s, split on the lower offset curve (its "
+               "cusps, the crests' "
+               "verticals, its crossings with the support circle); largest Gamma(x*) estimate %s; "
+               "at %ld nodes "
+               "(every 256th) the same algorithm in float128 (tolerance %s) differs by at most %s; "
+               "at every point of "
                "those cases Gamma(x*) differs from the 2-D strip Gamma(x) above by at most %s\n",
                g_wave_c_tol.gamma_ld, s.nodes, fmt(g_wave_c_tol.outer, "%.0Qe").c_str(),
                fmt(g_wave_c_tol.inner, "%.0Qe").c_str(), fmt(s.err, "%.1Qe").c_str(), s.spots,
-               fmt(g_wave_c_tol.gamma, "%.0Qe").c_str(), fmt(s.spot, "%.1Qe").c_str(), fmt(s.check, "%.2Qe").c_str());
+               fmt(g_wave_c_tol.gamma, "%.0Qe").c_str(), fmt(s.spot, "%.1Qe").c_str(),
+               fmt(s.check, "%.2Qe").c_str());
 }
 
 void write_polygon_star_check(std::FILE* fp, const LineStarSummary& s) {
@@ -2132,7 +2253,8 @@ struct GroupRow {
 std::vector<GroupRow> group_rows(const Group& grp, const std::vector<GroupTask>& tasks,
                                  const std::vector<TaskResult>& res, R& maxerr, R& max_eq16) {
   std::vector<GroupRow> out;
-  for (std::size_t t = 0; t < tasks.size(); t += 3) {  // a point's geometry, linear, quadratic tasks
+  for (std::size_t t = 0; t < tasks.size();
+       t += 3) {  // a point's geometry, linear, quadratic tasks
     std::vector<Row> all = res[t].rows;
     all.insert(all.end(), res[t + 1].rows.begin(), res[t + 1].rows.end());
     all.insert(all.end(), res[t + 2].rows.begin(), res[t + 2].rows.end());
@@ -2142,7 +2264,8 @@ std::vector<GroupRow> group_rows(const Group& grp, const std::vector<GroupTask>&
       maxerr = std::max(maxerr, r.r.err);
     }
     const std::vector<Row>& geo = res[t].rows;
-    for (int c = 0; c < 2; ++c) max_eq16 = std::max(max_eq16, R(abs(geo[1 + c].r.val - geo[3 + c].r.val)));
+    for (int c = 0; c < 2; ++c)
+      max_eq16 = std::max(max_eq16, R(abs(geo[1 + c].r.val - geo[3 + c].r.val)));
   }
   return out;
 }
@@ -2157,40 +2280,55 @@ int write_group(const Group& grp, int threads, const std::vector<GroupTask>& tas
     std::fprintf(stderr, "cannot write %s\n", path.c_str());
     return 1;
   }
-  std::fprintf(fp, "# what: curved/composite free-surface reference values for fsq (issue 4), group %s: %s\n",
+  std::fprintf(fp, "# what: curved/composite free-surface reference values for fsq, group %s: %s\n",
                grp.name.c_str(), grp.what.c_str());
   std::fprintf(fp,
-               "# how: vertical strips (outer xi = x*-x0, inner eta = y*-y0 over the exact fluid intervals of each "
-               "support chord), nested Boost tanh_sinh in boost::multiprecision::float128, outer split at the "
-               "crossings of the free surface with the support circle (and the q=1 circle), polygon vertices, disc "
-               "extremes, xi=+-delta (and xi=0, +-h for the polynomial kernels), inner split at eta=0 / the q=1 circle "
-               "(polynomial kernels); surface integrals along the parametrised free surface; tolerances outer %s "
-               "inner %s (relative); independent of lib/ (tools/reference/CURVED_SPEC.md); points and surfaces in "
+               "# how: vertical strips (outer xi = x*-x0, inner eta = y*-y0 over the exact fluid "
+               "intervals of each "
+               "support chord), nested Boost tanh_sinh in boost::multiprecision::float128, outer "
+               "split at the "
+               "crossings of the free surface with the support circle (and the q=1 circle), "
+               "polygon vertices, disc "
+               "extremes, xi=+-delta (and xi=0, +-h for the polynomial kernels), inner split at "
+               "eta=0 / the q=1 circle "
+               "(polynomial kernels); surface integrals along the parametrised free surface; "
+               "tolerances outer %s "
+               "inner %s (relative); independent of lib/ (tools/reference/CURVED_SPEC.md); points "
+               "and surfaces in "
                "reference_data/curved_cases.json (the doubles used); b column = delta/h\n",
                fmt(g_tol.outer, "%.0Qe").c_str(), fmt(g_tol.inner, "%.0Qe").c_str());
-  std::fprintf(fp, "# command: nice -n 10 build/release/tools/reference/fsq_curved_reference --group %s --threads %d%s\n",
+  std::fprintf(fp,
+               "# command: nice -n 10 build/release/tools/reference/fsq_curved_reference --group "
+               "%s --threads %d%s\n",
                grp.name.c_str(), threads, g_extra_args.c_str());
   std::fprintf(fp,
-               "# precision: largest error estimate over the file %s (absolute; per value: outer tanh-sinh estimate "
-               "+ piece length x largest inner estimate, summed over pieces; pessimistic: |I_k - I_{k-1}|); largest "
+               "# precision: largest error estimate over the file %s (absolute; per value: outer "
+               "tanh-sinh estimate "
+               "+ piece length x largest inner estimate, summed over pieces; pessimistic: |I_k - "
+               "I_{k-1}|); largest "
                "|gradGamma - gradGamma_surface| (eq. 16, two independent integrals) %s\n",
                fmt(maxerr, "%.2Qe").c_str(), fmt(max_eq16, "%.2Qe").c_str());
   write_drop_star_check(fp, grp, res);
   if (any_c_forms(grp, SType::Wave)) write_wave_star_check(fp, summarise_line_stars(res));
   if (any_c_forms(grp, SType::Polygon)) write_polygon_star_check(fp, summarise_line_stars(res));
-  std::fprintf(fp, "# run time: %.0f s wall on %d threads (2-core shared machine, Release, GCC 12)\n", elapsed, threads);
+  std::fprintf(fp,
+               "# run time: %.0f s wall on %d threads (2-core shared machine, Release, GCC 12)\n",
+               elapsed, threads);
   std::fprintf(fp, "case,kernel,h,b,fields,x,y,quantity,component,value,error\n");
   for (const GroupRow& o : out) {
     const KernelDef& k = o.c->kernel;
     const double bcol = k.type == KType::Gaussian ? k.b : 2.0;
-    std::fprintf(fp, "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n", o.c->name.c_str(), kernel_name(k.type), shortest(k.h).c_str(),
-                 shortest(bcol).c_str(), o.row.fields.c_str(), fmt17(o.c->points[o.pi][0]).c_str(),
-                 fmt17(o.c->points[o.pi][1]).c_str(), o.row.quantity.c_str(), o.row.component.c_str(),
-                 csv_value(o.row.r.val == 0 ? R(0) : o.row.r.val).c_str(), csv_error(o.row.r.err).c_str());
+    std::fprintf(fp, "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n", o.c->name.c_str(), kernel_name(k.type),
+                 shortest(k.h).c_str(), shortest(bcol).c_str(), o.row.fields.c_str(),
+                 fmt17(o.c->points[o.pi][0]).c_str(), fmt17(o.c->points[o.pi][1]).c_str(),
+                 o.row.quantity.c_str(), o.row.component.c_str(),
+                 csv_value(o.row.r.val == 0 ? R(0) : o.row.r.val).c_str(),
+                 csv_error(o.row.r.err).c_str());
   }
   std::fclose(fp);
-  std::fprintf(stderr, "[%s] wrote %s: %.1f s, max error estimate %s, max |eq. 16 difference| %s\n", grp.name.c_str(),
-               path.c_str(), elapsed, fmt(maxerr, "%.2Qe").c_str(), fmt(max_eq16, "%.2Qe").c_str());
+  std::fprintf(stderr, "[%s] wrote %s: %.1f s, max error estimate %s, max |eq. 16 difference| %s\n",
+               grp.name.c_str(), path.c_str(), elapsed, fmt(maxerr, "%.2Qe").c_str(),
+               fmt(max_eq16, "%.2Qe").c_str());
   return 0;
 }
 
@@ -2200,7 +2338,8 @@ int run_group(const Group& grp, int threads) {
   std::vector<GroupTask> tasks;
   for (int ci = 0; ci < static_cast<int>(grp.cases.size()); ++ci)
     for (int pi = 0; pi < static_cast<int>(grp.cases[ci].points.size()); ++pi)
-      if ((g_only_point < 0 || pi == g_only_point) && (g_only_case.empty() || grp.cases[ci].name == g_only_case))
+      if ((g_only_point < 0 || pi == g_only_point) &&
+          (g_only_case.empty() || grp.cases[ci].name == g_only_case))
         for (int kind = 0; kind < 3; ++kind) tasks.push_back({ci, pi, kind});
   const int nt = static_cast<int>(tasks.size());
   std::vector<TaskResult> res(nt);
@@ -2211,8 +2350,9 @@ int run_group(const Group& grp, int threads) {
     const GroupTask& T = tasks[t];
     res[t] = run_task(grp, T);
     std::fprintf(stderr, "[%s]   %s point %d %s done in %.1f s (%.1f s)\n", grp.name.c_str(),
-                 grp.cases[T.ci].name.c_str(), T.pi, T.kind == 0 ? "geometry" : (T.kind == 1 ? "linear" : "quadratic"),
-                 now_s() - ts, now_s() - t0);
+                 grp.cases[T.ci].name.c_str(), T.pi,
+                 T.kind == 0 ? "geometry" : (T.kind == 1 ? "linear" : "quadratic"), now_s() - ts,
+                 now_s() - t0);
   }
   return write_group(grp, threads, tasks, res, now_s() - t0);
 }
@@ -2234,8 +2374,9 @@ int write_json(const std::vector<Group>& groups) {
 // near a drop and a cavity of radius 2 delta = 6 (surface point (0, 0), inward normal -y) and
 // along the bisector (-y) of 90 and 270 degree corners with their vertex at (0, 0); the flat
 // curve as a square [-1000, 1000] x [-1000, 0] (its other sides are beyond every support, so
-// within the support it is the flat surface y = 0). Curves in fsq's order (lib/fsq/paper/figures.cpp):
-// panel 3 flat, drop, cavity; panel 4 flat, 90, 270 degrees (the flat curve computed once).
+// within the support it is the flat surface y = 0). Curves in fsq's order
+// (lib/fsq/paper/figures.cpp): panel 3 flat, drop, cavity; panel 4 flat, 90, 270 degrees (the flat
+// curve computed once).
 // ------------------------------------------------------------------------------------------
 struct Fig3Curve {
   int panel;
@@ -2251,7 +2392,9 @@ std::string geometry_words(const SurfaceDef& s) {
     return std::string(buf);
   };
   // appends, not "literal" + std::string: GCC 12 warns falsely (-Wrestrict) there
-  auto pt = [&](double x, double y) { return std::string("(").append(g(x)).append(", ").append(g(y)).append(")"); };
+  auto pt = [&](double x, double y) {
+    return std::string("(").append(g(x)).append(", ").append(g(y)).append(")");
+  };
   if (s.type == SType::Disc)
     return std::string("disc centre ")
         .append(pt(s.cx, s.cy))
@@ -2269,12 +2412,9 @@ std::vector<Fig3Curve> fig3_curves() {
   const SurfaceDef c90 = polygon({{0, 0}, {-far, -far}, {far, -far}});
   const SurfaceDef c270 = polygon({{0, 0}, {-far, far}, {-far, -far}, {far, -far}, {far, far}});
   const SurfaceDef flat = rectangle(-1000, 1000, -1000, 0);
-  return {{3, "flat", flat},
-          {3, geometry_words(drop), drop},
-          {3, geometry_words(cavity), cavity},
-          {4, "flat", flat, 0},
-          {4, geometry_words(c90), c90},
-          {4, geometry_words(c270), c270}};
+  return {
+      {3, "flat", flat},    {3, geometry_words(drop), drop}, {3, geometry_words(cavity), cavity},
+      {4, "flat", flat, 0}, {4, geometry_words(c90), c90},   {4, geometry_words(c270), c270}};
 }
 
 // fig03_curved_reference.csv: the header, one '# curve k' line per curve, the rows.
@@ -2289,43 +2429,59 @@ int write_fig3(const std::vector<Fig3Curve>& curves, const std::vector<double>& 
     std::fprintf(stderr, "cannot write %s\n", path.c_str());
     return 1;
   }
+  std::fprintf(
+      fp,
+      "# what: independent high-precision reference for fsq's Fig. 3 curves, lower row: Gamma near "
+      "a drop, a cavity and corners (Colagrossi, Antuono & Le Touze, Phys. Rev. E 79, 056701 "
+      "(2009), Fig. 3); "
+      "the upper row is fig03_reference.csv\n");
   std::fprintf(fp,
-               "# what: independent high-precision reference for fsq's Fig. 3 curves (issue 3), lower row: Gamma near "
-               "a drop, a cavity and corners (Colagrossi, Antuono & Le Touze, Phys. Rev. E 79, 056701 (2009), Fig. 3); "
-               "the upper row is fig03_reference.csv\n");
-  std::fprintf(fp,
-               "# geometry: points x = (0, -|y|), |y| = %s * i / %d (i = 0..%d, in double, as fsq computes them; d = "
-               "delta = 3 is the last); drop and cavity: the disc R = 6 = 2 delta touching (0, 0), fluid inside / "
-               "outside, x runs along the inward normal; corners: vertex (0, 0), fluid below, x runs along the "
-               "bisector, the far sides beyond every support; flat: the square [-1000, 1000] x [-1000, 0] (the "
+               "# geometry: points x = (0, -|y|), |y| = %s * i / %d (i = 0..%d, in double, as fsq "
+               "computes them; d = "
+               "delta = 3 is the last); drop and cavity: the disc R = 6 = 2 delta touching (0, 0), "
+               "fluid inside / "
+               "outside, x runs along the inward normal; corners: vertex (0, 0), fluid below, x "
+               "runs along the "
+               "bisector, the far sides beyond every support; flat: the square [-1000, 1000] x "
+               "[-1000, 0] (the "
                "flat surface y = 0 within every support), its values written for both panels\n",
                shortest(extent).c_str(), points - 1, points - 1);
+  std::fprintf(
+      fp,
+      "# how: tools/reference/fsq_curved_reference (no lib/ code, tools/reference/CURVED_SPEC.md): "
+      "vertical "
+      "strips over the exact fluid intervals of each support chord, nested Boost tanh_sinh in "
+      "boost::multiprecision::float128, tolerances outer %s inner %s; run time %.0f s wall on %d "
+      "threads "
+      "(values do not depend on the thread count)\n",
+      fmt(g_tol.outer, "%.0Qe").c_str(), fmt(g_tol.inner, "%.0Qe").c_str(), elapsed, threads);
   std::fprintf(fp,
-               "# how: tools/reference/fsq_curved_reference (no lib/ code, tools/reference/CURVED_SPEC.md): vertical "
-               "strips over the exact fluid intervals of each support chord, nested Boost tanh_sinh in "
-               "boost::multiprecision::float128, tolerances outer %s inner %s; run time %.0f s wall on %d threads "
-               "(values do not depend on the thread count)\n",
-               fmt(g_tol.outer, "%.0Qe").c_str(), fmt(g_tol.inner, "%.0Qe").c_str(), elapsed, threads);
-  std::fprintf(fp, "# command: nice -n 10 build/release/tools/reference/fsq_curved_reference --figure3 --points %d --threads %d%s\n",
+               "# command: nice -n 10 build/release/tools/reference/fsq_curved_reference --figure3 "
+               "--points %d --threads %d%s\n",
                points, threads, g_extra_args.c_str());
-  std::fprintf(fp, "# precision: largest error estimate %s absolute (Gamma <= 1: also relative to each curve's scale)\n",
+  std::fprintf(fp,
+               "# precision: largest error estimate %s absolute (Gamma <= 1: also relative to each "
+               "curve's scale)\n",
                fmt(maxerr, "%.1Qe").c_str());
-  std::fprintf(fp, "# layout: one '# curve k' line per curve, then rows curve,abs_y,value,error (all curves)\n");
+  std::fprintf(
+      fp,
+      "# layout: one '# curve k' line per curve, then rows curve,abs_y,value,error (all curves)\n");
   for (std::size_t c = 0; c < curves.size(); ++c)
     std::fprintf(fp,
-                 "# curve %zu: panel %d | quantity=Gamma | component=0 | field=- | kernel=gaussian (B1) | h=1 | b=3 | "
+                 "# curve %zu: panel %d | quantity=Gamma | component=0 | field=- | kernel=gaussian "
+                 "(B1) | h=1 | b=3 | "
                  "delta=3 | surface=%s | abs_y in [0, %s] | points=%d\n",
                  c, curves[c].panel, curves[c].geometry.c_str(), shortest(extent).c_str(), points);
   std::fprintf(fp, "curve,abs_y,value,error\n");
   for (std::size_t c = 0; c < curves.size(); ++c)
     for (int i = 0; i < points; ++i) {
       const Res& r = res[c * std::size_t(points) + std::size_t(i)];
-      std::fprintf(fp, "%zu,%s,%s,%s\n", c, fmt17(abs_y[std::size_t(i)]).c_str(), csv_value(r.val).c_str(),
-                   csv_error(r.err).c_str());
+      std::fprintf(fp, "%zu,%s,%s,%s\n", c, fmt17(abs_y[std::size_t(i)]).c_str(),
+                   csv_value(r.val).c_str(), csv_error(r.err).c_str());
     }
   std::fclose(fp);
-  std::fprintf(stderr, "wrote %s: %d points x %zu curves, %.1f s, max error estimate %s\n", path.c_str(), points,
-               curves.size(), elapsed, fmt(maxerr, "%.2Qe").c_str());
+  std::fprintf(stderr, "wrote %s: %d points x %zu curves, %.1f s, max error estimate %s\n",
+               path.c_str(), points, curves.size(), elapsed, fmt(maxerr, "%.2Qe").c_str());
   return 0;
 }
 
@@ -2352,7 +2508,8 @@ std::vector<Res> fig3_values(const KernelDef& k, const std::vector<Fig3Curve>& c
   for (std::size_t c = 0; c < curves.size(); ++c)
     if (curves[c].same_as >= 0)
       for (int i = 0; i < points; ++i)
-        res[c * std::size_t(points) + std::size_t(i)] = res[std::size_t(curves[c].same_as * points + i)];
+        res[c * std::size_t(points) + std::size_t(i)] =
+            res[std::size_t(curves[c].same_as * points + i)];
   return res;
 }
 
@@ -2374,7 +2531,8 @@ int run_fig3(int points, int threads) {
 struct Check {
   R worst = 0;
   void report(const std::string& what, const R& diff, const R& est) {
-    std::printf("  %-72s %s  (err est %s)\n", what.c_str(), fmt(diff, "%+.3Qe").c_str(), fmt(est, "%.1Qe").c_str());
+    std::printf("  %-72s %s  (err est %s)\n", what.c_str(), fmt(diff, "%+.3Qe").c_str(),
+                fmt(est, "%.1Qe").c_str());
     std::fflush(stdout);
     worst = std::max(worst, R(abs(diff)));
   }
@@ -2444,7 +2602,8 @@ void check_flat(const std::string& flat_csv, Check& chk) {
             const R unit = pow(R(10), floor(log10(abs(fr.value))) - 19);  // 20th significant digit
             if (d / unit > worst_units) {
               worst_units = d / unit;
-              worst_uq = r.fields + " " + r.quantity + " " + r.component + " = " + fmt(fr.value, "%.6Qe");
+              worst_uq =
+                  r.fields + " " + r.quantity + " " + r.component + " = " + fmt(fr.value, "%.6Qe");
             }
           } else {
             worst_zero = std::max(worst_zero, d);
@@ -2455,11 +2614,13 @@ void check_flat(const std::string& flat_csv, Check& chk) {
             worst_q = r.fields + " " + r.quantity + " " + r.component;
           }
         }
-    chk.report("d/delta = " + std::string(dep) + ": largest |diff| over " + std::to_string(n) + " values (" + worst_q +
-                   ")",
+    chk.report("d/delta = " + std::string(dep) + ": largest |diff| over " + std::to_string(n) +
+                   " values (" + worst_q + ")",
                worst, worst_est);
-    std::printf("    largest |diff| in units of the 20th printed digit %s (%s); values < 1e-6: largest |diff| %s\n",
-                fmt(worst_units, "%.2Qf").c_str(), worst_uq.c_str(), fmt(worst_zero, "%.1Qe").c_str());
+    std::printf(
+        "    largest |diff| in units of the 20th printed digit %s (%s); values < 1e-6: largest "
+        "|diff| %s\n",
+        fmt(worst_units, "%.2Qf").c_str(), worst_uq.c_str(), fmt(worst_zero, "%.1Qe").c_str());
   }
 }
 
@@ -2472,23 +2633,28 @@ void check_vertices(Check& chk) {
     SurfaceDef s;
     std::size_t vi;
   };
-  const std::vector<V> vs = {{"square (1,1)", rectangle(-1, 1, -1, 1), 2},
-                             {"wedge5 (0,0)", polygon({{0, 0}, {5, -t}, {5, t}}), 0},
-                             {"wedge355 (0,0)", polygon({{0, 0}, {5, t}, {5, 5}, {-5, 5}, {-5, -5}, {5, -5}, {5, -t}}), 0}};
-  for (const KernelDef& k : {gaussian(0.1), KernelDef{KType::Wendland, 0.15, 2}, KernelDef{KType::Cubic, 0.15, 2}})
+  const std::vector<V> vs = {
+      {"square (1,1)", rectangle(-1, 1, -1, 1), 2},
+      {"wedge5 (0,0)", polygon({{0, 0}, {5, -t}, {5, t}}), 0},
+      {"wedge355 (0,0)", polygon({{0, 0}, {5, t}, {5, 5}, {-5, 5}, {-5, -5}, {5, -5}, {5, -t}}),
+       0}};
+  for (const KernelDef& k :
+       {gaussian(0.1), KernelDef{KType::Wendland, 0.15, 2}, KernelDef{KType::Cubic, 0.15, 2}})
     for (const V& v : vs) {
       const auto& P = v.s.vertices;
       const std::size_t n = P.size();
       const auto& A = P[v.vi];
       const auto& Nx = P[(v.vi + 1) % n];
       const auto& Pv = P[(v.vi + n - 1) % n];
-      const R ax = R(Nx[0]) - A[0], ay = R(Nx[1]) - A[1], bx = R(Pv[0]) - A[0], by = R(Pv[1]) - A[1];
+      const R ax = R(Nx[0]) - A[0], ay = R(Nx[1]) - A[1], bx = R(Pv[0]) - A[0],
+              by = R(Pv[1]) - A[1];
       R alpha = atan2(ax * by - ay * bx, ax * bx + ay * by);
       if (alpha < 0) alpha += 2 * kPi;
       const Setup S(k, v.s, A[0], A[1]);
-      const Res g = S.volume([&](const R& xi, const R& eta, const R& s) { return S.W(xi, eta, s); });
-      chk.report(std::string(kernel_name(k.type)) + " " + v.name + ": Gamma - alpha/(2 pi)", g.val - alpha / (2 * kPi),
-                 g.err);
+      const Res g =
+          S.volume([&](const R& xi, const R& eta, const R& s) { return S.W(xi, eta, s); });
+      chk.report(std::string(kernel_name(k.type)) + " " + v.name + ": Gamma - alpha/(2 pi)",
+                 g.val - alpha / (2 * kPi), g.err);
     }
 }
 
@@ -2511,7 +2677,8 @@ void check_identities(const std::vector<Group>& groups, int threads, Check& chk1
     const Setup S(jobs[j].c->kernel, jobs[j].c->surface, jobs[j].c->points[jobs[j].pi][0],
                   jobs[j].c->points[jobs[j].pi][1]);
     const auto g = compute_geo(S);
-    out[j] = {g[1].r.val - g[3].r.val, g[2].r.val - g[4].r.val, g[1].r.err + g[3].r.err, g[2].r.err + g[4].r.err};
+    out[j] = {g[1].r.val - g[3].r.val, g[2].r.val - g[4].r.val, g[1].r.err + g[3].r.err,
+              g[2].r.err + g[4].r.err};
   }
   for (int j = 0; j < n; ++j) {
     const std::string w = jobs[j].c->name + " point " + std::to_string(jobs[j].pi);
@@ -2519,15 +2686,18 @@ void check_identities(const std::vector<Group>& groups, int threads, Check& chk1
     chk16.report(w + " y", out[j][1], out[j][3]);
   }
 
-  std::printf("(4) integration by parts (quadratic fields): gradp_full - ∫W grad p, divu_raw - ∫W div u\n");
+  std::printf(
+      "(4) integration by parts (quadratic fields): gradp_full - ∫W grad p, divu_raw - ∫W div u\n");
   std::vector<Job> ibp;
   for (const Group& g : groups)
-    for (const CaseDef& c : g.cases) ibp.push_back({&c, static_cast<int>(c.points.size() > 1 ? 1 : 0)});
+    for (const CaseDef& c : g.cases)
+      ibp.push_back({&c, static_cast<int>(c.points.size() > 1 ? 1 : 0)});
   const int m = static_cast<int>(ibp.size());
   std::vector<std::array<R, 6>> o2(m);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int j = 0; j < m; ++j) {
-    const Setup S(ibp[j].c->kernel, ibp[j].c->surface, ibp[j].c->points[ibp[j].pi][0], ibp[j].c->points[ibp[j].pi][1]);
+    const Setup S(ibp[j].c->kernel, ibp[j].c->surface, ibp[j].c->points[ibp[j].pi][0],
+                  ibp[j].c->points[ibp[j].pi][1]);
     const FType f = FType::Quadratic;
     const auto rows = compute_fields(S, f);
     auto get = [&](const char* q, const char* c) {
@@ -2546,9 +2716,11 @@ void check_identities(const std::vector<Group>& groups, int threads, Check& chk1
       field_grad_p(f, S.x0 + xi, S.y0 + eta, px, py);
       return py * S.W(xi, eta, s);
     });
-    const Res wdu = S.volume([&](V xi, V eta, V s) { return field_div_u(f, S.x0 + xi, S.y0 + eta) * S.W(xi, eta, s); });
+    const Res wdu = S.volume(
+        [&](V xi, V eta, V s) { return field_div_u(f, S.x0 + xi, S.y0 + eta) * S.W(xi, eta, s); });
     const Res fx = get("gradp_full", "x"), fy = get("gradp_full", "y"), dr = get("divu_raw", "0");
-    o2[j] = {fx.val - wpx.val, fy.val - wpy.val, dr.val - wdu.val, fx.err + wpx.err, fy.err + wpy.err, dr.err + wdu.err};
+    o2[j] = {fx.val - wpx.val, fy.val - wpy.val, dr.val - wdu.val,
+             fx.err + wpx.err, fy.err + wpy.err, dr.err + wdu.err};
   }
   for (int j = 0; j < m; ++j) {
     const std::string w = ibp[j].c->name + " point " + std::to_string(ibp[j].pi);
@@ -2570,11 +2742,13 @@ void check_closed_form(Check& chk) {
     const Res g = S.volume([&](const R& xi, const R& eta, const R& s) { return S.W(xi, eta, s); });
     const R bb = S.K.delta * S.K.delta / S.K.h2, rr = R(c.rad) * R(c.rad) / S.K.h2;
     const R exact = (-expm1(-rr) - rr * S.K.eb2) / boost::math::gamma_p(R(2), bb);
-    chk.report("R=" + shortest(c.rad) + " h=" + shortest(c.h) + ": Gamma - closed form", g.val - exact, g.err);
+    chk.report("R=" + shortest(c.rad) + " h=" + shortest(c.h) + ": Gamma - closed form",
+               g.val - exact, g.err);
   }
 }
 
-int selfcheck(const std::vector<Group>& groups, int threads, const std::string& flat_csv, bool quick) {
+int selfcheck(const std::vector<Group>& groups, int threads, const std::string& flat_csv,
+              bool quick) {
   const double t0 = now_s();
   Check c1, c2, c3, c4, c5;
   check_closed_form(c5);
@@ -2595,8 +2769,8 @@ int selfcheck(const std::vector<Group>& groups, int threads, const std::string& 
 
 // n pseudo-random double points x* within delta of the point (px, py) of S that lie in the fluid
 // (xorshift64*, seeded by the point's index pi).
-std::vector<std::array<double, 2>> nearby_fluid_points(const Setup& S, double px, double py, double d,
-                                                       std::size_t pi, int n) {
+std::vector<std::array<double, 2>> nearby_fluid_points(const Setup& S, double px, double py,
+                                                       double d, std::size_t pi, int n) {
   unsigned long long state = 0x9E3779B97F4A7C15ull + pi;
   auto uniform = [&]() {  // in [-1, 1)
     state ^= state >> 12;
@@ -2611,7 +2785,8 @@ std::vector<std::array<double, 2>> nearby_fluid_points(const Setup& S, double px
     if (u * u + v * v >= 1) continue;
     const double qx = px + d * u, qy = py + d * v;
     ivs.clear();
-    S.G.section(R(qx) - S.x0, R(2), ivs);  // x* in the fluid: on a fluid interval of its vertical line
+    S.G.section(R(qx) - S.x0, R(2),
+                ivs);  // x* in the fluid: on a fluid interval of its vertical line
     const R e = R(qy) - S.y0;
     if (std::any_of(ivs.begin(), ivs.end(), [&](const Iv& iv) { return iv.lo < e && e < iv.hi; }))
       out.push_back({qx, qy});
@@ -2626,19 +2801,22 @@ R gamma_check_point(const CaseDef& c, std::size_t pi, int n) {
   std::unique_ptr<PolygonGammaStar> pg;
   std::unique_ptr<DiscGammaStar> dg;
   if (c.surface.type == SType::Polygon)
-    pg = std::make_unique<PolygonGammaStar>(S.K, S.G, g_cd_tol.gamma, g_cd_tol.gamma_ld, g_cd_tol.all_f128);
+    pg = std::make_unique<PolygonGammaStar>(S.K, S.G, g_cd_tol.gamma, g_cd_tol.gamma_ld,
+                                            g_cd_tol.all_f128);
   else
     dg = std::make_unique<DiscGammaStar>(S.K, S.G);
   R worst_pt = 0, worst_ld = 0;
   double t_ld = 0, t_128 = 0;
   for (const auto& [qx, qy] : nearby_fluid_points(S, px, py, d, pi, n)) {
     const Setup Q(c.kernel, c.surface, qx, qy);
-    const R strip = Q.volume([&](const R& xi, const R& eta, const R& s) { return Q.W(xi, eta, s); }).val;
+    const R strip =
+        Q.volume([&](const R& xi, const R& eta, const R& s) { return Q.W(xi, eta, s); }).val;
     const R xi = R(qx) - S.x0, eta = R(qy) - S.y0;
     R g;
     double t0 = now_s();
     if (pg) {
-      const auto ld = pg->gamma_t<long double>(to_t<long double>(xi), to_t<long double>(eta), g_cd_tol.gamma_ld);
+      const auto ld = pg->gamma_t<long double>(to_t<long double>(xi), to_t<long double>(eta),
+                                               g_cd_tol.gamma_ld);
       t_ld += now_s() - t0;
       t0 = now_s();
       g = pg->gamma_t<R>(xi, eta, g_cd_tol.gamma).first;
@@ -2673,7 +2851,8 @@ int gamma_check(const Group& grp, int n) {
   for (const CaseDef& c : grp.cases) {
     if (!c.c_forms || c.surface.type == SType::Wave) continue;
     for (std::size_t pi = 0; pi < c.points.size(); ++pi)
-      if (g_only_point < 0 || static_cast<int>(pi) == g_only_point) worst = std::max(worst, gamma_check_point(c, pi, n));
+      if (g_only_point < 0 || static_cast<int>(pi) == g_only_point)
+        worst = std::max(worst, gamma_check_point(c, pi, n));
   }
   std::printf("largest difference %s\n", fmt(worst, "%.2Qe").c_str());
   return 0;
@@ -2860,23 +3039,40 @@ int parse_cli(int argc, char** argv, Cli& cli) {
     if (a == "--wave-c-tol" || a == "--cd-tol")
       for (int j = 0; j < 4 && i + j < argc; ++j) g_extra_args.append(" ").append(argv[i + j]);
     if (a == "--cd-gamma-f128" || a == "--wave-legacy-pieces") g_extra_args.append(" ").append(a);
-    if (a == "--group") cli.group = next();
-    else if (a == "--all") cli.all = true;
-    else if (a == "--json") cli.json = true;
-    else if (a == "--list") cli.list = true;
-    else if (a == "--figure3") cli.fig3 = true;
-    else if (a == "--points") cli.fig3_points = std::atoi(next().c_str());
-    else if (a == "--selfcheck") cli.check = true;
-    else if (a == "--quick") cli.quick = true;
-    else if (a == "--flat") cli.flat_csv = next();
-    else if (a == "--threads") cli.threads = std::atoi(next().c_str());
-    else if (a == "--out") g_out_dir = next();
-    else if (a == "--tol-outer") g_tol.outer = R(next());
-    else if (a == "--tol-inner") g_tol.inner = R(next());
-    else if (a == "--max-levels") g_tol.max_levels = std::strtoul(next().c_str(), nullptr, 10);
-    else if (a == "--only-point") g_only_point = std::atoi(next().c_str());
-    else if (a == "--only-case") g_only_case = next();
-    else if (a == "--wave-c-tol") {  // development: outer, inner and Gamma(x*) tolerances of the wave's C forms
+    if (a == "--group")
+      cli.group = next();
+    else if (a == "--all")
+      cli.all = true;
+    else if (a == "--json")
+      cli.json = true;
+    else if (a == "--list")
+      cli.list = true;
+    else if (a == "--figure3")
+      cli.fig3 = true;
+    else if (a == "--points")
+      cli.fig3_points = std::atoi(next().c_str());
+    else if (a == "--selfcheck")
+      cli.check = true;
+    else if (a == "--quick")
+      cli.quick = true;
+    else if (a == "--flat")
+      cli.flat_csv = next();
+    else if (a == "--threads")
+      cli.threads = std::atoi(next().c_str());
+    else if (a == "--out")
+      g_out_dir = next();
+    else if (a == "--tol-outer")
+      g_tol.outer = R(next());
+    else if (a == "--tol-inner")
+      g_tol.inner = R(next());
+    else if (a == "--max-levels")
+      g_tol.max_levels = std::strtoul(next().c_str(), nullptr, 10);
+    else if (a == "--only-point")
+      g_only_point = std::atoi(next().c_str());
+    else if (a == "--only-case")
+      g_only_case = next();
+    else if (a == "--wave-c-tol") {  // development: outer, inner and Gamma(x*) tolerances of the
+                                     // wave's C forms
       g_wave_c_tol.outer = R(next());
       g_wave_c_tol.inner = R(next());
       g_wave_c_tol.gamma_ld = std::strtold(next().c_str(), nullptr);

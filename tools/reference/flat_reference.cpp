@@ -39,7 +39,8 @@ struct Tol {
   // Gamma(x*) inside the C and D integrands (hundreds of nested 2-D integrals per depth): a loose
   // tolerance stops tanh-sinh at an early level whose true error is far below the estimate; the
   // error actually used for Gamma(x*) is measured against a tight recomputation (calibrate()).
-  // 0 = kernel default (Gaussian 1e-12 / 1e-14: level 4; polynomial kernels 1e-18 / 1e-20: level 5).
+  // 0 = kernel default (Gaussian 1e-12 / 1e-14: level 4; polynomial kernels 1e-18 / 1e-20: level
+  // 5).
   R g_outer = 0;
   R g_inner = 0;
   std::size_t max_levels = 12;
@@ -52,14 +53,16 @@ Tol g_tol;
 std::string g_extra_args;  // non-default options, echoed in the "# command:" header line
 std::string g_only_depth;  // development aid: restrict to one depth ratio
 bool g_skip_cd = false;    // --skip-cd: leave out the C and D forms (the nested Gamma(x*) ones)
-R g_tol_cd_outer = 0;      // outer tolerance of the integrals that contain Gamma(x*) (0: same as outer)
+R g_tol_cd_outer = 0;  // outer tolerance of the integrals that contain Gamma(x*) (0: same as outer)
 
 // One set of quadrature objects per thread and per nesting level.
 struct Quads {
   tanh_sinh<R> outer, inner, g_outer, g_inner;
   Quads()
-      : outer(g_tol.max_levels, g_tol.min_complement), inner(g_tol.max_levels, g_tol.min_complement),
-        g_outer(g_tol.max_levels, g_tol.min_complement), g_inner(g_tol.max_levels, g_tol.min_complement) {}
+      : outer(g_tol.max_levels, g_tol.min_complement),
+        inner(g_tol.max_levels, g_tol.min_complement),
+        g_outer(g_tol.max_levels, g_tol.min_complement),
+        g_inner(g_tol.max_levels, g_tol.min_complement) {}
 };
 Quads& quads() {
   static thread_local Quads q;
@@ -67,10 +70,11 @@ Quads& quads() {
 }
 
 // 1-D tanh-sinh over [lo, hi] (a sub-range of [-X, X]) split at the given points; f(x, s) receives
-// s = X^2 - x^2, computed from the tanh-sinh endpoint complement near x = +-X (full relative accuracy).
+// s = X^2 - x^2, computed from the tanh-sinh endpoint complement near x = +-X (full relative
+// accuracy).
 template <class F>
-Res integrate_1d(tanh_sinh<R>& q, F&& f, const R& lo, const R& hi, const std::vector<R>& splits, const R& tol,
-                 const R& X) {
+Res integrate_1d(tanh_sinh<R>& q, F&& f, const R& lo, const R& hi, const std::vector<R>& splits,
+                 const R& tol, const R& X) {
   Res r;
   if (!(hi > lo)) return r;
   const auto pts = sorted_inside(splits, lo, hi);
@@ -80,8 +84,9 @@ Res integrate_1d(tanh_sinh<R>& q, F&& f, const R& lo, const R& hi, const std::ve
     R err = 0, l1 = 0;
     const R v = ts_integrate(q, fx, a, b, tol, &err, &l1);
     if (std::getenv("FSQ_REF_DEBUG") && err > R("1e-20"))
-      std::fprintf(stderr, "    1d [%s, %s]: val %s err %s l1 %s\n", fmt(a, "%.6Qg").c_str(), fmt(b, "%.6Qg").c_str(),
-                   fmt(v, "%.6Qe").c_str(), fmt(err, "%.2Qe").c_str(), fmt(l1, "%.2Qe").c_str());
+      std::fprintf(stderr, "    1d [%s, %s]: val %s err %s l1 %s\n", fmt(a, "%.6Qg").c_str(),
+                   fmt(b, "%.6Qg").c_str(), fmt(v, "%.6Qe").c_str(), fmt(err, "%.2Qe").c_str(),
+                   fmt(l1, "%.2Qe").c_str());
     r.val += v;
     r.err += err;
     r.l1 += l1;
@@ -104,8 +109,9 @@ std::vector<R> inner_splits(const Kernel& K, const R& eta) {
 }
 
 template <class F>
-Res integrate_strips(const Kernel& K, const R& lo, const R& hi, F&& f, const std::vector<R>& extra_eta,
-                     tanh_sinh<R>& qo, tanh_sinh<R>& qi, const R& tol_o, const R& tol_i, bool xi_even);
+Res integrate_strips(const Kernel& K, const R& lo, const R& hi, F&& f,
+                     const std::vector<R>& extra_eta, tanh_sinh<R>& qo, tanh_sinh<R>& qi,
+                     const R& tol_o, const R& tol_i, bool xi_even);
 
 // 2-D strip integral over Omega_* = B_delta(x) ∩ {y* <= 0}, point at depth d:
 // eta in [-delta, min(d, delta)], xi in [-sqrt(delta^2 - eta^2), +sqrt(...)].
@@ -115,13 +121,15 @@ Res integrate_region(const Kernel& K, const R& d, F&& f, const std::vector<R>& e
                      tanh_sinh<R>& qo, tanh_sinh<R>& qi, const R& tol_o, const R& tol_i,
                      bool xi_even = false) {
   // xi_even: the integrand is even in xi (Gamma at depth D): integrate xi in [0, X] and double.
-  return integrate_strips(K, -K.delta, std::min(d, K.delta), f, extra_eta, qo, qi, tol_o, tol_i, xi_even);
+  return integrate_strips(K, -K.delta, std::min(d, K.delta), f, extra_eta, qo, qi, tol_o, tol_i,
+                          xi_even);
 }
 
 // Strips eta in [lo, hi] (a sub-range of [-delta, delta]) of the full support disc.
 template <class F>
-Res integrate_strips(const Kernel& K, const R& lo, const R& hi, F&& f, const std::vector<R>& extra_eta,
-                     tanh_sinh<R>& qo, tanh_sinh<R>& qi, const R& tol_o, const R& tol_i, bool xi_even) {
+Res integrate_strips(const Kernel& K, const R& lo, const R& hi, F&& f,
+                     const std::vector<R>& extra_eta, tanh_sinh<R>& qo, tanh_sinh<R>& qi,
+                     const R& tol_o, const R& tol_i, bool xi_even) {
   std::vector<R> es = extra_eta;
   if (K.odd_powers()) es.push_back(R(0));  // kernel-centre row (log terms in the strip integral)
   if (K.inner_circle()) {
@@ -151,8 +159,9 @@ Res integrate_strips(const Kernel& K, const R& lo, const R& hi, F&& f, const std
     R err = 0, l1 = 0;
     total.val += ts_integrate(qo, F_eta, pts[i], pts[i + 1], tol_o, &err, &l1);
     if (std::getenv("FSQ_REF_DEBUG"))
-      std::fprintf(stderr, "  outer [%s, %s]: err %s l1 %s max inner err %s\n", fmt(pts[i], "%.6Qg").c_str(),
-                   fmt(pts[i + 1], "%.6Qg").c_str(), fmt(err, "%.2Qe").c_str(), fmt(l1, "%.2Qe").c_str(),
+      std::fprintf(stderr, "  outer [%s, %s]: err %s l1 %s max inner err %s\n",
+                   fmt(pts[i], "%.6Qg").c_str(), fmt(pts[i + 1], "%.6Qg").c_str(),
+                   fmt(err, "%.2Qe").c_str(), fmt(l1, "%.2Qe").c_str(),
                    fmt(max_inner_err, "%.2Qe").c_str());
     total.err += err + (pts[i + 1] - pts[i]) * max_inner_err;
     total.l1 += l1;
@@ -178,9 +187,9 @@ struct GammaStar {
   R max_err = 0;
   long computed = 0, hits = 0;
 
-  R tol_o, tol_i;     // working tolerances
-  R calib_err = 0;    // measured |Gamma*_working - Gamma*_tight| (max over calibration depths)
-  R calib_est = 0;    // tanh-sinh estimate of the tight values
+  R tol_o, tol_i;   // working tolerances
+  R calib_err = 0;  // measured |Gamma*_working - Gamma*_tight| (max over calibration depths)
+  R calib_est = 0;  // tanh-sinh estimate of the tight values
 
   explicit GammaStar(const Kernel& k) : K(k) {
     const bool gauss = K.type == KType::Gaussian;
@@ -273,13 +282,15 @@ std::vector<Config> all_configs() {
   c.push_back({"gaussian_h1_b4", "gaussian", "gaussian h=1 b=4", Kernel::gaussian(1, 4), "1", "4"});
   c.push_back({"gaussian_h0.05_b3", "gaussian", "gaussian h=0.05 b=3", Kernel::gaussian(0.05, 3),
                "0.05", "3"});
-  c.push_back({"wendland_c2_h1", "wendland_c2", "wendland_c2 h=1 (delta=2h)", Kernel::wendland(1), "1", "2"});
-  c.push_back({"cubic_spline_h1", "cubic_spline", "cubic_spline h=1 (delta=2h)", Kernel::cubic(1), "1", "2"});
+  c.push_back({"wendland_c2_h1", "wendland_c2", "wendland_c2 h=1 (delta=2h)", Kernel::wendland(1),
+               "1", "2"});
+  c.push_back({"cubic_spline_h1", "cubic_spline", "cubic_spline h=1 (delta=2h)", Kernel::cubic(1),
+               "1", "2"});
   return c;
 }
 
-const std::vector<std::string> kRatios = {"0",    "1e-12", "1e-6", "0.01", "0.1",      "0.25", "0.5",
-                                          "0.75", "0.9",   "0.99", "1-1e-9", "1",      "1.25"};
+const std::vector<std::string> kRatios = {"0",    "1e-12", "1e-6", "0.01",   "0.1", "0.25", "0.5",
+                                          "0.75", "0.9",   "0.99", "1-1e-9", "1",   "1.25"};
 
 R parse_ratio(const std::string& s) {
   if (s == "1-1e-9") return 1 - R("1e-9");
@@ -329,9 +340,15 @@ Geo compute_geo(const Kernel& K, const DepthCase& c) {
 class PointIntegrals {
  public:
   using GammaAtDepth = std::function<R(const R&)>;
-  PointIntegrals(const Kernel& K, FType f, const R& x0, const R& d, const Res& gamma_x, GammaAtDepth gamma_star,
-                 const R& gamma_star_err)
-      : K_(K), f_(f), x0_(x0), y0_(-d), d_(d), gam0_(gamma_x), gstar_(std::move(gamma_star)),
+  PointIntegrals(const Kernel& K, FType f, const R& x0, const R& d, const Res& gamma_x,
+                 GammaAtDepth gamma_star, const R& gamma_star_err)
+      : K_(K),
+        f_(f),
+        x0_(x0),
+        y0_(-d),
+        d_(d),
+        gam0_(gamma_x),
+        gstar_(std::move(gamma_star)),
         gstar_err_(gamma_star_err) {
     p0_ = field_p(f, x0_, y0_);
     field_u(f, x0_, y0_, u0x_, u0y_);
@@ -342,7 +359,9 @@ class PointIntegrals {
 
   // comp: 0 = x, 1 = y; grad W = G * (-xi, -eta)
   Res p_mean() {
-    return vol([&](const R& xi, const R& eta, const R& s) { return P(xi, eta) * K_.W(xi * xi + eta * eta, s); });
+    return vol([&](const R& xi, const R& eta, const R& s) {
+      return P(xi, eta) * K_.W(xi * xi + eta * eta, s);
+    });
   }
   Res gradp_std(int comp) {
     return vol([&](const R& xi, const R& eta, const R& s) {
@@ -362,12 +381,14 @@ class PointIntegrals {
   }
   Res gradp_C(int comp) {  // eq. (39)
     return vol_gstar([&](const R& xi, const R& eta, const R& s) {
-      return -(P(xi, eta) / gam0_.val + p0_ / Gstar(eta)) * K_.G(xi * xi + eta * eta, s) * along(comp, xi, eta);
+      return -(P(xi, eta) / gam0_.val + p0_ / Gstar(eta)) * K_.G(xi * xi + eta * eta, s) *
+             along(comp, xi, eta);
     });
   }
   Res gradp_D(int comp) {  // eq. (44)
     return vol_gstar([&](const R& xi, const R& eta, const R& s) {
-      return -(P(xi, eta) / Gstar(eta) + p0_ / gam0_.val) * K_.G(xi * xi + eta * eta, s) * along(comp, xi, eta);
+      return -(P(xi, eta) / Gstar(eta) + p0_ / gam0_.val) * K_.G(xi * xi + eta * eta, s) *
+             along(comp, xi, eta);
     });
   }
   Res divu_raw_volume() {
@@ -391,7 +412,9 @@ class PointIntegrals {
     return vol([&](const R& xi, const R& eta, const R& s) { return udotgradW(xi, eta, s, true); });
   }
   Res divu_C() {  // eq. (43)
-    return vol_gstar([&](const R& xi, const R& eta, const R& s) { return udotgradW(xi, eta, s, true) / Gstar(eta); });
+    return vol_gstar([&](const R& xi, const R& eta, const R& s) {
+      return udotgradW(xi, eta, s, true) / Gstar(eta);
+    });
   }
   // a / Gamma(x), with Gamma(x)'s error propagated
   Res over_gamma(const Res& a) const { return fsq_reference::over_gamma(a, gam0_); }
@@ -442,8 +465,10 @@ class PointIntegrals {
   R last_eta_ = R(-1e300), last_g_ = 0;
 };
 
-std::vector<Row> compute_fields(const Kernel& K, const DepthCase& c, FType f, const Geo& geo, GammaStar& gs) {
-  PointIntegrals I(K, f, c.x0, c.d, geo.gamma, [&gs](const R& D) { return gs(D); }, gs.calib_err);
+std::vector<Row> compute_fields(const Kernel& K, const DepthCase& c, FType f, const Geo& geo,
+                                GammaStar& gs) {
+  PointIntegrals I(
+      K, f, c.x0, c.d, geo.gamma, [&gs](const R& D) { return gs(D); }, gs.calib_err);
   const std::string fn = field_name(f);
   std::vector<Row> rows;
   auto add = [&](const std::string& qn, const std::string& comp, const Res& r) {
@@ -514,39 +539,48 @@ struct ConfigRow {
   Row r;
 };
 
-void write_config(const Config& cfg, const std::vector<DepthCase>& cases, const std::vector<ConfigRow>& out,
-                  const GammaStar& gs, const R& maxerr, double elapsed, int threads) {
+void write_config(const Config& cfg, const std::vector<DepthCase>& cases,
+                  const std::vector<ConfigRow>& out, const GammaStar& gs, const R& maxerr,
+                  double elapsed, int threads) {
   const Kernel& K = cfg.K;
-  std::printf("# what: flat free-surface reference values for fsq (issue 2), kernel %s\n", cfg.label.c_str());
+  std::printf("# what: flat free-surface reference values for fsq, kernel %s\n", cfg.label.c_str());
   std::printf(
       "# how: Cartesian strips (outer eta = y*-y0, inner xi = x*-x0), nested Boost tanh_sinh in "
       "boost::multiprecision::float128, split at %s, eta=d (surface)%s, and at the Gamma(x*) "
       "regime changes -y*=delta%s; tolerances outer %s inner %s, Gamma(x*) outer %s inner %s; "
-      "independent of lib/ (tools/reference/SPEC.md); point x=0.3h, y=-d; b column = delta/h; run time %.0f s "
+      "independent of lib/ (tools/reference/SPEC.md); point x=0.3h, y=-d; b column = delta/h; run "
+      "time %.0f s "
       "on %d threads\n",
       K.odd_powers() ? "the kernel centre xi=0 and eta=0 (odd powers of r)"
                      : "the support ends only (W analytic in r^2: no kernel-centre split)",
       K.inner_circle() ? ", eta=+-h and xi=+-sqrt(h^2-eta^2) (q=1 circle)" : "",
-      K.inner_circle() ? " and -y*=h" : "", fmt(g_tol.outer, "%.0Qe").c_str(), fmt(g_tol.inner, "%.0Qe").c_str(),
-      fmt(gs.tol_o, "%.0Qe").c_str(), fmt(gs.tol_i, "%.0Qe").c_str(), elapsed, threads);
+      K.inner_circle() ? " and -y*=h" : "", fmt(g_tol.outer, "%.0Qe").c_str(),
+      fmt(g_tol.inner, "%.0Qe").c_str(), fmt(gs.tol_o, "%.0Qe").c_str(),
+      fmt(gs.tol_i, "%.0Qe").c_str(), elapsed, threads);
   std::printf(
-      "# command: build/release/tools/reference/fsq_flat_reference --config %s%s > reference_data/flat_%s.csv\n",
+      "# command: build/release/tools/reference/fsq_flat_reference --config %s%s > "
+      "reference_data/flat_%s.csv\n",
       cfg.name.c_str(), g_extra_args.c_str(), cfg.name.c_str());
   std::printf(
-      "# precision: largest error estimate over the file %s (absolute; per value: outer tanh-sinh estimate + "
-      "interval length x largest inner estimate, + 4 x L1 x Gamma(x*) error for C/D; the Gamma(x*) error %s is "
-      "10x the largest difference to a tight 1e-27/1e-29 recomputation and to the direct-form strip integral at 10 depths; "
+      "# precision: largest error estimate over the file %s (absolute; per value: outer tanh-sinh "
+      "estimate + "
+      "interval length x largest inner estimate, + 4 x L1 x Gamma(x*) error for C/D; the Gamma(x*) "
+      "error %s is "
+      "10x the largest difference to a tight 1e-27/1e-29 recomputation and to the direct-form "
+      "strip integral at 10 depths; "
       "Gamma(x*) = 1 - strips over eta in [D, delta]; %ld Gamma(x*) "
-      "evaluations, largest own tanh-sinh estimate %s; estimates are pessimistic: |I_k - I_{k-1}|)\n",
+      "evaluations, largest own tanh-sinh estimate %s; estimates are pessimistic: |I_k - "
+      "I_{k-1}|)\n",
       fmt(maxerr, "%.2Qe").c_str(), fmt(gs.calib_err, "%.1Qe").c_str(), gs.computed,
       fmt(gs.max_err, "%.1Qe").c_str());
   std::printf("kernel,h,b,fields,x,y,d_over_delta,quantity,component,value,error\n");
   for (const ConfigRow& o : out) {
     const DepthCase& c = cases[o.di];
-    std::printf("%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n", cfg.kernel_name.c_str(), cfg.h_str.c_str(), cfg.b_str.c_str(),
-                o.r.fields.c_str(), fmt(c.x0, "%.20Qg").c_str(), fmt(c.y0 == 0 ? R(0) : c.y0, "%.20Qg").c_str(),
-                ratio_print(c.ratio_str).c_str(), o.r.quantity.c_str(), o.r.component.c_str(),
-                csv_value(o.r.value).c_str(), csv_error(o.r.error).c_str());
+    std::printf("%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n", cfg.kernel_name.c_str(), cfg.h_str.c_str(),
+                cfg.b_str.c_str(), o.r.fields.c_str(), fmt(c.x0, "%.20Qg").c_str(),
+                fmt(c.y0 == 0 ? R(0) : c.y0, "%.20Qg").c_str(), ratio_print(c.ratio_str).c_str(),
+                o.r.quantity.c_str(), o.r.component.c_str(), csv_value(o.r.value).c_str(),
+                csv_error(o.r.error).c_str());
   }
   std::fflush(stdout);
 }
@@ -557,17 +591,19 @@ int run_config(const Config& cfg, int threads) {
   const std::vector<DepthCase> cases = depth_cases(K);
   const int nd = static_cast<int>(cases.size());
   std::vector<Geo> geo(nd);
-  std::fprintf(stderr, "[%s] phase 1: Gamma, gradGamma at %d depths (%d threads)\n", cfg.name.c_str(), nd, threads);
+  std::fprintf(stderr, "[%s] phase 1: Gamma, gradGamma at %d depths (%d threads)\n",
+               cfg.name.c_str(), nd, threads);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int i = 0; i < nd; ++i) {
     geo[i] = compute_geo(K, cases[i]);
-    std::fprintf(stderr, "[%s]   depth %s done (%.1f s)\n", cfg.name.c_str(), cases[i].ratio_str.c_str(),
-                 now_s() - t0);
+    std::fprintf(stderr, "[%s]   depth %s done (%.1f s)\n", cfg.name.c_str(),
+                 cases[i].ratio_str.c_str(), now_s() - t0);
   }
   GammaStar gs(K);
   gs.calibrate();
-  std::fprintf(stderr, "[%s] Gamma(x*) tolerances %s / %s, calibrated error bound %s\n", cfg.name.c_str(),
-               fmt(gs.tol_o, "%.0Qe").c_str(), fmt(gs.tol_i, "%.0Qe").c_str(), fmt(gs.calib_err, "%.2Qe").c_str());
+  std::fprintf(stderr, "[%s] Gamma(x*) tolerances %s / %s, calibrated error bound %s\n",
+               cfg.name.c_str(), fmt(gs.tol_o, "%.0Qe").c_str(), fmt(gs.tol_i, "%.0Qe").c_str(),
+               fmt(gs.calib_err, "%.2Qe").c_str());
   const FType ftypes[3] = {FType::Linear, FType::Quadratic, FType::Cubic};
   std::vector<std::vector<Row>> frows(3 * nd);
   std::fprintf(stderr, "[%s] phase 2: field quantities, %d tasks\n", cfg.name.c_str(), 3 * nd);
@@ -575,8 +611,8 @@ int run_config(const Config& cfg, int threads) {
   for (int t = 0; t < 3 * nd; ++t) {
     const int fi = t / nd, di = t % nd;
     frows[t] = compute_fields(K, cases[di], ftypes[fi], geo[di], gs);
-    std::fprintf(stderr, "[%s]   %s depth %s done (%.1f s)\n", cfg.name.c_str(), field_name(ftypes[fi]),
-                 cases[di].ratio_str.c_str(), now_s() - t0);
+    std::fprintf(stderr, "[%s]   %s depth %s done (%.1f s)\n", cfg.name.c_str(),
+                 field_name(ftypes[fi]), cases[di].ratio_str.c_str(), now_s() - t0);
   }
 
   std::vector<ConfigRow> out;
@@ -589,8 +625,10 @@ int run_config(const Config& cfg, int threads) {
   for (const auto& o : out) maxerr = std::max(maxerr, o.r.error);
   const double elapsed = now_s() - t0;
   write_config(cfg, cases, out, gs, maxerr, elapsed, threads);
-  std::fprintf(stderr, "[%s] done in %.1f s; max error estimate %s; Gamma(x*) evaluations %ld (memo hits %ld)\n",
-               cfg.name.c_str(), elapsed, fmt(maxerr, "%.2Qe").c_str(), gs.computed, gs.hits);
+  std::fprintf(
+      stderr,
+      "[%s] done in %.1f s; max error estimate %s; Gamma(x*) evaluations %ld (memo hits %ld)\n",
+      cfg.name.c_str(), elapsed, fmt(maxerr, "%.2Qe").c_str(), gs.computed, gs.hits);
   return 0;
 }
 
@@ -702,8 +740,7 @@ int run_case_list(const CaseList& list, int threads) {
       std::printf("%s,%s,%s,%s,%.17g,%.17g,%.17g,%s,%s,%s,%s\n", pc.kernel_name.c_str(),
                   pc.h_str.c_str(), pc.b_str.c_str(), r.fields.c_str(), pc.x0,
                   pc.y0 == 0 ? 0.0 : pc.y0, double(R(-pc.y0) / pc.K.delta), r.quantity.c_str(),
-                  r.component.c_str(), csv_value(r.value).c_str(),
-                  csv_error(r.error).c_str());
+                  r.component.c_str(), csv_value(r.value).c_str(), csv_error(r.error).c_str());
     };
     for (const Row& r : geo_rows(rows[c].geo)) print(r);
     for (const auto& f : rows[c].fields)
@@ -730,10 +767,10 @@ int run_case_list(const CaseList& list, int threads) {
 struct GammaDepthTable {
   static constexpr int kNodes = 96;
   R delta, sqrt_delta;
-  std::vector<R> c;      // Chebyshev coefficients of 1 - Gamma in x = 2 t / sqrt(delta) - 1
-  R check_diff = 0;      // largest |table - direct strip integral| at the check depths
-  R node_est = 0;        // largest tanh-sinh estimate of the node values
-  R bound = 0;           // error bound used for Gamma(x*): 10 x max(check_diff, node_est), >= 1e-32
+  std::vector<R> c;  // Chebyshev coefficients of 1 - Gamma in x = 2 t / sqrt(delta) - 1
+  R check_diff = 0;  // largest |table - direct strip integral| at the check depths
+  R node_est = 0;    // largest tanh-sinh estimate of the node values
+  R bound = 0;       // error bound used for Gamma(x*): 10 x max(check_diff, node_est), >= 1e-32
   int checks = 0;
 
   R one_minus_gamma(const R& D) const {
@@ -744,7 +781,8 @@ struct GammaDepthTable {
   R operator()(const R& D) const { return D >= delta ? R(1) : 1 - one_minus_gamma(D); }
 
   GammaDepthTable(const Kernel& K, int threads) : delta(K.delta), sqrt_delta(sqrt(K.delta)) {
-    if (K.type != KType::Gaussian) throw std::runtime_error("GammaDepthTable: Gaussian kernel only");
+    if (K.type != KType::Gaussian)
+      throw std::runtime_error("GammaDepthTable: Gaussian kernel only");
     GammaStar gs(K);
     const int n = kNodes;
     std::vector<R> g(n), est(n);
@@ -765,7 +803,7 @@ struct GammaDepthTable {
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (int m = 0; m < int(fr.size()); ++m) {
       const R D = fr[m] * delta;
-      diff[m] = abs((*this)(D) - gs.eval_direct(D, R("1e-24"), R("1e-26")).val);
+      diff[m] = abs((*this)(D)-gs.eval_direct(D, R("1e-24"), R("1e-26")).val);
     }
     for (const R& d : diff) check_diff = std::max(check_diff, d);
     checks = int(fr.size());
@@ -783,10 +821,11 @@ struct FigCurve {
   std::string kernel = "gaussian";  // gaussian, wendland_c2, cubic_spline
   double h = 0.05, b = 3;           // b: delta / h for the Gaussian
   double extent = 0;                // 0: the support delta
-  int points = 201;                 // abscissae; Fig. 3: 241 (its kernels' d = h, 2h, 3h on the grid)
+  int points = 201;  // abscissae; Fig. 3: 241 (its kernels' d = h, 2h, 3h on the grid)
 };
 
-int g_figure_points = 0;  // --figure-points N: every curve at N points (development aid; 0: the figure's own)
+int g_figure_points =
+    0;  // --figure-points N: every curve at N points (development aid; 0: the figure's own)
 int figure_points(const FigCurve& c) { return g_figure_points > 0 ? g_figure_points : c.points; }
 
 Kernel figure_kernel(const FigCurve& c) {
@@ -802,14 +841,15 @@ double figure_extent(const FigCurve& c) {
 std::string figure_field_text(const FigCurve& c) {
   const bool gradp = c.quantity.rfind("gradp", 0) == 0, divu = c.quantity.rfind("divu", 0) == 0;
   if (gradp) return c.fields == FType::Linear ? "p = -y" : "p = -y*(1 + x + y)";
-  if (divu) return c.fields == FType::Linear ? "u = (x, -y)" : "u = (x^2 + x*y + y^2, x^2 - 2*x*y + y^2)";
+  if (divu)
+    return c.fields == FType::Linear ? "u = (x, -y)" : "u = (x^2 + x*y + y^2, x^2 - 2*x*y + y^2)";
   return "-";
 }
 
 const std::vector<int> kFigureNumbers = {3, 6, 7, 8, 9, 10, 11};
 
-// The paper's Appendix B (docs/paper.md#figures), b = 3. The arrow sketches of Figs. 10 and 11 (right
-// panels) are the field itself, not integrals: no reference.
+// The paper's Appendix B (docs/paper.md#figures), b = 3. The arrow sketches of Figs. 10 and 11
+// (right panels) are the field itself, not integrals: no reference.
 std::vector<FigCurve> figure_curves(int n, double b) {
   auto gp = [b](int panel, const char* q, const char* comp, FType f, double h) {
     return FigCurve{panel, q, comp, f, "gaussian", h, b, 0.0, 201};
@@ -820,33 +860,43 @@ std::vector<FigCurve> figure_curves(int n, double b) {
       std::vector<FigCurve> v;
       for (int panel : {1, 2})
         for (const char* k : {"gaussian", "wendland_c2", "cubic_spline"}) {
-          FigCurve c = gp(panel, panel == 1 ? "Gamma" : "gradGamma", panel == 1 ? "0" : "y", L, 1.0);
+          FigCurve c =
+              gp(panel, panel == 1 ? "Gamma" : "gradGamma", panel == 1 ? "0" : "y", L, 1.0);
           c.kernel = k;
-          c.extent = std::max(b, 2.0);  // |y|/h over the Gaussian's support, at least the others' 2h
-          c.points = 241;               // |y|/h = 3 i / 240: d = h (cubic spline's q = 1), 2h, 3h are grid points
+          c.extent =
+              std::max(b, 2.0);  // |y|/h over the Gaussian's support, at least the others' 2h
+          c.points =
+              241;  // |y|/h = 3 i / 240: d = h (cubic spline's q = 1), 2h, 3h are grid points
           v.push_back(c);
         }
       return v;
     }
     case 6:
-      return {gp(1, "gradp_exact", "y", L, 0.05), gp(1, "gradp_std", "y", L, 0.05), gp(1, "gradp_std", "y", L, 0.02),
-              gp(2, "gradp_exact", "y", L, 0.05), gp(2, "gradp_B", "y", L, 0.05), gp(2, "gradp_std", "y", L, 0.05)};
+      return {gp(1, "gradp_exact", "y", L, 0.05), gp(1, "gradp_std", "y", L, 0.05),
+              gp(1, "gradp_std", "y", L, 0.02),   gp(2, "gradp_exact", "y", L, 0.05),
+              gp(2, "gradp_B", "y", L, 0.05),     gp(2, "gradp_std", "y", L, 0.05)};
     case 7:
-      return {gp(1, "gradp_exact", "y", Q, 0.05), gp(1, "gradp_std", "y", Q, 0.05), gp(1, "gradp_B", "y", Q, 0.05),
-              gp(1, "gradp_S", "y", Q, 0.05),     gp(2, "gradp_exact", "x", Q, 0.05), gp(2, "gradp_std", "x", Q, 0.05),
+      return {gp(1, "gradp_exact", "y", Q, 0.05), gp(1, "gradp_std", "y", Q, 0.05),
+              gp(1, "gradp_B", "y", Q, 0.05),     gp(1, "gradp_S", "y", Q, 0.05),
+              gp(2, "gradp_exact", "x", Q, 0.05), gp(2, "gradp_std", "x", Q, 0.05),
               gp(2, "gradp_S", "x", Q, 0.05)};
     case 8:
-      return {gp(1, "gradp_exact", "y", L, 0.05), gp(1, "gradp_B", "y", L, 0.05), gp(1, "gradp_C", "y", L, 0.05),
-              gp(2, "gradp_exact", "y", L, 0.02), gp(2, "gradp_B", "y", L, 0.02), gp(2, "gradp_C", "y", L, 0.02)};
+      return {gp(1, "gradp_exact", "y", L, 0.05), gp(1, "gradp_B", "y", L, 0.05),
+              gp(1, "gradp_C", "y", L, 0.05),     gp(2, "gradp_exact", "y", L, 0.02),
+              gp(2, "gradp_B", "y", L, 0.02),     gp(2, "gradp_C", "y", L, 0.02)};
     case 9:
-      return {gp(1, "gradp_exact", "y", Q, 0.05), gp(1, "gradp_B", "y", Q, 0.05), gp(1, "gradp_C", "y", Q, 0.05),
-              gp(2, "gradp_exact", "x", Q, 0.05), gp(2, "gradp_B", "x", Q, 0.05), gp(2, "gradp_C", "x", Q, 0.05)};
+      return {gp(1, "gradp_exact", "y", Q, 0.05), gp(1, "gradp_B", "y", Q, 0.05),
+              gp(1, "gradp_C", "y", Q, 0.05),     gp(2, "gradp_exact", "x", Q, 0.05),
+              gp(2, "gradp_B", "x", Q, 0.05),     gp(2, "gradp_C", "x", Q, 0.05)};
     case 10:
-      return {gp(1, "divu_exact", "0", L, 0.05), gp(1, "divu_full", "0", L, 0.05), gp(1, "divu_full", "0", L, 0.02),
-              gp(1, "divu_B", "0", L, 0.05),     gp(1, "divu_B", "0", L, 0.02)};
+      return {gp(1, "divu_exact", "0", L, 0.05), gp(1, "divu_full", "0", L, 0.05),
+              gp(1, "divu_full", "0", L, 0.02), gp(1, "divu_B", "0", L, 0.05),
+              gp(1, "divu_B", "0", L, 0.02)};
     case 11:
-      return {gp(1, "divu_exact", "0", Q, 0.05), gp(1, "divu_full", "0", Q, 0.05), gp(1, "divu_B", "0", Q, 0.05)};
-    default: throw std::runtime_error("no figure " + std::to_string(n) + " (3, 6, 7, 8, 9, 10, 11)");
+      return {gp(1, "divu_exact", "0", Q, 0.05), gp(1, "divu_full", "0", Q, 0.05),
+              gp(1, "divu_B", "0", Q, 0.05)};
+    default:
+      throw std::runtime_error("no figure " + std::to_string(n) + " (3, 6, 7, 8, 9, 10, 11)");
   }
 }
 
@@ -860,7 +910,8 @@ struct FigGroup {
 std::string group_key(const FigCurve& c) {
   char buf[160];
   std::snprintf(buf, sizeof buf, "%s|%.17g|%.17g|%s|%.17g|%d", c.kernel.c_str(), c.h,
-                c.kernel == "gaussian" ? c.b : 0.0, field_name(c.fields), figure_extent(c), figure_points(c));
+                c.kernel == "gaussian" ? c.b : 0.0, field_name(c.fields), figure_extent(c),
+                figure_points(c));
   return buf;
 }
 std::string value_key(const FigCurve& c) { return c.quantity + ":" + c.component; }
@@ -875,15 +926,18 @@ bool needs_prefix(const FigGroup& g, const std::string& prefix) {
 }
 
 // Every value a group asks for at depth d (x0 = 0), each its own integral (SPEC.md).
-std::map<std::string, Res> figure_point(const FigGroup& g, const Kernel& K, const R& d, const GammaDepthTable* table) {
+std::map<std::string, Res> figure_point(const FigGroup& g, const Kernel& K, const R& d,
+                                        const GammaDepthTable* table) {
   std::map<std::string, Res> out;
   const FType f = g.proto.fields;
   const R x0 = 0, y0 = -d;
-  const bool with_gamma = needs(g, "Gamma:0") || needs_prefix(g, "gradp_S") || needs_prefix(g, "gradp_C");
+  const bool with_gamma =
+      needs(g, "Gamma:0") || needs_prefix(g, "gradp_S") || needs_prefix(g, "gradp_C");
   const Res gam = with_gamma ? gamma_at(K, d) : Res{};
   if (needs(g, "Gamma:0")) out["Gamma:0"] = gam;
   if (needs(g, "gradGamma:y")) out["gradGamma:y"] = grad_gamma_at(K, d, 1);
-  if (needs_prefix(g, "gradp_C") && table == nullptr) throw std::runtime_error("figure_point: C needs the Gamma table");
+  if (needs_prefix(g, "gradp_C") && table == nullptr)
+    throw std::runtime_error("figure_point: C needs the Gamma table");
   PointIntegrals I(
       K, f, x0, d, gam, [table](const R& D) { return (*table)(D); }, table ? table->bound : R(0));
   R px, py;
@@ -913,16 +967,19 @@ std::string figure_kernel_text(const FigCurve& c) {
   char buf[160];
   const double delta = c.kernel == "gaussian" ? c.b * c.h : 2.0 * c.h;
   if (c.kernel == "gaussian")
-    std::snprintf(buf, sizeof buf, "kernel=gaussian (B1) | h=%g | b=%g | delta=%.17g", c.h, c.b, delta);
+    std::snprintf(buf, sizeof buf, "kernel=gaussian (B1) | h=%g | b=%g | delta=%.17g", c.h, c.b,
+                  delta);
   else
-    std::snprintf(buf, sizeof buf, "kernel=%s | h=%g | b=- | delta=%.17g (2h)", c.kernel.c_str(), c.h, delta);
+    std::snprintf(buf, sizeof buf, "kernel=%s | h=%g | b=- | delta=%.17g (2h)", c.kernel.c_str(),
+                  c.h, delta);
   return buf;
 }
 
 // Writes one figure's reference CSV from the computed groups.
 void write_figure(std::FILE* out, int n, double b, const std::vector<FigCurve>& curves,
-                  const std::map<std::string, FigGroup>& groups, const std::map<std::string, GammaDepthTable>& tables,
-                  const std::string& command, double seconds, int threads) {
+                  const std::map<std::string, FigGroup>& groups,
+                  const std::map<std::string, GammaDepthTable>& tables, const std::string& command,
+                  double seconds, int threads) {
   // Precision: each value's error estimate relative to its curve's scale (the largest |value| of
   // the curve; for a curve that is identically zero, the panel's largest |value|).
   std::map<int, R> panel_scale;
@@ -936,7 +993,9 @@ void write_figure(std::FILE* out, int n, double b, const std::vector<FigCurve>& 
   }
   R worst_abs = 0, worst_rel = 0;
   for (std::size_t k = 0; k < curves.size(); ++k) {
-    const R sc = scale[k] > R("1e-20") * panel_scale[curves[k].panel] ? scale[k] : panel_scale[curves[k].panel];
+    const R sc = scale[k] > R("1e-20") * panel_scale[curves[k].panel]
+                     ? scale[k]
+                     : panel_scale[curves[k].panel];
     for (const auto& v : groups.at(group_key(curves[k])).values) {
       const R e = v.at(value_key(curves[k])).err;
       worst_abs = std::max(worst_abs, e);
@@ -950,40 +1009,53 @@ void write_figure(std::FILE* out, int n, double b, const std::vector<FigCurve>& 
     if (!used) continue;
     char buf[400];
     std::snprintf(buf, sizeof buf,
-                  "; Gamma(x*) for C [%s]: Chebyshev series in t = sqrt(delta - D), %d terms, |c_%d| + |c_%d| = %s, "
-                  "max |table - direct strip integral| at %d check depths %s, bound used %s (x 4 L1 in the C error)",
-                  key.substr(0, key.find('|', key.find('|') + 1)).c_str(), int(t.c.size()), int(t.c.size()) - 2,
-                  int(t.c.size()) - 1, fmt(abs(t.c[t.c.size() - 2]) + abs(t.c.back()), "%.1Qe").c_str(), t.checks,
+                  "; Gamma(x*) for C [%s]: Chebyshev series in t = sqrt(delta - D), %d terms, "
+                  "|c_%d| + |c_%d| = %s, "
+                  "max |table - direct strip integral| at %d check depths %s, bound used %s (x 4 "
+                  "L1 in the C error)",
+                  key.substr(0, key.find('|', key.find('|') + 1)).c_str(), int(t.c.size()),
+                  int(t.c.size()) - 2, int(t.c.size()) - 1,
+                  fmt(abs(t.c[t.c.size() - 2]) + abs(t.c.back()), "%.1Qe").c_str(), t.checks,
                   fmt(t.check_diff, "%.1Qe").c_str(), fmt(t.bound, "%.1Qe").c_str());
     cheb += buf;
   }
   std::fprintf(out,
-               "# what: independent high-precision reference for fsq's Fig. %d curves (issue 3): Colagrossi, "
+               "# what: independent high-precision reference for fsq's Fig. %d curves: Colagrossi, "
                "Antuono & Le Touze, Phys. Rev. E 79, 056701 (2009), flat-surface panels\n",
                n);
-  std::fprintf(out,
-               "# geometry: flat free surface y = 0, fluid y <= 0, points x = (0, -|y|), |y| = extent * i / %d "
-               "(i = 0..%d, in double, as fsq computes them; the grid holds the depths where a curve is not "
-               "smooth: d = delta%s), b = %g\n",
-               figure_points(curves.front()) - 1, figure_points(curves.front()) - 1,
-               n == 3 ? " = 2h for Wendland C2 and the cubic spline, 3h for the Gaussian, and d = h (the cubic spline's q = 1)"
-                      : ", the last point",
-               b);
-  std::fprintf(out,
-               "# how: tools/reference (no lib/ code): Cartesian strips, nested Boost tanh_sinh in "
-               "boost::multiprecision::float128, tolerances outer %s inner %s; every quantity its own integral "
-               "(S = std / Gamma(x), full div = B + surface); analytic curves from the fields' hand-written "
-               "derivatives; run time %.0f s on %d threads (values do not depend on the thread count)\n",
-               fmt(g_tol.outer, "%.0Qe").c_str(), fmt(g_tol.inner, "%.0Qe").c_str(), seconds, threads);
+  std::fprintf(
+      out,
+      "# geometry: flat free surface y = 0, fluid y <= 0, points x = (0, -|y|), |y| = extent * i / "
+      "%d "
+      "(i = 0..%d, in double, as fsq computes them; the grid holds the depths where a curve is not "
+      "smooth: d = delta%s), b = %g\n",
+      figure_points(curves.front()) - 1, figure_points(curves.front()) - 1,
+      n == 3 ? " = 2h for Wendland C2 and the cubic spline, 3h for the Gaussian, and d = h (the "
+               "cubic spline's q = 1)"
+             : ", the last point",
+      b);
+  std::fprintf(
+      out,
+      "# how: tools/reference (no lib/ code): Cartesian strips, nested Boost tanh_sinh in "
+      "boost::multiprecision::float128, tolerances outer %s inner %s; every quantity its own "
+      "integral "
+      "(S = std / Gamma(x), full div = B + surface); analytic curves from the fields' hand-written "
+      "derivatives; run time %.0f s on %d threads (values do not depend on the thread count)\n",
+      fmt(g_tol.outer, "%.0Qe").c_str(), fmt(g_tol.inner, "%.0Qe").c_str(), seconds, threads);
   std::fprintf(out, "# command: %s\n", command.c_str());
   std::fprintf(out,
-               "# precision: largest error estimate %s absolute, %s relative to its curve's scale (the curve's "
+               "# precision: largest error estimate %s absolute, %s relative to its curve's scale "
+               "(the curve's "
                "largest |value|; for an identically zero curve the panel's)%s\n",
                fmt(worst_abs, "%.1Qe").c_str(), fmt(worst_rel, "%.1Qe").c_str(), cheb.c_str());
-  std::fprintf(out, "# layout: one '# curve k' line per curve, then rows curve,abs_y,value,error (all curves)\n");
+  std::fprintf(
+      out,
+      "# layout: one '# curve k' line per curve, then rows curve,abs_y,value,error (all curves)\n");
   for (std::size_t k = 0; k < curves.size(); ++k) {
     const FigCurve& c = curves[k];
-    std::fprintf(out, "# curve %zu: panel %d | quantity=%s | component=%s | field=%s | %s | abs_y in [0, %.17g] | points=%d\n",
+    std::fprintf(out,
+                 "# curve %zu: panel %d | quantity=%s | component=%s | field=%s | %s | abs_y in "
+                 "[0, %.17g] | points=%d\n",
                  k, c.panel, c.quantity.c_str(), c.component.c_str(), figure_field_text(c).c_str(),
                  figure_kernel_text(c).c_str(), figure_extent(c), figure_points(c));
   }
@@ -992,33 +1064,37 @@ void write_figure(std::FILE* out, int n, double b, const std::vector<FigCurve>& 
     const FigGroup& g = groups.at(group_key(curves[k]));
     for (std::size_t i = 0; i < g.abs_y.size(); ++i) {
       const Res& r = g.values[i].at(value_key(curves[k]));
-      std::fprintf(out, "%zu,%.17g,%s,%s\n", k, g.abs_y[i], csv_value(r.val).c_str(), csv_error(r.err).c_str());
+      std::fprintf(out, "%zu,%.17g,%s,%s\n", k, g.abs_y[i], csv_value(r.val).c_str(),
+                   csv_error(r.err).c_str());
     }
   }
   std::fflush(out);
 }
 
 // The Gamma(x*) tables, one per Gaussian kernel with a C curve (keyed by its group).
-std::map<std::string, GammaDepthTable> gamma_tables(const std::map<std::string, FigGroup>& groups, int threads,
-                                                    double t0) {
+std::map<std::string, GammaDepthTable> gamma_tables(const std::map<std::string, FigGroup>& groups,
+                                                    int threads, double t0) {
   std::map<std::string, GammaDepthTable> tables;
   for (const auto& [key, g] : groups) {
     if (!needs_prefix(g, "gradp_C")) continue;
     std::fprintf(stderr, "[figures] Gamma(x*) table for %s\n", key.c_str());
     tables.emplace(key, GammaDepthTable(figure_kernel(g.proto), threads));
     const GammaDepthTable& t = tables.at(key);
-    std::fprintf(stderr, "[figures]   |c_k| at k = 20, 40, 60, 80, %d: %s %s %s %s %s; check %s, bound %s (%.1f s)\n",
-                 int(t.c.size()) - 1, fmt(abs(t.c[20]), "%.1Qe").c_str(), fmt(abs(t.c[40]), "%.1Qe").c_str(),
-                 fmt(abs(t.c[60]), "%.1Qe").c_str(), fmt(abs(t.c[80]), "%.1Qe").c_str(),
-                 fmt(abs(t.c.back()), "%.1Qe").c_str(), fmt(t.check_diff, "%.1Qe").c_str(),
-                 fmt(t.bound, "%.1Qe").c_str(), now_s() - t0);
+    std::fprintf(stderr,
+                 "[figures]   |c_k| at k = 20, 40, 60, 80, %d: %s %s %s %s %s; check %s, bound %s "
+                 "(%.1f s)\n",
+                 int(t.c.size()) - 1, fmt(abs(t.c[20]), "%.1Qe").c_str(),
+                 fmt(abs(t.c[40]), "%.1Qe").c_str(), fmt(abs(t.c[60]), "%.1Qe").c_str(),
+                 fmt(abs(t.c[80]), "%.1Qe").c_str(), fmt(abs(t.c.back()), "%.1Qe").c_str(),
+                 fmt(t.check_diff, "%.1Qe").c_str(), fmt(t.bound, "%.1Qe").c_str(), now_s() - t0);
   }
   return tables;
 }
 
 // Every group's values at every point: tasks (group, point), the costliest groups first.
 void compute_figure_groups(std::map<std::string, FigGroup>& groups,
-                           const std::map<std::string, GammaDepthTable>& tables, int threads, double t0) {
+                           const std::map<std::string, GammaDepthTable>& tables, int threads,
+                           double t0) {
   struct Task {
     FigGroup* g;
     const GammaDepthTable* table;
@@ -1027,12 +1103,16 @@ void compute_figure_groups(std::map<std::string, FigGroup>& groups,
   std::vector<Task> tasks;
   std::vector<FigGroup*> order;
   for (auto& [key, g] : groups) order.push_back(&g);
-  std::stable_sort(order.begin(), order.end(), [](const FigGroup* a, const FigGroup* b) { return a->need.size() > b->need.size(); });
+  std::stable_sort(order.begin(), order.end(), [](const FigGroup* a, const FigGroup* b) {
+    return a->need.size() > b->need.size();
+  });
   for (FigGroup* g : order) {
     const auto it = tables.find(group_key(g->proto));
-    for (int i = 0; i < int(g->abs_y.size()); ++i) tasks.push_back({g, it == tables.end() ? nullptr : &it->second, i});
+    for (int i = 0; i < int(g->abs_y.size()); ++i)
+      tasks.push_back({g, it == tables.end() ? nullptr : &it->second, i});
   }
-  std::fprintf(stderr, "[figures] %zu groups, %zu points (%d threads)\n", groups.size(), tasks.size(), threads);
+  std::fprintf(stderr, "[figures] %zu groups, %zu points (%d threads)\n", groups.size(),
+               tasks.size(), threads);
   std::vector<Kernel> kernels;
   for (FigGroup* g : order) kernels.push_back(figure_kernel(g->proto));
   long done = 0;
@@ -1040,25 +1120,33 @@ void compute_figure_groups(std::map<std::string, FigGroup>& groups,
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int t = 0; t < int(tasks.size()); ++t) {
     const Task& task = tasks[t];
-    const std::size_t gi = std::size_t(std::find(order.begin(), order.end(), task.g) - order.begin());
+    const std::size_t gi =
+        std::size_t(std::find(order.begin(), order.end(), task.g) - order.begin());
     const R d = R(task.g->abs_y[task.i]);
     task.g->values[task.i] = figure_point(*task.g, kernels[gi], d, task.table);
     std::lock_guard<std::mutex> lock(mu);
     if (++done % 50 == 0 || done == long(tasks.size()))
-      std::fprintf(stderr, "[figures]   %ld / %zu points (%.0f s)\n", done, tasks.size(), now_s() - t0);
+      std::fprintf(stderr, "[figures]   %ld / %zu points (%.0f s)\n", done, tasks.size(),
+                   now_s() - t0);
   }
 }
 
 // Writes each figure's CSV, to stdout (--figure N) or to out_dir (--figures DIR).
 int write_figures(const std::vector<int>& numbers, const std::string& out_dir, double b,
-                  const std::map<int, std::vector<FigCurve>>& curves, const std::map<std::string, FigGroup>& groups,
-                  const std::map<std::string, GammaDepthTable>& tables, double seconds, int threads) {
+                  const std::map<int, std::vector<FigCurve>>& curves,
+                  const std::map<std::string, FigGroup>& groups,
+                  const std::map<std::string, GammaDepthTable>& tables, double seconds,
+                  int threads) {
   for (int n : numbers) {
     char name[64];
     std::snprintf(name, sizeof name, "fig%02d_reference.csv", n);
     std::string command = "build/release/tools/reference/fsq_flat_reference";
     if (out_dir.empty()) {
-      command.append(" --figure ").append(std::to_string(n)).append(g_extra_args).append(" > reference_data/").append(name);
+      command.append(" --figure ")
+          .append(std::to_string(n))
+          .append(g_extra_args)
+          .append(" > reference_data/")
+          .append(name);
       write_figure(stdout, n, b, curves.at(n), groups, tables, command, seconds, threads);
     } else {
       command.append(" --figures ").append(out_dir).append(g_extra_args);
@@ -1079,7 +1167,8 @@ int write_figures(const std::vector<int>& numbers, const std::string& out_dir, d
 }
 
 // --figure N (to stdout) or --figures DIR (DIR/figNN_reference.csv for all).
-int run_figures(const std::vector<int>& numbers, const std::string& out_dir, double b, int threads) {
+int run_figures(const std::vector<int>& numbers, const std::string& out_dir, double b,
+                int threads) {
   const double t0 = now_s();
   std::map<int, std::vector<FigCurve>> curves;
   std::map<std::string, FigGroup> groups;
@@ -1115,13 +1204,15 @@ int selfcheck(int threads) {
   (void)threads;
   Quads& q = quads();
   auto pr = [](const char* what, const R& v, const R& e) {
-    std::printf("%-58s %s  (err est %s)\n", what, fmt(v, "%.25Qe").c_str(), fmt(e, "%.1Qe").c_str());
+    std::printf("%-58s %s  (err est %s)\n", what, fmt(v, "%.25Qe").c_str(),
+                fmt(e, "%.1Qe").c_str());
   };
   // kernel normalisation over the full disc
   for (const auto& cfg : all_configs()) {
     const Kernel& K = cfg.K;
     auto w = [&](const R& xi, const R& eta, const R& s) { return K.W(xi * xi + eta * eta, s); };
-    const Res r = integrate_region(K, 2 * K.delta, w, {}, q.outer, q.inner, g_tol.outer, g_tol.inner);
+    const Res r =
+        integrate_region(K, 2 * K.delta, w, {}, q.outer, q.inner, g_tol.outer, g_tol.inner);
     std::string s = "full-disc integral of W, " + cfg.name + " (minus 1)";
     pr(s.c_str(), r.val - 1, r.err);
   }
@@ -1134,14 +1225,19 @@ int selfcheck(int threads) {
   }
   const Kernel K = Kernel::gaussian(1, 3);
   auto w = [&](const R& xi, const R& eta, const R& s) { return K.W(xi * xi + eta * eta, s); };
-  auto gx = [&](const R& xi, const R& eta, const R& s) { return -K.G(xi * xi + eta * eta, s) * xi; };
-  auto gy = [&](const R& xi, const R& eta, const R& s) { return -K.G(xi * xi + eta * eta, s) * eta; };
+  auto gx = [&](const R& xi, const R& eta, const R& s) {
+    return -K.G(xi * xi + eta * eta, s) * xi;
+  };
+  auto gy = [&](const R& xi, const R& eta, const R& s) {
+    return -K.G(xi * xi + eta * eta, s) * eta;
+  };
   const char* ref[] = {"0.5", "0.76044779901991386", "0.92162678659835138", "0.99781479366078458"};
   const R Ds[] = {R(0), R("0.5"), R(1), R(2)};
   for (int i = 0; i < 4; ++i) {
     const Res r = integrate_region(K, Ds[i], w, {}, q.outer, q.inner, g_tol.outer, g_tol.inner);
     char buf[128];
-    std::snprintf(buf, sizeof buf, "gaussian h1 b3 Gamma(d=%s) - %s", fmt(Ds[i], "%.2Qg").c_str(), ref[i]);
+    std::snprintf(buf, sizeof buf, "gaussian h1 b3 Gamma(d=%s) - %s", fmt(Ds[i], "%.2Qg").c_str(),
+                  ref[i]);
     pr(buf, r.val - R(ref[i]), r.err);
     std::snprintf(buf, sizeof buf, "gaussian h1 b3 Gamma(d=%s)", fmt(Ds[i], "%.2Qg").c_str());
     pr(buf, r.val, r.err);
@@ -1156,12 +1252,14 @@ int selfcheck(int threads) {
     pr("gaussian d=1: gradGamma_x (volume)", vx.val, vx.err);
     pr("gaussian d=1: gradGamma_surface_y = -int W dxi", -s.val, s.err);
     pr("gaussian d=1: volume - surface (y)", vy.val + s.val, vy.err + s.err);
-    pr("gaussian d=1: -gradGamma_y - 0.20757455336962107", -vy.val - R("0.20757455336962107"), vy.err);
+    pr("gaussian d=1: -gradGamma_y - 0.20757455336962107", -vy.val - R("0.20757455336962107"),
+       vy.err);
     // central difference of Gamma(d) as an independent check of the sign / value of dGamma/dd
     const R hh = R("1e-6");
     const Res gp = integrate_region(K, d + hh, w, {}, q.outer, q.inner, g_tol.outer, g_tol.inner);
     const Res gm = integrate_region(K, d - hh, w, {}, q.outer, q.inner, g_tol.outer, g_tol.inner);
-    pr("gaussian d=1: (Gamma(d+1e-6)-Gamma(d-1e-6))/2e-6 (O(1e-12))", (gp.val - gm.val) / (2 * hh), R(0));
+    pr("gaussian d=1: (Gamma(d+1e-6)-Gamma(d-1e-6))/2e-6 (O(1e-12))", (gp.val - gm.val) / (2 * hh),
+       R(0));
   }
   {
     const R d = R("1.25") * K.delta;
@@ -1181,8 +1279,14 @@ int probe_main() {
   for (const auto& cfg : all_configs()) {
     const Kernel& K = cfg.K;
     long n = 0;
-    auto w = [&](const R& xi, const R& eta, const R& s) { ++n; return K.W(xi * xi + eta * eta, s); };
-    auto gy = [&](const R& xi, const R& eta, const R& s) { ++n; return -K.G(xi * xi + eta * eta, s) * eta; };
+    auto w = [&](const R& xi, const R& eta, const R& s) {
+      ++n;
+      return K.W(xi * xi + eta * eta, s);
+    };
+    auto gy = [&](const R& xi, const R& eta, const R& s) {
+      ++n;
+      return -K.G(xi * xi + eta * eta, s) * eta;
+    };
     for (const char* ds : {"0.5", "1"}) {
       const R d = R(ds) * K.h;
       double t0 = now_s();
@@ -1198,8 +1302,8 @@ int probe_main() {
       t0 = now_s();
       n = 0;
       r = integrate_region(K, d, gy, {}, q.outer, q.inner, g_tol.outer, g_tol.inner);
-      std::fprintf(stderr, "%s gradGamma_y(d=%s h): %s err %s  n=%ld  %.3f s\n", cfg.name.c_str(), ds,
-                   fmt(r.val, "%.30Qe").c_str(), fmt(r.err, "%.2Qe").c_str(), n, now_s() - t0);
+      std::fprintf(stderr, "%s gradGamma_y(d=%s h): %s err %s  n=%ld  %.3f s\n", cfg.name.c_str(),
+                   ds, fmt(r.val, "%.30Qe").c_str(), fmt(r.err, "%.2Qe").c_str(), n, now_s() - t0);
     }
   }
   return 0;
@@ -1242,27 +1346,43 @@ int parse_cli(int argc, char** argv, Cli& cli) {
     if (a == "--skip-cd") g_extra_args += " --skip-cd";
     if (a.rfind("--tol-", 0) == 0 || a == "--max-levels" || a == "--min-complement")
       g_extra_args += " " + a + " " + std::string(i + 1 < argc ? argv[i + 1] : "");
-    if (a == "--config") cli.config = next();
+    if (a == "--config")
+      cli.config = next();
     else if (a == "--cases")
       cli.case_list = next();
-    else if (a == "--threads") cli.threads = std::atoi(next().c_str());
-    else if (a == "--figure") cli.figures.push_back(std::atoi(next().c_str()));
-    else if (a == "--figures") cli.figures_dir = next();
+    else if (a == "--threads")
+      cli.threads = std::atoi(next().c_str());
+    else if (a == "--figure")
+      cli.figures.push_back(std::atoi(next().c_str()));
+    else if (a == "--figures")
+      cli.figures_dir = next();
     else if (a == "--figure-points") {
       g_figure_points = std::max(2, std::atoi(next().c_str()));
       g_extra_args += " --figure-points " + std::to_string(g_figure_points);
-    } else if (a == "--list") cli.list = true;
-    else if (a == "--selfcheck") cli.check = true;
-    else if (a == "--probe") cli.probe = true;
-    else if (a == "--tol-outer") g_tol.outer = R(next());
-    else if (a == "--tol-inner") g_tol.inner = R(next());
-    else if (a == "--tol-gouter") g_tol.g_outer = R(next());
-    else if (a == "--tol-ginner") g_tol.g_inner = R(next());
-    else if (a == "--max-levels") g_tol.max_levels = std::strtoul(next().c_str(), nullptr, 10);
-    else if (a == "--only-depth") g_only_depth = next();
-    else if (a == "--skip-cd") g_skip_cd = true;
-    else if (a == "--tol-cd-outer") g_tol_cd_outer = R(next());
-    else if (a == "--min-complement") g_tol.min_complement = R(next());
+    } else if (a == "--list")
+      cli.list = true;
+    else if (a == "--selfcheck")
+      cli.check = true;
+    else if (a == "--probe")
+      cli.probe = true;
+    else if (a == "--tol-outer")
+      g_tol.outer = R(next());
+    else if (a == "--tol-inner")
+      g_tol.inner = R(next());
+    else if (a == "--tol-gouter")
+      g_tol.g_outer = R(next());
+    else if (a == "--tol-ginner")
+      g_tol.g_inner = R(next());
+    else if (a == "--max-levels")
+      g_tol.max_levels = std::strtoul(next().c_str(), nullptr, 10);
+    else if (a == "--only-depth")
+      g_only_depth = next();
+    else if (a == "--skip-cd")
+      g_skip_cd = true;
+    else if (a == "--tol-cd-outer")
+      g_tol_cd_outer = R(next());
+    else if (a == "--min-complement")
+      g_tol.min_complement = R(next());
     else if (a == "-h" || a == "--help") {
       usage();
       return 0;

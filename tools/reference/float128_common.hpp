@@ -8,11 +8,10 @@
 // algorithms and precision (boost::multiprecision::float128, 113 bits; tools/reference/SPEC.md).
 #pragma once
 
+#include <algorithm>
 #include <boost/math/quadrature/tanh_sinh.hpp>
 #include <boost/math/special_functions/gamma.hpp>
 #include <boost/multiprecision/float128.hpp>
-
-#include <algorithm>
 #include <chrono>
 #include <cstddef>
 #include <string>
@@ -37,9 +36,12 @@ enum class KType { Gaussian, Wendland, Cubic };
 /// The kernel's name in the CSV files and in fsq's scene JSON.
 inline const char* kernel_name(KType t) {
   switch (t) {
-    case KType::Gaussian: return "gaussian";
-    case KType::Wendland: return "wendland_c2";
-    case KType::Cubic: return "cubic_spline";
+    case KType::Gaussian:
+      return "gaussian";
+    case KType::Wendland:
+      return "wendland_c2";
+    case KType::Cubic:
+      return "cubic_spline";
   }
   return "?";
 }
@@ -126,7 +128,7 @@ struct Kernel {
     }
     return 0;
   }
-  bool inner_circle() const { return type == KType::Cubic; }  // the q = 1 circle
+  bool inner_circle() const { return type == KType::Cubic; }   // the q = 1 circle
   bool odd_powers() const { return type != KType::Gaussian; }  // not analytic at r = 0
 };
 
@@ -137,19 +139,27 @@ enum class FType { Linear, Quadratic, Cubic, CubicP };
 
 inline const char* field_name(FType f) {
   switch (f) {
-    case FType::Linear: return "linear";
-    case FType::Quadratic: return "quadratic";
-    case FType::Cubic: return "cubic";
-    case FType::CubicP: return "cubic_p";
+    case FType::Linear:
+      return "linear";
+    case FType::Quadratic:
+      return "quadratic";
+    case FType::Cubic:
+      return "cubic";
+    case FType::CubicP:
+      return "cubic_p";
   }
   return "?";
 }
 inline R field_p(FType f, const R& x, const R& y) {
   switch (f) {
-    case FType::Linear: return -y;
-    case FType::Quadratic: return -y * (1 + x + y);
-    case FType::Cubic: return -y * (1 + x * x - 2 * x * y + y * y);
-    case FType::CubicP: return x * x * x - y * y * y + x * y * y;
+    case FType::Linear:
+      return -y;
+    case FType::Quadratic:
+      return -y * (1 + x + y);
+    case FType::Cubic:
+      return -y * (1 + x * x - 2 * x * y + y * y);
+    case FType::CubicP:
+      return x * x * x - y * y * y + x * y * y;
   }
   return 0;
 }
@@ -193,10 +203,14 @@ inline void field_grad_p(FType f, const R& x, const R& y, R& px, R& py) {
 }
 inline R field_div_u(FType f, const R& x, const R& y) {
   switch (f) {
-    case FType::Linear: return R(0);                                          // 1 - 1
-    case FType::Quadratic: return 2 * x + y + (-2 * x + 2 * y);               // = 3 y
-    case FType::Cubic: return 3 * x * x - y * y + 3 * y * y - 3 * x * x + x;  // = 2 y^2 + x
-    case FType::CubicP: return 3 * y;                                         // the quadratic set's u
+    case FType::Linear:
+      return R(0);  // 1 - 1
+    case FType::Quadratic:
+      return 2 * x + y + (-2 * x + 2 * y);  // = 3 y
+    case FType::Cubic:
+      return 3 * x * x - y * y + 3 * y * y - 3 * x * x + x;  // = 2 y^2 + x
+    case FType::CubicP:
+      return 3 * y;  // the quadratic set's u
   }
   return 0;
 }
@@ -208,7 +222,9 @@ inline R field_div_u(FType f, const R& x, const R& y) {
 struct Res {
   R val = 0, err = 0, l1 = 0;
 };
-inline Res operator+(const Res& a, const Res& b) { return {a.val + b.val, a.err + b.err, a.l1 + b.l1}; }
+inline Res operator+(const Res& a, const Res& b) {
+  return {a.val + b.val, a.err + b.err, a.l1 + b.l1};
+}
 inline Res operator-(const Res& a) { return {-a.val, a.err, a.l1}; }
 
 /// a / Gamma(x) (the S and D forms, eqs. 37, 38, 44), Gamma(x)'s error propagated to first order.
