@@ -16,7 +16,7 @@ add_executable(fsq_tests
   unit/moments/disc_inverse_gamma.test.cpp
   unit/moments/polygon_inverse_gamma.test.cpp
   unit/moments/wave_inverse_gamma.test.cpp
-  unit/oracle/flat_oracle.test.cpp
+  unit/oracle/flat_surface_oracle.test.cpp
   unit/oracle/curved.test.cpp
   unit/oracle/invariance.test.cpp
   unit/oracle/sweep.test.cpp

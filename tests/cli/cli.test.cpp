@@ -68,7 +68,7 @@ TEST(Cli, PrintsTheDocumentedJsonShape) {
   ASSERT_EQ(j["points"].size(), 2u);
   const auto& p = j["points"][0];
   EXPECT_EQ(p["x"][1].get<double>(), 0.0);
-  // Gamma = 1/2 on the surface (claim 1) to (8 + 4 b^2) eps (see flat_oracle.test.cpp)
+  // Gamma = 1/2 on the surface (claim 1) to (8 + 4 b^2) eps (see flat_surface_oracle.test.cpp)
   EXPECT_NEAR(p["Gamma"]["value"].get<double>(), 0.5, 44 * 2.3e-16);
   EXPECT_TRUE(p["gradGamma"]["value"].is_array());
   EXPECT_TRUE(p["gradGamma_surface"]["error"].is_number());

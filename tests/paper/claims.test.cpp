@@ -9,8 +9,8 @@
 // "O(1/h)" or "does not decrease" means for each.
 //
 // Tolerances: identities and closed forms (claims 1, 3, 4, 5, 9, 10c, 12a) hold to round-off;
-// the oracle's estimates are ~1e-14 relative (flat_oracle.test.cpp), so they are asserted to
-// 1e-12 relative to the natural scale of the value (1 for Gamma, 1/h for gradients of Gamma,
+// the oracle's estimates are ~1e-14 relative (flat_surface_oracle.test.cpp), so they are asserted
+// to 1e-12 relative to the natural scale of the value (1 for Gamma, 1/h for gradients of Gamma,
 // |grad p| for pressure gradients). Comparisons between forms (8, 10, 11, 13) assert the
 // ordering the numbers show with a margin that the printed ratio exceeds by far.
 //
