@@ -21,21 +21,9 @@ using nlohmann::json;
   throw SceneError("scene: " + field + ": " + what);
 }
 
-// Text from the input as it may appear in a message: printable ASCII (other bytes as \xHH, so
-// the message stays one line) and at most `width` characters.
+// Text from the input as it may appear in a message (one line, at most `width` characters).
 std::string shown(const std::string& name, std::size_t width = 40) {
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string out;
-  for (std::size_t i = 0; i < std::min(name.size(), width); ++i) {
-    const auto c = static_cast<unsigned char>(name[i]);
-    if (c >= 0x20 && c < 0x7f) {
-      out += char(c);
-    } else {
-      out.append("\\x").append(1, kHex[c / 16]).append(1, kHex[c % 16]);
-    }
-  }
-  if (name.size() > width) out += "...";
-  return out;
+  return printable(name, width);
 }
 
 // A number as a message shows it: 6 significant digits ("0.02", "1e-300", "20").

@@ -131,22 +131,6 @@ double number(const Cell& c, const std::string& where, const std::string& header
 
 }  // namespace
 
-std::string printable(const std::string& text, std::size_t max) {
-  std::string out;
-  for (std::size_t i = 0; i < text.size() && i < max; ++i) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c >= 0x20 && c < 0x7f) {
-      out.push_back(static_cast<char>(c));
-    } else {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", c);
-      out.append(buf);
-    }
-  }
-  if (text.size() > max) out.append("...");
-  return out;
-}
-
 ColumnMap parse_column_map(const std::string& text) {
   ColumnMap map;
   std::size_t start = 0;

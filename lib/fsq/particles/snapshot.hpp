@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "fsq/geometry/surface.hpp"
+#include "fsq/numerics/format.hpp"  // printable: callers quote snapshot text with it
 
 namespace fsq {
 
@@ -63,9 +64,5 @@ Snapshot read_snapshot(const std::string& path, const ColumnMap& columns = {});
 /// Throws SnapshotError "FILE:LINE: particle K at (x, y) is outside the fluid ..." for the first
 /// particle that is not in the fluid (in_fluid of surface.hpp; delta the kernel support).
 void check_in_fluid(const Snapshot& s, const Surface& surface, double delta);
-
-/// Text safe to put in a one-line message: printable ASCII, others as \xNN, cut at `max` chars
-/// (40 for text from the file; file names are shown up to 1000).
-std::string printable(const std::string& text, std::size_t max = 40);
 
 }  // namespace fsq
