@@ -16,11 +16,17 @@ add_library(fsq
   fsq/geometry/curve.cpp
   fsq/geometry/polygon_frame.cpp
   fsq/geometry/surface.cpp
+  fsq/geometry/flat_surface.cpp
+  fsq/geometry/disc_surface.cpp
+  fsq/geometry/polygon_surface.cpp
+  fsq/geometry/wave_surface.cpp
+  fsq/geometry/detail/wave_loci.cpp
   fsq/moments/flat_moments.cpp
   fsq/moments/chord_moments.cpp
   fsq/moments/support_moments.cpp
   fsq/moments/gamma_table.cpp
   fsq/moments/inverse_gamma_moments.cpp
+  fsq/moments/inverse_gamma_band.cpp
   fsq/moments/flat_inverse_gamma_moments.cpp
   fsq/moments/disc_inverse_gamma_moments.cpp
   fsq/moments/polygon_inverse_gamma_moments.cpp

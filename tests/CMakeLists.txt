@@ -1,5 +1,5 @@
 # The GoogleTest suite, one folder per kind (docs/testing.md): unit/<layer>/ holds the unit tests
-# of a layer of lib/fsq/ (kernels, fields, moments, oracle; numerics, geometry and operators are
+# of a layer of lib/fsq/ (kernels, fields, geometry, moments, oracle; numerics and operators are
 # tested through moments/ and oracle/); reference/ compares with the float128 files of
 # tools/reference; cli/ runs the fsq binary; paper/ the paper's figures, claims and tables and the
 # work-precision study; particles/ the cross-check against particle snapshots; sph/ the solver.
@@ -10,6 +10,7 @@ add_executable(fsq_tests
   unit/kernels/radial_rounding.test.cpp
   unit/fields/polynomial.test.cpp
   unit/fields/expression.test.cpp
+  unit/geometry/local_surface.test.cpp
   unit/moments/chord_bounds.test.cpp
   unit/moments/flat_gamma_cap.test.cpp
   unit/moments/curved_gamma.test.cpp

@@ -13,8 +13,9 @@
 // locate() says where a kernel centre lies: inside the fluid, on its boundary (within a
 // distance that double precision cannot resolve, or 1e-14 of the support: it is then treated as
 // on the boundary, and the distance is reported so that estimates can include it), or outside.
-// pieces_near() cuts the boundary into the smooth pieces that can meet the support disc, as seen
-// from the centre (curve.hpp).
+// local_surface.hpp gives each surface's view from a centre: its pieces near a point (curve.hpp),
+// its band and its loci; each geometry's file (flat_surface.cpp, disc_surface.cpp,
+// polygon_surface.cpp, wave_surface.cpp) defines it.
 #pragma once
 
 #include <memory>
@@ -55,7 +56,7 @@ std::string surface_name(const Surface& s);
 /// vertices, zero-length or collinear-degenerate sides, self-intersection, clockwise order).
 std::string polygon_problem(const PolygonSurface& p);
 
-/// A wave's geometry seen from x over the window |X - x0| <= reach (surface.cpp, locate).
+/// A wave's geometry seen from x over the window |X - x0| <= reach (wave_surface.cpp, locate).
 struct WaveGeometry {
   CurvePiece piece;
   Vec2 x;
@@ -78,15 +79,16 @@ struct Location {
   /// coordinates' rounding eps |x|: accepted as on the surface, its moments are those of that
   /// position (winding number 0 around it), not of a point snapped onto the surface.
   bool resolved_outside = false;
-  /// On a wave: the geometry locate() found, for pieces_near() at the same point.
+  /// On a wave: the geometry locate() found, for the pieces at the same point.
   std::shared_ptr<const WaveGeometry> wave{};
-  /// In a polygon: its sides near the point, in the point's frame (reach kPolygonFrameReach
-  /// delta), for pieces_near() and the C and D forms at the same point.
+  /// In a polygon: its sides near the centre, in the centre's frame (reach kPolygonFrameReach
+  /// delta), for the Gamma fast path and the C and D forms at the same centre.
   std::shared_ptr<const PolygonFrame> polygon{};
 };
 
 /// Where x lies relative to the fluid; delta sets the boundary snapping distance (1e-14 delta,
-/// or the rounding of x's coordinates where the distance is not known more accurately).
+/// or the rounding of x's coordinates where the distance is not known more accurately). The same
+/// as seen_from(s, x, delta)->locate({0, 0}) (local_surface.hpp).
 Location locate(const Surface& s, Vec2 x, double delta);
 
 /// Whether x is in the fluid or on its boundary, exactly as locate() decides, but at the cost of a
@@ -98,16 +100,8 @@ bool in_fluid(const Surface& s, Vec2 x, double delta);
 /// in the fluid stays in it.
 bool convex_fluid(const Surface& s);
 
-/// The boundary pieces within distance delta of x, in the local form of curve.hpp.
-std::vector<CurvePiece> pieces_near(const Surface& s, Vec2 x, double delta, const Location& where);
-
-/// locate() and pieces_near() at p, an offset from the centre of a polygon's frame (the C and D
-/// forms' x* near x): a point outside by its coordinates' rounding counts as on the surface.
-Location locate_in_frame(std::shared_ptr<const PolygonFrame> frame, Vec2 p, double delta);
-std::vector<CurvePiece> pieces_in_frame(const PolygonFrame& frame, Vec2 p, double delta,
-                                        const Location& where);
-
-/// A length scale of the geometry (radius, polygon size, 1/k, or 0 for the flat surface).
+/// A length scale of the geometry's inputs (radius and centre, vertices, amplitude and level, or
+/// 0 for the flat surface): the size of the coordinates whose rounding a distance carries.
 double length_scale(const Surface& s);
 
 }  // namespace fsq

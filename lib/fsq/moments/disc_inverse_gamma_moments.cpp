@@ -424,4 +424,31 @@ InverseGammaMoments disc_inverse_gamma_moments(const AnyKernel& kernel, const Ga
       [&](const auto& k) { return compute(k, table, disc, x, mu_dW, order, rel_tol); }, kernel);
 }
 
+namespace {
+
+/// A disc's band: by the radial integral about its centre, over the scene's Gamma(depth) table.
+class DiscBand final : public InverseGammaBand {
+ public:
+  DiscBand(const AnyKernel& kernel, const DiscSurface& disc)
+      : kernel_(kernel), disc_(disc), table_(disc_gamma_table(kernel, disc)) {}
+  InverseGammaMoments moments(const LocalSurface& local, const MomentTable& mu_dW, int order,
+                              double rel_tol) const override {
+    return disc_inverse_gamma_moments(kernel_, table_, disc_, local.centre(), mu_dW, order,
+                                      rel_tol);
+  }
+  const GammaTable* table() const override { return &table_; }
+
+ private:
+  AnyKernel kernel_;
+  DiscSurface disc_;
+  GammaTable table_;
+};
+
+}  // namespace
+
+std::unique_ptr<const InverseGammaBand> inverse_gamma_band(const AnyKernel& kernel,
+                                                           const DiscSurface& disc) {
+  return std::make_unique<const DiscBand>(kernel, disc);
+}
+
 }  // namespace fsq

@@ -84,4 +84,8 @@ InverseGammaMoments disc_inverse_gamma_moments(const AnyKernel& kernel, const Ga
                                                const MomentTable& mu_dW, int order,
                                                double rel_tol = 1e-14);
 
+/// The disc's band for the oracle (inverse_gamma_moments.hpp), with its table.
+std::unique_ptr<const InverseGammaBand> inverse_gamma_band(const AnyKernel& kernel,
+                                                           const DiscSurface& disc);
+
 }  // namespace fsq

@@ -171,4 +171,28 @@ InverseGammaMoments inverse_gamma_moments(const AnyKernel& kernel, const GammaTa
       kernel);
 }
 
+namespace {
+
+/// The flat surface's band: by the depth -y of the centre, over the scene's Gamma(depth) table.
+class FlatBand final : public InverseGammaBand {
+ public:
+  explicit FlatBand(const AnyKernel& kernel) : kernel_(kernel), table_(kernel) {}
+  InverseGammaMoments moments(const LocalSurface& local, const MomentTable& mu_dW, int order,
+                              double rel_tol) const override {
+    return inverse_gamma_moments(kernel_, table_, -local.centre()[1], mu_dW, order, rel_tol);
+  }
+  const GammaTable* table() const override { return &table_; }
+
+ private:
+  AnyKernel kernel_;
+  GammaTable table_;
+};
+
+}  // namespace
+
+std::unique_ptr<const InverseGammaBand> inverse_gamma_band(const AnyKernel& kernel,
+                                                           const FlatSurface&) {
+  return std::make_unique<const FlatBand>(kernel);
+}
+
 }  // namespace fsq

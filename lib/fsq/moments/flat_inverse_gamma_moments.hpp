@@ -19,6 +19,7 @@
 // with the table's largest absolute error, and each J_ij with its own |xi^i eta^j| weight.
 #pragma once
 
+#include "fsq/geometry/surface.hpp"
 #include "fsq/moments/gamma_table.hpp"
 #include "fsq/moments/inverse_gamma_moments.hpp"
 
@@ -29,5 +30,9 @@ namespace fsq {
 InverseGammaMoments inverse_gamma_moments(const AnyKernel& kernel, const GammaTable& table,
                                           double depth, const MomentTable& mu_dW, int order,
                                           double rel_tol = 1e-14);
+
+/// The flat surface's band for the oracle (inverse_gamma_moments.hpp), with its table.
+std::unique_ptr<const InverseGammaBand> inverse_gamma_band(const AnyKernel& kernel,
+                                                           const FlatSurface& flat);
 
 }  // namespace fsq

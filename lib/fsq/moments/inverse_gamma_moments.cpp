@@ -5,6 +5,8 @@
 #include <span>
 #include <vector>
 
+#include "fsq/moments/detail/polar_band_moments.hpp"
+
 namespace fsq {
 namespace {
 
@@ -32,6 +34,40 @@ void assemble_inverse_gamma_moments(MomentTable& nu, const MomentTable& mu_dW,
         i, j, mu + J[q],
         mu_dW.error(i, j) + J_error[q] + table_term + 4 * kEps * (std::abs(mu) + std::abs(J[q])));
   }
+}
+
+namespace {
+
+class ViewBand final : public InverseGammaBand {
+ public:
+  ViewBand(const AnyKernel& kernel, ViewBandFunction f) : kernel_(kernel), f_(f) {}
+  InverseGammaMoments moments(const LocalSurface& local, const MomentTable& mu_dW, int order,
+                              double rel_tol) const override {
+    return f_(kernel_, local, mu_dW, order, rel_tol);
+  }
+
+ private:
+  AnyKernel kernel_;
+  ViewBandFunction f_;
+};
+
+}  // namespace
+
+InverseGammaMoments polar_inverse_gamma_moments(const AnyKernel& kernel, const LocalSurface& local,
+                                                const MomentTable& mu_dW, int order,
+                                                double rel_tol) {
+  return std::visit(
+      [&](const auto& k) {
+        auto gamma_star = [&](Vec2 p, InverseGammaMoments& out) {
+          return cone_gamma_star(kernel, local, p, rel_tol, out);
+        };
+        return polar_band_integral(k, local, gamma_star, mu_dW, order, rel_tol);
+      },
+      kernel);
+}
+
+std::unique_ptr<const InverseGammaBand> polar_band(const AnyKernel& kernel, ViewBandFunction f) {
+  return std::make_unique<const ViewBand>(kernel, f);
 }
 
 }  // namespace fsq

@@ -11,10 +11,13 @@
 // detail/polar_band_moments.hpp); all assemble nu here.
 #pragma once
 
+#include <memory>
 #include <span>
 #include <vector>
 
+#include "fsq/geometry/local_surface.hpp"
 #include "fsq/moments/flat_moments.hpp"
+#include "fsq/moments/gamma_table.hpp"
 
 namespace fsq {
 
@@ -52,5 +55,36 @@ void assemble_inverse_gamma_moments(MomentTable& nu, const MomentTable& mu_dW,
                                     std::span<const MomentIndex> comps, std::span<const double> J,
                                     std::span<const double> J_error, double delta,
                                     double gamma_error);
+
+/// The C and D forms' band of one scene's surface: its nu at each centre, from the surface seen
+/// from there. Each surface's file gives one (inverse_gamma_band overloads): by the depth for the
+/// flat surface and a disc, whose Gamma(x*) is a function of it (a table), by the polar band over
+/// the view's loci for a polygon and a wave.
+class InverseGammaBand {
+ public:
+  virtual ~InverseGammaBand() = default;
+  /// nu_ij, i + j <= order, at the centre of `local`, given mu^dW there to that order.
+  virtual InverseGammaMoments moments(const LocalSurface& local, const MomentTable& mu_dW,
+                                      int order, double rel_tol) const = 0;
+  /// The Gamma(depth) table of a surface whose Gamma(x*) is a function of the depth, or nullptr.
+  virtual const GammaTable* table() const { return nullptr; }
+};
+
+/// The band of a scene's surface for this kernel (built once: a table where there is one).
+std::unique_ptr<const InverseGammaBand> inverse_gamma_band(const AnyKernel& kernel,
+                                                           const Surface& surface);
+
+/// nu_ij, i + j <= order, at the centre of `local` by the polar band integral over the view's
+/// loci (LocalSurface::band_loci; detail/polar_band_moments.hpp), Gamma(x*) at each radial node by
+/// the cone decomposition: any surface whose view gives its loci (the wave's band; the polygon's
+/// for the kernels without a closed form).
+InverseGammaMoments polar_inverse_gamma_moments(const AnyKernel& kernel, const LocalSurface& local,
+                                                const MomentTable& mu_dW, int order,
+                                                double rel_tol = 1e-14);
+
+/// A band whose nu is a function of the view alone (the polar band of a polygon or a wave).
+using ViewBandFunction = InverseGammaMoments (*)(const AnyKernel&, const LocalSurface&,
+                                                 const MomentTable&, int, double);
+std::unique_ptr<const InverseGammaBand> polar_band(const AnyKernel& kernel, ViewBandFunction f);
 
 }  // namespace fsq

@@ -40,9 +40,10 @@
 // (docs/performance.md). An oracle, not a fast path.
 #pragma once
 
+#include <memory>
 #include <utility>
 
-#include "fsq/geometry/surface.hpp"
+#include "fsq/geometry/local_surface.hpp"
 #include "fsq/kernels/kernel.hpp"
 #include "fsq/moments/inverse_gamma_moments.hpp"
 
@@ -63,11 +64,21 @@ PolygonGammaComplement polygon_gamma_complement(const GaussianKernel& kernel,
 PolygonGammaComplement polygon_gamma_complement(const GaussianKernel& kernel,
                                                 const PolygonFrame& frame, Vec2 p);
 
-/// nu_ij, i + j <= order, for a centre x in the polygon's fluid (or on its boundary), given
-/// mu^dW at x to that order (from support_moments).
+/// nu_ij, i + j <= order, at the centre of the polygon seen from it (in the fluid or on its
+/// boundary), given mu^dW there to that order (from support_moments).
+InverseGammaMoments polygon_inverse_gamma_moments(const AnyKernel& kernel,
+                                                  const LocalSurface& local,
+                                                  const MomentTable& mu_dW, int order,
+                                                  double rel_tol = 1e-14);
+
+/// The same for a centre x in the polygon.
 InverseGammaMoments polygon_inverse_gamma_moments(const AnyKernel& kernel,
                                                   const PolygonSurface& polygon, Vec2 x,
                                                   const MomentTable& mu_dW, int order,
                                                   double rel_tol = 1e-14);
+
+/// The polygon's band for the oracle (inverse_gamma_moments.hpp).
+std::unique_ptr<const InverseGammaBand> inverse_gamma_band(const AnyKernel& kernel,
+                                                           const PolygonSurface& polygon);
 
 }  // namespace fsq

@@ -609,46 +609,44 @@ SupportMoments integrate(const K& kernel, Location where, const std::vector<Curv
   return out;
 }
 
-/// The rounding of the geometry seen from a centre, a few eps of the support: a disc's offsets
-/// come from R - D formed from the exact inputs (surface.cpp) and R |x - centre| sin^2(phi/2), a
-/// polygon's from its frame (every side's distance from x from the exact inputs:
-/// polygon_frame.hpp), a wave's from its anchor: the phase reduced from the exact k X + phase,
-/// the height in 64 bits (2^-63 (|A| + |level - y|), |level - y| <= |A| + delta where the wave
-/// meets the support) and the rise from it, 2 A cos sin to a few eps of itself (at most |A| k of
-/// the offset along the wave). A wave seen from a centre (the C/D band: wave_inverse_gamma_moments)
-/// has its phase rounded to a double, half an ulp of pi moving the height by eps |A|, and its
-/// level less the centre's height rounded by half an ulp of itself, at most |A| + 2 delta; both
-/// are charged, so that the bound holds in either frame.
-double geometry_rounding(const Surface& surface, double delta) {
-  const auto* wave = std::get_if<WaveSurface>(&surface);
-  if (wave == nullptr) return 4 * kEps * delta;
-  const double A = std::abs(wave->amplitude);
-  const double frame = kEps * A + 0.5 * kEps * std::min(std::abs(wave->level), A + 2 * delta);
-  return 4 * kEps * delta * (1 + A * wave->wavenumber) + 0x1p-62 * (2 * A + delta) + frame;
-}
-
+/// Gamma alone for the Gaussian at a centre into out, by a series or a closed form
+/// (curved_gamma.hpp), when one applies; false otherwise.
 template <RadialKernel K>
-SupportMoments compute(const K& kernel, const Surface& surface, Vec2 x, MomentOrders orders,
-                       double rel_tol) {
-  const double delta = kernel.support();
-  Location where = locate(surface, x, delta);
-  if (where.kind == Location::Kind::outside)
-    throw std::domain_error("the point is outside the fluid");
+bool fast_gamma(const K& kernel, const LocalSurface& local, const Location& where,
+                MomentOrders orders, double rel_tol, SupportMoments& out) {
   if constexpr (std::is_same_v<K, GaussianKernel>) {
-    if (orders.W == 0 && orders.dW < 0 && orders.surface < 0) {  // Gamma alone: a fast path?
-      if (const auto gamma = curved_gamma(kernel, surface, where, rel_tol)) {
-        SupportMoments out;
-        out.location = std::move(where);
+    if (orders.W == 0 && orders.dW < 0 && orders.surface < 0) {
+      if (const auto gamma = curved_gamma(kernel, local.surface(), where, rel_tol)) {
+        out.location = where;
         out.W = MomentTable(0);
         out.W.set(0, 0, gamma->first, gamma->second);
         out.evaluations = 1;
-        return out;
+        return true;
       }
     }
   }
-  const auto pieces = pieces_near(surface, x, delta, where);
-  return integrate(kernel, std::move(where), pieces, orders, rel_tol,
-                   geometry_rounding(surface, delta));
+  return false;
+}
+
+template <RadialKernel K>
+SupportMoments compute(const K& kernel, const LocalSurface& local, Vec2 p, MomentOrders orders,
+                       double rel_tol) {
+  if (kernel.support() != local.support())
+    throw std::invalid_argument("support_moments: the surface is seen for another support");
+  Location where = local.locate(p);
+  if (where.kind == Location::Kind::outside)
+    throw std::domain_error("the point is outside the fluid");
+  // the fast paths serve a centre; a band's x* near it integrates
+  if (SupportMoments out;
+      p[0] == 0.0 && p[1] == 0.0 && fast_gamma(kernel, local, where, orders, rel_tol, out))
+    return out;
+  const auto pieces = local.pieces(p, where);
+  return integrate(kernel, std::move(where), pieces, orders, rel_tol, local.rounding(p));
+}
+
+void check_orders(MomentOrders orders) {
+  if (std::max({orders.W, orders.dW, orders.surface}) > kMaxRadialOrder)
+    throw std::invalid_argument("moment order above kMaxRadialOrder");
 }
 
 }  // namespace
@@ -714,27 +712,20 @@ MomentTable sector_trig_moments(int n, Vec2 from, Vec2 to, double alpha) {
 
 SupportMoments support_moments(const AnyKernel& kernel, const Surface& surface, Vec2 x,
                                MomentOrders orders, double rel_tol) {
-  if (std::max({orders.W, orders.dW, orders.surface}) > kMaxRadialOrder)
-    throw std::invalid_argument("moment order above kMaxRadialOrder");
-  return std::visit([&](const auto& k) { return compute(k, surface, x, orders, rel_tol); }, kernel);
-}
-
-SupportMoments support_moments(const AnyKernel& kernel,
-                               const std::shared_ptr<const PolygonFrame>& frame, Vec2 p,
-                               MomentOrders orders, double rel_tol) {
-  if (std::max({orders.W, orders.dW, orders.surface}) > kMaxRadialOrder)
-    throw std::invalid_argument("moment order above kMaxRadialOrder");
+  check_orders(orders);
   return std::visit(
       [&](const auto& k) {
-        const double delta = k.support();
-        Location where = locate_in_frame(frame, p, delta);
-        if (where.kind == Location::Kind::outside)
-          throw std::domain_error("the point is outside the fluid");
-        const auto pieces = pieces_in_frame(*frame, p, delta, where);
-        return integrate(k, std::move(where), pieces, orders, rel_tol,
-                         4 * kEps * (delta + norm(p)));
+        return with_view(surface, x, k.support(), [&](const LocalSurface& local) {
+          return compute(k, local, {0.0, 0.0}, orders, rel_tol);
+        });
       },
       kernel);
+}
+
+SupportMoments support_moments(const AnyKernel& kernel, const LocalSurface& local, Vec2 p,
+                               MomentOrders orders, double rel_tol) {
+  check_orders(orders);
+  return std::visit([&](const auto& k) { return compute(k, local, p, orders, rel_tol); }, kernel);
 }
 
 }  // namespace fsq

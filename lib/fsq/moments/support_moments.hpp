@@ -34,7 +34,7 @@
 
 #include <memory>
 
-#include "fsq/geometry/surface.hpp"
+#include "fsq/geometry/local_surface.hpp"
 #include "fsq/kernels/kernel.hpp"
 #include "fsq/moments/flat_moments.hpp"
 
@@ -59,10 +59,10 @@ struct SupportMoments {
 SupportMoments support_moments(const AnyKernel& kernel, const Surface& surface, Vec2 x,
                                MomentOrders orders, double rel_tol = 1e-14);
 
-/// The same at p, an offset from the centre of a polygon's frame (polygon_frame.hpp): Gamma(x*)
-/// of the C and D forms at x* = x + p, from the frame of x.
-SupportMoments support_moments(const AnyKernel& kernel,
-                               const std::shared_ptr<const PolygonFrame>& frame, Vec2 p,
+/// The same at x + p for the surface seen from x (local_surface.hpp), made for this kernel's
+/// support: the centre itself (p = 0), or the x* of the C and D forms' band near it. The Gamma
+/// fast paths serve the centre only.
+SupportMoments support_moments(const AnyKernel& kernel, const LocalSurface& local, Vec2 p,
                                MomentOrders orders, double rel_tol = 1e-14);
 
 /// int cos^i(t) sin^j(t) dt over the directions counter-clockwise from the unit vector `from`

@@ -4,10 +4,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "fsq/moments/disc_inverse_gamma_moments.hpp"
 #include "fsq/moments/flat_inverse_gamma_moments.hpp"
-#include "fsq/moments/polygon_inverse_gamma_moments.hpp"
-#include "fsq/moments/wave_inverse_gamma_moments.hpp"
 
 namespace fsq {
 namespace {
@@ -61,12 +58,8 @@ Oracle::Oracle(const Scene& scene)
       oc = std::max(oc, std::max(du, 0));
   orders_.chord = oc;
   support_orders_ = {orders_.W, orders_.dW, oc};
-  const auto* disc = std::get_if<DiscSurface>(&scene_.surface);
-  if (r.needs_inverse_gamma() && flat_) table_ = std::make_unique<GammaTable>(scene_.kernel);
-  // Gamma(depth) by the disc's radial integral (accurate relative to 1 - Gamma)
-  if (r.needs_inverse_gamma() && disc != nullptr)
-    table_ = std::make_unique<GammaTable>(disc_gamma_table(scene_.kernel, *disc));
   if (r.needs_inverse_gamma()) {
+    band_ = inverse_gamma_band(scene_.kernel, scene_.surface);
     for (auto f : r.gradp) {
       if (f == GradientForm::C) inverse_gamma_order_ = std::max(inverse_gamma_order_, 1);
       if (f == GradientForm::D) inverse_gamma_order_ = std::max(inverse_gamma_order_, dp + 1);
@@ -74,6 +67,7 @@ Oracle::Oracle(const Scene& scene)
     for (auto f : r.divu)
       if (f == DivergenceForm::C) inverse_gamma_order_ = std::max(inverse_gamma_order_, du + 1);
   }
+  delta_ = std::visit([](const auto& k) { return k.support(); }, scene_.kernel);
   rel_tol_ = std::clamp(scene_.tolerance / kRuleMargin, kMinRuleTolerance, kMaxRuleTolerance);
 }
 
@@ -89,9 +83,9 @@ PointMoments Oracle::flat_point_moments(double depth, Moments& m, PointResult& o
   m.flat = flat_moments(scene_.kernel, depth, orders_, rel_tol_);
   out.evaluations += m.flat->evaluations;
   out.converged = m.flat->converged;
-  if (table_) {
-    m.nu = inverse_gamma_moments(scene_.kernel, *table_, depth, m.flat->dW, inverse_gamma_order_,
-                                 rel_tol_);
+  if (band_) {
+    m.nu = inverse_gamma_moments(scene_.kernel, *band_->table(), depth, m.flat->dW,
+                                 inverse_gamma_order_, rel_tol_);
     out.evaluations += m.nu->evaluations;
     out.converged = out.converged && m.nu->converged;
   }
@@ -112,21 +106,15 @@ PointMoments Oracle::flat_point_moments(double depth, Moments& m, PointResult& o
 
 PointMoments Oracle::general_point_moments(std::array<double, 2> x, Moments& m,
                                            PointResult& out) const {
-  m.general = support_moments(scene_.kernel, scene_.surface, x, support_orders_, rel_tol_);
+  // x enters here once: the moments and the band see the surface from it
+  with_view(scene_.surface, x, delta_, [&](const LocalSurface& local) {
+    m.general = support_moments(scene_.kernel, local, {0.0, 0.0}, support_orders_, rel_tol_);
+    if (band_ && inverse_gamma_order_ >= 0)
+      m.nu = band_->moments(local, m.general->dW, inverse_gamma_order_, rel_tol_);
+    return true;
+  });
   out.evaluations += m.general->evaluations;
   out.converged = m.general->converged;
-  if (table_) {
-    m.nu = disc_inverse_gamma_moments(scene_.kernel, *table_, std::get<DiscSurface>(scene_.surface),
-                                      x, m.general->dW, inverse_gamma_order_, rel_tol_);
-  } else if (const auto* polygon = std::get_if<PolygonSurface>(&scene_.surface);
-             polygon != nullptr && inverse_gamma_order_ >= 0) {
-    m.nu = polygon_inverse_gamma_moments(scene_.kernel, *polygon, x, m.general->dW,
-                                         inverse_gamma_order_, rel_tol_);
-  } else if (const auto* wave = std::get_if<WaveSurface>(&scene_.surface);
-             wave != nullptr && inverse_gamma_order_ >= 0) {
-    m.nu = wave_inverse_gamma_moments(scene_.kernel, *wave, x, m.general->dW, inverse_gamma_order_,
-                                      rel_tol_);
-  }
   if (m.nu) {
     out.evaluations += m.nu->evaluations;
     out.converged = out.converged && m.nu->converged;
@@ -150,7 +138,7 @@ void Oracle::evaluate_forms(std::array<double, 2> x, const PointMoments& m,
                             PointResult& out) const {
   const Request& req = scene_.request;
   const double h = scene_.h;
-  const double delta = std::visit([](const auto& k) { return k.support(); }, scene_.kernel);
+  const double delta = delta_;
   // The fields in the local coordinates r = x' - x, shifted only when a requested form reads them
   // (Gamma and grad Gamma alone skip this: the shift is a large part of a flat Gamma evaluation).
   const bool wants_p = req.p_mean || !req.gradp.empty(), wants_u = !req.divu.empty();

@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "fsq/moments/gamma_table.hpp"
+#include "fsq/moments/inverse_gamma_moments.hpp"
 #include "fsq/moments/support_moments.hpp"
 #include "fsq/operators/operators.hpp"
 #include "fsq/oracle/scene.hpp"
@@ -39,7 +39,8 @@ class Oracle {
   /// Throws SceneError when the scene asks for what this surface cannot give.
   explicit Oracle(const Scene& scene);
   PointResult evaluate(std::array<double, 2> x) const;
-  const GammaTable* gamma_table() const { return table_.get(); }
+  /// The scene's Gamma(depth) table, where its C and D forms use one (flat, disc), or nullptr.
+  const GammaTable* gamma_table() const { return band_ ? band_->table() : nullptr; }
   const Scene& scene() const { return scene_; }
 
  private:
@@ -49,12 +50,12 @@ class Oracle {
   void evaluate_forms(std::array<double, 2> x, const PointMoments& m, PointResult& out) const;
 
   Scene scene_;
-  std::unique_ptr<GammaTable> table_;
+  std::unique_ptr<const InverseGammaBand> band_;  ///< the C and D forms' band, when asked
   FlatMomentOrders orders_;
   MomentOrders support_orders_;
   bool flat_ = true;
   int inverse_gamma_order_ = -1;
-  double rel_tol_;
+  double delta_ = 0.0, rel_tol_ = 0.0;
 };
 
 nlohmann::json to_json(const PointResult& r);

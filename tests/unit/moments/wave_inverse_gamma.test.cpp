@@ -28,6 +28,7 @@
 #include "fsq/moments/gamma_table.hpp"
 #include "fsq/moments/support_moments.hpp"
 #include "fsq/moments/wave_inverse_gamma_moments.hpp"
+#include "fsq/numerics/lipschitz_roots.hpp"
 #include "fsq/oracle/oracle.hpp"
 #include "fsq/oracle/scene.hpp"
 #include "support/reference_compare.hpp"

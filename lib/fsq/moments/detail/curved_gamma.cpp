@@ -64,46 +64,62 @@ const DiscGammaSeries& disc_gamma_series(const GaussianKernel& k, const DiscSurf
   return *cache.back();
 }
 
+/// The full support's Gamma, 1 to rounding.
+double full_disc_gamma(const GaussianKernel& k) {
+  double full[1];
+  k.radial_moments(RadialWeight::value, 0.0, k.support(), 0, full);
+  return full_circle_trig_moment(0, 0) * full[0];
+}
+
+using GammaEstimate = std::optional<std::pair<double, double>>;
+
+/// The surfaces without a fast path.
+template <class AnySurface>
+GammaEstimate gamma_of(const GaussianKernel&, const AnySurface&, const Location&, double) {
+  return std::nullopt;
+}
+
+GammaEstimate gamma_of(const GaussianKernel& k, const DiscSurface& disc, const Location& where,
+                       double rel_tol) {
+  const double delta = k.support(), disc_value = full_disc_gamma(k);
+  const double slope = 2 * delta * k.W(0.0);  // bounds |dGamma/dd|
+  if (!(disc.radius >= delta)) return std::nullopt;
+  const double d = where.distance;
+  if (!(d < delta)) return std::pair{disc_value, 4 * kEps * disc_value};
+  const DiscGammaSeries& series = disc_gamma_series(k, disc);
+  if (!series.serves(rel_tol)) return std::nullopt;
+  const double complement = series.at_depth(d);
+  return std::pair{
+      disc_value - complement,
+      series.error() + 4 * kEps * (disc_value + std::abs(complement)) + 2 * kEps * d * slope};
+}
+
+GammaEstimate gamma_of(const GaussianKernel& k, const PolygonSurface&, const Location& where,
+                       double) {
+  if (!where.polygon) return std::nullopt;
+  const double delta = k.support(), disc_value = full_disc_gamma(k);
+  const auto [complement, error, magnitude] =
+      polygon_gamma_complement(k, *where.polygon, {0.0, 0.0});
+  // a point in a thin wedge or slab, where 1 - Gamma nearly cancels the full disc (Gamma < 0.2:
+  // more than two bits lost): the cone decomposition's direct form keeps Gamma's own accuracy
+  if (complement > 0.8 * disc_value) return std::nullopt;
+  // magnitude: the sum of the sides' terms' magnitudes, which bounds each term. The frame's
+  // offsets carry a few eps of the support (polygon_frame.hpp); a side's term scales near its
+  // tangency like (delta - c)^{5/2}, so that this moves it by up to 4 (rounding / (delta - d))
+  // of its size: the cone decomposition's geometry term (support_moments.cpp).
+  const double geometry = 4 * kEps * delta;
+  const double geometry_factor = 4 * geometry / std::max(delta - where.distance, geometry);
+  return std::pair{disc_value - complement, error + 4 * kEps * (disc_value + std::abs(complement)) +
+                                                geometry_factor * magnitude};
+}
+
 }  // namespace
 
 std::optional<std::pair<double, double>> curved_gamma(const GaussianKernel& kernel,
                                                       const Surface& surface, const Location& where,
                                                       double rel_tol) {
-  const GaussianKernel* k = &kernel;
   if (where.kind != Location::Kind::inside) return std::nullopt;
-  const double delta = k->support();
-  double full[1];
-  k->radial_moments(RadialWeight::value, 0.0, delta, 0, full);
-  const double disc_value = full_circle_trig_moment(0, 0) * full[0];  // the full support: 1
-  const double slope = 2 * delta * k->W(0.0);                         // bounds |dGamma/dd|
-  if (const auto* disc = std::get_if<DiscSurface>(&surface)) {
-    if (!(disc->radius >= delta)) return std::nullopt;
-    const double d = where.distance;
-    if (!(d < delta)) return std::pair{disc_value, 4 * kEps * disc_value};
-    const DiscGammaSeries& series = disc_gamma_series(*k, *disc);
-    if (!series.serves(rel_tol)) return std::nullopt;
-    const double complement = series.at_depth(d);
-    return std::pair{
-        disc_value - complement,
-        series.error() + 4 * kEps * (disc_value + std::abs(complement)) + 2 * kEps * d * slope};
-  }
-  if (std::holds_alternative<PolygonSurface>(surface) && where.polygon) {
-    const auto [complement, error, magnitude] =
-        polygon_gamma_complement(*k, *where.polygon, {0.0, 0.0});
-    // a point in a thin wedge or slab, where 1 - Gamma nearly cancels the full disc (Gamma < 0.2:
-    // more than two bits lost): the cone decomposition's direct form keeps Gamma's own accuracy
-    if (complement > 0.8 * disc_value) return std::nullopt;
-    // magnitude: the sum of the sides' terms' magnitudes, which bounds each term. The frame's
-    // offsets carry a few eps of the support (polygon_frame.hpp); a side's term scales near its
-    // tangency like (delta - c)^{5/2}, so that this moves it by up to 4 (rounding / (delta - d))
-    // of its size: the cone decomposition's geometry term (support_moments.cpp).
-    const double geometry = 4 * kEps * delta;
-    const double geometry_factor = 4 * geometry / std::max(delta - where.distance, geometry);
-    return std::pair{
-        disc_value - complement,
-        error + 4 * kEps * (disc_value + std::abs(complement)) + geometry_factor * magnitude};
-  }
-  return std::nullopt;
+  return std::visit([&](const auto& s) { return gamma_of(kernel, s, where, rel_tol); }, surface);
 }
 
 }  // namespace fsq

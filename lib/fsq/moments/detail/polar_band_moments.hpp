@@ -1,6 +1,7 @@
 // The band integral J_ij of the C and D forms in polar coordinates about x, on pieces split
 // exactly where Gamma(x*) is not smooth: the part polygon_inverse_gamma_moments.cpp and
-// wave_inverse_gamma_moments.cpp share (each finds its own loci, crossings and events).
+// wave_inverse_gamma_moments.cpp share, over the loci, crossings and events their surfaces give
+// (LocalSurface::band_loci).
 //
 //   J_ij = int dtheta cos^i sin^j int_{ray in Omega*} r^{i+j} W'(r) phi(x + r e_theta) dr,
 //   phi = 1/Gamma - 1 = (1 - Gamma) / Gamma,
@@ -26,9 +27,10 @@
 #include <utility>
 #include <vector>
 
-#include "fsq/geometry/surface.hpp"
+#include "fsq/geometry/local_surface.hpp"
 #include "fsq/kernels/kernel.hpp"
 #include "fsq/moments/inverse_gamma_moments.hpp"
+#include "fsq/moments/support_moments.hpp"
 #include "fsq/numerics/gauss_kronrod.hpp"
 
 namespace fsq {
@@ -171,6 +173,36 @@ void polar_band_moments(const K& k, Vec2 x, const std::vector<double>& events,
   for (std::size_t q = 0; q < nc; ++q)
     j_error[q] += radial_error[std::size_t(comps[q].i + comps[q].j)];
   assemble_inverse_gamma_moments(out.nu, mu_dW, comps, j_value, j_error, delta, gamma_error_weight);
+}
+
+/// Gamma(x*) at x + p by the cone decomposition (support_moments.hpp) to rel_tol, its
+/// evaluations and convergence added to out: its estimate, propagated through phi, is what J's
+/// error carries.
+inline GammaStar cone_gamma_star(const AnyKernel& kernel, const LocalSurface& local, Vec2 p,
+                                 double rel_tol, InverseGammaMoments& out) {
+  const SupportMoments g = support_moments(kernel, local, p, MomentOrders{0, -1, -1}, rel_tol);
+  out.evaluations += g.evaluations;
+  out.converged = out.converged && g.converged;
+  return GammaStar::from_gamma(g.W.value(0, 0), g.W.error(0, 0));
+}
+
+/// nu at the centre of `local` by the polar band integral over the surface's loci
+/// (LocalSurface::band_loci), Gamma(x*) from gamma_star(p, out).
+template <RadialKernel K, class GammaStarAt>
+InverseGammaMoments polar_band_integral(const K& k, const LocalSurface& local,
+                                        GammaStarAt gamma_star, const MomentTable& mu_dW, int order,
+                                        double rel_tol) {
+  InverseGammaMoments out;
+  out.nu = MomentTable(order);
+  std::vector<double> radii{k.support()};
+  for (double r : k.breakpoints()) radii.push_back(r);
+  const BandLoci loci = local.band_loci(radii);
+  PolarBand band;
+  band.crossings = loci.crossings;
+  band.in_band = [&](Vec2 p) { return local.in_band(p); };
+  band.gamma_star = [&](Vec2 p) { return gamma_star(p, out); };
+  polar_band_moments(k, {0.0, 0.0}, loci.events, band, mu_dW, order, rel_tol, out);
+  return out;
 }
 
 }  // namespace fsq
