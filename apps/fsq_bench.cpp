@@ -135,7 +135,8 @@ struct Runner {
     const auto x = study::point(g, d_over_h);
     const auto reference = reference_of(g).at(x, q);
     const fsq::bench::Problem p = problem(g, q, d_over_h);
-    const std::vector<double> tolerances = opt.quick ? std::vector<double>{1e-13} : kFsqTolerances;
+    const std::vector<double> tolerances =
+        opt.quick ? std::vector<double>{fsq::kDefaultTolerance} : kFsqTolerances;
     for (double tol : tolerances) {
       const fsq::Scene scene =
           fsq::parse_scene(study::scene_json({x}, {study::scene_quantity(q)}, tol, g));
@@ -188,7 +189,8 @@ struct Runner {
     double t0 = thread_cpu_seconds();
     {  // the first Gamma-only evaluation of a kernel builds its cap series (flat_moments.cpp)
       const auto x = study::point(1.0);
-      const fsq::Oracle gamma_only(fsq::parse_scene(study::scene_json({x}, {"Gamma"}, 1e-13)));
+      const fsq::Oracle gamma_only(
+          fsq::parse_scene(study::scene_json({x}, {"Gamma"}, fsq::kDefaultTolerance)));
       (void)gamma_only.evaluate(x);
       results.setup.push_back(
           {"the Gamma-only cap series (Gaussian b = 3, h = 1; built by the first Gamma-only "
@@ -248,7 +250,8 @@ struct Runner {
         for (long i = 0; i < n; ++i)
           pts[static_cast<std::size_t>(i)] = study::point(study::kB * static_cast<double>(i) /
                                                           static_cast<double>(std::max(n - 1, 1L)));
-        const fsq::Scene scene = fsq::parse_scene(study::scene_json(pts, quantities, 1e-13));
+        const fsq::Scene scene =
+            fsq::parse_scene(study::scene_json(pts, quantities, fsq::kDefaultTolerance));
         const double t0 = thread_cpu_seconds();
         const fsq::Oracle oracle(scene);
         const double setup = thread_cpu_seconds() - t0;

@@ -37,7 +37,7 @@ constexpr double kSharp = 100.0;  // the sharpness goal: estimate <= 100 x the t
 struct Options {
   fs::path data = fs::path(FSQ_SOURCE_DIR) / "reference_data";
   fs::path out;  // default: docs/accuracy/sharpness[_tol<t>].md in the source tree
-  double tolerance = 1e-13;
+  double tolerance = fsq::kDefaultTolerance;
   std::string tolerance_text;  // as given, for the default file name
   bool quick = false;  // leave out the rows that cost seconds a point (the wave's C and D forms)
   std::vector<std::string> only;  // development aid: these files only
@@ -305,8 +305,9 @@ std::string report(const std::vector<Sample>& samples, const Options& opt,
 }
 
 fs::path default_out(const Options& opt) {
-  const std::string name =
-      opt.tolerance == 1e-13 ? "sharpness.md" : "sharpness_tol" + opt.tolerance_text + ".md";
+  const std::string name = opt.tolerance == fsq::kDefaultTolerance
+                               ? "sharpness.md"
+                               : "sharpness_tol" + opt.tolerance_text + ".md";
   return fs::path(FSQ_SOURCE_DIR) / "docs" / "accuracy" / name;
 }
 

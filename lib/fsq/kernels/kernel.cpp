@@ -17,6 +17,11 @@ using std::numbers::pi;
 using Gauss20 = boost::math::quadrature::gauss<double, 20>;
 using Gauss10 = boost::math::quadrature::gauss<double, 10>;
 
+/// The part of the support, from its edge, where the radial moments come from the gap
+/// delta - r (exact there, where r itself would cancel against delta): at most its outer half,
+/// nearer the centre the forms in r lose nothing.
+constexpr double kEdgeFormSpan = 0.5;
+
 /// Calls f(r, w) for the 20 Gauss-Legendre nodes r on [a, b] with weights w (exact for degree 39).
 template <class F>
 void for_each_gauss20_node(double a, double b, F&& f) {
@@ -138,7 +143,7 @@ void GaussianKernel::radial_tails(double gap, int n_value, int n_gradient, doubl
   for (int n = 0; n <= n_gradient; ++n) gradient[n] = 0.0;
   if (!(gap > 0)) return;
   const double rho = delta_ - gap;
-  if (gap > h_ || gap > 0.5 * delta_) {
+  if (gap > h_ || gap > kEdgeFormSpan * delta_) {
     // Closed forms (gaussian_tails), then the truncation constant's part: for rho <= delta - h
     // e^{-r^2/h^2} exceeds e^{-b^2} by e^{2b-1} at rho, so the difference loses little.
     double g[kMaxRadialOrder + 1];
@@ -322,20 +327,21 @@ PiecewisePolynomialKernel::radial_polynomial(RadialWeight weight, int k) const {
 
 double PiecewisePolynomialKernel::W_gap(double r, double gap) const {
   if (!(gap > 0)) return 0.0;
-  if (r < breaks_[pieces_ - 1] || r <= 0.5 * delta_) return W(r);
+  if (r < breaks_[pieces_ - 1] || r <= kEdgeFormSpan * delta_) return W(r);
   return c_ * w_last(-gap / h_);
 }
 
 double PiecewisePolynomialKernel::dW_over_r_gap(double r, double gap) const {
   if (!(gap > 0)) return 0.0;
-  if (r < breaks_[pieces_ - 1] || r <= 0.5 * delta_) return dW_over_r(r);
+  if (r < breaks_[pieces_ - 1] || r <= kEdgeFormSpan * delta_) return dW_over_r(r);
   return c_ * w_prime_last(-gap / h_) / (h_ * r);
 }
 
 void PiecewisePolynomialKernel::radial_moments_to_edge(RadialWeight weight, double gap, int n_max,
                                                        double* out) const {
   gap = std::min(gap, delta_);
-  const double last = delta_ - std::max(breaks_[pieces_ - 1], 0.5 * delta_);  // gap-coordinate span
+  const double last =
+      delta_ - std::max(breaks_[pieces_ - 1], kEdgeFormSpan * delta_);  // gap-coordinate span
   for (int n = 0; n <= n_max; ++n) out[n] = 0.0;
   if (!(gap > 0)) return;
   // Part in the last piece near the edge, with nodes placed by their distance g to the edge.

@@ -31,6 +31,10 @@
 
 namespace fsq {
 
+/// The panel cap when the caller names none: 400 panels of 21 nodes, far more than a smooth
+/// integrand split at its breakpoints needs; a rule that reaches it reports converged = false.
+inline constexpr int kDefaultMaxPanels = 400;
+
 /// The result of a vector integral: value, error estimate and L1 norm per component.
 struct VectorIntegral {
   std::vector<double> value, error, l1;
@@ -79,12 +83,14 @@ struct Panel {
 /// estimate is at most abs_tol[c] (for a part of a sum whose other terms set the accuracy needed).
 template <int N = 21, bool Weighted = false, class F>
 VectorIntegral integrate_gauss_kronrod(F&& f, std::span<const double> breaks, std::size_t m,
-                                       double rel_tol = 1e-14, int max_panels = 400,
+                                       double rel_tol = 1e-14, int max_panels = kDefaultMaxPanels,
                                        std::span<const double> abs_tol = {}) {
   static_assert(N == 21 || N == 41, "Kronrod rules with an even Gauss order");
   const auto& rule = detail::KronrodRule<N>::get();
   constexpr int half_nodes = detail::KronrodRule<N>::kHalf;
   constexpr double eps = std::numeric_limits<double>::epsilon();
+  // keeps a panel's error over a zero allowance finite, and larger than over any other
+  constexpr double kTinyAllowance = 1e-300;
   const std::size_t stored = Weighted ? 2 * m : m;  // the weights after the components
   std::vector<double> fx(stored), fp(stored), fm(stored);
   VectorIntegral total;
@@ -166,7 +172,7 @@ VectorIntegral integrate_gauss_kronrod(F&& f, std::span<const double> breaks, st
       for (std::size_t c = 0; c < m; ++c) {
         const double a = allowed(c);
         if (err[c] - 4 * eps * l1[c] > a)
-          badness = std::max(badness, panels[k].error[c] / (a + 1e-300));
+          badness = std::max(badness, panels[k].error[c] / (a + kTinyAllowance));
       }
       if (badness > worst_badness) {
         worst_badness = badness;

@@ -66,7 +66,7 @@ Scene make_scene(const Table2Config& c, const DomainCase& d,
          {"p", d.info.p},
          {"u", {c.dw[0], c.dw[1]}},
          {"quantities", quantities},
-         {"tolerance", 1e-13}};
+         {"tolerance", kDefaultTolerance}};
   return parse_scene(j);
 }
 
