@@ -3,6 +3,7 @@ add_executable(fsq-cli fsq.cpp fsq_figures.cpp fsq_maps.cpp fsq_bench.cpp fsq_be
                        fsq_table2.cpp fsq_crosscheck.cpp)
 set_target_properties(fsq-cli PROPERTIES OUTPUT_NAME fsq)
 target_link_libraries(fsq-cli PRIVATE fsq fsq_paper fsq_baselines fsq_particles fsq_warnings CLI11::CLI11)
+install(TARGETS fsq-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The sharpness report: fsq's estimates against their true errors over every reference file
 # (reads them with the reference tests' tests/support/reference_rows.hpp).

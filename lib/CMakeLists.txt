@@ -37,10 +37,33 @@ add_library(fsq
   fsq/oracle/oracle.cpp
   fsq/oracle/sweep.cpp
 )
-target_include_directories(fsq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(fsq::fsq ALIAS fsq)
+target_include_directories(fsq PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(fsq PUBLIC Boost::boost GSL::gsl Eigen3::Eigen nlohmann_json::nlohmann_json
-                      PRIVATE fsq_warnings OpenMP::OpenMP_CXX)
+                      PRIVATE $<BUILD_INTERFACE:fsq_warnings> OpenMP::OpenMP_CXX)
 target_compile_features(fsq PUBLIC cxx_std_20)
+
+# The installed package (docs/library.md): the core's public headers (each layer's detail/ stays
+# behind), libfsq, the CMake package fsq::fsq and fsq.pc for pkg-config.
+install(TARGETS fsq EXPORT fsqTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+foreach(layer kernels numerics fields geometry moments operators oracle)
+  install(DIRECTORY fsq/${layer}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fsq/${layer}
+          FILES_MATCHING PATTERN "*.hpp" PATTERN detail EXCLUDE)
+endforeach()
+install(EXPORT fsqTargets NAMESPACE fsq:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fsq)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/fsqConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/fsqConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fsq)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/fsqConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/fsqConfig.cmake ${PROJECT_BINARY_DIR}/fsqConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fsq)
+# the prefix relative to the .pc file, so that an install into any --prefix finds its headers
+file(RELATIVE_PATH FSQ_PC_TO_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/fsq.pc.in ${PROJECT_BINARY_DIR}/fsq.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/fsq.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 add_subdirectory(fsq/paper)
 add_subdirectory(sph)
