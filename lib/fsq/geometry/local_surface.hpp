@@ -87,8 +87,8 @@ class ViewCallback {
 };
 void pass_view(const Surface& surface, Vec2 x, double delta, const ViewCallback& f);
 
-/// f(view) for the surface seen from x, the view made without a heap allocation (a point's
-/// moments: seen_from's allocation is a twentieth of a disc's Gamma); returns f's result.
+/// f(view) for the surface seen from x, the view made without a heap allocation (the per-point
+/// path, where an allocation would weigh on Gamma's fast paths); returns f's result.
 template <class F>
 auto with_view(const Surface& surface, Vec2 x, double delta, F&& f) {
   using Result = decltype(f(std::declval<const LocalSurface&>()));
