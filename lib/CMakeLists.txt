@@ -36,6 +36,7 @@ add_library(fsq
   fsq/oracle/scene.cpp
   fsq/oracle/oracle.cpp
   fsq/oracle/sweep.cpp
+  fsq/fsq.cpp
 )
 add_library(fsq::fsq ALIAS fsq)
 target_include_directories(fsq PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
@@ -48,6 +49,7 @@ target_compile_features(fsq PUBLIC cxx_std_20)
 # behind), libfsq, the CMake package fsq::fsq and fsq.pc for pkg-config.
 install(TARGETS fsq EXPORT fsqTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES fsq/fsq.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fsq)
 foreach(layer kernels numerics fields geometry moments operators oracle)
   install(DIRECTORY fsq/${layer}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fsq/${layer}
           FILES_MATCHING PATTERN "*.hpp" PATTERN detail EXCLUDE)

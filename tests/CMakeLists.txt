@@ -6,6 +6,7 @@
 # support/ holds their shared helpers.
 # Each test names its reference and its tolerance.
 add_executable(fsq_tests
+  unit/api/fsq.test.cpp
   unit/kernels/kernel.test.cpp
   unit/kernels/radial_rounding.test.cpp
   unit/fields/polynomial.test.cpp
@@ -39,7 +40,8 @@ target_link_libraries(fsq_tests PRIVATE fsq fsq_paper fsq_baselines fsq_warnings
                       quadmath)  # float128 Owen's T (unit/moments/polygon_inverse_gamma.test.cpp)
 target_include_directories(fsq_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fsq_tests PRIVATE FSQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                            FSQ_BINARY="$<TARGET_FILE:fsq-cli>")
+                                            FSQ_BINARY="$<TARGET_FILE:fsq-cli>"
+                                            FSQ_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(fsq_tests fsq-cli)
 include(GoogleTest)
 gtest_discover_tests(fsq_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

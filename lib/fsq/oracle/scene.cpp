@@ -439,6 +439,17 @@ void parse_tolerance(const json& t, Scene& s) {
 
 }  // namespace
 
+void set_points(Scene& s, std::span<const std::array<double, 2>> points) {
+  if (points.empty()) fail("points", "is empty");
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (std::size_t k = 0; k < 2; ++k)
+      if (!std::isfinite(points[i][k]))
+        fail("points[" + std::to_string(i) + "][" + std::to_string(k) + "]", "must be finite");
+  s.sweep.reset();
+  s.points.assign(points.begin(), points.end());
+  check_in_fluid(s, true, std::visit([](const auto& k) { return k.support(); }, s.kernel));
+}
+
 Scene parse_scene(const json& j) {
   if (!j.is_object()) fail("(top level)", "expected a JSON object");
   check_keys(

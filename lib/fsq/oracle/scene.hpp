@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -99,6 +100,10 @@ struct Scene {
 Scene parse_scene(const nlohmann::json& j);
 Surface parse_surface(const nlohmann::json& surface);  ///< the "surface" object
 Scene parse_scene_text(const std::string& text);  ///< also reports malformed JSON as SceneError
+/// Gives the scene these points instead of its own, checked as a scene's "points" are: each
+/// coordinate finite ("points[i][k]: must be finite"), each point in the fluid (named as
+/// "points[i]"), none missing ("points: is empty").
+void set_points(Scene& s, std::span<const std::array<double, 2>> points);
 
 std::string gradient_form_name(GradientForm f);
 std::string divergence_form_name(DivergenceForm f);
