@@ -1,9 +1,9 @@
 # The GoogleTest suite, one folder per kind (docs/testing.md): unit/<layer>/ holds the unit tests
-# of a layer of lib/fsq/ (kernels, fields, geometry, moments, oracle; numerics and operators are
-# tested through moments/ and oracle/); reference/ compares with the float128 files of
-# tools/reference; cli/ runs the fsq binary; paper/ the paper's figures, claims and tables and the
-# work-precision study; particles/ the cross-check against particle snapshots; sph/ the solver.
-# support/ holds their shared helpers.
+# of a layer of lib/fsq/ (api for fsq.hpp, kernels, fields, geometry, moments, oracle; numerics
+# and operators are tested through moments/ and oracle/); reference/ compares with the float128
+# files of tools/reference; cli/ runs the fsq binary; paper/ the paper's figures, claims and tables
+# and the work-precision study; particles/ the cross-check against particle snapshots; sph/ the
+# solver. support/ holds their shared helpers.
 # Each test names its reference and its tolerance.
 add_executable(fsq_tests
   unit/api/fsq.test.cpp
