@@ -66,32 +66,49 @@ void put(Column& c, std::size_t i, const VectorEstimate& e) {
   c.error[i] = e.error;
 }
 
+/// Where each of a point's results goes: found once per batch (the map's nodes stay put), not
+/// looked up by name at every point. gradp[k] and divu[k] follow the request's order, as
+/// PointResult's do.
+struct Slots {
+  Column *gamma = nullptr, *grad_gamma = nullptr, *grad_gamma_surface = nullptr, *p = nullptr;
+  std::vector<Column*> gradp, divu;
+  std::vector<double>*p_exact = nullptr, *gradp_exact = nullptr, *divu_exact = nullptr;
+};
+
 /// The columns of what the scene asks, laid out for n points.
-void make_columns(const Request& r, Batch& b) {
-  if (r.gamma) column(b, "Gamma", 1);
-  if (r.grad_gamma) column(b, "gradGamma", 2);
-  if (r.grad_gamma_surface) column(b, "gradGamma_surface", 2);
-  if (r.p_mean) column(b, "p", 1);
-  for (GradientForm f : r.gradp) column(b, "gradp:" + gradient_form_name(f), 2);
-  for (DivergenceForm f : r.divu) column(b, "divu:" + divergence_form_name(f), 1);
-  if (r.p_mean || !r.gradp.empty()) b.exact["p"].assign(b.size, 0.0);
-  if (!r.gradp.empty()) b.exact["gradp"].assign(2 * b.size, 0.0);
-  if (!r.divu.empty()) b.exact["divu"].assign(b.size, 0.0);
+Slots make_columns(const Request& r, Batch& b) {
+  Slots s;
+  if (r.gamma) s.gamma = &column(b, "Gamma", 1);
+  if (r.grad_gamma) s.grad_gamma = &column(b, "gradGamma", 2);
+  if (r.grad_gamma_surface) s.grad_gamma_surface = &column(b, "gradGamma_surface", 2);
+  if (r.p_mean) s.p = &column(b, "p", 1);
+  for (GradientForm f : r.gradp) s.gradp.push_back(&column(b, "gradp:" + gradient_form_name(f), 2));
+  for (DivergenceForm f : r.divu)
+    s.divu.push_back(&column(b, "divu:" + divergence_form_name(f), 1));
+  auto exact = [&](const char* name, std::size_t n) {
+    std::vector<double>& v = b.exact[name];
+    v.assign(n, 0.0);
+    return &v;
+  };
+  if (r.p_mean || !r.gradp.empty()) s.p_exact = exact("p", b.size);
+  if (!r.gradp.empty()) s.gradp_exact = exact("gradp", 2 * b.size);
+  if (!r.divu.empty()) s.divu_exact = exact("divu", b.size);
+  return s;
 }
 
-void fill(const PointResult& r, std::size_t i, Batch& b) {
-  if (r.gamma) put(b.columns.at("Gamma"), i, *r.gamma);
-  if (r.grad_gamma) put(b.columns.at("gradGamma"), i, *r.grad_gamma);
-  if (r.grad_gamma_surface) put(b.columns.at("gradGamma_surface"), i, *r.grad_gamma_surface);
-  if (r.p_mean) put(b.columns.at("p"), i, *r.p_mean);
-  for (const auto& [f, e] : r.gradp) put(b.columns.at("gradp:" + gradient_form_name(f)), i, e);
-  for (const auto& [f, e] : r.divu) put(b.columns.at("divu:" + divergence_form_name(f)), i, e);
-  if (auto p = b.exact.find("p"); p != b.exact.end()) p->second[i] = r.p_exact;
-  if (auto g = b.exact.find("gradp"); g != b.exact.end()) {
-    g->second[2 * i] = r.gradp_exact[0];
-    g->second[2 * i + 1] = r.gradp_exact[1];
+void fill(const PointResult& r, std::size_t i, const Slots& s, Batch& b) {
+  if (r.gamma) put(*s.gamma, i, *r.gamma);
+  if (r.grad_gamma) put(*s.grad_gamma, i, *r.grad_gamma);
+  if (r.grad_gamma_surface) put(*s.grad_gamma_surface, i, *r.grad_gamma_surface);
+  if (r.p_mean) put(*s.p, i, *r.p_mean);
+  for (std::size_t k = 0; k < r.gradp.size(); ++k) put(*s.gradp[k], i, r.gradp[k].second);
+  for (std::size_t k = 0; k < r.divu.size(); ++k) put(*s.divu[k], i, r.divu[k].second);
+  if (s.p_exact) (*s.p_exact)[i] = r.p_exact;
+  if (s.gradp_exact) {
+    (*s.gradp_exact)[2 * i] = r.gradp_exact[0];
+    (*s.gradp_exact)[2 * i + 1] = r.gradp_exact[1];
   }
-  if (auto d = b.exact.find("divu"); d != b.exact.end()) d->second[i] = r.divu_exact;
+  if (s.divu_exact) (*s.divu_exact)[i] = r.divu_exact;
   b.evaluations[i] = r.evaluations;
   b.worst_relative[i] = r.worst_relative;
 }
@@ -120,12 +137,12 @@ Batch evaluate(const Problem& problem, std::span<const std::array<double, 2>> po
   const std::vector<PointResult> results = evaluate_points(oracle, points, threads);
   Batch b;
   b.size = points.size();
-  make_columns(scene.request, b);
+  const Slots slots = make_columns(scene.request, b);
   b.reached.assign(b.size, 0);
   b.worst_relative.assign(b.size, 0.0);
   b.evaluations.assign(b.size, 0);
   for (std::size_t i = 0; i < b.size; ++i) {
-    fill(results[i], i, b);
+    fill(results[i], i, slots, b);
     b.reached[i] = results[i].converged && results[i].worst_relative <= scene.tolerance;
   }
   return b;
