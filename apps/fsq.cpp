@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
+#include <variant>
 
 #include "fsq/oracle/oracle.hpp"
 #include "fsq/oracle/scene.hpp"
@@ -125,11 +126,14 @@ int run_eval(const std::string& path, const std::string& output) {
   }
   if (reported) std::fprintf(stderr, "\rfsq eval: %zu / %zu points\n", n, n);
   const auto t2 = std::chrono::steady_clock::now();
-  nlohmann::json summary = {{"points", n},
-                            {"tolerance", scene.tolerance},
-                            {"worst_relative_error_estimate", worst},
-                            {"setup_seconds", std::chrono::duration<double>(t1 - t0).count()},
-                            {"seconds", std::chrono::duration<double>(t2 - t1).count()}};
+  const double support = std::visit([](const auto& k) { return k.support(); }, scene.kernel);
+  nlohmann::json summary = {
+      {"kernel", {{"type", scene.kernel_type}, {"h", scene.h}, {"support", support}}},
+      {"points", n},
+      {"tolerance", scene.tolerance},
+      {"worst_relative_error_estimate", worst},
+      {"setup_seconds", std::chrono::duration<double>(t1 - t0).count()},
+      {"seconds", std::chrono::duration<double>(t2 - t1).count()}};
   if (const auto* table = oracle.gamma_table())
     summary["gamma_table"] = {{"samples", table->samples()}, {"error", table->error()}};
   out << " ],\n \"summary\": ";
@@ -253,7 +257,8 @@ CLI::App* add_crosscheck(CLI::App& app, fsq_app::CrosscheckOptions& cc_opt) {
   crosscheck->add_flag("--json", cc_opt.json, "Print the summary as JSON instead of Markdown");
   crosscheck->add_option("--plot", cc_opt.plot,
                          "Picture of the errors (PNG; .dat and .gp beside it)");
-  crosscheck->add_option("-o,--output", cc_opt.output, "Per-particle CSV");
+  crosscheck->add_option("-o,--output", cc_opt.output,
+                         "Per-particle table: CSV, or VTK PolyData for a .vtp name");
   crosscheck
       ->add_option("--shift", cc_opt.shift,
                    "DX,DY added to every particle position (a code's surface onto the scene's)")

@@ -8,6 +8,8 @@
 #   fsq_particles  the oracle against particles: snapshots, particle sums, the cross-check
 add_library(fsq
   fsq/kernels/kernel.cpp
+  fsq/kernels/gaussian_kernel.cpp
+  fsq/kernels/polynomial_kernel.cpp
   fsq/kernels/detail/gaussian_tail_table.cpp
   fsq/numerics/chebyshev_series.cpp
   fsq/numerics/lipschitz_roots.cpp

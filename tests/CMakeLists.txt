@@ -21,6 +21,7 @@ add_executable(fsq_tests
   unit/oracle/flat_surface_oracle.test.cpp
   unit/oracle/curved.test.cpp
   unit/oracle/invariance.test.cpp
+  unit/oracle/every_kernel.test.cpp
   unit/oracle/sweep.test.cpp
   reference/flat_reference.test.cpp
   reference/curved_reference.test.cpp

@@ -34,8 +34,9 @@ namespace fsq {
 
 inline constexpr const char* kVersion = "0.1.0";
 
-/// A kernel by its scene name (gaussian, wendland_c2, cubic_spline), smoothing length h and, for
-/// the Gaussian, b (its support b h).
+/// A kernel by its scene name (gaussian, wendland_c2, wendland_c4, wendland_c6, cubic_spline,
+/// quintic_spline, lucy: fsq/kernels/kernel.hpp), smoothing length h and, for the Gaussian, b
+/// (its support b h).
 struct KernelChoice {
   std::string type = "gaussian";
   double h = 1.0;

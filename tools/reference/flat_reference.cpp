@@ -100,8 +100,9 @@ std::vector<R> inner_splits(const Kernel& K, const R& eta) {
   // kernel centre: odd powers of r for the polynomial kernels (the Gaussian is analytic in r^2,
   // its integrands are entire in xi, no split needed)
   if (K.odd_powers()) s.push_back(R(0));
-  if (K.inner_circle() && abs(eta) < K.h) {
-    const R c = sqrt((K.h - eta) * (K.h + eta));
+  for (const R& rho : K.inner_radii()) {  // the circles where the kernel's pieces meet
+    if (!(abs(eta) < rho)) continue;
+    const R c = sqrt((rho - eta) * (rho + eta));
     s.push_back(-c);
     s.push_back(c);
   }
@@ -132,9 +133,9 @@ Res integrate_strips(const Kernel& K, const R& lo, const R& hi, F&& f,
                      const R& tol_o, const R& tol_i, bool xi_even) {
   std::vector<R> es = extra_eta;
   if (K.odd_powers()) es.push_back(R(0));  // kernel-centre row (log terms in the strip integral)
-  if (K.inner_circle()) {
-    es.push_back(-K.h);
-    es.push_back(K.h);
+  for (const R& rho : K.inner_radii()) {
+    es.push_back(-rho);
+    es.push_back(rho);
   }
   const auto pts = sorted_inside(es, lo, hi);
   Res total;
@@ -286,6 +287,13 @@ std::vector<Config> all_configs() {
                "1", "2"});
   c.push_back({"cubic_spline_h1", "cubic_spline", "cubic_spline h=1 (delta=2h)", Kernel::cubic(1),
                "1", "2"});
+  c.push_back({"quintic_spline_h1", "quintic_spline", "quintic_spline h=1 (delta=3h)",
+               Kernel::make(KType::Quintic, 1, 3), "1", "3"});
+  c.push_back({"wendland_c4_h1", "wendland_c4", "wendland_c4 h=1 (delta=2h)",
+               Kernel::make(KType::WendlandC4, 1, 2), "1", "2"});
+  c.push_back({"wendland_c6_h1", "wendland_c6", "wendland_c6 h=1 (delta=2h)",
+               Kernel::make(KType::WendlandC6, 1, 2), "1", "2"});
+  c.push_back({"lucy_h1", "lucy", "lucy h=1 (delta=h)", Kernel::make(KType::Lucy, 1, 1), "1", "1"});
   return c;
 }
 
@@ -352,9 +360,10 @@ class PointIntegrals {
         gstar_err_(gamma_star_err) {
     p0_ = field_p(f, x0_, y0_);
     field_u(f, x0_, y0_, u0x_, u0y_);
-    // Outer split points where Gamma(x*) changes regime: depth -y* = delta (and h, cubic spline).
+    // Outer split points where Gamma(x*) changes regime: depth -y* = delta and every inner
+    // radius of the kernel's pieces.
     gsplits_.push_back(d - K.delta);
-    if (K.inner_circle()) gsplits_.push_back(d - K.h);
+    for (const R& rho : K.inner_radii()) gsplits_.push_back(d - rho);
   }
 
   // comp: 0 = x, 1 = y; grad W = G * (-xi, -eta)
@@ -539,6 +548,16 @@ struct ConfigRow {
   Row r;
 };
 
+/// "" for a kernel of one piece; else prefix and its inner radii in h ("h", "2h"), comma-joined.
+std::string inner_radii_text(const Kernel& K, const std::string& prefix) {
+  std::string s;
+  for (const R& rho : K.inner_radii()) {
+    const int m = static_cast<int>(rho / K.h + R(0.5));
+    s += (s.empty() ? prefix : std::string(",")) + (m == 1 ? "" : std::to_string(m)) + "h";
+  }
+  return s;
+}
+
 void write_config(const Config& cfg, const std::vector<DepthCase>& cases,
                   const std::vector<ConfigRow>& out, const GammaStar& gs, const R& maxerr,
                   double elapsed, int threads) {
@@ -553,8 +572,9 @@ void write_config(const Config& cfg, const std::vector<DepthCase>& cases,
       "on %d threads\n",
       K.odd_powers() ? "the kernel centre xi=0 and eta=0 (odd powers of r)"
                      : "the support ends only (W analytic in r^2: no kernel-centre split)",
-      K.inner_circle() ? ", eta=+-h and xi=+-sqrt(h^2-eta^2) (q=1 circle)" : "",
-      K.inner_circle() ? " and -y*=h" : "", fmt(g_tol.outer, "%.0Qe").c_str(),
+      inner_radii_text(K, ", eta=+-rho and xi=+-sqrt(rho^2-eta^2) at the piece circles rho=")
+          .c_str(),
+      inner_radii_text(K, " and -y*=").c_str(), fmt(g_tol.outer, "%.0Qe").c_str(),
       fmt(g_tol.inner, "%.0Qe").c_str(), fmt(gs.tol_o, "%.0Qe").c_str(),
       fmt(gs.tol_i, "%.0Qe").c_str(), elapsed, threads);
   std::printf(

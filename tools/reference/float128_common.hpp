@@ -31,7 +31,7 @@ inline const R kPi = boost::math::constants::pi<R>();
 // ------------------------------------------------------------------------------------------
 // Kernels (h = smoothing length, q = r/h, delta = support radius; SPEC.md "Kernels")
 // ------------------------------------------------------------------------------------------
-enum class KType { Gaussian, Wendland, Cubic };
+enum class KType { Gaussian, Wendland, Cubic, Quintic, WendlandC4, WendlandC6, Lucy };
 
 /// The kernel's name in the CSV files and in fsq's scene JSON.
 inline const char* kernel_name(KType t) {
@@ -42,6 +42,14 @@ inline const char* kernel_name(KType t) {
       return "wendland_c2";
     case KType::Cubic:
       return "cubic_spline";
+    case KType::Quintic:
+      return "quintic_spline";
+    case KType::WendlandC4:
+      return "wendland_c4";
+    case KType::WendlandC6:
+      return "wendland_c6";
+    case KType::Lucy:
+      return "lucy";
   }
   return "?";
 }
@@ -75,6 +83,22 @@ struct Kernel {
         k.delta = R(2 * h);
         k.C = R(10) / (7 * kPi * k.h2);
         break;
+      case KType::Quintic:  // Morris, Fox & Zhu (1997), 2-D
+        k.delta = R(3 * h);
+        k.C = R(7) / (478 * kPi * k.h2);
+        break;
+      case KType::WendlandC4:  // Dehnen & Aly (2012), Table 1, support 2h
+        k.delta = R(2 * h);
+        k.C = R(9) / (4 * kPi * k.h2);
+        break;
+      case KType::WendlandC6:
+        k.delta = R(2 * h);
+        k.C = R(39) / (14 * kPi * k.h2);
+        break;
+      case KType::Lucy:  // Lucy (1977), support h
+        k.delta = R(h);
+        k.C = R(5) / (kPi * k.h2);
+        break;
     }
     return k;
   }
@@ -105,6 +129,30 @@ struct Kernel {
         const R t = s / (h * (delta + r));  // 2 - q = (delta - r)/h
         return C * R(0.25) * t * t * t;
       }
+      case KType::Quintic: {
+        const R r = sqrt(r2);
+        const R q = r / h;
+        // (3-q)^5 - 6 (2-q)^5 + 15 (1-q)^5, the first piece expanded (cancels least at q = 0)
+        if (q < 1) return C * (66 - 60 * q * q + 30 * pow(q, 4) - 10 * pow(q, 5));
+        const R t = s / (h * (delta + r));  // 3 - q = (delta - r)/h
+        if (q < 2) return C * (pow(t, 5) - 6 * pow(2 - q, 5));
+        return C * pow(t, 5);
+      }
+      case KType::WendlandC4: {
+        const R q = sqrt(r2) / h;
+        const R t = s / (delta * (delta + sqrt(r2)));  // 1 - q/2
+        return C * pow(t, 6) * (R(35) / 12 * q * q + 3 * q + 1);
+      }
+      case KType::WendlandC6: {
+        const R q = sqrt(r2) / h;
+        const R t = s / (delta * (delta + sqrt(r2)));  // 1 - q/2
+        return C * pow(t, 8) * (4 * q * q * q + R(25) / 4 * q * q + 4 * q + 1);
+      }
+      case KType::Lucy: {
+        const R q = sqrt(r2) / h;
+        const R t = s / (delta * (delta + sqrt(r2)));  // 1 - q
+        return C * t * t * t * (1 + 3 * q);
+      }
     }
     return 0;
   }
@@ -125,8 +173,39 @@ struct Kernel {
         const R t = s / (h * (delta + r));
         return -R(0.75) * C * t * t / (h2 * q);
       }
+      // The derivatives below are w'(q)/q in closed form (the Wendland functions' and Lucy's
+      // carry the factor q; the quintic's first piece is divided out exactly).
+      case KType::Quintic: {
+        const R r = sqrt(r2);
+        const R q = r / h;
+        if (q < 1) return C / h2 * (-120 + 120 * q * q - 50 * q * q * q);
+        const R t = s / (h * (delta + r));
+        if (q < 2) return -5 * C / h2 * (pow(t, 4) - 6 * pow(2 - q, 4)) / q;
+        return -5 * C / h2 * pow(t, 4) / q;
+      }
+      case KType::WendlandC4: {  // w' = -(14/3) q (1 - q/2)^5 (5q/2 + 1)
+        const R q = sqrt(r2) / h;
+        const R t = s / (delta * (delta + sqrt(r2)));
+        return -R(14) / 3 * C / h2 * pow(t, 5) * (R(5) / 2 * q + 1);
+      }
+      case KType::WendlandC6: {  // w' = -(11/2) q (1 - q/2)^7 (4 q^2 + 7q/2 + 1)
+        const R q = sqrt(r2) / h;
+        const R t = s / (delta * (delta + sqrt(r2)));
+        return -R(11) / 2 * C / h2 * pow(t, 7) * (4 * q * q + R(7) / 2 * q + 1);
+      }
+      case KType::Lucy: {  // w' = -12 q (1 - q)^2
+        const R t = s / (delta * (delta + sqrt(r2)));
+        return -12 * C / h2 * t * t;
+      }
     }
     return 0;
+  }
+  /// The radii inside the support where W is not analytic: q = 1 (cubic spline), q = 1, 2
+  /// (quintic spline).
+  std::vector<R> inner_radii() const {
+    if (type == KType::Cubic) return {h};
+    if (type == KType::Quintic) return {h, 2 * h};
+    return {};
   }
   bool inner_circle() const { return type == KType::Cubic; }   // the q = 1 circle
   bool odd_powers() const { return type != KType::Gaussian; }  // not analytic at r = 0

@@ -244,6 +244,7 @@ void power_integrals(double xa, double xb, double eta, int n_max, double* A, dou
 void polynomial_chord_closed(const PiecewisePolynomialKernel& k, RadialWeight weight, double eta,
                              double c, int i_max, double* value, double* error) {
   constexpr int kMaxPower = PiecewisePolynomialKernel::kMaxDegree + kMaxChordOrder + 1;
+  const int n_power = k.degree() + i_max + 1;  // the highest A(m + 2l) the sums below read
   const double ae = std::abs(eta), e2 = eta * eta;
   for (int piece = 0; piece < k.pieces(); ++piece) {
     const double ra = k.radial_break(piece), rb = k.radial_break(piece + 1);
@@ -253,10 +254,10 @@ void polynomial_chord_closed(const PiecewisePolynomialKernel& k, RadialWeight we
     if (!(xb > xa)) continue;
     const auto b = k.radial_polynomial(weight, piece);
     double A[kMaxPower + 2], E[kMaxPower + 2];
-    power_integrals(xa, xb, eta, kMaxPower, A, E);
+    power_integrals(xa, xb, eta, n_power, A, E);
     for (int i = 0; i <= i_max; i += 2) {
       double sum = 0.0, bound = 0.0;
-      for (int m = -1; m <= PiecewisePolynomialKernel::kMaxDegree; ++m) {
+      for (int m = -1; m <= k.degree(); ++m) {
         const double bm = b[m + 1];
         if (bm == 0.0) continue;
         double binom = 1.0;  // binom(i/2, l) (-eta^2)^{i/2 - l}, l from i/2 down
@@ -334,13 +335,8 @@ int chord_moments(const GaussianKernel& k, RadialWeight weight, double eta, doub
   return gaussian_chord(k, weight, eta, c, i_max, value, error);
 }
 template <>
-int chord_moments(const WendlandC2Kernel& k, RadialWeight weight, double eta, double c, int i_max,
-                  double* value, double* error) {
-  return polynomial_chord(k, weight, eta, c, i_max, value, error);
-}
-template <>
-int chord_moments(const CubicSplineKernel& k, RadialWeight weight, double eta, double c, int i_max,
-                  double* value, double* error) {
+int chord_moments(const PiecewisePolynomialKernel& k, RadialWeight weight, double eta, double c,
+                  int i_max, double* value, double* error) {
   return polynomial_chord(k, weight, eta, c, i_max, value, error);
 }
 
@@ -348,14 +344,7 @@ int chord_moments_absolute(const AnyKernel& kernel, RadialWeight weight, double 
                            int i_max, double* value, double* error) {
   if (const auto* g = std::get_if<GaussianKernel>(&kernel))
     return chord_moments(*g, weight, eta, c, i_max, value, error);
-  const auto& k = std::visit(
-      [](const auto& kk) -> const PiecewisePolynomialKernel& {
-        if constexpr (std::is_base_of_v<PiecewisePolynomialKernel, std::decay_t<decltype(kk)>>)
-          return kk;
-        else
-          throw std::logic_error("not a polynomial kernel");
-      },
-      kernel);
+  const auto& k = std::get<PiecewisePolynomialKernel>(kernel);
   zero(i_max, value, error);
   if (!(c > 0)) return 0;
   polynomial_chord_closed(k, weight, eta, c, i_max, value, error);

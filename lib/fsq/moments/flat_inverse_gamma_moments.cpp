@@ -42,7 +42,13 @@ int band_chords(const K& k, const AnyKernel& kernel_any, double eta, double eta_
     return 1;
   } else {
     double e[kMaxChordOrder + 1];
-    const int n = chord_moments_absolute(kernel_any, RadialWeight::gradient, eta, c, order, id, e);
+    int n = chord_moments_absolute(kernel_any, RadialWeight::gradient, eta, c, order, id, e);
+    // The closed form is a sum of monomials that cancel the more, the higher the kernel's degree
+    // (W'/r of Wendland C6 at r = h: ~10^3 times its value); where its bound passes 1e-14 of
+    // the chord, the adaptive rule on the kernel itself.
+    bool cancels = false;
+    for (int i = 0; i <= order; i += 2) cancels = cancels || e[i] > 1e-14 * std::abs(id[0]);
+    if (cancels) n += polynomial_chord_adaptive(k, RadialWeight::gradient, eta, c, order, id, e);
     const double moved = eta_error * (1 / std::abs(eta) + 4 / gap);
     for (int i = 0; i <= order; i += 2)
       rel[i] = (id[i] != 0.0 ? e[i] / std::abs(id[i]) : 0.0) + moved;

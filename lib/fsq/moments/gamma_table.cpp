@@ -142,8 +142,8 @@ double chebyshev_sum(const std::vector<double>& c, double x) {
 /// 1 - Gamma vanishes like (delta - D)^{k + 3/2} at D = delta, k the order to which W vanishes
 /// at the support edge: t^{2k + 3} in t = sqrt(delta - D).
 int edge_power(const AnyKernel& kernel) {
-  if (std::holds_alternative<GaussianKernel>(kernel)) return 5;
-  return std::holds_alternative<WendlandC2Kernel>(kernel) ? 11 : 9;
+  if (std::holds_alternative<GaussianKernel>(kernel)) return 5;  // W ~ delta - r
+  return 2 * std::get<PiecewisePolynomialKernel>(kernel).edge_order() + 3;
 }
 
 /// The Gaussian's panels: S ~ -(D/h)^2 changes faster with depth, so at most 2h deep down to

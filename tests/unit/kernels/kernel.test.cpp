@@ -15,7 +15,9 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 std::vector<AnyKernel> all_kernels(double h) {
   return {GaussianKernel(h, 3.0), GaussianKernel(h, 2.0), GaussianKernel(h, 4.0),
-          GaussianKernel(h, 1.0), WendlandC2Kernel(h),    CubicSplineKernel(h)};
+          GaussianKernel(h, 1.0), WendlandC2Kernel(h),    WendlandC4Kernel(h),
+          WendlandC6Kernel(h),    CubicSplineKernel(h),   QuinticSplineKernel(h),
+          LucyKernel(h)};
 }
 
 // Reference: adaptive Gauss-Kronrod (Boost) of the kernel itself, split at its breakpoints.
@@ -62,34 +64,57 @@ TEST(Kernel, DerivedNormalisationsMatchTheLiterature) {
               4 * kEps);
   EXPECT_NEAR(WendlandC2Kernel(h).normalisation() / (7 / (4 * pi * h * h)), 1.0, 4 * kEps);
   EXPECT_NEAR(CubicSplineKernel(h).normalisation() / (10 / (7 * pi * h * h)), 1.0, 4 * kEps);
+  // Dehnen & Aly (2012), Table 1, in 2-D with their support H = 2h: 9/(pi H^2), 78/(7 pi H^2)
+  EXPECT_NEAR(WendlandC4Kernel(h).normalisation() / (9 / (4 * pi * h * h)), 1.0, 4 * kEps);
+  EXPECT_NEAR(WendlandC6Kernel(h).normalisation() / (39 / (14 * pi * h * h)), 1.0, 4 * kEps);
+  // Morris, Fox & Zhu (1997): 7/(478 pi h^2); Lucy (1977) with support h: 5/(pi h^2)
+  EXPECT_NEAR(QuinticSplineKernel(h).normalisation() / (7 / (478 * pi * h * h)), 1.0, 4 * kEps);
+  EXPECT_NEAR(LucyKernel(h).normalisation() / (5 / (pi * h * h)), 1.0, 4 * kEps);
 }
 
-// The kernels written out here in long double, independently of kernel.cpp: eq. (B1) (with
-// e^{-q^2} - e^{-b^2} = e^{-b^2} expm1(b^2 - q^2), exact near the edge), Wendland C2
-// 7/(4 pi h^2) (1 - q/2)^4 (2q + 1) and the cubic spline 10/(7 pi h^2) {1 - 3q^2/2 + 3q^3/4 for
-// q <= 1, (2 - q)^3/4 for 1 <= q <= 2}; zero for q >= q_max.
+// The kernels written out here in long double, independently of kernel.cpp, in the factored
+// forms of the literature: eq. (B1) (with e^{-q^2} - e^{-b^2} = e^{-b^2} expm1(b^2 - q^2), exact
+// near the edge), Wendland C2, C4, C6 and Lucy as (1 - q/q_max)^k times a polynomial of positive
+// coefficients, the B-splines as sums of truncated powers; zero for q >= q_max.
 long double closed_form_W(const std::string& name, long double h, long double b, long double r) {
-  const long double pi = std::numbers::pi_v<long double>, q = r / h;
+  const long double pi = std::numbers::pi_v<long double>, q = r / h, t = 1 - q / 2;
+  auto plus = [](long double x, int n) { return x > 0 ? std::pow(x, n) : 0.0L; };
   if (name == "gaussian") {
     if (!(q < b)) return 0.0L;
     const long double norm = pi * h * h * (1 - (1 + b * b) * std::exp(-b * b));
     return std::exp(-b * b) * std::expm1((b - q) * (b + q)) / norm;
   }
+  const long double C = 1 / (pi * h * h);
+  if (name == "quintic_spline")
+    return 7 * C / 478 * (plus(3 - q, 5) - 6 * plus(2 - q, 5) + 15 * plus(1 - q, 5));
+  if (name == "lucy") return q < 1 ? 5 * C * std::pow(1 - q, 3) * (1 + 3 * q) : 0.0L;
   if (!(q < 2)) return 0.0L;
-  if (name == "wendland_c2") return 7 / (4 * pi * h * h) * std::pow(1 - q / 2, 4) * (2 * q + 1);
-  const long double w = q <= 1 ? 1 - 1.5L * q * q + 0.75L * q * q * q : std::pow(2 - q, 3) / 4;
-  return 10 / (7 * pi * h * h) * w;
+  if (name == "wendland_c2") return 7 * C / 4 * std::pow(t, 4) * (2 * q + 1);
+  if (name == "wendland_c4") return 9 * C / 4 * std::pow(t, 6) * (35 * q * q / 12 + 3 * q + 1);
+  if (name == "wendland_c6")
+    return 39 * C / 14 * std::pow(t, 8) * (4 * q * q * q + 25 * q * q / 4 + 4 * q + 1);
+  return 10 * C / 7 * (plus(2 - q, 3) - 4 * plus(1 - q, 3)) / 4;  // cubic_spline
 }
 
-/// (dW/dr)/r of the two polynomial kernels, from the closed forms above:
-/// Wendland C2 -5 C (1 - q/2)^3 / h^2; cubic spline C (9q/4 - 3) / h^2 for q <= 1 and
-/// -3 C (2 - q)^2 / (4 q h^2) for 1 <= q <= 2, with C the normalisation.
+/// (dW/dr)/r of the polynomial kernels, from the closed forms above differentiated by hand:
+/// Wendland C2 -5 C q (1 - q/2)^3, C4 -(14/3) C q (1 - q/2)^5 (5q/2 + 1), C6 -(11/2) C q
+/// (1 - q/2)^7 (4q^2 + 7q/2 + 1), Lucy -12 C q (1 - q)^2 (each w'(q), over q h^2); the splines'
+/// first pieces divided by q exactly, their outer ones term by term.
 long double closed_form_dW_over_r(const std::string& name, long double h, long double r) {
-  const long double pi = std::numbers::pi_v<long double>, q = r / h;
+  const long double pi = std::numbers::pi_v<long double>, q = r / h, t = 1 - q / 2;
+  const long double C = 1 / (pi * h * h * h * h);  // 1/(pi h^2) over h^2
+  if (name == "quintic_spline") {
+    if (q < 1) return 7 * C / 478 * (-120 + 120 * q * q - 50 * q * q * q);
+    auto plus = [](long double x) { return x > 0 ? std::pow(x, 4) : 0.0L; };
+    return q < 3 ? -5 * 7 * C / 478 * (plus(3 - q) - 6 * plus(2 - q)) / q : 0.0L;
+  }
+  if (name == "lucy") return q < 1 ? -12 * 5 * C * (1 - q) * (1 - q) : 0.0L;
   if (!(q < 2)) return 0.0L;
-  if (name == "wendland_c2") return -5 * 7 / (4 * pi * h * h) * std::pow(1 - q / 2, 3) / (h * h);
-  const long double C = 10 / (7 * pi * h * h);
-  return q <= 1 ? C * (2.25L * q - 3) / (h * h) : -0.75L * C * (2 - q) * (2 - q) / (q * h * h);
+  if (name == "wendland_c2") return -5 * 7 * C / 4 * std::pow(t, 3);
+  if (name == "wendland_c4") return -14 * 9 * C / (3 * 4) * std::pow(t, 5) * (2.5L * q + 1);
+  if (name == "wendland_c6")
+    return -11 * 39 * C / (2 * 14) * std::pow(t, 7) * (4 * q * q + 3.5L * q + 1);
+  return q <= 1 ? 10 * C / 7 * (2.25L * q - 3) : -0.75L * 10 * C / 7 * (2 - q) * (2 - q) / q;
 }
 
 TEST(Kernel, ValuesMatchTheirClosedFormsAndVanishBeyondTheSupport) {
@@ -116,7 +141,7 @@ TEST(Kernel, ValuesMatchTheirClosedFormsAndVanishBeyondTheSupport) {
         },
         any);
   }
-  EXPECT_EQ(compared, 6 * 8);
+  EXPECT_EQ(compared, 10 * 8);
 }
 
 TEST(Kernel, DerivativeMatchesCentralDifferences) {
@@ -181,6 +206,7 @@ TEST(Kernel, BadParametersAreRejectedWithTheirName) {
   EXPECT_THROW(GaussianKernel(1.0, 30.0), std::invalid_argument);
   EXPECT_THROW(WendlandC2Kernel(std::numeric_limits<double>::infinity()), std::invalid_argument);
   EXPECT_THROW(make_kernel("quintic", 1.0), std::invalid_argument);
+  EXPECT_THROW(LucyKernel(0.0), std::invalid_argument);
   try {
     make_kernel("gaussian", -2.0);
     ADD_FAILURE() << "h = -2 accepted";
@@ -201,7 +227,7 @@ namespace {
 TEST(ChordMoments, PolynomialKernelsMatchAnIndependentRuleOnTheirClosedForms) {
   // chord_moments (int xi^i K(sqrt(xi^2 + eta^2)) d xi over the chord, K = W or W'/r) for the
   // polynomial kernels against Boost's adaptive Gauss-Kronrod in long double on the closed forms
-  // above (not kernel.cpp), split where the chord crosses the cubic spline's q = 1; chords at
+  // above (not kernel.cpp), split where the chord crosses the splines' inner circles; chords at
   // heights |eta| <= 0.74 delta, both weights, every highest order i_max <= 8 a caller may ask.
   // Tolerance: the estimate plus 1e-14 of the scale c^i |I_0| (an upper bound of int |xi^i K| up
   // to the sign changes of K), and, whatever the estimate says, 1e-13 of the scale. (The estimate
@@ -215,7 +241,7 @@ TEST(ChordMoments, PolynomialKernelsMatchAnIndependentRuleOnTheirClosedForms) {
   int closed_form = 0, adaptive = 0;
   double worst_ratio = 0;
   std::string worst_at;
-  auto check = [&](const auto& k) {
+  auto check = [&](const PiecewisePolynomialKernel& k) {
     const double delta = k.support();
     for (double f : {0.0, 1e-9, 1e-3, 0.1, 0.37, 0.5, 0.74}) {
       for (double sign : {1.0, -1.0}) {
@@ -264,12 +290,16 @@ TEST(ChordMoments, PolynomialKernelsMatchAnIndependentRuleOnTheirClosedForms) {
     }
   };
   check(WendlandC2Kernel(0.4));
+  check(WendlandC4Kernel(0.4));
+  check(WendlandC6Kernel(0.4));
   check(CubicSplineKernel(0.4));
+  check(QuinticSplineKernel(0.4));
+  check(LucyKernel(0.4));
   std::printf(
       "%d requests by the closed form, %d by the adaptive rule; "
       "worst |fsq - ref| / estimate %.3g (%s)\n",
       closed_form, adaptive, worst_ratio, worst_at.c_str());
-  EXPECT_EQ(closed_form + adaptive, 2 * 7 * 2 * 2 * 9);
+  EXPECT_EQ(closed_form + adaptive, 6 * 7 * 2 * 2 * 9);
 }
 
 }  // namespace

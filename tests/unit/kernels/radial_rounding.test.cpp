@@ -84,8 +84,11 @@ TEST(RadialRounding, GaussianTailsAndInnerMomentsWithinTheirBounds) {
 
 TEST(RadialRounding, PolynomialKernelsWithinTheirBounds) {
   const double h = 0.1;
+  // The quintic's support 3h as held in double is where fsq's kernel vanishes (as the Gaussian's
+  // b h, eq. B1); an h with 3h exact makes it the shape's own edge.
+  constexpr double kQuinticH = 0.125;
   const R H = h, pi = boost::math::constants::pi<R>();
-  // shape w(q) and w'(q) of Wendland C2 (2-D) and the cubic spline, their normalisations
+  // shape w(q) and w'(q) of each polynomial kernel (2-D), its normalisation, its breaks
   struct Shape {
     std::function<R(R)> w, dw;
     R C;
@@ -106,27 +109,62 @@ TEST(RadialRounding, PolynomialKernelsWithinTheirBounds) {
       },
       10 / (7 * pi * H * H),
       {R(1), R(2)}};
-  auto exact_for = [&](const Shape& s) -> Exact {
-    return [&s, H](int n, R a, R c, bool gradient) {
+  // Wendland C4, C6, Lucy and the quintic spline in the literature's forms (kernel.hpp); the
+  // derivatives differentiated by hand
+  auto plus = [](R x, int n) { return x > 0 ? R(pow(x, n)) : R(0); };
+  const Shape wendland_c4{
+      [](R q) { return q < 2 ? pow(1 - q / 2, 6) * (R(35) / 12 * q * q + 3 * q + 1) : R(0); },
+      [](R q) { return q < 2 ? -R(14) / 3 * q * pow(1 - q / 2, 5) * (R(5) / 2 * q + 1) : R(0); },
+      9 / (4 * pi * H * H),
+      {R(2)}};
+  const Shape wendland_c6{
+      [](R q) {
+        return q < 2 ? pow(1 - q / 2, 8) * (4 * q * q * q + R(25) / 4 * q * q + 4 * q + 1) : R(0);
+      },
+      [](R q) {
+        return q < 2 ? -R(11) / 2 * q * pow(1 - q / 2, 7) * (4 * q * q + R(7) / 2 * q + 1) : R(0);
+      },
+      39 / (14 * pi * H * H),
+      {R(2)}};
+  const Shape lucy{[](R q) { return q < 1 ? (1 + 3 * q) * pow(1 - q, 3) : R(0); },
+                   [](R q) { return q < 1 ? -12 * q * pow(1 - q, 2) : R(0); },
+                   5 / (pi * H * H),
+                   {R(1)}};
+  const Shape quintic{
+      [plus](R q) { return plus(3 - q, 5) - 6 * plus(2 - q, 5) + 15 * plus(1 - q, 5); },
+      [plus](R q) { return -5 * (plus(3 - q, 4) - 6 * plus(2 - q, 4) + 15 * plus(1 - q, 4)); },
+      7 / (478 * pi * R(kQuinticH) * R(kQuinticH)),
+      {R(1), R(2), R(3)}};
+  auto exact_for = [&](const Shape& s, R hs) -> Exact {
+    return [&s, hs](int n, R a, R c, bool gradient) {
       std::vector<R> cuts{a};
       for (R q : s.breaks)
-        if (q * H > a && q * H < c) cuts.push_back(q * H);
+        if (q * hs > a && q * hs < c) cuts.push_back(q * hs);
       cuts.push_back(c);
       R sum = 0;
       for (std::size_t p = 0; p + 1 < cuts.size(); ++p)
         sum += boost::math::quadrature::gauss<R, 30>::integrate(
             [&](R r) {
-              return pow(r, n + 1) * s.C * (gradient ? s.dw(r / H) / (H * r) : s.w(r / H));
+              return pow(r, n + 1) * s.C * (gradient ? s.dw(r / hs) / (hs * r) : s.w(r / hs));
             },
             cuts[p], cuts[p + 1]);
       return sum;
     };
   };
   const WendlandC2Kernel wk(h);
+  const WendlandC4Kernel w4(h);
+  const WendlandC6Kernel w6(h);
   const CubicSplineKernel ck(h);
+  const QuinticSplineKernel qk(kQuinticH);
+  const LucyKernel lk(h);
   for (const auto& [name, w, bound] :
-       {std::tuple{"wendland_c2", measure(wk, exact_for(wendland)), wk.tail_rounding()},
-        std::tuple{"cubic_spline", measure(ck, exact_for(spline)), ck.tail_rounding()}}) {
+       {std::tuple{"wendland_c2", measure(wk, exact_for(wendland, H)), wk.tail_rounding()},
+        std::tuple{"wendland_c4", measure(w4, exact_for(wendland_c4, H)), w4.tail_rounding()},
+        std::tuple{"wendland_c6", measure(w6, exact_for(wendland_c6, H)), w6.tail_rounding()},
+        std::tuple{"cubic_spline", measure(ck, exact_for(spline, H)), ck.tail_rounding()},
+        std::tuple{"quintic_spline", measure(qk, exact_for(quintic, R(kQuinticH))),
+                   qk.tail_rounding()},
+        std::tuple{"lucy", measure(lk, exact_for(lucy, H)), lk.tail_rounding()}}) {
     std::printf("%s: tails %.2f eps, inner %.2f eps (bound %.2f)\n", name, w.tail / kEps,
                 w.inner / kEps, bound / kEps);
     EXPECT_LE(w.tail, bound) << name;
