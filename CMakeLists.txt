@@ -14,6 +14,7 @@ option(FSQ_WERROR "Treat warnings as errors (CI)" OFF)
 option(FSQ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FSQ_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FSQ_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+option(FSQ_PYTHON "Build the Python module fsq (python/, docs/python.md)" ON)
 
 add_library(fsq_warnings INTERFACE)
 target_compile_options(fsq_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -57,4 +58,7 @@ endif()
 if(FSQ_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+if(FSQ_PYTHON)
+  add_subdirectory(python)  # after the tests: its pytest suite is one of them
 endif()

@@ -1,0 +1,43 @@
+# The Python module fsq (docs/python.md): the extension fsq._fsq over fsq.hpp and the particle
+# library, and the package python/fsq/ around it. Both are laid out in the build tree as they are
+# installed (<build>/python/fsq/), so that PYTHONPATH=<build>/python imports the module built.
+#
+# The module is built for Debian's /usr/bin/python3 when it exists: that is the interpreter
+# python3-numpy, python3-pytest and python3-pybind11 install into, while the python3 first on
+# PATH may be another one without them (a pyenv). Python_EXECUTABLE overrides it.
+if(EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.10 CONFIG REQUIRED)
+
+# an extension module is a shared object: what it links must be position independent
+set_target_properties(fsq fsq_sph fsq_particles PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+pybind11_add_module(fsq_python MODULE NO_EXTRAS  # no LTO: the libraries it links have none
+  src/module.cpp
+  src/errors.cpp
+  src/arrays.cpp
+  src/json.cpp
+  src/evaluate.cpp
+  src/particles.cpp
+)
+set_target_properties(fsq_python PROPERTIES OUTPUT_NAME _fsq
+                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/fsq)
+target_link_libraries(fsq_python PRIVATE fsq fsq_particles fsq_warnings)
+configure_file(fsq/__init__.py ${PROJECT_BINARY_DIR}/python/fsq/__init__.py COPYONLY)
+
+set(FSQ_PYTHON_INSTALL_DIR lib/python3/dist-packages/fsq CACHE PATH
+    "Where cmake --install puts the Python package, relative to the prefix")
+install(TARGETS fsq_python LIBRARY DESTINATION ${FSQ_PYTHON_INSTALL_DIR})
+install(FILES fsq/__init__.py DESTINATION ${FSQ_PYTHON_INSTALL_DIR})
+
+if(FSQ_BUILD_TESTS)
+  # the pytest suite and the examples, with the interpreter the module is built for; no
+  # __pycache__ or .pytest_cache is written into the source tree
+  set(env PYTHONPATH=${PROJECT_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1
+      FSQ_BINARY=$<TARGET_FILE:fsq-cli> FSQ_SOURCE_DIR=${PROJECT_SOURCE_DIR})
+  add_test(NAME Python.Module
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(Python.Module PROPERTIES ENVIRONMENT "${env}" TIMEOUT 300)
+endif()
