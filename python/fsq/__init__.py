@@ -74,6 +74,18 @@ class Result:
                 f"{int(self.reached.sum())} reached)")
 
 
+def _real(name, values):
+    """values as numpy reads them, refused when complex (numpy would drop the imaginary part)."""
+    a = np.asarray(values)
+    if np.iscomplexobj(a):
+        raise TypeError(f"{name}: complex values (expected real numbers)")
+    return a
+
+
+def _names(quantities):
+    return [quantities] if isinstance(quantities, str) else list(quantities)
+
+
 def evaluate(*, h, surface=None, points, kernel="gaussian", b=3.0, p="-y", u=("x", "-y"),
              quantities=(), tolerance=1e-13, threads=0, strict=True):
     """The continuous integrals at points, as `fsq eval` computes a scene's.
@@ -95,8 +107,8 @@ def evaluate(*, h, surface=None, points, kernel="gaussian", b=3.0, p="-y", u=("x
     Returns a Result. Raises ValueError for bad input, with `fsq eval`'s message.
     """
     surface = {"type": "flat"} if surface is None else surface
-    result = Result(_fsq.evaluate(kernel, h, b, surface, p, tuple(u), list(quantities),
-                                  tolerance, points, threads))
+    result = Result(_fsq.evaluate(kernel, h, b, surface, p, tuple(u), _names(quantities),
+                                  tolerance, _real("points", points), threads))
     missed = np.flatnonzero(~result.reached)
     if strict and missed.size:
         worst = int(missed[np.argmax(result.worst_relative[missed])])
@@ -123,9 +135,10 @@ def particle_sums(*, h, x, y, volume, p=None, u=None, v=None, kernel="gaussian",
     of another length, a NaN or a volume not positive, named with its index).
     """
     zeros = np.zeros(np.shape(x))
-    return _fsq.particle_sums(kernel, h, b, x, y, volume, zeros if p is None else p,
-                              zeros if u is None else u, zeros if v is None else v,
-                              list(quantities))
+    fields = {"x": x, "y": y, "volume": volume, "p": zeros if p is None else p,
+              "u": zeros if u is None else u, "v": zeros if v is None else v}
+    return _fsq.particle_sums(kernel, h, b, *(_real(k, a) for k, a in fields.items()),
+                              _names(quantities))
 
 
 def crosscheck(*, scene, x, y, volume, p, u, v, code=None):
@@ -143,4 +156,6 @@ def crosscheck(*, scene, x, y, volume, p, u, v, code=None):
     "converged" (every oracle value within its tolerance).
     Raises ValueError for bad input (the scene's and the snapshot's messages).
     """
-    return _fsq.crosscheck(scene, x, y, volume, p, u, v, dict(code or {}))
+    fields = {"x": x, "y": y, "volume": volume, "p": p, "u": u, "v": v}
+    code = {k: _real(f'code["{k}"]', a) for k, a in (code or {}).items()}
+    return _fsq.crosscheck(scene, *(_real(k, a) for k, a in fields.items()), code)

@@ -4,6 +4,7 @@
 // (finite values, positive volumes), named by array and index. Both run with the GIL released.
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -50,7 +51,8 @@ Scene kernel_scene(const std::string& kernel, double h, double b,
   if (kernel == "gaussian") k["b"] = b;
   const nlohmann::json j{{"kernel", k}, {"points", {{0.0, -1.0}}}, {"quantities", quantities}};
   Scene s = parse_scene(j);
-  if (s.request.grad_gamma_surface)
+  // "gradGamma" asks for both forms, and its particle sum is the volume one
+  if (std::find(quantities.begin(), quantities.end(), "gradGamma_surface") != quantities.end())
     throw SceneError(
         "scene: quantities: gradGamma_surface is not a particle sum (it is a "
         "free-surface integral): see crosscheck");

@@ -113,8 +113,17 @@ def test_the_wrong_types_are_a_type_error():
         fsq.evaluate(h="0.05", points=[[0.0, -0.1]])
     with pytest.raises(ValueError, match=r"got shape \(\)"):
         fsq.evaluate(h=0.05, points=None)
+    with pytest.raises(TypeError, match="points: complex values"):
+        fsq.evaluate(h=0.05, points=np.array([[1j, -0.1]]))
+    with pytest.raises(ValueError):  # numpy's: a ragged list is no array
+        fsq.evaluate(h=0.05, points=[[0.0, -0.1], [0.0]])
     with pytest.raises(ValueError, match="surface.center: .* has no JSON form"):
         fsq.evaluate(h=0.05, surface={"type": "disc", "center": object()}, points=[[0, -0.1]])
+
+
+def test_one_quantity_may_be_a_string():
+    r = fsq.evaluate(h=0.05, points=np.array([[0.0, -0.1]], dtype=np.float32), quantities="Gamma")
+    assert list(r.columns) == ["Gamma"]
 
 
 def test_a_missed_tolerance_raises_accuracy_not_reached(fsq_eval):
