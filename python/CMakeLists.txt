@@ -39,5 +39,10 @@ if(FSQ_BUILD_TESTS)
       FSQ_BINARY=$<TARGET_FILE:fsq-cli> FSQ_SOURCE_DIR=${PROJECT_SOURCE_DIR})
   add_test(NAME Python.Module
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(Python.Module PROPERTIES ENVIRONMENT "${env}" TIMEOUT 300)
+  add_test(NAME Python.CheckGradientExample
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/check_gradient.py)
+  add_test(NAME Python.ConvergenceCiExample
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/convergence_ci.py)
+  set_tests_properties(Python.Module Python.CheckGradientExample Python.ConvergenceCiExample
+                       PROPERTIES ENVIRONMENT "${env}" TIMEOUT 300)
 endif()
