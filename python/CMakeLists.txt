@@ -29,8 +29,14 @@ configure_file(fsq/__init__.py ${PROJECT_BINARY_DIR}/python/fsq/__init__.py COPY
 
 set(FSQ_PYTHON_INSTALL_DIR lib/python3/dist-packages/fsq CACHE PATH
     "Where cmake --install puts the Python package, relative to the prefix")
-install(TARGETS fsq_python LIBRARY DESTINATION ${FSQ_PYTHON_INSTALL_DIR})
-install(FILES fsq/__init__.py DESTINATION ${FSQ_PYTHON_INSTALL_DIR})
+# installed when built: an install after building only the C++ targets (docs/library.md) skips it
+install(CODE "
+  if(EXISTS \"$<TARGET_FILE:fsq_python>\")
+    file(INSTALL \"$<TARGET_FILE:fsq_python>\" \"${CMAKE_CURRENT_SOURCE_DIR}/fsq/__init__.py\"
+         DESTINATION \"\${CMAKE_INSTALL_PREFIX}/${FSQ_PYTHON_INSTALL_DIR}\")
+  else()
+    message(STATUS \"Skipping the Python module fsq: the target fsq_python is not built\")
+  endif()")
 
 if(FSQ_BUILD_TESTS)
   # the pytest suite and the examples, with the interpreter the module is built for; no

@@ -34,7 +34,8 @@ GENERATED = {
 }
 GENERATED_PREFIXES = ("docs/accuracy/sharpness",)  # fsq_sharpness
 
-TOP_FOLDERS = ("lib", "apps", "bench", "tests", "tools", "scenes", "plots", "reference_data", "docs", ".ci")
+TOP_FOLDERS = ("lib", "apps", "bench", "tests", "tools", "scenes", "plots", "reference_data", "docs", ".ci",
+               "python", "examples")
 PATTERN_MARKS = ("*", "<", ">", "{", "}", "NN", "NAME", "FILE", "DIR", "...", "…", "$", "%")
 
 INLINE_LINK = re.compile(r"!?\[(?:[^\]\\]|\\.)*\]\(\s*<?([^)\s>]+)>?(?:\s+\"[^\"]*\")?\s*\)")
