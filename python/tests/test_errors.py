@@ -121,6 +121,16 @@ def test_the_wrong_types_are_a_type_error():
         fsq.evaluate(h=0.05, surface={"type": "disc", "center": object()}, points=[[0, -0.1]])
 
 
+def test_a_surface_that_holds_itself_is_refused_not_recursed_into():
+    loop = []
+    loop.append(loop)
+    with pytest.raises(ValueError, match="nested more than 32 levels deep"):
+        fsq.evaluate(h=0.05, surface={"type": "disc", "center": loop}, points=[[0.0, -0.1]])
+    with pytest.raises(ValueError, match="nested more than 32 levels deep"):
+        fsq.crosscheck(scene={"kernel": loop}, x=[0.0], y=[-0.1], volume=[1e-4], p=[0.0],
+                       u=[0.0], v=[0.0])
+
+
 def test_one_quantity_may_be_a_string():
     r = fsq.evaluate(h=0.05, points=np.array([[0.0, -0.1]], dtype=np.float32), quantities="Gamma")
     assert list(r.columns) == ["Gamma"]

@@ -23,25 +23,24 @@ def test_threads_evaluate_concurrently_to_the_same_bits():
 
 
 def test_python_runs_while_a_batch_does():
-    started = time.perf_counter()
-    fsq.evaluate(**ARGS)
-    batch_seconds = time.perf_counter() - started
+    # a ticker thread appends the time every millisecond; with the GIL held through the batch it
+    # could not tick in the batch's middle third, where no Python code of the caller runs
+    args = dict(ARGS, points=np.tile(POINTS, (3, 1)))
     ticks, done = [], threading.Event()
 
-    def count():
+    def tick():
         while not done.is_set():
             ticks.append(time.perf_counter())
             time.sleep(0.001)
 
-    ticker = threading.Thread(target=count)
+    ticker = threading.Thread(target=tick)
     ticker.start()
-    time.sleep(0.005)  # the ticker running before the batch starts
-    first = len(ticks)
+    time.sleep(0.005)
     began = time.perf_counter()
-    fsq.evaluate(**ARGS)
+    fsq.evaluate(**args)
     ended = time.perf_counter()
     done.set()
     ticker.join()
-    during = [t for t in ticks[first:] if began < t < ended]
-    # with the GIL held the ticker would not tick at all during the batch
-    assert len(during) >= max(2, int(0.2 * (ended - began) / 0.001)), (batch_seconds, len(during))
+    third = (ended - began) / 3
+    middle = [t for t in ticks if began + third < t < ended - third]
+    assert len(middle) >= 3, f"{len(middle)} ticks in the middle of a {ended - began:.3f} s batch"
