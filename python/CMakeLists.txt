@@ -25,6 +25,9 @@ pybind11_add_module(fsq_python MODULE NO_EXTRAS  # no LTO: the libraries it link
 set_target_properties(fsq_python PROPERTIES OUTPUT_NAME _fsq
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/fsq)
 target_link_libraries(fsq_python PRIVATE fsq fsq_particles fsq_warnings)
+# the static libraries' symbols stay inside the module: bound directly rather than through the
+# PLT as interposable exports, and never clashing with another extension's copy of them
+target_link_options(fsq_python PRIVATE -Wl,--exclude-libs,ALL)
 configure_file(fsq/__init__.py ${PROJECT_BINARY_DIR}/python/fsq/__init__.py COPYONLY)
 
 set(FSQ_PYTHON_INSTALL_DIR lib/python3/dist-packages/fsq CACHE PATH
@@ -43,8 +46,8 @@ if(FSQ_BUILD_TESTS)
   # __pycache__ or .pytest_cache is written into the source tree
   set(env PYTHONPATH=${PROJECT_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1
       FSQ_BINARY=$<TARGET_FILE:fsq-cli> FSQ_SOURCE_DIR=${PROJECT_SOURCE_DIR})
-  add_test(NAME Python.Module
-           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  add_test(NAME Python.Module COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                                      ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   add_test(NAME Python.CheckGradientExample
            COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/check_gradient.py)
   add_test(NAME Python.ConvergenceCiExample

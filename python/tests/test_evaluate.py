@@ -91,7 +91,8 @@ def test_the_same_bits_as_fsq_eval(scene_file, source_dir, fsq_eval):
     assert code == 0, err
     k = scene["kernel"]
     r = fsq.evaluate(kernel=k["type"], h=k["h"], b=k.get("b", 3.0), surface=scene["surface"],
-                     points=[point["x"] for point in out["points"]], p=scene.get("p", "-y"), u=scene.get("u", ("x", "-y")),
+                     points=[point["x"] for point in out["points"]], p=scene.get("p", "-y"),
+                     u=scene.get("u", ("x", "-y")),
                      quantities=scene.get("quantities", ()),
                      tolerance=scene.get("tolerance", 1e-13))
     for i, point in enumerate(out["points"]):
@@ -128,6 +129,7 @@ def test_strided_integer_and_fortran_points_read_as_their_values():
 
 def test_the_default_quantities_are_the_scenes():
     r = fsq.evaluate(h=0.05, points=[[0.0, -0.02]])
-    assert {"Gamma", "gradGamma", "gradGamma_surface", "p", "gradp:S", "divu:full"} <= set(r.columns)
+    assert {"Gamma", "gradGamma", "gradGamma_surface", "p", "gradp:S", "divu:full"} \
+        <= set(r.columns)
     assert r["divu:full"].value.shape == (1,) and r["gradp:C"].value.shape == (1, 2)
     assert math.isfinite(r.worst_relative[0]) and "Gamma" in r and len(r) == 1

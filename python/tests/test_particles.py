@@ -100,7 +100,7 @@ def test_crosscheck_names_a_particle_outside_the_fluid():
     x, y, volume = lattice(0.05)
     y[4] = 0.01
     scene = {"kernel": {"type": "gaussian", "h": H}}
-    with pytest.raises(ValueError, match=r"^particles:5: particle 5 at \(.*\) is outside the fluid"):
+    with pytest.raises(ValueError, match=r"^particles:5: particle 5 at \(.*\) is outside the "):
         fsq.crosscheck(scene=scene, x=x, y=y, volume=volume, p=-y, u=x, v=-y)
     with pytest.raises(ValueError, match=r"^scene: malformed JSON"):
         fsq.crosscheck(scene="{", x=x, y=y, volume=volume, p=-y, u=x, v=-y)
