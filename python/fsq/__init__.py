@@ -34,9 +34,12 @@ class AccuracyNotReached(ArithmeticError):
     catches it still has every value and bound.
     """
 
-    def __init__(self, message, result):
+    def __init__(self, message, result=None):
         super().__init__(message)
         self.result = result
+
+    def __reduce__(self):  # pickled with its batch (multiprocessing, dask)
+        return type(self), (str(self), self.result)
 
 
 @dataclass(frozen=True)

@@ -4,6 +4,7 @@ AccuracyNotReached, as `fsq eval` exits 2 on the same scene. Nothing crashes the
 
 import json
 import math
+import pickle
 
 import numpy as np
 import pytest
@@ -149,6 +150,9 @@ def test_a_missed_tolerance_raises_accuracy_not_reached(fsq_eval):
     assert isinstance(e.value, ArithmeticError)
     worst = out["summary"]["worst_relative_error_estimate"]
     assert f"worst relative error estimate {worst:.3g}" in str(e.value)
+    copy = pickle.loads(pickle.dumps(e.value))  # as multiprocessing would pass it on
+    assert str(copy) == str(e.value) and copy.result.reached.tolist() == \
+        e.value.result.reached.tolist()
     r = fsq.evaluate(strict=False, **args)
     assert not r.reached.all() and e.value.result["gradp:C"].value.tolist() == \
         r["gradp:C"].value.tolist()

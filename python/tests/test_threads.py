@@ -1,8 +1,8 @@
 """The GIL is released while a batch runs: Python threads evaluate concurrently, each getting the
-bits it gets alone, and a pure-Python thread keeps running meanwhile."""
+bits it gets alone, and another thread runs Python while a batch does."""
 
+import sys
 import threading
-import time
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -23,24 +23,26 @@ def test_threads_evaluate_concurrently_to_the_same_bits():
 
 
 def test_python_runs_while_a_batch_does():
-    # a ticker thread appends the time every millisecond; with the GIL held through the batch it
-    # could not tick in the batch's middle third, where no Python code of the caller runs
-    args = dict(ARGS, points=np.tile(POINTS, (3, 1)))
-    ticks, done = [], threading.Event()
+    # With a switch interval of an hour, a thread holding the GIL keeps it until it lets go. The
+    # worker sets `started` and calls evaluate(): the main thread, woken by `started`, gets the
+    # GIL back only when the worker lets go of it. Released by the batch: the main thread runs
+    # while the batch does and finds it unfinished. Held through it: the main thread runs only
+    # once the worker is done. No timing is involved, so a loaded machine cannot fail it.
+    started, finished, seen = threading.Event(), threading.Event(), []
 
-    def tick():
-        while not done.is_set():
-            ticks.append(time.perf_counter())
-            time.sleep(0.001)
+    def worker():
+        started.set()
+        fsq.evaluate(**ARGS)
+        finished.set()
 
-    ticker = threading.Thread(target=tick)
-    ticker.start()
-    time.sleep(0.005)
-    began = time.perf_counter()
-    fsq.evaluate(**args)
-    ended = time.perf_counter()
-    done.set()
-    ticker.join()
-    third = (ended - began) / 3
-    middle = [t for t in ticks if began + third < t < ended - third]
-    assert len(middle) >= 3, f"{len(middle)} ticks in the middle of a {ended - began:.3f} s batch"
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(3600)
+    try:
+        thread = threading.Thread(target=worker)
+        thread.start()
+        started.wait()
+        seen.append(finished.is_set())
+    finally:
+        sys.setswitchinterval(interval)
+    thread.join()
+    assert seen == [False], "the main thread ran only after the batch: the GIL was held"
