@@ -86,6 +86,7 @@ def _real(name, values):
 
 
 def _names(quantities):
+    """The quantity names as a list: one name may be given as a string."""
     return [quantities] if isinstance(quantities, str) else list(quantities)
 
 
@@ -102,8 +103,8 @@ def evaluate(*, h, surface=None, points, kernel="gaussian", b=3.0, p="-y", u=("x
     quantities: names as a scene's, e.g. ["Gamma", "gradGamma", "gradp:S,C", "divu:B"]; empty:
         every quantity the surface computes by default.
     tolerance: on every estimate relative to its natural scale (1e-15 at least).
-    threads: OpenMP threads for the batch (0: OpenMP's default); the result is the same bits for
-        any number. The GIL is released while the batch runs.
+    threads: OpenMP threads for the batch (0: OpenMP's default, at most 1024); the result is the
+        same bits for any number. The GIL is released while the batch runs.
     strict: raise AccuracyNotReached when a point misses the tolerance; False: return, and
         result.reached says which points did.
 

@@ -3,6 +3,8 @@
 // GIL released, so other Python threads run meanwhile (and may evaluate too).
 #include <pybind11/stl.h>
 
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "arrays.hpp"
@@ -13,6 +15,10 @@
 namespace fsq::python {
 namespace py = pybind11;
 namespace {
+
+// OpenMP aborts the process when it cannot make the threads asked for: a typo (threads=10**6)
+// is refused rather than allowed to end the interpreter.
+constexpr int kMaxThreads = 1024;
 
 py::dict result_of(Batch&& b) {
   py::dict columns, exact;
@@ -42,6 +48,9 @@ py::dict evaluate_batch(const std::string& kernel, double h, double b, const py:
   problem.quantities = quantities;
   problem.tolerance = tolerance;
   const std::vector<std::array<double, 2>> at = points_of(points, "points");
+  if (threads > kMaxThreads)
+    throw std::invalid_argument("threads: at most " + std::to_string(kMaxThreads) +
+                                " (0: OpenMP's default), got " + std::to_string(threads));
   Batch batch;
   {
     py::gil_scoped_release release;

@@ -132,6 +132,11 @@ def test_a_surface_that_holds_itself_is_refused_not_recursed_into():
                        u=[0.0], v=[0.0])
 
 
+def test_more_threads_than_openmp_could_make_are_refused():
+    with pytest.raises(ValueError, match=r"^threads: at most 1024 \(0: OpenMP's default\), got"):
+        fsq.evaluate(h=0.05, points=[[0.0, -0.1]], threads=10**6)
+
+
 def test_one_quantity_may_be_a_string():
     r = fsq.evaluate(h=0.05, points=np.array([[0.0, -0.1]], dtype=np.float32), quantities="Gamma")
     assert list(r.columns) == ["Gamma"]
