@@ -12,6 +12,7 @@
 
 #include "fsq/numerics/format.hpp"
 #include "fsq/particles/crosscheck.hpp"
+#include "fsq/particles/vtp.hpp"
 #include "fsq_figures.hpp"
 
 namespace fsq_app {
@@ -123,9 +124,12 @@ int run_snapshot(const CrosscheckOptions& opt) {
   else
     std::cout << fsq::summary_markdown(c, summary);
   if (!opt.output.empty()) {
-    std::ostringstream csv;
-    fsq::write_crosscheck_csv(csv, c);
-    write_file(opt.output, csv.str());
+    std::ostringstream table;
+    if (opt.output.ends_with(".vtp"))
+      fsq::write_crosscheck_vtp(table, c);
+    else
+      fsq::write_crosscheck_csv(table, c);
+    write_file(opt.output, table.str());
   }
   int status = c.converged ? 0 : 2;
   if (!c.converged) std::fprintf(stderr, "fsq crosscheck: an oracle value missed its tolerance\n");
