@@ -28,7 +28,9 @@ target_link_libraries(fsq_python PRIVATE fsq fsq_particles fsq_warnings)
 # the static libraries' symbols stay inside the module: bound directly rather than through the
 # PLT as interposable exports, and never clashing with another extension's copy of them
 target_link_options(fsq_python PRIVATE -Wl,--exclude-libs,ALL)
-configure_file(fsq/__init__.py ${PROJECT_BINARY_DIR}/python/fsq/__init__.py COPYONLY)
+foreach(file __init__.py snapshots.py)
+  configure_file(fsq/${file} ${PROJECT_BINARY_DIR}/python/fsq/${file} COPYONLY)
+endforeach()
 
 set(FSQ_PYTHON_INSTALL_DIR lib/python3/dist-packages/fsq CACHE PATH
     "Where cmake --install puts the Python package, relative to the prefix")
@@ -36,6 +38,7 @@ set(FSQ_PYTHON_INSTALL_DIR lib/python3/dist-packages/fsq CACHE PATH
 install(CODE "
   if(EXISTS \"$<TARGET_FILE:fsq_python>\")
     file(INSTALL \"$<TARGET_FILE:fsq_python>\" \"${CMAKE_CURRENT_SOURCE_DIR}/fsq/__init__.py\"
+                 \"${CMAKE_CURRENT_SOURCE_DIR}/fsq/snapshots.py\"
          DESTINATION \"\${CMAKE_INSTALL_PREFIX}/${FSQ_PYTHON_INSTALL_DIR}\")
   else()
     message(STATUS \"Skipping the Python module fsq: the target fsq_python is not built\")
@@ -52,6 +55,14 @@ if(FSQ_BUILD_TESTS)
            COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/check_gradient.py)
   add_test(NAME Python.ConvergenceCiExample
            COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/convergence_ci.py)
+  # the Dask cross-check on 10^4 particles, bit-identical to one process (it exits 1 otherwise)
+  add_test(NAME Python.DaskCrosscheckExample
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/dask_crosscheck.py
+                   --particles 10000 --chunks 16 --check)
+  add_test(NAME Python.ErrorSplitExample
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/error_split.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/error_split.png)
   set_tests_properties(Python.Module Python.CheckGradientExample Python.ConvergenceCiExample
+                       Python.DaskCrosscheckExample Python.ErrorSplitExample
                        PROPERTIES ENVIRONMENT "${env}" TIMEOUT 300)
 endif()

@@ -21,8 +21,13 @@ import numpy as np
 from . import _fsq
 
 __version__ = _fsq.__version__
+#: the kernels' scene names: gaussian, wendland_c2, wendland_c4, wendland_c6, cubic_spline,
+#: quintic_spline, lucy (docs/conventions.md gives each one's W and support)
+kernels = _fsq.kernels
+
+from .snapshots import read_snapshot, write_pvd, write_vtp, write_vtu  # noqa: E402
 __all__ = ["evaluate", "particle_sums", "crosscheck", "Result", "Column", "AccuracyNotReached",
-           "__version__"]
+           "kernels", "read_snapshot", "write_vtu", "write_vtp", "write_pvd", "__version__"]
 
 PARTICLE_QUANTITIES = ("Gamma", "gradGamma", "p", "gradp:std,B,S,C,D", "divu:B,C,D")
 
@@ -94,7 +99,7 @@ def evaluate(*, h, surface=None, points, kernel="gaussian", b=3.0, p="-y", u=("x
              quantities=(), tolerance=1e-13, threads=0, strict=True):
     """The continuous integrals at points, as `fsq eval` computes a scene's.
 
-    h, kernel ("gaussian", "wendland_c2", "cubic_spline"), b (the Gaussian's support b h):
+    h, kernel (a name of fsq.kernels), b (the Gaussian's support b h):
         the kernel, as a scene's "kernel".
     surface: a dict as a scene's "surface" (docs/scenes.md), e.g. {"type": "flat"},
         {"type": "disc", "center": [0, 0], "radius": 1, "fluid": "inside"}; default flat.
