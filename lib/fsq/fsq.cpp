@@ -122,8 +122,8 @@ Scene make_scene(const Problem& problem, std::span<const std::array<double, 2>> 
   json j{{"kernel", kernel_json(problem.kernel)},
          {"surface", surface_json(problem.surface)},
          {"points", json::array({point_json(points[0])})},
-         {"p", problem.p},
-         {"u", {problem.u[0], problem.u[1]}},
+         {"p", problem.p.expression},
+         {"u", {problem.u[0].expression, problem.u[1].expression}},
          {"tolerance", problem.tolerance}};
   if (!problem.quantities.empty()) j["quantities"] = problem.quantities;
   Scene scene = parse_scene(j);

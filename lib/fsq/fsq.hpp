@@ -4,7 +4,7 @@
 //   fsq::Problem problem;
 //   problem.kernel = {"wendland_c2", 0.05};
 //   problem.surface = fsq::DiscSurface{{0.0, 0.0}, 1.0, true};
-//   problem.p = "1 - y";
+//   problem.p = "1 - y";      // or a fsq::Polynomial2 by its coefficients
 //   problem.quantities = {"Gamma", "gradGamma", "gradp:S"};
 //   const fsq::Batch b = fsq::evaluate(problem, points);
 //   b.at("Gamma").value[i], b.at("gradp:S").value[2 * i + 1], b.reached[i]
@@ -25,8 +25,10 @@
 #include <map>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "fsq/fields/polynomial.hpp"
 #include "fsq/geometry/surface.hpp"
 #include "fsq/oracle/scene.hpp"
 
@@ -43,12 +45,23 @@ struct KernelChoice {
   double b = 3.0;
 };
 
+/// A polynomial field: an expression in x and y as a scene writes it ("-y*(1 + x)"), or a
+/// polynomial by its coefficients (Polynomial2::set_coeff), written out in the digits that read
+/// back as the same doubles (Polynomial2::to_string): both reach the oracle as the same scene.
+struct Field {
+  // implicit, so that problem.p = "1 - y" and problem.p = polynomial both read as a scene does
+  Field(const char* text) : expression(text) {}
+  Field(std::string text) : expression(std::move(text)) {}
+  Field(const Polynomial2& polynomial) : expression(polynomial.to_string()) {}
+  std::string expression;
+};
+
 /// What to compute, as a scene says it (docs/scenes.md) without the points.
 struct Problem {
   KernelChoice kernel;
   Surface surface = FlatSurface{};
-  std::string p = "-y";                     ///< the pressure field, an expression in x and y
-  std::array<std::string, 2> u{"x", "-y"};  ///< the velocity field
+  Field p = "-y";                     ///< the pressure field
+  std::array<Field, 2> u{"x", "-y"};  ///< the velocity field
   /// "Gamma", "gradGamma", "gradGamma_surface", "p", "gradp:<forms>", "divu:<forms>"; empty:
   /// every quantity the surface computes by default.
   std::vector<std::string> quantities;

@@ -90,6 +90,23 @@ def _real(name, values):
     return a
 
 
+def _field(name, field):
+    """A field as the scene reader takes it: an expression as it is, or a dict {(i, j): c} of
+    the coefficients of x^i y^j written in the digits that read back as the same doubles."""
+    if isinstance(field, str):
+        return field
+    if not isinstance(field, dict):
+        raise TypeError(f"{name}: expected an expression (str) or a dict {{(i, j): c}}")
+    terms = []
+    for key, c in sorted(field.items()):
+        if not (isinstance(key, tuple) and len(key) == 2 and all(
+                isinstance(k, int) and k >= 0 for k in key)):
+            raise ValueError(f"{name}: key {key!r} (expected (i, j), the powers of x and y)")
+        i, j = key
+        terms.append("*".join([f"({float(c)!r})"] + [f"x^{i}"] * (i > 0) + [f"y^{j}"] * (j > 0)))
+    return " + ".join(terms) if terms else "0"
+
+
 def _names(quantities):
     """The quantity names as a list: one name may be given as a string."""
     return [quantities] if isinstance(quantities, str) else list(quantities)
@@ -104,7 +121,8 @@ def evaluate(*, h, surface=None, points, kernel="gaussian", b=3.0, p="-y", u=("x
     surface: a dict as a scene's "surface" (docs/scenes.md), e.g. {"type": "flat"},
         {"type": "disc", "center": [0, 0], "radius": 1, "fluid": "inside"}; default flat.
     points: array-like of shape (N, 2), each point in the fluid or on its surface.
-    p, u: the pressure and the velocity, polynomials as expressions in x and y.
+    p, u: the pressure and the velocity, polynomials as expressions in x and y, or each a dict
+        {(i, j): c} of the coefficients of x^i y^j (the same doubles reach the oracle).
     quantities: names as a scene's, e.g. ["Gamma", "gradGamma", "gradp:S,C", "divu:B"]; empty:
         every quantity the surface computes by default.
     tolerance: on every estimate relative to its natural scale (1e-15 at least).
@@ -116,7 +134,8 @@ def evaluate(*, h, surface=None, points, kernel="gaussian", b=3.0, p="-y", u=("x
     Returns a Result. Raises ValueError for bad input, with `fsq eval`'s message.
     """
     surface = {"type": "flat"} if surface is None else surface
-    result = Result(_fsq.evaluate(kernel, h, b, surface, p, tuple(u), _names(quantities),
+    p, u = _field("p", p), tuple(_field(f"u[{k}]", f) for k, f in enumerate(u))
+    result = Result(_fsq.evaluate(kernel, h, b, surface, p, u, _names(quantities),
                                   tolerance, _real("points", points), threads))
     missed = np.flatnonzero(~result.reached)
     if strict and missed.size:

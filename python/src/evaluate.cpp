@@ -44,7 +44,7 @@ py::dict evaluate_batch(const std::string& kernel, double h, double b, const py:
   problem.kernel = {kernel, h, b};
   problem.surface = parse_surface(json_of(surface, "surface"));
   problem.p = p;
-  problem.u = u;
+  problem.u = {u[0], u[1]};
   problem.quantities = quantities;
   problem.tolerance = tolerance;
   const std::vector<std::array<double, 2>> at = points_of(points, "points");

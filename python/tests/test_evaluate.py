@@ -133,3 +133,24 @@ def test_the_default_quantities_are_the_scenes():
         <= set(r.columns)
     assert r["divu:full"].value.shape == (1,) and r["gradp:C"].value.shape == (1, 2)
     assert math.isfinite(r.worst_relative[0]) and "Gamma" in r and len(r) == 1
+
+
+def test_a_field_by_its_coefficients_is_the_same_doubles():
+    """The coefficients reach the oracle as the same doubles: every column equals the one of the
+    same polynomial typed out with those digits, and the exact p is the polynomial's value."""
+    p = {(0, 1): -1 / 3, (1, 1): 0.1, (0, 2): -1e-7}
+    u = ({(1, 0): 3 * 2.0**-30, (2, 0): 2 / 7}, "-y")
+    points = np.array([[0.3, -0.02], [-1.5, -0.11]])
+    r = fsq.evaluate(kernel="wendland_c4", h=0.05, points=points, p=p, u=u,
+                     quantities=["Gamma", "p", "gradp:B", "divu:B"])
+    x, y = points[:, 0], points[:, 1]
+    # numpy sums the terms in another order: a few ulps
+    assert np.allclose(r.exact["p"], (-1 / 3 + 0.1 * x) * y - 1e-7 * y * y, rtol=1e-15, atol=0)
+    typed = fsq.evaluate(kernel="wendland_c4", h=0.05, points=points,
+                         p=f"({-1 / 3!r})*y + ({0.1!r})*x*y + ({-1e-7!r})*y^2",
+                         u=(f"({3 * 2.0**-30!r})*x + ({2 / 7!r})*x^2", "-y"),
+                         quantities=["Gamma", "p", "gradp:B", "divu:B"])
+    for name in r.columns:
+        assert np.array_equal(r[name].value, typed[name].value), name
+    with pytest.raises(ValueError, match=r"key \(1,\)"):
+        fsq.evaluate(h=0.05, points=points, p={(1,): 1.0})

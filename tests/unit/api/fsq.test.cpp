@@ -39,6 +39,36 @@ std::string message_of(const fsq::Problem& problem, const Points& points) {
 // Gamma = 1/2 on a flat surface and 1 deeper than the support, for any kernel (closed forms
 // independent of the quadrature), within each point's own estimate plus 2 eps; every column has
 // the layout the header promises and holds what Oracle::evaluate gives at that point.
+// A field given by its coefficients is the scene the same polynomial typed as text makes: the
+// coefficients (thirds, tenths, a tiny and a dyadic one: none short in decimal) reach the
+// oracle's scene as the same doubles, and its exact p is the polynomial's own value, bit for bit.
+TEST(PublicApi, AFieldByItsCoefficientsIsTheSameDoubles) {
+  fsq::Polynomial2 p, u;
+  p.set_coeff(0, 1, -1.0 / 3.0);
+  p.set_coeff(1, 1, 0.1);
+  p.set_coeff(0, 2, -1e-7);
+  u.set_coeff(1, 0, 3.0 * std::ldexp(1.0, -30));
+  u.set_coeff(2, 0, 2.0 / 7.0);
+  fsq::Problem problem;
+  problem.kernel = {"wendland_c4", 0.05};
+  problem.p = p;
+  problem.u = {u, fsq::Polynomial2::y() * -1.0};
+  problem.quantities = {"Gamma", "p", "gradp:B", "divu:B"};
+  const Points points{{0.3, -0.02}, {-1.5, -0.11}};
+  const fsq::Scene scene = fsq::make_scene(problem, points);
+  EXPECT_TRUE(scene.p == p) << scene.p.to_string();
+  EXPECT_TRUE(scene.u == u) << scene.u.to_string();
+  const fsq::Batch b = fsq::evaluate(problem, points);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    EXPECT_EQ(b.exact.at("p")[i], p(points[i][0], points[i][1]));
+  // and the same bits as the text a user would type with those digits
+  fsq::Problem typed = problem;
+  typed.p = p.to_string();
+  typed.u = {u.to_string(), "-y"};
+  const fsq::Batch t = fsq::evaluate(typed, points);
+  for (const auto& [name, column] : b.columns) EXPECT_EQ(column.value, t.at(name).value) << name;
+}
+
 TEST(PublicApi, ABatchHoldsTheOraclesValuesInItsColumns) {
   fsq::Problem problem;
   problem.kernel = {"wendland_c2", 0.05};
