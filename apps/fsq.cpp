@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -15,9 +16,11 @@
 #include <optional>
 #include <sstream>
 #include <variant>
+#include <vector>
 
 #include "fsq/oracle/oracle.hpp"
 #include "fsq/oracle/scene.hpp"
+#include "fsq/oracle/sweep.hpp"
 #include "fsq_bench.hpp"
 #include "fsq_crosscheck.hpp"
 #include "fsq_figures.hpp"
@@ -94,9 +97,16 @@ void write_indented(std::ostream& out, const std::string& text, const char* inde
   }
 }
 
+/// "fsq eval: 4096 / 100000 points, 12 s left" on stderr, over the previous report.
+void report_progress(std::size_t done, std::size_t n, double seconds) {
+  const double left = seconds / double(done) * double(n - done);
+  std::fprintf(stderr, "\rfsq eval: %zu / %zu points, %.0f s left   ", done, n, left);
+}
+
 // Evaluates the scene and writes {"points": [...], "summary": {...}} point by point, exactly as
-// nlohmann::json::dump(1) of the whole document would, so memory does not grow with the points.
-int run_eval(const std::string& path, const std::string& output) {
+// nlohmann::json::dump(1) of the whole document would, so memory does not grow with the points:
+// the points go through the library's batch (evaluate_points, in parallel) a chunk at a time.
+int run_eval(const std::string& path, const std::string& output, int threads) {
   const fsq::Scene scene = fsq::parse_scene_text(
       path == "-" ? std::string(std::istreambuf_iterator<char>(std::cin), {}) : read_file(path));
   const auto t0 = std::chrono::steady_clock::now();
@@ -106,25 +116,32 @@ int run_eval(const std::string& path, const std::string& output) {
   if (!output.empty()) file.emplace(output);
   std::ostream& out = file ? file->stream() : std::cout;
   const std::size_t n = scene.point_count();
+  constexpr std::size_t kChunk = 256;  // a second's work at most for the slowest points per core
+  std::vector<std::array<double, 2>> chunk;
   auto last_report = t1;
   bool reported = false;
   double worst = 0.0;
   bool converged = true;
   out << "{\n \"points\": [\n";
-  for (std::size_t i = 0; i < n; ++i) {
-    const fsq::PointResult r = oracle.evaluate(scene.point(i));
-    worst = std::max(worst, r.worst_relative);
-    converged = converged && r.converged;
-    write_indented(out, fsq::to_json(r).dump(1), "  ");
-    out << (i + 1 < n ? ",\n" : "\n");
+  for (std::size_t start = 0; start < n; start += kChunk) {
+    chunk.clear();
+    for (std::size_t i = start; i < std::min(n, start + kChunk); ++i)
+      chunk.push_back(scene.point(i));
+    const std::vector<fsq::PointResult> results = fsq::evaluate_points(oracle, chunk, threads);
+    for (std::size_t k = 0; k < results.size(); ++k) {
+      worst = std::max(worst, results[k].worst_relative);
+      converged = converged && results[k].converged;
+      write_indented(out, fsq::to_json(results[k]).dump(1), "  ");
+      out << (start + k + 1 < n ? ",\n" : "\n");
+    }
     const auto now = std::chrono::steady_clock::now();
-    if (now - last_report > std::chrono::seconds(1)) {
-      std::fprintf(stderr, "\rfsq eval: %zu / %zu points", i + 1, n);
+    if (now - last_report > std::chrono::seconds(1) && start + chunk.size() < n) {
+      report_progress(start + chunk.size(), n, std::chrono::duration<double>(now - t1).count());
       last_report = now;
       reported = true;
     }
   }
-  if (reported) std::fprintf(stderr, "\rfsq eval: %zu / %zu points\n", n, n);
+  if (reported) std::fprintf(stderr, "\rfsq eval: %zu / %zu points%20s\n", n, n, "");
   const auto t2 = std::chrono::steady_clock::now();
   const double support = std::visit([](const auto& k) { return k.support(); }, scene.kernel);
   nlohmann::json summary = {
@@ -154,12 +171,15 @@ int run_eval(const std::string& path, const std::string& output) {
   return 0;
 }
 
-CLI::App* add_eval(CLI::App& app, std::string& scene_path, std::string& output_path) {
+CLI::App* add_eval(CLI::App& app, std::string& scene_path, std::string& output_path, int& threads) {
   auto* eval = app.add_subcommand("eval", "Evaluate a scene (JSON) and print the results as JSON");
   eval->add_option("scene", scene_path, "Scene file (JSON), or - for standard input")->required();
   eval->add_option(
       "-o,--output", output_path,
       "Write the results to FILE (as FILE.tmp, renamed when complete; removed on SIGINT)");
+  eval->add_option("--threads", threads,
+                   "Threads (0: OpenMP's default); the output is the same bytes for any number")
+      ->check(CLI::Range(0, 1024));
   return eval;
 }
 
@@ -284,7 +304,8 @@ int main(int argc, char** argv) {
       "Colagrossi, Antuono & Le Touze, Phys. Rev. E 79, 056701 (2009)."};
   app.require_subcommand(1);
   std::string scene_path, output_path;
-  auto* eval = add_eval(app, scene_path, output_path);
+  int eval_threads = 0;
+  auto* eval = add_eval(app, scene_path, output_path, eval_threads);
   fsq_app::FiguresOptions fig_opt;
   int fig_number = 0;
   auto* figure = app.add_subcommand(
@@ -313,7 +334,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : kBadInput;
   }
   try {
-    if (*eval) return run_eval(scene_path, output_path);
+    if (*eval) return run_eval(scene_path, output_path, eval_threads);
     if (*figure) {
       fig_opt.numbers = {fig_number};
       return fsq_app::run_figures(fig_opt);
