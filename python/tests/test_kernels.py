@@ -22,21 +22,21 @@ def reference_rows(path, quantity, fields):
 
 
 @pytest.mark.parametrize("kernel", ["wendland_c4", "wendland_c6", "lucy", "quintic_spline"])
-def test_gamma_and_the_c_form_match_the_float128_file(kernel, source_dir):
+def test_gamma_and_the_b_form_match_the_float128_file(kernel, source_dir):
     path = source_dir / "reference_data" / f"flat_{kernel}_h1.csv"
     if not path.exists():
         pytest.skip(f"{path.name} not generated")
     gamma = reference_rows(path, "Gamma", "none")
-    grad_c = [r for r in reference_rows(path, "gradp_C", "linear") if r["component"] == "y"]
-    assert len(gamma) == 13 and len(grad_c) == 13
+    grad_b = [r for r in reference_rows(path, "gradp_B", "linear") if r["component"] == "y"]
+    assert len(gamma) == 13 and len(grad_b) == 13
     points = np.array([[float(r["x"]), float(r["y"])] for r in gamma])
     r = fsq.evaluate(kernel=kernel, h=1.0, points=points, p="-y", u=("x", "-y"),
-                     quantities=["Gamma", "gradp:C"])
-    # 1e-13 of the value (Gamma <= 1; grad p C ~ 1): the tolerance fsq was asked for, and the
-    # files' own errors are below 1e-16
+                     quantities=["Gamma", "gradp:B"])
+    # 1e-13 of the value (Gamma <= 1; grad p B ~ 1): the tolerance fsq was asked for, and the
+    # files' own errors are below 1e-16 (the C++ suite holds every form of every file)
     for i, row in enumerate(gamma):
         assert abs(r["Gamma"].value[i] - float(row["value"])) <= 1e-13
-        assert abs(r["gradp:C"].value[i, 1] - float(grad_c[i]["value"])) <= 1e-13
+        assert abs(r["gradp:B"].value[i, 1] - float(grad_b[i]["value"])) <= 1e-13
     assert r.reached.all()
 
 

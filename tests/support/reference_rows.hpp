@@ -183,7 +183,7 @@ inline std::vector<std::string> flat_reference_files() {
   return {"flat_gaussian_h1_b2.csv",    "flat_gaussian_h1_b3.csv", "flat_gaussian_h1_b4.csv",
           "flat_gaussian_h0.05_b3.csv", "flat_wendland_c2_h1.csv", "flat_cubic_spline_h1.csv",
           "flat_wendland_c4_h1.csv",    "flat_wendland_c6_h1.csv", "flat_lucy_h1.csv",
-          "flat_sharp_cd.csv"};
+          "flat_quintic_spline_h1.csv", "flat_sharp_cd.csv"};
 }
 inline std::string test_name(const std::string& file, const std::string& prefix) {
   std::string n =
