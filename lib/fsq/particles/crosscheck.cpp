@@ -332,22 +332,32 @@ json summary_json(const Crosscheck& c, const std::vector<ColumnSummary>& summary
   return j;
 }
 
-void write_crosscheck_csv(std::ostream& out, const Crosscheck& c) {
-  out.precision(17);
-  out << "x,y,depth_h";
+std::vector<TableColumn> per_particle_columns(const Crosscheck& c) {
+  std::vector<TableColumn> a{{"depth_h", [&c](std::size_t i) { return c.depth[i] / c.h; }}};
   for (const auto& col : c.columns) {
-    for (const char* part : {"_continuous", "_particle", "_exact", "_smoothing", "_discretisation"})
-      out << ',' << col.spec.name << part;
-    if (!col.code.empty()) out << ',' << col.spec.name << "_code";
+    const std::string& n = col.spec.name;
+    a.push_back({n + "_continuous", [&col](std::size_t i) { return col.continuous[i]; }});
+    a.push_back({n + "_particle", [&col](std::size_t i) { return col.particle[i]; }});
+    a.push_back({n + "_exact", [&col](std::size_t i) { return col.exact[i]; }});
+    a.push_back(
+        {n + "_smoothing", [&col](std::size_t i) { return col.continuous[i] - col.exact[i]; }});
+    a.push_back({n + "_discretisation",
+                 [&col](std::size_t i) { return col.particle[i] - col.continuous[i]; }});
+    if (!col.code.empty())
+      a.push_back({n + "_code", [&col](std::size_t i) { return col.code[i]; }});
   }
+  return a;
+}
+
+void write_crosscheck_csv(std::ostream& out, const Crosscheck& c) {
+  const std::vector<TableColumn> columns = per_particle_columns(c);
+  out.precision(17);
+  out << "x,y";
+  for (const auto& col : columns) out << ',' << col.name;
   out << '\n';
   for (std::size_t i = 0; i < c.x.size(); ++i) {
-    out << c.x[i] << ',' << c.y[i] << ',' << c.depth[i] / c.h;
-    for (const auto& col : c.columns) {
-      out << ',' << col.continuous[i] << ',' << col.particle[i] << ',' << col.exact[i] << ','
-          << col.continuous[i] - col.exact[i] << ',' << col.particle[i] - col.continuous[i];
-      if (!col.code.empty()) out << ',' << col.code[i];
-    }
+    out << c.x[i] << ',' << c.y[i];
+    for (const auto& col : columns) out << ',' << col.value(i);
     out << '\n';
   }
 }

@@ -22,6 +22,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <iosfwd>
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
@@ -99,8 +100,15 @@ std::vector<ColumnSummary> summarise(const Crosscheck& c, const std::optional<Re
 void shift_snapshot(Snapshot& s, double dx, double dy);
 std::string summary_markdown(const Crosscheck& c, const std::vector<ColumnSummary>& s);
 nlohmann::json summary_json(const Crosscheck& c, const std::vector<ColumnSummary>& s);
-/// Per particle: x, y, depth_h, then per column NAME_continuous, NAME_particle, NAME_exact,
-/// NAME_smoothing, NAME_discretisation[, NAME_code].
+/// One column of the per-particle table: its name and its value at particle i.
+struct TableColumn {
+  std::string name;
+  std::function<double(std::size_t)> value;
+};
+/// The per-particle table after x and y: depth_h, then per column NAME_continuous,
+/// NAME_particle, NAME_exact, NAME_smoothing, NAME_discretisation[, NAME_code].
+std::vector<TableColumn> per_particle_columns(const Crosscheck& c);
+/// x, y and per_particle_columns, one row a particle.
 void write_crosscheck_csv(std::ostream& out, const Crosscheck& c);
 /// Blocks (gnuplot index k, one per column): depth_h, |smoothing|, |discretisation|.
 void write_error_blocks(std::ostream& out, const Crosscheck& c,

@@ -1,36 +1,12 @@
 #include "fsq/particles/vtp.hpp"
 
 #include <cstddef>
-#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
 
 namespace fsq {
 namespace {
-
-/// One point-data array: name and the value at particle i.
-struct VtpArray {
-  std::string name;
-  std::function<double(std::size_t)> value;
-};
-
-std::vector<VtpArray> point_arrays(const Crosscheck& c) {
-  std::vector<VtpArray> a{{"depth_h", [&c](std::size_t i) { return c.depth[i] / c.h; }}};
-  for (const auto& col : c.columns) {
-    const std::string& n = col.spec.name;
-    a.push_back({n + "_continuous", [&col](std::size_t i) { return col.continuous[i]; }});
-    a.push_back({n + "_particle", [&col](std::size_t i) { return col.particle[i]; }});
-    a.push_back({n + "_exact", [&col](std::size_t i) { return col.exact[i]; }});
-    a.push_back(
-        {n + "_smoothing", [&col](std::size_t i) { return col.continuous[i] - col.exact[i]; }});
-    a.push_back({n + "_discretisation",
-                 [&col](std::size_t i) { return col.particle[i] - col.continuous[i]; }});
-    if (!col.code.empty())
-      a.push_back({n + "_code", [&col](std::size_t i) { return col.code[i]; }});
-  }
-  return a;
-}
 
 void write_indices(std::ostream& out, const char* name, std::size_t n, std::size_t first) {
   out << "    <DataArray type=\"Int64\" Name=\"" << name << "\" format=\"ascii\">\n";
@@ -56,7 +32,7 @@ void write_crosscheck_vtp(std::ostream& out, const Crosscheck& c) {
   write_indices(out, "connectivity", n, 0);
   write_indices(out, "offsets", n, 1);
   out << "  </Verts>\n  <PointData>\n";
-  for (const auto& a : point_arrays(c)) {
+  for (const auto& a : per_particle_columns(c)) {
     out << "    <DataArray type=\"Float64\" Name=\"" << a.name << "\" format=\"ascii\">\n";
     for (std::size_t i = 0; i < n; ++i) out << "     " << a.value(i) << '\n';
     out << "    </DataArray>\n";

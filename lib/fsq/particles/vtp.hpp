@@ -1,6 +1,6 @@
 // The cross-check's per-particle table as a VTK XML PolyData file (.vtp), which ParaView and
 // VisIt open directly: the particles as vertices at (x, y, 0) and every column of the CSV
-// (write_crosscheck_csv) as a Float64 point-data array of the same name.
+// (per_particle_columns) as a Float64 point-data array of the same name.
 #pragma once
 
 #include <iosfwd>
